@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(hamilton VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(HAMILTON_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(HAMILTON_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra)
+
+# Dependencies: all from Debian packages (scripts/setup.sh installs them).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
+find_package(fmt REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
+find_path(LIBCSV_INCLUDE_DIR csv.h REQUIRED)
+find_library(LIBCSV_LIBRARY csv REQUIRED)
+
+add_subdirectory(algebra)    # hamilton::algebra  — exact values, quaternions, the answer reader
+add_subdirectory(generator)  # hamilton::generator — families, solutions as steps, sheets, key
+add_subdirectory(grader)     # hamilton::grader   — equivalence, misconceptions, CSV grading
+add_subdirectory(cli)        # the `hamilton` executable
+
+option(HAMILTON_TESTS "Build the test suite" ON)
+if(HAMILTON_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+option(HAMILTON_BENCH "Build the benchmarks (needs libbenchmark-dev)" OFF)
+if(HAMILTON_BENCH)
+  add_subdirectory(bench)
+endif()

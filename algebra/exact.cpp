@@ -1,0 +1,281 @@
+// The canonical form of radical expressions and the exact trig table.
+#include "algebra/exact.h"
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <vector>
+
+namespace hamilton {
+
+using namespace GiNaC;
+
+namespace {
+
+// Radicands are bounded by the reader, so trial division this far leaves at most
+// one cofactor; below kTrialLimit² that cofactor is prime (exact_zero.cpp relies on it).
+constexpr long kTrialLimit = 100000;
+
+ex canon(const ex& e);
+
+/// √n for a positive integer n as s·√p₁·√p₂… (p distinct primes, or one large cofactor).
+ex sqrt_of_integer(const numeric& n) {
+    numeric rest = n;
+    numeric outside = 1;
+    ex inside = 1;
+    auto take = [&](const numeric& p) {
+        int e = 0;
+        while (irem(rest, p).is_zero()) {
+            rest = iquo(rest, p);
+            ++e;
+        }
+        for (int i = 0; i < e / 2; ++i) outside *= p;
+        if (e % 2) inside *= pow(ex(p), numeric(1, 2));
+    };
+    take(2);
+    for (long p = 3; p < kTrialLimit && numeric(p) * numeric(p) <= rest; p += 2) take(numeric(p));
+    if (rest > 1) {
+        numeric r = isqrt(rest);
+        if (r * r == rest)
+            outside *= r;
+        else
+            inside *= pow(ex(rest), numeric(1, 2));
+    }
+    return ex(outside) * inside;
+}
+
+/// r^(p/k) for a positive rational r: square roots split into prime radicals.
+ex rational_power(numeric r, numeric e) {
+    if (e.is_negative()) {
+        r = r.inverse();
+        e = -e;
+    }
+    const numeric p = e.numer(), k = e.denom();
+    if (k == 2) {
+        // √(a/b) = √(ab)/b
+        ex root = sqrt_of_integer(r.numer() * r.denom()) / ex(r.denom());
+        return expand(pow(root, p));
+    }
+    return pow(ex(r), e);  // cube roots and beyond: GiNaC's own form, kept as an atom
+}
+
+bool is_prime_radical(const ex& e) {
+    return is_a<power>(e) && is_a<numeric>(e.op(0)) && ex_to<numeric>(e.op(0)).is_pos_integer() &&
+           e.op(1).is_equal(numeric(1, 2));
+}
+
+void collect_prime_radicals(const ex& e, std::set<ex, ex_is_less>& out) {
+    if (is_prime_radical(e)) {
+        out.insert(e);
+        return;
+    }
+    for (std::size_t i = 0; i < e.nops(); ++i) collect_prime_radicals(e.op(i), out);
+}
+
+/// 1/b with the square roots of rationals cleared from the denominator by
+/// multiplying with conjugates, one prime radical at a time.
+ex reciprocal(const ex& b) {
+    if (is_a<numeric>(b)) {
+        if (b.is_zero()) throw std::domain_error("canonical(): division by zero");
+        return ex(ex_to<numeric>(b).inverse());
+    }
+    std::set<ex, ex_is_less> radicals;
+    collect_prime_radicals(b, radicals);
+    if (radicals.empty()) return pow(b, -1);
+    ex numerator = 1, denominator = b;
+    for (const ex& r : radicals) {
+        const ex conj = denominator.subs(r == -r);
+        numerator = expand(numerator * conj);
+        denominator = expand(denominator * conj);
+    }
+    if (denominator.is_zero()) throw std::domain_error("canonical(): division by zero");
+    if (is_a<numeric>(denominator)) return expand(numerator * ex_to<numeric>(denominator).inverse());
+    return expand(numerator * pow(denominator, -1));
+}
+
+numeric numeric_coefficient(const ex& term) {
+    if (is_a<numeric>(term)) return ex_to<numeric>(term);
+    if (is_a<mul>(term)) {
+        numeric c = 1;
+        for (std::size_t i = 0; i < term.nops(); ++i)
+            if (is_a<numeric>(term.op(i))) c *= ex_to<numeric>(term.op(i));
+        return c;
+    }
+    return 1;
+}
+
+/// √s for a sum s: integer coefficients inside, squares and denominators outside
+/// (√(1/2 + √2/4) → √(2+√2)/2, √(10+2√5) kept), so equal nested radicals print and compare alike.
+ex nested_sqrt(const ex& s) {
+    numeric den = 1, num = 0;
+    for (std::size_t i = 0; i < (is_a<add>(s) ? s.nops() : 1); ++i) {
+        const numeric c = numeric_coefficient(is_a<add>(s) ? s.op(i) : s);
+        den = lcm(den, c.denom());
+        num = gcd(num, c.numer());
+    }
+    if (num.is_zero()) return 0;
+    // s = (p/q)·s' with s' of coprime integer coefficients; √(p/q · s') = √(pq · s')/q
+    const numeric p = num, q = den;
+    const ex inner = expand(s * ex(q / p));
+    // pq = a²·m: a comes out, m goes back inside
+    const ex root_pq = sqrt_of_integer(p * q);
+    numeric a = 1;
+    ex m = 1;
+    for (const ex& f : is_a<mul>(root_pq) ? exvector(root_pq.begin(), root_pq.end()) : exvector{root_pq}) {
+        if (is_a<numeric>(f)) a *= ex_to<numeric>(f);
+        else m *= f.op(0);
+    }
+    return expand(ex(a / q) * pow(expand(m * inner), numeric(1, 2)));
+}
+
+ex canon_power(const ex& e) {
+    const ex base = canon(e.op(0));
+    const ex expo = e.op(1);
+    if (!is_a<numeric>(expo) || !ex_to<numeric>(expo).is_rational()) return pow(base, canon(expo));
+    const numeric x = ex_to<numeric>(expo);
+    if (x.is_integer()) {
+        if (x.is_positive()) return expand(pow(base, x));
+        if (x.is_zero()) return 1;
+        return expand(pow(reciprocal(base), -x));
+    }
+    if (is_a<numeric>(base) && ex_to<numeric>(base).is_rational() && ex_to<numeric>(base).is_positive())
+        return rational_power(ex_to<numeric>(base), x);
+    const numeric p = x.numer(), k = x.denom();
+    ex root = (k == 2 && is_a<add>(base)) ? nested_sqrt(base) : pow(base, numeric(1) / k);
+    if (root.is_zero()) return 0;
+    if (p.is_positive()) return expand(pow(root, p));
+    return expand(pow(reciprocal(root), -p));
+}
+
+ex canon(const ex& e) {
+    if (is_a<numeric>(e) || is_a<symbol>(e) || is_a<constant>(e)) return e;
+    if (is_a<power>(e)) return canon_power(e);
+    if (is_a<add>(e) || is_a<mul>(e)) {
+        exvector ops;
+        ops.reserve(e.nops());
+        for (std::size_t i = 0; i < e.nops(); ++i) ops.push_back(canon(e.op(i)));
+        if (is_a<add>(e)) return expand(add(ops));
+        return expand(mul(ops));
+    }
+    if (is_ex_the_function(e, cos)) return exact_cos(canon(e.op(0)));
+    if (is_ex_the_function(e, sin)) return exact_sin(canon(e.op(0)));
+    if (is_ex_the_function(e, tan)) {
+        const ex a = canon(e.op(0));
+        if (rational_multiple_of_pi(a)) {
+            const ex c = exact_cos(a);
+            if (c.is_zero()) throw std::domain_error("tan(): undefined at an odd multiple of pi/2");
+            return canon(exact_sin(a) * pow(c, -1));
+        }
+        return tan(a);
+    }
+    return e.map([](const ex& x) { return canon(x); });
+}
+
+// cos(qπ) for q in [0, 1/2] as a student writes it; sin(qπ) = cos((1/2 − q)π).
+const std::vector<std::pair<numeric, ex>>& first_quadrant_cosines() {
+    static const std::vector<std::pair<numeric, ex>> table = [] {
+        const ex s2 = sqrt(ex(2)), s3 = sqrt(ex(3)), s5 = sqrt(ex(5)), s6 = sqrt(ex(6));
+        std::vector<std::pair<numeric, ex>> t = {
+            {numeric(0), 1},
+            {numeric(1, 12), (s6 + s2) / 4},
+            {numeric(1, 10), sqrt(10 + 2 * s5) / 4},
+            {numeric(1, 8), sqrt(2 + s2) / 2},
+            {numeric(1, 6), s3 / 2},
+            {numeric(1, 5), (1 + s5) / 4},
+            {numeric(1, 4), s2 / 2},
+            {numeric(3, 10), sqrt(10 - 2 * s5) / 4},
+            {numeric(1, 3), numeric(1, 2)},
+            {numeric(3, 8), sqrt(2 - s2) / 2},
+            {numeric(2, 5), (s5 - 1) / 4},
+            {numeric(5, 12), (s6 - s2) / 4},
+            {numeric(1, 2), 0},
+        };
+        for (auto& [q, v] : t) v = canon(v);
+        return t;
+    }();
+    return table;
+}
+
+/// ⌊a/b⌋ for integers, b > 0.
+numeric floor_div(const numeric& a, const numeric& b) {
+    numeric q = iquo(a, b);
+    if (a.is_negative() && !irem(a, b).is_zero()) q -= 1;
+    return q;
+}
+
+/// q reduced into [0, 2).
+numeric mod_two(const numeric& q) {
+    return q - 2 * floor_div(q.numer(), 2 * q.denom());
+}
+
+std::optional<ex> cos_pi(numeric q, int depth) {
+    q = mod_two(q);
+    if (q > 1) q = 2 - q;                 // cos(qπ) = cos((2 − q)π)
+    if (q > numeric(1, 2)) {              // cos(qπ) = −cos((1 − q)π)
+        auto c = cos_pi(1 - q, depth);
+        if (!c) return std::nullopt;
+        return canon(-*c);
+    }
+    for (const auto& [t, v] : first_quadrant_cosines())
+        if (t == q) return v;
+    // half-angle formula, positive in the first quadrant: cos(x/2) = √((1 + cos x)/2)
+    if (depth < 4 && q.denom() > 2 && irem(q.denom(), 2).is_zero()) {
+        auto c = cos_pi(2 * q, depth + 1);
+        if (!c) return std::nullopt;
+        return canon(sqrt((1 + *c) / 2));
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<ex> exact_cos_pi(const numeric& q) { return cos_pi(q, 0); }
+
+std::optional<ex> exact_sin_pi(const numeric& q) { return cos_pi(numeric(1, 2) - q, 0); }
+
+std::optional<numeric> rational_multiple_of_pi(const ex& e) {
+    if (e.is_zero()) return numeric(0);
+    const ex q = e / Pi;
+    if (is_a<numeric>(q) && ex_to<numeric>(q).is_rational()) return ex_to<numeric>(q);
+    return std::nullopt;
+}
+
+ex exact_cos(const ex& e) {
+    if (auto q = rational_multiple_of_pi(e))
+        if (auto v = exact_cos_pi(*q)) return *v;
+    const ex c = cos(e);
+    return is_ex_the_function(c, cos) ? c : canon(c);
+}
+
+ex exact_sin(const ex& e) {
+    if (auto q = rational_multiple_of_pi(e))
+        if (auto v = exact_sin_pi(*q)) return *v;
+    const ex s = sin(e);
+    return is_ex_the_function(s, sin) ? s : canon(s);
+}
+
+ex canonical(const ex& e) { return canon(e); }
+
+ex exact_sqrt(const ex& e) { return canon(pow(canon(e), numeric(1, 2))); }
+
+bool is_exact_real(const ex& e) {
+    if (is_a<numeric>(e)) return ex_to<numeric>(e).is_rational();
+    if (is_a<symbol>(e)) return false;
+    if (is_a<constant>(e)) return e.is_equal(Pi);
+    if (is_a<power>(e)) {
+        // a real radical needs a non-negative radicand
+        if (!is_exact_real(e.op(0)) || !is_exact_real(e.op(1))) return false;
+        if (is_a<numeric>(e.op(1)) && !ex_to<numeric>(e.op(1)).is_integer()) {
+            const ex b = e.op(0).evalf();
+            return is_a<numeric>(b) && ex_to<numeric>(b).is_real() && !ex_to<numeric>(b).is_negative();
+        }
+        return true;
+    }
+    for (std::size_t i = 0; i < e.nops(); ++i)
+        if (!is_exact_real(e.op(i))) return false;
+    return true;
+}
+
+}  // namespace hamilton

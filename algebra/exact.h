@@ -1,0 +1,39 @@
+// Exact arithmetic helpers: the canonical form of radicals, exact trig of rational multiples of π.
+#pragma once
+
+#include <ginac/ex.h>
+#include <ginac/numeric.h>
+
+#include <optional>
+
+namespace hamilton {
+
+/// The canonical form used everywhere: expanded, every square root of a rational
+/// written as (rational) × √p₁ × √p₂ … over distinct primes, and denominators that
+/// contain such square roots rationalised. Two expressions in ℚ(√2, √3, √5, …) are
+/// equal exactly when their canonical forms are structurally equal. Nested radicals
+/// (√(2+√2)) and other functions are kept as atoms with canonical insides.
+GiNaC::ex canonical(const GiNaC::ex& e);
+
+/// √e in canonical form (√18 → 3√2).
+GiNaC::ex exact_sqrt(const GiNaC::ex& e);
+
+/// cos(qπ) and sin(qπ) for rational q, exactly in radicals, or nullopt if q's
+/// denominator is not covered. Covered: every multiple of π/12 and π/10 from the
+/// table (cos 15° = (√6+√2)/4, as a student writes it), and their halves, quarters, …
+/// by the half-angle formula (cos 22.5° = √(2+√2)/2).
+std::optional<GiNaC::ex> exact_cos_pi(const GiNaC::numeric& q);
+std::optional<GiNaC::ex> exact_sin_pi(const GiNaC::numeric& q);
+
+/// If e is (rational)·π, that rational; nullopt otherwise.
+std::optional<GiNaC::numeric> rational_multiple_of_pi(const GiNaC::ex& e);
+
+/// cos e and sin e exactly: through the table for rational multiples of π, through
+/// GiNaC's own rules otherwise (cos(atan 2) = √5/5), canonicalised.
+GiNaC::ex exact_cos(const GiNaC::ex& e);
+GiNaC::ex exact_sin(const GiNaC::ex& e);
+
+/// True if e contains no symbol, no decimal float, and evaluates to a real number.
+bool is_exact_real(const GiNaC::ex& e);
+
+}  // namespace hamilton

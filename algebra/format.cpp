@@ -1,0 +1,330 @@
+// House-style printers for exact expressions and values (docs/HOUSE-STYLE.md).
+#include "algebra/format.h"
+
+#include "algebra/exact.h"
+#include "algebra/exact_zero.h"
+#include "algebra/quaternion.h"
+
+#include <ginac/ginac.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace hamilton {
+
+using namespace GiNaC;
+
+Formula& Formula::operator+=(const Formula& o) {
+    text += o.text;
+    latex += o.latex;
+    return *this;
+}
+
+namespace {
+
+enum class Style { text, latex };
+
+std::string print(const ex& e, Style s);
+
+std::string str(const numeric& n) {
+    std::ostringstream os;
+    os << n;
+    return os.str();
+}
+
+std::string print_rational(const numeric& n, Style s) {
+    if (n.is_integer()) return str(n);
+    const std::string sign = n.is_negative() ? "-" : "";
+    const numeric a = abs(n);
+    if (s == Style::text) return sign + str(a.numer()) + "/" + str(a.denom());
+    return sign + "\\frac{" + str(a.numer()) + "}{" + str(a.denom()) + "}";
+}
+
+bool is_prime_radical(const ex& e) {
+    return is_a<power>(e) && is_a<numeric>(e.op(0)) && ex_to<numeric>(e.op(0)).is_pos_integer() &&
+           e.op(1).is_equal(numeric(1, 2));
+}
+
+/// A product split for display: rational coefficient, one combined radicand of the
+/// √p factors, the other factors upstairs and downstairs.
+struct Term {
+    numeric coeff = 1;
+    numeric radicand = 1;
+    exvector up, down;
+};
+
+Term split_term(const ex& e) {
+    Term t;
+    const exvector factors = is_a<mul>(e) ? exvector(e.begin(), e.end()) : exvector{e};
+    for (const ex& f : factors) {
+        if (is_a<numeric>(f) && ex_to<numeric>(f).is_rational())
+            t.coeff *= ex_to<numeric>(f);
+        else if (is_prime_radical(f))
+            t.radicand *= ex_to<numeric>(f.op(0));
+        else if (is_a<power>(f) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_negative())
+            t.down.push_back(pow(f.op(0), -f.op(1)));
+        else
+            t.up.push_back(f);
+    }
+    return t;
+}
+
+std::string print_factor(const ex& f, Style s) {
+    const bool tx = s == Style::text;
+    if (f.is_equal(Pi)) return tx ? "pi" : "\\pi";
+    if (is_a<power>(f)) {
+        const ex b = f.op(0), x = f.op(1);
+        if (x.is_equal(numeric(1, 2))) return tx ? "sqrt(" + print(b, s) + ")" : "\\sqrt{" + print(b, s) + "}";
+        if (is_a<numeric>(x) && ex_to<numeric>(x).is_rational() && ex_to<numeric>(x).numer() == 1) {
+            const std::string k = str(ex_to<numeric>(x).denom());
+            return tx ? "(" + print(b, s) + ")^(1/" + k + ")" : "\\sqrt[" + k + "]{" + print(b, s) + "}";
+        }
+        const bool simple_base = is_a<numeric>(b) || is_a<symbol>(b) || is_a<constant>(b);
+        const std::string base = simple_base ? print(b, s) : (tx ? "(" + print(b, s) + ")" : "\\left(" + print(b, s) + "\\right)");
+        return tx ? base + "^(" + print(x, s) + ")" : base + "^{" + print(x, s) + "}";
+    }
+    if (is_a<function>(f)) {
+        const std::string name = ex_to<function>(f).get_name();
+        std::string args;
+        for (std::size_t i = 0; i < f.nops(); ++i) args += (i ? ", " : "") + print(f.op(i), s);
+        if (tx) return name + "(" + args + ")";
+        if (name == "atan") return "\\tan^{-1}\\left(" + args + "\\right)";
+        if (name == "cos" || name == "sin" || name == "tan" || name == "exp")
+            return "\\" + name + "\\left(" + args + "\\right)";
+        return "\\operatorname{" + name + "}\\left(" + args + "\\right)";
+    }
+    if (is_a<add>(f)) return tx ? "(" + print(f, s) + ")" : "\\left(" + print(f, s) + "\\right)";
+    std::ostringstream os;
+    os << f;
+    return os.str();
+}
+
+/// |coefficient| × factors of one term, with the denominator `den` (≥ 1) below.
+std::string print_magnitude(const Term& t, const numeric& den, Style s) {
+    const bool tx = s == Style::text;
+    const numeric c = abs(t.coeff) * den;  // scaled coefficient; den is the term's common denominator
+    std::vector<std::string> up;
+    if (t.radicand != 1) up.push_back(tx ? "sqrt(" + str(t.radicand) + ")" : "\\sqrt{" + str(t.radicand) + "}");
+    for (const ex& f : t.up) up.push_back(print_factor(f, s));
+    std::string num;
+    const numeric cn = c.numer();
+    numeric cd = c.denom() * 1;
+    if (cn != 1 || up.empty()) num = str(cn);
+    for (const auto& u : up) num += (num.empty() ? "" : (tx ? "*" : " ")) + u;
+    if (!tx && num.size() > 1 && std::isdigit(static_cast<unsigned char>(num[0])) && !up.empty() && cn != 1) {
+        // "3 \sqrt{2}" reads better as "3\sqrt{2}"
+        num.erase(num.find(' '), 1);
+    }
+    std::vector<std::string> down;
+    if (cd != 1) down.push_back(str(cd));
+    for (const ex& f : t.down) down.push_back(print_factor(f, s));
+    if (down.empty()) return num;
+    std::string d;
+    for (const auto& x : down) d += (d.empty() ? "" : (tx ? "*" : " ")) + x;
+    if (tx) return num + "/" + (down.size() > 1 ? "(" + d + ")" : d);
+    return "\\frac{" + num + "}{" + d + "}";
+}
+
+int term_rank(const Term& t) {
+    if (t.up.empty() && t.down.empty()) return t.radicand == 1 ? 0 : 1;
+    return 2;
+}
+
+std::string print_sum(const ex& e, Style s) {
+    const bool tx = s == Style::text;
+    std::vector<std::pair<Term, double>> terms;
+    numeric den = 1;
+    for (const ex& op : e) {
+        Term t = split_term(op);
+        den = lcm(den, t.coeff.denom());
+        terms.emplace_back(std::move(t), approx(op));
+    }
+    std::stable_sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) {
+        const bool na = a.first.coeff.is_negative(), nb = b.first.coeff.is_negative();
+        if (na != nb) return !na;
+        if (term_rank(a.first) != term_rank(b.first)) return term_rank(a.first) < term_rank(b.first);
+        return std::fabs(a.second) > std::fabs(b.second);
+    });
+    std::string out;
+    for (const auto& [t, v] : terms) {
+        Term scaled = t;
+        scaled.coeff = t.coeff * den;  // integer now
+        const std::string mag = print_magnitude(scaled, 1, s);
+        if (out.empty())
+            out = (t.coeff.is_negative() ? "-" : "") + mag;
+        else
+            out += (t.coeff.is_negative() ? " - " : " + ") + mag;
+    }
+    if (den == 1) return out;
+    if (tx) return "(" + out + ")/" + str(den);
+    return "\\frac{" + out + "}{" + str(den) + "}";
+}
+
+std::string print(const ex& e, Style s) {
+    if (is_a<numeric>(e)) {
+        const numeric& n = ex_to<numeric>(e);
+        if (n.is_rational()) return print_rational(n, s);
+        std::ostringstream os;
+        os << n;
+        return os.str();
+    }
+    if (is_a<add>(e)) return print_sum(e, s);
+    const Term t = split_term(e);
+    return (t.coeff.is_negative() ? "-" : "") + print_magnitude(t, 1, s);
+}
+
+/// True if the printed coefficient needs brackets before a unit (a sum, or a fraction in text).
+bool needs_brackets(const ex& c, const std::string& printed, Style s) {
+    if (is_a<add>(c)) return s == Style::text || printed.rfind("\\frac", 0) != 0;
+    return s == Style::text && printed.find('/') != std::string::npos;
+}
+
+/// Σ cᵤ u over units ("", "i", "j", "k"): no zero terms (unless `full`), no "1i", no "+ -".
+}  // namespace
+
+Formula show_linear(const std::vector<std::pair<ex, Formula>>& terms, bool full) {
+    Formula out;
+    for (const auto& [c_raw, unit] : terms) {
+        const ex c = canonical(c_raw);
+        if (c.is_zero() && !full) continue;
+        const bool negative = !c.is_zero() && approx(c) < 0;
+        const ex m = negative ? canonical(-c) : c;
+        Formula mag;
+        for (Style s : {Style::text, Style::latex}) {
+            std::string p = print(m, s);
+            const std::string& u = s == Style::text ? unit.text : unit.latex;
+            if (!u.empty()) {
+                if (m.is_equal(1)) p.clear();
+                else if (needs_brackets(m, p, s)) p = s == Style::text ? "(" + p + ")" : "\\left(" + p + "\\right)";
+            }
+            (s == Style::text ? mag.text : mag.latex) = p + u;
+        }
+        if (out.text.empty())
+            out = negative ? Formula("-", "-") + mag : mag;
+        else
+            out += (negative ? Formula::same(" - ") : Formula::same(" + ")) + mag;
+    }
+    if (out.text.empty()) out = Formula::same("0");
+    return out;
+}
+
+namespace {
+Formula show_terms(const std::vector<std::pair<ex, std::string>>& terms, bool full) {
+    std::vector<std::pair<ex, Formula>> t;
+    for (const auto& [c, u] : terms) t.emplace_back(c, Formula::same(u));
+    return show_linear(t, full);
+}
+}  // namespace
+
+std::string text(const ex& e) { return print(canonical(e), Style::text); }
+std::string latex(const ex& e) { return print(canonical(e), Style::latex); }
+Formula show(const ex& e) {
+    const ex c = canonical(e);
+    return {print(c, Style::text), print(c, Style::latex)};
+}
+
+Formula show(const Quaternion& q) {
+    return show_terms({{q.w(), ""}, {q.x(), "i"}, {q.y(), "j"}, {q.z(), "k"}}, false);
+}
+
+Formula show_full(const Quaternion& q) {
+    return show_terms({{q.w(), ""}, {q.x(), "i"}, {q.y(), "j"}, {q.z(), "k"}}, true);
+}
+
+Formula show_factored(const Quaternion& q) {
+    numeric den = 1;
+    for (const ex& c : q.components()) {
+        const exvector terms = is_a<add>(c) ? exvector(c.begin(), c.end()) : exvector{c};
+        for (const ex& t : terms) den = lcm(den, split_term(t).coeff.denom());
+    }
+    if (den == 1) return show(q);
+    const Formula inner = show(q.scaled(den));
+    const std::string d = str(den);
+    return Formula("1/" + d + " (" + inner.text + ")", "\\frac{1}{" + d + "}\\left(" + inner.latex + "\\right)");
+}
+
+Formula show(const Value& v) {
+    const auto& c = v.components;
+    auto list = [&](const std::string& open, const std::string& close) {
+        Formula out = Formula::same(open);
+        for (std::size_t i = 0; i < c.size(); ++i) out += (i ? Formula::same(", ") : Formula()) + show(c[i]);
+        return out + Formula::same(close);
+    };
+    switch (v.kind) {
+        case Kind::scalar: return show(c[0]);
+        case Kind::complex: return show_terms({{c[0], ""}, {c[1], "i"}}, false);
+        case Kind::quaternion: return show(Quaternion(c[0], c[1], c[2], c[3]));
+        case Kind::point: return list("(", ")");
+        case Kind::polar: {
+            const Formula r = show(c[0]), t = show(c[1]);
+            Formula out = c[0].is_equal(1) ? Formula() : r + Formula(" ", "");
+            return out + Formula("(cos(" + t.text + ") + i sin(" + t.text + "))",
+                                 "\\left(\\cos " + t.latex + " + i \\sin " + t.latex + "\\right)");
+        }
+        case Kind::matrix: {
+            Formula out("[", "\\begin{pmatrix} ");
+            for (int r = 0; r < 3; ++r) {
+                out += Formula(r ? ", [" : "[", r ? " \\\\ " : "");
+                for (int k = 0; k < 3; ++k)
+                    out += (k ? Formula(", ", " & ") : Formula()) + show(c[3 * r + k]);
+                out += Formula("]", "");
+            }
+            return out + Formula("]", " \\end{pmatrix}");
+        }
+    }
+    throw std::logic_error("show(Value): unknown kind");
+}
+
+std::vector<std::string> component_texts(const Value& v) {
+    std::vector<std::string> out;
+    for (const ex& c : v.components) out.push_back(text(c));
+    return out;
+}
+
+std::string latex_escape(const std::string& s) {
+    std::string out;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const unsigned char ch = static_cast<unsigned char>(s[i]);
+        switch (ch) {
+            case '\\': out += "\\textbackslash{}"; break;
+            case '{': out += "\\{"; break;
+            case '}': out += "\\}"; break;
+            case '$': out += "\\$"; break;
+            case '&': out += "\\&"; break;
+            case '#': out += "\\#"; break;
+            case '_': out += "\\_"; break;
+            case '%': out += "\\%"; break;
+            case '^': out += "\\^{}"; break;
+            case '~': out += "\\~{}"; break;
+            case '\n': case '\r': case '\t': out += ' '; break;
+            default:
+                if (ch < 0x20 || ch == 0x7f) break;  // control characters: dropped
+                if (ch < 0x80) {
+                    out += static_cast<char>(ch);
+                    break;
+                }
+                {
+                    // keep Latin-1 and Latin Extended-A (what utf8 inputenc + T1 typeset); else '?'
+                    std::size_t len = (ch >> 5) == 0x6 ? 2 : (ch >> 4) == 0xe ? 3 : (ch >> 3) == 0x1e ? 4 : 0;
+                    if (len == 0 || i + len > s.size()) { out += '?'; break; }
+                    unsigned cp = len == 2 ? ch & 0x1f : len == 3 ? ch & 0x0f : ch & 0x07;
+                    bool ok = true;
+                    for (std::size_t k = 1; k < len; ++k) {
+                        const unsigned char cc = static_cast<unsigned char>(s[i + k]);
+                        if ((cc >> 6) != 0x2) ok = false;
+                        cp = (cp << 6) | (cc & 0x3f);
+                    }
+                    if (ok && cp >= 0xc0 && cp <= 0x17f && cp != 0xd7 && cp != 0xf7)
+                        out.append(s, i, len);
+                    else
+                        out += '?';
+                    i += ok ? len - 1 : 0;
+                }
+        }
+    }
+    return out;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,74 @@
+// Quaternion: exact Hamilton algebra over GiNaC expressions.
+#include "algebra/quaternion.h"
+
+#include "algebra/exact.h"
+#include "algebra/value.h"
+
+#include <ginac/ginac.h>
+
+#include <stdexcept>
+
+namespace hamilton {
+
+using GiNaC::ex;
+
+Quaternion::Quaternion(const ex& w, const ex& x, const ex& y, const ex& z)
+    : c_{canonical(w), canonical(x), canonical(y), canonical(z)} {}
+
+Quaternion Quaternion::pure(const ex& x, const ex& y, const ex& z) { return {0, x, y, z}; }
+
+Quaternion Quaternion::conjugate() const { return {w(), -x(), -y(), -z()}; }
+
+ex Quaternion::squaredNorm() const {
+    return canonical(w() * w() + x() * x() + y() * y() + z() * z());
+}
+
+ex Quaternion::norm() const { return exact_sqrt(squaredNorm()); }
+
+bool Quaternion::is_zero() const {
+    return c_[0].is_zero() && c_[1].is_zero() && c_[2].is_zero() && c_[3].is_zero();
+}
+
+Quaternion Quaternion::inverse() const {
+    if (is_zero()) throw std::domain_error("Quaternion::inverse(): zero quaternion");
+    return conjugate().scaled(1 / squaredNorm());
+}
+
+Quaternion Quaternion::normalized() const {
+    if (is_zero()) throw std::domain_error("Quaternion::normalized(): zero quaternion");
+    return scaled(1 / norm());
+}
+
+bool Quaternion::operator==(const Quaternion& o) const {
+    for (std::size_t i = 0; i < 4; ++i)
+        if (!(c_[i] - o.c_[i]).expand().is_zero()) return false;
+    return true;
+}
+
+Quaternion Quaternion::operator+(const Quaternion& o) const {
+    return {w() + o.w(), x() + o.x(), y() + o.y(), z() + o.z()};
+}
+
+Quaternion Quaternion::operator-(const Quaternion& o) const {
+    return {w() - o.w(), x() - o.x(), y() - o.y(), z() - o.z()};
+}
+
+Quaternion Quaternion::operator-() const { return {-w(), -x(), -y(), -z()}; }
+
+Quaternion Quaternion::operator*(const Quaternion& o) const {
+    // (w + v)(w' + v') = ww' − v·v' + w v' + w' v + v × v'
+    return {w() * o.w() - x() * o.x() - y() * o.y() - z() * o.z(),
+            w() * o.x() + x() * o.w() + y() * o.z() - z() * o.y(),
+            w() * o.y() + y() * o.w() + z() * o.x() - x() * o.z(),
+            w() * o.z() + z() * o.w() + x() * o.y() - y() * o.x()};
+}
+
+Quaternion Quaternion::scaled(const ex& s) const {
+    return {s * w(), s * x(), s * y(), s * z()};
+}
+
+Value Quaternion::to_value() const { return {Kind::quaternion, {w(), x(), y(), z()}}; }
+
+Value Quaternion::to_point() const { return Value::point(x(), y(), z()); }
+
+}  // namespace hamilton

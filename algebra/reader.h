@@ -1,0 +1,61 @@
+// The answer reader: what a student (or a teacher, in a spec) types, read into an exact Value.
+#pragma once
+
+#include "algebra/value.h"
+
+#include <ginac/numeric.h>
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace hamilton {
+
+/// Bounds that keep hostile input cheap (docs/NOTATION.md lists them with their reasons).
+struct ReadLimits {
+    std::size_t max_length = 1000;   ///< characters (UTF-8 code points) of input
+    int max_depth = 40;              ///< nesting of brackets, functions and powers
+    int max_digits = 30;             ///< digits in one number literal
+    int max_exponent = 64;           ///< |n| for an integer exponent
+    int max_root_index = 4;          ///< k in x^(p/k) and nth roots
+    std::size_t max_number_bits = 2048;  ///< size of any exact rational met while evaluating
+    std::size_t max_nodes = 400;     ///< syntax-tree nodes
+};
+
+/// What the decimals of an answer say about its precision (the contract's `auto` rule).
+struct DecimalUse {
+    bool any = false;               ///< at least one decimal literal (1.366, .5, 2.0)
+    int min_significant = 1000;     ///< fewest significant figures among them
+    GiNaC::numeric half_unit = 0;   ///< largest half unit of the last stated digit (0.0005 for 1.366)
+};
+
+/// An answer as read: its exact value, and how it was read, to echo back.
+struct Reading {
+    Value value;
+    DecimalUse decimals;
+    std::string plain;   ///< the reading in explicit plain syntax, every product and bracket shown
+    std::string latex;   ///< the same in LaTeX
+};
+
+/// Reading failed at a column (1-based, in code points); what() is one sentence that
+/// says what was found there and what was expected.
+class ReadError : public std::runtime_error {
+public:
+    ReadError(std::size_t column, const std::string& message);
+    std::size_t column() const { return column_; }
+
+private:
+    std::size_t column_;
+};
+
+/// Reads one answer in any notation of CONTRACT.md. The kind comes from the form:
+/// a 3-tuple (or a label "A' = (…)") is a point, a 4-tuple or any j, k a quaternion,
+/// [[…],[…],[…]] a matrix, r(cos θ + i sin θ) / r cis θ / r e^(iθ) at the top a polar
+/// form, any other i a complex number, anything else a scalar (angles are scalars in
+/// radians: 120deg reads as 2π/3). Arithmetic is exact quaternion arithmetic
+/// (a/b = a·b⁻¹); decimals are read as the exact decimal fractions they are.
+/// Throws ReadError; never anything else for any input.
+Reading read_answer(std::string_view text, const ReadLimits& limits = {});
+
+}  // namespace hamilton
