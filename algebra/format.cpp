@@ -189,7 +189,15 @@ Formula show_linear(const std::vector<std::pair<ex, Formula>>& terms, bool full)
     for (const auto& [c_raw, unit] : terms) {
         const ex c = canonical(c_raw);
         if (c.is_zero() && !full) continue;
-        const bool negative = !c.is_zero() && approx(c) < 0;
+        const bool scalar_sum = is_a<add>(c) && unit.text.empty() && unit.latex.empty();
+        if (scalar_sum) {
+            // a sum with no unit carries its own signs: -2 - 2*sqrt(3), bracketed after a term
+            const Formula f = show(c);
+            out = out.text.empty() ? f : out + Formula::same(" + ") + Formula("(" + f.text + ")", "\\left(" + f.latex + "\\right)");
+            continue;
+        }
+        // a sum keeps its own signs inside its brackets: + (2 - 2*sqrt(3))i
+        const bool negative = !c.is_zero() && !is_a<add>(c) && approx(c) < 0;
         const ex m = negative ? canonical(-c) : c;
         Formula mag;
         for (Style s : {Style::text, Style::latex}) {

@@ -1,0 +1,416 @@
+// The complex-number families: arithmetic, reciprocal, conjugate, modulus, polar form, rotation.
+#include "algebra/angle.h"
+#include "algebra/exact.h"
+#include "generator/family_kit.h"
+#include "generator/param_set.h"
+
+#include <ginac/ginac.h>
+
+namespace hamilton {
+
+using namespace GiNaC;
+
+namespace {
+
+using C = std::pair<ex, ex>;
+
+const ParamInfo kZ{"z", ParamType::complex, "a complex number x + yi", ""};
+const ParamInfo kW{"w", ParamType::complex, "a complex number u + vi", ""};
+
+Formula z_is(const std::string& name, const C& z) {
+    return inline_math(sym(name) + sym(" = ") + show_complex(z.first, z.second));
+}
+
+Solution with_answer(Formula statement, std::vector<Step> steps, Value answer) {
+    Solution s;
+    s.statement = std::move(statement);
+    s.steps = std::move(steps);
+    s.answers.push_back({"", std::move(answer)});
+    return s;
+}
+
+/// (a + bi)(c + di) expanded term by term, then i² = −1 applied: the two steps and the product.
+std::pair<std::vector<Step>, C> multiply_steps(const Formula& lhs, const C& z, const C& w) {
+    const ex a = z.first, b = z.second, c = w.first, d = w.second;
+    const ex re = canonical(a * c - b * d), im = canonical(a * d + b * c);
+    // the four products, as a lecturer writes them before using i² = −1
+    const Formula expanded = show_linear({{canonical(a * c), Formula()}, {canonical(a * d), sym("i")},
+                                          {canonical(b * c), sym("i")}, {canonical(b * d), sym("i^2")}},
+                                         true);
+    std::vector<Step> steps;
+    steps.push_back(make_step("Expand the product term by term",
+                              {line(lhs, paren(show_complex(a, b)) + paren(show_complex(c, d))), cont(expanded)}));
+    steps.push_back(make_step("Use i² = −1 and collect the real and imaginary parts",
+                              {line(lhs, paren(raw_sum({a * c, -b * d})) + sym(" + ") + paren(raw_sum({a * d, b * c})) + sym("i")),
+                               cont(show_complex(re, im))},
+                              complex_value(re, im)));
+    return {steps, {re, im}};
+}
+
+Family* complex_add() {
+    return new FunctionFamily(
+        "complex.add", "z + w", {kZ, kW}, {{"", Kind::complex}},
+        {[](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; },
+         [](const ParamSet& p) {
+             const C z = p.complex("z"), w = p.complex("w");
+             const ex re = canonical(z.first + w.first), im = canonical(z.second + w.second);
+             return with_answer(prose("Find ") + inline_math(sym("z + w")) + prose(", where ") + z_is("z", z) +
+                                    prose(" and ") + z_is("w", w) + prose("."),
+                                {make_step("Add the real parts and the imaginary parts",
+                                           {line(sym("z + w"), paren(show_complex(z.first, z.second)) + sym(" + ") +
+                                                                   paren(show_complex(w.first, w.second))),
+                                            cont(paren(raw_sum({z.first, w.first})) + sym(" + ") +
+                                                 paren(raw_sum({z.second, w.second})) + sym("i")),
+                                            cont(show_complex(re, im))},
+                                           complex_value(re, im))},
+                                complex_value(re, im));
+         },
+         nullptr, nullptr});
+}
+
+Family* complex_sub() {
+    return new FunctionFamily(
+        "complex.sub", "z − w", {kZ, kW}, {{"", Kind::complex}},
+        {[](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; },
+         [](const ParamSet& p) {
+             const C z = p.complex("z"), w = p.complex("w");
+             const ex re = canonical(z.first - w.first), im = canonical(z.second - w.second);
+             return with_answer(prose("Find ") + inline_math(sym("z - w")) + prose(", where ") + z_is("z", z) +
+                                    prose(" and ") + z_is("w", w) + prose("."),
+                                {make_step("Subtract the real parts and the imaginary parts",
+                                           {line(sym("z - w"), paren(show_complex(z.first, z.second)) + sym(" - ") +
+                                                                   paren(show_complex(w.first, w.second))),
+                                            cont(paren(raw_sum({z.first, -w.first})) + sym(" + ") +
+                                                 paren(raw_sum({z.second, -w.second})) + sym("i")),
+                                            cont(show_complex(re, im))},
+                                           complex_value(re, im))},
+                                complex_value(re, im));
+         },
+         [](const ParamSet& p, const std::string&) {
+             const C z = p.complex("z"), w = p.complex("w");
+             return std::vector<Misconception>{
+                 {"order-reversed", complex_value(w.first - z.first, w.second - z.second),
+                  "This is w − z; the exercise asks for z − w."}};
+         },
+         nullptr});
+}
+
+Family* complex_mul() {
+    return new FunctionFamily(
+        "complex.mul", "z w", {kZ, kW}, {{"", Kind::complex}},
+        {[](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; },
+         [](const ParamSet& p) {
+             const C z = p.complex("z"), w = p.complex("w");
+             auto [steps, zw] = multiply_steps(sym("z w"), z, w);
+             return with_answer(prose("Find the product ") + inline_math(sym("z w")) + prose(", where ") +
+                                    z_is("z", z) + prose(" and ") + z_is("w", w) + prose("."),
+                                steps, complex_value(zw.first, zw.second));
+         },
+         [](const ParamSet& p, const std::string&) {
+             const C z = p.complex("z"), w = p.complex("w");
+             // i² taken as +1
+             return std::vector<Misconception>{
+                 {"sign-error", complex_value(z.first * w.first + z.second * w.second, z.first * w.second + z.second * w.first),
+                  "The real part has the wrong sign of bd: remember i² = −1."}};
+         },
+         nullptr});
+}
+
+/// z/w through the conjugate of w: the steps and the quotient.
+std::pair<std::vector<Step>, C> divide_steps(const Formula& lhs, const std::string& zname, const C& z,
+                                             const std::string& wname, const C& w) {
+    const ex c = w.first, d = w.second;
+    const ex n2 = canonical(c * c + d * d);
+    if (n2.is_zero()) throw std::domain_error(wname + " must not be 0: division by zero");
+    auto [num_steps, num] = multiply_steps(sym(zname + " conj(" + wname + ")", zname + "\\bar{" + wname + "}"), z, {c, -d});
+    std::vector<Step> steps;
+    steps.push_back(make_step("Multiply numerator and denominator by the conjugate of the denominator",
+                              {line(lhs, sym("(" + zname + " conj(" + wname + "))/(" + wname + " conj(" + wname + "))",
+                                             "\\frac{" + zname + "\\bar{" + wname + "}}{" + wname + "\\bar{" + wname + "}}")),
+                               line(sym("conj(" + wname + ")", "\\bar{" + wname + "}"), show_complex(c, -d))},
+                              complex_value(c, -d)));
+    for (auto& s : num_steps) steps.push_back(std::move(s));
+    steps.push_back(make_step("The denominator is real: |w|² = u² + v²",
+                              {line(sym(wname + " conj(" + wname + ")", wname + "\\bar{" + wname + "}"),
+                                    raw_sum({c * c, d * d})),
+                               cont(show(n2))},
+                              Value::scalar(n2)));
+    const ex re = canonical(num.first / n2), im = canonical(num.second / n2);
+    steps.push_back(make_step("Divide both parts by the real denominator",
+                              {line(lhs, sym("(" + show_complex(num.first, num.second).text + ")/" + show(n2).text,
+                                             "\\frac{" + show_complex(num.first, num.second).latex + "}{" + show(n2).latex + "}")),
+                               cont(show_complex(re, im))},
+                              complex_value(re, im)));
+    return {steps, {re, im}};
+}
+
+Family* complex_div() {
+    return new FunctionFamily(
+        "complex.div", "z / w", {kZ, kW}, {{"", Kind::complex}},
+        {[](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; },
+         [](const ParamSet& p) {
+             const C z = p.complex("z"), w = p.nonzero_complex("w");
+             auto [steps, q] = divide_steps(sym("z/w", "\\frac{z}{w}"), "z", z, "w", w);
+             return with_answer(prose("Find the quotient ") + inline_math(sym("z/w", "\\dfrac{z}{w}")) +
+                                    prose(", where ") + z_is("z", z) + prose(" and ") + z_is("w", w) + prose("."),
+                                steps, complex_value(q.first, q.second));
+         },
+         [](const ParamSet& p, const std::string&) {
+             const C z = p.complex("z"), w = p.nonzero_complex("w");
+             std::vector<Misconception> out;
+             if (!(z.first.is_zero() && z.second.is_zero())) {
+                 const ex n2 = canonical(z.first * z.first + z.second * z.second);
+                 out.push_back({"order-reversed",
+                                complex_value((w.first * z.first + w.second * z.second) / n2,
+                                              (w.second * z.first - w.first * z.second) / n2),
+                                "This is w/z; the exercise asks for z/w."});
+             }
+             return out;
+         },
+         nullptr});
+}
+
+Family* complex_reciprocal() {
+    return new FunctionFamily(
+        "complex.reciprocal", "1/z", {kZ}, {{"", Kind::complex}},
+        {[](Rng& r) { return Params{{"z", draw_complex(r)}}; },
+         [](const ParamSet& p) {
+             const C z = p.nonzero_complex("z");
+             const ex n2 = canonical(z.first * z.first + z.second * z.second);
+             const ex re = canonical(z.first / n2), im = canonical(-z.second / n2);
+             std::vector<Step> steps;
+             steps.push_back(make_step("The conjugate and the squared modulus",
+                                       {line(sym("conj(z)", "\\bar{z}"), show_complex(z.first, -z.second)),
+                                        line(sym("|z|^2"), raw_sum({z.first * z.first, z.second * z.second})),
+                                        cont(show(n2))},
+                                       Value::scalar(n2)));
+             steps.push_back(make_step("Divide the conjugate by the squared modulus",
+                                       {line(sym("1/z", "z^{-1}"), sym("conj(z)/|z|^2", "\\frac{\\bar{z}}{|z|^2}")),
+                                        cont(show_complex(re, im))},
+                                       complex_value(re, im)));
+             steps.push_back(make_step("Check: z times its reciprocal is 1",
+                                       {line(sym("z z^-1", "z z^{-1}"), show_complex(canonical(z.first * re - z.second * im),
+                                                                                    canonical(z.first * im + z.second * re)))}));
+             return with_answer(prose("Find the reciprocal ") + inline_math(sym("1/z", "z^{-1}")) + prose(" of ") +
+                                    z_is("z", z) + prose("."),
+                                steps, complex_value(re, im));
+         },
+         [](const ParamSet& p, const std::string&) {
+             const C z = p.nonzero_complex("z");
+             std::vector<Misconception> out;
+             if (!canonical(z.first * z.first + z.second * z.second - 1).is_zero())
+                 out.push_back({"conjugate-not-inverse", complex_value(z.first, -z.second),
+                                "That is the conjugate; the reciprocal is the conjugate divided by |z|²."});
+             return out;
+         },
+         nullptr});
+}
+
+Family* complex_conjugate() {
+    return new FunctionFamily(
+        "complex.conjugate", "the conjugate z̄", {kZ}, {{"", Kind::complex}},
+        {[](Rng& r) { return Params{{"z", draw_complex(r)}}; },
+         [](const ParamSet& p) {
+             const C z = p.complex("z");
+             return with_answer(prose("Write down the conjugate ") + inline_math(sym("conj(z)", "\\bar{z}")) +
+                                    prose(" of ") + z_is("z", z) + prose("."),
+                                {make_step("Change the sign of the imaginary part",
+                                           {line(sym("conj(z)", "\\bar{z}"), show_complex(z.first, -z.second))},
+                                           complex_value(z.first, -z.second))},
+                                complex_value(z.first, -z.second));
+         },
+         [](const ParamSet& p, const std::string&) {
+             const C z = p.complex("z");
+             std::vector<Misconception> out;
+             if (!z.first.is_zero() && !z.second.is_zero())
+                 out.push_back({"sign-error", complex_value(-z.first, z.second),
+                                "The conjugate keeps the real part and changes the sign of the imaginary part."});
+             return out;
+         },
+         nullptr});
+}
+
+Family* complex_modulus() {
+    return new FunctionFamily(
+        "complex.modulus", "|z|", {kZ}, {{"", Kind::scalar}},
+        {[](Rng& r) { return Params{{"z", draw_complex(r)}}; },
+         [](const ParamSet& p) {
+             const C z = p.complex("z");
+             const ex n2 = canonical(z.first * z.first + z.second * z.second), r = exact_sqrt(n2);
+             return with_answer(prose("Find the modulus ") + inline_math(sym("|z|")) + prose(" of ") + z_is("z", z) + prose("."),
+                                {make_step("The distance from the origin: |z| = √(x² + y²)",
+                                           {line(sym("|z|"), sym("sqrt(" + raw_sum({z.first * z.first, z.second * z.second}).text + ")",
+                                                                 "\\sqrt{" + raw_sum({z.first * z.first, z.second * z.second}).latex + "}")),
+                                            cont(sym("sqrt(" + show(n2).text + ")", "\\sqrt{" + show(n2).latex + "}")),
+                                            cont(show(r))},
+                                           Value::scalar(r))},
+                                Value::scalar(r));
+         },
+         [](const ParamSet& p, const std::string&) {
+             const C z = p.complex("z");
+             const ex n2 = canonical(z.first * z.first + z.second * z.second);
+             std::vector<Misconception> out;
+             if (!canonical(n2 - 1).is_zero() && !n2.is_zero())
+                 out.push_back({"modulus-squared", Value::scalar(n2), "That is |z|²; take its square root."});
+             return out;
+         },
+         nullptr});
+}
+
+std::string placement_sentence(Placement pl, const C& z) {
+    const std::string x = show(z.first).text, y = show(z.second).text;
+    switch (pl) {
+        case Placement::first: return "x = " + x + " > 0 and y = " + y + " > 0: z lies in the first quadrant, so θ = α.";
+        case Placement::second: return "x = " + x + " < 0 and y = " + y + " > 0: z lies in the second quadrant, so θ = π − α.";
+        case Placement::third: return "x = " + x + " < 0 and y = " + y + " < 0: z lies in the third quadrant.";
+        case Placement::fourth: return "x = " + x + " > 0 and y = " + y + " < 0: z lies in the fourth quadrant.";
+        case Placement::positive_real: return "z lies on the positive real axis.";
+        case Placement::negative_real: return "z lies on the negative real axis.";
+        case Placement::positive_imaginary: return "z lies on the positive imaginary axis.";
+        case Placement::negative_imaginary: return "z lies on the negative imaginary axis.";
+        case Placement::origin: break;
+    }
+    return "";
+}
+
+Family* complex_polar() {
+    return new FunctionFamily(
+        "complex.polar", "r(cos θ + i sin θ) with θ the principal argument",
+        {kZ, {"argument", ParamType::arg_range, "the principal range: [0,2pi) or (-pi,pi]", "[0,2pi)"}},
+        {{"", Kind::polar}},
+        {[](Rng& r) {
+             // points whose argument is a table angle: integer multiples of nice directions
+             const ex s3 = sqrt(ex(3));
+             const std::vector<std::pair<ex, ex>> dirs = {{1, 1}, {1, s3}, {s3, 1}, {1, 0}, {0, 1}};
+             const auto& d = r.pick(dirs);
+             const long k = r.uniform(1, 4);
+             const long sx = r.coin() ? 1 : -1, sy = r.coin() ? 1 : -1;
+             Params p{{"z", show_complex(canonical(sx * k * d.first), canonical(sy * k * d.second)).text}};
+             if (r.uniform(0, 3) == 0) p.emplace_back("argument", "(-pi,pi]");
+             return p;
+         },
+         [](const ParamSet& p) {
+             const C z = p.nonzero_complex("z");
+             ArgRange range;
+             try {
+                 range = arg_range_from_text(p.text("argument"));
+             } catch (const std::invalid_argument& e) {
+                 throw ParamError("argument", e.what());
+             }
+             const ex n2 = canonical(z.first * z.first + z.second * z.second), r = exact_sqrt(n2);
+             const Argument arg = principal_argument(z.first, z.second, range);
+             std::vector<Step> steps;
+             steps.push_back(make_step("The modulus r = √(x² + y²)",
+                                       {line(sym("r"), sym("sqrt(" + raw_sum({z.first * z.first, z.second * z.second}).text + ")",
+                                                           "\\sqrt{" + raw_sum({z.first * z.first, z.second * z.second}).latex + "}")),
+                                        cont(show(r))},
+                                       Value::scalar(r)));
+             const bool on_axis = arg.placement != Placement::first && arg.placement != Placement::second &&
+                                  arg.placement != Placement::third && arg.placement != Placement::fourth;
+             if (!on_axis) {
+                 const ex t = canonical(abs(z.second) / abs(z.first));
+                 steps.push_back(make_step("The reference angle α from tan α = |y|/|x|",
+                                           {line(sym("alpha", "\\alpha"),
+                                                 sym("atan(" + show(canonical(GiNaC::abs(z.second))).text + "/" + show(canonical(GiNaC::abs(z.first))).text + ")",
+                                                     "\\tan^{-1}\\frac{" + show(canonical(GiNaC::abs(z.second))).latex + "}{" + show(canonical(GiNaC::abs(z.first))).latex + "}")),
+                                            cont(show(arg.reference))},
+                                           Value::scalar(arg.reference)));
+                 (void)t;
+             }
+             Step quadrant = make_step("The quadrant decides θ in " + std::string(range == ArgRange::zero_to_two_pi ? "[0, 2π)" : "(−π, π]"),
+                                       {line(sym("theta", "\\theta"), show(arg.theta))}, Value::scalar(arg.theta),
+                                       prose(placement_sentence(arg.placement, z)));
+             if (!on_axis && !arg.theta.is_equal(arg.reference)) {
+                 ex form;
+                 switch (arg.placement) {
+                     case Placement::second: form = Pi - arg.reference; break;
+                     case Placement::third: form = range == ArgRange::zero_to_two_pi ? Pi + arg.reference : -Pi + arg.reference; break;
+                     default: form = range == ArgRange::zero_to_two_pi ? 2 * Pi - arg.reference : -arg.reference; break;
+                 }
+                 std::string t_text, t_latex;
+                 const std::string a_text = show(arg.reference).text, a_latex = show(arg.reference).latex;
+                 switch (arg.placement) {
+                     case Placement::second: t_text = "pi - " + a_text; t_latex = "\\pi - " + a_latex; break;
+                     case Placement::third:
+                         t_text = range == ArgRange::zero_to_two_pi ? "pi + " + a_text : "-pi + " + a_text;
+                         t_latex = range == ArgRange::zero_to_two_pi ? "\\pi + " + a_latex : "-\\pi + " + a_latex;
+                         break;
+                     default:
+                         t_text = range == ArgRange::zero_to_two_pi ? "2pi - " + a_text : "-" + a_text;
+                         t_latex = range == ArgRange::zero_to_two_pi ? "2\\pi - " + a_latex : "-" + a_latex;
+                 }
+                 quadrant.lines = {line(sym("theta", "\\theta"), sym(t_text, t_latex)), cont(show(arg.theta))};
+             }
+             steps.push_back(quadrant);
+             const Value answer = Value::polar(r, arg.theta);
+             steps.push_back(make_step("Write z in polar form", {line(sym("z"), show(answer))}, answer));
+             return with_answer(prose("Write ") + z_is("z", z) + prose(" in polar form ") +
+                                    inline_math(sym("r(cos(theta) + i sin(theta))", "r(\\cos\\theta + i\\sin\\theta)")) +
+                                    prose(", with ") + inline_math(sym("theta", "\\theta")) + prose(" the principal argument in ") +
+                                    inline_math(range == ArgRange::zero_to_two_pi ? sym("[0, 2pi)", "[0, 2\\pi)") : sym("(-pi, pi]", "(-\\pi, \\pi]")) +
+                                    prose("."),
+                                steps, answer);
+         },
+         [](const ParamSet& p, const std::string&) {
+             const C z = p.nonzero_complex("z");
+             ArgRange range = ArgRange::zero_to_two_pi;
+             try { range = arg_range_from_text(p.text("argument")); } catch (...) {}
+             const ex r = exact_sqrt(canonical(z.first * z.first + z.second * z.second));
+             const Argument arg = principal_argument(z.first, z.second, range);
+             std::vector<Misconception> out;
+             auto quadrant = [&](const ex& theta, const std::string& why) {
+                 const ex t = reduce_angle(canonical(theta), range);
+                 if (!canonical(t - arg.theta).is_zero()) out.push_back({"argument-quadrant", Value::polar(r, t), why});
+             };
+             quadrant(arg.theta + Pi, "The argument is off by π: check which quadrant z lies in.");
+             quadrant(-arg.theta, "The argument has the wrong sign: check which quadrant z lies in.");
+             const ex n2 = canonical(r * r);
+             if (!canonical(n2 - r).is_zero())
+                 out.push_back({"modulus-squared", Value::polar(n2, arg.theta), "The modulus is √(x² + y²), not x² + y²."});
+             return out;
+         },
+         nullptr});
+}
+
+Family* complex_rotate() {
+    return new FunctionFamily(
+        "complex.rotate", "z turned anticlockwise about 0 by the angle",
+        {kZ, {"angle", ParamType::angle, "the angle, anticlockwise (120deg, 2pi/3)", ""}}, {{"", Kind::complex}},
+        {[](Rng& r) { return Params{{"z", draw_complex(r, 4)}, {"angle", draw_angle(r)}}; },
+         [](const ParamSet& p) {
+             const C z = p.complex("z");
+             const ex phi = p.angle("angle");
+             const ex c = exact_cos(phi), s = exact_sin(phi);
+             std::vector<Step> steps;
+             steps.push_back(make_step("The unit complex number of the angle",
+                                       {line(sym("u"), sym("cos(" + show(phi).text + ") + i sin(" + show(phi).text + ")",
+                                                           "\\cos" + show(phi).latex + " + i\\sin" + show(phi).latex)),
+                                        cont(show_complex(c, s))},
+                                       complex_value(c, s), prose("Multiplying by a complex number of modulus 1 turns z about 0 by its argument.")));
+             auto [mul, zu] = multiply_steps(sym("z u"), z, {c, s});
+             for (auto& st : mul) steps.push_back(std::move(st));
+             return with_answer(prose("Turn ") + z_is("z", z) + prose(" anticlockwise about 0 through ") +
+                                    inline_math(show(phi)) + prose(" by multiplying it by a complex number of modulus 1."),
+                                steps, complex_value(zu.first, zu.second));
+         },
+         [](const ParamSet& p, const std::string&) {
+             const C z = p.complex("z");
+             const ex phi = p.angle("angle");
+             const ex c = exact_cos(phi), s = exact_sin(phi);
+             std::vector<Misconception> out;
+             out.push_back({"wrong-direction", complex_value(z.first * c + z.second * s, z.second * c - z.first * s),
+                            "That turns z clockwise: use cos θ + i sin θ, not cos θ − i sin θ."});
+             return out;
+         },
+         nullptr});
+}
+
+}  // namespace
+
+void register_complex_families(std::vector<const Family*>& out) {
+    for (Family* f : {complex_add(), complex_sub(), complex_mul(), complex_div(), complex_reciprocal(),
+                      complex_conjugate(), complex_modulus(), complex_polar(), complex_rotate()})
+        out.push_back(f);
+}
+
+}  // namespace hamilton

@@ -1,0 +1,276 @@
+// The quaternion families: sums, products, conjugates, moduli, inverses and p q p̄.
+#include "algebra/exact.h"
+#include "algebra/exact_zero.h"
+#include "generator/family_kit.h"
+#include "generator/param_set.h"
+#include "generator/quaternion_steps.h"
+
+#include <ginac/ginac.h>
+
+namespace hamilton {
+
+using namespace GiNaC;
+
+namespace {
+
+const ParamInfo kP{"p", ParamType::quaternion, "a quaternion w + xi + yj + zk", ""};
+const ParamInfo kQ{"q", ParamType::quaternion, "a quaternion w + xi + yj + zk", ""};
+
+Formula q_is(const std::string& name, const Quaternion& q) {
+    return inline_math(sym(name) + sym(" = ") + show(q));
+}
+
+Solution with_answer(Formula statement, std::vector<Step> steps, Value answer) {
+    Solution s;
+    s.statement = std::move(statement);
+    s.steps = std::move(steps);
+    s.answers.push_back({"", std::move(answer)});
+    return s;
+}
+
+/// (a + b) componentwise, shown unevaluated: (w + w') + (x + x')i + …
+Formula componentwise(const Quaternion& p, const Quaternion& q, const ex& sign) {
+    std::vector<std::pair<ex, Formula>> dummy;
+    Formula out;
+    const char* units[4] = {"", "i", "j", "k"};
+    for (int c = 0; c < 4; ++c) {
+        const Formula part = paren(raw_sum({p[c], canonical(sign * q[c])})) + Formula::same(units[c]);
+        out = c == 0 ? part : out + Formula::same(" + ") + part;
+    }
+    return out;
+}
+
+Params two(Rng& r) { return {{"p", draw_quaternion(r)}, {"q", draw_quaternion(r)}}; }
+
+Family* quaternion_add() {
+    return new FunctionFamily(
+        "quaternion.add", "p + q", {kP, kQ}, {{"", Kind::quaternion}},
+        {two,
+         [](const ParamSet& ps) {
+             const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q"), s = p + q;
+             return with_answer(prose("Find ") + inline_math(sym("p + q")) + prose(", where ") + q_is("p", p) +
+                                    prose(" and ") + q_is("q", q) + prose("."),
+                                {make_step("Add component by component",
+                                           {line(sym("p + q"), paren(show_full(p)) + sym(" + ") + paren(show_full(q))),
+                                            cont(componentwise(p, q, 1)), cont(show(s))},
+                                           s.to_value())},
+                                s.to_value());
+         },
+         nullptr, nullptr});
+}
+
+Family* quaternion_sub() {
+    return new FunctionFamily(
+        "quaternion.sub", "p − q", {kP, kQ}, {{"", Kind::quaternion}},
+        {two,
+         [](const ParamSet& ps) {
+             const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q"), s = p - q;
+             return with_answer(prose("Find ") + inline_math(sym("p - q")) + prose(", where ") + q_is("p", p) +
+                                    prose(" and ") + q_is("q", q) + prose("."),
+                                {make_step("Subtract component by component",
+                                           {line(sym("p - q"), paren(show_full(p)) + sym(" - ") + paren(show_full(q))),
+                                            cont(componentwise(p, q, -1)), cont(show(s))},
+                                           s.to_value())},
+                                s.to_value());
+         },
+         [](const ParamSet& ps, const std::string&) {
+             const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q");
+             return std::vector<Misconception>{
+                 {"order-reversed", (q - p).to_value(), "This is q − p; the exercise asks for p − q."}};
+         },
+         nullptr});
+}
+
+Family* quaternion_product() {
+    return new FunctionFamily(
+        "quaternion.product", "p q (the Hamilton product)", {kP, kQ}, {{"", Kind::quaternion}},
+        {two,
+         [](const ParamSet& ps) {
+             const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q");
+             std::vector<Step> steps;
+             const Quaternion pq = expand_product(sym("p q"), p, q, steps);
+             return with_answer(prose("Find the product ") + inline_math(sym("p q")) + prose(", where ") + q_is("p", p) +
+                                    prose(" and ") + q_is("q", q) + prose("."),
+                                steps, pq.to_value());
+         },
+         [](const ParamSet& ps, const std::string&) {
+             const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q");
+             std::vector<Misconception> out;
+             if (q * p != p * q)
+                 out.push_back({"order-reversed", (q * p).to_value(),
+                                "Quaternion products don't commute: this is q·p, the exercise asks for p·q."});
+             return out;
+         },
+         nullptr});
+}
+
+Family* quaternion_combine() {
+    return new FunctionFamily(
+        "quaternion.combine", "a p + b q for scalars a, b",
+        {{"a", ParamType::scalar, "a real number", ""}, kP, {"b", ParamType::scalar, "a real number", ""}, kQ},
+        {{"", Kind::quaternion}},
+        {[](Rng& r) {
+             return Params{{"a", std::to_string(r.nonzero(4))}, {"p", draw_quaternion(r)},
+                           {"b", std::to_string(r.nonzero(4))}, {"q", draw_quaternion(r)}};
+         },
+         [](const ParamSet& ps) {
+             const ex a = ps.scalar("a"), b = ps.scalar("b");
+             const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q");
+             const Quaternion ap = p.scaled(a), bq = q.scaled(b), s = ap + bq;
+             const Formula lhs = show(a) + sym("p") + sym(approx(b) < 0 ? " - " : " + ") + show(canonical(GiNaC::abs(b))) + sym("q");
+             std::vector<Step> steps;
+             steps.push_back(make_step("Multiply each quaternion by its scalar",
+                                       {line(show(a) + sym("p"), show(a) + paren(show_full(p))), cont(show_full(ap)),
+                                        line(show(b) + sym("q"), show(b) + paren(show_full(q))), cont(show_full(bq))}));
+             steps.push_back(make_step("Add component by component",
+                                       {line(lhs, paren(show_full(ap)) + sym(" + ") + paren(show_full(bq))),
+                                        cont(componentwise(ap, bq, 1)), cont(show(s))},
+                                       s.to_value()));
+             return with_answer(prose("Find ") + inline_math(lhs) + prose(", where ") + q_is("p", p) + prose(" and ") +
+                                    q_is("q", q) + prose("."),
+                                steps, s.to_value());
+         },
+         [](const ParamSet& ps, const std::string&) {
+             const ex a = ps.scalar("a"), b = ps.scalar("b");
+             const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q");
+             std::vector<Misconception> out;
+             if (!canonical(a - b).is_zero())
+                 out.push_back({"incorrect", (p.scaled(b) + q.scaled(a)).to_value(),
+                                "The scalars are swapped: a multiplies p and b multiplies q."});
+             return out;
+         },
+         nullptr});
+}
+
+Family* quaternion_conjugate() {
+    return new FunctionFamily(
+        "quaternion.conjugate", "the conjugate q̄", {kQ}, {{"", Kind::quaternion}},
+        {[](Rng& r) { return Params{{"q", draw_quaternion(r)}}; },
+         [](const ParamSet& ps) {
+             const Quaternion q = ps.quaternion("q"), c = q.conjugate();
+             return with_answer(prose("Write down the conjugate ") + inline_math(sym("conj(q)", "\\bar{q}")) +
+                                    prose(" of ") + q_is("q", q) + prose("."),
+                                {make_step("Keep the scalar part and change the sign of the vector part",
+                                           {line(sym("conj(q)", "\\bar{q}"), show(c))}, c.to_value())},
+                                c.to_value());
+         },
+         [](const ParamSet& ps, const std::string&) {
+             const Quaternion q = ps.quaternion("q");
+             std::vector<Misconception> out;
+             if (!q.w().is_zero())
+                 out.push_back({"sign-error", (-q).to_value(), "The conjugate keeps the scalar part w as it is."});
+             return out;
+         },
+         nullptr});
+}
+
+Step modulus_squared_step(const Quaternion& q) {
+    const ex n2 = q.squaredNorm();
+    std::vector<ex> squares;
+    for (const ex& c : q.components()) squares.push_back(canonical(c * c));
+    return make_step("The squared modulus |q|² = w² + x² + y² + z²", {line(sym("|q|^2"), raw_sum(squares)), cont(show(n2))},
+                     Value::scalar(n2));
+}
+
+Family* quaternion_modulus() {
+    return new FunctionFamily(
+        "quaternion.modulus", "|q|", {kQ}, {{"", Kind::scalar}},
+        {[](Rng& r) { return Params{{"q", draw_quaternion(r)}}; },
+         [](const ParamSet& ps) {
+             const Quaternion q = ps.quaternion("q");
+             std::vector<Step> steps{modulus_squared_step(q)};
+             steps.push_back(make_step("Take the square root",
+                                       {line(sym("|q|"), sym("sqrt(" + show(q.squaredNorm()).text + ")", "\\sqrt{" + show(q.squaredNorm()).latex + "}")),
+                                        cont(show(q.norm()))},
+                                       Value::scalar(q.norm())));
+             return with_answer(prose("Find the modulus ") + inline_math(sym("|q|")) + prose(" of ") + q_is("q", q) + prose("."),
+                                steps, Value::scalar(q.norm()));
+         },
+         [](const ParamSet& ps, const std::string&) {
+             const Quaternion q = ps.quaternion("q");
+             std::vector<Misconception> out;
+             if (!canonical(q.squaredNorm() - q.norm()).is_zero())
+                 out.push_back({"modulus-squared", Value::scalar(q.squaredNorm()), "That is |q|²; take its square root."});
+             return out;
+         },
+         nullptr});
+}
+
+Family* quaternion_inverse() {
+    return new FunctionFamily(
+        "quaternion.inverse", "q⁻¹ = q̄ / |q|²", {kQ}, {{"", Kind::quaternion}},
+        {[](Rng& r) { return Params{{"q", draw_quaternion(r)}}; },
+         [](const ParamSet& ps) {
+             const Quaternion q = ps.nonzero_quaternion("q"), c = q.conjugate(), inv = q.inverse();
+             std::vector<Step> steps{modulus_squared_step(q)};
+             steps.push_back(make_step("The conjugate", {line(sym("conj(q)", "\\bar{q}"), show(c))}, c.to_value()));
+             steps.push_back(make_step("Divide the conjugate by |q|²",
+                                       {line(sym("q^-1", "q^{-1}"), sym("conj(q)/|q|^2", "\\frac{1}{|q|^2}\\bar{q}")),
+                                        cont(show_factored(inv))},
+                                       inv.to_value()));
+             // the check the notes make: q q⁻¹ = (1/|q|²)(|q|² + 0i + 0j + 0k) = 1
+             const Quaternion qc = q * c;
+             steps.push_back(make_step("Check: q q⁻¹ = 1",
+                                       {line(sym("q q^-1", "q q^{-1}"),
+                                             sym("1/" + show(q.squaredNorm()).text + " ", "\\frac{1}{" + show(q.squaredNorm()).latex + "}") +
+                                                 paren(show_full(qc))),
+                                        cont(show_full(q * inv))},
+                                       (q * inv).to_value()));
+             return with_answer(prose("Find the inverse ") + inline_math(sym("q^-1", "q^{-1}")) + prose(" of ") + q_is("q", q) +
+                                    prose(", and check that ") + inline_math(sym("q q^-1 = 1", "q q^{-1} = 1")) + prose("."),
+                                steps, inv.to_value());
+         },
+         [](const ParamSet& ps, const std::string&) {
+             const Quaternion q = ps.nonzero_quaternion("q");
+             std::vector<Misconception> out;
+             if (!canonical(q.squaredNorm() - 1).is_zero()) {
+                 out.push_back({"conjugate-not-inverse", q.conjugate().to_value(),
+                                "That is the conjugate q̄; the inverse is q̄ divided by |q|²."});
+                 out.push_back({"modulus-squared", q.conjugate().scaled(1 / q.norm()).to_value(),
+                                "Divide the conjugate by |q|², not by |q|."});
+             }
+             out.push_back({"sign-error", q.scaled(1 / q.squaredNorm()).to_value(),
+                            "The inverse uses the conjugate: change the signs of the i, j and k parts."});
+             return out;
+         },
+         nullptr});
+}
+
+Family* quaternion_sandwich() {
+    return new FunctionFamily(
+        "quaternion.sandwich", "p q p̄", {kP, kQ}, {{"", Kind::quaternion}},
+        {two,
+         [](const ParamSet& ps) {
+             const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q"), pc = p.conjugate();
+             std::vector<Step> steps;
+             steps.push_back(make_step("The conjugate of p", {line(sym("conj(p)", "\\bar{p}"), show(pc))}, pc.to_value()));
+             const Quaternion pq = expand_product(sym("p q"), p, q, steps, "First the product p q, term by term");
+             const Quaternion r = expand_product(sym("(p q) conj(p)", "(p q)\\bar{p}"), pq, pc, steps,
+                                                 "Then multiply p q on the right by p̄");
+             return with_answer(prose("Find ") + inline_math(sym("p q conj(p)", "p\\,q\\,\\bar{p}")) + prose(", where ") +
+                                    q_is("p", p) + prose(" and ") + q_is("q", q) + prose(", and ") +
+                                    inline_math(sym("conj(p)", "\\bar{p}")) + prose(" is the conjugate of p."),
+                                steps, r.to_value());
+         },
+         [](const ParamSet& ps, const std::string&) {
+             const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q"), pc = p.conjugate();
+             std::vector<Misconception> out;
+             const Quaternion right = p * q * pc;
+             if (pc * q * p != right)
+                 out.push_back({"order-reversed", (pc * q * p).to_value(), "This is p̄ q p; the exercise asks for p q p̄."});
+             if (p * q * p != right)
+                 out.push_back({"incorrect", (p * q * p).to_value(), "The last factor is the conjugate p̄, not p."});
+             return out;
+         },
+         nullptr});
+}
+
+}  // namespace
+
+void register_quaternion_families(std::vector<const Family*>& out) {
+    for (Family* f : {quaternion_add(), quaternion_sub(), quaternion_product(), quaternion_combine(),
+                      quaternion_conjugate(), quaternion_inverse(), quaternion_modulus(), quaternion_sandwich()})
+        out.push_back(f);
+}
+
+}  // namespace hamilton

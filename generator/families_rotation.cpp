@@ -1,0 +1,340 @@
+// The rotation families: the rotation quaternion, rotating points and triangles by q r q⁻¹,
+// composing rotations, and the rotation matrix.
+#include "algebra/exact.h"
+#include "generator/family_kit.h"
+#include "generator/param_set.h"
+#include "generator/quaternion_steps.h"
+
+#include <ginac/ginac.h>
+
+namespace hamilton {
+
+using namespace GiNaC;
+
+namespace {
+
+const ParamInfo kAxis{"axis", ParamType::axis, "the axis (l, m, n), any length", ""};
+const ParamInfo kAngle{"angle", ParamType::angle, "the angle, anticlockwise about the axis (120deg, 2pi/3)", ""};
+
+Formula vec_sym(const std::string& name) { return sym(name, "\\vec{" + name + "}"); }
+
+/// Normalise the axis and build q = cos(θ/2) + sin(θ/2) n̂: the two steps, and q.
+Quaternion build_rotation(const Vec3& axis, const ex& angle, std::vector<Step>& steps, const std::string& qname = "q",
+                          const std::string& suffix = "") {
+    const ex len = length(axis);
+    const Vec3 n = normalise(axis);
+    std::vector<ex> squares;
+    for (const ex& c : axis) squares.push_back(canonical(c * c));
+    if (canonical(len - 1).is_zero()) {
+        steps.push_back(make_step("The axis" + suffix + " is already a unit vector",
+                                  {line(sym("n" + suffix, "\\hat{n}" + suffix), show_point(n))}, point_value(n)));
+    } else {
+        steps.push_back(make_step("Normalise the axis" + suffix,
+                                  {line(sym("|v|"), sym("sqrt(" + raw_sum(squares).text + ")", "\\sqrt{" + raw_sum(squares).latex + "}")),
+                                   cont(show(len)),
+                                   line(sym("n" + suffix, "\\hat{n}" + suffix), sym("v/|v|", "\\frac{\\vec{v}}{|\\vec{v}|}")),
+                                   cont(show_point(n))},
+                                  point_value(n)));
+    }
+    const ex half = canonical(angle / 2);
+    const ex c = exact_cos(half), s = exact_sin(half);
+    const Quaternion q = rotation_quaternion(axis, angle);
+    const Formula nvec = show(Quaternion::pure(n[0], n[1], n[2]));
+    steps.push_back(make_step(
+        "Build " + qname + " from the half angle",
+        {line(sym("theta/2", "\\tfrac{\\theta}{2}"), show(half)),
+         line(sym(qname), sym("cos(theta/2) + sin(theta/2)(l i + m j + n k)",
+                              "\\cos\\tfrac{\\theta}{2} + \\sin\\tfrac{\\theta}{2}\\,(l i + m j + n k)")),
+         cont(show(c) + sym(" + ") + (s.is_equal(1) ? Formula() : show(s)) + paren(nvec)),
+         cont(show(q))},
+        q.to_value(), prose("A rotation through θ uses cos(θ/2) and sin(θ/2): half the angle.")));
+    return q;
+}
+
+/// q⁻¹ = q̄ for a unit quaternion, with |q|² = 1 shown.
+Quaternion unit_inverse(const Quaternion& q, std::vector<Step>& steps) {
+    std::vector<ex> squares;
+    for (const ex& c : q.components()) squares.push_back(canonical(c * c));
+    const Quaternion inv = q.inverse();
+    steps.push_back(make_step("q is a unit quaternion, so its inverse is its conjugate",
+                              {line(sym("|q|^2"), raw_sum(squares)), cont(show(q.squaredNorm())),
+                               line(sym("q^-1", "q^{-1}"), sym("conj(q)/|q|^2", "\\frac{\\bar{q}}{|q|^2}")),
+                               cont(show(inv))},
+                              inv.to_value()));
+    return inv;
+}
+
+/// q r, then (q r) q⁻¹, then the point read off: three steps, the image.
+Vec3 rotate_steps(const Quaternion& q, const Quaternion& inv, const Vec3& point, const std::string& name,
+                  std::vector<Step>& steps) {
+    const Quaternion r = Quaternion::pure(point[0], point[1], point[2]);
+    const Quaternion qr = quick_product("Compute q " + name + " (r as the pure quaternion " + show(r).text + ")",
+                                        sym("q " + name), q, r, steps);
+    const Quaternion image = quick_product("Then (q " + name + ") q⁻¹", sym("(q " + name + ") q^-1", "(q\\," + name + ")\\,q^{-1}"),
+                                           qr, inv, steps);
+    const Vec3 out{image.x(), image.y(), image.z()};
+    steps.push_back(make_step("Read off the rotated point: the scalar part is 0, as it must be",
+                              {line(sym(name + "'"), show_point(out))}, point_value(out)));
+    return out;
+}
+
+Vec3 rotate_by(const Vec3& axis, const ex& angle, const Vec3& point) {
+    return rotate(rotation_quaternion(axis, angle), point);
+}
+
+Formula rotation_phrase(const ParamSet& p) {
+    return prose(" through ") + inline_math(show(p.angle("angle"))) + prose(" anticlockwise about the axis ") +
+           inline_math(vec_sym("v") + sym(" = ") + show_point(p.axis("axis")));
+}
+
+Solution single(Formula statement, std::vector<Step> steps, Value answer) {
+    Solution s;
+    s.statement = std::move(statement);
+    s.steps = std::move(steps);
+    s.answers.push_back({"", std::move(answer)});
+    return s;
+}
+
+/// The misconceptions of a rotated point: double angle, clockwise, raw axis.
+std::vector<Misconception> point_mistakes(const Vec3& axis, const ex& angle, const Vec3& point) {
+    std::vector<Misconception> out;
+    const Vec3 right = rotate_by(axis, angle, point);
+    auto add = [&](const std::string& code, const Vec3& v, const std::string& msg) {
+        Value val = point_value(v), ok = point_value(right);
+        bool same = true;
+        for (int i = 0; i < 3; ++i) same = same && canonical(val.components[i] - ok.components[i]).is_zero();
+        if (!same) out.push_back({code, val, msg});
+    };
+    add("full-angle", rotate_by(axis, 2 * angle, point),
+        "q was built with the full angle θ: use cos(θ/2) + sin(θ/2) n̂, which rotates by θ.");
+    add("wrong-direction", rotate_by(axis, -angle, point),
+        "That is the clockwise rotation: anticlockwise about the axis means q = cos(θ/2) + sin(θ/2) n̂ with θ positive.");
+    if (!canonical(length(axis) - 1).is_zero()) {
+        const ex c = exact_cos(angle / 2), s = exact_sin(angle / 2);
+        const Quaternion raw(c, s * axis[0], s * axis[1], s * axis[2]);
+        const Quaternion r = Quaternion::pure(point[0], point[1], point[2]);
+        const Quaternion with_conj = raw * r * raw.conjugate(), with_inv = raw * r * raw.inverse();
+        add("axis-not-normalised", {with_conj.x(), with_conj.y(), with_conj.z()},
+            "The axis must be a unit vector: divide it by its length before building q.");
+        add("axis-not-normalised", {with_inv.x(), with_inv.y(), with_inv.z()},
+            "The axis must be a unit vector: divide it by its length before building q.");
+    }
+    return out;
+}
+
+Family* rotation_quaternion_family() {
+    return new FunctionFamily(
+        "rotation.quaternion", "the unit quaternion of a rotation", {kAxis, kAngle}, {{"", Kind::quaternion}},
+        {[](Rng& r) { return Params{{"axis", draw_axis(r)}, {"angle", draw_rotation_angle(r)}}; },
+         [](const ParamSet& p) {
+             std::vector<Step> steps;
+             const Quaternion q = build_rotation(p.axis("axis"), p.angle("angle"), steps);
+             return single(prose("Find the unit quaternion q of the rotation") + rotation_phrase(p) + prose("."), steps,
+                           q.to_value());
+         },
+         [](const ParamSet& p, const std::string&) {
+             const Vec3 axis = p.axis("axis");
+             const ex angle = p.angle("angle");
+             const Quaternion q = rotation_quaternion(axis, angle);
+             std::vector<Misconception> out;
+             auto add = [&](const std::string& code, const Quaternion& m, const std::string& msg) {
+                 if (m != q && m != -q) {
+                     out.push_back({code, m.to_value(), msg});
+                     out.push_back({code, (-m).to_value(), msg});
+                 }
+             };
+             const Vec3 n = normalise(axis);
+             add("full-angle", Quaternion(exact_cos(angle), exact_sin(angle) * n[0], exact_sin(angle) * n[1], exact_sin(angle) * n[2]),
+                 "Use the half angle: q = cos(θ/2) + sin(θ/2) n̂.");
+             add("wrong-direction", q.conjugate(), "That quaternion rotates clockwise: the sine term keeps the axis's direction.");
+             const ex c = exact_cos(angle / 2), s = exact_sin(angle / 2);
+             if (!canonical(length(axis) - 1).is_zero())
+                 add("axis-not-normalised", Quaternion(c, s * axis[0], s * axis[1], s * axis[2]),
+                     "Normalise the axis first: n̂ = v/|v| makes q a unit quaternion.");
+             return out;
+         },
+         [](const ParamSet& p, const std::string&) {
+             const Quaternion q = rotation_quaternion(p.axis("axis"), p.angle("angle"));
+             return std::vector<Accepted>{{(-q).to_value(), "Correct: −q describes the same rotation as q."}};
+         }});
+}
+
+Family* rotation_point() {
+    return new FunctionFamily(
+        "rotation.point", "the rotated point, via q r q⁻¹",
+        {{"point", ParamType::point, "the point (x, y, z)", ""}, kAxis, kAngle}, {{"", Kind::point}},
+        {[](Rng& r) { return Params{{"point", draw_point(r)}, {"axis", draw_axis(r)}, {"angle", draw_rotation_angle(r)}}; },
+         [](const ParamSet& p) {
+             const Vec3 point = p.point("point");
+             std::vector<Step> steps;
+             const Quaternion q = build_rotation(p.axis("axis"), p.angle("angle"), steps);
+             const Quaternion inv = unit_inverse(q, steps);
+             const Vec3 image = rotate_steps(q, inv, point, "r", steps);
+             return single(prose("Using a quaternion, rotate the point ") + inline_math(sym("r = ") + show_point(point)) +
+                               rotation_phrase(p) + prose("."),
+                           steps, point_value(image));
+         },
+         [](const ParamSet& p, const std::string&) { return point_mistakes(p.axis("axis"), p.angle("angle"), p.point("point")); },
+         nullptr});
+}
+
+Family* rotation_triangle() {
+    return new FunctionFamily(
+        "rotation.triangle", "the rotated triangle A'B'C' and its (unchanged) area",
+        {{"a", ParamType::point, "vertex A", ""}, {"b", ParamType::point, "vertex B", ""},
+         {"c", ParamType::point, "vertex C", ""}, kAxis, kAngle},
+        {{"A", Kind::point}, {"B", Kind::point}, {"C", Kind::point}, {"area", Kind::scalar}},
+        {[](Rng& r) {
+             for (;;) {
+                 Vec3 v[3];
+                 for (auto& x : v) x = {r.uniform(-3, 3), r.uniform(-3, 3), r.uniform(-3, 3)};
+                 // a real triangle: the vertices not on one line
+                 const Vec3 ab{v[1][0] - v[0][0], v[1][1] - v[0][1], v[1][2] - v[0][2]};
+                 const Vec3 ac{v[2][0] - v[0][0], v[2][1] - v[0][1], v[2][2] - v[0][2]};
+                 const Vec3 n = cross(ab, ac);
+                 if (n[0].is_zero() && n[1].is_zero() && n[2].is_zero()) continue;
+                 return Params{{"a", show_point(v[0]).text}, {"b", show_point(v[1]).text}, {"c", show_point(v[2]).text},
+                               {"axis", draw_axis(r)}, {"angle", draw_rotation_angle(r)}};
+             }
+         },
+         [](const ParamSet& p) {
+             const Vec3 a = p.point("a"), b = p.point("b"), c = p.point("c");
+             std::vector<Step> steps;
+             const Quaternion q = build_rotation(p.axis("axis"), p.angle("angle"), steps);
+             const Quaternion inv = unit_inverse(q, steps);
+             const Vec3 a2 = rotate_steps(q, inv, a, "A", steps);
+             const Vec3 b2 = rotate_steps(q, inv, b, "B", steps);
+             const Vec3 c2 = rotate_steps(q, inv, c, "C", steps);
+             auto area_step = [&](const Vec3& x, const Vec3& y, const Vec3& z, const std::string& prime) {
+                 const Vec3 xy{canonical(y[0] - x[0]), canonical(y[1] - x[1]), canonical(y[2] - x[2])};
+                 const Vec3 xz{canonical(z[0] - x[0]), canonical(z[1] - x[1]), canonical(z[2] - x[2])};
+                 const Vec3 n = cross(xy, xz);
+                 const ex area = triangle_area(x, y, z);
+                 const std::string A = "A" + prime, B = "B" + prime, C = "C" + prime;
+                 steps.push_back(make_step(
+                     "The area of " + A + B + C + " from the cross product",
+                     {line(sym(A + B), show_point(xy)), line(sym(A + C), show_point(xz)),
+                      line(sym(A + B + " x " + A + C, "\\vec{" + A + B + "}\\times\\vec{" + A + C + "}"), show_point(n)),
+                      line(sym("area", "\\text{area}"), sym("|" + A + B + " x " + A + C + "|/2",
+                                                           "\\tfrac{1}{2}\\left|\\vec{" + A + B + "}\\times\\vec{" + A + C + "}\\right|")),
+                      cont(show(area))},
+                     Value::scalar(area)));
+                 return area;
+             };
+             const ex before = area_step(a, b, c, ""), after = area_step(a2, b2, c2, "'");
+             Step same = make_step("The rotation keeps the area",
+                                   {line(sym("area(ABC)", "\\text{area}(ABC)"), show(before)),
+                                    line(sym("area(A'B'C')", "\\text{area}(A'B'C')"), show(after))},
+                                   std::nullopt, prose("A rotation preserves lengths and angles, so the two areas agree."));
+             steps.push_back(same);
+             Solution s;
+             s.statement = prose("Using quaternions, rotate the triangle ABC with vertices ") +
+                           inline_math(sym("A") + show_point(a)) + prose(", ") + inline_math(sym("B") + show_point(b)) +
+                           prose(", ") + inline_math(sym("C") + show_point(c)) + rotation_phrase(p) +
+                           prose(". Find the rotated vertices A', B', C' and the area of the triangle, and confirm that the rotation leaves it unchanged.");
+             s.steps = std::move(steps);
+             s.answers = {{"A", point_value(a2)}, {"B", point_value(b2)}, {"C", point_value(c2)}, {"area", Value::scalar(before)}};
+             return s;
+         },
+         [](const ParamSet& p, const std::string& part) {
+             const Vec3 axis = p.axis("axis");
+             const ex angle = p.angle("angle");
+             if (part == "A") return point_mistakes(axis, angle, p.point("a"));
+             if (part == "B") return point_mistakes(axis, angle, p.point("b"));
+             if (part == "C") return point_mistakes(axis, angle, p.point("c"));
+             const ex area = triangle_area(p.point("a"), p.point("b"), p.point("c"));
+             return std::vector<Misconception>{
+                 {"incorrect", Value::scalar(canonical(2 * area)), "The area is half the length of the cross product AB × AC."},
+                 {"modulus-squared", Value::scalar(canonical(area * area)), "That is the square of the area: take the square root of |AB × AC|² before halving."}};
+         },
+         nullptr});
+}
+
+Family* rotation_compose() {
+    return new FunctionFamily(
+        "rotation.compose", "the one quaternion doing rotation 1 then rotation 2 (q₂q₁)",
+        {{"axis1", ParamType::axis, "the first rotation's axis", ""}, {"angle1", ParamType::angle, "the first rotation's angle", ""},
+         {"axis2", ParamType::axis, "the second rotation's axis", ""}, {"angle2", ParamType::angle, "the second rotation's angle", ""}},
+        {{"", Kind::quaternion}},
+        {[](Rng& r) {
+             return Params{{"axis1", draw_axis(r)}, {"angle1", draw_rotation_angle(r)},
+                           {"axis2", draw_axis(r)}, {"angle2", draw_rotation_angle(r)}};
+         },
+         [](const ParamSet& p) {
+             std::vector<Step> steps;
+             const Quaternion q1 = build_rotation(p.axis("axis1"), p.angle("angle1"), steps, "q1", " 1");
+             const Quaternion q2 = build_rotation(p.axis("axis2"), p.angle("angle2"), steps, "q2", " 2");
+             const Quaternion q = expand_product(sym("q2 q1", "q_2 q_1"), q2, q1, steps,
+                                                 "Rotation 1 acts first, so it stands on the right: q = q₂ q₁");
+             return single(prose("Find the single unit quaternion for the rotation through ") + inline_math(show(p.angle("angle1"))) +
+                               prose(" about ") + inline_math(show_point(p.axis("axis1"))) + prose(" followed by the rotation through ") +
+                               inline_math(show(p.angle("angle2"))) + prose(" about ") + inline_math(show_point(p.axis("axis2"))) +
+                               prose(" (both anticlockwise)."),
+                           steps, q.to_value());
+         },
+         [](const ParamSet& p, const std::string&) {
+             const Quaternion q1 = rotation_quaternion(p.axis("axis1"), p.angle("angle1"));
+             const Quaternion q2 = rotation_quaternion(p.axis("axis2"), p.angle("angle2"));
+             std::vector<Misconception> out;
+             const Quaternion right = q2 * q1, wrong = q1 * q2;
+             if (wrong != right && wrong != -right) {
+                 out.push_back({"order-reversed", wrong.to_value(), "The first rotation stands on the right: q = q₂ q₁, not q₁ q₂."});
+                 out.push_back({"order-reversed", (-wrong).to_value(), "The first rotation stands on the right: q = q₂ q₁, not q₁ q₂."});
+             }
+             return out;
+         },
+         [](const ParamSet& p, const std::string&) {
+             const Quaternion q = rotation_quaternion(p.axis("axis2"), p.angle("angle2")) *
+                                  rotation_quaternion(p.axis("axis1"), p.angle("angle1"));
+             return std::vector<Accepted>{{(-q).to_value(), "Correct: −q describes the same rotation as q."}};
+         }});
+}
+
+Value matrix_value(const Quaternion& q) {
+    const auto m = rotation_matrix(q);
+    return Value::matrix(std::vector<ex>(m.begin(), m.end()));
+}
+
+Family* rotation_matrix_family() {
+    return new FunctionFamily(
+        "rotation.matrix", "the 3×3 rotation matrix (acting on column vectors)", {kAxis, kAngle}, {{"", Kind::matrix}},
+        {[](Rng& r) { return Params{{"axis", draw_axis(r)}, {"angle", draw_rotation_angle(r)}}; },
+         [](const ParamSet& p) {
+             std::vector<Step> steps;
+             const Quaternion q = build_rotation(p.axis("axis"), p.angle("angle"), steps);
+             const Value m = matrix_value(q);
+             steps.push_back(make_step(
+                 "Read the matrix off the components of q = w + xi + yj + zk",
+                 {line(sym("R"), sym("[[1-2(y^2+z^2), 2(xy-wz), 2(xz+wy)], [2(xy+wz), 1-2(x^2+z^2), 2(yz-wx)], [2(xz-wy), 2(yz+wx), 1-2(x^2+y^2)]]",
+                                     "\\begin{pmatrix} 1-2(y^2+z^2) & 2(xy-wz) & 2(xz+wy) \\\\ 2(xy+wz) & 1-2(x^2+z^2) & 2(yz-wx) \\\\ 2(xz-wy) & 2(yz+wx) & 1-2(x^2+y^2) \\end{pmatrix}")),
+                  cont(show(m))},
+                 m, prose("R r equals q r q⁻¹ for every column vector r.")));
+             return single(prose("Find the matrix R of the rotation") + rotation_phrase(p) +
+                               prose(", acting on column vectors."),
+                           steps, m);
+         },
+         [](const ParamSet& p, const std::string&) {
+             const Vec3 axis = p.axis("axis");
+             const ex angle = p.angle("angle");
+             std::vector<Misconception> out;
+             const Quaternion q = rotation_quaternion(axis, angle);
+             if (q.conjugate() != q && q.conjugate() != -q)
+                 out.push_back({"wrong-direction", matrix_value(q.conjugate()),
+                                "That is the transpose, the clockwise rotation: check the signs of the off-diagonal entries."});
+             const Quaternion q2 = rotation_quaternion(axis, 2 * angle);
+             if (q2 != q && q2 != -q)
+                 out.push_back({"full-angle", matrix_value(q2), "That matrix rotates by 2θ: q must be built from the half angle."});
+             return out;
+         },
+         nullptr});
+}
+
+}  // namespace
+
+void register_rotation_families(std::vector<const Family*>& out) {
+    for (Family* f : {rotation_quaternion_family(), rotation_point(), rotation_triangle(), rotation_compose(),
+                      rotation_matrix_family()})
+        out.push_back(f);
+}
+
+}  // namespace hamilton

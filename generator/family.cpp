@@ -1,0 +1,38 @@
+// Family defaults and the registry of every family.
+#include "generator/family.h"
+
+namespace hamilton {
+
+std::vector<Misconception> Family::misconceptions(const Params&, const std::string&) const { return {}; }
+
+std::vector<Accepted> Family::also_accepted(const Params&, const std::string&) const { return {}; }
+
+Kind Family::part_kind(const std::string& part) const {
+    for (const auto& p : parts())
+        if (p.name == part) return p.kind;
+    throw std::out_of_range(std::string(name()) + " has no part \"" + part + "\"");
+}
+
+// Defined with the families (families_*.cpp), in the contract's order.
+void register_complex_families(std::vector<const Family*>& out);
+void register_quaternion_families(std::vector<const Family*>& out);
+void register_rotation_families(std::vector<const Family*>& out);
+
+const std::vector<const Family*>& all_families() {
+    static const std::vector<const Family*> families = [] {
+        std::vector<const Family*> out;
+        register_complex_families(out);
+        register_quaternion_families(out);
+        register_rotation_families(out);
+        return out;
+    }();
+    return families;
+}
+
+const Family* find_family(std::string_view name) {
+    for (const Family* f : all_families())
+        if (f->name() == name) return f;
+    return nullptr;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,82 @@
+// An exercise family: its parameters, its random draws, its worked solution, its misconceptions.
+#pragma once
+
+#include "algebra/value.h"
+#include "generator/solution.h"
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hamilton {
+
+class Rng;
+
+/// What a parameter holds; decides how its text is read and checked.
+enum class ParamType { complex, quaternion, point, axis, angle, scalar, arg_range };
+
+struct ParamInfo {
+    std::string name;
+    ParamType type;
+    std::string description;
+    std::string default_text;  ///< non-empty for an optional parameter
+};
+
+struct PartInfo {
+    std::string name;  ///< empty for a single-answer exercise
+    Kind kind;
+};
+
+/// An answer a typical mistake produces, with the contract's feedback code and a
+/// one-sentence message for the student ("this is q·p; the exercise asks for p·q").
+/// Kept as data so it can also feed multiple-choice distractors.
+struct Misconception {
+    std::string code;
+    Value value;
+    std::string message;
+};
+
+/// A different answer that is also right (−q for a rotation quaternion), with a message.
+struct Accepted {
+    Value value;
+    std::string message;
+};
+
+/// A parameter that cannot be used: names it ("angle") and says why.
+class ParamError : public std::runtime_error {
+public:
+    ParamError(std::string param, const std::string& reason)
+        : std::runtime_error(reason), param_(std::move(param)) {}
+    const std::string& param() const { return param_; }
+
+private:
+    std::string param_;
+};
+
+class Family {
+public:
+    virtual ~Family() = default;
+    virtual std::string_view name() const = 0;
+    virtual std::string_view summary() const = 0;
+    virtual std::vector<ParamInfo> params() const = 0;
+    virtual std::vector<PartInfo> parts() const = 0;
+    /// Random parameters from small integers, nice angles and axes whose
+    /// normalisation stays exact; never degenerate (no zero divisor or zero to invert).
+    virtual Params draw(Rng& rng) const = 0;
+    /// The exact answer with every step. Params must name only known parameters;
+    /// missing optional ones take their defaults. Throws ParamError.
+    virtual Solution solve(const Params& params) const = 0;
+    virtual std::vector<Misconception> misconceptions(const Params& params, const std::string& part) const;
+    virtual std::vector<Accepted> also_accepted(const Params& params, const std::string& part) const;
+
+    /// The kind of a part's answer; throws std::out_of_range for an unknown part.
+    Kind part_kind(const std::string& part) const;
+};
+
+/// Every family of CONTRACT.md, in the contract's order.
+const std::vector<const Family*>& all_families();
+/// The family of that name; nullptr if there is none.
+const Family* find_family(std::string_view name);
+
+}  // namespace hamilton

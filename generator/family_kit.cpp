@@ -1,0 +1,151 @@
+// Step-writing helpers and the random draws of nice parameters.
+#include "generator/family_kit.h"
+
+#include "algebra/exact.h"
+#include "algebra/exact_zero.h"
+
+#include <ginac/ginac.h>
+
+#include <stdexcept>
+
+namespace hamilton {
+
+using namespace GiNaC;
+
+Formula paren(const Formula& f) { return {"(" + f.text + ")", "\\left(" + f.latex + "\\right)"}; }
+
+MathLine line(const Formula& lhs, const Formula& rhs) { return {lhs, rhs, "="}; }
+
+MathLine cont(const Formula& rhs) { return {Formula(), rhs, "="}; }
+
+Formula raw_sum(const std::vector<ex>& terms) {
+    Formula out;
+    for (const ex& t : terms) {
+        const ex c = canonical(t);
+        const bool negative = !c.is_zero() && approx(c) < 0;
+        Formula mag = show(negative ? canonical(-c) : c);
+        if (is_a<add>(c)) mag = paren(show(c));
+        if (out.text.empty())
+            out = (negative && !is_a<add>(c)) ? Formula::same("-") + mag : mag;
+        else
+            out += (negative && !is_a<add>(c) ? Formula::same(" - ") : Formula::same(" + ")) + mag;
+    }
+    if (out.text.empty()) out = Formula::same("0");
+    return out;
+}
+
+Value complex_value(const ex& re, const ex& im) { return Value::complex(canonical(re), canonical(im)); }
+
+Value point_value(const Vec3& v) { return Value::point(canonical(v[0]), canonical(v[1]), canonical(v[2])); }
+
+Formula show_complex(const ex& re, const ex& im) { return show(complex_value(re, im)); }
+
+Formula show_point(const Vec3& v) { return show(point_value(v)); }
+
+Step make_step(std::string title, std::vector<MathLine> lines, std::optional<Value> result, Formula note) {
+    Step s;
+    s.title = std::move(title);
+    s.lines = std::move(lines);
+    s.result = std::move(result);
+    s.note = std::move(note);
+    return s;
+}
+
+std::string draw_complex(Rng& rng, long m) {
+    long a = rng.uniform(-m, m), b = rng.nonzero(m);
+    if (rng.uniform(0, 5) == 0) a = 0;
+    if (rng.coin()) std::swap(a, b);  // either part may be the zero one
+    return show_complex(a, b).text;
+}
+
+std::string draw_quaternion(Rng& rng, long m) {
+    for (;;) {
+        ex c[4];
+        int nonzero = 0;
+        for (auto& x : c) {
+            x = rng.uniform(-m, m);
+            nonzero += !x.is_zero();
+        }
+        if (nonzero >= 2) return show(Quaternion(c[0], c[1], c[2], c[3])).text;
+    }
+}
+
+std::string draw_point(Rng& rng, long m) {
+    for (;;) {
+        const Vec3 v{rng.uniform(-m, m), rng.uniform(-m, m), rng.uniform(-m, m)};
+        int nonzero = 0;
+        for (const auto& x : v) nonzero += !x.is_zero();
+        if (nonzero >= 2) return show_point(v).text;
+    }
+}
+
+std::string draw_axis(Rng& rng) {
+    static const std::vector<std::vector<long>> axes = {
+        {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {1, 1, 1}, {1, 2, 2}, {0, 3, 4}, {2, 3, 6}, {1, 4, 8}, {0, 1, 1}, {1, 1, 0}};
+    std::vector<long> a = rng.pick(axes);
+    // a random order, then random signs
+    for (std::size_t i = a.size() - 1; i > 0; --i) std::swap(a[i], a[static_cast<std::size_t>(rng.uniform(0, static_cast<long>(i)))]);
+    for (auto& x : a)
+        if (x != 0 && rng.coin()) x = -x;
+    return show_point({a[0], a[1], a[2]}).text;
+}
+
+std::string draw_angle(Rng& rng) {
+    static const std::vector<long> degrees = {30, 45, 60, 90, 120, 135, 150, 180, 210, 225, 240, 270, 300, 315, 330};
+    return std::to_string(rng.pick(degrees)) + "deg";
+}
+
+std::string draw_rotation_angle(Rng& rng) {
+    static const std::vector<long> degrees = {30, 60, 90, 120, 150, 180, 240, 270, 300};
+    return std::to_string(rng.pick(degrees)) + "deg";
+}
+
+std::string angle_text(const ex& radians) {
+    auto q = rational_multiple_of_pi(radians);
+    if (!q) throw std::invalid_argument("angle_text(): not a rational multiple of pi");
+    const numeric deg = *q * 180;
+    std::ostringstream os;
+    os << deg << "deg";
+    return os.str();
+}
+
+}  // namespace hamilton
+
+#include "generator/param_set.h"
+
+namespace hamilton {
+
+Solution FunctionFamily::solve(const Params& params) const {
+    const ParamSet ps(*this, params);
+    try {
+        Solution s = fns_.solve(ps);
+        s.family = std::string(name());
+        s.params = ps.all();
+        return s;
+    } catch (const std::domain_error& e) {
+        // a degenerate value (division by zero, zero axis) names no single parameter
+        throw ParamError(ps.all().empty() ? "" : ps.all().front().first, e.what());
+    }
+}
+
+std::vector<Misconception> FunctionFamily::misconceptions(const Params& params, const std::string& part) const {
+    if (!fns_.misconceptions) return {};
+    const ParamSet ps(*this, params);
+    std::vector<Misconception> all = fns_.misconceptions(ps, part), out;
+    // a mistake that happens to give the right answer for these numbers is no mistake here
+    const Value right = fns_.solve(ps).answer(part);
+    for (auto& m : all) {
+        bool same = m.value.kind == right.kind;
+        for (std::size_t i = 0; same && i < right.components.size(); ++i)
+            same = equal_exactly(m.value.components[i], right.components[i]) == Truth::yes;
+        if (!same) out.push_back(std::move(m));
+    }
+    return out;
+}
+
+std::vector<Accepted> FunctionFamily::also_accepted(const Params& params, const std::string& part) const {
+    if (!fns_.accepted) return {};
+    return fns_.accepted(ParamSet(*this, params), part);
+}
+
+}  // namespace hamilton

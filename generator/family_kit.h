@@ -1,0 +1,105 @@
+// Building blocks shared by the family implementations: a data-driven base class,
+// step-writing helpers and the random draws of "nice" parameters.
+#pragma once
+
+#include "algebra/format.h"
+#include "algebra/quaternion.h"
+#include "algebra/rotation.h"
+#include "generator/family.h"
+#include "generator/random.h"
+
+#include <ginac/ex.h>
+
+#include <string>
+#include <vector>
+
+namespace hamilton {
+
+/// A family whose name, summary, parameters and parts are plain data.
+class FamilyBase : public Family {
+public:
+    FamilyBase(std::string name, std::string summary, std::vector<ParamInfo> params, std::vector<PartInfo> parts)
+        : name_(std::move(name)), summary_(std::move(summary)), params_(std::move(params)), parts_(std::move(parts)) {}
+    std::string_view name() const override { return name_; }
+    std::string_view summary() const override { return summary_; }
+    std::vector<ParamInfo> params() const override { return params_; }
+    std::vector<PartInfo> parts() const override { return parts_; }
+
+private:
+    std::string name_, summary_;
+    std::vector<ParamInfo> params_;
+    std::vector<PartInfo> parts_;
+};
+
+// --- step writing ---------------------------------------------------------
+
+/// A symbol or name written differently in the two notations ("q^-1" / "q^{-1}").
+inline Formula sym(const std::string& text, const std::string& latex) { return {text, latex}; }
+inline Formula sym(const std::string& both) { return Formula::same(both); }
+/// ( f ) with \left( \right) in LaTeX.
+Formula paren(const Formula& f);
+MathLine line(const Formula& lhs, const Formula& rhs);
+/// A continuation line "= rhs" under the previous one.
+MathLine cont(const Formula& rhs);
+/// An unevaluated sum of signed terms, as written before adding up: "8 - 6", "2 + (-3)" is
+/// never produced: a negative term is written with a minus sign.
+Formula raw_sum(const std::vector<GiNaC::ex>& terms);
+/// "a + bi" as typed in a statement.
+Formula show_complex(const GiNaC::ex& re, const GiNaC::ex& im);
+Formula show_point(const Vec3& v);
+/// A step with one chain of lines and a result.
+Step make_step(std::string title, std::vector<MathLine> lines, std::optional<Value> result = std::nullopt,
+               Formula note = {});
+
+// --- draws -------------------------------------------------------------------
+
+/// Nonzero Gaussian integer with parts in [-m, m] (one part may be 0), as text.
+std::string draw_complex(Rng& rng, long m = 6);
+/// Nonzero quaternion with integer components in [-m, m], at least two nonzero.
+std::string draw_quaternion(Rng& rng, long m = 5);
+std::string draw_point(Rng& rng, long m = 4);
+/// An axis whose normalisation stays exact: a coordinate axis, (1,1,1), (1,2,2), (2,3,6)…
+/// with random signs and order.
+std::string draw_axis(Rng& rng);
+/// A nice angle in degrees: multiples of 30° and 45° up to 330°, as "120deg".
+std::string draw_angle(Rng& rng);
+/// A nice angle whose half angle is in the exact table as a multiple of π/12.
+std::string draw_rotation_angle(Rng& rng);
+/// The angle text of an exact angle (radians): "120deg".
+std::string angle_text(const GiNaC::ex& radians);
+
+/// Value of a quaternion, a complex number and a point.
+Value complex_value(const GiNaC::ex& re, const GiNaC::ex& im);
+Value point_value(const Vec3& v);
+
+}  // namespace hamilton
+
+#include <functional>
+
+namespace hamilton {
+
+class ParamSet;
+
+/// A family defined by functions over its checked parameters (see families_*.cpp).
+struct FamilyFns {
+    std::function<Params(Rng&)> draw;
+    std::function<Solution(const ParamSet&)> solve;
+    std::function<std::vector<Misconception>(const ParamSet&, const std::string&)> misconceptions;
+    std::function<std::vector<Accepted>(const ParamSet&, const std::string&)> accepted;
+};
+
+class FunctionFamily : public FamilyBase {
+public:
+    FunctionFamily(std::string name, std::string summary, std::vector<ParamInfo> params,
+                   std::vector<PartInfo> parts, FamilyFns fns)
+        : FamilyBase(std::move(name), std::move(summary), std::move(params), std::move(parts)), fns_(std::move(fns)) {}
+    Params draw(Rng& rng) const override { return fns_.draw(rng); }
+    Solution solve(const Params& params) const override;
+    std::vector<Misconception> misconceptions(const Params& params, const std::string& part) const override;
+    std::vector<Accepted> also_accepted(const Params& params, const std::string& part) const override;
+
+private:
+    FamilyFns fns_;
+};
+
+}  // namespace hamilton

@@ -1,0 +1,22 @@
+// How a sheet's exercise is to be graded (the spec's `grading:` and `points:`).
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace hamilton {
+
+enum class GradingMode { automatic, exact, numeric };
+
+std::string grading_mode_name(GradingMode m);  ///< "auto", "exact", "numeric"
+/// Throws std::invalid_argument for another name.
+GradingMode grading_mode_from_name(const std::string& name);
+
+struct GradingOptions {
+    GradingMode mode = GradingMode::automatic;
+    std::optional<double> tolerance;   ///< numeric mode: absolute; default 0.001·max(1,|value|)
+    double points = 1;
+    bool partial_components = false;   ///< `partial: components`
+};
+
+}  // namespace hamilton

@@ -1,0 +1,129 @@
+// Reading a family's parameters with the same reader students' answers go through.
+#include "generator/param_set.h"
+
+#include "algebra/exact.h"
+#include "algebra/reader.h"
+
+#include <ginac/ginac.h>
+
+namespace hamilton {
+
+using GiNaC::ex;
+
+namespace {
+
+constexpr std::size_t kMaxParamLength = 200;
+
+Reading read_param(const std::string& name, const std::string& text, const std::string& what) {
+    if (text.size() > kMaxParamLength)
+        throw ParamError(name, "the value of " + name + " is longer than " + std::to_string(kMaxParamLength) + " characters");
+    try {
+        return read_answer(text);
+    } catch (const ReadError& e) {
+        throw ParamError(name, "cannot read \"" + text + "\" as " + what + ": " + e.what());
+    }
+}
+
+bool all_real(const Value& v) {
+    for (const ex& c : v.components)
+        if (!is_exact_real(c)) return false;
+    return true;
+}
+
+}  // namespace
+
+ParamSet::ParamSet(const Family& family, const Params& given) {
+    const auto infos = family.params();
+    for (const auto& [name, text] : given) {
+        bool known = false;
+        for (const auto& p : infos) known = known || p.name == name;
+        if (!known) throw ParamError(name, std::string(family.name()) + " has no parameter \"" + name + "\"");
+    }
+    for (const auto& p : infos) {
+        const std::string* found = nullptr;
+        for (const auto& [name, text] : given)
+            if (name == p.name) found = &text;
+        if (found)
+            params_.emplace_back(p.name, *found);
+        else if (!p.default_text.empty())
+            params_.emplace_back(p.name, p.default_text);
+        else
+            throw ParamError(p.name, std::string(family.name()) + " needs the parameter \"" + p.name + "\"");
+    }
+}
+
+const std::string& ParamSet::text(const std::string& name) const {
+    for (const auto& [n, t] : params_)
+        if (n == name) return t;
+    throw ParamError(name, "no parameter \"" + name + "\"");
+}
+
+std::pair<ex, ex> ParamSet::complex(const std::string& name) const {
+    const Reading r = read_param(name, text(name), "a complex number");
+    const Value& v = r.value;
+    if (v.kind == Kind::scalar && all_real(v)) return {v.components[0], 0};
+    if (v.kind == Kind::complex && all_real(v)) return {v.components[0], v.components[1]};
+    if (v.kind == Kind::polar && all_real(v))
+        return {canonical(v.components[0] * exact_cos(v.components[1])),
+                canonical(v.components[0] * exact_sin(v.components[1]))};
+    throw ParamError(name, "cannot read \"" + text(name) + "\" as a complex number x + yi");
+}
+
+std::pair<ex, ex> ParamSet::nonzero_complex(const std::string& name) const {
+    auto z = complex(name);
+    if (z.first.is_zero() && z.second.is_zero()) throw ParamError(name, name + " must not be 0");
+    return z;
+}
+
+Quaternion ParamSet::quaternion(const std::string& name) const {
+    const Reading r = read_param(name, text(name), "a quaternion");
+    const Value& v = r.value;
+    if (!all_real(v)) throw ParamError(name, "cannot read \"" + text(name) + "\" as a quaternion with real components");
+    switch (v.kind) {
+        case Kind::scalar: return {v.components[0], 0, 0, 0};
+        case Kind::complex: return {v.components[0], v.components[1], 0, 0};
+        case Kind::quaternion: return {v.components[0], v.components[1], v.components[2], v.components[3]};
+        default: throw ParamError(name, "cannot read \"" + text(name) + "\" as a quaternion w + xi + yj + zk");
+    }
+}
+
+Quaternion ParamSet::nonzero_quaternion(const std::string& name) const {
+    Quaternion q = quaternion(name);
+    if (q.is_zero()) throw ParamError(name, name + " must not be the zero quaternion");
+    return q;
+}
+
+Vec3 ParamSet::point(const std::string& name) const {
+    const Reading r = read_param(name, text(name), "a point");
+    const Value& v = r.value;
+    if (all_real(v)) {
+        if (v.kind == Kind::point) return {v.components[0], v.components[1], v.components[2]};
+        if (v.kind == Kind::quaternion && v.components[0].is_zero())
+            return {v.components[1], v.components[2], v.components[3]};
+    }
+    throw ParamError(name, "cannot read \"" + text(name) + "\" as a point (x, y, z)");
+}
+
+Vec3 ParamSet::axis(const std::string& name) const {
+    Vec3 v = point(name);
+    if (v[0].is_zero() && v[1].is_zero() && v[2].is_zero())
+        throw ParamError(name, "the axis " + name + " must not be the zero vector");
+    return v;
+}
+
+ex ParamSet::angle(const std::string& name) const {
+    const Reading r = read_param(name, text(name), "an angle");
+    if (r.value.kind != Kind::scalar || !rational_multiple_of_pi(r.value.components[0]))
+        throw ParamError(name, "cannot read \"" + text(name) +
+                                   "\" as an angle: give a rational multiple of pi such as 120deg or 2pi/3");
+    return r.value.components[0];
+}
+
+ex ParamSet::scalar(const std::string& name) const {
+    const Reading r = read_param(name, text(name), "a number");
+    if (r.value.kind != Kind::scalar || !is_exact_real(r.value.components[0]))
+        throw ParamError(name, "cannot read \"" + text(name) + "\" as a real number");
+    return r.value.components[0];
+}
+
+}  // namespace hamilton

@@ -1,0 +1,39 @@
+// A family's parameters read and checked: each text through the answer reader.
+#pragma once
+
+#include "algebra/quaternion.h"
+#include "algebra/rotation.h"
+#include "generator/family.h"
+
+#include <ginac/ex.h>
+
+#include <string>
+#include <utility>
+
+namespace hamilton {
+
+/// Params of one family, with defaults filled in and unknown names refused.
+/// Every accessor throws ParamError naming the parameter, with a reason that says
+/// what the text should have been ("cannot read \"12o deg\" as an angle: …").
+class ParamSet {
+public:
+    ParamSet(const Family& family, const Params& given);
+
+    const std::string& text(const std::string& name) const;
+    std::pair<GiNaC::ex, GiNaC::ex> complex(const std::string& name) const;   ///< (re, im), any complex
+    std::pair<GiNaC::ex, GiNaC::ex> nonzero_complex(const std::string& name) const;
+    Quaternion quaternion(const std::string& name) const;
+    Quaternion nonzero_quaternion(const std::string& name) const;
+    Vec3 point(const std::string& name) const;
+    Vec3 axis(const std::string& name) const;        ///< nonzero
+    GiNaC::ex angle(const std::string& name) const;  ///< radians, a rational multiple of π
+    GiNaC::ex scalar(const std::string& name) const;
+
+    /// The params in the family's order with defaults filled in (what a key records).
+    const Params& all() const { return params_; }
+
+private:
+    Params params_;
+};
+
+}  // namespace hamilton

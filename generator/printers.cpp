@@ -1,0 +1,90 @@
+// Plain-text and JSON printers of a worked solution.
+#include "generator/printers.h"
+
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+
+namespace hamilton {
+
+namespace {
+
+std::string text_relation(const std::string& rel) { return rel == "\\ne" ? "!=" : rel; }
+
+/// The lines of a step as the body of an align* environment.
+std::string align_body(const Step& step) {
+    std::string out;
+    for (std::size_t i = 0; i < step.lines.size(); ++i) {
+        const MathLine& l = step.lines[i];
+        if (i) out += " \\\\ ";
+        out += l.lhs.latex + " &" + l.relation + " " + l.rhs.latex;
+    }
+    return out;
+}
+
+}  // namespace
+
+nlohmann::ordered_json value_json(const Value& v) {
+    nlohmann::ordered_json j;
+    j["kind"] = std::string(kind_name(v.kind));
+    j["components"] = component_texts(v);
+    const Formula f = show(v);
+    j["text"] = f.text;
+    j["latex"] = f.latex;
+    return j;
+}
+
+void add_answers_json(const Solution& s, nlohmann::ordered_json& into) {
+    if (!s.has_parts()) {
+        into["answer"] = value_json(s.answers.at(0).value);
+        return;
+    }
+    nlohmann::ordered_json parts = nlohmann::ordered_json::object();
+    for (const auto& a : s.answers) parts[a.part] = value_json(a.value);
+    into["parts"] = parts;
+}
+
+nlohmann::ordered_json render_json(const Solution& s) {
+    nlohmann::ordered_json j;
+    j["family"] = s.family;
+    nlohmann::ordered_json params = nlohmann::ordered_json::object();
+    for (const auto& [name, text] : s.params) params[name] = text;
+    j["params"] = params;
+    j["statement"] = s.statement.text;
+    add_answers_json(s, j);
+    nlohmann::ordered_json steps = nlohmann::ordered_json::array();
+    for (const Step& step : s.steps) {
+        nlohmann::ordered_json st;
+        st["title"] = step.title;
+        if (!step.note.text.empty()) st["note"] = step.note.text;
+        st["latex"] = align_body(step);
+        if (step.result) st["result"] = value_json(*step.result);
+        steps.push_back(st);
+    }
+    j["steps"] = steps;
+    return j;
+}
+
+std::string render_text(const Solution& s) {
+    std::ostringstream out;
+    out << s.family << ":";
+    for (std::size_t i = 0; i < s.params.size(); ++i)
+        out << (i ? ", " : " ") << s.params[i].first << " = " << s.params[i].second;
+    out << "\n" << s.statement.text << "\n";
+    int n = 0;
+    for (const Step& step : s.steps) {
+        out << "\n" << ++n << ". " << step.title << "\n";
+        if (!step.note.text.empty()) out << "   " << step.note.text << "\n";
+        std::size_t width = 0;
+        for (const MathLine& l : step.lines) width = std::max(width, l.lhs.text.size());
+        for (const MathLine& l : step.lines)
+            out << "   " << l.lhs.text << std::string(width - l.lhs.text.size(), ' ') << " "
+                << text_relation(l.relation) << " " << l.rhs.text << "\n";
+    }
+    out << "\n";
+    for (const auto& a : s.answers)
+        out << "Answer" << (a.part.empty() ? "" : " " + a.part) << ": " << show(a.value).text << "\n";
+    return out.str();
+}
+
+}  // namespace hamilton

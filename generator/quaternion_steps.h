@@ -1,0 +1,21 @@
+// Worked steps for quaternion products, shared by the quaternion and rotation families.
+#pragma once
+
+#include "algebra/quaternion.h"
+#include "generator/solution.h"
+
+#include <vector>
+
+namespace hamilton {
+
+/// p q expanded term by term as in the notes — (8 + 4i + 6j) + (12i + 6i² + 9ij) + … —
+/// then i² = j² = k² = −1, ij = k, jk = i, ki = j (and their reverses) applied and
+/// the components collected. Appends two steps; returns p q.
+Quaternion expand_product(const Formula& lhs, const Quaternion& p, const Quaternion& q, std::vector<Step>& steps,
+                          const std::string& title = "Expand the product term by term");
+
+/// A one-line product step "lhs = (p)(q) = pq" for products whose expansion was shown before.
+Quaternion quick_product(const std::string& title, const Formula& lhs, const Quaternion& p, const Quaternion& q,
+                         std::vector<Step>& steps);
+
+}  // namespace hamilton

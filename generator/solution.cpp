@@ -1,0 +1,18 @@
+// Solution helpers: answer lookup, prose and inline math.
+#include "generator/solution.h"
+
+#include <stdexcept>
+
+namespace hamilton {
+
+const Value& Solution::answer(const std::string& part) const {
+    for (const auto& a : answers)
+        if (a.part == part) return a.value;
+    throw std::out_of_range("Solution::answer(): no part \"" + part + "\" in " + family);
+}
+
+Formula prose(const std::string& s) { return {s, latex_escape(s)}; }
+
+Formula inline_math(const Formula& f) { return {f.text, "\\(" + f.latex + "\\)"}; }
+
+}  // namespace hamilton

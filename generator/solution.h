@@ -1,0 +1,58 @@
+// A worked solution as data: the statement, the steps a lecturer writes, and the answers.
+#pragma once
+
+#include "algebra/format.h"
+#include "algebra/value.h"
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hamilton {
+
+/// Parameter name → value text, in the family's order, in the answer notations
+/// (so a key can be re-solved from its parameters alone).
+using Params = std::vector<std::pair<std::string, std::string>>;
+
+/// One line of display mathematics: `lhs = rhs`; an empty lhs continues the chain
+/// of the line above (printed aligned under its "=").
+struct MathLine {
+    Formula lhs;
+    Formula rhs;
+    std::string relation = "=";  ///< "=", "\\ne", … (LaTeX; printed as is in text, "\\ne" as "!=")
+};
+
+/// One step: a title ("Build q from the half angle"), optional prose, display lines,
+/// and the named quantity it produces (the JSON `result`).
+struct Step {
+    std::string title;
+    Formula note;                 ///< a sentence of reasoning (prose with inline math), may be empty
+    std::vector<MathLine> lines;
+    std::optional<Value> result;
+};
+
+/// The answer to the exercise, or to one of its parts ("A", "B", "C", "area").
+struct PartAnswer {
+    std::string part;  ///< empty for a single-answer exercise
+    Value value;
+};
+
+struct Solution {
+    std::string family;
+    Params params;
+    Formula statement;               ///< prose with inline math: "Find \(pq\) where …"
+    std::vector<Step> steps;
+    std::vector<PartAnswer> answers;
+
+    /// The answer of a part ("" for the only one); throws std::out_of_range.
+    const Value& answer(const std::string& part = "") const;
+    bool has_parts() const { return !(answers.size() == 1 && answers[0].part.empty()); }
+};
+
+/// Prose for a statement or note: escaped for LaTeX, kept as is for text.
+Formula prose(const std::string& s);
+/// Inline math inside prose: \( … \) in LaTeX.
+Formula inline_math(const Formula& f);
+
+}  // namespace hamilton

@@ -1,0 +1,221 @@
+// Every family: the notes' worked examples with their intermediate results, and random
+// draws checked by an independent route.
+#include "algebra/angle.h"
+#include "algebra/reader.h"
+#include "algebra/rotation.h"
+#include "generator/family.h"
+#include "generator/printers.h"
+#include "generator/random.h"
+
+#include "tests/test_support.h"
+
+#include <nlohmann/json.hpp>
+
+using namespace hamilton;
+using namespace GiNaC;
+using hamilton::test::ex_of;
+using hamilton::test::same;
+
+namespace {
+
+Solution solve(const std::string& family, const Params& params) {
+    const Family* f = find_family(family);
+    REQUIRE(f != nullptr);
+    return f->solve(params);
+}
+
+bool same_value(const Value& a, const Value& b) {
+    if (a.kind != b.kind || a.components.size() != b.components.size()) return false;
+    for (std::size_t i = 0; i < a.components.size(); ++i)
+        if (!same(a.components[i], b.components[i])) return false;
+    return true;
+}
+
+Value quat(const std::string& w, const std::string& x, const std::string& y, const std::string& z) {
+    return {Kind::quaternion, {ex_of(w), ex_of(x), ex_of(y), ex_of(z)}};
+}
+Value pt(const std::string& x, const std::string& y, const std::string& z) {
+    return Value::point(ex_of(x), ex_of(y), ex_of(z));
+}
+
+/// True if some step produced exactly this value.
+bool has_step_result(const Solution& s, const Value& v) {
+    for (const Step& st : s.steps)
+        if (st.result && same_value(*st.result, v)) return true;
+    return false;
+}
+
+Quaternion as_quaternion(const Value& v) {
+    return {v.components[0], v.components[1], v.components[2], v.components[3]};
+}
+
+}  // namespace
+
+TEST_CASE("families: every family of the contract is registered, in the contract's order") {
+    const std::vector<std::string> names = {
+        "complex.add", "complex.sub", "complex.mul", "complex.div", "complex.reciprocal", "complex.conjugate",
+        "complex.modulus", "complex.polar", "complex.rotate", "quaternion.add", "quaternion.sub",
+        "quaternion.product", "quaternion.combine", "quaternion.conjugate", "quaternion.inverse",
+        "quaternion.modulus", "quaternion.sandwich", "rotation.quaternion", "rotation.point",
+        "rotation.triangle", "rotation.compose", "rotation.matrix"};
+    REQUIRE(all_families().size() == names.size());
+    for (std::size_t i = 0; i < names.size(); ++i) CHECK(all_families()[i]->name() == names[i]);
+    CHECK(find_family("quaternion.division") == nullptr);
+}
+
+TEST_CASE("families: the notes' quaternion product expands term by term to 2 + 13i + 8j + 13k") {
+    const Solution s = solve("quaternion.product", {{"p", "2+3i+k"}, {"q", "4+2i+3j"}});
+    CHECK(same_value(s.answer(), quat("2", "13", "8", "13")));
+    CHECK(show(s.answer()).text == "2 + 13i + 8j + 13k");
+    // the expansion line the notes write: (8 + 4i + 6j) + (12i + 6i^2 + 9ij) + (4k + 2ki + 3kj)
+    REQUIRE(s.steps.size() == 2);
+    CHECK(s.steps[0].lines.back().rhs.text == "(8 + 4i + 6j) + (12i + 6i^2 + 9ij) + (4k + 2ki + 3kj)");
+}
+
+TEST_CASE("families: sums and combinations from the notes") {
+    CHECK(same_value(solve("quaternion.add", {{"p", "2+i+3j"}, {"q", "-1+4i-2j+k"}}).answer(), quat("1", "5", "1", "1")));
+    CHECK(same_value(solve("quaternion.combine", {{"a", "2"}, {"p", "2+i+3j"}, {"b", "-4"}, {"q", "-1+4i-2j+k"}}).answer(),
+                     quat("8", "-14", "14", "-4")));
+    CHECK(same_value(solve("quaternion.product", {{"p", "1-2i+j+3k"}, {"q", "2i-j+4k"}}).answer(), quat("-7", "9", "13", "4")));
+}
+
+TEST_CASE("families: the inverse of 2 - 3i + j + 4k is (2 + 3i - j - 4k)/30, and q q^-1 = 1 is shown") {
+    const Solution s = solve("quaternion.inverse", {{"q", "2-3i+j+4k"}});
+    CHECK(same_value(s.answer(), quat("1/15", "1/10", "-1/30", "-2/15")));
+    CHECK(has_step_result(s, Value::scalar(30)));
+    CHECK(has_step_result(s, quat("2", "3", "-1", "-4")));
+    CHECK(has_step_result(s, quat("1", "0", "0", "0")));
+    const auto mistakes = find_family("quaternion.inverse")->misconceptions({{"q", "2-3i+j+4k"}}, "");
+    bool conj = false;
+    for (const auto& m : mistakes) conj = conj || (m.code == "conjugate-not-inverse" && same_value(m.value, quat("2", "3", "-1", "-4")));
+    CHECK(conj);
+}
+
+TEST_CASE("families: the sandwich q1 q2 conj(q1) of the notes' exercise") {
+    const Solution s = solve("quaternion.sandwich", {{"p", "1+i-4j+6k"}, {"q", "2+4i-0j+3k"}});
+    CHECK(has_step_result(s, quat("-20", "-6", "13", "31")));
+    CHECK(same_value(s.answer(), quat("108", "-188", "-134", "140")));
+}
+
+TEST_CASE("families: rotating (1,2,3) by 120deg about (1,1,1) passes through q r = -3 + i + 2k") {
+    const Solution s = solve("rotation.point", {{"point", "(1,2,3)"}, {"axis", "(1,1,1)"}, {"angle", "120deg"}});
+    CHECK(same_value(s.answer(), pt("3", "1", "2")));
+    CHECK(has_step_result(s, quat("1/2", "1/2", "1/2", "1/2")));
+    CHECK(has_step_result(s, quat("-3", "1", "0", "2")));
+    CHECK(has_step_result(s, pt("sqrt(3)/3", "sqrt(3)/3", "sqrt(3)/3")));
+    const auto j = render_json(s);
+    CHECK(j["answer"]["components"] == nlohmann::json::array({"3", "1", "2"}));
+    CHECK(j["answer"]["text"] == "(3, 1, 2)");
+}
+
+TEST_CASE("families: rotating (1,2,3) by 90deg about z passes through q r = (-3 - i + 3j + 3k)/sqrt(2)") {
+    const Solution s = solve("rotation.point", {{"point", "(1,2,3)"}, {"axis", "(0,0,1)"}, {"angle", "90deg"}});
+    CHECK(same_value(s.answer(), pt("-2", "1", "3")));
+    CHECK(has_step_result(s, quat("-3/sqrt(2)", "-1/sqrt(2)", "3/sqrt(2)", "3/sqrt(2)")));
+}
+
+TEST_CASE("families: the notes' triangle exercise, A'B'C' and the area 3 sqrt(2)") {
+    const Solution s = solve("rotation.triangle",
+                             {{"a", "(1,-1,0)"}, {"b", "(2,1,-1)"}, {"c", "(-1,1,2)"}, {"axis", "(0,0,1)"}, {"angle", "60deg"}});
+    CHECK(same_value(s.answer("A"), pt("(1+sqrt(3))/2", "(sqrt(3)-1)/2", "0")));
+    CHECK(same_value(s.answer("B"), pt("1-sqrt(3)/2", "sqrt(3)+1/2", "-1")));
+    CHECK(same_value(s.answer("C"), pt("-(1+sqrt(3))/2", "(1-sqrt(3))/2", "2")));
+    CHECK(same_value(s.answer("area"), Value::scalar(ex_of("3*sqrt(2)"))));
+    CHECK(has_step_result(s, pt("6", "0", "6")) == false);  // the cross product is a step line, not a result
+}
+
+TEST_CASE("families: the notes' polar forms of 3+3i, 2+2sqrt(3)i and -sqrt(6)-sqrt(2)i") {
+    CHECK(same_value(solve("complex.polar", {{"z", "3+3i"}}).answer(), Value::polar(ex_of("3*sqrt(2)"), Pi / 4)));
+    CHECK(same_value(solve("complex.polar", {{"z", "2+2sqrt(3)i"}}).answer(), Value::polar(4, Pi / 3)));
+    CHECK(same_value(solve("complex.polar", {{"z", "-sqrt(6)-sqrt(2)i"}}).answer(), Value::polar(ex_of("2*sqrt(2)"), 7 * Pi / 6)));
+    CHECK(same_value(solve("complex.polar", {{"z", "-sqrt(6)-sqrt(2)i"}, {"argument", "(-pi,pi]"}}).answer(),
+                     Value::polar(ex_of("2*sqrt(2)"), -5 * Pi / 6)));
+    // 3 + 6i has theta = atan(2), written so in the key (CONTRACT.md)
+    const auto j = render_json(solve("complex.polar", {{"z", "3+6i"}}));
+    CHECK(j["answer"]["components"] == nlohmann::json::array({"3*sqrt(5)", "atan(2)"}));
+}
+
+TEST_CASE("families: the notes' rotation of 1 + i by pi/2 in the plane gives -1 + i; |1 + i| is sqrt(2), not 1") {
+    CHECK(same_value(solve("complex.rotate", {{"z", "1+i"}, {"angle", "90deg"}}).answer(), Value::complex(-1, 1)));
+    CHECK(same_value(solve("complex.modulus", {{"z", "1+i"}}).answer(), Value::scalar(ex_of("sqrt(2)"))));
+}
+
+TEST_CASE("families: complex arithmetic") {
+    CHECK(same_value(solve("complex.mul", {{"z", "3+2i"}, {"w", "1-4i"}}).answer(), Value::complex(11, -10)));
+    CHECK(same_value(solve("complex.div", {{"z", "1+i"}, {"w", "1-i"}}).answer(), Value::complex(0, 1)));
+    CHECK(same_value(solve("complex.reciprocal", {{"z", "3-4i"}}).answer(), Value::complex(ex_of("3/25"), ex_of("4/25"))));
+    CHECK(same_value(solve("complex.conjugate", {{"z", "3-4i"}}).answer(), Value::complex(3, 4)));
+    CHECK(same_value(solve("complex.sub", {{"z", "3-4i"}, {"w", "i"}}).answer(), Value::complex(3, -5)));
+}
+
+TEST_CASE("families: rotation quaternion, composition and matrix") {
+    CHECK(same_value(solve("rotation.quaternion", {{"axis", "(0,0,2)"}, {"angle", "60deg"}}).answer(),
+                     quat("sqrt(3)/2", "0", "0", "1/2")));
+    // 90° about z then 90° about x: q = q2 q1
+    const Solution c = solve("rotation.compose", {{"axis1", "(0,0,1)"}, {"angle1", "90deg"}, {"axis2", "(1,0,0)"}, {"angle2", "90deg"}});
+    CHECK(same_value(c.answer(), quat("1/2", "1/2", "-1/2", "1/2")));
+    const Solution m = solve("rotation.matrix", {{"axis", "(0,0,1)"}, {"angle", "90deg"}});
+    CHECK(same_value(m.answer(), Value::matrix({0, -1, 0, 1, 0, 0, 0, 0, 1})));
+}
+
+TEST_CASE("families: bad parameters are ParamErrors naming the parameter") {
+    const Family& f = *find_family("rotation.point");
+    CHECK_THROWS_AS(f.solve({{"point", "(1,2,3)"}, {"axis", "(0,0,0)"}, {"angle", "90deg"}}), ParamError);
+    try {
+        f.solve({{"point", "(1,2,3)"}, {"axis", "(1,1,1)"}, {"angle", "12o deg"}});
+        FAIL("no error");
+    } catch (const ParamError& e) {
+        CHECK(e.param() == "angle");
+    }
+    CHECK_THROWS_AS(f.solve({{"point", "(1,2,3)"}, {"axis", "(1,1,1)"}}), ParamError);
+    CHECK_THROWS_AS(f.solve({{"point", "(1,2,3)"}, {"axis", "(1,1,1)"}, {"angle", "1"}}), ParamError);
+    CHECK_THROWS_AS(f.solve({{"point", "(1,2,3)"}, {"axis", "(1,1,1)"}, {"angle", "90deg"}, {"spin", "1"}}), ParamError);
+    CHECK_THROWS_AS(find_family("quaternion.inverse")->solve({{"q", "0"}}), ParamError);
+    CHECK_THROWS_AS(find_family("complex.div")->solve({{"z", "1"}, {"w", "0"}}), ParamError);
+}
+
+TEST_CASE("families: random draws are deterministic, solvable, and right by an independent route") {
+    const unsigned long seed = hamilton::test::test_seed();
+    for (const Family* f : all_families()) {
+        for (int n = 0; n < 12; ++n) {
+            Rng r1(derive_seed(seed, n, f->name())), r2(derive_seed(seed, n, f->name()));
+            const Params p = f->draw(r1);
+            CHECK(p == f->draw(r2));
+            std::string shown;
+            for (const auto& [k, v] : p) shown += k + "=" + v + " ";
+            CAPTURE(f->name());
+            CAPTURE(shown);
+            const Solution s = f->solve(p);
+            REQUIRE(s.answers.size() == f->parts().size());
+            for (const auto& a : s.answers) {
+                // the printed answer reads back to the same value
+                const Reading back = read_answer(show(a.value).text);
+                if (a.value.kind == back.value.kind) CHECK(same_value(back.value, a.value));
+                // no misconception coincides with the right answer
+                for (const auto& m : f->misconceptions(p, a.part)) CHECK_FALSE(same_value(m.value, a.value));
+            }
+            const std::string name(f->name());
+            if (name == "quaternion.inverse") {
+                const Quaternion q = as_quaternion(read_answer(p[0].second).value.kind == Kind::quaternion
+                                                       ? read_answer(p[0].second).value
+                                                       : quat("0", "0", "0", "0"));
+                if (!q.is_zero()) CHECK(q * as_quaternion(s.answer()) == Quaternion(1, 0, 0, 0));
+            } else if (name == "rotation.quaternion") {
+                CHECK(same(as_quaternion(s.answer()).squaredNorm(), 1));
+            } else if (name == "complex.polar") {
+                // r(cos θ + i sin θ) gives z back, exactly
+                const ex r = s.answer().components[0], t = s.answer().components[1];
+                const Reading z = read_answer(p[0].second);
+                const ex x = z.value.components[0], y = z.value.kind == Kind::complex ? z.value.components[1] : ex(0);
+                CHECK(same(r * exact_cos(t), x));
+                CHECK(same(r * exact_sin(t), y));
+            } else if (name == "rotation.matrix") {
+                // R r = q r q^-1 for r = (1, 2, 3)
+                const Solution pq = find_family("rotation.point")->solve({{"point", "(1,2,3)"}, p[0], p[1]});
+                const auto& m = s.answer().components;
+                for (int i = 0; i < 3; ++i)
+                    CHECK(same(m[3 * i] + 2 * m[3 * i + 1] + 3 * m[3 * i + 2], pq.answer().components[i]));
+            }
+        }
+    }
+}
