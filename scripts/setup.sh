@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs what hamilton needs from Debian's packages, if missing. Idempotent: a second
+# run installs nothing. Needs root (or sudo) only when something is missing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config ccache
+  libginac-dev libcln-dev            # exact algebra
+  libfmt-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
+  libkainjow-mustache-dev            # templates with TeX-safe delimiters
+  libcsv-dev                         # RFC 4180 submissions
+  libpugixml-dev                     # Moodle XML export
+  doctest-dev libbenchmark-dev
+  latexmk texlive-latex-base texlive-latex-recommended texlive-latex-extra
+  texlive-pictures texlive-fonts-recommended
+  poppler-utils                      # pdftoppm, to look at the sheets
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "setup: need root or sudo to apt-get install" >&2; exit 1; }
+  sudo="sudo"
+fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
