@@ -1,0 +1,1002 @@
+// The answer reader: lexer (reader_lexer.cpp) → parser (reader_parser.cpp) → this file:
+// the evaluator to an exact Value, the polar-form detection, and the echo printers.
+// docs/NOTATION.md describes the notations, the readings of ambiguous input and the bounds.
+#include "algebra/reader.h"
+
+#include "algebra/exact.h"
+#include "algebra/exact_zero.h"
+#include "algebra/quaternion.h"
+#include "algebra/reader_syntax.h"
+
+#include <ginac/ginac.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <algorithm>
+#include <array>
+#include <new>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace hamilton {
+
+ReadError::ReadError(std::size_t column, const std::string& message)
+    : std::runtime_error("at column " + std::to_string(column) + ": " + message), column_(column) {}
+
+namespace reading {
+namespace {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+using GiNaC::numeric;
+
+// Work bounds of the evaluator that ReadLimits does not name (docs/NOTATION.md):
+constexpr std::size_t kMaxExprNodes = 5000;       // GiNaC nodes in one intermediate quaternion
+constexpr std::size_t kMaxWork = 400;             // term × term products in all multiplications and inverses
+constexpr std::size_t kMaxRadicals = 4;           // distinct radicals in a divisor
+// A square root's radicand (numerator × denominator, as exact.cpp factors it) stays below
+// 10^10: canonical() factors by trial division to 10^5, exact_zero.cpp relies on it.
+// A lower bound, 10^8, keeps that trial division under a millisecond.
+const GiNaC::numeric kMaxRadicand(100000000L);
+
+const char* fn_name(Fn f) {
+    switch (f) {
+    case Fn::cos: return "cos";
+    case Fn::sin: return "sin";
+    case Fn::tan: return "tan";
+    case Fn::atan: return "atan";
+    case Fn::cis: return "cis";
+    case Fn::exp: return "exp";
+    }
+    return "?";
+}
+
+const char* fn_latex(Fn f) {
+    switch (f) {
+    case Fn::cos: return "\\cos";
+    case Fn::sin: return "\\sin";
+    case Fn::tan: return "\\tan";
+    case Fn::atan: return "\\arctan";
+    case Fn::cis: return "\\operatorname{cis}";
+    case Fn::exp: return "\\exp";
+    }
+    return "?";
+}
+
+/// canonical(e), skipping the call for numbers (already canonical).
+ex canon(const ex& e) { return is_a<numeric>(e) ? e : canonical(e); }
+
+/// A value during evaluation: w + xi + yj + zk with canonical components. Real scalars stay
+/// plain (no Quaternion is built for them); the Hamilton product and the inverse of non-real
+/// values are Quaternion's (algebra/quaternion.h).
+class Val {
+public:
+    Val() : c_{ex(0), ex(0), ex(0), ex(0)} {}
+    /// Components must already be canonical.
+    Val(const ex& w, const ex& x, const ex& y, const ex& z) : c_{w, x, y, z} {}
+    explicit Val(const Quaternion& q) : c_(q.components()) {}
+    static Val canon_of(const ex& w, const ex& x, const ex& y, const ex& z) {
+        return Val(canon(w), canon(x), canon(y), canon(z));
+    }
+
+    const ex& w() const { return c_[0]; }
+    const ex& x() const { return c_[1]; }
+    const ex& y() const { return c_[2]; }
+    const ex& z() const { return c_[3]; }
+    const ex& operator[](std::size_t i) const { return c_[i]; }
+    const std::array<ex, 4>& components() const { return c_; }
+    bool is_zero() const { return c_[0].is_zero() && c_[1].is_zero() && c_[2].is_zero() && c_[3].is_zero(); }
+    Quaternion quaternion() const { return Quaternion(c_[0], c_[1], c_[2], c_[3]); }
+
+private:
+    std::array<ex, 4> c_;
+};
+
+Val scalar_q(const ex& v) { return Val(canon(v), 0, 0, 0); }
+
+bool is_real(const Val& q) { return q.x().is_zero() && q.y().is_zero() && q.z().is_zero(); }
+
+// Canonical forms (exact.h) are expanded sums of monomials with rational coefficients, so
+// sums, differences and rational multiples of canonical forms are canonical as GiNaC builds
+// them; only a product of two non-rationals needs canonical() again.
+ex sum_of(const ex& a, const ex& b) {
+    if (a.is_zero()) return b;
+    if (b.is_zero()) return a;
+    return a + b;
+}
+ex product_of(const ex& a, const ex& b) {
+    if (a.is_zero() || b.is_zero()) return 0;
+    if (is_a<numeric>(a) || is_a<numeric>(b)) return a * b;
+    return canonical(a * b);
+}
+ex negated(const ex& a) { return -a; }
+ex difference_of(const ex& a, const ex& b) {
+    if (b.is_zero()) return a;
+    return a - b;
+}
+
+Val operator+(const Val& a, const Val& b) {
+    return Val(sum_of(a.w(), b.w()), sum_of(a.x(), b.x()), sum_of(a.y(), b.y()), sum_of(a.z(), b.z()));
+}
+Val operator-(const Val& a) { return Val(negated(a.w()), negated(a.x()), negated(a.y()), negated(a.z())); }
+Val operator-(const Val& a, const Val& b) {
+    return Val(difference_of(a.w(), b.w()), difference_of(a.x(), b.x()), difference_of(a.y(), b.y()),
+               difference_of(a.z(), b.z()));
+}
+Val scaled(const Val& a, const ex& s) {
+    return Val(product_of(s, a.w()), product_of(s, a.x()), product_of(s, a.y()), product_of(s, a.z()));
+}
+
+std::size_t term_count(const ex& e) { return is_a<GiNaC::add>(e) ? e.nops() : 1; }
+
+// ---------------------------------------------------------------------------------------
+// The evaluator: every node to an exact quaternion, every result checked against the bounds.
+
+class Evaluator {
+public:
+    Evaluator(std::string_view text, const Tree& tree, const ReadLimits& limits)
+        : s_(text), tree_(tree), limits_(limits) {}
+
+    std::uint32_t column = 1;  // the node being evaluated, for errors thrown inside GiNaC
+
+    Val eval(std::int32_t id) {
+        const Node& n = tree_[id];
+        switch (n.kind) {
+        case NodeKind::number: column = n.column; return scalar_q(literal(n));
+        case NodeKind::integer: return scalar_q(numeric(n.value));
+        case NodeKind::unit:
+            return n.aux == 1 ? Val(0, 1, 0, 0) : n.aux == 2 ? Val(0, 0, 1, 0) : Val(0, 0, 0, 1);
+        case NodeKind::pi: return scalar_q(GiNaC::Pi);
+        case NodeKind::euler: return scalar_q(GiNaC::exp(ex(1)));
+        case NodeKind::add: {
+            const Val a = eval(n.a), b = eval(n.b);
+            column = n.column;
+            return checked(a + b, n.column);
+        }
+        case NodeKind::sub: {
+            const Val a = eval(n.a), b = eval(n.b);
+            column = n.column;
+            return checked(a - b, n.column);
+        }
+        case NodeKind::neg: {
+            const Val a = eval(n.a);
+            column = n.column;
+            return -a;
+        }
+        case NodeKind::mul: {
+            const Val a = eval(n.a), b = eval(n.b);
+            return multiply(a, b, n.column);
+        }
+        case NodeKind::div: {
+            const Val a = eval(n.a), b = eval(n.b);
+            return divide(a, b, n.column);
+        }
+        case NodeKind::pow: return power(n);
+        case NodeKind::exp: {
+            const Val a = eval(n.a);
+            column = n.column;
+            return exponential(a, n.column);
+        }
+        case NodeKind::func: return function(n);
+        case NodeKind::root: return root(n);
+        case NodeKind::angle: return scalar_q(angle(n));
+        case NodeKind::tuple: return tuple(n);
+        }
+        fail(n.column, "found a part of the answer that cannot be evaluated; expected a number");
+    }
+
+    /// The value of a node that must be a real number (what = "the argument of cos").
+    ex real(std::int32_t id, const std::string& what) {
+        const Val q = eval(id);
+        if (!is_real(q))
+            fail(start_column(id), "found " + what + " with an i, j or k part; expected a real number there");
+        return q.w();
+    }
+
+    /// The column where the text of a subtree begins (binary nodes carry their operator's).
+    std::uint32_t start_column(std::int32_t id) const {
+        for (;;) {
+            const Node& n = tree_[id];
+            switch (n.kind) {
+            case NodeKind::add: case NodeKind::sub: case NodeKind::mul: case NodeKind::div: case NodeKind::pow:
+                if (n.kind == NodeKind::div && n.aux == 1) return n.column;  // \frac
+                id = n.a;
+                continue;
+            case NodeKind::angle: id = n.a; continue;
+            default: return n.column;
+            }
+        }
+    }
+
+    [[noreturn]] static void fail(std::size_t column, const std::string& message) {
+        throw ReadError(column, message);
+    }
+
+    // 1 / 0 / -1 for an exact real expression.
+    int sign_of(const ex& e, std::uint32_t col) const {
+        if (e.is_zero()) return 0;
+        if (is_a<numeric>(e)) return ex_to<numeric>(e).csgn();
+        const ex v = e.evalf();
+        if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real())
+            fail(col, "found a value whose sign cannot be decided; expected a real number");
+        const double d = ex_to<numeric>(v).to_double();
+        if (std::fabs(d) > 1e-12) return d > 0 ? 1 : -1;
+        const Truth t = is_zero_exactly(e);
+        if (t == Truth::yes) return 0;
+        if (t == Truth::unknown)
+            fail(col, "found a value too close to 0 to decide its sign exactly; expected a clearly positive or negative number");
+        return d > 0 ? 1 : -1;
+    }
+
+private:
+    std::string_view s_;
+    const Tree& tree_;
+    const ReadLimits& limits_;
+    std::size_t work_ = 0;  // term products so far (kMaxWork)
+
+    void spend(std::size_t amount, std::uint32_t col) {
+        work_ += amount;
+        if (work_ > kMaxWork)
+            fail(col, "found products that grow too large to evaluate exactly; expected a simpler answer");
+    }
+
+    // A decimal literal, exactly: 1.366 = 1366/1000.
+    numeric literal(const Node& n) const {
+        const std::string_view digits = s_.substr(n.begin, n.end - n.begin);
+        numeric value = 0;
+        long chunk = 0, chunk_scale = 1;
+        int frac = 0;
+        bool in_frac = false;
+        for (char c : digits) {
+            if (c == '.') { in_frac = true; continue; }
+            chunk = chunk * 10 + (c - '0');
+            chunk_scale *= 10;
+            if (in_frac) ++frac;
+            if (chunk_scale == 1000000000000000000L) {
+                value = value * numeric(chunk_scale) + numeric(chunk);
+                chunk = 0;
+                chunk_scale = 1;
+            }
+        }
+        value = value * numeric(chunk_scale) + numeric(chunk);
+        if (frac > 0) {
+            numeric ten = 1;
+            for (int i = 0; i < frac; ++i) ten *= 10;
+            value = value / ten;
+        }
+        return value;
+    }
+
+    void scan(const ex& e, std::size_t& nodes, std::uint32_t col) const {
+        if (++nodes > kMaxExprNodes)
+            fail(col, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
+        if (is_a<numeric>(e)) {
+            const numeric& v = ex_to<numeric>(e);
+            if (!v.is_rational())
+                fail(col, "found a value that could not be kept exact; expected exact numbers");
+            const std::size_t bits = std::size_t(v.numer().int_length()) + std::size_t(v.denom().int_length());
+            if (bits > limits_.max_number_bits)
+                fail(col, "found a number of more than " + std::to_string(limits_.max_number_bits) +
+                              " bits while evaluating; expected smaller numbers");
+            return;
+        }
+        for (std::size_t i = 0; i < e.nops(); ++i) scan(e.op(i), nodes, col);
+    }
+
+    const Val& checked(const Val& q, std::uint32_t col) const {
+        std::size_t nodes = 0;
+        for (const ex& c : q.components()) scan(c, nodes, col);
+        return q;
+    }
+    Val checked(Val&& q, std::uint32_t col) const {
+        std::size_t nodes = 0;
+        for (const ex& c : q.components()) scan(c, nodes, col);
+        return std::move(q);
+    }
+
+    static numeric coefficient(const ex& term) {
+        if (is_a<numeric>(term)) return ex_to<numeric>(term);
+        numeric c = 1;
+        if (is_a<GiNaC::mul>(term))
+            for (std::size_t i = 0; i < term.nops(); ++i)
+                if (is_a<numeric>(term.op(i))) c *= ex_to<numeric>(term.op(i));
+        return c;
+    }
+
+    // x may go under a square root: its rational part must be small enough to factor.
+    static void check_radicand(const ex& x, std::uint32_t col) {
+        numeric num = 0, den = 1;
+        const std::size_t terms = is_a<GiNaC::add>(x) ? x.nops() : 1;
+        for (std::size_t i = 0; i < terms; ++i) {
+            const numeric c = coefficient(terms == 1 ? x : x.op(i));
+            if (!c.is_rational()) continue;
+            den = GiNaC::lcm(den, c.denom());
+            num = GiNaC::gcd(num, c.numer());
+            if (den > kMaxRadicand) break;
+        }
+        if (GiNaC::abs(num) * den > kMaxRadicand)
+            fail(col, "found a root of a number too large to simplify exactly (numerator times denominator beyond 10^8); expected a smaller number under the root");
+    }
+
+    // Every square root inside e must have a radicand check_radicand accepts.
+    static void check_radicals(const ex& e, std::uint32_t col) {
+        if (is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) && !ex_to<numeric>(e.op(1)).is_integer())
+            check_radicand(e.op(0), col);
+        for (std::size_t i = 0; i < e.nops(); ++i) check_radicals(e.op(i), col);
+    }
+
+    // GiNaC rewrites cos(atan x) as 1/√(1+x²): check what it would make before canonical() factors it.
+    static void check_trig_argument(const ex& x, std::uint32_t col) {
+        if (rational_multiple_of_pi(x)) return;
+        check_radicals(GiNaC::cos(x), col);
+        check_radicals(GiNaC::sin(x), col);
+    }
+
+    static bool has_heavy_atoms(const ex& e) {
+        if (is_a<GiNaC::numeric>(e)) return false;
+        if (is_a<GiNaC::function>(e)) return true;
+        if (is_a<GiNaC::power>(e) && !is_a<numeric>(e.op(0))) return true;
+        for (std::size_t i = 0; i < e.nops(); ++i)
+            if (has_heavy_atoms(e.op(i))) return true;
+        return false;
+    }
+
+    Val multiply(const Val& a, const Val& b, std::uint32_t col) {
+        column = col;
+        std::size_t products = 0;
+        for (const ex& x : a.components()) {
+            if (x.is_zero()) continue;
+            for (const ex& y : b.components())
+                if (!y.is_zero()) products += term_count(x) * term_count(y);
+        }
+        // nested radicals and functions (√(2+√3), cos 1) cost canonical() far more per term
+        const bool heavy = std::any_of(a.components().begin(), a.components().end(), has_heavy_atoms) ||
+                           std::any_of(b.components().begin(), b.components().end(), has_heavy_atoms);
+        spend(heavy ? 8 * products : products, col);
+        if (is_real(a)) return checked(scaled(b, a.w()), col);
+        if (is_real(b)) return checked(scaled(a, b.w()), col);
+        return checked(Val(a.quaternion() * b.quaternion()), col);
+    }
+
+    void count_radicals(const ex& e, std::vector<ex>& seen, std::uint32_t col) const {
+        if (is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) && !ex_to<numeric>(e.op(1)).is_integer()) {
+            for (const ex& s : seen)
+                if (s.is_equal(e.op(0))) return;
+            seen.push_back(e.op(0));
+            if (seen.size() > kMaxRadicals)
+                fail(col, "found a division by an expression with more than " + std::to_string(kMaxRadicals) +
+                              " different roots; expected a simpler divisor");
+            return;
+        }
+        for (std::size_t i = 0; i < e.nops(); ++i) count_radicals(e.op(i), seen, col);
+    }
+
+    Val inverse(const Val& b, std::uint32_t col) {
+        column = col;
+        if (b.is_zero()) fail(col, "found a division by zero; expected a non-zero divisor");
+        std::vector<ex> seen;
+        std::size_t squares = 0;  // |b|² = Σ c², then 1/|b|² clears one radical at a time
+        for (const ex& c : b.components()) {
+            count_radicals(c, seen, col);
+            squares += term_count(c) * term_count(c);
+        }
+        spend(squares << seen.size(), col);
+        if (is_real(b)) return checked(scalar_q(canonical(ex(1) / b.w())), col);
+        return checked(Val(b.quaternion().inverse()), col);
+    }
+
+    Val divide(const Val& a, const Val& b, std::uint32_t col) {
+        column = col;
+        if (b.is_zero()) fail(col, "found a division by zero; expected a non-zero divisor");
+        if (is_real(b)) {
+            std::vector<ex> seen;
+            count_radicals(b.w(), seen, col);
+            const std::size_t terms = term_count(b.w());
+            spend(terms << seen.size(), col);
+            const ex r = is_a<numeric>(b.w()) ? ex(ex_to<numeric>(b.w()).inverse()) : canonical(ex(1) / b.w());
+            std::size_t at = 0;
+            for (const ex& c : a.components())
+                if (!c.is_zero()) at += term_count(c);
+            spend(at * term_count(r), col);
+            return checked(scaled(a, r), col);
+        }
+        return multiply(a, inverse(b, col), col);
+    }
+
+    Val int_power(Val base, long n, std::uint32_t col) {
+        if (n == 0) {
+            if (base.is_zero()) fail(col, "found 0 to the power 0, which is undefined; expected a non-zero base");
+            return scalar_q(1);
+        }
+        if (n < 0) {
+            base = inverse(base, col);
+            n = -n;
+        }
+        Val result = scalar_q(1);
+        bool first = true;
+        while (n > 0) {
+            if (n & 1) {
+                result = first ? base : multiply(result, base, col);
+                first = false;
+            }
+            n >>= 1;
+            if (n > 0) base = multiply(base, base, col);
+        }
+        return result;
+    }
+
+    // x^(1/k) of a non-negative real x.
+    ex kth_root(const ex& x, int k, std::uint32_t col) {
+        column = col;
+        switch (k) {
+        case 1: return x;
+        case 2: check_radicand(x, col); return exact_sqrt(x);
+        case 4: check_radicand(x, col); return exact_sqrt(exact_sqrt(x));
+        default: return canonical(GiNaC::pow(x, ex(numeric(1, k))));
+        }
+    }
+
+    Val power(const Node& n) {
+        const Val base = eval(n.a);
+        const Val e = eval(n.b);
+        column = n.column;
+        const std::uint32_t ecol = start_column(n.b);
+        if (!is_real(e) || !is_a<numeric>(e.w()) || !ex_to<numeric>(e.w()).is_rational())
+            fail(ecol, "found an exponent that is not a whole number or a fraction; expected an exponent such as 2, -1 or 1/2");
+        const numeric q = ex_to<numeric>(e.w());
+        const numeric p = q.numer(), k = q.denom();
+        if (GiNaC::abs(p) > numeric(limits_.max_exponent))
+            fail(ecol, "found the exponent " + text_of(q) + "; expected an exponent of at most " +
+                           std::to_string(limits_.max_exponent) + " in size");
+        if (k > numeric(limits_.max_root_index))
+            fail(ecol, "found the exponent " + text_of(q) + "; expected a fraction with a denominator of at most " +
+                           std::to_string(limits_.max_root_index));
+        const long pi = p.to_long();
+        const int ki = k.to_int();
+        if (ki == 1) return int_power(base, pi, n.column);
+        if (!is_real(base))
+            fail(n.column, "found a fractional power of a number with an i, j or k part; expected a fractional power of a positive real number");
+        const int sgn = sign_of(base.w(), n.column);
+        if (sgn < 0)
+            fail(n.column, "found a fractional power of a negative number; expected a positive base");
+        if (sgn == 0) {
+            if (pi < 0) fail(n.column, "found a division by zero; expected a non-zero base");
+            return scalar_q(0);
+        }
+        const Val bp = int_power(base, pi < 0 ? -pi : pi, n.column);
+        ex r = kth_root(bp.w(), ki, n.column);
+        if (pi < 0) r = canonical(ex(1) / r);
+        return checked(scalar_q(r), n.column);
+    }
+
+    static std::string text_of(const numeric& q) {
+        std::ostringstream os;
+        os << q;
+        std::string s = os.str();
+        if (s.size() > 24) s = s.substr(0, 20) + "…";
+        return s;
+    }
+
+    // |(x, y, z)| exactly, keeping π outside the root: |(π/4)i| = π/4.
+    ex vector_length(const Val& q, std::uint32_t col) {
+        int nonzero = 0;
+        ex only;
+        for (int i = 1; i <= 3; ++i)
+            if (!q[std::size_t(i)].is_zero()) { ++nonzero; only = q[std::size_t(i)]; }
+        if (nonzero == 1) return sign_of(only, col) < 0 ? canonical(-only) : only;
+        numeric sum = 0;
+        bool all_pi = true;
+        for (int i = 1; i <= 3 && all_pi; ++i) {
+            const auto m = rational_multiple_of_pi(q[std::size_t(i)]);
+            if (q[std::size_t(i)].is_zero()) continue;
+            if (!m) all_pi = false;
+            else sum += *m * *m;
+        }
+        if (all_pi) {
+            check_radicand(ex(sum), col);
+            return canonical(GiNaC::Pi * exact_sqrt(ex(sum)));
+        }
+        const ex squares = canonical(q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
+        check_radicand(squares, col);
+        return exact_sqrt(squares);
+    }
+
+    // e^(w + v) = e^w (cos|v| + v/|v| sin|v|).
+    Val exponential(const Val& q, std::uint32_t col) {
+        const ex ew = q.w().is_zero() ? ex(1) : GiNaC::exp(q.w());
+        if (is_real(q)) return checked(scalar_q(ew), col);
+        const ex len = vector_length(q, col);
+        check_trig_argument(len, col);
+        std::vector<ex> seen;
+        count_radicals(len, seen, col);
+        const ex c = exact_cos(len), s = exact_sin(len);
+        const ex f = canonical(s / len);
+        return checked(Val::canon_of(c * ew, f * q.x() * ew, f * q.y() * ew, f * q.z() * ew), col);
+    }
+
+    struct TanEntry {
+        double approx;
+        ex value;
+        numeric q;
+    };
+
+    // Exact atan for the tangents of the multiples of π/12 and π/8 (GiNaC knows only atan 1).
+    static const std::vector<TanEntry>& tan_table() {
+        static const std::vector<TanEntry> table = [] {
+            std::vector<TanEntry> t;
+            const ex r2 = GiNaC::sqrt(ex(2)), r3 = GiNaC::sqrt(ex(3));
+            auto add = [&](const ex& v, numeric q) {
+                const ex c = canonical(v);
+                const double d = ex_to<numeric>(c.evalf()).to_double();
+                t.push_back({d, c, q});
+                t.push_back({-d, canonical(-c), -q});
+            };
+            add(2 - r3, numeric(1, 12));
+            add(r3 / 3, numeric(1, 6));
+            add(r3, numeric(1, 3));
+            add(2 + r3, numeric(5, 12));
+            add(r2 - 1, numeric(1, 8));
+            add(r2 + 1, numeric(3, 8));
+            return t;
+        }();
+        return table;
+    }
+
+    ex arctan(const ex& x) {
+        if (!is_a<numeric>(x)) {
+            const ex v = x.evalf();
+            if (is_a<numeric>(v) && ex_to<numeric>(v).is_real()) {
+                const double d = ex_to<numeric>(v).to_double();
+                for (const TanEntry& e : tan_table())
+                    if (std::fabs(d - e.approx) < 1e-9 && canonical(x - e.value).is_zero())
+                        return GiNaC::Pi * e.q;
+            }
+        }
+        return GiNaC::atan(x);
+    }
+
+    Val function(const Node& n) {
+        const Fn fn = Fn(n.aux);
+        const ex x = real(n.a, std::string("the argument of ") + fn_name(fn));
+        column = n.column;
+        if (fn != Fn::atan) check_trig_argument(x, n.column);
+        switch (fn) {
+        case Fn::cos: return checked(scalar_q(exact_cos(x)), n.column);
+        case Fn::sin: return checked(scalar_q(exact_sin(x)), n.column);
+        case Fn::tan: {
+            const ex c = exact_cos(x);
+            if (canonical(c).is_zero())
+                fail(n.column, "found tan of an angle where cos is 0, so tan is undefined; expected an angle where tan is defined");
+            return checked(scalar_q(canonical(exact_sin(x) / c)), n.column);
+        }
+        case Fn::atan: return checked(scalar_q(arctan(x)), n.column);
+        case Fn::cis: return checked(Val::canon_of(exact_cos(x), exact_sin(x), 0, 0), n.column);
+        case Fn::exp: return exponential(scalar_q(x), n.column);
+        }
+        fail(n.column, "found an unknown function; expected cos, sin, tan, atan, cis or exp");
+    }
+
+    Val root(const Node& n) {
+        const int k = n.aux;
+        const ex x = real(n.a, k == 2 ? "the argument of a square root" : "the argument of a root");
+        column = n.column;
+        const int sgn = sign_of(x, n.column);
+        if (sgn < 0 && k % 2 == 0)
+            fail(n.column, "found the square root of a negative number, which is not real; expected a number of at least 0 under the root");
+        if (sgn == 0) return scalar_q(0);
+        if (sgn < 0) return checked(scalar_q(canonical(-kth_root(canonical(-x), k, n.column))), n.column);
+        return checked(scalar_q(kth_root(x, k, n.column)), n.column);
+    }
+
+    ex angle(const Node& n) {
+        ex d = real(n.a, "an angle in degrees");
+        if (n.b >= 0) d = d + real(n.b, "the minutes") / 60;
+        if (n.c >= 0) d = d + real(n.c, "the seconds") / 3600;
+        column = n.column;
+        const ex r = canonical(d * GiNaC::Pi / 180);
+        std::size_t nodes = 0;
+        scan(r, nodes, n.column);
+        return r;
+    }
+
+    Val tuple(const Node& n) {
+        std::vector<ex> v;
+        for (std::int32_t e = n.a; e >= 0; e = tree_[e].next) {
+            if (tree_[e].kind == NodeKind::tuple)
+                fail(tree_[e].column, "found a list inside a list; expected a matrix [[a, b, c], [d, e, f], [g, h, i]] only as the whole answer");
+            v.push_back(real(e, "an entry of a list"));
+        }
+        switch (v.size()) {
+        case 2: return Val(v[0], v[1], 0, 0);
+        case 3: return Val(0, v[0], v[1], v[2]);
+        case 4: return Val(v[0], v[1], v[2], v[3]);
+        default:
+            fail(n.column, "found a list of " + std::to_string(v.size()) +
+                               " entries; expected 2 (a complex number), 3 (a point) or 4 (a quaternion)");
+        }
+    }
+};
+
+// ---------------------------------------------------------------------------------------
+// The whole answer: matrices, tuples, polar forms, and the kind by form.
+
+class Answer {
+public:
+    Answer(const Tree& tree, Evaluator& ev, std::string_view text) : tree_(tree), ev_(ev), s_(text) {}
+
+    Value value() {
+        const Node& top = tree_[tree_.root];
+        if (top.kind == NodeKind::tuple) return tuple_value(top);
+        if (auto polar = polar_value()) return *polar;
+        const Val q = ev_.eval(tree_.root);
+        if (top.units & kHasJK) return Value{Kind::quaternion, {q.w(), q.x(), q.y(), q.z()}};
+        if (top.units & kHasI) return Value{Kind::complex, {q.w(), q.x()}};
+        return Value{Kind::scalar, {q.w()}};
+    }
+
+private:
+    const Tree& tree_;
+    Evaluator& ev_;
+    std::string_view s_;
+
+    Value tuple_value(const Node& top) {
+        if (tree_[top.a].kind == NodeKind::tuple) {
+            std::vector<ex> entries;
+            int rows = 0;
+            for (std::int32_t r = top.a; r >= 0; r = tree_[r].next) {
+                const Node& row = tree_[r];
+                ++rows;
+                if (row.kind != NodeKind::tuple || row.value != 3 || rows > 3)
+                    Evaluator::fail(row.column, "found a matrix row that is not a list of 3 entries, or a 4th row; expected a 3×3 matrix [[a, b, c], [d, e, f], [g, h, i]]");
+                for (std::int32_t e = row.a; e >= 0; e = tree_[e].next) {
+                    if (tree_[e].kind == NodeKind::tuple)
+                        Evaluator::fail(tree_[e].column, "found a list nested three deep; expected a 3×3 matrix [[a, b, c], [d, e, f], [g, h, i]]");
+                    entries.push_back(ev_.real(e, "a matrix entry"));
+                }
+            }
+            if (rows != 3)
+                Evaluator::fail(top.column, "found a matrix of " + std::to_string(rows) +
+                                                " rows; expected a 3×3 matrix [[a, b, c], [d, e, f], [g, h, i]]");
+            return Value{Kind::matrix, std::move(entries)};
+        }
+        const Val q = ev_.eval(tree_.root);
+        switch (top.value) {
+        case 2: return Value{Kind::complex, {q.w(), q.x()}};
+        case 3: return Value{Kind::point, {q.x(), q.y(), q.z()}};
+        default: return Value{Kind::quaternion, {q.w(), q.x(), q.y(), q.z()}};
+        }
+    }
+
+    bool is_fn(std::int32_t id, Fn fn) const {
+        return tree_[id].kind == NodeKind::func && Fn(tree_[id].aux) == fn;
+    }
+    bool is_i(std::int32_t id) const { return tree_[id].kind == NodeKind::unit && tree_[id].aux == 1; }
+
+    // The angle of a polar core: cis θ, e^(iθ), cos θ + i sin θ; nullopt otherwise.
+    std::optional<ex> core_angle(std::int32_t id) {
+        const Node& n = tree_[id];
+        if (is_fn(id, Fn::cis)) return ev_.real(n.a, "the argument of cis");
+        if (n.kind == NodeKind::exp) {
+            const Node& x = tree_[n.a];
+            if (!(x.units & kHasI) || (x.units & kHasJK)) return std::nullopt;
+            const Val v = ev_.eval(n.a);
+            if (!v.w().is_zero() || !v.y().is_zero() || !v.z().is_zero()) return std::nullopt;
+            return v.x();
+        }
+        if (n.kind == NodeKind::add) {
+            std::int32_t cos_node = -1, sin_term = -1;
+            if (is_fn(n.a, Fn::cos)) { cos_node = n.a; sin_term = n.b; }
+            else if (is_fn(n.b, Fn::cos)) { cos_node = n.b; sin_term = n.a; }
+            else return std::nullopt;
+            const Node& st = tree_[sin_term];
+            if (st.kind != NodeKind::mul) return std::nullopt;
+            std::int32_t sin_node = -1;
+            if (is_i(st.a) && is_fn(st.b, Fn::sin)) sin_node = st.b;
+            else if (is_i(st.b) && is_fn(st.a, Fn::sin)) sin_node = st.a;
+            else return std::nullopt;
+            const ex a = ev_.real(tree_[cos_node].a, "the argument of cos");
+            const ex b = ev_.real(tree_[sin_node].a, "the argument of sin");
+            if (!canonical(a - b).is_zero()) return std::nullopt;
+            return a;
+        }
+        return std::nullopt;
+    }
+
+    // r·(cos θ + i sin θ), r·cis θ, r·e^(iθ) as the whole answer (r real, in front, or absent).
+    std::optional<Value> polar_value() {
+        std::int32_t id = tree_.root;
+        bool negative = false;
+        if (tree_[id].kind == NodeKind::neg) {
+            negative = true;
+            id = tree_[id].a;
+        }
+        std::int32_t r = -1, core = id;
+        if (tree_[id].kind == NodeKind::mul) {
+            r = tree_[id].a;
+            core = tree_[id].b;
+            if (tree_[r].units) return std::nullopt;
+        }
+        const auto theta = core_angle(core);
+        if (!theta) return std::nullopt;
+        ex rv = r >= 0 ? ev_.real(r, "the modulus") : ex(1);
+        if (negative) rv = -rv;
+        return Value{Kind::polar, {canonical(rv), canonical(*theta)}};
+    }
+};
+
+// ---------------------------------------------------------------------------------------
+// Echo printers: the reading in explicit plain syntax and in LaTeX.
+
+enum Prec { kSum = 1, kNeg = 2, kProduct = 3, kPower = 4, kAtom = 5 };
+
+class Printer {
+public:
+    Printer(const Tree& tree, std::string_view text) : tree_(tree), s_(text) {}
+
+    int prec(std::int32_t id) const {
+        const Node& n = tree_[id];
+        switch (n.kind) {
+        case NodeKind::add: case NodeKind::sub: return kSum;
+        case NodeKind::neg: return kNeg;
+        case NodeKind::integer: return n.value < 0 ? kNeg : kAtom;
+        case NodeKind::mul: case NodeKind::div: case NodeKind::angle: return kProduct;
+        case NodeKind::pow: return kPower;
+        case NodeKind::exp: return n.aux == 1 ? kAtom : kPower;
+        case NodeKind::root: return n.aux == 2 ? kAtom : kPower;
+        default: return kAtom;
+        }
+    }
+
+    // ---- plain ----
+    void plain(std::int32_t id, std::string& o) const {
+        const Node& n = tree_[id];
+        switch (n.kind) {
+        case NodeKind::number: o.append(s_.substr(n.begin, n.end - n.begin)); return;
+        case NodeKind::integer: o += std::to_string(n.value); return;
+        case NodeKind::unit: o += n.aux == 1 ? 'i' : n.aux == 2 ? 'j' : 'k'; return;
+        case NodeKind::pi: o += "pi"; return;
+        case NodeKind::euler: o += "e"; return;
+        case NodeKind::add: case NodeKind::sub:
+            plain(n.a, o);
+            o += n.kind == NodeKind::add ? " + " : " - ";
+            plain_wrapped(n.b, o, prec(n.b) <= kNeg);
+            return;
+        case NodeKind::neg:
+            o += '-';
+            plain_wrapped(n.a, o, prec(n.a) < kAtom);
+            return;
+        case NodeKind::mul:
+            plain_wrapped(n.a, o, prec(n.a) == kSum || tree_[n.a].kind == NodeKind::div);
+            o += '*';
+            plain_wrapped(n.b, o, prec(n.b) <= kProduct);
+            return;
+        case NodeKind::div:  // a^b/c is shown as (a^b)/c: 2^1/2 is often meant as 2^(1/2)
+            plain_wrapped(n.a, o, prec(n.a) == kSum || prec(n.a) == kProduct || prec(n.a) == kPower ||
+                                      (tree_[n.a].kind == NodeKind::neg && prec(tree_[n.a].a) < kAtom));
+            o += '/';
+            plain_wrapped(n.b, o, prec(n.b) <= kPower);
+            return;
+        case NodeKind::pow:
+            plain_wrapped(n.a, o, prec(n.a) < kAtom);
+            o += '^';
+            plain_wrapped(n.b, o, prec(n.b) < kAtom);
+            return;
+        case NodeKind::exp:
+            if (n.aux == 1) {
+                o += "exp(";
+                plain(n.a, o);
+                o += ')';
+            } else {
+                o += "e^";
+                plain_wrapped(n.a, o, prec(n.a) < kAtom);
+            }
+            return;
+        case NodeKind::func:
+            o += fn_name(Fn(n.aux));
+            o += '(';
+            plain(n.a, o);
+            o += ')';
+            return;
+        case NodeKind::root:
+            if (n.aux == 2) {
+                o += "sqrt(";
+                plain(n.a, o);
+                o += ')';
+            } else {
+                plain_wrapped(n.a, o, prec(n.a) < kAtom);
+                o += "^(1/" + std::to_string(int(n.aux)) + ")";
+            }
+            return;
+        case NodeKind::angle:
+            if (n.b >= 0) {
+                o += '(';
+                plain(n.a, o);
+                o += " + ";
+                plain(n.b, o);
+                o += "/60";
+                if (n.c >= 0) {
+                    o += " + ";
+                    plain(n.c, o);
+                    o += "/3600";
+                }
+                o += ')';
+            } else {
+                plain_wrapped(n.a, o, prec(n.a) < kAtom);
+            }
+            o += "deg";
+            return;
+        case NodeKind::tuple: {
+            const bool square = n.aux == std::uint8_t(Bracket::square);
+            o += square ? '[' : '(';
+            for (std::int32_t e = n.a; e >= 0; e = tree_[e].next) {
+                plain(e, o);
+                if (tree_[e].next >= 0) o += ", ";
+            }
+            o += square ? ']' : ')';
+            return;
+        }
+        }
+    }
+
+    // ---- LaTeX ----
+    void latex(std::int32_t id, std::string& o) const {
+        const Node& n = tree_[id];
+        switch (n.kind) {
+        case NodeKind::number: o.append(s_.substr(n.begin, n.end - n.begin)); return;
+        case NodeKind::integer: o += std::to_string(n.value); return;
+        case NodeKind::unit: o += n.aux == 1 ? 'i' : n.aux == 2 ? 'j' : 'k'; return;
+        case NodeKind::pi: o += "\\pi"; return;
+        case NodeKind::euler: o += "e"; return;
+        case NodeKind::add: case NodeKind::sub:
+            latex(n.a, o);
+            o += n.kind == NodeKind::add ? " + " : " - ";
+            latex_wrapped(n.b, o, prec(n.b) <= kNeg);
+            return;
+        case NodeKind::neg:
+            o += '-';
+            latex_wrapped(n.a, o, prec(n.a) < kPower && tree_[n.a].kind != NodeKind::div);
+            return;
+        case NodeKind::mul: {
+            std::string left, right;
+            latex_wrapped(n.a, left, prec(n.a) == kSum);
+            latex_wrapped(n.b, right, prec(n.b) <= kNeg);
+            o += left;
+            const char first = right.empty() ? ' ' : right[0];
+            const char last = left.empty() ? ' ' : left.back();
+            if ((first >= '0' && first <= '9') || first == '-' || first == '.' || n.aux == 0)
+                o += " \\cdot ";
+            else if ((last >= 'a' && last <= 'z') || (last >= 'A' && last <= 'Z'))
+                o += ' ';
+            o += right;
+            return;
+        }
+        case NodeKind::div:
+            o += "\\frac{";
+            latex(n.a, o);
+            o += "}{";
+            latex(n.b, o);
+            o += '}';
+            return;
+        case NodeKind::pow:
+            latex_wrapped(n.a, o, prec(n.a) < kAtom);
+            o += "^{";
+            latex(n.b, o);
+            o += '}';
+            return;
+        case NodeKind::exp:
+            o += "e^{";
+            latex(n.a, o);
+            o += '}';
+            return;
+        case NodeKind::func:
+            o += fn_latex(Fn(n.aux));
+            o += "\\left(";
+            latex(n.a, o);
+            o += "\\right)";
+            return;
+        case NodeKind::root:
+            o += "\\sqrt";
+            if (n.aux != 2) o += "[" + std::to_string(int(n.aux)) + "]";
+            o += '{';
+            latex(n.a, o);
+            o += '}';
+            return;
+        case NodeKind::angle:
+            latex_wrapped(n.a, o, prec(n.a) < kAtom);
+            o += "^\\circ";
+            if (n.b >= 0) {
+                o += ' ';
+                latex(n.b, o);
+                o += "'";
+                if (n.c >= 0) {
+                    o += ' ';
+                    latex(n.c, o);
+                    o += "''";
+                }
+            }
+            return;
+        case NodeKind::tuple:
+            if (n.a >= 0 && tree_[n.a].kind == NodeKind::tuple) {
+                o += "\\begin{pmatrix} ";
+                for (std::int32_t r = n.a; r >= 0; r = tree_[r].next) {
+                    for (std::int32_t e = tree_[r].a; e >= 0; e = tree_[e].next) {
+                        latex(e, o);
+                        if (tree_[e].next >= 0) o += " & ";
+                    }
+                    if (tree_[r].next >= 0) o += " \\\\ ";
+                }
+                o += " \\end{pmatrix}";
+                return;
+            }
+            o += "\\left(";
+            for (std::int32_t e = n.a; e >= 0; e = tree_[e].next) {
+                latex(e, o);
+                if (tree_[e].next >= 0) o += ", ";
+            }
+            o += "\\right)";
+            return;
+        }
+    }
+
+private:
+    const Tree& tree_;
+    std::string_view s_;
+
+    void plain_wrapped(std::int32_t id, std::string& o, bool wrap) const {
+        if (wrap) o += '(';
+        plain(id, o);
+        if (wrap) o += ')';
+    }
+    void latex_wrapped(std::int32_t id, std::string& o, bool wrap) const {
+        if (wrap) o += "\\left(";
+        latex(id, o);
+        if (wrap) o += "\\right)";
+    }
+};
+
+}  // namespace
+}  // namespace reading
+
+Reading read_answer(std::string_view text, const ReadLimits& limits) {
+    using namespace reading;
+    Reading out;
+    std::vector<Token> tokens;
+    tokens.reserve(std::min<std::size_t>(text.size() + 1, 64));
+    Tree tree;
+    std::uint32_t column = 1;
+    try {
+        lex(text, limits, tokens, out.decimals);
+        parse(text, tokens, limits, tree);
+        Evaluator ev(text, tree, limits);
+        try {
+            Answer answer(tree, ev, text);
+            out.value = answer.value();
+        } catch (const ReadError&) {
+            throw;
+        } catch (...) {
+            column = ev.column;
+            throw;
+        }
+        const Printer printer(tree, text);
+        out.plain.reserve(text.size() + 16);
+        printer.plain(tree.root, out.plain);
+        printer.latex(tree.root, out.latex);
+    } catch (const ReadError&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw ReadError(column, "found an answer too large to read; expected a shorter answer");
+    } catch (const std::exception& e) {
+        std::string what = e.what();
+        if (what.size() > 120) what = what.substr(0, 120);
+        throw ReadError(column, "found an expression that cannot be evaluated exactly (" + what +
+                                    "); expected an answer with a finite exact value");
+    } catch (...) {
+        throw ReadError(column, "found an expression that cannot be evaluated exactly; expected an answer with a finite exact value");
+    }
+    return out;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,49 @@
+// The answer reader's syntax tree and parser (internal to algebra/reader.cpp).
+#pragma once
+
+#include "algebra/reader_lexer.h"
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace hamilton::reading {
+
+enum class NodeKind : std::uint8_t {
+    number,     ///< a literal: text[begin, end)
+    integer,    ///< a small integer met as a superscript (²) or a root index: value
+    unit,       ///< aux 1 = i, 2 = j, 3 = k
+    pi, euler,
+    add, sub, neg, mul, div,  ///< mul: aux 1 = implicit (juxtaposition)
+    pow,        ///< a ^ b
+    exp,        ///< e^a (aux 0) or exp(a) (aux 1)
+    func,       ///< aux: Fn (never Fn::exp), argument a
+    root,       ///< aux: index (2 = square root), radicand a
+    angle,      ///< a degrees [+ b minutes [+ c seconds]], in radians
+    tuple,      ///< entries a, a.next, …; count; aux: Bracket
+};
+
+/// Which units the subtree mentions (decides the kind of the answer by its form).
+enum : std::uint8_t { kHasI = 1, kHasJK = 2 };
+
+struct Node {
+    NodeKind kind = NodeKind::number;
+    std::uint8_t aux = 0;
+    std::uint8_t units = 0;
+    std::uint32_t column = 0;
+    std::int32_t a = -1, b = -1, c = -1;
+    std::int32_t next = -1;          ///< next entry of a tuple
+    std::uint32_t begin = 0, end = 0;
+    std::int32_t value = 0;          ///< integer nodes; tuple: entry count
+};
+
+struct Tree {
+    std::vector<Node> nodes;
+    std::int32_t root = -1;
+    const Node& operator[](std::int32_t i) const { return nodes[std::size_t(i)]; }
+};
+
+/// Parses the tokens of `text` into `tree`. Throws ReadError.
+void parse(std::string_view text, std::vector<Token>& tokens, const ReadLimits& limits, Tree& tree);
+
+}  // namespace hamilton::reading
