@@ -22,6 +22,31 @@ ex canon(const ex& e);
 
 /// √n for a positive integer n as s·√p₁·√p₂… (p distinct primes, or one large cofactor).
 ex sqrt_of_integer(const numeric& n) {
+    if (n < numeric(4611686018427387904L)) {
+        // the common case, in machine integers: trial division is the cost here
+        unsigned long long rest = static_cast<unsigned long long>(n.to_long()), outside = 1;
+        ex inside = 1;
+        auto take = [&](unsigned long long p) {
+            int e = 0;
+            while (rest % p == 0) {
+                rest /= p;
+                ++e;
+            }
+            for (int i = 0; i < e / 2; ++i) outside *= p;
+            if (e % 2) inside *= pow(ex(numeric(static_cast<long>(p))), numeric(1, 2));
+        };
+        take(2);
+        for (unsigned long long p = 3; p < static_cast<unsigned long long>(kTrialLimit) && p * p <= rest; p += 2) take(p);
+        if (rest > 1) {
+            const numeric r(static_cast<long>(rest));
+            const numeric s = isqrt(r);
+            if (s * s == r)
+                outside *= static_cast<unsigned long long>(s.to_long());
+            else
+                inside *= pow(ex(r), numeric(1, 2));
+        }
+        return ex(numeric(static_cast<long>(outside))) * inside;
+    }
     numeric rest = n;
     numeric outside = 1;
     ex inside = 1;
@@ -131,6 +156,13 @@ ex nested_sqrt(const ex& s) {
 }
 
 ex canon_power(const ex& e) {
+    if (is_prime_radical(e) && ex_to<numeric>(e.op(0)) < numeric(kTrialLimit)) {
+        // √p for a small prime is already canonical; a composite radicand is split below
+        const long p = ex_to<numeric>(e.op(0)).to_long();
+        bool prime = p >= 2;
+        for (long d = 2; prime && d * d <= p; ++d) prime = p % d != 0;
+        if (prime) return e;
+    }
     const ex base = canon(e.op(0));
     const ex expo = e.op(1);
     if (!is_a<numeric>(expo) || !ex_to<numeric>(expo).is_rational()) return pow(base, canon(expo));

@@ -15,9 +15,12 @@ using GiNaC::ex;
 Quaternion::Quaternion(const ex& w, const ex& x, const ex& y, const ex& z)
     : c_{canonical(w), canonical(x), canonical(y), canonical(z)} {}
 
+Quaternion::Quaternion(std::array<ex, 4> c, Expanded)
+    : c_{c[0].expand(), c[1].expand(), c[2].expand(), c[3].expand()} {}
+
 Quaternion Quaternion::pure(const ex& x, const ex& y, const ex& z) { return {0, x, y, z}; }
 
-Quaternion Quaternion::conjugate() const { return {w(), -x(), -y(), -z()}; }
+Quaternion Quaternion::conjugate() const { return {{w(), -x(), -y(), -z()}, Expanded{}}; }
 
 ex Quaternion::squaredNorm() const {
     return canonical(w() * w() + x() * x() + y() * y() + z() * z());
@@ -46,25 +49,27 @@ bool Quaternion::operator==(const Quaternion& o) const {
 }
 
 Quaternion Quaternion::operator+(const Quaternion& o) const {
-    return {w() + o.w(), x() + o.x(), y() + o.y(), z() + o.z()};
+    return {{w() + o.w(), x() + o.x(), y() + o.y(), z() + o.z()}, Expanded{}};
 }
 
 Quaternion Quaternion::operator-(const Quaternion& o) const {
-    return {w() - o.w(), x() - o.x(), y() - o.y(), z() - o.z()};
+    return {{w() - o.w(), x() - o.x(), y() - o.y(), z() - o.z()}, Expanded{}};
 }
 
-Quaternion Quaternion::operator-() const { return {-w(), -x(), -y(), -z()}; }
+Quaternion Quaternion::operator-() const { return {{-w(), -x(), -y(), -z()}, Expanded{}}; }
 
 Quaternion Quaternion::operator*(const Quaternion& o) const {
     // (w + v)(w' + v') = ww' − v·v' + w v' + w' v + v × v'
-    return {w() * o.w() - x() * o.x() - y() * o.y() - z() * o.z(),
-            w() * o.x() + x() * o.w() + y() * o.z() - z() * o.y(),
-            w() * o.y() + y() * o.w() + z() * o.x() - x() * o.z(),
-            w() * o.z() + z() * o.w() + x() * o.y() - y() * o.x()};
+    return {{w() * o.w() - x() * o.x() - y() * o.y() - z() * o.z(),
+             w() * o.x() + x() * o.w() + y() * o.z() - z() * o.y(),
+             w() * o.y() + y() * o.w() + z() * o.x() - x() * o.z(),
+             w() * o.z() + z() * o.w() + x() * o.y() - y() * o.x()},
+            Expanded{}};
 }
 
 Quaternion Quaternion::scaled(const ex& s) const {
-    return {s * w(), s * x(), s * y(), s * z()};
+    const ex c = canonical(s);
+    return {{c * w(), c * x(), c * y(), c * z()}, Expanded{}};
 }
 
 Value Quaternion::to_value() const { return {Kind::quaternion, {w(), x(), y(), z()}}; }

@@ -61,6 +61,11 @@ public:
     Value to_point() const;
 
 private:
+    struct Expanded {};
+    /// Components already canonical up to expansion (sums and products of canonical
+    /// forms): only expanded, which keeps them canonical, not re-canonicalised.
+    Quaternion(std::array<GiNaC::ex, 4> c, Expanded);
+
     std::array<GiNaC::ex, 4> c_;
 };
 
