@@ -8,6 +8,7 @@
 #include <ginac/ginac.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -269,7 +270,7 @@ Formula show(const Value& v) {
             const Formula r = show(c[0]), t = show(c[1]);
             Formula out = c[0].is_equal(1) ? Formula() : r + Formula(" ", "");
             return out + Formula("(cos(" + t.text + ") + i sin(" + t.text + "))",
-                                 "\\left(\\cos " + t.latex + " + i \\sin " + t.latex + "\\right)");
+                                 "\\left(\\cos\\left(" + t.latex + "\\right) + i \\sin\\left(" + t.latex + "\\right)\\right)");
         }
         case Kind::matrix: {
             Formula out("[", "\\begin{pmatrix} ");
@@ -291,10 +292,51 @@ std::vector<std::string> component_texts(const Value& v) {
     return out;
 }
 
+namespace {
+
+/// Unicode that the solutions' prose uses, typeset as mathematics in any mode.
+struct UnicodeMath {
+    const char* utf8;
+    const char* latex;
+};
+constexpr UnicodeMath kUnicodeMath[] = {
+    {"\u2212", "\\ensuremath{-}"},       {"\u00d7", "\\ensuremath{\\times}"}, {"\u00b7", "\\ensuremath{\\cdot}"},
+    {"\u03b8", "\\ensuremath{\\theta}"}, {"\u03b1", "\\ensuremath{\\alpha}"}, {"\u03c0", "\\ensuremath{\\pi}"},
+    {"\u03c6", "\\ensuremath{\\varphi}"}, {"\u221a", "\\ensuremath{\\surd}"}, {"\u207b\u00b9", "\\ensuremath{^{-1}}"},
+    {"\u00b2", "\\ensuremath{^2}"},      {"\u00b3", "\\ensuremath{^3}"},      {"\u2081", "\\ensuremath{_1}"},
+    {"\u2082", "\\ensuremath{_2}"},      {"\u00b0", "\\ensuremath{^\\circ}"}, {"\u2032", "\\ensuremath{'}"},
+    {"\u2260", "\\ensuremath{\\ne}"},    {"\u2192", "\\ensuremath{\\to}"},    {"\u2013", "--"},
+    {"\u2014", "---"},                   {"\u2019", "'"},
+};
+
+}  // namespace
+
 std::string latex_escape(const std::string& s) {
     std::string out;
     for (std::size_t i = 0; i < s.size(); ++i) {
         const unsigned char ch = static_cast<unsigned char>(s[i]);
+        // a letter with a combining macron or hat: q̄ → \bar{q}, n̂ → \hat{n}
+        if (std::isalpha(ch) && i + 2 < s.size() &&
+            static_cast<unsigned char>(s[i + 1]) == 0xcc &&
+            (static_cast<unsigned char>(s[i + 2]) == 0x84 || static_cast<unsigned char>(s[i + 2]) == 0x82)) {
+            out += std::string(static_cast<unsigned char>(s[i + 2]) == 0x84 ? "\\ensuremath{\\bar{" : "\\ensuremath{\\hat{") +
+                   static_cast<char>(ch) + "}}";
+            i += 2;
+            continue;
+        }
+        if (ch >= 0x80) {
+            bool mapped = false;
+            for (const auto& m : kUnicodeMath) {
+                const std::size_t n = std::char_traits<char>::length(m.utf8);
+                if (s.compare(i, n, m.utf8) == 0) {
+                    out += m.latex;
+                    i += n - 1;
+                    mapped = true;
+                    break;
+                }
+            }
+            if (mapped) continue;
+        }
         switch (ch) {
             case '\\': out += "\\textbackslash{}"; break;
             case '{': out += "\\{"; break;

@@ -257,20 +257,21 @@ Family* complex_modulus() {
          nullptr});
 }
 
-std::string placement_sentence(Placement pl, const C& z) {
-    const std::string x = show(z.first).text, y = show(z.second).text;
+Formula placement_sentence(Placement pl, const C& z) {
+    const Formula x = inline_math(sym("x = ") + show(z.first)), y = inline_math(sym("y = ") + show(z.second));
+    const Formula pos = inline_math(sym(" > 0")), neg = inline_math(sym(" < 0"));
     switch (pl) {
-        case Placement::first: return "x = " + x + " > 0 and y = " + y + " > 0: z lies in the first quadrant, so θ = α.";
-        case Placement::second: return "x = " + x + " < 0 and y = " + y + " > 0: z lies in the second quadrant, so θ = π − α.";
-        case Placement::third: return "x = " + x + " < 0 and y = " + y + " < 0: z lies in the third quadrant.";
-        case Placement::fourth: return "x = " + x + " > 0 and y = " + y + " < 0: z lies in the fourth quadrant.";
-        case Placement::positive_real: return "z lies on the positive real axis.";
-        case Placement::negative_real: return "z lies on the negative real axis.";
-        case Placement::positive_imaginary: return "z lies on the positive imaginary axis.";
-        case Placement::negative_imaginary: return "z lies on the negative imaginary axis.";
+        case Placement::first: return x + pos + prose(" and ") + y + pos + prose(": z lies in the first quadrant, so θ = α.");
+        case Placement::second: return x + neg + prose(" and ") + y + pos + prose(": z lies in the second quadrant, so θ = π − α.");
+        case Placement::third: return x + neg + prose(" and ") + y + neg + prose(": z lies in the third quadrant.");
+        case Placement::fourth: return x + pos + prose(" and ") + y + neg + prose(": z lies in the fourth quadrant.");
+        case Placement::positive_real: return prose("z lies on the positive real axis.");
+        case Placement::negative_real: return prose("z lies on the negative real axis.");
+        case Placement::positive_imaginary: return prose("z lies on the positive imaginary axis.");
+        case Placement::negative_imaginary: return prose("z lies on the negative imaginary axis.");
         case Placement::origin: break;
     }
-    return "";
+    return {};
 }
 
 Family* complex_polar() {
@@ -319,7 +320,7 @@ Family* complex_polar() {
              }
              Step quadrant = make_step("The quadrant decides θ in " + std::string(range == ArgRange::zero_to_two_pi ? "[0, 2π)" : "(−π, π]"),
                                        {line(sym("theta", "\\theta"), show(arg.theta))}, Value::scalar(arg.theta),
-                                       prose(placement_sentence(arg.placement, z)));
+                                       placement_sentence(arg.placement, z));
              if (!on_axis && !arg.theta.is_equal(arg.reference)) {
                  ex form;
                  switch (arg.placement) {
