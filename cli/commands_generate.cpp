@@ -1,0 +1,140 @@
+// `hamilton generate`: spec → variants → .tex sheets and key.json, staged and renamed into place.
+#include "cli/commands_generate.h"
+
+#include "generator/pdf.h"
+#include "generator/sheet.h"
+#include "generator/spec.h"
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <regex>
+#include <set>
+
+namespace hamilton::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct GenerateOptions {
+    std::string spec;
+    std::optional<std::uint64_t> seed;
+    std::optional<int> variants;
+    std::string out = "out";
+    std::string templates;
+    bool pdf = false;
+};
+
+/// Sheets of an earlier run with more variants, which this run does not replace.
+std::vector<std::string> stale_files(const fs::path& dir, const std::set<std::string>& written) {
+    std::vector<std::string> out;
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) return out;
+    static const std::regex ours(R"((sheet|solutions)-[0-9]+\.(tex|pdf|log))");
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        const std::string n = e.path().filename().string();
+        if (std::regex_match(n, ours) && !written.count(n)) out.push_back(n);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+int generate(const GenerateOptions& o) {
+    SheetSpec spec;
+    try {
+        spec = read_spec(o.spec, SpecOverrides{o.seed, o.variants});
+    } catch (const SpecError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    }
+    if (o.pdf && find_latexmk().empty()) {
+        std::cerr << "hamilton generate: --pdf needs latexmk, which is not on PATH "
+                     "(Debian: apt install latexmk texlive-latex-extra); nothing was written\n";
+        return 1;
+    }
+    const bool own_templates = !o.templates.empty();
+    Templates templates;
+    try {
+        templates = Templates::load(own_templates ? fs::path(o.templates) : Templates::default_dir());
+    } catch (const std::exception& e) {
+        std::cerr << "hamilton generate: " << e.what() << "\n";
+        return own_templates ? 2 : 1;
+    }
+
+    Sheet sheet;
+    std::vector<OutputFile> files;
+    try {
+        sheet = build_sheet(std::move(spec));
+    } catch (const SpecError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    }
+    try {
+        files = sheet_files(sheet, templates);
+    } catch (const std::exception& e) {
+        std::cerr << "hamilton generate: " << e.what() << "\n";
+        return own_templates ? 2 : 1;
+    }
+
+    Staging staging{fs::path(o.out)};
+    std::vector<std::string> names, tex;
+    for (const OutputFile& f : files) {
+        staging.write(f);
+        names.push_back(f.name);
+        if (f.name.size() > 4 && f.name.compare(f.name.size() - 4, 4, ".tex") == 0) tex.push_back(f.name);
+    }
+    int status = 0;
+    std::string pdf_summary;
+    if (o.pdf) {
+        const PdfReport report = build_pdfs(staging.path(), tex);
+        for (const std::string& p : report.built) names.push_back(p);
+        for (const PdfFailure& f : report.failures) {
+            const std::string log = f.file.substr(0, f.file.size() - 4) + ".log";
+            std::error_code ec;
+            if (fs::exists(staging.path() / log, ec)) names.push_back(log);
+            std::cerr << "hamilton generate: " << (fs::path(o.out) / f.file).string() << ": " << f.error << "\n";
+            // a PDF of an earlier run would no longer match its .tex
+            fs::remove(staging.target() / (f.file.substr(0, f.file.size() - 4) + ".pdf"), ec);
+            status = 1;
+        }
+        pdf_summary = "; built " + std::to_string(report.built.size()) + " of " + std::to_string(tex.size()) + " PDFs";
+    }
+    const std::vector<std::string> stale = stale_files(staging.target(), {names.begin(), names.end()});
+    staging.commit(names);
+
+    const int v = sheet.spec.variants;
+    std::cout << "wrote " << v << (v == 1 ? " problem sheet, " : " problem sheets, ") << v
+              << (v == 1 ? " solutions sheet" : " solutions sheets") << " and key.json (" << sheet.spec.exercises.size()
+              << (sheet.spec.exercises.size() == 1 ? " exercise" : " exercises") << ", seed " << sheet.spec.seed << ") to "
+              << o.out << pdf_summary << "\n";
+    if (!stale.empty())
+        std::cerr << "note: " << o.out << " still holds " << stale.size() << " file(s) of an earlier run (" << stale.front()
+                  << (stale.size() > 1 ? ", …" : "") << ") that are not part of this sheet\n";
+    return status;
+}
+
+}  // namespace
+
+void add_generate_commands(CLI::App& app, int& exit_code) {
+    auto opt = std::make_shared<GenerateOptions>();
+    auto* gen = app.add_subcommand("generate", "Problem sheets, worked solutions and an answer key from a sheet spec");
+    gen->add_option("spec", opt->spec, "the sheet spec (YAML)")->required();
+    gen->add_option("--seed", opt->seed, "the random seed (overrides the spec's seed)");
+    gen->add_option("--variants", opt->variants, "how many variants (overrides the spec; 1 to 500)");
+    gen->add_option("--out", opt->out, "the output directory (default: out)");
+    gen->add_option("--templates", opt->templates, "a directory with sheet.tex and solutions.tex to use instead of the built-in templates");
+    gen->add_flag("--pdf", opt->pdf, "also compile every .tex with latexmk (pdflatex, no shell escape)");
+    gen->callback([opt, &exit_code] {
+        try {
+            exit_code = generate(*opt);
+        } catch (const std::exception& e) {
+            std::cerr << "hamilton generate: " << e.what() << "\n";
+            exit_code = 1;
+        }
+    });
+}
+
+}  // namespace hamilton::cli

@@ -1,0 +1,23 @@
+// TikZ diagrams drawn from an exercise's exact data: Argand diagrams and 3-D rotation pictures.
+#pragma once
+
+#include "generator/solution.h"
+
+#include <string>
+#include <string_view>
+
+namespace hamilton {
+
+/// On a problem sheet a diagram shows only the data of the question; in the solutions
+/// it also shows the answer (the rotated point, the argument θ, …).
+enum class DiagramMode { problem, solution };
+
+/// True if the family has a diagram (complex families, rotation.point/triangle/quaternion/matrix/compose).
+bool has_diagram(std::string_view family);
+
+/// A self-contained `tikzpicture` (needs \usepackage{tikz}) for the solution, or "" when the
+/// family has none or its data cannot be read. Coordinates come from approx() of the
+/// exact values; labels are placed to avoid each other; black and white only.
+std::string diagram_latex(const Solution& s, DiagramMode mode);
+
+}  // namespace hamilton

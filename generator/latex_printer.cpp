@@ -1,0 +1,433 @@
+// LaTeX rendering of a worked solution, with long display lines broken across align rows.
+#include "generator/latex_printer.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+
+namespace hamilton {
+
+namespace {
+
+enum class TokKind { atom, binop, rel, left, right, space };
+
+struct Token {
+    std::string text;
+    double width = 0;
+    TokKind kind = TokKind::atom;
+};
+
+/// A tokenizer for the LaTeX math the house-style printers produce; estimates widths
+/// in digit units (0.5em). Unknown commands count as one letter: a rough guide is enough.
+class MathLexer {
+public:
+    explicit MathLexer(const std::string& s) : s_(s) {}
+
+    std::vector<Token> tokens() {
+        std::vector<Token> out;
+        while (i_ < s_.size()) {
+            const char c = s_[i_];
+            if (std::isspace(static_cast<unsigned char>(c))) { ++i_; continue; }
+            if ((c == '^' || c == '_') && !out.empty()) {
+                const std::size_t start = i_++;
+                const double w = argument_width();
+                out.back().text += s_.substr(start, i_ - start);
+                out.back().width += 0.7 * w;
+                continue;
+            }
+            out.push_back(next());
+        }
+        return out;
+    }
+
+private:
+    const std::string& s_;
+    std::size_t i_ = 0;
+
+    /// Skips one argument ({group} or a single token) and returns its width.
+    double argument_width() {
+        while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+        if (i_ >= s_.size()) return 0;
+        if (s_[i_] == '{') return group_width();
+        if (s_[i_] == '\\') {
+            Token t = next();
+            return t.width;
+        }
+        ++i_;
+        return 1;
+    }
+
+    /// At '{': the width of the group's content; leaves i_ after the matching '}'.
+    double group_width() {
+        const std::size_t open = i_;
+        int depth = 0;
+        std::size_t j = i_;
+        for (; j < s_.size(); ++j) {
+            if (s_[j] == '\\') { ++j; continue; }
+            if (s_[j] == '{') ++depth;
+            else if (s_[j] == '}' && --depth == 0) break;
+        }
+        const std::string inner = s_.substr(open + 1, j > open ? j - open - 1 : 0);
+        i_ = std::min(j + 1, s_.size());
+        return latex_width(inner);
+    }
+
+    std::string command_name() {  // at '\\'
+        std::size_t j = i_ + 1;
+        if (j < s_.size() && !std::isalpha(static_cast<unsigned char>(s_[j]))) return s_.substr(i_ + 1, 1);
+        while (j < s_.size() && std::isalpha(static_cast<unsigned char>(s_[j]))) ++j;
+        return s_.substr(i_ + 1, j - i_ - 1);
+    }
+
+    Token next() {
+        const std::size_t start = i_;
+        Token t;
+        const char c = s_[i_];
+        if (c == '\\') {
+            const std::string name = command_name();
+            i_ += 1 + name.size();
+            if (name == "left" || name == "right" || name == "bigl" || name == "bigr" || name == "Bigl" ||
+                name == "Bigr" || name == "big" || name == "Big") {
+                while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+                if (i_ < s_.size() && s_[i_] == '\\') {
+                    i_ += 1 + command_name().size();
+                } else if (i_ < s_.size()) {
+                    ++i_;
+                }
+                t.kind = name == "left" ? TokKind::left : name == "right" ? TokKind::right : TokKind::atom;
+                t.width = 1.1;
+            } else if (name == "frac" || name == "dfrac" || name == "tfrac") {
+                const double a = argument_width();
+                const double b = argument_width();
+                t.width = std::max(a, b) * (name == "tfrac" ? 0.7 : 1.0) + 0.4;
+            } else if (name == "sqrt") {
+                double idx = 0;
+                if (i_ < s_.size() && s_[i_] == '[') {
+                    const std::size_t close = s_.find(']', i_);
+                    idx = 0.5;
+                    i_ = close == std::string::npos ? s_.size() : close + 1;
+                }
+                t.width = argument_width() + 1.8 + idx;
+            } else if (name == "text" || name == "mathrm" || name == "textbf" || name == "mathbf" ||
+                       name == "operatorname" || name == "mathit" || name == "textit" || name == "bar" ||
+                       name == "overline" || name == "vec" || name == "hat" || name == "tilde" ||
+                       name == "mathbb" || name == "displaystyle") {
+                t.width = name == "displaystyle" ? 0 : argument_width();
+            } else if (name == "boxed") {
+                t.width = argument_width() + 2;
+            } else if (name == "cdot" || name == "times") {
+                t.kind = TokKind::binop;
+                t.width = 1.9;
+            } else if (name == "ne" || name == "neq" || name == "le" || name == "ge" || name == "leq" ||
+                       name == "geq" || name == "approx" || name == "equiv" || name == "Leftrightarrow" ||
+                       name == "Rightarrow" || name == "mapsto" || name == "to") {
+                t.kind = TokKind::rel;
+                t.width = 2.6;
+            } else if (name == "quad") {
+                t.width = 2;
+            } else if (name == "qquad") {
+                t.width = 4;
+            } else if (name == "," || name == ":" || name == ">") {
+                t.width = 0.35;
+            } else if (name == ";") {
+                t.width = 0.55;
+            } else if (name == "!") {
+                t.width = -0.3;
+            } else if (name == " ") {
+                t.width = 0.7;
+            } else if (name == "cos" || name == "sin" || name == "tan" || name == "cis" || name == "exp") {
+                t.width = 2.8;
+            } else if (name == "arctan" || name == "atan") {
+                t.width = 5;
+            } else if (name == "ldots" || name == "cdots" || name == "dots") {
+                t.width = 2.6;
+            } else if (name == "{" || name == "}" || name == "|") {
+                t.width = 1;
+            } else if (name == "begin" || name == "end") {
+                argument_width();
+                t.width = 0;
+            } else {
+                t.width = 1.1;  // \pi, \theta, \alpha…
+            }
+        } else if (c == '{') {
+            t.width = group_width();
+        } else if (c == '+' || c == '-') {
+            ++i_;
+            t.kind = TokKind::binop;
+            t.width = 2.4;
+        } else if (c == '=' || c == '<' || c == '>') {
+            ++i_;
+            t.kind = TokKind::rel;
+            t.width = 2.7;
+        } else if (c == '&') {
+            ++i_;
+            t.width = 0;
+        } else {
+            // one UTF-8 character
+            std::size_t len = 1;
+            const unsigned char u = static_cast<unsigned char>(c);
+            if (u >= 0xf0) len = 4;
+            else if (u >= 0xe0) len = 3;
+            else if (u >= 0xc0) len = 2;
+            i_ += len;
+            t.width = (c == '(' || c == ')' || c == '[' || c == ']') ? 0.8
+                      : (c == ',' || c == '.' || c == ';' || c == '\'' || c == '|') ? 0.6
+                      : 1.0;
+            if (c == ',') t.width = 1.0;  // a comma in a tuple is followed by thin space
+        }
+        t.text = s_.substr(start, i_ - start);
+        return t;
+    }
+};
+
+bool is_operand(const Token& t) { return t.kind == TokKind::atom || t.kind == TokKind::right; }
+
+/// A row of tokens with a running \left…\right depth at its start.
+std::string row_text(const std::vector<Token>& toks, std::size_t from, std::size_t to, int depth_in, int depth_out) {
+    std::string s;
+    for (int d = 0; d < depth_in; ++d) s += "\\left. ";
+    for (std::size_t k = from; k < to; ++k) {
+        if (k > from) {
+            // a space keeps "\pi" from running into a following letter
+            s += ' ';
+        }
+        s += toks[k].text;
+    }
+    for (int d = 0; d < depth_out; ++d) s += " \\right.";
+    return s;
+}
+
+std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \n\t");
+    if (b == std::string::npos) return "";
+    const auto e = s.find_last_not_of(" \n\t");
+    return s.substr(b, e - b + 1);
+}
+
+}  // namespace
+
+double latex_width(const std::string& math) {
+    double w = 0;
+    for (const Token& t : MathLexer(math).tokens()) w += t.width;
+    return w;
+}
+
+std::vector<std::string> align_rows(const MathLine& line, double lhs_units, const LatexLayout& layout) {
+    const std::string rel = line.relation.empty() ? "=" : line.relation;
+    const std::string head = trim(line.lhs.latex) + " &" + rel + " ";
+    const std::string rhs = trim(line.rhs.latex);
+    const double rel_units = 2.6;
+    const double first_room = layout.line_units - lhs_units - rel_units;
+    if (latex_width(rhs) <= first_room) return {head + rhs};
+
+    const std::vector<Token> toks = MathLexer(rhs).tokens();
+    // depth[k]: \left…\right nesting before token k
+    std::vector<int> depth(toks.size() + 1, 0);
+    for (std::size_t k = 0; k < toks.size(); ++k) {
+        depth[k + 1] = depth[k] + (toks[k].kind == TokKind::left ? 1 : toks[k].kind == TokKind::right ? -1 : 0);
+        if (depth[k + 1] < 0) depth[k + 1] = 0;
+    }
+    auto breakable = [&](std::size_t k) {
+        return k > 0 && toks[k].kind == TokKind::binop && is_operand(toks[k - 1]);
+    };
+
+    std::vector<std::string> rows;
+    std::size_t from = 0;
+    double used = 0;
+    double room = first_room;
+    std::size_t last_break = 0;  // candidate break position within the current row (0 = none)
+    double width_at_break = 0;
+    for (std::size_t k = 0; k < toks.size(); ++k) {
+        if (k > from && breakable(k)) {
+            last_break = k;
+            width_at_break = used;
+        }
+        used += toks[k].width;
+        if (used > room && last_break > from) {
+            rows.push_back(row_text(toks, from, last_break, from == 0 ? 0 : depth[from], depth[last_break]));
+            from = last_break;
+            used -= width_at_break;
+            last_break = 0;
+            room = layout.line_units - lhs_units - rel_units - 2;  // continuation rows start with \quad
+        }
+    }
+    rows.push_back(row_text(toks, from, toks.size(), from == 0 ? 0 : depth[from], 0));
+
+    std::vector<std::string> out;
+    for (std::size_t r = 0; r < rows.size(); ++r)
+        out.push_back(r == 0 ? head + rows[r] : "&\\quad " + rows[r]);
+    return out;
+}
+
+std::string render_statement_latex(const Solution& s) { return trim(prose_formula_latex(s.statement)) + "\n"; }
+
+std::string render_steps_latex(const Solution& s, const LatexLayout& layout) {
+    std::string out;
+    for (const Step& step : s.steps) {
+        out += "\\par\\medskip\\noindent";
+        if (!step.title.empty()) {
+            std::string title = prose_latex(step.title);
+            if (!title.empty() && std::strchr(".:?!", title.back()) == nullptr) title += ".";
+            out += "\\textbf{" + title + "}";
+        }
+        const std::string note = trim(prose_formula_latex(step.note));
+        if (!note.empty()) out += " " + note;
+        out += "\n";
+        if (step.lines.empty()) continue;
+        double lhs_units = 0;
+        for (const MathLine& l : step.lines) lhs_units = std::max(lhs_units, latex_width(l.lhs.latex));
+        out += "\\begin{align*}\n";
+        std::vector<std::string> rows;
+        for (const MathLine& l : step.lines)
+            for (std::string& r : align_rows(l, lhs_units, layout)) rows.push_back(std::move(r));
+        for (std::size_t r = 0; r < rows.size(); ++r) out += "  " + rows[r] + (r + 1 < rows.size() ? " \\\\\n" : "\n");
+        out += "\\end{align*}\n";
+    }
+    return out;
+}
+
+std::string part_symbol_latex(const std::string& part) {
+    if (part.empty()) return "";
+    if (part.size() == 1 && std::isupper(static_cast<unsigned char>(part[0]))) return part + "'";
+    return "\\text{" + latex_escape(part) + "}";
+}
+
+std::string part_label_latex(const std::string& part) {
+    if (part.size() == 1 && std::isupper(static_cast<unsigned char>(part[0])))
+        return "the image \\(" + part + "'\\) of \\(" + part + "\\)";
+    if (part == "area") return "the area of the triangle";
+    return latex_escape(part);
+}
+
+std::string render_answer_latex(const Solution& s) {
+    std::string body;
+    if (!s.has_parts()) {
+        body = "\\textbf{Answer:} \\(" + trim(show(s.answers.at(0).value).latex) + "\\)";
+    } else {
+        body = "\\textbf{Answers:}";
+        for (std::size_t k = 0; k < s.answers.size(); ++k) {
+            const PartAnswer& a = s.answers[k];
+            body += (k == 0 ? " " : "\\\\\n\\phantom{\\textbf{Answers:}} ");
+            body += "\\(" + part_symbol_latex(a.part) + " = " + trim(show(a.value).latex) + "\\)";
+        }
+    }
+    return "\\par\\medskip\\noindent\\fbox{\\parbox{\\dimexpr\\linewidth-2\\fboxsep-2\\fboxrule\\relax}{" + body +
+           "}}\n";
+}
+
+std::string render_latex(const Solution& s, const LatexLayout& layout) {
+    std::string out = "\\noindent " + render_statement_latex(s);
+    out += render_steps_latex(s, layout);
+    out += render_answer_latex(s);
+    return out;
+}
+
+}  // namespace hamilton
+
+namespace hamilton {
+
+namespace {
+
+/// One UTF-8 code point at s[i]; advances i. Invalid bytes read as U+FFFD.
+char32_t next_code_point(const std::string& s, std::size_t& i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    int len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (len == 0 || i + static_cast<std::size_t>(len) > s.size()) {
+        ++i;
+        return 0xfffd;
+    }
+    char32_t cp = len == 1 ? c : len == 2 ? (c & 0x1f) : len == 3 ? (c & 0x0f) : (c & 0x07);
+    for (int k = 1; k < len; ++k) {
+        const unsigned char cc = static_cast<unsigned char>(s[i + k]);
+        if ((cc >> 6) != 0x2) {
+            ++i;
+            return 0xfffd;
+        }
+        cp = (cp << 6) | (cc & 0x3f);
+    }
+    i += static_cast<std::size_t>(len);
+    return cp;
+}
+
+const char* unicode_latex(char32_t cp) {
+    switch (cp) {
+        case U'²': return "\\textsuperscript{2}";
+        case U'³': return "\\textsuperscript{3}";
+        case U'¹': return "\\textsuperscript{1}";
+        case U'⁻': return "\\textsuperscript{\\(-\\)}";
+        case U'₁': return "\\textsubscript{1}";
+        case U'₂': return "\\textsubscript{2}";
+        case U'₃': return "\\textsubscript{3}";
+        case U'−': return "\\(-\\)";
+        case U'·': return "\\(\\cdot\\)";
+        case U'×': return "\\(\\times\\)";
+        case U'√': return "\\(\\surd\\)";
+        case U'π': return "\\(\\pi\\)";
+        case U'θ': return "\\(\\theta\\)";
+        case U'α': return "\\(\\alpha\\)";
+        case U'β': return "\\(\\beta\\)";
+        case U'φ': return "\\(\\varphi\\)";
+        case U'λ': return "\\(\\lambda\\)";
+        case U'μ': return "\\(\\mu\\)";
+        case U'→': return "\\(\\to\\)";
+        case U'↦': return "\\(\\mapsto\\)";
+        case U'≠': return "\\(\\ne\\)";
+        case U'≤': return "\\(\\le\\)";
+        case U'≥': return "\\(\\ge\\)";
+        case U'≈': return "\\(\\approx\\)";
+        case U'∈': return "\\(\\in\\)";
+        case U'∞': return "\\(\\infty\\)";
+        case U'°': return "\\(^\\circ\\)";
+        case U'′': return "'";
+        case U'‘': return "`";
+        case U'’': return "'";
+        case U'“': return "``";
+        case U'”': return "''";
+        case U'–': return "--";
+        case U'—': return "---";
+        case U'…': return "\\dots{}";
+        case U'ℂ': return "\\(\\mathbb{C}\\)";
+        case U'ℍ': return "\\(\\mathbb{H}\\)";
+        case U'ℝ': return "\\(\\mathbb{R}\\)";
+        case U'\u00a0': return "~";
+        default: return nullptr;
+    }
+}
+
+}  // namespace
+
+std::string prose_latex(const std::string& text) {
+    std::string out;
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const std::size_t start = i;
+        const char32_t cp = next_code_point(text, i);
+        // a letter with a combining macron (q̄, z̄) or a superscript minus one (q⁻¹)
+        std::size_t j = i;
+        const char32_t after = j < text.size() ? next_code_point(text, j) : 0;
+        if (cp < 0x80 && std::isalpha(static_cast<int>(cp)) && after == 0x0304) {
+            out += std::string("\\(\\bar{") + static_cast<char>(cp) + "}\\)";
+            i = j;
+            continue;
+        }
+        if (cp == U'⁻' && after == U'¹') {
+            out += "\\textsuperscript{\\(-\\)1}";
+            i = j;
+            continue;
+        }
+        if (cp == 0x0304) continue;  // a stray combining macron
+        if (const char* l = unicode_latex(cp)) {
+            out += l;
+            continue;
+        }
+        out += latex_escape(text.substr(start, i - start));
+    }
+    return out;
+}
+
+std::string prose_formula_latex(const Formula& f) {
+    if (f.latex == latex_escape(f.text)) return prose_latex(f.text);
+    return f.latex;
+}
+
+}  // namespace hamilton

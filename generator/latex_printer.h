@@ -1,0 +1,52 @@
+// The worked solution as LaTeX: steps with run-in titles, aligned display lines, a framed answer.
+#pragma once
+
+#include "generator/solution.h"
+
+#include <string>
+#include <vector>
+
+namespace hamilton {
+
+/// How wide a display line may be, in units of one digit's width (0.5em); lines wider
+/// than this are broken across align rows at + − · (inside \left…\right too).
+struct LatexLayout {
+    double line_units = 70;
+};
+
+/// The whole worked solution as a LaTeX fragment (needs amsmath): the statement, every
+/// step (bold run-in title, the note, its lines in an align* with "&=" under each
+/// other), and the answer in a framed line. Used by `solve --latex` and solutions sheets.
+std::string render_latex(const Solution& s, const LatexLayout& layout = {});
+
+/// The statement alone, as a paragraph of LaTeX.
+std::string render_statement_latex(const Solution& s);
+
+/// The steps alone (no statement, no answer).
+std::string render_steps_latex(const Solution& s, const LatexLayout& layout = {});
+
+/// The answer (or every part's answer) in a framed line that breaks like prose.
+std::string render_answer_latex(const Solution& s);
+
+/// How a part is named on a sheet: "A" → "\(A'\)" (the image of vertex A), "area" → "the area".
+std::string part_label_latex(const std::string& part);
+/// The left-hand side for a part's answer: "A'" / "\text{area}" (math mode); "" for none.
+std::string part_symbol_latex(const std::string& part);
+
+/// One display line as align* rows (without the environment): "lhs &= a + b" or,
+/// when too wide, "lhs &= a \\ &\quad + b". `lhs_units` is the width reserved left of "&".
+std::vector<std::string> align_rows(const MathLine& line, double lhs_units, const LatexLayout& layout);
+
+/// Plain prose (UTF-8) as LaTeX text: specials escaped, and the Unicode of mathematical
+/// prose typeset ("i² = −1" → "i\textsuperscript{2} = \(-\)1", "q̄" → "\(\bar{q}\)", θ, π, ⁻¹, ·, √, ₁).
+/// Latin-1 letters pass through (T1 + utf8); other characters become "?".
+std::string prose_latex(const std::string& text);
+
+/// A Formula's LaTeX for prose: when it is just the escaped text (prose()), the text is
+/// typeset again with prose_latex so that its Unicode survives; otherwise its LaTeX as is.
+std::string prose_formula_latex(const Formula& f);
+
+/// Estimated width of a LaTeX math string in digit widths (exposed for tests).
+double latex_width(const std::string& math);
+
+}  // namespace hamilton

@@ -1,0 +1,386 @@
+// Building the variants of a sheet, rendering them through the templates, and staging the output.
+#include "generator/sheet.h"
+
+#include "generator/diagram.h"
+#include "generator/family.h"
+#include "generator/latex_printer.h"
+#include "generator/printers.h"
+#include "generator/random.h"
+
+#include <kainjow/mustache.hpp>
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#ifndef HAMILTON_TEMPLATE_DIR
+#define HAMILTON_TEMPLATE_DIR "templates"
+#endif
+
+namespace hamilton {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Fixed parameters over drawn ones, in the family's order.
+Params merge(const Family& f, const Params& fixed, const Params& drawn) {
+    Params out;
+    for (const ParamInfo& p : f.params()) {
+        auto find = [&](const Params& ps) -> const std::string* {
+            for (const auto& [k, v] : ps)
+                if (k == p.name) return &v;
+            return nullptr;
+        };
+        if (const std::string* v = find(fixed)) out.emplace_back(p.name, *v);
+        else if (const std::string* d = find(drawn)) out.emplace_back(p.name, *d);
+    }
+    return out;
+}
+
+std::string params_key(const Params& ps) {
+    std::string k;
+    for (const auto& [n, v] : ps) k += n + "=" + v + "\x1f";
+    return k;
+}
+
+bool is_fixed(const ExerciseSpec& ex, const std::string& name) {
+    for (const auto& [k, v] : ex.params)
+        if (k == name) return true;
+    return false;
+}
+
+std::string context(const ExerciseSpec& ex, int variant) {
+    return "exercise " + ex.id + " (variant " + std::to_string(variant) + ")";
+}
+
+}  // namespace
+
+Sheet build_sheet(SheetSpec spec) {
+    Sheet sheet;
+    sheet.spec = std::move(spec);
+    const SheetSpec& sp = sheet.spec;
+    std::vector<std::set<std::string>> seen(sp.exercises.size());
+    std::vector<std::optional<Exercise>> fixed_cache(sp.exercises.size());
+
+    for (int v = 1; v <= sp.variants; ++v) {
+        Variant variant;
+        variant.number = v;
+        for (std::size_t i = 0; i < sp.exercises.size(); ++i) {
+            const ExerciseSpec& ex = sp.exercises[i];
+            if (ex.fully_fixed()) {
+                if (!fixed_cache[i]) {
+                    Exercise e;
+                    e.spec_index = i;
+                    e.params = ex.params;
+                    try {
+                        e.solution = ex.family->solve(ex.params);
+                    } catch (const ParamError& err) {
+                        throw SpecError(sp.file, ex.line_of_param(err.param()),
+                                        ex.field(is_fixed(ex, err.param()) ? "params." + err.param() : "params"),
+                                        err.what());
+                    } catch (const std::exception& err) {
+                        throw std::runtime_error(context(ex, v) + ": " + err.what());
+                    }
+                    fixed_cache[i] = std::move(e);
+                }
+                variant.exercises.push_back(*fixed_cache[i]);
+                continue;
+            }
+
+            std::optional<Exercise> chosen, duplicate;
+            std::string last_error, last_param;
+            for (int attempt = 0; attempt < kMaxDrawAttempts && !chosen; ++attempt) {
+                Rng rng(derive_seed(sp.seed, v, ex.id, attempt));
+                Params params = merge(*ex.family, ex.params, ex.family->draw(rng));
+                const std::string key = params_key(params);
+                const bool repeat = seen[i].count(key) > 0;
+                if (repeat && duplicate) continue;  // one usable repeat is enough as a fallback
+                Exercise e;
+                e.spec_index = i;
+                e.params = std::move(params);
+                try {
+                    e.solution = ex.family->solve(e.params);
+                } catch (const ParamError& err) {
+                    last_error = err.what();
+                    last_param = err.param();
+                    continue;
+                } catch (const std::exception& err) {
+                    throw std::runtime_error(context(ex, v) + ": " + err.what());
+                }
+                if (repeat) duplicate = std::move(e);
+                else chosen = std::move(e);
+            }
+            if (!chosen) chosen = std::move(duplicate);  // the family has fewer exercises than variants
+            if (!chosen) {
+                const bool on_fixed = is_fixed(ex, last_param);
+                throw SpecError(sp.file, on_fixed ? ex.line_of_param(last_param) : ex.line,
+                                on_fixed ? ex.field("params." + last_param) : ex.field("params"),
+                                "no usable exercise could be drawn with these parameters: " + last_error);
+            }
+            seen[i].insert(params_key(chosen->params));
+            variant.exercises.push_back(std::move(*chosen));
+        }
+        sheet.variants.push_back(std::move(variant));
+    }
+    return sheet;
+}
+
+namespace {
+
+nlohmann::ordered_json number_json(double x) {
+    if (std::floor(x) == x && std::fabs(x) < 1e15) return static_cast<long long>(x);
+    return x;
+}
+
+}  // namespace
+
+nlohmann::ordered_json key_json(const Sheet& sheet) {
+    using json = nlohmann::ordered_json;
+    json key;
+    key["format"] = "hamilton-key/1";
+    key["title"] = sheet.spec.title;
+    key["seed"] = sheet.spec.seed;
+    json variants = json::array();
+    for (const Variant& v : sheet.variants) {
+        json jv;
+        jv["variant"] = v.number;
+        json questions = json::array();
+        for (const Exercise& e : v.exercises) {
+            const ExerciseSpec& ex = sheet.spec_of(e);
+            json q;
+            q["id"] = ex.id;
+            q["family"] = std::string(ex.family->name());
+            json params = json::object();
+            for (const auto& [n, val] : e.solution.params.empty() ? e.params : e.solution.params) params[n] = val;
+            q["params"] = params;
+            q["points"] = number_json(ex.grading.points);
+            json grading;
+            grading["mode"] = grading_mode_name(ex.grading.mode);
+            if (ex.grading.tolerance) grading["tolerance"] = *ex.grading.tolerance;
+            if (ex.grading.partial_components) grading["partial"] = "components";
+            q["grading"] = grading;
+            add_answers_json(e.solution, q);
+            questions.push_back(std::move(q));
+        }
+        jv["questions"] = std::move(questions);
+        variants.push_back(std::move(jv));
+    }
+    key["variants"] = std::move(variants);
+    return key;
+}
+
+// --- templates -------------------------------------------------------------------
+
+fs::path Templates::default_dir() { return fs::path(HAMILTON_TEMPLATE_DIR); }
+
+namespace {
+
+std::string read_file(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    if (!in) throw std::runtime_error(p.string() + ": cannot open the template: " + std::strerror(errno));
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+}  // namespace
+
+Templates Templates::load(const fs::path& dir) {
+    Templates t;
+    t.sheet = read_file(dir / "sheet.tex");
+    t.solutions = read_file(dir / "solutions.tex");
+    return t;
+}
+
+namespace {
+
+using kainjow::mustache::data;
+using kainjow::mustache::list;
+using kainjow::mustache::mustache;
+
+std::string points_text(double p) {
+    std::ostringstream os;
+    os << p;
+    return os.str() + (p == 1 ? " mark" : " marks");
+}
+
+/// Writing room on the problem sheet, by how long a hand calculation takes.
+std::string answer_space(const Family& f) {
+    const std::string_view n = f.name();
+    if (n == "rotation.triangle") return "3cm";  // per part
+    if (n.rfind("rotation.", 0) == 0) return "7cm";
+    if (n.rfind("quaternion.", 0) == 0) return n == "quaternion.sandwich" || n == "quaternion.inverse" ? "6cm" : "4.5cm";
+    return "3.5cm";
+}
+
+data header_data(const Sheet& sheet, const Variant& v) {
+    data d;
+    d.set("title", sheet.spec.title);
+    d.set("course", sheet.spec.course);
+    d.set("has_course", !sheet.spec.course.empty());
+    d.set("variant", std::to_string(v.number));
+    d.set("variants", std::to_string(sheet.spec.variants));
+    d.set("seed", std::to_string(sheet.spec.seed));
+    double total = 0;
+    for (const Exercise& e : v.exercises) total += sheet.spec_of(e).grading.points;
+    d.set("total_points", points_text(total));
+    return d;
+}
+
+data exercise_data(const Sheet& sheet, const Exercise& e, std::size_t number, bool solutions) {
+    const ExerciseSpec& ex = sheet.spec_of(e);
+    data d;
+    d.set("number", std::to_string(number));
+    d.set("id", ex.id);
+    d.set("family", std::string(ex.family->name()));
+    d.set("statement", render_statement_latex(e.solution));
+    d.set("points", points_text(ex.grading.points));
+    d.set("space", answer_space(*ex.family));
+    list parts;
+    static const char* letters = "abcdefghijklmnopqrstuvwxyz";
+    if (e.solution.has_parts()) {
+        for (std::size_t k = 0; k < e.solution.answers.size() && k < 26; ++k) {
+            data p;
+            p.set("label", std::string("(") + letters[k] + ")");
+            p.set("text", part_label_latex(e.solution.answers[k].part));
+            p.set("part", e.solution.answers[k].part);
+            parts.push_back(p);
+        }
+    }
+    d.set("has_parts", e.solution.has_parts());
+    d.set("parts", parts);
+    const std::string diagram =
+        solutions ? diagram_latex(e.solution, DiagramMode::solution)
+                  : (ex.diagram ? diagram_latex(e.solution, DiagramMode::problem) : std::string());
+    d.set("diagram", diagram);
+    d.set("has_diagram", !diagram.empty());
+    if (solutions) {
+        d.set("steps", render_steps_latex(e.solution));
+        d.set("answer", render_answer_latex(e.solution));
+        d.set("solution", render_latex(e.solution));
+    }
+    return d;
+}
+
+std::string render(const std::string& tmpl_text, const std::string& name, const data& d) {
+    // The templates use << >> for tags, so TeX's braces stay plain TeX. A template may
+    // set its own delimiters by starting with a {{=… …=}} tag.
+    const std::string text = tmpl_text.rfind("{{=", 0) == 0 ? tmpl_text : "{{=<< >>=}}" + tmpl_text;
+    mustache m(text);
+    if (!m.is_valid()) throw std::runtime_error("template " + name + ": " + m.error_message());
+    m.set_custom_escape([](const std::string& s) { return prose_latex(s); });
+    std::string out = m.render(d);
+    if (!m.is_valid()) throw std::runtime_error("template " + name + ": " + m.error_message());
+    return out;
+}
+
+std::string render_variant(const Sheet& sheet, const Variant& v, const std::string& tmpl, const std::string& name,
+                           bool solutions) {
+    data d = header_data(sheet, v);
+    list exercises;
+    std::size_t number = 1;
+    for (const Exercise& e : v.exercises) exercises.push_back(exercise_data(sheet, e, number++, solutions));
+    d.set("exercises", exercises);
+    return render(tmpl, name, d);
+}
+
+}  // namespace
+
+std::string render_problem_sheet(const Sheet& sheet, const Variant& v, const Templates& t) {
+    return render_variant(sheet, v, t.sheet, "sheet.tex", false);
+}
+
+std::string render_solutions_sheet(const Sheet& sheet, const Variant& v, const Templates& t) {
+    return render_variant(sheet, v, t.solutions, "solutions.tex", true);
+}
+
+std::string variant_file_name(const std::string& stem, int variant, int variant_count, const std::string& ext) {
+    const int width = variant_count > 99 ? 3 : 2;
+    std::string n = std::to_string(variant);
+    while (static_cast<int>(n.size()) < width) n = "0" + n;
+    return stem + "-" + n + ext;
+}
+
+std::vector<OutputFile> sheet_files(const Sheet& sheet, const Templates& t) {
+    std::vector<OutputFile> files;
+    const int count = sheet.spec.variants;
+    for (const Variant& v : sheet.variants)
+        files.push_back({variant_file_name("sheet", v.number, count, ".tex"), render_problem_sheet(sheet, v, t)});
+    for (const Variant& v : sheet.variants)
+        files.push_back(
+            {variant_file_name("solutions", v.number, count, ".tex"), render_solutions_sheet(sheet, v, t)});
+    files.push_back({"key.json", key_json(sheet).dump(1) + "\n"});
+    return files;
+}
+
+// --- staging -----------------------------------------------------------------------
+
+namespace {
+
+fs::path normalised_dir(const fs::path& dir) {
+    fs::path d = fs::absolute(dir).lexically_normal();
+    if (d.filename().empty()) d = d.parent_path();  // "out/" → "out"
+    return d;
+}
+
+bool plain_name(const std::string& name) {
+    return !name.empty() && name != "." && name != ".." && name.find('/') == std::string::npos &&
+           name.find('\0') == std::string::npos;
+}
+
+}  // namespace
+
+Staging::Staging(const fs::path& dir) : dir_(normalised_dir(dir)) {
+    if (dir_.filename().empty() || dir_ == dir_.root_path())
+        throw std::runtime_error("cannot write into " + dir_.string() + ": choose an output directory");
+    std::error_code ec;
+    if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec))
+        throw std::runtime_error(dir_.string() + " exists and is not a directory");
+    const fs::path parent = dir_.parent_path();
+    fs::create_directories(parent, ec);
+    if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
+    std::string tmpl = (parent / ("." + dir_.filename().string() + ".hamilton-XXXXXX")).string();
+    std::vector<char> buf(tmpl.begin(), tmpl.end());
+    buf.push_back('\0');
+    if (!::mkdtemp(buf.data()))
+        throw std::runtime_error("cannot create a temporary directory in " + parent.string() + ": " +
+                                 std::strerror(errno));
+    tmp_ = fs::path(buf.data());
+}
+
+Staging::~Staging() {
+    std::error_code ec;
+    if (!tmp_.empty()) fs::remove_all(tmp_, ec);
+}
+
+void Staging::write(const OutputFile& f) {
+    if (!plain_name(f.name)) throw std::logic_error("Staging::write(): not a plain file name: " + f.name);
+    const fs::path p = tmp_ / f.name;
+    std::ofstream out(p, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + p.string() + ": " + std::strerror(errno));
+    out.write(f.content.data(), static_cast<std::streamsize>(f.content.size()));
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + p.string() + " (disk full?)");
+}
+
+void Staging::commit(const std::vector<std::string>& names) {
+    std::error_code ec;
+    fs::create_directories(dir_, ec);
+    if (ec) throw std::runtime_error("cannot create " + dir_.string() + ": " + ec.message());
+    for (const std::string& n : names) {
+        if (!plain_name(n)) throw std::logic_error("Staging::commit(): not a plain file name: " + n);
+        fs::rename(tmp_ / n, dir_ / n, ec);
+        if (ec) throw std::runtime_error("cannot move " + n + " into " + dir_.string() + ": " + ec.message());
+    }
+}
+
+}  // namespace hamilton

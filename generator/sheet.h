@@ -1,0 +1,95 @@
+// A sheet's variants drawn and solved from the spec, rendered to LaTeX and the key, written all or nothing.
+#pragma once
+
+#include "generator/solution.h"
+#include "generator/spec.h"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace hamilton {
+
+/// One exercise of one variant: the parameters it was solved with (fixed and drawn,
+/// in the family's order) and its worked solution.
+struct Exercise {
+    std::size_t spec_index = 0;  ///< into SheetSpec::exercises
+    Params params;
+    Solution solution;
+};
+
+struct Variant {
+    int number = 1;  ///< 1-based
+    std::vector<Exercise> exercises;
+};
+
+struct Sheet {
+    SheetSpec spec;
+    std::vector<Variant> variants;
+
+    const ExerciseSpec& spec_of(const Exercise& e) const { return spec.exercises.at(e.spec_index); }
+};
+
+/// How many times a drawn exercise is redrawn (to differ from earlier variants, or
+/// when the family rejects the combination with the fixed parameters).
+constexpr int kMaxDrawAttempts = 64;
+
+/// Draws and solves every variant. Fixed parameters are used as given; missing ones are
+/// drawn with Rng(derive_seed(seed, variant, id, attempt)); a draw that repeats the same
+/// exercise of an earlier variant is redrawn (bounded). Throws SpecError when a fixed
+/// parameter is rejected in combination with drawn ones.
+Sheet build_sheet(SheetSpec spec);
+
+/// CONTRACT.md's key.json object.
+nlohmann::ordered_json key_json(const Sheet& sheet);
+
+/// The LaTeX templates (templates/sheet.tex, templates/solutions.tex).
+struct Templates {
+    std::string sheet;
+    std::string solutions;
+    /// Reads DIR/sheet.tex and DIR/solutions.tex; throws std::runtime_error naming the file.
+    static Templates load(const std::filesystem::path& dir);
+    /// The built-in directory (HAMILTON_TEMPLATE_DIR).
+    static std::filesystem::path default_dir();
+};
+
+/// The problem sheet and the worked-solutions sheet of one variant. Throws
+/// std::runtime_error for a template that does not parse.
+std::string render_problem_sheet(const Sheet& sheet, const Variant& v, const Templates& t);
+std::string render_solutions_sheet(const Sheet& sheet, const Variant& v, const Templates& t);
+
+/// "sheet-07.tex": two digits, three when there are more than 99 variants.
+std::string variant_file_name(const std::string& stem, int variant, int variant_count, const std::string& ext);
+
+struct OutputFile {
+    std::string name;  ///< a plain file name inside DIR, never a path
+    std::string content;
+};
+
+/// Every file of the sheet: sheet-NN.tex and solutions-NN.tex for each variant, then key.json.
+std::vector<OutputFile> sheet_files(const Sheet& sheet, const Templates& t);
+
+/// A temporary directory next to DIR in which output is written completely before it is
+/// renamed into DIR, so that a failure leaves DIR as it was. The destructor removes it.
+class Staging {
+public:
+    explicit Staging(const std::filesystem::path& dir);
+    ~Staging();
+    Staging(const Staging&) = delete;
+    Staging& operator=(const Staging&) = delete;
+
+    const std::filesystem::path& path() const { return tmp_; }
+    const std::filesystem::path& target() const { return dir_; }
+    /// Writes one file into the staging directory (flushed and checked).
+    void write(const OutputFile& f);
+    /// Renames the named staged files into DIR (created if missing), each atomically.
+    void commit(const std::vector<std::string>& names);
+
+private:
+    std::filesystem::path dir_;
+    std::filesystem::path tmp_;
+};
+
+}  // namespace hamilton

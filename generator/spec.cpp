@@ -1,0 +1,431 @@
+// Reading the YAML sheet spec with yaml-cpp; every error names the file, the line and the field.
+#include "generator/spec.h"
+
+#include "generator/family.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <cctype>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace hamilton {
+
+namespace {
+
+std::string join_message(const std::string& file, int line, const std::string& field, const std::string& reason) {
+    std::string s = file;
+    if (line > 0) s += ":" + std::to_string(line);
+    s += ": ";
+    if (!field.empty()) s += field + ": ";
+    return s + reason;
+}
+
+}  // namespace
+
+SpecError::SpecError(std::string file, int line, std::string field, std::string reason)
+    : std::runtime_error(join_message(file, line, field, reason)),
+      file_(std::move(file)),
+      line_(line),
+      field_(std::move(field)),
+      reason_(std::move(reason)) {}
+
+bool ExerciseSpec::fully_fixed() const {
+    for (const auto& p : family->params()) {
+        if (!p.default_text.empty()) continue;
+        const bool given = std::any_of(params.begin(), params.end(), [&](const auto& kv) { return kv.first == p.name; });
+        if (!given) return false;
+    }
+    return true;
+}
+
+std::string ExerciseSpec::field(const std::string& sub) const {
+    std::string f = "exercises[" + std::to_string(index) + "]";
+    if (!sub.empty()) f += "." + sub;
+    return f;
+}
+
+int ExerciseSpec::line_of_param(const std::string& name) const {
+    for (std::size_t i = 0; i < params.size(); ++i)
+        if (params[i].first == name && i < param_lines.size()) return param_lines[i];
+    return params_line > 0 ? params_line : line;
+}
+
+namespace {
+
+/// Parsing state: the file name for messages.
+class Reader {
+public:
+    explicit Reader(std::string file) : file_(std::move(file)) {}
+
+    [[noreturn]] void fail(int line, const std::string& field, const std::string& reason) const {
+        throw SpecError(file_, line, field, reason);
+    }
+    [[noreturn]] void fail(const YAML::Node& at, const std::string& field, const std::string& reason) const {
+        fail(line_of(at), field, reason);
+    }
+
+    static int line_of(const YAML::Node& n) {
+        const YAML::Mark m = n.Mark();
+        return m.line >= 0 ? m.line + 1 : 0;
+    }
+
+    /// A scalar's text; anything else is an error.
+    std::string scalar(const YAML::Node& n, const std::string& field, const char* what = "a text") const {
+        if (!n.IsDefined() || n.IsNull()) fail(n, field, std::string("is empty; expected ") + what);
+        if (!n.IsScalar()) fail(n, field, std::string("expected ") + what + ", not a " + (n.IsMap() ? "mapping" : "list"));
+        const std::string& s = n.Scalar();
+        if (s.size() > SpecLimits::max_text)
+            fail(n, field, "is " + std::to_string(s.size()) + " characters long; at most " +
+                               std::to_string(SpecLimits::max_text) + " are allowed");
+        for (unsigned char c : s)
+            if (c < 0x20 || c == 0x7f) fail(n, field, "contains a control character (a line break?)");
+        return s;
+    }
+
+    std::uint64_t unsigned_integer(const YAML::Node& n, const std::string& field) const {
+        const std::string s = scalar(n, field, "a whole number");
+        if (s.empty() || s.size() > 20 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
+            fail(n, field, "\"" + s + "\" is not a whole number ≥ 0");
+        errno = 0;
+        char* end = nullptr;
+        const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
+        if (errno == ERANGE || *end != '\0') fail(n, field, "\"" + s + "\" is too large (at most 18446744073709551615)");
+        return static_cast<std::uint64_t>(v);
+    }
+
+    double number(const YAML::Node& n, const std::string& field) const {
+        const std::string s = scalar(n, field, "a number");
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(s.c_str(), &end);
+        if (s.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v) ||
+            s.find_first_of("xXnN") != std::string::npos)  // no hex, nan, inf
+            fail(n, field, "\"" + s + "\" is not a number");
+        return v;
+    }
+
+    bool boolean(const YAML::Node& n, const std::string& field) const {
+        const std::string s = scalar(n, field, "true or false");
+        std::string l = s;
+        std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        if (l == "true" || l == "yes" || l == "on") return true;
+        if (l == "false" || l == "no" || l == "off") return false;
+        fail(n, field, "\"" + s + "\" is neither true nor false");
+    }
+
+    /// The keys of a mapping, in order, checked against the allowed names and for repeats.
+    std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& map, const std::string& field,
+                                                            const std::vector<std::string>& allowed,
+                                                            const std::string& what) const {
+        std::vector<std::pair<std::string, YAML::Node>> out;
+        std::set<std::string> seen;
+        for (auto it = map.begin(); it != map.end(); ++it) {
+            const YAML::Node key = it->first;
+            const std::string prefix = field.empty() ? "" : field + ".";
+            if (!key.IsScalar()) fail(key, field, "a key must be a plain name");
+            const std::string name = key.Scalar();
+            const std::string sub = prefix + name;
+            if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+                std::string list;
+                for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+                std::string reason = "unknown " + what;
+                const std::string near = nearest(name, allowed);
+                if (!near.empty()) reason += " (did you mean " + near + "?)";
+                reason += "; expected one of: " + list;
+                fail(key, sub, reason);
+            }
+            if (!seen.insert(name).second) fail(key, sub, "given twice");
+            out.emplace_back(name, it->second);
+            // a null value has no mark of its own: remember the key's line
+            if (line_of(it->second) == 0) null_lines_[name] = line_of(key);
+        }
+        return out;
+    }
+
+    int value_line(const std::string& name, const YAML::Node& value) const {
+        const int l = line_of(value);
+        if (l > 0) return l;
+        auto it = null_lines_.find(name);
+        return it == null_lines_.end() ? 0 : it->second;
+    }
+
+    /// The allowed name closest to a misspelling (edit distance ≤ 2), or "".
+    static std::string nearest(const std::string& s, const std::vector<std::string>& names) {
+        std::string best;
+        std::size_t best_d = 3;
+        for (const auto& n : names) {
+            const std::size_t d = distance(s, n);
+            if (d < best_d) best_d = d, best = n;
+        }
+        return best;
+    }
+
+    static std::size_t distance(const std::string& a, const std::string& b) {
+        if (a.size() > 64 || b.size() > 64) return 99;
+        std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+        for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+        for (std::size_t i = 1; i <= a.size(); ++i) {
+            cur[0] = i;
+            for (std::size_t j = 1; j <= b.size(); ++j)
+                cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            std::swap(prev, cur);
+        }
+        return prev[b.size()];
+    }
+
+    const std::string& file() const { return file_; }
+
+private:
+    std::string file_;
+    mutable std::map<std::string, int> null_lines_;
+};
+
+bool valid_id(const std::string& id) {
+    return !id.empty() && std::all_of(id.begin(), id.end(), [](unsigned char c) {
+        return std::isalnum(c) || c == '_' || c == '-';
+    });
+}
+
+/// A parameter value: a scalar as written, or a list of scalars as a tuple "(1, 2, 3)".
+std::string param_text(const Reader& r, const YAML::Node& v, const std::string& field, int line) {
+    if (v.IsSequence()) {
+        if (v.size() == 0 || v.size() > 9) r.fail(line, field, "a list value must have 1 to 9 entries");
+        std::string s = "(";
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            if (i) s += ", ";
+            s += r.scalar(v[i], field, "a number");
+        }
+        s += ")";
+        if (s.size() > SpecLimits::max_text) r.fail(line, field, "is too long");
+        return s;
+    }
+    if (!v.IsDefined() || v.IsNull()) r.fail(line, field, "is empty; give a value or leave the parameter out to draw it");
+    const std::string s = r.scalar(v, field, "a value");
+    if (s.find_first_not_of(" \t") == std::string::npos)
+        r.fail(line, field, "is empty; give a value or leave the parameter out to draw it");
+    return s;
+}
+
+void read_grading(const Reader& r, const YAML::Node& g, ExerciseSpec& ex, const std::string& field,
+                  int& tolerance_line) {
+    if (!g.IsMap()) r.fail(g, field, "expected a mapping such as {mode: numeric, tolerance: 0.001}");
+    for (const auto& [name, v] : r.entries(g, field, {"mode", "tolerance", "partial", "points"}, "grading option")) {
+        const std::string sub = field + "." + name;
+        const int line = r.value_line(name, v);
+        if (name == "mode") {
+            const std::string m = r.scalar(v, sub, "auto, exact or numeric");
+            try {
+                ex.grading.mode = grading_mode_from_name(m);
+            } catch (const std::exception&) {
+                r.fail(line, sub, "\"" + m + "\" is not a grading mode; expected auto, exact or numeric");
+            }
+        } else if (name == "tolerance") {
+            const double t = r.number(v, sub);
+            if (!(t > 0)) r.fail(line, sub, "must be a positive number");
+            ex.grading.tolerance = t;
+            tolerance_line = line;
+        } else if (name == "partial") {
+            const std::string p = r.scalar(v, sub, "components or none");
+            if (p == "components") ex.grading.partial_components = true;
+            else if (p == "none" || p == "false" || p == "no") ex.grading.partial_components = false;
+            else r.fail(line, sub, "\"" + p + "\" is not a partial-credit rule; expected components or none");
+        } else if (name == "points") {
+            const double p = r.number(v, sub);
+            if (!(p > 0) || p > 1000) r.fail(line, sub, "must be a number of points in (0, 1000]");
+            ex.grading.points = p;
+        }
+    }
+}
+
+ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, std::set<std::string>& ids,
+                           std::map<std::string, int>& id_lines) {
+    ExerciseSpec ex;
+    ex.index = index;
+    ex.line = Reader::line_of(node);
+    const std::string field = ex.field();
+    if (!node.IsMap()) r.fail(node, field, "expected a mapping with id, family and optionally params, grading, points");
+
+    YAML::Node id_node, family_node, params_node, grading_node;
+    bool have_id = false, have_family = false;
+    int id_line = ex.line, family_line = ex.line;
+    int tolerance_line = 0;
+    for (const auto& [name, v] : r.entries(node, field,
+                                           {"id", "family", "params", "grading", "points", "partial", "diagram"},
+                                           "exercise field")) {
+        const int line = r.value_line(name, v);
+        if (name == "id") id_node = v, id_line = line, have_id = true;
+        else if (name == "family") family_node = v, family_line = line, have_family = true;
+        else if (name == "params") params_node = v, ex.params_line = line;
+        else if (name == "grading") grading_node = v;
+        else if (name == "points") {
+            const double p = r.number(v, field + ".points");
+            if (!(p > 0) || p > 1000) r.fail(line, field + ".points", "must be a number of points in (0, 1000]");
+            ex.grading.points = p;
+        } else if (name == "partial") {
+            const std::string p = r.scalar(v, field + ".partial", "components or none");
+            if (p == "components") ex.grading.partial_components = true;
+            else if (p == "none" || p == "false" || p == "no") ex.grading.partial_components = false;
+            else r.fail(line, field + ".partial", "\"" + p + "\" is not a partial-credit rule; expected components or none");
+        } else if (name == "diagram") {
+            ex.diagram = r.boolean(v, field + ".diagram");
+        }
+    }
+
+    if (!have_id) r.fail(ex.line, field, "has no id (give each exercise an id such as q1)");
+    ex.id = r.scalar(id_node, field + ".id", "an id");
+    if (ex.id.size() > SpecLimits::max_id)
+        r.fail(id_line, field + ".id", "is longer than " + std::to_string(SpecLimits::max_id) + " characters");
+    if (!valid_id(ex.id))
+        r.fail(id_line, field + ".id", "\"" + ex.id + "\" is not a valid id; use letters, digits, _ and - only");
+    if (!ids.insert(ex.id).second)
+        r.fail(id_line, field + ".id",
+               "duplicate id \"" + ex.id + "\" (already used at line " + std::to_string(id_lines[ex.id]) + ")");
+    id_lines[ex.id] = id_line;
+
+    if (!have_family) r.fail(ex.line, field, "has no family (hamilton families lists them)");
+    const std::string family = r.scalar(family_node, field + ".family", "a family name");
+    ex.family = find_family(family);
+    if (!ex.family) {
+        std::vector<std::string> names;
+        for (const Family* f : all_families()) names.emplace_back(f->name());
+        std::string reason = "unknown family \"" + family + "\"";
+        const std::string near = Reader::nearest(family, names);
+        reason += near.empty() ? " (hamilton families lists them)" : " (did you mean " + near + "?)";
+        r.fail(family_line, field + ".family", reason);
+    }
+
+    if (grading_node.IsDefined() && !grading_node.IsNull())
+        read_grading(r, grading_node, ex, field + ".grading", tolerance_line);
+    if (ex.grading.tolerance && ex.grading.mode != GradingMode::numeric)
+        r.fail(tolerance_line, field + ".grading.tolerance", "a tolerance needs mode: numeric");
+
+    if (params_node.IsDefined() && !params_node.IsNull()) {
+        if (!params_node.IsMap())
+            r.fail(ex.params_line, field + ".params", "expected a mapping such as {z: \"3+4i\"}");
+        std::vector<std::string> names;
+        for (const auto& p : ex.family->params()) names.push_back(p.name);
+        std::vector<std::pair<std::string, YAML::Node>> given =
+            r.entries(params_node, field + ".params", names, "parameter of " + family);
+        // keep the family's order, so the key reads the same however the spec was written
+        for (const auto& name : names) {
+            for (const auto& [n, v] : given) {
+                if (n != name) continue;
+                const int line = r.value_line(n, v);
+                ex.params.emplace_back(n, param_text(r, v, field + ".params." + n, line));
+                ex.param_lines.push_back(line);
+            }
+        }
+    }
+    return ex;
+}
+
+/// Solves a fully fixed exercise once, so a bad value is reported here with its line.
+void check_fixed(const Reader& r, const ExerciseSpec& ex) {
+    if (!ex.fully_fixed()) return;
+    try {
+        (void)ex.family->solve(ex.params);
+    } catch (const ParamError& e) {
+        const bool known = std::any_of(ex.params.begin(), ex.params.end(), [&](const auto& kv) { return kv.first == e.param(); });
+        r.fail(ex.line_of_param(e.param()), ex.field(known ? "params." + e.param() : "params"), e.what());
+    } catch (const std::exception& e) {
+        r.fail(ex.params_line > 0 ? ex.params_line : ex.line, ex.field("params"),
+               std::string("cannot solve this exercise: ") + e.what());
+    }
+}
+
+}  // namespace
+
+SheetSpec parse_spec(const std::string& text, const std::string& file, const SpecOverrides& overrides) {
+    Reader r(file);
+    if (text.size() > SpecLimits::max_file_bytes) r.fail(0, "", "the spec is larger than 1 MiB");
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        // e.msg is yaml-cpp's sentence without its "yaml-cpp: error at line…" prefix
+        r.fail(e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "YAML syntax error: " + e.msg);
+    }
+
+    SheetSpec spec;
+    spec.file = file;
+    try {
+        if (!root.IsDefined() || root.IsNull()) r.fail(0, "", "the spec is empty; it needs title, seed and exercises");
+        if (!root.IsMap()) r.fail(root, "", "the spec must be a mapping with title, seed, variants and exercises");
+
+        YAML::Node exercises;
+        bool have_title = false, have_seed = false;
+        int exercises_line = 0;
+        for (const auto& [name, v] :
+             r.entries(root, "", {"title", "course", "seed", "variants", "exercises"}, "field")) {
+            const int line = r.value_line(name, v);
+            if (name == "title") {
+                spec.title = r.scalar(v, "title");
+                have_title = true;
+            } else if (name == "course") {
+                if (!v.IsNull()) spec.course = r.scalar(v, "course");
+            } else if (name == "seed") {
+                spec.seed = r.unsigned_integer(v, "seed");
+                have_seed = true;
+            } else if (name == "variants") {
+                const std::uint64_t n = r.unsigned_integer(v, "variants");
+                if (n < 1 || n > static_cast<std::uint64_t>(SpecLimits::max_variants))
+                    r.fail(line, "variants", "must be between 1 and " + std::to_string(SpecLimits::max_variants));
+                spec.variants = static_cast<int>(n);
+            } else if (name == "exercises") {
+                exercises = v;
+                exercises_line = line;
+            }
+        }
+        if (!have_title) r.fail(0, "title", "missing; give the sheet a title");
+        if (!have_seed && !overrides.seed) r.fail(0, "seed", "missing; give seed: N in the spec or --seed N");
+        if (overrides.seed) spec.seed = *overrides.seed;
+        if (overrides.variants) {
+            if (*overrides.variants < 1 || *overrides.variants > SpecLimits::max_variants)
+                throw SpecError(file, 0, "--variants", "must be between 1 and " + std::to_string(SpecLimits::max_variants));
+            spec.variants = *overrides.variants;
+        }
+        if (!exercises.IsDefined() || exercises.IsNull()) r.fail(exercises_line, "exercises", "missing; list at least one exercise");
+        if (!exercises.IsSequence()) r.fail(exercises_line, "exercises", "expected a list of exercises (each starting with \"- id: …\")");
+        if (exercises.size() == 0) r.fail(exercises_line, "exercises", "is empty; list at least one exercise");
+        if (exercises.size() > SpecLimits::max_exercises)
+            r.fail(exercises_line, "exercises",
+                   "has " + std::to_string(exercises.size()) + " entries; at most " +
+                       std::to_string(SpecLimits::max_exercises) + " are allowed");
+
+        std::set<std::string> ids;
+        std::map<std::string, int> id_lines;
+        for (std::size_t i = 0; i < exercises.size(); ++i) {
+            ExerciseSpec ex = read_exercise(r, exercises[i], static_cast<int>(i), ids, id_lines);
+            if (ex.line == 0) ex.line = exercises_line;
+            check_fixed(r, ex);
+            spec.exercises.push_back(std::move(ex));
+        }
+    } catch (const YAML::Exception& e) {
+        // a conversion yaml-cpp refused (should not happen: we read scalars as text)
+        r.fail(e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg);
+    }
+    return spec;
+}
+
+SheetSpec read_spec(const std::string& path, const SpecOverrides& overrides) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SpecError(path, 0, "", std::string("cannot open the spec: ") + std::strerror(errno));
+    std::string text;
+    char buf[65536];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+        text.append(buf, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > SpecLimits::max_file_bytes) throw SpecError(path, 0, "", "the spec is larger than 1 MiB");
+    }
+    if (in.bad()) throw SpecError(path, 0, "", "cannot read the spec");
+    return parse_spec(text, path, overrides);
+}
+
+}  // namespace hamilton

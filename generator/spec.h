@@ -1,0 +1,88 @@
+// The sheet spec: a teacher's YAML file read and checked into data, every mistake named by line and field.
+#pragma once
+
+#include "generator/grading_options.h"
+#include "generator/solution.h"
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hamilton {
+
+class Family;
+
+/// A spec that cannot be used. what() is one line: `spec.yaml:7: exercises[2].params.angle:
+/// cannot read "12o deg" as an angle` (file, 1-based line, field path, reason); the line
+/// and the field are left out when unknown (0 / empty). Indices in the field are 0-based.
+class SpecError : public std::runtime_error {
+public:
+    SpecError(std::string file, int line, std::string field, std::string reason);
+    const std::string& file() const { return file_; }
+    int line() const { return line_; }
+    const std::string& field() const { return field_; }
+    const std::string& reason() const { return reason_; }
+
+private:
+    std::string file_;
+    int line_;
+    std::string field_;
+    std::string reason_;
+};
+
+/// One exercise of the spec. `params` holds only what the teacher fixed (in the family's
+/// parameter order); the rest is drawn per variant.
+struct ExerciseSpec {
+    std::string id;
+    const Family* family = nullptr;
+    Params params;
+    std::vector<int> param_lines;  ///< 1-based line of each fixed parameter, parallel to params
+    GradingOptions grading;
+    bool diagram = false;  ///< also draw the diagram on the problem sheet
+    int line = 0;          ///< 1-based line of the exercise in the spec (for messages)
+    int params_line = 0;   ///< line of `params:` (or of the exercise when absent)
+    int index = 0;         ///< 0-based position in `exercises`
+
+    /// True when every required parameter is fixed: the exercise is the same in all variants.
+    bool fully_fixed() const;
+    /// "exercises[2]" / "exercises[2].params.angle": the field path used in messages.
+    std::string field(const std::string& sub = "") const;
+    /// The line of a fixed parameter, else of `params:`, else of the exercise.
+    int line_of_param(const std::string& name) const;
+};
+
+struct SheetSpec {
+    std::string file;    ///< the path as given, for messages
+    std::string title;
+    std::string course;  ///< may be empty
+    std::uint64_t seed = 0;
+    int variants = 1;
+    std::vector<ExerciseSpec> exercises;
+};
+
+/// Bounds that keep a hostile or mistaken spec cheap.
+struct SpecLimits {
+    static constexpr int max_variants = 500;
+    static constexpr std::size_t max_exercises = 100;
+    static constexpr std::size_t max_text = 200;        ///< characters of a parameter value, title, course
+    static constexpr std::size_t max_id = 40;           ///< characters of an exercise id
+    static constexpr std::size_t max_file_bytes = 1 << 20;
+};
+
+/// Overrides from the command line (--seed, --variants); they win over the spec's values.
+struct SpecOverrides {
+    std::optional<std::uint64_t> seed;
+    std::optional<int> variants;
+};
+
+/// Reads and checks the spec text; `file` names it in messages. Fixed parameters are
+/// checked by solving the exercise once (a ParamError becomes a SpecError on that
+/// parameter's field). Throws SpecError, nothing else.
+SheetSpec parse_spec(const std::string& text, const std::string& file, const SpecOverrides& overrides = {});
+
+/// The same for a file on disk (unreadable file → SpecError without a line).
+SheetSpec read_spec(const std::string& path, const SpecOverrides& overrides = {});
+
+}  // namespace hamilton

@@ -1,0 +1,125 @@
+// The LaTeX printer and the diagrams: golden files, line breaking, prose typesetting.
+//
+// Golden files live in tests/generator/golden/. After an intended change of the output,
+// regenerate them with:  HAMILTON_UPDATE_GOLDEN=1 ./test_generator -tc='latex: golden*'
+// and review the diff before committing.
+#include "generator/diagram.h"
+#include "generator/family.h"
+#include "generator/latex_printer.h"
+
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace hamilton;
+namespace fs = std::filesystem;
+
+namespace {
+
+Solution solve(const std::string& family, const Params& ps) {
+    const Family* f = find_family(family);
+    REQUIRE(f != nullptr);
+    return f->solve(ps);
+}
+
+void check_golden(const std::string& name, const std::string& actual) {
+    const fs::path p = fs::path(HAMILTON_SOURCE_DIR) / "tests" / "generator" / "golden" / name;
+    if (std::getenv("HAMILTON_UPDATE_GOLDEN")) {
+        fs::create_directories(p.parent_path());
+        std::ofstream(p, std::ios::binary) << actual;
+        MESSAGE("updated " << p.string());
+        return;
+    }
+    std::ifstream in(p, std::ios::binary);
+    REQUIRE_MESSAGE(in.good(), "missing golden file " << p.string() << " (HAMILTON_UPDATE_GOLDEN=1 writes it)");
+    std::stringstream s;
+    s << in.rdbuf();
+    CHECK_MESSAGE(s.str() == actual, "output differs from " << p.string() << "; actual:\n" << actual);
+}
+
+int count(const std::string& s, const std::string& what) {
+    int n = 0;
+    for (std::size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+    return n;
+}
+
+}  // namespace
+
+TEST_CASE("latex: golden worked solution of the notes' product (2+3i+k)(4+2i+3j)") {
+    check_golden("product.tex", render_latex(solve("quaternion.product", {{"p", "2+3i+k"}, {"q", "4+2i+3j"}})));
+}
+
+TEST_CASE("latex: golden diagram of the notes' rotation of (1,2,3) about (1,1,1) by 120 degrees") {
+    const Solution s = solve("rotation.point", {{"point", "(1,2,3)"}, {"axis", "(1,1,1)"}, {"angle", "120deg"}});
+    check_golden("rotation_point_diagram.tex", diagram_latex(s, DiagramMode::solution));
+}
+
+TEST_CASE("latex: golden Argand diagram of the polar form of 3+3i") {
+    check_golden("polar_diagram.tex", diagram_latex(solve("complex.polar", {{"z", "3+3i"}}), DiagramMode::solution));
+}
+
+TEST_CASE("latex: a worked solution has run-in titles, aligned lines and a framed answer") {
+    const std::string l = render_latex(solve("quaternion.inverse", {{"q", "2-3i+j+4k"}}));
+    CHECK(l.find("\\textbf{") != std::string::npos);
+    CHECK(count(l, "\\begin{align*}") == count(l, "\\end{align*}"));
+    CHECK(l.find("&=") != std::string::npos);
+    CHECK(l.find("\\fbox{") != std::string::npos);
+    CHECK(l.find('?') == std::string::npos);  // no Unicode lost on the way
+}
+
+TEST_CASE("latex: a part-exercise lists every part's answer") {
+    const std::string a = render_answer_latex(solve(
+        "rotation.triangle",
+        {{"a", "(1,-1,0)"}, {"b", "(2,1,-1)"}, {"c", "(-1,1,2)"}, {"axis", "(0,0,1)"}, {"angle", "60deg"}}));
+    CHECK(a.find("A' = ") != std::string::npos);
+    CHECK(a.find("C' = ") != std::string::npos);
+    CHECK(a.find("\\text{area} = 3\\sqrt{2}") != std::string::npos);
+}
+
+TEST_CASE("latex: a long display line is broken across align rows at + and inside \\left( \\right)") {
+    MathLine line;
+    line.lhs = Formula::same("q r q^{-1}");
+    std::string rhs = "\\left(";
+    for (int k = 0; k < 12; ++k) rhs += (k ? " + " : "") + std::string("\\frac{1+\\sqrt{3}}{2}i");
+    rhs += "\\right) \\cdot \\left(\\frac{1}{2} - \\frac{1}{2}k\\right)";
+    line.rhs = Formula::same(rhs);
+    const LatexLayout layout;
+    const auto rows = align_rows(line, latex_width(line.lhs.latex), layout);
+    REQUIRE(rows.size() >= 2);
+    CHECK(rows[0].rfind("q r q^{-1} &= ", 0) == 0);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        CHECK(count(rows[k], "\\left") == count(rows[k], "\\right"));
+        if (k) CHECK(rows[k].rfind("&\\quad ", 0) == 0);
+        CHECK(latex_width(rows[k]) <= layout.line_units);
+    }
+    // a short line stays one row, exactly as given
+    MathLine shortl{Formula::same("p q"), Formula::same("2 + 13i + 8j + 13k")};
+    CHECK(align_rows(shortl, 2, layout) == std::vector<std::string>{"p q &= 2 + 13i + 8j + 13k"});
+}
+
+TEST_CASE("latex: prose keeps its Unicode mathematics and escapes TeX's specials") {
+    CHECK(prose_latex("Use i² = −1") == "Use i\\textsuperscript{2} = \\(-\\)1");
+    CHECK(prose_latex("q̄ and q⁻¹") == "\\(\\bar{q}\\) and q\\textsuperscript{\\(-\\)1}");
+    CHECK(prose_latex("θ/2, π") == "\\(\\theta\\)/2, \\(\\pi\\)");
+    CHECK(prose_latex("100% & $x_1$ #{}") == "100\\% \\& \\$x\\_1\\$ \\#\\{\\}");
+    CHECK(prose_latex("Institiúid") == "Institiúid");
+    CHECK(prose_latex("\\input{x}").find("\\input") == std::string::npos);
+}
+
+TEST_CASE("latex: diagrams exist for the complex and rotation families, and hide the answer on problem sheets") {
+    const Solution s = solve("complex.rotate", {{"z", "1+i"}, {"angle", "90deg"}});
+    const std::string sol = diagram_latex(s, DiagramMode::solution);
+    const std::string prob = diagram_latex(s, DiagramMode::problem);
+    CHECK(sol.rfind("\\begin{tikzpicture}", 0) == 0);
+    CHECK(sol.find("z'") != std::string::npos);
+    CHECK(prob.find("z'") == std::string::npos);
+    CHECK(prob.find("90^\\circ") != std::string::npos);
+    CHECK(diagram_latex(solve("quaternion.modulus", {{"q", "1+i"}}), DiagramMode::solution).empty());
+    for (const Family* f : all_families())
+        CHECK_MESSAGE(has_diagram(f->name()) ==
+                          (f->name().rfind("complex.", 0) == 0 || f->name().rfind("rotation.", 0) == 0),
+                      f->name());
+}

@@ -1,0 +1,310 @@
+// Sheets: variants drawn reproducibly and distinctly, the key's format, all-or-nothing output,
+// and (when pdflatex is installed) sheets that compile without errors or overfull boxes.
+#include "generator/family.h"
+#include "generator/sheet.h"
+#include "generator/spec.h"
+
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+using namespace hamilton;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+    int status;
+    std::string out, err;
+};
+
+Run run_hamilton(const std::string& args) {
+    static int n = 0;
+    const fs::path err = fs::temp_directory_path() / ("hamilton-sheet-err-" + std::to_string(::getpid()) + "-" + std::to_string(n++));
+    const std::string cmd = std::string(HAMILTON_BINARY) + " " + args + " 2>" + err.string();
+    FILE* p = ::popen(cmd.c_str(), "r");
+    REQUIRE(p != nullptr);
+    std::string out;
+    std::array<char, 4096> buf{};
+    for (std::size_t got; (got = std::fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), got);
+    const int raw = ::pclose(p);
+    std::ifstream e(err);
+    std::stringstream es;
+    es << e.rdbuf();
+    fs::remove(err);
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out, es.str()};
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("hamilton-sheet-" + std::to_string(::getpid())) / name;
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void spit(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+std::map<std::string, std::string> dir_contents(const fs::path& d) {
+    std::map<std::string, std::string> out;
+    for (const auto& e : fs::directory_iterator(d)) out[e.path().filename().string()] = slurp(e.path());
+    return out;
+}
+
+Templates templates() { return Templates::load(fs::path(HAMILTON_SOURCE_DIR) / "templates"); }
+
+const std::string kSpec =
+    "title: Test sheet\n"
+    "course: Maths 101\n"
+    "seed: 2026\n"
+    "variants: 4\n"
+    "exercises:\n"
+    "  - id: q1\n"
+    "    family: quaternion.product\n"
+    "    params: {p: \"2+3i+k\", q: \"4+2i+3j\"}\n"
+    "  - id: q2\n"
+    "    family: quaternion.inverse\n"
+    "  - id: q3\n"
+    "    family: rotation.point\n"
+    "    params: {point: \"(1,2,3)\", axis: \"(1,1,1)\", angle: \"120deg\"}\n"
+    "    grading: {mode: numeric, tolerance: 0.001}\n"
+    "    points: 2\n"
+    "    diagram: true\n"
+    "  - id: q4\n"
+    "    family: rotation.triangle\n"
+    "    params: {a: \"(1,-1,0)\", b: \"(2,1,-1)\", c: \"(-1,1,2)\", axis: \"(0,0,1)\", angle: \"60deg\"}\n"
+    "    partial: components\n"
+    "    diagram: true\n"
+    "  - id: p1\n"
+    "    family: complex.polar\n"
+    "    diagram: true\n"
+    "  - id: t1\n"
+    "    family: complex.rotate\n"
+    "    params: {z: \"1+i\"}\n";
+
+}  // namespace
+
+TEST_CASE("sheet: the same spec and seed give byte-identical files") {
+    const SheetSpec spec = parse_spec(kSpec, "t.yaml");
+    const auto a = sheet_files(build_sheet(spec), templates());
+    const auto b = sheet_files(build_sheet(spec), templates());
+    REQUIRE(a.size() == 9);  // 4 sheets, 4 solutions, key
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        CHECK(a[k].name == b[k].name);
+        CHECK(a[k].content == b[k].content);
+    }
+    CHECK(a[0].name == "sheet-01.tex");
+    CHECK(a[4].name == "solutions-01.tex");
+    CHECK(a[8].name == "key.json");
+    // another seed draws other exercises
+    const auto c = sheet_files(build_sheet(parse_spec(kSpec, "t.yaml", SpecOverrides{99, {}})), templates());
+    CHECK(c[8].content != a[8].content);
+}
+
+TEST_CASE("sheet: drawn exercises differ between variants; fixed ones are the same in all") {
+    const Sheet s = build_sheet(parse_spec(
+        "title: T\nseed: 5\nvariants: 40\nexercises:\n"
+        "  - {id: a, family: quaternion.inverse}\n"
+        "  - {id: b, family: quaternion.product, params: {p: \"1+i\", q: \"j\"}}\n"
+        "  - {id: c, family: complex.rotate, params: {z: \"1+i\"}}\n",
+        "t.yaml"));
+    REQUIRE(s.variants.size() == 40);
+    std::set<std::string> drawn, fixed, partly;
+    for (const Variant& v : s.variants) {
+        REQUIRE(v.exercises.size() == 3);
+        drawn.insert(v.exercises[0].params.at(0).second);
+        fixed.insert(v.exercises[1].params.at(0).second + v.exercises[1].params.at(1).second);
+        CHECK(v.exercises[2].params.at(0).second == "1+i");  // the fixed part of a partly drawn exercise
+        partly.insert(v.exercises[2].params.at(1).second);
+    }
+    CHECK(drawn.size() == 40);
+    CHECK(fixed.size() == 1);
+    CHECK(partly.size() > 1);  // few nice angles: repeats allowed once they run out
+}
+
+TEST_CASE("sheet: key.json has the contract's format") {
+    const Sheet s = build_sheet(parse_spec(kSpec, "t.yaml"));
+    const nlohmann::ordered_json key = key_json(s);
+    CHECK(key["format"] == "hamilton-key/1");
+    CHECK(key["title"] == "Test sheet");
+    CHECK(key["seed"] == 2026);
+    REQUIRE(key["variants"].size() == 4);
+    const auto& v1 = key["variants"][0];
+    CHECK(v1["variant"] == 1);
+    const auto& q1 = v1["questions"][0];
+    CHECK(q1["id"] == "q1");
+    CHECK(q1["family"] == "quaternion.product");
+    CHECK(q1["params"]["p"] == "2+3i+k");
+    CHECK(q1["points"] == 1);
+    CHECK(q1["grading"] == nlohmann::ordered_json{{"mode", "auto"}});
+    CHECK(q1["answer"]["components"] == nlohmann::json{"2", "13", "8", "13"});
+    const auto& q3 = v1["questions"][2];
+    CHECK(q3["points"] == 2);
+    CHECK(q3["grading"]["mode"] == "numeric");
+    CHECK(q3["grading"]["tolerance"] == 0.001);
+    CHECK(q3["answer"]["components"] == nlohmann::json{"3", "1", "2"});
+    const auto& q4 = v1["questions"][3];
+    CHECK(q4["grading"]["partial"] == "components");
+    CHECK(!q4.contains("answer"));
+    for (const char* part : {"A", "B", "C", "area"}) CHECK(q4["parts"].contains(part));
+    // drawn parameters are in the key and re-solve to the same answer
+    for (const auto& q : key["variants"][2]["questions"]) {
+        const Family* f = find_family(q["family"].get<std::string>());
+        REQUIRE(f != nullptr);
+        Params ps;
+        for (const auto& [k, v] : q["params"].items()) ps.emplace_back(k, v.get<std::string>());
+        CHECK_NOTHROW((void)f->solve(ps));
+    }
+}
+
+TEST_CASE("sheet: variant files are numbered with two digits, three past 99") {
+    CHECK(variant_file_name("sheet", 7, 30, ".tex") == "sheet-07.tex");
+    CHECK(variant_file_name("solutions", 12, 99, ".tex") == "solutions-12.tex");
+    CHECK(variant_file_name("sheet", 7, 120, ".tex") == "sheet-007.tex");
+}
+
+TEST_CASE("sheet: templates escape teacher text and the diagram flag puts a picture on the problem sheet") {
+    const Sheet s = build_sheet(parse_spec(
+        "title: \"50% of \\\\input{x} & $y$\"\nseed: 1\nexercises:\n"
+        "  - {id: a, family: rotation.point, params: {point: \"(1,2,3)\", axis: \"(0,0,1)\", angle: 90deg}, diagram: true}\n"
+        "  - {id: b, family: rotation.point, params: {point: \"(1,2,3)\", axis: \"(0,0,1)\", angle: 90deg}}\n",
+        "t.yaml"));
+    const std::string sheet = render_problem_sheet(s, s.variants[0], templates());
+    CHECK(sheet.find("50\\% of \\textbackslash{}input\\{x\\} \\& \\$y\\$") != std::string::npos);
+    CHECK(sheet.find("\\input{x}") == std::string::npos);
+    // one picture (exercise a) on the problem sheet, without the image point P'
+    std::size_t pictures = 0;
+    for (std::size_t at = sheet.find("\\begin{tikzpicture}"); at != std::string::npos; at = sheet.find("\\begin{tikzpicture}", at + 1)) ++pictures;
+    CHECK(pictures == 1);
+    CHECK(sheet.find("P'") == std::string::npos);
+    const std::string sol = render_solutions_sheet(s, s.variants[0], templates());
+    CHECK(sol.find("P'") != std::string::npos);
+    CHECK(sol.find("\\begin{align*}") != std::string::npos);
+}
+
+TEST_CASE("sheet: a template that does not parse is an error naming it") {
+    Templates t = templates();
+    t.sheet = "<<#exercises>> unclosed";
+    const Sheet s = build_sheet(parse_spec(kSpec, "t.yaml"));
+    CHECK_THROWS_WITH_AS(render_problem_sheet(s, s.variants[0], t), doctest::Contains("sheet.tex"), std::runtime_error);
+}
+
+TEST_CASE("generate: writes the sheets and the key, byte-identical on a second run") {
+    const fs::path d = scratch("identical");
+    spit(d / "spec.yaml", kSpec);
+    const Run r1 = run_hamilton("generate " + (d / "spec.yaml").string() + " --out " + (d / "out1").string());
+    REQUIRE_MESSAGE(r1.status == 0, r1.err);
+    CHECK(r1.out.find("wrote 4 problem sheets, 4 solutions sheets and key.json") != std::string::npos);
+    const Run r2 = run_hamilton("generate " + (d / "spec.yaml").string() + " --out " + (d / "out2").string());
+    REQUIRE(r2.status == 0);
+    const auto a = dir_contents(d / "out1"), b = dir_contents(d / "out2");
+    CHECK(a.size() == 9);
+    CHECK(a == b);
+    // no staging directory is left next to the output
+    for (const auto& e : fs::directory_iterator(d)) CHECK(e.path().filename().string().find(".hamilton-") == std::string::npos);
+    // --seed and --variants override the spec
+    const Run r3 = run_hamilton("generate " + (d / "spec.yaml").string() + " --seed 3 --variants 2 --out " + (d / "out3").string());
+    REQUIRE(r3.status == 0);
+    CHECK(fs::exists(d / "out3" / "sheet-02.tex"));
+    CHECK(!fs::exists(d / "out3" / "sheet-03.tex"));
+    CHECK(nlohmann::json::parse(slurp(d / "out3" / "key.json"))["seed"] == 3);
+}
+
+TEST_CASE("generate: a spec error exits 2 with one line naming file, line and field, and writes nothing") {
+    const fs::path d = scratch("errors");
+    const std::string spec = (d / "spec.yaml").string();
+    struct Case {
+        std::string text, expect;
+    };
+    const Case cases[] = {
+        {"title: T\nseed: 1\nexercises:\n  - id: a\n    family: [oops\n", ": YAML syntax error"},
+        {"title: T\nseed: 1\nexercises:\n  - id: a\n    family: quaternion.prodct\n", ":5: exercises[0].family: unknown family"},
+        {"title: T\nseed: 1\nexercises:\n  - id: a\n    family: rotation.point\n    params: {angle: \"12o deg\"}\n",
+         ":6: exercises[0].params.angle: "},
+        {"title: T\nseed: 1\nexercises:\n  - {id: a, family: complex.add}\n  - {id: a, family: complex.sub}\n",
+         ":5: exercises[1].id: duplicate id \"a\""},
+    };
+    // an existing output directory keeps its contents; a missing one is not created
+    fs::create_directories(d / "kept");
+    spit(d / "kept" / "sheet-01.tex", "the teacher's old sheet");
+    for (const Case& c : cases) {
+        spit(spec, c.text);
+        for (const char* out : {"kept", "new"}) {
+            const Run r = run_hamilton("generate " + spec + " --out " + (d / out).string());
+            CHECK(r.status == 2);
+            CHECK_MESSAGE(r.err.rfind(spec + ":", 0) == 0, r.err);
+            CHECK_MESSAGE(r.err.find(c.expect) != std::string::npos, r.err);
+            CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+        }
+        CHECK(!fs::exists(d / "new"));
+        CHECK(dir_contents(d / "kept") == std::map<std::string, std::string>{{"sheet-01.tex", "the teacher's old sheet"}});
+    }
+    for (const auto& e : fs::directory_iterator(d)) CHECK(e.path().filename().string().find(".hamilton-") == std::string::npos);
+}
+
+TEST_CASE("generate: a missing spec file is exit 2") {
+    const Run r = run_hamilton("generate /nonexistent/spec.yaml --out /tmp/hamilton-never");
+    CHECK(r.status == 2);
+    CHECK(r.err.find("/nonexistent/spec.yaml: cannot open the spec") == 0);
+    CHECK(!fs::exists("/tmp/hamilton-never"));
+}
+
+namespace {
+
+bool on_path(const std::string& tool) {
+    const char* path = std::getenv("PATH");
+    if (!path) return false;
+    std::stringstream ss(path);
+    for (std::string d; std::getline(ss, d, ':');)
+        if (!d.empty() && ::access((fs::path(d) / tool).c_str(), X_OK) == 0) return true;
+    return false;
+}
+
+}  // namespace
+
+TEST_CASE("sheet: generated sheets and solutions compile with pdflatex, without errors or overfull boxes") {
+    if (!on_path("pdflatex")) {
+        MESSAGE("pdflatex is not on PATH: skipping the LaTeX compile test");
+        return;
+    }
+    // every family once, drawn, plus the notes' fixed examples with diagrams
+    std::string text = "title: Compile test\ncourse: Quaternions\nseed: 11\nvariants: 1\nexercises:\n";
+    int k = 0;
+    for (const Family* f : all_families())
+        text += "  - {id: e" + std::to_string(k++) + ", family: " + std::string(f->name()) + ", diagram: true}\n";
+    text += "  - {id: s1, family: quaternion.sandwich, params: {p: \"1+i-4j+6k\", q: \"2+4i+3k\"}}\n";
+    text += "  - {id: t1, family: rotation.triangle, params: {a: \"(1,-1,0)\", b: \"(2,1,-1)\", c: \"(-1,1,2)\", axis: \"(0,0,1)\", angle: 60deg}, diagram: true}\n";
+    text += "  - {id: r1, family: rotation.point, params: {point: \"(1,2,3)\", axis: \"(1,1,1)\", angle: 120deg}, diagram: true}\n";
+    text += "  - {id: c1, family: rotation.compose, params: {axis1: \"(2,3,6)\", angle1: 270deg, axis2: \"(1,2,2)\", angle2: 150deg}}\n";
+    const Sheet s = build_sheet(parse_spec(text, "compile.yaml"));
+    const fs::path d = scratch("pdflatex");
+    for (const OutputFile& f : sheet_files(s, templates())) spit(d / f.name, f.content);
+    for (const char* name : {"sheet-01", "solutions-01"}) {
+        const std::string cmd = "cd " + d.string() + " && pdflatex -interaction=nonstopmode -halt-on-error -no-shell-escape " +
+                                name + ".tex >/dev/null 2>&1";
+        const int rc = std::system(cmd.c_str());
+        const std::string log = slurp(d / (std::string(name) + ".log"));
+        CHECK_MESSAGE(rc == 0, name << " failed to compile; see " << (d / name).string() << ".log");
+        std::istringstream lines(log);
+        for (std::string line; std::getline(lines, line);) {
+            CHECK_MESSAGE(line.rfind("!", 0) != 0, name << ": " << line);
+            CHECK_MESSAGE(line.find("Overfull") == std::string::npos, name << ": " << line);
+        }
+    }
+}
