@@ -1,0 +1,5 @@
+file(GLOB GRADER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(hamilton_grader STATIC ${GRADER_SOURCES})
+add_library(hamilton::grader ALIAS hamilton_grader)
+target_include_directories(hamilton_grader PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${LIBCSV_INCLUDE_DIR})
+target_link_libraries(hamilton_grader PUBLIC hamilton::generator PRIVATE fmt::fmt ${LIBCSV_LIBRARY})

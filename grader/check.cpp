@@ -1,0 +1,339 @@
+// check_answer: the order of the verdicts, their messages, and the cache of solved questions.
+#include "grader/check.h"
+
+#include "algebra/reader.h"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <mutex>
+#include <sstream>
+#include <unordered_map>
+
+namespace hamilton {
+
+namespace {
+
+constexpr std::size_t kCacheLimit = 20000;
+
+std::string cache_key(std::string_view family, const Params& params, const std::string& part) {
+    std::string key(family);
+    for (const auto& [name, value] : params) {
+        key += '\x1f';
+        key += name;
+        key += '=';
+        key += value;
+    }
+    key += '\x1e';
+    key += part;
+    return key;
+}
+
+std::optional<ArgRange> principal_range(const Params& params) {
+    for (const auto& [name, value] : params)
+        if (name == "argument") {
+            try {
+                return arg_range_from_text(value);
+            } catch (const std::exception&) {
+                break;  // solve() has rejected it already; keep the default
+            }
+        }
+    return ArgRange::zero_to_two_pi;
+}
+
+std::string range_text(ArgRange r) { return r == ArgRange::zero_to_two_pi ? "[0, 2π)" : "(−π, π]"; }
+
+std::string kind_phrase(Kind k) {
+    switch (k) {
+    case Kind::scalar: return "a real number";
+    case Kind::complex: return "a complex number x + yi";
+    case Kind::polar: return "a polar form r(cos θ + i sin θ)";
+    case Kind::quaternion: return "a quaternion w + xi + yj + zk";
+    case Kind::point: return "a point (x, y, z)";
+    case Kind::matrix: return "a 3×3 matrix [[a, b, c], [d, e, f], [g, h, i]]";
+    }
+    return "a value";
+}
+
+std::string component_name(Kind k, std::size_t i) {
+    switch (k) {
+    case Kind::scalar: return "value";
+    case Kind::complex: return i == 0 ? "real part" : "imaginary part";
+    case Kind::polar: return i == 0 ? "modulus r" : "argument θ";
+    case Kind::quaternion: {
+        static const char* names[] = {"real part w", "i-component", "j-component", "k-component"};
+        return names[i];
+    }
+    case Kind::point: {
+        static const char* names[] = {"x-coordinate", "y-coordinate", "z-coordinate"};
+        return names[i];
+    }
+    case Kind::matrix: return fmt::format("entry in row {}, column {}", i / 3 + 1, i % 3 + 1);
+    }
+    return "component";
+}
+
+std::string join_names(const std::vector<std::string>& names) {
+    std::string out;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        if (i > 0) out += (i + 1 == names.size()) ? " and " : ", ";
+        out += names[i];
+    }
+    return out;
+}
+
+bool blank(std::string_view s) {
+    for (unsigned char c : s)
+        if (!std::isspace(c)) return false;
+    return true;
+}
+
+Verdict make(const char* code, std::string message, double score = 0) {
+    Verdict v;
+    v.correct = std::string_view(code) == feedback::correct;
+    v.score = score;
+    v.feedback = {code};
+    v.message = std::move(message);
+    return v;
+}
+
+bool near_miss(Outcome o) {
+    return o == Outcome::not_principal || o == Outcome::too_imprecise || o == Outcome::decimal_when_exact;
+}
+
+Verdict near_miss_verdict(Outcome o, const PreparedQuestion& q) {
+    switch (o) {
+    case Outcome::not_principal:
+        return make(feedback::argument_not_principal,
+                    "The angle is right modulo 2π, but the principal argument asked for lies in " +
+                        range_text(q.principal().value_or(ArgRange::zero_to_two_pi)) +
+                        ": add or subtract a multiple of 2π.");
+    case Outcome::too_imprecise:
+        return make(feedback::too_imprecise,
+                    "This is right as far as your decimals go, but give at least 3 significant figures.");
+    default:
+        return make(feedback::decimal_when_exact,
+                    "This is right numerically, but the exercise asks for an exact answer (fractions, "
+                    "square roots, π) rather than decimals.");
+    }
+}
+
+std::string wrong_kind_message(const Comparison& c, const Operand& given, const PreparedQuestion& q) {
+    const Kind want = q.expected().kind;
+    if (want == Kind::polar && c.same_value)
+        return "This is the right number, but the exercise asks for it in polar form r(cos θ + i sin θ).";
+    if (want == Kind::point && given.kind == Kind::quaternion)
+        return "A point (x, y, z) is asked for, but this quaternion has a nonzero real part.";
+    if ((want == Kind::complex || want == Kind::scalar) && given.kind == Kind::quaternion)
+        return "The exercise asks for " + kind_phrase(want) + ", but this has j or k parts.";
+    if (want == Kind::scalar && given.kind == Kind::complex)
+        return "The exercise asks for a real number, but this has a nonzero imaginary part.";
+    return "The exercise asks for " + kind_phrase(want) + ", but this reads as " + kind_phrase(given.kind) + ".";
+}
+
+}  // namespace
+
+std::string unreadable_message(std::size_t column, const std::string& what) {
+    std::string w = what;
+    // ReadError::what() starts "at column N: "; the sentence names the column itself
+    const std::string prefix = "at column " + std::to_string(column) + ": ";
+    if (w.compare(0, prefix.size(), prefix) == 0) w.erase(0, prefix.size());
+    while (!w.empty() && (w.back() == '.' || w.back() == ' ')) w.pop_back();
+    if (w.size() >= 2 && std::isupper(static_cast<unsigned char>(w[0])) &&
+        std::islower(static_cast<unsigned char>(w[1])))
+        w[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(w[0])));
+    if (w.empty()) w = "the answer could not be read";
+    return fmt::format("Reading stopped at column {}: {}.", column, w);
+}
+
+PreparedQuestion::PreparedQuestion(const Family* family, Params params, std::string part, const Value& expected)
+    : family_(family), params_(std::move(params)), part_(std::move(part)), expected_(Operand::of(expected)) {
+    if (expected.kind == Kind::polar) principal_ = principal_range(params_);
+}
+
+void PreparedQuestion::load() const {
+    std::call_once(loaded_, [this] {
+        if (!family_) return;
+        try {
+            for (const Accepted& a : family_->also_accepted(params_, part_))
+                accepted_.push_back({Operand::of(a.value), a.message});
+        } catch (const std::exception&) {
+            accepted_.clear();
+        }
+        try {
+            for (const Misconception& m : family_->misconceptions(params_, part_))
+                mistakes_.push_back({Operand::of(m.value), m.code, m.message});
+        } catch (const std::exception&) {
+            mistakes_.clear();
+        }
+    });
+}
+
+const std::vector<PreparedQuestion::Alternative>& PreparedQuestion::accepted() const {
+    load();
+    return accepted_;
+}
+
+const std::vector<PreparedQuestion::Mistake>& PreparedQuestion::mistakes() const {
+    load();
+    return mistakes_;
+}
+
+namespace {
+
+std::mutex cache_mutex;
+std::unordered_map<std::string, std::shared_ptr<const PreparedQuestion>> question_cache;
+std::unordered_map<std::string, std::shared_ptr<const Solution>> solution_cache;
+
+std::shared_ptr<const PreparedQuestion> cached(const std::string& key) {
+    std::lock_guard<std::mutex> lock(cache_mutex);
+    auto it = question_cache.find(key);
+    return it == question_cache.end() ? nullptr : it->second;
+}
+
+std::shared_ptr<const PreparedQuestion> remember(const std::string& key, std::shared_ptr<const PreparedQuestion> q) {
+    std::lock_guard<std::mutex> lock(cache_mutex);
+    if (question_cache.size() >= kCacheLimit) question_cache.clear();
+    return question_cache.emplace(key, std::move(q)).first->second;
+}
+
+}  // namespace
+
+std::shared_ptr<const PreparedQuestion> prepare_question(const Family& family, const Params& params,
+                                                        const std::string& part) {
+    const std::string key = cache_key(family.name(), params, part);
+    if (auto q = cached(key)) return q;
+    // one solve serves every part of an exercise (a triangle's A, B, C and area)
+    const std::string exercise_key = cache_key(family.name(), params, "");
+    std::shared_ptr<const Solution> solved;
+    {
+        std::lock_guard<std::mutex> lock(cache_mutex);
+        auto it = solution_cache.find(exercise_key);
+        if (it != solution_cache.end()) solved = it->second;
+    }
+    if (!solved) {
+        solved = std::make_shared<const Solution>(family.solve(params));
+        std::lock_guard<std::mutex> lock(cache_mutex);
+        if (solution_cache.size() >= kCacheLimit) solution_cache.clear();
+        solution_cache.emplace(exercise_key, solved);
+    }
+    return remember(key, std::make_shared<const PreparedQuestion>(&family, params, part, solved->answer(part)));
+}
+
+std::shared_ptr<const PreparedQuestion> prepare_question(const Family& family, const Params& params,
+                                                        const std::string& part, const Value& expected) {
+    // keyed by the expected value too: a key's answer is authoritative for its question
+    std::string key = cache_key(family.name(), params, part) + '\x1d' + std::string(kind_name(expected.kind));
+    for (const auto& c : expected.components) {
+        std::ostringstream os;
+        os << c;
+        key += '\x1d' + os.str();
+    }
+    if (auto q = cached(key)) return q;
+    return remember(key, std::make_shared<const PreparedQuestion>(&family, params, part, expected));
+}
+
+std::shared_ptr<const PreparedQuestion> prepare_value(const Value& expected) {
+    return std::make_shared<const PreparedQuestion>(nullptr, Params{}, std::string(), expected);
+}
+
+Verdict check_answer(const PreparedQuestion& q, const GradingOptions& options, std::string_view typed) {
+    if (blank(typed)) return make(feedback::missing, "No answer was given.");
+    Reading reading;
+    try {
+        reading = read_answer(typed);
+    } catch (const ReadError& e) {
+        return make(feedback::unreadable, unreadable_message(e.column(), e.what()));
+    } catch (const std::exception& e) {
+        return make(feedback::unreadable, unreadable_message(1, e.what()));
+    }
+    const auto finish = [&](Verdict v) {
+        v.parsed = reading.plain;
+        v.parsed_latex = reading.latex;
+        return v;
+    };
+    const Operand answer = Operand::of(reading.value);
+    EquivalenceOptions eo;
+    eo.mode = options.mode;
+    eo.tolerance = options.tolerance;
+    eo.principal = q.principal();
+
+    const Comparison main = compare(answer, reading.decimals, q.expected(), eo);
+    if (main.outcome == Outcome::equal)
+        return finish(make(feedback::correct, main.by_decimals ? "Correct to the precision you gave." : "Correct.", 1));
+
+    std::optional<Outcome> near;
+    if (near_miss(main.outcome)) near = main.outcome;
+    for (const auto& alt : q.accepted()) {
+        const Comparison c = compare(answer, reading.decimals, alt.value, eo);
+        if (c.outcome == Outcome::equal) return finish(make(feedback::correct, alt.message, 1));
+        if (!near && near_miss(c.outcome)) near = c.outcome;
+    }
+    if (near) return finish(near_miss_verdict(*near, q));
+
+    // Misconceptions: the same equivalence, decimals allowed at their stated precision.
+    EquivalenceOptions mo;
+    mo.mode = options.mode == GradingMode::numeric ? GradingMode::numeric : GradingMode::automatic;
+    if (options.mode == GradingMode::numeric) mo.tolerance = options.tolerance;
+    mo.require_figures = false;
+    for (const auto& m : q.mistakes()) {
+        const Comparison c = compare(answer, reading.decimals, m.value, mo);
+        if (c.outcome == Outcome::equal || c.outcome == Outcome::not_principal) {
+            Verdict v;
+            v.feedback = {m.code};
+            v.message = m.message;
+            return finish(v);
+        }
+    }
+
+    if (main.outcome == Outcome::wrong_kind)
+        return finish(make(feedback::wrong_kind, wrong_kind_message(main, answer, q)));
+    if (main.argument_quadrant)
+        return finish(make(feedback::argument_quadrant,
+                           "The modulus is right but the angle is in the wrong quadrant: look again at the "
+                           "signs of the real and imaginary parts."));
+
+    const std::size_t n = main.components.size();
+    std::size_t equal = 0, negated = 0;
+    std::size_t negated_at = 0;
+    std::vector<std::string> wrong;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (main.components[i] == ComponentMatch::equal) {
+            ++equal;
+        } else {
+            wrong.push_back(component_name(q.expected().kind, i));
+            if (main.components[i] == ComponentMatch::negated) {
+                ++negated;
+                negated_at = i;
+            }
+        }
+    }
+    const bool partial = options.partial_components && n > 1 && equal > 0;
+    const double share = n ? static_cast<double>(equal) / static_cast<double>(n) : 0.0;
+    if (negated == 1 && equal + 1 == n) {
+        Verdict v = make(feedback::sign_error,
+                         n == 1 ? std::string("The sign is wrong.")
+                                : "One component has the wrong sign: check the " +
+                                      component_name(q.expected().kind, negated_at) + ".");
+        if (partial) {
+            v.feedback.push_back(feedback::partly_correct);
+            v.score = share;
+        }
+        return finish(v);
+    }
+    if (partial)
+        return finish(make(feedback::partly_correct,
+                           fmt::format("{} of {} components are right; check the {}.", equal, n, join_names(wrong)),
+                           share));
+    if (main.unproven)
+        return finish(make(feedback::incorrect,
+                           "This could not be proven equal to the expected answer; write it in a simpler form."));
+    return finish(make(feedback::incorrect, "This is not the expected answer."));
+}
+
+Verdict check_answer(const Family& family, const Params& params, const std::string& part,
+                     const GradingOptions& options, std::string_view typed) {
+    return check_answer(*prepare_question(family, params, part), options, typed);
+}
+
+}  // namespace hamilton

@@ -1,0 +1,88 @@
+// Grading one typed answer to one exercise: equivalence, accepted alternatives, misconceptions, codes.
+#pragma once
+
+#include "algebra/angle.h"
+#include "generator/family.h"
+#include "generator/grading_options.h"
+#include "grader/equivalence.h"
+#include "grader/verdict.h"
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hamilton {
+
+/// Everything the grader needs about one question, prepared once and shared by every
+/// answer to it: the expected answer for fast comparison, and (computed on first need,
+/// since most answers are right) the family's accepted alternatives and misconceptions.
+class PreparedQuestion {
+public:
+    struct Alternative {
+        Operand value;
+        std::string message;
+    };
+    struct Mistake {
+        Operand value;
+        std::string code;
+        std::string message;
+    };
+
+    /// family may be null (a bare value: no alternatives, no misconceptions).
+    PreparedQuestion(const Family* family, Params params, std::string part, const Value& expected);
+
+    const Operand& expected() const { return expected_; }
+    /// Polar answers: the asked principal range (the `argument` parameter, default [0,2π)).
+    const std::optional<ArgRange>& principal() const { return principal_; }
+    const std::vector<Alternative>& accepted() const;
+    const std::vector<Mistake>& mistakes() const;
+    const std::string& part() const { return part_; }
+
+private:
+    void load() const;
+
+    const Family* family_;
+    Params params_;
+    std::string part_;
+    Operand expected_;
+    std::optional<ArgRange> principal_;
+    mutable std::once_flag loaded_;
+    mutable std::vector<Alternative> accepted_;
+    mutable std::vector<Mistake> mistakes_;
+};
+
+/// Solves (family, params, part) and prepares it, through a process-wide cache (a class
+/// grades the same question hundreds of times). Throws ParamError for bad parameters and
+/// std::out_of_range for an unknown part.
+std::shared_ptr<const PreparedQuestion> prepare_question(const Family& family, const Params& params,
+                                                        const std::string& part);
+/// The same with the expected answer given (a key's answer components): nothing is solved;
+/// the family's misconceptions and alternatives still come on first need (an exception
+/// there leaves them empty). The caller vouches that params name the family's parameters.
+std::shared_ptr<const PreparedQuestion> prepare_question(const Family& family, const Params& params,
+                                                        const std::string& part, const Value& expected);
+/// A question with a known answer and no family (no misconceptions, no alternatives).
+std::shared_ptr<const PreparedQuestion> prepare_value(const Value& expected);
+
+/// Grades one typed answer:
+///  missing (empty or blank) → `missing`; unreadable → `unreadable` with the column;
+///  equal to the answer or to an accepted alternative → `correct`;
+///  right at the stated precision but not acceptable → `argument-not-principal`,
+///  `too-imprecise` or `decimal-when-exact`; equal to a misconception (decimals allowed)
+///  → its code and message; otherwise `wrong-kind`, `argument-quadrant`, `sign-error`,
+///  `partly-correct` (with `partial: components`, score = share of right components)
+///  or `incorrect`. Never throws for any typed text.
+Verdict check_answer(const PreparedQuestion& question, const GradingOptions& options, std::string_view typed);
+
+/// The same, solving (through the cache) first. Throws ParamError / std::out_of_range
+/// for bad parameters or an unknown part, as prepare_question.
+Verdict check_answer(const Family& family, const Params& params, const std::string& part,
+                     const GradingOptions& options, std::string_view typed);
+
+/// The one-sentence message of a reading failure: "Reading stopped at column 7: …".
+std::string unreadable_message(std::size_t column, const std::string& what);
+
+}  // namespace hamilton

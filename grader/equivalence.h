@@ -1,0 +1,93 @@
+// Equivalence of a typed answer with an expected value: kind adaptation, exact components, decimal rules.
+#pragma once
+
+#include "algebra/angle.h"
+#include "algebra/exact_zero.h"
+#include "algebra/reader.h"
+#include "algebra/value.h"
+#include "generator/grading_options.h"
+
+#include <ginac/ex.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hamilton {
+
+/// A value prepared for many comparisons: canonical components and their double
+/// approximations (the fast reject), computed once. Built for expected answers,
+/// misconceptions and for the typed answer alike.
+struct Operand {
+    Kind kind = Kind::scalar;
+    std::vector<GiNaC::ex> exact;   ///< canonical components, the contract's layout
+    std::vector<double> approx;     ///< approx(exact[i]); NaN where no double exists
+    double magnitude = 0;           ///< Euclidean norm of the components (r for polar)
+
+    /// Throws nothing: a component that canonical() rejects is kept as read.
+    static Operand of(const Value& v);
+    Value value() const { return {kind, exact}; }
+};
+
+/// How one component of an answer relates to the expected one (after adaptation).
+/// For the argument of a polar form `negated` means θ ≡ −θₑ (mod 2π).
+enum class ComponentMatch : std::uint8_t { equal, negated, different };
+
+enum class Outcome : std::uint8_t {
+    equal,               ///< proven equal, or (decimals) accepted by the mode's rule
+    not_principal,       ///< polar: right modulo 2π, but θ outside the asked range
+    too_imprecise,       ///< auto: right at the stated precision, fewer than 3 significant figures
+    decimal_when_exact,  ///< exact: decimals that are right at their stated precision
+    wrong_kind,          ///< the answer cannot be read as a value of the expected kind
+    different,
+};
+
+struct Comparison {
+    Outcome outcome = Outcome::different;
+    bool by_decimals = false;     ///< accepted numerically, not by exact equality
+    bool unproven = false;        ///< some component was neither proven equal nor different
+    bool same_value = false;      ///< wrong_kind, yet the same number (Cartesian for polar)
+    bool argument_quadrant = false;  ///< polar: r right, θ ≡ θₑ + π or θ ≡ −θₑ
+    std::vector<ComponentMatch> components;  ///< empty for wrong_kind
+};
+
+struct EquivalenceOptions {
+    GradingMode mode = GradingMode::exact;
+    std::optional<double> tolerance;       ///< numeric: absolute; default 0.001·max(1,|value|)
+    std::optional<ArgRange> principal;     ///< polar: the range θ must lie in
+    bool require_figures = true;           ///< auto: at least 3 significant figures
+};
+
+/// The answer as a value of kind `want`, if it is one: a point accepts a pure
+/// quaternion (3i + j + 2k) or a complex number with zero real part (3i is the point
+/// (3, 0, 0)); a quaternion accepts complex numbers, polar forms and reals (embedded);
+/// a complex number accepts reals, polar forms and quaternions with zero j and k parts;
+/// a real accepts a complex number or quaternion whose other parts are exactly zero;
+/// a polar form and a matrix accept only their own kind. Zero parts must be proven zero.
+std::optional<Operand> adapt(const Operand& given, Kind want);
+
+/// θ₁ ≡ θ₂ (mod 2π), proven: through a rational multiple of π when the difference is
+/// one, else through exact cos and sin of both angles. Never yes on a guess.
+Truth angles_congruent(const GiNaC::ex& a, const GiNaC::ex& b);
+
+/// (cos θ, sin θ) exactly, splitting θ = qπ + rest so that π − atan 2 works too.
+std::pair<GiNaC::ex, GiNaC::ex> exact_cos_sin(const GiNaC::ex& theta);
+
+/// Compares an answer (as read, with its decimal use) with an expected value:
+///  * exact equality component by component (equal_exactly; Truth::unknown is never equal);
+///  * polar: r equal, θ ≡ θₑ (mod 2π), then θ in the principal range when one is asked;
+///  * an answer with decimals that is not exactly equal: `auto` accepts it when every
+///    component lies within the half unit of the last stated digit and every decimal has
+///    at least 3 significant figures (`too_imprecise` otherwise); `numeric` accepts it
+///    within the tolerance; `exact` says `decimal_when_exact`. In `numeric` mode the
+///    tolerance applies to any answer, decimals or not.
+Comparison compare(const Operand& answer, const DecimalUse& decimals, const Operand& expected,
+                   const EquivalenceOptions& options);
+Comparison compare(const Reading& answer, const Value& expected, const EquivalenceOptions& options);
+
+/// The tolerance numeric mode uses for an expected value.
+double numeric_tolerance(const Operand& expected, const EquivalenceOptions& options);
+
+}  // namespace hamilton

@@ -1,0 +1,57 @@
+// Shared helpers for the grader tests: reading the bank, building options, a key from solved families.
+#pragma once
+
+#include "generator/family.h"
+#include "generator/grading_options.h"
+#include "grader/check.h"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace hamilton::test {
+
+/// "p=2+3i+k;q=4+2i+3j" → Params, in order.
+inline Params params_of(const std::string& text) {
+    Params out;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find(';', start);
+        if (end == std::string::npos) end = text.size();
+        const std::string item = text.substr(start, end - start);
+        const std::size_t eq = item.find('=');
+        if (eq != std::string::npos) out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+        start = end + 1;
+    }
+    return out;
+}
+
+/// "auto", "exact", "numeric", "numeric:0.01", each optionally followed by ",partial".
+inline GradingOptions options_of(std::string text) {
+    GradingOptions o;
+    if (auto comma = text.find(','); comma != std::string::npos) {
+        o.partial_components = text.substr(comma + 1) == "partial";
+        text = text.substr(0, comma);
+    }
+    if (auto colon = text.find(':'); colon != std::string::npos) {
+        o.tolerance = std::stod(text.substr(colon + 1));
+        text = text.substr(0, colon);
+    }
+    o.mode = grading_mode_from_name(text);
+    return o;
+}
+
+/// Grades with a family found by name (fails the test when there is none).
+inline Verdict grade(const std::string& family, const std::string& params, const std::string& typed,
+                     const std::string& mode = "auto", const std::string& part = "") {
+    const Family* f = find_family(family);
+    REQUIRE_MESSAGE(f != nullptr, "no family " << family);
+    return check_answer(*f, params_of(params), part, options_of(mode), typed);
+}
+
+inline std::string first_code(const Verdict& v) { return v.feedback.empty() ? std::string("(none)") : v.feedback[0]; }
+
+inline std::string source_path(const std::string& relative) { return std::string(HAMILTON_SOURCE_DIR) + "/" + relative; }
+
+}  // namespace hamilton::test

@@ -1,0 +1,80 @@
+// The grading bank (tests/grader/bank.tsv): typed answers with the verdict each must get.
+#include <doctest/doctest.h>
+
+#include "grader_support.h"
+
+#include <map>
+#include <set>
+
+using namespace hamilton;
+using namespace hamilton::test;
+
+namespace {
+
+struct BankRow {
+    std::size_t line;
+    std::string family, params, part, mode, answer, code;
+};
+
+std::vector<BankRow> read_bank() {
+    std::ifstream in(source_path("tests/grader/bank.tsv"));
+    REQUIRE_MESSAGE(in.good(), "cannot open tests/grader/bank.tsv");
+    std::vector<BankRow> rows;
+    std::string line;
+    std::size_t n = 0;
+    while (std::getline(in, line)) {
+        ++n;
+        if (line.empty() || line[0] == '#') continue;
+        std::vector<std::string> cells;
+        std::size_t start = 0;
+        for (;;) {
+            const std::size_t tab = line.find('\t', start);
+            cells.push_back(line.substr(start, tab == std::string::npos ? std::string::npos : tab - start));
+            if (tab == std::string::npos) break;
+            start = tab + 1;
+        }
+        REQUIRE_MESSAGE(cells.size() == 6, "bank.tsv line " << n << ": expected 6 cells");
+        rows.push_back({n, cells[0], cells[1], cells[2], cells[3], cells[4], cells[5]});
+    }
+    return rows;
+}
+
+}  // namespace
+
+TEST_CASE("bank: every typed answer gets its verdict, and no wrong answer is accepted") {
+    const auto rows = read_bank();
+    CHECK(rows.size() >= 200);
+    std::size_t mismatches = 0, false_accepts = 0;
+    std::set<std::string> families, codes;
+    for (const auto& r : rows) {
+        families.insert(r.family);
+        codes.insert(r.code);
+        const Verdict v = grade(r.family, r.params, r.answer, r.mode, r.part);
+        const bool should_accept = r.code == "correct";
+        if (v.correct && !should_accept) {
+            ++false_accepts;
+            FAIL_CHECK("bank.tsv:" << r.line << ": ACCEPTED a wrong answer: " << r.family << " [" << r.params << "] "
+                                   << r.part << " '" << r.answer << "' (expected " << r.code << ")");
+        }
+        if (first_code(v) != r.code) {
+            ++mismatches;
+            FAIL_CHECK("bank.tsv:" << r.line << ": " << r.family << " [" << r.params << "] " << r.part << " " << r.mode
+                                   << " '" << r.answer << "': expected " << r.code << ", got " << first_code(v)
+                                   << " — " << v.message << " (read as " << v.parsed << ")");
+        }
+        CHECK(v.score >= 0);
+        CHECK(v.score <= 1);
+        CHECK(v.correct == (v.score == 1 && first_code(v) == "correct"));
+        CHECK(!v.message.empty());
+    }
+    MESSAGE(rows.size() << " bank cases, " << mismatches << " mismatches, " << false_accepts << " false accepts");
+    CHECK(false_accepts == 0);
+    // every family of the contract appears in the bank
+    for (const Family* f : all_families()) CHECK_MESSAGE(families.count(std::string(f->name())), "no bank case for " << f->name());
+    // and every feedback code of the contract
+    for (const char* c : {"correct", "unreadable", "missing", "wrong-kind", "order-reversed", "conjugate-not-inverse",
+                          "modulus-squared", "full-angle", "wrong-direction", "axis-not-normalised", "argument-quadrant",
+                          "argument-not-principal", "sign-error", "decimal-when-exact", "too-imprecise", "partly-correct",
+                          "incorrect"})
+        CHECK_MESSAGE(codes.count(c), "no bank case for the code " << c);
+}
