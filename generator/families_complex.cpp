@@ -35,8 +35,7 @@ std::pair<std::vector<Step>, C> multiply_steps(const Formula& lhs, const C& z, c
     const ex re = canonical(a * c - b * d), im = canonical(a * d + b * c);
     // the four products, as a lecturer writes them before using i² = −1
     const Formula expanded = show_linear({{canonical(a * c), Formula()}, {canonical(a * d), sym("i")},
-                                          {canonical(b * c), sym("i")}, {canonical(b * d), sym("i^2")}},
-                                         true);
+                                          {canonical(b * c), sym("i")}, {canonical(b * d), sym("i^2")}});
     std::vector<Step> steps;
     steps.push_back(make_step("Expand the product term by term",
                               {line(lhs, paren(show_complex(a, b)) + paren(show_complex(c, d))), cont(expanded)}));
@@ -258,13 +257,13 @@ Family* complex_modulus() {
 }
 
 Formula placement_sentence(Placement pl, const C& z) {
-    const Formula x = inline_math(sym("x = ") + show(z.first)), y = inline_math(sym("y = ") + show(z.second));
-    const Formula pos = inline_math(sym(" > 0")), neg = inline_math(sym(" < 0"));
+    auto x = [&](const char* rel) { return inline_math(sym("x = ") + show(z.first) + sym(rel)); };
+    auto y = [&](const char* rel) { return inline_math(sym("y = ") + show(z.second) + sym(rel)); };
     switch (pl) {
-        case Placement::first: return x + pos + prose(" and ") + y + pos + prose(": z lies in the first quadrant, so θ = α.");
-        case Placement::second: return x + neg + prose(" and ") + y + pos + prose(": z lies in the second quadrant, so θ = π − α.");
-        case Placement::third: return x + neg + prose(" and ") + y + neg + prose(": z lies in the third quadrant.");
-        case Placement::fourth: return x + pos + prose(" and ") + y + neg + prose(": z lies in the fourth quadrant.");
+        case Placement::first: return x(" > 0") + prose(" and ") + y(" > 0") + prose(": z lies in the first quadrant, so θ = α.");
+        case Placement::second: return x(" < 0") + prose(" and ") + y(" > 0") + prose(": z lies in the second quadrant, so θ = π − α.");
+        case Placement::third: return x(" < 0") + prose(" and ") + y(" < 0") + prose(": z lies in the third quadrant.");
+        case Placement::fourth: return x(" > 0") + prose(" and ") + y(" < 0") + prose(": z lies in the fourth quadrant.");
         case Placement::positive_real: return prose("z lies on the positive real axis.");
         case Placement::negative_real: return prose("z lies on the negative real axis.");
         case Placement::positive_imaginary: return prose("z lies on the positive imaginary axis.");

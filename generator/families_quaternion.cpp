@@ -166,8 +166,7 @@ Family* quaternion_conjugate() {
 
 Step modulus_squared_step(const Quaternion& q) {
     const ex n2 = q.squaredNorm();
-    std::vector<ex> squares;
-    for (const ex& c : q.components()) squares.push_back(canonical(c * c));
+    const std::vector<ex> squares = squares_of({q.w(), q.x(), q.y(), q.z()});
     return make_step("The squared modulus |q|² = w² + x² + y² + z²", {line(sym("|q|^2"), raw_sum(squares)), cont(show(n2))},
                      Value::scalar(n2));
 }

@@ -23,8 +23,7 @@ Quaternion build_rotation(const Vec3& axis, const ex& angle, std::vector<Step>& 
                           const std::string& suffix = "") {
     const ex len = length(axis);
     const Vec3 n = normalise(axis);
-    std::vector<ex> squares;
-    for (const ex& c : axis) squares.push_back(canonical(c * c));
+    const std::vector<ex> squares = squares_of({axis[0], axis[1], axis[2]});
     if (canonical(len - 1).is_zero()) {
         steps.push_back(make_step("The axis" + suffix + " is already a unit vector",
                                   {line(sym("n" + suffix, "\\hat{n}" + suffix), show_point(n))}, point_value(n)));
@@ -53,8 +52,7 @@ Quaternion build_rotation(const Vec3& axis, const ex& angle, std::vector<Step>& 
 
 /// q⁻¹ = q̄ for a unit quaternion, with |q|² = 1 shown.
 Quaternion unit_inverse(const Quaternion& q, std::vector<Step>& steps) {
-    std::vector<ex> squares;
-    for (const ex& c : q.components()) squares.push_back(canonical(c * c));
+    const std::vector<ex> squares = squares_of({q.w(), q.x(), q.y(), q.z()});
     const Quaternion inv = q.inverse();
     steps.push_back(make_step("q is a unit quaternion, so its inverse is its conjugate",
                               {line(sym("|q|^2"), raw_sum(squares)), cont(show(q.squaredNorm())),
@@ -68,7 +66,7 @@ Quaternion unit_inverse(const Quaternion& q, std::vector<Step>& steps) {
 Vec3 rotate_steps(const Quaternion& q, const Quaternion& inv, const Vec3& point, const std::string& name,
                   std::vector<Step>& steps) {
     const Quaternion r = Quaternion::pure(point[0], point[1], point[2]);
-    const Quaternion qr = quick_product("Compute q " + name + " (r as the pure quaternion " + show(r).text + ")",
+    const Quaternion qr = quick_product("Compute q " + name + ", with " + name + " = " + show(r).text + " as a pure quaternion",
                                         sym("q " + name), q, r, steps);
     const Quaternion image = quick_product("Then (q " + name + ") q⁻¹", sym("(q " + name + ") q^-1", "(q\\," + name + ")\\,q^{-1}"),
                                            qr, inv, steps);
@@ -105,10 +103,10 @@ std::vector<Misconception> point_mistakes(const Vec3& axis, const ex& angle, con
         for (int i = 0; i < 3; ++i) same = same && canonical(val.components[i] - ok.components[i]).is_zero();
         if (!same) out.push_back({code, val, msg});
     };
-    add("full-angle", rotate_by(axis, 2 * angle, point),
-        "q was built with the full angle θ: use cos(θ/2) + sin(θ/2) n̂, which rotates by θ.");
     add("wrong-direction", rotate_by(axis, -angle, point),
         "That is the clockwise rotation: anticlockwise about the axis means q = cos(θ/2) + sin(θ/2) n̂ with θ positive.");
+    add("full-angle", rotate_by(axis, 2 * angle, point),
+        "q was built with the full angle θ: use cos(θ/2) + sin(θ/2) n̂, which rotates by θ.");
     if (!canonical(length(axis) - 1).is_zero()) {
         const ex c = exact_cos(angle / 2), s = exact_sin(angle / 2);
         const Quaternion raw(c, s * axis[0], s * axis[1], s * axis[2]);
@@ -144,9 +142,10 @@ Family* rotation_quaternion_family() {
                  }
              };
              const Vec3 n = normalise(axis);
+             // where two mistakes give one value (θ = 120°: 2θ ≡ −θ), the likelier one is named
+             add("wrong-direction", q.conjugate(), "That quaternion rotates clockwise: the sine term keeps the axis's direction.");
              add("full-angle", Quaternion(exact_cos(angle), exact_sin(angle) * n[0], exact_sin(angle) * n[1], exact_sin(angle) * n[2]),
                  "Use the half angle: q = cos(θ/2) + sin(θ/2) n̂.");
-             add("wrong-direction", q.conjugate(), "That quaternion rotates clockwise: the sine term keeps the axis's direction.");
              const ex c = exact_cos(angle / 2), s = exact_sin(angle / 2);
              if (!canonical(length(axis) - 1).is_zero())
                  add("axis-not-normalised", Quaternion(c, s * axis[0], s * axis[1], s * axis[2]),

@@ -67,6 +67,9 @@ public:
     /// The exact answer with every step. Params must name only known parameters;
     /// missing optional ones take their defaults. Throws ParamError.
     virtual Solution solve(const Params& params) const = 0;
+    /// The answers typical mistakes give, most telling first. For particular numbers one
+    /// may coincide with the right answer (i² taken as +1 when bd = 0): consult them only
+    /// for an answer that was not accepted.
     virtual std::vector<Misconception> misconceptions(const Params& params, const std::string& part) const;
     virtual std::vector<Accepted> also_accepted(const Params& params, const std::string& part) const;
 

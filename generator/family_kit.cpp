@@ -34,6 +34,14 @@ Formula raw_sum(const std::vector<ex>& terms) {
     return out;
 }
 
+std::vector<ex> squares_of(const std::vector<ex>& values) {
+    std::vector<ex> out;
+    for (const ex& v : values)
+        if (!v.is_zero()) out.push_back(canonical(v * v));
+    if (out.empty()) out.push_back(0);
+    return out;
+}
+
 Value complex_value(const ex& re, const ex& im) { return Value::complex(canonical(re), canonical(im)); }
 
 Value point_value(const Vec3& v) { return Value::point(canonical(v[0]), canonical(v[1]), canonical(v[2])); }
@@ -52,10 +60,8 @@ Step make_step(std::string title, std::vector<MathLine> lines, std::optional<Val
 }
 
 std::string draw_complex(Rng& rng, long m) {
-    long a = rng.uniform(-m, m), b = rng.nonzero(m);
-    if (rng.uniform(0, 5) == 0) a = 0;
-    if (rng.coin()) std::swap(a, b);  // either part may be the zero one
-    return show_complex(a, b).text;
+    // both parts nonzero: a real or purely imaginary number makes a dull exercise
+    return show_complex(rng.nonzero(m), rng.nonzero(m)).text;
 }
 
 std::string draw_quaternion(Rng& rng, long m) {
@@ -129,18 +135,10 @@ Solution FunctionFamily::solve(const Params& params) const {
 }
 
 std::vector<Misconception> FunctionFamily::misconceptions(const Params& params, const std::string& part) const {
+    // For particular numbers a mistake can give the right answer (i² taken as +1 when
+    // bd = 0); the grader consults misconceptions only after the answer was not accepted.
     if (!fns_.misconceptions) return {};
-    const ParamSet ps(*this, params);
-    std::vector<Misconception> all = fns_.misconceptions(ps, part), out;
-    // a mistake that happens to give the right answer for these numbers is no mistake here
-    const Value right = fns_.solve(ps).answer(part);
-    for (auto& m : all) {
-        bool same = m.value.kind == right.kind;
-        for (std::size_t i = 0; same && i < right.components.size(); ++i)
-            same = equal_exactly(m.value.components[i], right.components[i]) == Truth::yes;
-        if (!same) out.push_back(std::move(m));
-    }
-    return out;
+    return fns_.misconceptions(ParamSet(*this, params), part);
 }
 
 std::vector<Accepted> FunctionFamily::also_accepted(const Params& params, const std::string& part) const {

@@ -44,6 +44,8 @@ MathLine cont(const Formula& rhs);
 /// An unevaluated sum of signed terms, as written before adding up: "8 - 6", "2 + (-3)" is
 /// never produced: a negative term is written with a minus sign.
 Formula raw_sum(const std::vector<GiNaC::ex>& terms);
+/// The squares of the nonzero values, for |q|² = … written as the notes do (zeros left out).
+std::vector<GiNaC::ex> squares_of(const std::vector<GiNaC::ex>& values);
 /// "a + bi" as typed in a statement.
 Formula show_complex(const GiNaC::ex& re, const GiNaC::ex& im);
 Formula show_point(const Vec3& v);

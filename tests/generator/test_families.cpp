@@ -191,8 +191,15 @@ TEST_CASE("families: random draws are deterministic, solvable, and right by an i
                 // the printed answer reads back to the same value
                 const Reading back = read_answer(show(a.value).text);
                 if (a.value.kind == back.value.kind) CHECK(same_value(back.value, a.value));
-                // no misconception coincides with the right answer
-                for (const auto& m : f->misconceptions(p, a.part)) CHECK_FALSE(same_value(m.value, a.value));
+                // every misconception carries a contract code, a message, and a value of the part's kind
+                static const std::vector<std::string> codes = {
+                    "order-reversed", "conjugate-not-inverse", "modulus-squared", "full-angle", "wrong-direction",
+                    "axis-not-normalised", "argument-quadrant", "argument-not-principal", "sign-error", "incorrect"};
+                for (const auto& m : f->misconceptions(p, a.part)) {
+                    CHECK(std::find(codes.begin(), codes.end(), m.code) != codes.end());
+                    CHECK_FALSE(m.message.empty());
+                    CHECK(m.value.kind == a.value.kind);
+                }
             }
             const std::string name(f->name());
             if (name == "quaternion.inverse") {
