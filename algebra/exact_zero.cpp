@@ -164,6 +164,13 @@ Truth is_zero_exactly(const ex& e) {
     }
     if (c.is_zero()) return Truth::yes;
     if (!c.has(Pi)) return radical_is_zero(c);
+    // splitting by powers of π is sound only when nothing else is transcendental:
+    // atan(1/2) + atan(2) = π/2 ties atan to π
+    if (!is_radical_expression(c.subs(Pi == 1))) {
+        const numeric v = evaluate(c, 40);
+        if (!v.is_real() || abs(v) > numeric(1, 1000000000000000L)) return Truth::no;
+        return Truth::unknown;
+    }
     // π is transcendental: a polynomial in π vanishes iff every coefficient does
     const symbol s;
     const ex p = c.subs(Pi == s).expand();

@@ -56,3 +56,10 @@ TEST_CASE("exact: the zero test proves nested-radical identities and rejects nea
     CHECK(equal_exactly(Pi, ex_of("355/113")) == Truth::no);
     CHECK(equal_exactly(exact_cos(atan(ex(2))), sqrt(ex(5)) / 5) == Truth::yes);
 }
+
+TEST_CASE("exact: atan terms tied to pi are never split off as independent of pi (regression)") {
+    // atan(1/2) + atan(2) = π/2: unknown is allowed, a wrong "no" is not
+    CHECK(equal_exactly(atan(ex(numeric(1, 2))) + atan(ex(2)), Pi / 2) != Truth::no);
+    CHECK(equal_exactly(atan(ex(2)) + Pi, Pi + atan(ex(2))) == Truth::yes);
+    CHECK(equal_exactly(atan(ex(2)), Pi / 3) == Truth::no);
+}
