@@ -1,0 +1,83 @@
+// `hamilton solve` and `hamilton families`.
+#include "cli/commands_solve.h"
+
+#include "cli/family_args.h"
+#include "generator/family.h"
+#include "generator/latex_printer.h"
+#include "generator/printers.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+
+namespace hamilton::cli {
+
+namespace {
+
+std::string param_type_name(ParamType t) {
+    switch (t) {
+        case ParamType::complex: return "complex";
+        case ParamType::quaternion: return "quaternion";
+        case ParamType::point: return "point";
+        case ParamType::axis: return "axis";
+        case ParamType::angle: return "angle";
+        case ParamType::scalar: return "number";
+        case ParamType::arg_range: return "range";
+    }
+    return "?";
+}
+
+}  // namespace
+
+void add_solve_commands(CLI::App& app, int& exit_code) {
+    auto* solve = app.add_subcommand("solve", "Solve one exercise exactly, with every step");
+    struct Options {
+        std::string family;
+        std::vector<std::string> params;
+        bool text = false, latex = false, json = false;
+    };
+    auto opt = std::make_shared<Options>();
+    solve->add_option("family", opt->family, "the exercise family (see `hamilton families`)")->required();
+    solve->add_option("params", opt->params, "parameters as NAME=VALUE, e.g. point=\"(1,2,3)\" angle=120deg");
+    auto* t = solve->add_flag("--text", opt->text, "plain text for the terminal (default)");
+    auto* l = solve->add_flag("--latex", opt->latex, "LaTeX");
+    auto* j = solve->add_flag("--json", opt->json, "JSON as in CONTRACT.md");
+    t->excludes(l)->excludes(j);
+    l->excludes(j);
+    solve->callback([opt, &exit_code] {
+        try {
+            const Family& f = family_or_usage_error(opt->family);
+            const Solution s = f.solve(parse_assignments(opt->params));
+            if (opt->json)
+                std::cout << render_json(s).dump(2) << "\n";
+            else if (opt->latex)
+                std::cout << render_latex(s);
+            else
+                std::cout << render_text(s);
+        } catch (const UsageError& e) {
+            std::cerr << "hamilton solve: " << e.what() << "\n";
+            exit_code = 2;
+        } catch (const ParamError& e) {
+            std::cerr << "hamilton solve: " << opt->family << ": " << e.param() << ": " << e.what() << "\n";
+            exit_code = 2;
+        }
+    });
+
+    auto* families = app.add_subcommand("families", "List the exercise families and their parameters");
+    families->callback([] {
+        for (const Family* f : all_families()) {
+            std::cout << f->name() << " — " << f->summary() << "\n";
+            for (const auto& p : f->params())
+                std::cout << "    " << p.name << " (" << param_type_name(p.type) << "): " << p.description
+                          << (p.default_text.empty() ? "" : " [default " + p.default_text + "]") << "\n";
+            if (f->parts().size() > 1) {
+                std::cout << "    parts:";
+                for (const auto& part : f->parts()) std::cout << " " << part.name << " (" << kind_name(part.kind) << ")";
+                std::cout << "\n";
+            }
+        }
+    });
+}
+
+}  // namespace hamilton::cli

@@ -1,0 +1,27 @@
+// Reading NAME=VALUE arguments for a family (shared by solve and check).
+#pragma once
+
+#include "generator/solution.h"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hamilton {
+class Family;
+}
+
+namespace hamilton::cli {
+
+/// A usage error: printed as one line, exit status 2.
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// The family of that name, or UsageError listing how to see the names.
+const Family& family_or_usage_error(const std::string& name);
+
+/// NAME=VALUE pairs in the given order; UsageError for a malformed one or a repeated name.
+Params parse_assignments(const std::vector<std::string>& args);
+
+}  // namespace hamilton::cli
