@@ -133,20 +133,28 @@ struct GradeOptions {
 int run_grade(const GradeOptions& o) {
     if (o.key.empty() || o.submissions.empty()) throw UsageError("usage: hamilton grade KEY.json SUBMISSIONS.csv [--out REPORT.csv] [--json]");
     const AnswerKey key = load_key(o.key);
-    const GradeReport report = grade_submissions_file(key, o.submissions);
-    if (!o.out.empty()) write_report_file(report, o.out);
-    if (o.json)
+    std::vector<Problem> problems;
+    if (o.json) {
+        // the JSON report is one document: it is built in memory (a class, not a million rows)
+        const GradeReport report = grade_submissions_file(key, o.submissions);
+        if (!o.out.empty()) write_report_file(report, o.out);
         std::cout << report_json(report).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
-    else if (o.out.empty())
-        write_report_csv(report, std::cout);
+        problems = report.problems;
+    } else if (!o.out.empty()) {
+        // streamed into a temporary file and renamed: memory stays flat, no partial report
+        write_file_atomically(o.out, [&](std::ostream& out) {
+            problems = grade_submissions_to_csv(key, o.submissions, out).problems;
+        });
+    } else {
+        problems = grade_submissions_to_csv(key, o.submissions, std::cout).problems;
+    }
     std::cout.flush();
-    if (!report.problems.empty()) {
-        std::cerr << "hamilton grade: " << report.problems.size() << " row(s) of " << o.submissions
-                  << " were not graded:\n";
+    if (!problems.empty()) {
+        std::cerr << "hamilton grade: " << problems.size() << " row(s) of " << o.submissions << " were not graded:\n";
         std::size_t shown = 0;
-        for (const Problem& p : report.problems) {
+        for (const Problem& p : problems) {
             if (++shown > 20) {
-                std::cerr << "  … and " << report.problems.size() - 20 << " more (see --json)\n";
+                std::cerr << "  … and " << problems.size() - 20 << " more (see --json)\n";
                 break;
             }
             std::cerr << "  " << o.submissions << ":" << p.line << ": " << p.reason << "\n";

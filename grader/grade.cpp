@@ -16,6 +16,7 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <functional>
 #include <istream>
 #include <optional>
 #include <sstream>
@@ -322,9 +323,19 @@ std::string format_score(double x) {
 namespace {
 
 /// Grades rows as libcsv hands them over; memory holds only the graded answers.
+/// Where graded answers go as they are decided: collected into a GradeReport, or
+/// written straight to a report CSV so memory does not grow with the rows.
+class AnswerSink {
+public:
+    virtual ~AnswerSink() = default;
+    virtual void student(std::size_t index, const std::string& name, const KeyVariant& kv) = 0;
+    virtual void answer(std::size_t student, std::size_t question, GradedAnswer a) = 0;
+    virtual void total(std::size_t student, double total, double max, std::size_t correct) = 0;
+};
+
 class Grading {
 public:
-    Grading(const AnswerKey& key, std::string file) : key_(key), file_(std::move(file)) {
+    Grading(const AnswerKey& key, std::string file, AnswerSink& sink) : key_(key), file_(std::move(file)), sink_(sink) {
         memo_.resize(key.variants.size());
         for (std::size_t v = 0; v < key.variants.size(); ++v) memo_[v].resize(key.variants[v].questions.size());
     }
@@ -373,57 +384,44 @@ public:
     void set_line(std::size_t line) { line_ = line; }
     bool header_seen() const { return header_seen_; }
 
-    GradeReport finish() {
-        GradeReport report;
+    /// The unsubmitted questions of every student as `missing`, then the totals.
+    std::vector<Problem> finish() {
         static const auto missing = std::make_shared<const Verdict>([] {
             Verdict v;
             v.feedback = {feedback::missing};
             v.message = "No answer was given.";
             return v;
         }());
-        report.students.reserve(students_.size());
-        for (const Student& s : students_) {
+        for (std::size_t si = 0; si < students_.size(); ++si) {
+            Student& s = students_[si];
             const KeyVariant& kv = key_.variants[s.variant_index];
-            StudentReport r;
-            r.student = s.name;
-            r.variant = kv.variant;
             for (std::size_t q = 0; q < kv.questions.size(); ++q) {
-                const KeyQuestion& kq = kv.questions[q];
+                if (s.lines[q]) continue;
                 GradedAnswer a;
-                a.question = kq.id;
-                a.max = kq.options.points;
-                const Slot& slot = s.slots[q];
-                if (slot.verdict) {
-                    a.answer = slot.answer;
-                    a.line = slot.line;
-                    a.verdict = slot.verdict;
-                } else {
-                    a.verdict = missing;
-                }
-                a.score = a.verdict->score * a.max;
-                r.total += a.score;
-                r.max += a.max;
-                r.answers.push_back(std::move(a));
+                a.question = kv.questions[q].id;
+                a.max = kv.questions[q].options.points;
+                a.verdict = missing;
+                sink_.answer(si, q, std::move(a));
             }
-            report.students.push_back(std::move(r));
+            double max = 0;
+            for (const KeyQuestion& kq : kv.questions) max += kq.options.points;
+            sink_.total(si, s.total, max, s.correct);
         }
-        report.problems = std::move(problems_);
-        std::stable_sort(report.problems.begin(), report.problems.end(),
+        std::stable_sort(problems_.begin(), problems_.end(),
                          [](const Problem& a, const Problem& b) { return a.line < b.line; });
-        return report;
+        return std::move(problems_);
     }
 
 private:
-    struct Slot {
-        std::size_t line = 0;
-        std::string answer;
-        std::shared_ptr<const Verdict> verdict;
-    };
+    // Per student only what the totals and the missing answers need: O(questions), not O(rows).
     struct Student {
         std::string name;
         std::size_t variant_index = 0;
-        std::vector<Slot> slots;
+        std::vector<std::uint32_t> lines;  ///< per question: the line of the counted answer, 0 if none
+        double total = 0;
+        std::size_t correct = 0;
     };
+    static constexpr std::size_t kMemoPerQuestion = 4096;  ///< distinct answers remembered per question
 
     void problem(std::size_t line, std::string reason) { problems_.push_back({line, std::move(reason)}); }
 
@@ -501,22 +499,39 @@ private:
         id += '\x1f';
         id += std::to_string(variant);
         auto [sit, fresh] = student_index_.try_emplace(std::move(id), students_.size());
-        if (fresh) students_.push_back({student, vi, std::vector<Slot>(kv.questions.size())});
-        Slot& slot = students_[sit->second].slots[qi];
-        if (slot.verdict)
-            problem(slot.line, fmt::format("replaced by line {}, a later answer of {} to {} (variant {}): the last answer counts",
-                                           line, quote_text(student), kv.questions[qi].id, variant));
+        if (fresh) {
+            students_.push_back({student, vi, std::vector<std::uint32_t>(kv.questions.size(), 0), 0, 0});
+            sink_.student(sit->second, student, kv);
+        }
+        Student& st = students_[sit->second];
+        if (st.lines[qi]) {
+            // streamed reports cannot take a row back, so the first answer is the one that counts
+            problem(line, fmt::format("{} already answered {} (variant {}) on line {}: the first answer counts",
+                                      quote_text(student), kv.questions[qi].id, variant, st.lines[qi]));
+            return;
+        }
 
         const std::string& answer = fields_[3];
+        const KeyQuestion& kq = kv.questions[qi];
         auto& memo = memo_[vi][qi];
-        auto mit = memo.find(answer);
-        if (mit == memo.end()) {
-            const KeyQuestion& kq = kv.questions[qi];
-            mit = memo.emplace(answer, std::make_shared<const Verdict>(check_answer(*kq.prepared, kq.options, answer))).first;
+        std::shared_ptr<const Verdict> verdict;
+        if (auto mit = memo.find(answer); mit != memo.end()) {
+            verdict = mit->second;
+        } else {
+            verdict = std::make_shared<const Verdict>(check_answer(*kq.prepared, kq.options, answer));
+            if (memo.size() < kMemoPerQuestion) memo.emplace(answer, verdict);
         }
-        slot.line = line;
-        slot.answer = answer;
-        slot.verdict = mit->second;
+        st.lines[qi] = static_cast<std::uint32_t>(std::min<std::size_t>(line, UINT32_MAX));
+        GradedAnswer a;
+        a.question = kq.id;
+        a.answer = answer;
+        a.max = kq.options.points;
+        a.score = verdict->score * a.max;
+        a.line = line;
+        a.verdict = std::move(verdict);
+        st.total += a.score;
+        st.correct += a.verdict->correct ? 1 : 0;
+        sink_.answer(sit->second, qi, std::move(a));
     }
 
     const AnswerKey& key_;
@@ -530,6 +545,7 @@ private:
     std::vector<std::vector<std::unordered_map<std::string, std::shared_ptr<const Verdict>>>> memo_;
     std::vector<Problem> problems_;
     std::exception_ptr error_;
+    AnswerSink& sink_;
 };
 
 struct Parser {
@@ -544,8 +560,67 @@ struct Parser {
 
 }  // namespace
 
-GradeReport grade_submissions(const AnswerKey& key, std::istream& in, const std::string& file) {
-    Grading g(key, file);
+namespace {
+
+/// Collects every answer in memory, each student's in the key's order (for --json).
+class ReportCollector : public AnswerSink {
+public:
+    GradeReport report;
+    void student(std::size_t index, const std::string& name, const KeyVariant& kv) override {
+        if (report.students.size() <= index) report.students.resize(index + 1);
+        report.students[index].student = name;
+        report.students[index].variant = kv.variant;
+        report.students[index].answers.resize(kv.questions.size());
+    }
+    void answer(std::size_t student, std::size_t question, GradedAnswer a) override {
+        report.students[student].answers[question] = std::move(a);
+    }
+    void total(std::size_t student, double total, double max, std::size_t) override {
+        report.students[student].total = total;
+        report.students[student].max = max;
+    }
+};
+
+std::string csv_row(const std::string& student, long variant, const GradedAnswer& a) {
+    std::string codes;
+    for (const auto& c : a.verdict->feedback) codes += (codes.empty() ? "" : ";") + c;
+    return csv_cell(student) + ',' + std::to_string(variant) + ',' + csv_cell(a.question) + ',' + csv_cell(a.answer) +
+           ',' + format_score(a.score) + ',' + format_score(a.max) + ',' + (a.verdict->correct ? "true" : "false") + ',' +
+           csv_cell(codes) + ',' + csv_cell(a.verdict->message) + "\r\n";
+}
+
+std::string csv_total_row(const std::string& student, long variant, double total, double max, std::size_t correct) {
+    return csv_cell(student) + ',' + std::to_string(variant) + ",TOTAL,," + format_score(total) + ',' +
+           format_score(max) + ',' + std::to_string(correct) + ",,\r\n";
+}
+
+constexpr const char* kReportHeader = "student,variant,question,answer,score,max,correct,feedback,message\r\n";
+
+/// Writes each answer's row the moment it is graded; the unsubmitted answers and the
+/// totals follow at the end. Memory: the student list, not the rows.
+class CsvStreamer : public AnswerSink {
+public:
+    explicit CsvStreamer(std::ostream& out) : out_(out) { out_ << kReportHeader; }
+    std::size_t students = 0;
+    void student(std::size_t index, const std::string& name, const KeyVariant& kv) override {
+        if (names_.size() <= index) names_.resize(index + 1);
+        names_[index] = {name, kv.variant};
+        students = names_.size();
+    }
+    void answer(std::size_t student, std::size_t, GradedAnswer a) override {
+        out_ << csv_row(names_[student].first, names_[student].second, a);
+    }
+    void total(std::size_t student, double total, double max, std::size_t correct) override {
+        out_ << csv_total_row(names_[student].first, names_[student].second, total, max, correct);
+    }
+
+private:
+    std::ostream& out_;
+    std::vector<std::pair<std::string, long>> names_;
+};
+
+std::vector<Problem> run_grading(const AnswerKey& key, std::istream& in, const std::string& file, AnswerSink& sink) {
+    Grading g(key, file, sink);
     Parser parser;
     std::vector<char> buffer(kChunk);
     std::size_t line = 1;
@@ -588,6 +663,25 @@ GradeReport grade_submissions(const AnswerKey& key, std::istream& in, const std:
     return g.finish();
 }
 
+}  // namespace
+
+GradeReport grade_submissions(const AnswerKey& key, std::istream& in, const std::string& file) {
+    ReportCollector collector;
+    std::vector<Problem> problems = run_grading(key, in, file, collector);
+    collector.report.problems = std::move(problems);
+    return std::move(collector.report);
+}
+
+StreamSummary grade_submissions_to_csv(const AnswerKey& key, const std::string& submissions, std::ostream& out) {
+    std::ifstream in(submissions, std::ios::binary);
+    if (!in) throw InputError(submissions + ": cannot open the submissions (" + std::strerror(errno) + ")");
+    CsvStreamer streamer(out);
+    StreamSummary summary;
+    summary.problems = run_grading(key, in, submissions, streamer);
+    summary.students = streamer.students;
+    return summary;
+}
+
 GradeReport grade_submissions_file(const AnswerKey& key, const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open the submissions (" + std::strerror(errno) + ")");
@@ -597,25 +691,18 @@ GradeReport grade_submissions_file(const AnswerKey& key, const std::string& path
 // ---------------------------------------------------------------- the reports
 
 void write_report_csv(const GradeReport& report, std::ostream& out) {
-    out << "student,variant,question,answer,score,max,correct,feedback,message\r\n";
+    out << kReportHeader;
     for (const StudentReport& s : report.students) {
-        const std::string student = csv_cell(s.student);
-        const std::string variant = std::to_string(s.variant);
         std::size_t correct = 0;
         for (const GradedAnswer& a : s.answers) {
-            std::string codes;
-            for (const auto& c : a.verdict->feedback) codes += (codes.empty() ? "" : ";") + c;
             if (a.verdict->correct) ++correct;
-            out << student << ',' << variant << ',' << csv_cell(a.question) << ',' << csv_cell(a.answer) << ','
-                << format_score(a.score) << ',' << format_score(a.max) << ',' << (a.verdict->correct ? "true" : "false")
-                << ',' << csv_cell(codes) << ',' << csv_cell(a.verdict->message) << "\r\n";
+            out << csv_row(s.student, s.variant, a);
         }
-        out << student << ',' << variant << ",TOTAL,," << format_score(s.total) << ',' << format_score(s.max) << ','
-            << correct << ",,\r\n";
+        out << csv_total_row(s.student, s.variant, s.total, s.max, correct);
     }
 }
 
-void write_report_file(const GradeReport& report, const std::string& path) {
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
     const std::size_t slash = path.find_last_of('/');
     const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash == 0 ? 1 : slash);
     std::string tmpl = dir + "/.hamilton-report-XXXXXX";
@@ -628,7 +715,7 @@ void write_report_file(const GradeReport& report, const std::string& path) {
     try {
         {
             std::ofstream out(tmpl, std::ios::binary | std::ios::trunc);
-            write_report_csv(report, out);
+            write(out);
             out.flush();
             if (!out) throw std::runtime_error(path + ": cannot write the report");
         }
@@ -638,6 +725,10 @@ void write_report_file(const GradeReport& report, const std::string& path) {
         std::remove(tmpl.c_str());
         throw;
     }
+}
+
+void write_report_file(const GradeReport& report, const std::string& path) {
+    write_file_atomically(path, [&](std::ostream& out) { write_report_csv(report, out); });
 }
 
 namespace {

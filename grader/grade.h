@@ -8,6 +8,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include <cstddef>
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <stdexcept>
@@ -87,11 +88,26 @@ struct GradeReport {
 /// Grades a submissions CSV (RFC 4180, UTF-8, optional BOM, LF or CRLF; header
 /// student,variant,question,answer) read from `in` chunk by chunk. Rows that cannot be
 /// graded (wrong column count, invalid UTF-8, unknown variant or question, no student,
-/// an answer replaced by a later row of the same student, variant and question) are
+/// a second answer of the same student, variant and question: the first counts) are
 /// reported as problems with their line. Throws InputError for a missing or wrong header.
 GradeReport grade_submissions(const AnswerKey& key, std::istream& in, const std::string& file);
 /// The same for a file. Throws InputError when it cannot be opened.
 GradeReport grade_submissions_file(const AnswerKey& key, const std::string& path);
+
+/// What a streamed grading leaves besides the report: the rows not graded, and how many students.
+struct StreamSummary {
+    std::vector<Problem> problems;
+    std::size_t students = 0;
+};
+
+/// Grades the submissions file straight into the report CSV: each answer's row is written
+/// as it is graded, then every student's unsubmitted answers and total row. Memory grows
+/// with the number of students, not of rows (docs/PERFORMANCE.md). Throws InputError.
+StreamSummary grade_submissions_to_csv(const AnswerKey& key, const std::string& submissions, std::ostream& out);
+
+/// Writes path through a temporary file in the same folder and a rename, so no partial
+/// file is ever left behind. Throws std::runtime_error.
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 /// The report CSV: header student,variant,question,answer,score,max,correct,feedback,message;
 /// one row per answer, then the student's total row (question "TOTAL", correct = the

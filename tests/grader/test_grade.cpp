@@ -213,17 +213,17 @@ TEST_CASE("grade: bad rows are problems with their line, never dropped silently"
     CHECK(answer(r.students[0], "q1")->verdict->correct);
 }
 
-TEST_CASE("grade: for duplicate rows the last answer counts and the earlier ones are problems") {
+TEST_CASE("grade: for duplicate rows the first answer counts and the later ones are problems") {
     const GradeReport r = run(std::string(kHeader) +
-                              "ann,1,q1,1\n"
+                              "ann,1,q1,2+13i+8j+13k\n"
                               "ann,1,q1,2\n"
-                              "ann,1,q1,2+13i+8j+13k\n");
-    CHECK(has_problem(r, 2, "replaced by line 3"));
-    CHECK(has_problem(r, 3, "replaced by line 4"));
+                              "ann,1,q1,1\n");
+    CHECK(has_problem(r, 3, "on line 2: the first answer counts"));
+    CHECK(has_problem(r, 4, "on line 2: the first answer counts"));
     CHECK(r.problems.size() == 2);
     const GradedAnswer* a = answer(*student(r, "ann"), "q1");
     CHECK(a->verdict->correct);
-    CHECK(a->line == 4);
+    CHECK(a->line == 2);
     // the same name in another variant is another student
     const GradeReport s = run(std::string(kHeader) + "ann,1,q1,1\nann,2,q1,1\n");
     CHECK(s.problems.empty());
