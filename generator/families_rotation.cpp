@@ -103,10 +103,10 @@ std::vector<Misconception> point_mistakes(const Vec3& axis, const ex& angle, con
         for (int i = 0; i < 3; ++i) same = same && canonical(val.components[i] - ok.components[i]).is_zero();
         if (!same) out.push_back({code, val, msg});
     };
-    add("wrong-direction", rotate_by(axis, -angle, point),
-        "That is the clockwise rotation: anticlockwise about the axis means q = cos(θ/2) + sin(θ/2) n̂ with θ positive.");
     add("full-angle", rotate_by(axis, 2 * angle, point),
         "q was built with the full angle θ: use cos(θ/2) + sin(θ/2) n̂, which rotates by θ.");
+    add("wrong-direction", rotate_by(axis, -angle, point),
+        "That is the clockwise rotation: anticlockwise about the axis means q = cos(θ/2) + sin(θ/2) n̂ with θ positive.");
     if (!canonical(length(axis) - 1).is_zero()) {
         const ex c = exact_cos(angle / 2), s = exact_sin(angle / 2);
         const Quaternion raw(c, s * axis[0], s * axis[1], s * axis[2]);
@@ -134,22 +134,25 @@ Family* rotation_quaternion_family() {
              const Vec3 axis = p.axis("axis");
              const ex angle = p.angle("angle");
              const Quaternion q = rotation_quaternion(axis, angle);
-             std::vector<Misconception> out;
+             // each mistake as typed first, then its negative (the same rotation): where two
+             // coincide (θ = 120°: −q̄ is the full-angle quaternion) the one typed as such is named
+             std::vector<Misconception> primary, negated;
              auto add = [&](const std::string& code, const Quaternion& m, const std::string& msg) {
                  if (m != q && m != -q) {
-                     out.push_back({code, m.to_value(), msg});
-                     out.push_back({code, (-m).to_value(), msg});
+                     primary.push_back({code, m.to_value(), msg});
+                     negated.push_back({code, (-m).to_value(), msg});
                  }
              };
              const Vec3 n = normalise(axis);
-             // where two mistakes give one value (θ = 120°: 2θ ≡ −θ), the likelier one is named
-             add("wrong-direction", q.conjugate(), "That quaternion rotates clockwise: the sine term keeps the axis's direction.");
              add("full-angle", Quaternion(exact_cos(angle), exact_sin(angle) * n[0], exact_sin(angle) * n[1], exact_sin(angle) * n[2]),
                  "Use the half angle: q = cos(θ/2) + sin(θ/2) n̂.");
+             add("wrong-direction", q.conjugate(), "That quaternion rotates clockwise: the sine term keeps the axis's direction.");
              const ex c = exact_cos(angle / 2), s = exact_sin(angle / 2);
              if (!canonical(length(axis) - 1).is_zero())
                  add("axis-not-normalised", Quaternion(c, s * axis[0], s * axis[1], s * axis[2]),
                      "Normalise the axis first: n̂ = v/|v| makes q a unit quaternion.");
+             std::vector<Misconception> out = std::move(primary);
+             for (auto& m : negated) out.push_back(std::move(m));
              return out;
          },
          [](const ParamSet& p, const std::string&) {
