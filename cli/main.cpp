@@ -1,4 +1,5 @@
 // hamilton: the command line. Each command group registers itself; main only dispatches.
+#include "cli/commands_export.h"
 #include "cli/commands_generate.h"
 #include "cli/commands_grade.h"
 #include "cli/commands_solve.h"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
     hamilton::cli::add_solve_commands(app, exit_code);
     hamilton::cli::add_generate_commands(app, exit_code);
     hamilton::cli::add_grade_commands(app, exit_code);
+    hamilton::cli::add_export_commands(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -168,3 +168,19 @@ TEST_CASE("cli: a broken spec exits 2 naming file and line, and leaves no output
     CHECK(r.err.find("angle") != std::string::npos);
     CHECK_FALSE(fs::exists(d / "out"));
 }
+
+TEST_CASE("cli: export moodle writes one Cloze question per exercise and variant, and refuses a bad spec") {
+    const fs::path d = scratch("moodle");
+    const std::string spec = std::string(HAMILTON_SOURCE_DIR) + "/examples/sheet.yaml";
+    const Run r = hamilton("export moodle " + spec + " --variants 2 --out " + (d / "quiz.xml").string());
+    REQUIRE(r.status == 0);
+    const std::string xml = read(d / "quiz.xml");
+    std::size_t cloze = 0;
+    for (std::size_t at = 0; (at = xml.find("type=\"cloze\"", at)) != std::string::npos; ++at) ++cloze;
+    CHECK(cloze == 2 * 29);
+    CHECK(xml.find(":NUMERICAL:=") != std::string::npos);
+    write(d / "bad.yaml", "title: t\nexercises: [\n");
+    const Run bad = hamilton("export moodle " + (d / "bad.yaml").string() + " --out " + (d / "q2.xml").string());
+    CHECK(bad.status == 2);
+    CHECK_FALSE(fs::exists(d / "q2.xml"));
+}
