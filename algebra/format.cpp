@@ -30,6 +30,7 @@ enum class Style { text, latex };
 std::string print(const ex& e, Style s);
 
 std::string str(const numeric& n) {
+    if (n.is_integer() && abs(n) < numeric(1000000000000L)) return std::to_string(n.to_long());  // the common case, without a stream
     std::ostringstream os;
     os << n;
     return os.str();
@@ -230,7 +231,7 @@ Formula show_terms(const std::vector<std::pair<ex, std::string>>& terms, bool fu
 std::string text(const ex& e) { return print(canonical(e), Style::text); }
 std::string latex(const ex& e) { return print(canonical(e), Style::latex); }
 Formula show(const ex& e) {
-    const ex c = canonical(e);
+    const ex c = is_a<numeric>(e) ? e : canonical(e);
     return {print(c, Style::text), print(c, Style::latex)};
 }
 
