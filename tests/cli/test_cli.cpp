@@ -1,63 +1,31 @@
 // The `hamilton` binary end to end: generate a key, grade a class, check, solve, errors.
+#include "tests/binary_runner.h"
+
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
-#include <array>
-#include <cstdio>
+#include <algorithm>
+
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
+using hamilton::test::Run;
+using hamilton::test::slurp;
+using hamilton::test::spit;
+
 namespace {
 
-struct Run {
-    int status;
-    std::string out;  ///< stdout
-    std::string err;  ///< stderr
-};
-
-/// Runs the real binary with a shell command line after it.
-Run hamilton(const std::string& args) {
-    static int n = 0;
-    const fs::path err = fs::temp_directory_path() / ("hamilton-test-err-" + std::to_string(::getpid()) + "-" + std::to_string(n++));
-    const std::string cmd = std::string(HAMILTON_BINARY) + " " + args + " 2>" + err.string();
-    FILE* p = ::popen(cmd.c_str(), "r");
-    REQUIRE(p != nullptr);
-    std::string out;
-    std::array<char, 4096> buf{};
-    for (std::size_t got; (got = std::fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), got);
-    const int raw = ::pclose(p);
-    std::ifstream e(err);
-    std::stringstream es;
-    es << e.rdbuf();
-    fs::remove(err);
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out, es.str()};
-}
-
-fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("hamilton-cli-" + std::to_string(::getpid())) / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
-
-std::string read(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+Run run(const std::string& args) { return hamilton::test::run_hamilton(args); }
+fs::path scratch(const std::string& name) { return hamilton::test::scratch("cli", name); }
+std::string read(const fs::path& p) { return slurp(p); }
+void write(const fs::path& p, const std::string& text) { spit(p, text); }
 
 }  // namespace
 
 TEST_CASE("cli: solve --json gives the contract's answer and intermediate q r for the notes' 120 degree rotation") {
-    const Run r = hamilton("solve rotation.point point='(1,2,3)' axis='(1,1,1)' angle=120deg --json");
+    const Run r = run("solve rotation.point point='(1,2,3)' axis='(1,1,1)' angle=120deg --json");
     REQUIRE(r.status == 0);
     const auto j = nlohmann::json::parse(r.out);
     CHECK(j["family"] == "rotation.point");
@@ -70,41 +38,41 @@ TEST_CASE("cli: solve --json gives the contract's answer and intermediate q r fo
 }
 
 TEST_CASE("cli: solve prints text and LaTeX, families lists every family") {
-    const Run t = hamilton("solve quaternion.inverse q=2-3i+j+4k");
+    const Run t = run("solve quaternion.inverse q=2-3i+j+4k");
     CHECK(t.status == 0);
     CHECK(t.out.find("Answer: 1/15 + (1/10)i - (1/30)j - (2/15)k") != std::string::npos);
-    const Run l = hamilton("solve quaternion.inverse q=2-3i+j+4k --latex");
+    const Run l = run("solve quaternion.inverse q=2-3i+j+4k --latex");
     CHECK(l.status == 0);
     CHECK(l.out.find("\\frac{1}{30}") != std::string::npos);
-    const Run f = hamilton("families");
+    const Run f = run("families");
     CHECK(f.status == 0);
     CHECK(f.out.find("rotation.triangle") != std::string::npos);
     CHECK(f.out.find("complex.polar") != std::string::npos);
 }
 
 TEST_CASE("cli: usage errors exit 2 with one line; no traceback") {
-    const Run a = hamilton("solve quaternion.division q=1");
+    const Run a = run("solve quaternion.division q=1");
     CHECK(a.status == 2);
     CHECK(a.err.find("unknown family") != std::string::npos);
     CHECK(std::count(a.err.begin(), a.err.end(), '\n') == 1);
-    const Run b = hamilton("solve rotation.point point='(1,2,3)' axis='(1,1,1)' angle='12o deg'");
+    const Run b = run("solve rotation.point point='(1,2,3)' axis='(1,1,1)' angle='12o deg'");
     CHECK(b.status == 2);
     CHECK(b.err.find("angle") != std::string::npos);
-    const Run c = hamilton("frobnicate");
+    const Run c = run("frobnicate");
     CHECK(c.status == 2);
 }
 
 TEST_CASE("cli: check names the misconception and always echoes the reading") {
-    const Run r = hamilton("check quaternion.product p=2+3i+k q=4+2i+3j --answer '2+19i+4j-5k' --json");
+    const Run r = run("check quaternion.product p=2+3i+k q=4+2i+3j --answer '2+19i+4j-5k' --json");
     REQUIRE(r.status == 0);
     const auto j = nlohmann::json::parse(r.out);
     CHECK(j["correct"] == false);
     CHECK(j["feedback"] == nlohmann::json::array({"order-reversed"}));
-    const Run ok = hamilton("check quaternion.product p=2+3i+k q=4+2i+3j --answer '2 + 13i + 8j + 13k' --json");
+    const Run ok = run("check quaternion.product p=2+3i+k q=4+2i+3j --answer '2 + 13i + 8j + 13k' --json");
     const auto k = nlohmann::json::parse(ok.out);
     CHECK(k["correct"] == true);
     CHECK(k["score"] == 1);
-    const Run bad = hamilton("check quaternion.product p=2+3i+k q=4+2i+3j --answer '2 + 13i +' --json");
+    const Run bad = run("check quaternion.product p=2+3i+k q=4+2i+3j --answer '2 + 13i +' --json");
     CHECK(bad.status == 0);  // an unreadable answer is a verdict, not an error
     const auto u = nlohmann::json::parse(bad.out);
     CHECK(u["feedback"] == nlohmann::json::array({"unreadable"}));
@@ -113,8 +81,8 @@ TEST_CASE("cli: check names the misconception and always echoes the reading") {
 TEST_CASE("cli: generate writes byte-identical sheets and key for the same seed, and grade marks a class") {
     const fs::path a = scratch("gen-a"), b = scratch("gen-b");
     const std::string spec = std::string(HAMILTON_SOURCE_DIR) + "/examples/sheet.yaml";
-    REQUIRE(hamilton("generate " + spec + " --seed 7 --variants 2 --out " + a.string()).status == 0);
-    REQUIRE(hamilton("generate " + spec + " --seed 7 --variants 2 --out " + b.string()).status == 0);
+    REQUIRE(run("generate " + spec + " --seed 7 --variants 2 --out " + a.string()).status == 0);
+    REQUIRE(run("generate " + spec + " --seed 7 --variants 2 --out " + b.string()).status == 0);
     for (const char* f : {"sheet-01.tex", "solutions-01.tex", "sheet-02.tex", "solutions-02.tex", "key.json"}) {
         CAPTURE(f);
         REQUIRE(fs::exists(a / f));
@@ -134,7 +102,7 @@ TEST_CASE("cli: generate writes byte-identical sheets and key for the same seed,
     csv += "cy,2,prod1,\"(2, 13, 8\"\n";
     csv += "dee,9,prod1,1\n";
     write(a / "subs.csv", csv);
-    const Run g = hamilton("grade " + (a / "key.json").string() + " " + (a / "subs.csv").string() + " --json");
+    const Run g = run("grade " + (a / "key.json").string() + " " + (a / "subs.csv").string() + " --json");
     REQUIRE(g.status == 0);
     const auto rep = nlohmann::json::parse(g.out);
     auto answer = [&](const std::string& student, const std::string& q) -> nlohmann::json {
@@ -154,7 +122,7 @@ TEST_CASE("cli: generate writes byte-identical sheets and key for the same seed,
     REQUIRE(rep["problems"].size() == 1);
     CHECK(rep["problems"][0].dump().find("7") != std::string::npos);
 
-    const Run w = hamilton("grade " + (a / "key.json").string() + " " + (a / "subs.csv").string() + " --out " + (a / "report.csv").string());
+    const Run w = run("grade " + (a / "key.json").string() + " " + (a / "subs.csv").string() + " --out " + (a / "report.csv").string());
     CHECK(w.status == 0);
     CHECK(read(a / "report.csv").find("ada") != std::string::npos);
 }
@@ -162,7 +130,7 @@ TEST_CASE("cli: generate writes byte-identical sheets and key for the same seed,
 TEST_CASE("cli: a broken spec exits 2 naming file and line, and leaves no output folder") {
     const fs::path d = scratch("bad-spec");
     write(d / "bad.yaml", "title: t\nseed: 1\nexercises:\n  - id: a\n    family: rotation.point\n    params: {point: \"(1,2,3)\", axis: \"(1,1,1)\", angle: \"12o deg\"}\n");
-    const Run r = hamilton("generate " + (d / "bad.yaml").string() + " --out " + (d / "out").string());
+    const Run r = run("generate " + (d / "bad.yaml").string() + " --out " + (d / "out").string());
     CHECK(r.status == 2);
     CHECK(r.err.find("bad.yaml:6") != std::string::npos);
     CHECK(r.err.find("angle") != std::string::npos);
@@ -172,7 +140,7 @@ TEST_CASE("cli: a broken spec exits 2 naming file and line, and leaves no output
 TEST_CASE("cli: export moodle writes one Cloze question per exercise and variant, and refuses a bad spec") {
     const fs::path d = scratch("moodle");
     const std::string spec = std::string(HAMILTON_SOURCE_DIR) + "/examples/sheet.yaml";
-    const Run r = hamilton("export moodle " + spec + " --variants 2 --out " + (d / "quiz.xml").string());
+    const Run r = run("export moodle " + spec + " --variants 2 --out " + (d / "quiz.xml").string());
     REQUIRE(r.status == 0);
     const std::string xml = read(d / "quiz.xml");
     std::size_t cloze = 0;
@@ -180,7 +148,7 @@ TEST_CASE("cli: export moodle writes one Cloze question per exercise and variant
     CHECK(cloze == 2 * 29);
     CHECK(xml.find(":NUMERICAL:=") != std::string::npos);
     write(d / "bad.yaml", "title: t\nexercises: [\n");
-    const Run bad = hamilton("export moodle " + (d / "bad.yaml").string() + " --out " + (d / "q2.xml").string());
+    const Run bad = run("export moodle " + (d / "bad.yaml").string() + " --out " + (d / "q2.xml").string());
     CHECK(bad.status == 2);
     CHECK_FALSE(fs::exists(d / "q2.xml"));
 }

@@ -6,6 +6,8 @@
 #include "generator/sheet.h"
 #include "generator/spec.h"
 
+#include "tests/binary_runner.h"
+
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 #include <pugixml.hpp>
@@ -74,19 +76,8 @@ std::vector<double> key_values(const nlohmann::ordered_json& q) {
     return out;
 }
 
-fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("hamilton-moodle-" + std::to_string(::getpid())) / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+fs::path scratch(const std::string& name) { return hamilton::test::scratch("moodle", name); }
+using hamilton::test::slurp;
 
 }  // namespace
 

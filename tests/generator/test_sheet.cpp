@@ -4,6 +4,8 @@
 #include "generator/sheet.h"
 #include "generator/spec.h"
 
+#include "tests/binary_runner.h"
+
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
@@ -23,43 +25,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-    int status;
-    std::string out, err;
-};
+using hamilton::test::Run;
+using hamilton::test::slurp;
+using hamilton::test::spit;
 
-Run run_hamilton(const std::string& args) {
-    static int n = 0;
-    const fs::path err = fs::temp_directory_path() / ("hamilton-sheet-err-" + std::to_string(::getpid()) + "-" + std::to_string(n++));
-    const std::string cmd = std::string(HAMILTON_BINARY) + " " + args + " 2>" + err.string();
-    FILE* p = ::popen(cmd.c_str(), "r");
-    REQUIRE(p != nullptr);
-    std::string out;
-    std::array<char, 4096> buf{};
-    for (std::size_t got; (got = std::fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), got);
-    const int raw = ::pclose(p);
-    std::ifstream e(err);
-    std::stringstream es;
-    es << e.rdbuf();
-    fs::remove(err);
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out, es.str()};
-}
-
-fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("hamilton-sheet-" + std::to_string(::getpid())) / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-void spit(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+Run run_hamilton(const std::string& args) { return hamilton::test::run_hamilton(args); }
+fs::path scratch(const std::string& name) { return hamilton::test::scratch("sheet", name); }
 
 std::map<std::string, std::string> dir_contents(const fs::path& d) {
     std::map<std::string, std::string> out;
