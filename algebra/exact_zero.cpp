@@ -153,9 +153,22 @@ Truth radical_is_zero(const ex& c) {
     return abs(precise) < threshold ? Truth::yes : Truth::no;
 }
 
+Truth decide_zero(const ex& e);
+
 }  // namespace
 
 Truth is_zero_exactly(const ex& e) {
+    // an overflow in CLN's floats (a value near 10^(10^27)) decides nothing: unknown
+    try {
+        return decide_zero(e);
+    } catch (...) {
+        return Truth::unknown;
+    }
+}
+
+namespace {
+
+Truth decide_zero(const ex& e) {
     ex c;
     try {
         c = canonical(e);
@@ -186,11 +199,17 @@ Truth is_zero_exactly(const ex& e) {
     return result;
 }
 
+}  // namespace
+
 Truth equal_exactly(const ex& a, const ex& b) { return is_zero_exactly(a - b); }
 
 double approx(const ex& e) {
-    const ex v = e.evalf();
-    if (is_a<numeric>(v)) return ex_to<numeric>(v).real().to_double();
+    try {
+        const ex v = e.evalf();
+        if (is_a<numeric>(v)) return ex_to<numeric>(v).real().to_double();
+    } catch (...) {
+        // beyond CLN's float range
+    }
     return std::nan("");
 }
 

@@ -63,3 +63,12 @@ TEST_CASE("exact: atan terms tied to pi are never split off as independent of pi
     CHECK(equal_exactly(atan(ex(2)) + Pi, Pi + atan(ex(2))) == Truth::yes);
     CHECK(equal_exactly(atan(ex(2)), Pi / 3) == Truth::no);
 }
+
+TEST_CASE("exact: a value beyond CLN's float range is undecided, not an exception (fuzz regression)") {
+    // e^(pi^55) overflows CLN's floats; the zero test must answer, not throw
+    const ex huge = exp(pow(Pi, 55));
+    CHECK_NOTHROW(is_zero_exactly(huge - 1));
+    CHECK(is_zero_exactly(huge - 1) != Truth::yes);
+    const double a = approx(huge);
+    CHECK((std::isnan(a) || a > 1e300));
+}
