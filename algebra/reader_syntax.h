@@ -4,6 +4,7 @@
 #include "algebra/reader_lexer.h"
 
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -45,5 +46,10 @@ struct Tree {
 
 /// Parses the tokens of `text` into `tree`. Throws ReadError.
 void parse(std::string_view text, std::vector<Token>& tokens, const ReadLimits& limits, Tree& tree);
+
+/// The echo of a parsed answer (docs/NOTATION.md, "The echo"), appended to `out`: explicit
+/// plain syntax, and LaTeX. algebra/reader_echo.cpp; the same for every reader of the tree.
+void echo_plain(const Tree& tree, std::string_view text, std::string& out);
+void echo_latex(const Tree& tree, std::string_view text, std::string& out);
 
 }  // namespace hamilton::reading

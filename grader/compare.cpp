@@ -1,6 +1,7 @@
 // `hamilton compare`: JSON lines through the equivalence engine.
 #include "grader/compare.h"
 
+#include "algebra/fast_reader.h"
 #include "algebra/reader.h"
 #include "grader/check.h"
 #include "grader/equivalence.h"
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <optional>
 #include <istream>
 #include <ostream>
 
@@ -30,11 +32,163 @@ std::string read_error(const char* field, const ReadError& e) {
     return std::string(field) + ": " + unreadable_message(e.column(), e.what());
 }
 
+struct FastVerdict {
+    bool equal = false;
+    std::string parsed;
+};
+
+/// The fast exact path (algebra/fast_reader.h): both strings read in ℚ(√2, √3, …) without
+/// GiNaC, compared term by term after the kind adaptation of adapt(). Only where the
+/// verdict is exact equality alone (mode exact, or auto without decimals in the answer);
+/// nullopt whenever either reader declines or the expected value does not adapt (the slow
+/// path then words the error). A Surd is canonical, so equal is proven and so is different.
+std::optional<FastVerdict> fast_verdict(const std::string& expected_text, const std::string& answer_text,
+                                        Kind kind, GradingMode mode) {
+    if (mode == GradingMode::numeric) return std::nullopt;
+    if (kind == Kind::polar) return std::nullopt;
+    const auto expected = read_fast(expected_text, {}, FastEcho::none);
+    if (!expected) return std::nullopt;
+    auto answer = read_fast(answer_text, {}, FastEcho::plain);
+    if (!answer) return std::nullopt;
+    if (mode != GradingMode::exact && answer->decimals.any) return std::nullopt;  // auto: decimal rules
+    const auto equal = fast_equal(*expected, *answer, kind);
+    if (!equal) return std::nullopt;
+    return FastVerdict{*equal, std::move(answer->plain)};
+}
+
+/// The fields of a compare line, read by nlohmann's SAX parser without building a DOM.
+/// `usable` only for the plain case the fast path takes: a top-level object whose id (if
+/// any) is a scalar, whose kind, expected, answer (and mode, if any) are strings, and
+/// without a tolerance; anything else, and every syntax error, goes to the DOM path.
+class LineFields : public nlohmann::json_sax<ordered_json> {
+public:
+    ordered_json id = nullptr;
+    std::string kind, expected, answer, mode;
+    bool has_mode = false;
+    bool usable = true;
+
+    bool complete() const { return usable && seen_ == 7; }  // kind, expected, answer as strings
+
+    bool null() override { return scalar(ordered_json(nullptr)); }
+    bool boolean(bool v) override { return scalar(ordered_json(v)); }
+    bool number_integer(number_integer_t v) override { return scalar(ordered_json(v)); }
+    bool number_unsigned(number_unsigned_t v) override { return scalar(ordered_json(v)); }
+    bool number_float(number_float_t v, const string_t&) override { return scalar(ordered_json(v)); }
+    bool string(string_t& v) override {
+        if (depth_ != 1) return true;
+        switch (field_) {
+        case Field::kind: kind = std::move(v); seen_ |= 1; break;
+        case Field::expected: expected = std::move(v); seen_ |= 2; break;
+        case Field::answer: answer = std::move(v); seen_ |= 4; break;
+        case Field::mode: mode = std::move(v); has_mode = true; break;
+        case Field::id: id = std::move(v); break;
+        case Field::other: break;
+        }
+        return true;
+    }
+    bool binary(binary_t&) override { return fail(); }
+    bool start_object(std::size_t) override { return open(); }
+    bool end_object() override { return close(); }
+    bool start_array(std::size_t) override {
+        if (depth_ == 0) return fail();
+        return open();
+    }
+    bool end_array() override { return close(); }
+    bool key(string_t& k) override {
+        if (depth_ != 1) return true;
+        field_ = k == "id" ? Field::id : k == "kind" ? Field::kind : k == "expected" ? Field::expected
+               : k == "answer" ? Field::answer : k == "mode" ? Field::mode : Field::other;
+        if (k == "tolerance") usable = false;
+        // a repeated key: the last value counts (as in the DOM); clear what the first said
+        if (field_ == Field::kind) seen_ &= ~1u;
+        if (field_ == Field::expected) seen_ &= ~2u;
+        if (field_ == Field::answer) seen_ &= ~4u;
+        if (field_ == Field::mode) has_mode = false;
+        return true;
+    }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return fail(); }
+
+private:
+    enum class Field { id, kind, expected, answer, mode, other };
+    Field field_ = Field::other;
+    int depth_ = 0;
+    unsigned seen_ = 0;
+
+    bool fail() {
+        usable = false;
+        return false;
+    }
+    bool scalar(ordered_json v) {
+        if (depth_ == 0) return fail();
+        if (depth_ == 1) {
+            if (field_ == Field::id) id = std::move(v);
+            else if (field_ != Field::other) return fail();  // kind, expected, answer, mode: not strings
+        }
+        return true;
+    }
+    bool open() {
+        if (depth_ == 1 && field_ != Field::other) return fail();  // a compound id or field
+        ++depth_;
+        return true;
+    }
+    bool close() {
+        --depth_;
+        return true;
+    }
+};
+
+/// s as nlohmann's dump() writes a string, for printable ASCII; false for anything else.
+bool append_json_string(std::string& out, const std::string& s) {
+    out += '"';
+    for (const char ch : s) {
+        const unsigned char c = static_cast<unsigned char>(ch);
+        if (c < 0x20 || c > 0x7e) return false;
+        if (c == '"' || c == '\\') out += '\\';
+        out += ch;
+    }
+    out += '"';
+    return true;
+}
+
+/// The fast path of compare_line: the line read by SAX and judged by fast_verdict;
+/// nullopt to take the DOM path (which then decides everything, errors included).
+/// `tried`: fast_verdict was asked, and declined.
+std::optional<std::string> fast_line(std::string_view line, bool& tried) {
+    LineFields f;
+    if (!ordered_json::sax_parse(line.begin(), line.end(), &f) || !f.complete()) return std::nullopt;
+    Kind kind;
+    GradingMode mode = GradingMode::exact;
+    try {
+        kind = kind_from_name(f.kind);
+        if (f.has_mode) mode = grading_mode_from_name(f.mode);
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+    auto v = fast_verdict(f.expected, f.answer, kind, mode);
+    tried = !v;
+    if (!v) return std::nullopt;
+    // {"id":…,"equal":…,"parsed":"…"}, byte for byte as dump() of the ordered object
+    std::string out = "{\"id\":";
+    out += dump(f.id);
+    out += v->equal ? ",\"equal\":true,\"parsed\":" : ",\"equal\":false,\"parsed\":";
+    if (!append_json_string(out, v->parsed)) {
+        ordered_json o;
+        o["id"] = f.id;
+        o["equal"] = v->equal;
+        o["parsed"] = v->parsed;
+        return dump(o);
+    }
+    out += '}';
+    return out;
+}
+
 }  // namespace
 
 std::string compare_line(std::string_view line) {
     ordered_json id = nullptr;
     try {
+        bool tried = false;
+        if (auto fast = fast_line(line, tried)) return *std::move(fast);
         std::size_t b = 0;
         while (b < line.size() && (line[b] == ' ' || line[b] == '\t' || line[b] == '\r')) ++b;
         if (b == line.size()) return error_line(id, "empty line");
@@ -70,6 +224,15 @@ std::string compare_line(std::string_view line) {
             if (!t.is_number() || !(t.get<double>() > 0) || !std::isfinite(t.get<double>()))
                 return error_line(id, "\"tolerance\" must be a positive number");
             eo.tolerance = t.get<double>();
+        }
+        if (auto fast = tried ? std::nullopt
+                              : fast_verdict(in["expected"].get_ref<const std::string&>(),
+                                             in["answer"].get_ref<const std::string&>(), kind, eo.mode)) {
+            ordered_json out;
+            out["id"] = id;
+            out["equal"] = fast->equal;
+            out["parsed"] = std::move(fast->parsed);
+            return dump(out);
         }
         Reading expected, answer;
         try {
