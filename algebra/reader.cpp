@@ -1,5 +1,5 @@
 // The answer reader: lexer (reader_lexer.cpp) → parser (reader_parser.cpp) → this file:
-// the evaluator to an exact Value, the polar-form detection, and the echo printers.
+// the evaluator to an exact Value and the polar-form detection (the echo is in reader_echo.cpp).
 // docs/NOTATION.md describes the notations, the readings of ambiguous input and the bounds.
 #include "algebra/reader.h"
 
@@ -37,34 +37,12 @@ using GiNaC::numeric;
 constexpr std::size_t kMaxExprNodes = 5000;       // GiNaC nodes in one intermediate quaternion
 constexpr std::size_t kMaxWork = 400;             // term × term products in all multiplications and inverses
 constexpr std::size_t kMaxRadicals = 4;           // distinct radicals in a divisor
+constexpr long kMaxExpArgument = 1000;            // |Re x| in e^x: e^1000 < 2^1443
+constexpr long kMaxMagnitudeBits = 4096;          // |component| of an answer below 2^4096
 // A square root's radicand (numerator × denominator, as exact.cpp factors it) stays below
 // 10^10: canonical() factors by trial division to 10^5, exact_zero.cpp relies on it.
 // A lower bound, 10^8, keeps that trial division under a millisecond.
 const GiNaC::numeric kMaxRadicand(100000000L);
-
-const char* fn_name(Fn f) {
-    switch (f) {
-    case Fn::cos: return "cos";
-    case Fn::sin: return "sin";
-    case Fn::tan: return "tan";
-    case Fn::atan: return "atan";
-    case Fn::cis: return "cis";
-    case Fn::exp: return "exp";
-    }
-    return "?";
-}
-
-const char* fn_latex(Fn f) {
-    switch (f) {
-    case Fn::cos: return "\\cos";
-    case Fn::sin: return "\\sin";
-    case Fn::tan: return "\\tan";
-    case Fn::atan: return "\\arctan";
-    case Fn::cis: return "\\operatorname{cis}";
-    case Fn::exp: return "\\exp";
-    }
-    return "?";
-}
 
 /// canonical(e), skipping the call for numbers (already canonical).
 ex canon(const ex& e) { return is_a<numeric>(e) ? e : canonical(e); }
@@ -504,8 +482,24 @@ private:
         return exact_sqrt(squares);
     }
 
+    // e^w with a huge real w is too large for any arithmetic that follows (CLN's floats
+    // overflow at e^(10^19) or so, and the grader's zero test evaluates numerically).
+    static void check_exp_argument(const ex& w, std::uint32_t col) {
+        if (w.is_zero()) return;
+        bool ok = false;
+        try {
+            const ex v = w.evalf();
+            ok = is_a<numeric>(v) && GiNaC::abs(ex_to<numeric>(v)) <= numeric(kMaxExpArgument);
+        } catch (const std::exception&) {
+        }
+        if (!ok)
+            fail(col, "found e to a power beyond ±" + std::to_string(kMaxExpArgument) +
+                          ", a number too large to work with; expected a smaller exponent");
+    }
+
     // e^(w + v) = e^w (cos|v| + v/|v| sin|v|).
     Val exponential(const Val& q, std::uint32_t col) {
+        check_exp_argument(q.w(), col);
         const ex ew = q.w().is_zero() ? ex(1) : GiNaC::exp(q.w());
         if (is_real(q)) return checked(scalar_q(ew), col);
         const ex len = vector_length(q, col);
@@ -727,238 +721,34 @@ private:
     }
 };
 
-// ---------------------------------------------------------------------------------------
-// Echo printers: the reading in explicit plain syntax and in LaTeX.
-
-enum Prec { kSum = 1, kNeg = 2, kProduct = 3, kPower = 4, kAtom = 5 };
-
-class Printer {
-public:
-    Printer(const Tree& tree, std::string_view text) : tree_(tree), s_(text) {}
-
-    int prec(std::int32_t id) const {
-        const Node& n = tree_[id];
-        switch (n.kind) {
-        case NodeKind::add: case NodeKind::sub: return kSum;
-        case NodeKind::neg: return kNeg;
-        case NodeKind::integer: return n.value < 0 ? kNeg : kAtom;
-        case NodeKind::mul: case NodeKind::div: case NodeKind::angle: return kProduct;
-        case NodeKind::pow: return kPower;
-        case NodeKind::exp: return n.aux == 1 ? kAtom : kPower;
-        case NodeKind::root: return n.aux == 2 ? kAtom : kPower;
-        default: return kAtom;
-        }
-    }
-
-    // ---- plain ----
-    void plain(std::int32_t id, std::string& o) const {
-        const Node& n = tree_[id];
-        switch (n.kind) {
-        case NodeKind::number: o.append(s_.substr(n.begin, n.end - n.begin)); return;
-        case NodeKind::integer: o += std::to_string(n.value); return;
-        case NodeKind::unit: o += n.aux == 1 ? 'i' : n.aux == 2 ? 'j' : 'k'; return;
-        case NodeKind::pi: o += "pi"; return;
-        case NodeKind::euler: o += "e"; return;
-        case NodeKind::add: case NodeKind::sub:
-            plain(n.a, o);
-            o += n.kind == NodeKind::add ? " + " : " - ";
-            plain_wrapped(n.b, o, prec(n.b) <= kNeg);
-            return;
-        case NodeKind::neg:
-            o += '-';
-            plain_wrapped(n.a, o, prec(n.a) < kAtom);
-            return;
-        case NodeKind::mul:
-            plain_wrapped(n.a, o, prec(n.a) == kSum || tree_[n.a].kind == NodeKind::div);
-            o += '*';
-            plain_wrapped(n.b, o, prec(n.b) <= kProduct);
-            return;
-        case NodeKind::div:  // a^b/c is shown as (a^b)/c: 2^1/2 is often meant as 2^(1/2)
-            plain_wrapped(n.a, o, prec(n.a) == kSum || prec(n.a) == kProduct || prec(n.a) == kPower ||
-                                      (tree_[n.a].kind == NodeKind::neg && prec(tree_[n.a].a) < kAtom));
-            o += '/';
-            plain_wrapped(n.b, o, prec(n.b) <= kPower);
-            return;
-        case NodeKind::pow:
-            plain_wrapped(n.a, o, prec(n.a) < kAtom);
-            o += '^';
-            plain_wrapped(n.b, o, prec(n.b) < kAtom);
-            return;
-        case NodeKind::exp:
-            if (n.aux == 1) {
-                o += "exp(";
-                plain(n.a, o);
-                o += ')';
-            } else {
-                o += "e^";
-                plain_wrapped(n.a, o, prec(n.a) < kAtom);
-            }
-            return;
-        case NodeKind::func:
-            o += fn_name(Fn(n.aux));
-            o += '(';
-            plain(n.a, o);
-            o += ')';
-            return;
-        case NodeKind::root:
-            if (n.aux == 2) {
-                o += "sqrt(";
-                plain(n.a, o);
-                o += ')';
-            } else {
-                plain_wrapped(n.a, o, prec(n.a) < kAtom);
-                o += "^(1/" + std::to_string(int(n.aux)) + ")";
-            }
-            return;
-        case NodeKind::angle:
-            if (n.b >= 0) {
-                o += '(';
-                plain(n.a, o);
-                o += " + ";
-                plain(n.b, o);
-                o += "/60";
-                if (n.c >= 0) {
-                    o += " + ";
-                    plain(n.c, o);
-                    o += "/3600";
-                }
-                o += ')';
-            } else {
-                plain_wrapped(n.a, o, prec(n.a) < kAtom);
-            }
-            o += "deg";
-            return;
-        case NodeKind::tuple: {
-            const bool square = n.aux == std::uint8_t(Bracket::square);
-            o += square ? '[' : '(';
-            for (std::int32_t e = n.a; e >= 0; e = tree_[e].next) {
-                plain(e, o);
-                if (tree_[e].next >= 0) o += ", ";
-            }
-            o += square ? ']' : ')';
-            return;
-        }
-        }
-    }
-
-    // ---- LaTeX ----
-    void latex(std::int32_t id, std::string& o) const {
-        const Node& n = tree_[id];
-        switch (n.kind) {
-        case NodeKind::number: o.append(s_.substr(n.begin, n.end - n.begin)); return;
-        case NodeKind::integer: o += std::to_string(n.value); return;
-        case NodeKind::unit: o += n.aux == 1 ? 'i' : n.aux == 2 ? 'j' : 'k'; return;
-        case NodeKind::pi: o += "\\pi"; return;
-        case NodeKind::euler: o += "e"; return;
-        case NodeKind::add: case NodeKind::sub:
-            latex(n.a, o);
-            o += n.kind == NodeKind::add ? " + " : " - ";
-            latex_wrapped(n.b, o, prec(n.b) <= kNeg);
-            return;
-        case NodeKind::neg:
-            o += '-';
-            latex_wrapped(n.a, o, prec(n.a) < kPower && tree_[n.a].kind != NodeKind::div);
-            return;
-        case NodeKind::mul: {
-            std::string left, right;
-            latex_wrapped(n.a, left, prec(n.a) == kSum);
-            latex_wrapped(n.b, right, prec(n.b) <= kNeg);
-            o += left;
-            const char first = right.empty() ? ' ' : right[0];
-            const char last = left.empty() ? ' ' : left.back();
-            if ((first >= '0' && first <= '9') || first == '-' || first == '.' || n.aux == 0)
-                o += " \\cdot ";
-            else if ((last >= 'a' && last <= 'z') || (last >= 'A' && last <= 'Z'))
-                o += ' ';
-            o += right;
-            return;
-        }
-        case NodeKind::div:
-            o += "\\frac{";
-            latex(n.a, o);
-            o += "}{";
-            latex(n.b, o);
-            o += '}';
-            return;
-        case NodeKind::pow:
-            latex_wrapped(n.a, o, prec(n.a) < kAtom);
-            o += "^{";
-            latex(n.b, o);
-            o += '}';
-            return;
-        case NodeKind::exp:
-            o += "e^{";
-            latex(n.a, o);
-            o += '}';
-            return;
-        case NodeKind::func:
-            o += fn_latex(Fn(n.aux));
-            o += "\\left(";
-            latex(n.a, o);
-            o += "\\right)";
-            return;
-        case NodeKind::root:
-            o += "\\sqrt";
-            if (n.aux != 2) o += "[" + std::to_string(int(n.aux)) + "]";
-            o += '{';
-            latex(n.a, o);
-            o += '}';
-            return;
-        case NodeKind::angle:
-            latex_wrapped(n.a, o, prec(n.a) < kAtom);
-            o += "^\\circ";
-            if (n.b >= 0) {
-                o += ' ';
-                latex(n.b, o);
-                o += "'";
-                if (n.c >= 0) {
-                    o += ' ';
-                    latex(n.c, o);
-                    o += "''";
-                }
-            }
-            return;
-        case NodeKind::tuple:
-            if (n.a >= 0 && tree_[n.a].kind == NodeKind::tuple) {
-                o += "\\begin{pmatrix} ";
-                for (std::int32_t r = n.a; r >= 0; r = tree_[r].next) {
-                    for (std::int32_t e = tree_[r].a; e >= 0; e = tree_[e].next) {
-                        latex(e, o);
-                        if (tree_[e].next >= 0) o += " & ";
-                    }
-                    if (tree_[r].next >= 0) o += " \\\\ ";
-                }
-                o += " \\end{pmatrix}";
-                return;
-            }
-            o += "\\left(";
-            for (std::int32_t e = n.a; e >= 0; e = tree_[e].next) {
-                latex(e, o);
-                if (tree_[e].next >= 0) o += ", ";
-            }
-            o += "\\right)";
-            return;
-        }
-    }
-
-private:
-    const Tree& tree_;
-    std::string_view s_;
-
-    void plain_wrapped(std::int32_t id, std::string& o, bool wrap) const {
-        if (wrap) o += '(';
-        plain(id, o);
-        if (wrap) o += ')';
-    }
-    void latex_wrapped(std::int32_t id, std::string& o, bool wrap) const {
-        if (wrap) o += "\\left(";
-        latex(id, o);
-        if (wrap) o += "\\right)";
-    }
-};
+// The echo printers are in reader_echo.cpp (echo_plain, echo_latex in reader_syntax.h).
 
 }  // namespace
 }  // namespace reading
+
+namespace {
+
+/// The last safety net on size: every component must evaluate numerically (CLN's float
+/// exponent range is finite) to less than 2^kMaxMagnitudeBits, so that what the grader
+/// does with the value next (numeric approximations, the zero test) cannot overflow.
+void check_magnitude(const Value& v) {
+    using namespace reading;
+    static const numeric limit = numeric(2).power(kMaxMagnitudeBits);
+    for (const ex& c : v.components) {
+        if (is_a<numeric>(c)) continue;  // rationals: bounded by max_number_bits already
+        bool ok = false;
+        try {
+            const ex a = c.evalf();
+            ok = is_a<numeric>(a) && GiNaC::abs(ex_to<numeric>(a)) < limit;
+        } catch (const std::exception&) {
+        }
+        if (!ok)
+            throw ReadError(1, "found a value too large to work with (beyond 2^" + std::to_string(kMaxMagnitudeBits) +
+                                   "); expected smaller numbers");
+    }
+}
+
+}  // namespace
 
 Reading read_answer(std::string_view text, const ReadLimits& limits) {
     using namespace reading;
@@ -974,16 +764,16 @@ Reading read_answer(std::string_view text, const ReadLimits& limits) {
         try {
             Answer answer(tree, ev, text);
             out.value = answer.value();
+            check_magnitude(out.value);
         } catch (const ReadError&) {
             throw;
         } catch (...) {
             column = ev.column;
             throw;
         }
-        const Printer printer(tree, text);
         out.plain.reserve(text.size() + 16);
-        printer.plain(tree.root, out.plain);
-        printer.latex(tree.root, out.latex);
+        echo_plain(tree, text, out.plain);
+        echo_latex(tree, text, out.latex);
     } catch (const ReadError&) {
         throw;
     } catch (const std::bad_alloc&) {

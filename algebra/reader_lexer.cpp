@@ -563,4 +563,16 @@ std::string describe(const Token& t, std::string_view text) {
     return "'" + std::string(slice) + "'";
 }
 
+const char* fn_name(Fn f) {
+    switch (f) {
+    case Fn::cos: return "cos";
+    case Fn::sin: return "sin";
+    case Fn::tan: return "tan";
+    case Fn::atan: return "atan";
+    case Fn::cis: return "cis";
+    case Fn::exp: return "exp";
+    }
+    return "?";
+}
+
 }  // namespace hamilton::reading

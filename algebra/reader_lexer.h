@@ -31,6 +31,8 @@ enum class Tok : std::uint8_t {
 };
 
 enum class Fn : std::uint8_t { cos, sin, tan, atan, cis, exp };
+/// The plain name of a function ("atan"), for messages and the echo.
+const char* fn_name(Fn f);
 enum class Bracket : std::uint8_t { paren, square, brace };
 
 struct Token {

@@ -32,18 +32,6 @@ const char* bracket_close(std::uint8_t b) {
     return ")";
 }
 
-const char* fn_name(Fn f) {
-    switch (f) {
-    case Fn::cos: return "cos";
-    case Fn::sin: return "sin";
-    case Fn::tan: return "tan";
-    case Fn::atan: return "atan";
-    case Fn::cis: return "cis";
-    case Fn::exp: return "exp";
-    }
-    return "?";
-}
-
 bool starts_factor(Tok k) {
     switch (k) {
     case Tok::number: case Tok::unit: case Tok::pi: case Tok::euler: case Tok::open:

@@ -1,0 +1,72 @@
+// Replays every checked-in fuzz input (tests/fuzz/corpus/*, and the minimal reproducers of
+// every crash ever found in tests/fuzz/regressions/*) through the very functions the
+// libFuzzer harnesses call (tests/fuzz/harness.h), in a fixed order. Each may end only in
+// an allowed outcome; anything else fails here, in the ordinary (and the sanitizer) suite.
+#include "../fuzz/harness.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<fs::path> inputs(const std::string& harness) {
+    std::vector<fs::path> out;
+    for (const char* room : {"corpus", "regressions"}) {
+        const fs::path dir = fs::path(HAMILTON_SOURCE_DIR) / "tests/fuzz" / room / harness;
+        if (!fs::is_directory(dir)) continue;
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.is_regular_file() && e.path().filename().string()[0] != '.') out.push_back(e.path());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::string bytes(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+using Harness = hamilton::fuzz::Outcome (*)(const std::uint8_t*, std::size_t);
+
+void replay(const std::string& name, Harness h, std::size_t at_least) {
+    const auto files = inputs(name);
+    CHECK(files.size() >= at_least);
+    std::size_t accepted = 0;
+    for (const fs::path& f : files) {
+        const std::string data = bytes(f);
+        INFO("input: " << f.string());
+        const auto start = std::chrono::steady_clock::now();
+        hamilton::fuzz::Outcome outcome{};
+        CHECK_NOTHROW(outcome = h(reinterpret_cast<const std::uint8_t*>(data.data()), data.size()));
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        // libFuzzer ran with -timeout=1; a replay this slow is a hang in waiting
+        CHECK(ms < 1000.0);
+        if (outcome == hamilton::fuzz::Outcome::accepted) ++accepted;
+    }
+    MESSAGE(name << ": replayed " << files.size() << " inputs, " << accepted << " accepted");
+}
+
+}  // namespace
+
+TEST_CASE("fuzz corpus: reader + equivalence inputs end in a value or ReadError, and a sane verdict") {
+    replay("reader", hamilton::fuzz::reader_one, 8);
+}
+
+TEST_CASE("fuzz corpus: spec inputs end in a sheet or SpecError") {
+    replay("spec", hamilton::fuzz::spec_one, 10);
+}
+
+TEST_CASE("fuzz corpus: submissions CSV inputs end in a report or InputError, with no formula cells") {
+    replay("csv", hamilton::fuzz::csv_one, 10);
+}
