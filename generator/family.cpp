@@ -19,11 +19,12 @@ void register_quaternion_families(std::vector<const Family*>& out);
 void register_rotation_families(std::vector<const Family*>& out);
 
 const std::vector<const Family*>& all_families() {
-    static const std::vector<const Family*> families = [] {
-        std::vector<const Family*> out;
-        register_complex_families(out);
-        register_quaternion_families(out);
-        register_rotation_families(out);
+    // never destroyed: the families live as long as the program (and LeakSanitizer agrees)
+    static const std::vector<const Family*>& families = *[] {
+        auto* out = new std::vector<const Family*>;
+        register_complex_families(*out);
+        register_quaternion_families(*out);
+        register_rotation_families(*out);
         return out;
     }();
     return families;

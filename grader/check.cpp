@@ -237,7 +237,23 @@ std::shared_ptr<const PreparedQuestion> prepare_value(const Value& expected) {
     return std::make_shared<const PreparedQuestion>(nullptr, Params{}, std::string(), expected);
 }
 
+namespace {
+Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& options, std::string_view typed);
+}  // namespace
+
 Verdict check_answer(const PreparedQuestion& q, const GradingOptions& options, std::string_view typed) {
+    // one student's answer must never stop a class's grading: whatever escapes the
+    // comparison (an overflow deep in CLN) becomes a verdict
+    try {
+        return check_read_answer(q, options, typed);
+    } catch (const std::exception&) {
+        return make(feedback::incorrect, "This answer could not be compared with the expected one exactly; it is not accepted.");
+    }
+}
+
+namespace {
+
+Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& options, std::string_view typed) {
     if (blank(typed)) return make(feedback::missing, "No answer was given.");
     Reading reading;
     try {
@@ -330,6 +346,8 @@ Verdict check_answer(const PreparedQuestion& q, const GradingOptions& options, s
                            "This could not be proven equal to the expected answer; write it in a simpler form."));
     return finish(make(feedback::incorrect, "This is not the expected answer."));
 }
+
+}  // namespace
 
 Verdict check_answer(const Family& family, const Params& params, const std::string& part,
                      const GradingOptions& options, std::string_view typed) {
