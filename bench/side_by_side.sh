@@ -10,7 +10,7 @@ limit=0
 [ "${1:-}" = "--quick" ] && limit=300
 
 scripts/setup.sh
-for p in python3-sympy maxima hyperfine; do
+for p in python3-sympy maxima maxima-share hyperfine; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="${missing:-} $p"
 done
 if [ -n "${missing:-}" ]; then
