@@ -21,14 +21,6 @@ Formula z_is(const std::string& name, const C& z) {
     return inline_math(sym(name) + sym(" = ") + show_complex(z.first, z.second));
 }
 
-Solution with_answer(Formula statement, std::vector<Step> steps, Value answer) {
-    Solution s;
-    s.statement = std::move(statement);
-    s.steps = std::move(steps);
-    s.answers.push_back({"", std::move(answer)});
-    return s;
-}
-
 /// (a + bi)(c + di) expanded term by term, then i² = −1 applied: the two steps and the product.
 std::pair<std::vector<Step>, C> multiply_steps(const Formula& lhs, const C& z, const C& w) {
     const ex a = z.first, b = z.second, c = w.first, d = w.second;
@@ -53,7 +45,7 @@ Family* complex_add() {
          [](const ParamSet& p) {
              const C z = p.complex("z"), w = p.complex("w");
              const ex re = canonical(z.first + w.first), im = canonical(z.second + w.second);
-             return with_answer(prose("Find ") + inline_math(sym("z + w")) + prose(", where ") + z_is("z", z) +
+             return single_answer(prose("Find ") + inline_math(sym("z + w")) + prose(", where ") + z_is("z", z) +
                                     prose(" and ") + z_is("w", w) + prose("."),
                                 {make_step("Add the real parts and the imaginary parts",
                                            {line(sym("z + w"), paren(show_complex(z.first, z.second)) + sym(" + ") +
@@ -74,7 +66,7 @@ Family* complex_sub() {
          [](const ParamSet& p) {
              const C z = p.complex("z"), w = p.complex("w");
              const ex re = canonical(z.first - w.first), im = canonical(z.second - w.second);
-             return with_answer(prose("Find ") + inline_math(sym("z - w")) + prose(", where ") + z_is("z", z) +
+             return single_answer(prose("Find ") + inline_math(sym("z - w")) + prose(", where ") + z_is("z", z) +
                                     prose(" and ") + z_is("w", w) + prose("."),
                                 {make_step("Subtract the real parts and the imaginary parts",
                                            {line(sym("z - w"), paren(show_complex(z.first, z.second)) + sym(" - ") +
@@ -101,7 +93,7 @@ Family* complex_mul() {
          [](const ParamSet& p) {
              const C z = p.complex("z"), w = p.complex("w");
              auto [steps, zw] = multiply_steps(sym("z w"), z, w);
-             return with_answer(prose("Find the product ") + inline_math(sym("z w")) + prose(", where ") +
+             return single_answer(prose("Find the product ") + inline_math(sym("z w")) + prose(", where ") +
                                     z_is("z", z) + prose(" and ") + z_is("w", w) + prose("."),
                                 steps, complex_value(zw.first, zw.second));
          },
@@ -150,7 +142,7 @@ Family* complex_div() {
          [](const ParamSet& p) {
              const C z = p.complex("z"), w = p.nonzero_complex("w");
              auto [steps, q] = divide_steps(sym("z/w", "\\frac{z}{w}"), "z", z, "w", w);
-             return with_answer(prose("Find the quotient ") + inline_math(sym("z/w", "\\dfrac{z}{w}")) +
+             return single_answer(prose("Find the quotient ") + inline_math(sym("z/w", "\\dfrac{z}{w}")) +
                                     prose(", where ") + z_is("z", z) + prose(" and ") + z_is("w", w) + prose("."),
                                 steps, complex_value(q.first, q.second));
          },
@@ -190,7 +182,7 @@ Family* complex_reciprocal() {
              steps.push_back(make_step("Check: z times its reciprocal is 1",
                                        {line(sym("z z^-1", "z z^{-1}"), show_complex(canonical(z.first * re - z.second * im),
                                                                                     canonical(z.first * im + z.second * re)))}));
-             return with_answer(prose("Find the reciprocal ") + inline_math(sym("1/z", "z^{-1}")) + prose(" of ") +
+             return single_answer(prose("Find the reciprocal ") + inline_math(sym("1/z", "z^{-1}")) + prose(" of ") +
                                     z_is("z", z) + prose("."),
                                 steps, complex_value(re, im));
          },
@@ -211,7 +203,7 @@ Family* complex_conjugate() {
         {[](Rng& r) { return Params{{"z", draw_complex(r)}}; },
          [](const ParamSet& p) {
              const C z = p.complex("z");
-             return with_answer(prose("Write down the conjugate ") + inline_math(sym("conj(z)", "\\bar{z}")) +
+             return single_answer(prose("Write down the conjugate ") + inline_math(sym("conj(z)", "\\bar{z}")) +
                                     prose(" of ") + z_is("z", z) + prose("."),
                                 {make_step("Change the sign of the imaginary part",
                                            {line(sym("conj(z)", "\\bar{z}"), show_complex(z.first, -z.second))},
@@ -236,7 +228,7 @@ Family* complex_modulus() {
          [](const ParamSet& p) {
              const C z = p.complex("z");
              const ex n2 = canonical(z.first * z.first + z.second * z.second), r = exact_sqrt(n2);
-             return with_answer(prose("Find the modulus ") + inline_math(sym("|z|")) + prose(" of ") + z_is("z", z) + prose("."),
+             return single_answer(prose("Find the modulus ") + inline_math(sym("|z|")) + prose(" of ") + z_is("z", z) + prose("."),
                                 {make_step("The distance from the origin: |z| = √(x² + y²)",
                                            {line(sym("|z|"), sym("sqrt(" + raw_sum({z.first * z.first, z.second * z.second}).text + ")",
                                                                  "\\sqrt{" + raw_sum({z.first * z.first, z.second * z.second}).latex + "}")),
@@ -344,7 +336,7 @@ Family* complex_polar() {
              steps.push_back(quadrant);
              const Value answer = Value::polar(r, arg.theta);
              steps.push_back(make_step("Write z in polar form", {line(sym("z"), show(answer))}, answer));
-             return with_answer(prose("Write ") + z_is("z", z) + prose(" in polar form ") +
+             return single_answer(prose("Write ") + z_is("z", z) + prose(" in polar form ") +
                                     inline_math(sym("r(cos(theta) + i sin(theta))", "r(\\cos\\theta + i\\sin\\theta)")) +
                                     prose(", with ") + inline_math(sym("theta", "\\theta")) + prose(" the principal argument in ") +
                                     inline_math(range == ArgRange::zero_to_two_pi ? sym("[0, 2pi)", "[0, 2\\pi)") : sym("(-pi, pi]", "(-\\pi, \\pi]")) +
@@ -389,7 +381,7 @@ Family* complex_rotate() {
                                        complex_value(c, s), prose("Multiplying by a complex number of modulus 1 turns z about 0 by its argument.")));
              auto [mul, zu] = multiply_steps(sym("z u"), z, {c, s});
              for (auto& st : mul) steps.push_back(std::move(st));
-             return with_answer(prose("Turn ") + z_is("z", z) + prose(" anticlockwise about 0 through ") +
+             return single_answer(prose("Turn ") + z_is("z", z) + prose(" anticlockwise about 0 through ") +
                                     inline_math(show(phi)) + prose(" by multiplying it by a complex number of modulus 1."),
                                 steps, complex_value(zu.first, zu.second));
          },

@@ -20,14 +20,6 @@ Formula q_is(const std::string& name, const Quaternion& q) {
     return inline_math(sym(name) + sym(" = ") + show(q));
 }
 
-Solution with_answer(Formula statement, std::vector<Step> steps, Value answer) {
-    Solution s;
-    s.statement = std::move(statement);
-    s.steps = std::move(steps);
-    s.answers.push_back({"", std::move(answer)});
-    return s;
-}
-
 /// (a + b) componentwise, shown unevaluated: (w + w') + (x + x')i + …
 Formula componentwise(const Quaternion& p, const Quaternion& q, const ex& sign) {
     std::vector<std::pair<ex, Formula>> dummy;
@@ -48,7 +40,7 @@ Family* quaternion_add() {
         {two,
          [](const ParamSet& ps) {
              const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q"), s = p + q;
-             return with_answer(prose("Find ") + inline_math(sym("p + q")) + prose(", where ") + q_is("p", p) +
+             return single_answer(prose("Find ") + inline_math(sym("p + q")) + prose(", where ") + q_is("p", p) +
                                     prose(" and ") + q_is("q", q) + prose("."),
                                 {make_step("Add component by component",
                                            {line(sym("p + q"), paren(show_full(p)) + sym(" + ") + paren(show_full(q))),
@@ -65,7 +57,7 @@ Family* quaternion_sub() {
         {two,
          [](const ParamSet& ps) {
              const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q"), s = p - q;
-             return with_answer(prose("Find ") + inline_math(sym("p - q")) + prose(", where ") + q_is("p", p) +
+             return single_answer(prose("Find ") + inline_math(sym("p - q")) + prose(", where ") + q_is("p", p) +
                                     prose(" and ") + q_is("q", q) + prose("."),
                                 {make_step("Subtract component by component",
                                            {line(sym("p - q"), paren(show_full(p)) + sym(" - ") + paren(show_full(q))),
@@ -89,7 +81,7 @@ Family* quaternion_product() {
              const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q");
              std::vector<Step> steps;
              const Quaternion pq = expand_product(sym("p q"), p, q, steps);
-             return with_answer(prose("Find the product ") + inline_math(sym("p q")) + prose(", where ") + q_is("p", p) +
+             return single_answer(prose("Find the product ") + inline_math(sym("p q")) + prose(", where ") + q_is("p", p) +
                                     prose(" and ") + q_is("q", q) + prose("."),
                                 steps, pq.to_value());
          },
@@ -126,7 +118,7 @@ Family* quaternion_combine() {
                                        {line(lhs, paren(show_full(ap)) + sym(" + ") + paren(show_full(bq))),
                                         cont(componentwise(ap, bq, 1)), cont(show(s))},
                                        s.to_value()));
-             return with_answer(prose("Find ") + inline_math(lhs) + prose(", where ") + q_is("p", p) + prose(" and ") +
+             return single_answer(prose("Find ") + inline_math(lhs) + prose(", where ") + q_is("p", p) + prose(" and ") +
                                     q_is("q", q) + prose("."),
                                 steps, s.to_value());
          },
@@ -148,7 +140,7 @@ Family* quaternion_conjugate() {
         {[](Rng& r) { return Params{{"q", draw_quaternion(r)}}; },
          [](const ParamSet& ps) {
              const Quaternion q = ps.quaternion("q"), c = q.conjugate();
-             return with_answer(prose("Write down the conjugate ") + inline_math(sym("conj(q)", "\\bar{q}")) +
+             return single_answer(prose("Write down the conjugate ") + inline_math(sym("conj(q)", "\\bar{q}")) +
                                     prose(" of ") + q_is("q", q) + prose("."),
                                 {make_step("Keep the scalar part and change the sign of the vector part",
                                            {line(sym("conj(q)", "\\bar{q}"), show(c))}, c.to_value())},
@@ -182,7 +174,7 @@ Family* quaternion_modulus() {
                                        {line(sym("|q|"), sym("sqrt(" + show(q.squaredNorm()).text + ")", "\\sqrt{" + show(q.squaredNorm()).latex + "}")),
                                         cont(show(q.norm()))},
                                        Value::scalar(q.norm())));
-             return with_answer(prose("Find the modulus ") + inline_math(sym("|q|")) + prose(" of ") + q_is("q", q) + prose("."),
+             return single_answer(prose("Find the modulus ") + inline_math(sym("|q|")) + prose(" of ") + q_is("q", q) + prose("."),
                                 steps, Value::scalar(q.norm()));
          },
          [](const ParamSet& ps, const std::string&) {
@@ -215,7 +207,7 @@ Family* quaternion_inverse() {
                                                  paren(show_full(qc))),
                                         cont(show_full(q * inv))},
                                        (q * inv).to_value()));
-             return with_answer(prose("Find the inverse ") + inline_math(sym("q^-1", "q^{-1}")) + prose(" of ") + q_is("q", q) +
+             return single_answer(prose("Find the inverse ") + inline_math(sym("q^-1", "q^{-1}")) + prose(" of ") + q_is("q", q) +
                                     prose(", and check that ") + inline_math(sym("q q^-1 = 1", "q q^{-1} = 1")) + prose("."),
                                 steps, inv.to_value());
          },
@@ -246,7 +238,7 @@ Family* quaternion_sandwich() {
              const Quaternion pq = expand_product(sym("p q"), p, q, steps, "First the product p q, term by term");
              const Quaternion r = expand_product(sym("(p q) conj(p)", "(p q)\\bar{p}"), pq, pc, steps,
                                                  "Then multiply p q on the right by p̄");
-             return with_answer(prose("Find ") + inline_math(sym("p q conj(p)", "p\\,q\\,\\bar{p}")) + prose(", where ") +
+             return single_answer(prose("Find ") + inline_math(sym("p q conj(p)", "p\\,q\\,\\bar{p}")) + prose(", where ") +
                                     q_is("p", p) + prose(" and ") + q_is("q", q) + prose(", and ") +
                                     inline_math(sym("conj(p)", "\\bar{p}")) + prose(" is the conjugate of p."),
                                 steps, r.to_value());

@@ -85,14 +85,6 @@ Formula rotation_phrase(const ParamSet& p) {
            inline_math(vec_sym("v") + sym(" = ") + show_point(p.axis("axis")));
 }
 
-Solution single(Formula statement, std::vector<Step> steps, Value answer) {
-    Solution s;
-    s.statement = std::move(statement);
-    s.steps = std::move(steps);
-    s.answers.push_back({"", std::move(answer)});
-    return s;
-}
-
 /// The misconceptions of a rotated point: double angle, clockwise, raw axis.
 std::vector<Misconception> point_mistakes(const Vec3& axis, const ex& angle, const Vec3& point) {
     std::vector<Misconception> out;
@@ -127,7 +119,7 @@ Family* rotation_quaternion_family() {
          [](const ParamSet& p) {
              std::vector<Step> steps;
              const Quaternion q = build_rotation(p.axis("axis"), p.angle("angle"), steps);
-             return single(prose("Find the unit quaternion q of the rotation") + rotation_phrase(p) + prose("."), steps,
+             return single_answer(prose("Find the unit quaternion q of the rotation") + rotation_phrase(p) + prose("."), steps,
                            q.to_value());
          },
          [](const ParamSet& p, const std::string&) {
@@ -172,7 +164,7 @@ Family* rotation_point() {
              const Quaternion q = build_rotation(p.axis("axis"), p.angle("angle"), steps);
              const Quaternion inv = unit_inverse(q, steps);
              const Vec3 image = rotate_steps(q, inv, point, "r", steps);
-             return single(prose("Using a quaternion, rotate the point ") + inline_math(sym("r = ") + show_point(point)) +
+             return single_answer(prose("Using a quaternion, rotate the point ") + inline_math(sym("r = ") + show_point(point)) +
                                rotation_phrase(p) + prose("."),
                            steps, point_value(image));
          },
@@ -268,7 +260,7 @@ Family* rotation_compose() {
              const Quaternion q2 = build_rotation(p.axis("axis2"), p.angle("angle2"), steps, "q2", " 2");
              const Quaternion q = expand_product(sym("q2 q1", "q_2 q_1"), q2, q1, steps,
                                                  "Rotation 1 acts first, so it stands on the right: q = q₂ q₁");
-             return single(prose("Find the single unit quaternion for the rotation through ") + inline_math(show(p.angle("angle1"))) +
+             return single_answer(prose("Find the single unit quaternion for the rotation through ") + inline_math(show(p.angle("angle1"))) +
                                prose(" about ") + inline_math(show_point(p.axis("axis1"))) + prose(" followed by the rotation through ") +
                                inline_math(show(p.angle("angle2"))) + prose(" about ") + inline_math(show_point(p.axis("axis2"))) +
                                prose(" (both anticlockwise)."),
@@ -311,7 +303,7 @@ Family* rotation_matrix_family() {
                                      "\\begin{pmatrix} 1-2(y^2+z^2) & 2(xy-wz) & 2(xz+wy) \\\\ 2(xy+wz) & 1-2(x^2+z^2) & 2(yz-wx) \\\\ 2(xz-wy) & 2(yz+wx) & 1-2(x^2+y^2) \\end{pmatrix}")),
                   cont(show(m))},
                  m, prose("R r equals q r q⁻¹ for every column vector r.")));
-             return single(prose("Find the matrix R of the rotation") + rotation_phrase(p) +
+             return single_answer(prose("Find the matrix R of the rotation") + rotation_phrase(p) +
                                prose(", acting on column vectors."),
                            steps, m);
          },

@@ -50,6 +50,14 @@ Formula show_complex(const ex& re, const ex& im) { return show(complex_value(re,
 
 Formula show_point(const Vec3& v) { return show(point_value(v)); }
 
+Solution single_answer(Formula statement, std::vector<Step> steps, Value answer) {
+    Solution s;
+    s.statement = std::move(statement);
+    s.steps = std::move(steps);
+    s.answers.push_back({"", std::move(answer)});
+    return s;
+}
+
 Step make_step(std::string title, std::vector<MathLine> lines, std::optional<Value> result, Formula note) {
     Step s;
     s.title = std::move(title);

@@ -49,6 +49,8 @@ std::vector<GiNaC::ex> squares_of(const std::vector<GiNaC::ex>& values);
 /// "a + bi" as typed in a statement.
 Formula show_complex(const GiNaC::ex& re, const GiNaC::ex& im);
 Formula show_point(const Vec3& v);
+/// The solution of a single-answer exercise.
+Solution single_answer(Formula statement, std::vector<Step> steps, Value answer);
 /// A step with one chain of lines and a result.
 Step make_step(std::string title, std::vector<MathLine> lines, std::optional<Value> result = std::nullopt,
                Formula note = {});
