@@ -18,6 +18,7 @@
 #include <fstream>
 #include <functional>
 #include <istream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <sys/stat.h>
@@ -382,6 +383,13 @@ public:
     }
 
     void set_line(std::size_t line) { line_ = line; }
+    /// Drops a half-read row (after an unclosed quote), to read on from a later line.
+    void drop_row() {
+        count_ = 0;
+        newlines_ = 0;
+        too_long_ = false;
+    }
+    void report(std::size_t line, std::string reason) { problem(line, std::move(reason)); }
     bool header_seen() const { return header_seen_; }
 
     /// The unsubmitted questions of every student as `missing`, then the totals.
@@ -621,42 +629,76 @@ private:
 
 std::vector<Problem> run_grading(const AnswerKey& key, std::istream& in, const std::string& file, AnswerSink& sink) {
     Grading g(key, file, sink);
-    Parser parser;
+    auto parser = std::make_unique<Parser>();
     std::vector<char> buffer(kChunk);
     std::size_t line = 1;
     bool first = true, ended_with_newline = false;
-    while (in) {
-        in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-        const std::size_t n = static_cast<std::size_t>(in.gcount());
-        if (n == 0) break;
-        const char* p = buffer.data();
-        const char* end = p + n;
-        if (first) {
-            first = false;
-            if (n >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0) p += 3;
+    // where the row being read began: an unclosed quote there is reported, and reading
+    // resumes on the line after it (the file is seekable), so one bad row costs one row
+    std::size_t row_line = 1;
+    std::streamoff row_offset = 0;
+    bool row_open = false;
+    auto recover = [&](const std::string& why) {
+        const std::size_t bad = row_line;
+        in.clear();
+        in.seekg(row_offset);
+        std::string skipped;
+        if (!in || !std::getline(in, skipped))
+            throw InputError(fmt::format("{}: line {}: {}", file, bad, why));
+        g.report(bad, why + "; the row was not graded");
+        g.drop_row();
+        parser = std::make_unique<Parser>();
+        line = bad + 1;
+        row_open = false;
+        ended_with_newline = true;
+    };
+    for (;;) {
+        bool restart = false;
+        while (!restart && in) {
+            const std::streamoff base = in.tellg();
+            in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+            const std::size_t n = static_cast<std::size_t>(in.gcount());
+            if (n == 0) break;
+            const char* p = buffer.data();
+            const char* end = p + n;
+            if (first) {
+                first = false;
+                if (n >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0) p += 3;
+            }
+            // fed line by line so that every row knows the line it ends on
+            while (p < end) {
+                const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+                const std::size_t len = nl ? static_cast<std::size_t>(nl - p + 1) : static_cast<std::size_t>(end - p);
+                if (!row_open && parser->p.pstate == 0) {  // ROW_NOT_BEGUN: this line starts a row
+                    row_line = line;
+                    row_offset = base + (p - buffer.data());
+                }
+                g.set_line(line);
+                if (csv_parse(&parser->p, p, len, Grading::on_field, Grading::on_row, &g) != len)
+                    throw InputError(fmt::format("{}: line {}: {}", file, line, csv_strerror(csv_error(&parser->p))));
+                g.rethrow();
+                row_open = parser->p.pstate == kFieldBegun && parser->p.quoted;
+                if (parser->p.entry_pos > kMaxPendingField) {
+                    recover("a quoted cell runs on for more than 1 MB: a closing quote is probably missing");
+                    restart = true;
+                    break;
+                }
+                ended_with_newline = nl != nullptr;
+                if (nl) ++line;
+                p += len;
+            }
         }
-        // fed line by line so that every row knows the line it ends on
-        while (p < end) {
-            const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
-            const std::size_t len = nl ? static_cast<std::size_t>(nl - p + 1) : static_cast<std::size_t>(end - p);
-            g.set_line(line);
-            if (csv_parse(&parser.p, p, len, Grading::on_field, Grading::on_row, &g) != len)
-                throw InputError(fmt::format("{}: line {}: {}", file, line, csv_strerror(csv_error(&parser.p))));
-            g.rethrow();
-            if (parser.p.entry_pos > kMaxPendingField)
-                throw InputError(fmt::format("{}: line {}: a quoted cell runs on for more than 1 MB; a closing quote is "
-                                             "probably missing", file, line));
-            ended_with_newline = nl != nullptr;
-            if (nl) ++line;
-            p += len;
+        if (restart) continue;
+        if (in.bad()) throw InputError(file + ": read error");
+        if (parser->p.pstate == kFieldBegun && parser->p.quoted) {
+            recover("a quoted cell opened on this line is never closed");
+            continue;
         }
+        break;
     }
-    if (in.bad()) throw InputError(file + ": read error");
     const std::size_t last = ended_with_newline && line > 1 ? line - 1 : line;
-    if (parser.p.pstate == kFieldBegun && parser.p.quoted)
-        throw InputError(fmt::format("{}: line {}: a quoted cell is never closed", file, last));
     g.set_line(last);
-    csv_fini(&parser.p, Grading::on_field, Grading::on_row, &g);
+    csv_fini(&parser->p, Grading::on_field, Grading::on_row, &g);
     g.rethrow();
     if (!g.header_seen())
         throw InputError(file + ": line 1: the file is empty; expected the header student,variant,question,answer");

@@ -240,8 +240,9 @@ TEST_CASE("grade: the header must be student,variant,question,answer") {
     } catch (const InputError& e) {
         CHECK(std::string(e.what()).rfind("subs.csv: line 1: the header", 0) == 0);
     }
-    // an unterminated quote is no silent swallow of the rest of the file
-    CHECK_THROWS_AS(run(std::string(kHeader) + "ann,1,q1,\"2+13i\n"), InputError);
+    // an unterminated quote is no silent swallow of the rest of the file: it is a problem row
+    const GradeReport u = run(std::string(kHeader) + "ann,1,q1,\"2+13i\n");
+    CHECK(has_problem(u, 2, "never closed"));
 }
 
 TEST_CASE("grade: a file without a final newline keeps its last row") {
@@ -341,4 +342,17 @@ TEST_CASE("grade: 300 students × 20 answers in well under a second") {
     CHECK(r.students.size() == 300);
     CHECK(r.problems.empty());
     CHECK(seconds < 1.0);
+}
+
+TEST_CASE("grade: an unbalanced quote costs its row only; the rows after it are graded") {
+    const GradeReport r = run(std::string(kHeader) +
+                              "ann,1,q1,2+13i+8j+13k\n"      // 2: fine
+                              "bob,1,q1,\"(2, 13, 8\n"        // 3: the quote is never closed
+                              "cy,1,q1,2+13i+8j+13k\n");      // 4: graded all the same
+    CHECK(has_problem(r, 3, "never closed"));
+    CHECK(r.problems.size() == 1);
+    REQUIRE(student(r, "cy") != nullptr);
+    CHECK(answer(*student(r, "cy"), "q1")->verdict->correct);
+    CHECK(answer(*student(r, "ann"), "q1")->verdict->correct);
+    CHECK(student(r, "bob") == nullptr);
 }
