@@ -54,4 +54,34 @@ inline std::string first_code(const Verdict& v) { return v.feedback.empty() ? st
 
 inline std::string source_path(const std::string& relative) { return std::string(HAMILTON_SOURCE_DIR) + "/" + relative; }
 
+/// One case of the grading bank, with its line in bank.tsv.
+struct BankRow {
+    std::size_t line;
+    std::string family, params, part, mode, answer, code;
+};
+
+/// The rows of tests/grader/bank.tsv: family, params, part, mode, typed answer, expected code.
+inline std::vector<BankRow> read_bank() {
+    std::ifstream in(source_path("tests/grader/bank.tsv"));
+    REQUIRE_MESSAGE(in.good(), "cannot open tests/grader/bank.tsv");
+    std::vector<BankRow> rows;
+    std::string line;
+    std::size_t n = 0;
+    while (std::getline(in, line)) {
+        ++n;
+        if (line.empty() || line[0] == '#') continue;
+        std::vector<std::string> cells;
+        std::size_t start = 0;
+        for (;;) {
+            const std::size_t tab = line.find('\t', start);
+            cells.push_back(line.substr(start, tab == std::string::npos ? std::string::npos : tab - start));
+            if (tab == std::string::npos) break;
+            start = tab + 1;
+        }
+        REQUIRE_MESSAGE(cells.size() == 6, "bank.tsv line " << n << ": expected 6 cells");
+        rows.push_back({n, cells[0], cells[1], cells[2], cells[3], cells[4], cells[5]});
+    }
+    return rows;
+}
+
 }  // namespace hamilton::test

@@ -248,23 +248,11 @@ TEST_CASE("fast path: hand-picked readings agree with read_answer, and errors de
 }
 
 TEST_CASE("fast path: every answer of the grading bank reads alike, and pairs judge alike") {
-    std::ifstream in(test::source_path("tests/grader/bank.tsv"));
-    REQUIRE(in.good());
     std::map<std::string, std::vector<std::string>> groups;  // family+params+part → answers
     Tally t;
-    for (std::string line; std::getline(in, line);) {
-        if (line.empty() || line[0] == '#') continue;
-        std::vector<std::string> cells;
-        std::size_t start = 0;
-        for (;;) {
-            const std::size_t tab = line.find('\t', start);
-            cells.push_back(line.substr(start, tab == std::string::npos ? std::string::npos : tab - start));
-            if (tab == std::string::npos) break;
-            start = tab + 1;
-        }
-        if (cells.size() != 6) continue;
-        check_reading(cells[4], t);
-        groups[cells[0] + "|" + cells[1] + "|" + cells[2]].push_back(cells[4]);
+    for (const test::BankRow& row : test::read_bank()) {
+        check_reading(row.answer, t);
+        groups[row.family + "|" + row.params + "|" + row.part].push_back(row.answer);
     }
     for (const auto& [key, answers] : groups)
         for (const std::string& e : answers)
