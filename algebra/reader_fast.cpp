@@ -480,62 +480,30 @@ private:
     const Tree& tree_;
     Evaluator& ev_;
 
-    bool is_fn(std::int32_t id, Fn fn) const {
-        return tree_[id].kind == NodeKind::func && Fn(tree_[id].aux) == fn;
-    }
-    bool is_i(std::int32_t id) const { return tree_[id].kind == NodeKind::unit && tree_[id].aux == 1; }
-
-    // The angle of a polar core, as core_angle in reader.cpp: cis θ, e^(iθ), cos θ + i sin θ
-    // (the same θ by value); nullopt otherwise. The same nodes are evaluated in the same
-    // order, so the work spent (and any decline for an error) is read_answer's.
-    std::optional<Num> core_angle(std::int32_t id) {
-        const Node& n = tree_[id];
-        if (is_fn(id, Fn::cis)) return ev_.real(n.a);
-        if (n.kind == NodeKind::exp) {
-            const Node& x = tree_[n.a];
-            if (!(x.units & kHasI) || (x.units & kHasJK)) return std::nullopt;
-            const Val v = ev_.eval(n.a);
-            if (!v[0].is_zero() || !v[2].is_zero() || !v[3].is_zero()) return std::nullopt;
-            return v[1];
-        }
-        if (n.kind == NodeKind::add) {
-            std::int32_t cos_node = -1, sin_term = -1;
-            if (is_fn(n.a, Fn::cos)) { cos_node = n.a; sin_term = n.b; }
-            else if (is_fn(n.b, Fn::cos)) { cos_node = n.b; sin_term = n.a; }
-            else return std::nullopt;
-            const Node& st = tree_[sin_term];
-            if (st.kind != NodeKind::mul) return std::nullopt;
-            std::int32_t sin_node = -1;
-            if (is_i(st.a) && is_fn(st.b, Fn::sin)) sin_node = st.b;
-            else if (is_i(st.b) && is_fn(st.a, Fn::sin)) sin_node = st.a;
-            else return std::nullopt;
-            const Num a = ev_.real(tree_[cos_node].a);
-            const Num b = ev_.real(tree_[sin_node].a);
-            if (!(a - b).is_zero()) return std::nullopt;  // exact: Nums are canonical
-            return a;
-        }
-        return std::nullopt;
-    }
-
-    // r·(cos θ + i sin θ), r·cis θ, r·e^(iθ) as the whole answer: (r, θ), as polar_value.
+    // r·(cos θ + i sin θ), r·cis θ, r·e^(iθ) as the whole answer: (r, θ), evaluated in the
+    // slow reader's order (θ, then r) on the shape polar_shape() finds.
     std::optional<std::pair<Num, Num>> polar_value() {
-        std::int32_t id = tree_.root;
-        bool negative = false;
-        if (tree_[id].kind == NodeKind::neg) {
-            negative = true;
-            id = tree_[id].a;
+        const auto shape = polar_shape(tree_);
+        if (!shape) return std::nullopt;
+        Num theta;
+        switch (shape->core) {
+        case PolarShape::Core::cis: theta = ev_.real(shape->angle); break;
+        case PolarShape::Core::exp: {
+            const Val v = ev_.eval(shape->angle);
+            if (!v[0].is_zero() || !v[2].is_zero() || !v[3].is_zero()) return std::nullopt;
+            theta = v[1];
+            break;
         }
-        std::int32_t r = -1, core = id;
-        if (tree_[id].kind == NodeKind::mul) {
-            r = tree_[id].a;
-            core = tree_[id].b;
-            if (tree_[r].units) return std::nullopt;
+        case PolarShape::Core::cos_sin: {
+            theta = ev_.real(shape->angle);
+            const Num b = ev_.real(shape->sin_angle);
+            if (!(theta - b).is_zero()) return std::nullopt;  // exact: Nums are canonical
+            break;
         }
-        const auto theta = core_angle(core);
-        if (!theta) return std::nullopt;
-        Num rv = r >= 0 ? ev_.real(r) : Num(Surd(1));
-        if (negative) rv = -rv;
-        return std::make_pair(rv, *theta);
+        }
+        Num rv = shape->modulus >= 0 ? ev_.real(shape->modulus) : Num(Surd(1));
+        if (shape->negative) rv = -rv;
+        return std::make_pair(rv, theta);
     }
 };
 

@@ -457,4 +457,49 @@ void parse(std::string_view text, std::vector<Token>& tokens, const ReadLimits& 
     Parser(text, tokens, limits, tree).run();
 }
 
+std::optional<PolarShape> polar_shape(const Tree& tree) {
+    const auto is_fn = [&](std::int32_t id, Fn fn) { return tree[id].kind == NodeKind::func && Fn(tree[id].aux) == fn; };
+    const auto is_i = [&](std::int32_t id) { return tree[id].kind == NodeKind::unit && tree[id].aux == 1; };
+    PolarShape shape;
+    std::int32_t id = tree.root;
+    if (tree[id].kind == NodeKind::neg) {
+        shape.negative = true;
+        id = tree[id].a;
+    }
+    std::int32_t core = id;
+    if (tree[id].kind == NodeKind::mul) {
+        shape.modulus = tree[id].a;
+        core = tree[id].b;
+        if (tree[shape.modulus].units) return std::nullopt;
+    }
+    const Node& n = tree[core];
+    if (is_fn(core, Fn::cis)) {
+        shape.core = PolarShape::Core::cis;
+        shape.angle = n.a;
+        return shape;
+    }
+    if (n.kind == NodeKind::exp) {
+        const Node& x = tree[n.a];
+        if (!(x.units & kHasI) || (x.units & kHasJK)) return std::nullopt;
+        shape.core = PolarShape::Core::exp;
+        shape.angle = n.a;
+        return shape;
+    }
+    if (n.kind != NodeKind::add) return std::nullopt;
+    std::int32_t cos_node = -1, sin_term = -1;
+    if (is_fn(n.a, Fn::cos)) { cos_node = n.a; sin_term = n.b; }
+    else if (is_fn(n.b, Fn::cos)) { cos_node = n.b; sin_term = n.a; }
+    else return std::nullopt;
+    const Node& st = tree[sin_term];
+    if (st.kind != NodeKind::mul) return std::nullopt;
+    std::int32_t sin_node = -1;
+    if (is_i(st.a) && is_fn(st.b, Fn::sin)) sin_node = st.b;
+    else if (is_i(st.b) && is_fn(st.a, Fn::sin)) sin_node = st.a;
+    else return std::nullopt;
+    shape.core = PolarShape::Core::cos_sin;
+    shape.angle = tree[cos_node].a;
+    shape.sin_angle = tree[sin_node].a;
+    return shape;
+}
+
 }  // namespace hamilton::reading

@@ -4,6 +4,7 @@
 #include "algebra/reader_lexer.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,6 +47,19 @@ struct Tree {
 
 /// Parses the tokens of `text` into `tree`. Throws ReadError.
 void parse(std::string_view text, std::vector<Token>& tokens, const ReadLimits& limits, Tree& tree);
+
+/// A top-level polar form found from the tree's shape alone — −?r·P or −?P with r free of
+/// units, P = cis θ, e^(x) with x mentioning i but not j or k, or cos θ + i sin φ (either
+/// order) — naming the nodes each reader evaluates (and checks: x = iθ, θ = φ) in its own way.
+struct PolarShape {
+    enum class Core { cis, exp, cos_sin };
+    Core core = Core::cis;
+    bool negative = false;
+    std::int32_t modulus = -1;  ///< r, or -1 for r = 1
+    std::int32_t angle = -1;    ///< θ (cis, cos_sin), or the exponent x (exp)
+    std::int32_t sin_angle = -1;  ///< φ (cos_sin)
+};
+std::optional<PolarShape> polar_shape(const Tree& tree);
 
 /// The echo of a parsed answer (docs/NOTATION.md, "The echo"), appended to `out`: explicit
 /// plain syntax, and LaTeX. algebra/reader_echo.cpp; the same for every reader of the tree.
