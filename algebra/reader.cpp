@@ -264,6 +264,16 @@ private:
         for (std::size_t i = 0; i < e.nops(); ++i) scan(e.op(i), nodes, col);
     }
 
+    static void count_nodes(const ex& e, std::size_t& nodes, std::uint32_t col) {
+        if (++nodes > kMaxExprNodes)
+            fail(col, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
+        for (std::size_t i = 0; i < e.nops(); ++i) count_nodes(e.op(i), nodes, col);
+    }
+    static void bound_nodes(const ex& e, std::uint32_t col) {
+        std::size_t nodes = 0;
+        count_nodes(e, nodes, col);
+    }
+
     const Val& checked(const Val& q, std::uint32_t col) const {
         std::size_t nodes = 0;
         for (const ex& c : q.components()) scan(c, nodes, col);
@@ -337,6 +347,24 @@ private:
         if (is_real(a)) return checked(scaled(b, a.w()), col);
         if (is_real(b)) return checked(scaled(a, b.w()), col);
         return checked(Val(a.quaternion() * b.quaternion()), col);
+    }
+
+    static void collect_square_roots(const ex& e, std::vector<ex>& out) {
+        if (is_a<GiNaC::power>(e) && e.op(1).is_equal(numeric(1, 2)) && is_a<numeric>(e.op(0))) {
+            if (std::none_of(out.begin(), out.end(), [&](const ex& r) { return r.is_equal(e); })) out.push_back(e);
+            return;
+        }
+        for (std::size_t i = 0; i < e.nops(); ++i) collect_square_roots(e.op(i), out);
+    }
+
+    // canonical() clears the square roots of a divisor one prime at a time wherever they
+    // sit, inside nested roots and function arguments too: 2^k products for k primes. A
+    // divisor with none (π/12, a rational) costs nothing here, as the fast reader assumes.
+    void spend_on_reciprocal(const ex& b, std::uint32_t col) {
+        std::vector<ex> roots;
+        collect_square_roots(b, roots);
+        if (roots.empty()) return;
+        spend(term_count(b) << std::min<std::size_t>(roots.size(), 16), col);
     }
 
     void count_radicals(const ex& e, std::vector<ex>& seen, std::uint32_t col) const {
@@ -507,7 +535,10 @@ private:
         std::vector<ex> seen;
         count_radicals(len, seen, col);
         const ex c = exact_cos(len), s = exact_sin(len);
+        spend_on_reciprocal(len, col);
         const ex f = canonical(s / len);
+        // sin|v|/|v| of a nested |v| can be far larger than |v|: bound it before the products
+        bound_nodes(f, col);
         return checked(Val::canon_of(c * ew, f * q.x() * ew, f * q.y() * ew, f * q.z() * ew), col);
     }
 
