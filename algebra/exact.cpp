@@ -155,14 +155,46 @@ ex nested_sqrt(const ex& s) {
     return expand(ex(a / q) * pow(expand(m * inner), numeric(1, 2)));
 }
 
-ex canon_power(const ex& e) {
-    if (is_prime_radical(e) && ex_to<numeric>(e.op(0)) < numeric(kTrialLimit)) {
-        // √p for a small prime is already canonical; a composite radicand is split below
-        const long p = ex_to<numeric>(e.op(0)).to_long();
-        bool prime = p >= 2;
-        for (long d = 2; prime && d * d <= p; ++d) prime = p % d != 0;
-        if (prime) return e;
+/// Is n a prime below kTrialLimit? A sieve built once: the canonical-form check asks often.
+bool is_small_prime(const numeric& n) {
+    static const std::vector<bool> sieve = [] {
+        std::vector<bool> s(kTrialLimit, true);
+        s[0] = s[1] = false;
+        for (long p = 2; p * p < kTrialLimit; ++p)
+            if (s[p])
+                for (long m = p * p; m < kTrialLimit; m += p) s[m] = false;
+        return s;
+    }();
+    return n.is_pos_integer() && n < numeric(kTrialLimit) && sieve[n.to_long()];
+}
+
+/// √p for a small prime p: canonical as it stands.
+bool is_small_prime_radical(const ex& e) { return is_prime_radical(e) && is_small_prime(ex_to<numeric>(e.op(0))); }
+
+/// A rational times distinct small prime radicals (GiNaC merges equal bases in a product).
+bool is_canonical_term(const ex& t) {
+    if (is_a<numeric>(t)) return ex_to<numeric>(t).is_rational();
+    if (is_a<mul>(t)) {
+        for (std::size_t i = 0; i < t.nops(); ++i) {
+            const ex& f = t.op(i);
+            if (!(is_a<numeric>(f) ? ex_to<numeric>(f).is_rational() : is_small_prime_radical(f))) return false;
+        }
+        return true;
     }
+    return is_small_prime_radical(t);
+}
+
+/// An element of ℚ(√2, √3, √5, …) already written the canonical way: canon() would rebuild
+/// it unchanged, so it is returned as it is (most calls from the printers are of this kind).
+bool is_canonical_flat(const ex& e) {
+    if (!is_a<add>(e)) return is_canonical_term(e);
+    for (std::size_t i = 0; i < e.nops(); ++i)
+        if (!is_canonical_term(e.op(i))) return false;
+    return true;
+}
+
+ex canon_power(const ex& e) {
+    if (is_small_prime_radical(e)) return e;  // a composite radicand is split below
     const ex base = canon(e.op(0));
     const ex expo = e.op(1);
     if (!is_a<numeric>(expo) || !ex_to<numeric>(expo).is_rational()) return pow(base, canon(expo));
@@ -185,6 +217,7 @@ ex canon(const ex& e) {
     if (is_a<numeric>(e) || is_a<symbol>(e) || is_a<constant>(e)) return e;
     if (is_a<power>(e)) return canon_power(e);
     if (is_a<add>(e) || is_a<mul>(e)) {
+        if (is_canonical_flat(e)) return e;
         exvector ops;
         ops.reserve(e.nops());
         for (std::size_t i = 0; i < e.nops(); ++i) ops.push_back(canon(e.op(i)));

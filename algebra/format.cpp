@@ -49,6 +49,29 @@ bool is_prime_radical(const ex& e) {
            e.op(1).is_equal(numeric(1, 2));
 }
 
+/// A double for ordering terms and reading a single term's sign. Sums, products and
+/// rational powers of rationals are evaluated in machine arithmetic (the printers ask this
+/// of every term); anything else (π, functions) goes through CLN with approx().
+double quick_value(const ex& e) {
+    if (is_a<numeric>(e)) {
+        const numeric& n = ex_to<numeric>(e);
+        if (n.is_rational()) return n.to_double();
+    } else if (is_a<power>(e) && is_a<numeric>(e.op(0)) && is_a<numeric>(e.op(1))) {
+        const numeric &b = ex_to<numeric>(e.op(0)), &x = ex_to<numeric>(e.op(1));
+        if (b.is_rational() && b.is_positive() && x.is_rational()) return std::pow(b.to_double(), x.to_double());
+    } else if (is_a<mul>(e) || is_a<add>(e)) {
+        const bool product = is_a<mul>(e);
+        double v = product ? 1 : 0;
+        for (std::size_t i = 0; i < e.nops(); ++i) {
+            const double f = quick_value(e.op(i));
+            if (std::isnan(f)) return approx(e);
+            v = product ? v * f : v + f;
+        }
+        return v;
+    }
+    return approx(e);
+}
+
 /// A product split for display: rational coefficient, one combined radicand of the
 /// √p factors, the other factors upstairs and downstairs.
 struct Term {
@@ -141,7 +164,7 @@ std::string print_sum(const ex& e, Style s) {
     for (const ex& op : e) {
         Term t = split_term(op);
         den = lcm(den, t.coeff.denom());
-        terms.emplace_back(std::move(t), approx(op));
+        terms.emplace_back(std::move(t), quick_value(op));
     }
     std::stable_sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) {
         const bool na = a.first.coeff.is_negative(), nb = b.first.coeff.is_negative();
@@ -199,7 +222,7 @@ Formula show_linear(const std::vector<std::pair<ex, Formula>>& terms, bool full)
             continue;
         }
         // a sum keeps its own signs inside its brackets: + (2 - 2*sqrt(3))i
-        const bool negative = !c.is_zero() && !is_a<add>(c) && approx(c) < 0;
+        const bool negative = !c.is_zero() && !is_a<add>(c) && quick_value(c) < 0;
         const ex m = negative ? canonical(-c) : c;
         Formula mag;
         for (Style s : {Style::text, Style::latex}) {
