@@ -157,8 +157,14 @@ int term_rank(const Term& t) {
     return 2;
 }
 
-std::string print_sum(const ex& e, Style s) {
-    const bool tx = s == Style::text;
+/// The terms of a sum in print order, over their common denominator: split and sorted once
+/// for both styles.
+struct SortedSum {
+    std::vector<Term> terms;  ///< coefficients scaled by den (integers)
+    numeric den = 1;
+};
+
+SortedSum sort_terms(const ex& e) {
     std::vector<std::pair<Term, double>> terms;
     numeric den = 1;
     for (const ex& op : e) {
@@ -172,20 +178,31 @@ std::string print_sum(const ex& e, Style s) {
         if (term_rank(a.first) != term_rank(b.first)) return term_rank(a.first) < term_rank(b.first);
         return std::fabs(a.second) > std::fabs(b.second);
     });
+    SortedSum out;
+    out.den = den;
+    for (auto& [t, v] : terms) {
+        t.coeff *= den;
+        out.terms.push_back(std::move(t));
+    }
+    return out;
+}
+
+std::string render_sum(const SortedSum& sum, Style s) {
+    const bool tx = s == Style::text;
     std::string out;
-    for (const auto& [t, v] : terms) {
-        Term scaled = t;
-        scaled.coeff = t.coeff * den;  // integer now
-        const std::string mag = print_magnitude(scaled, 1, s);
+    for (const Term& t : sum.terms) {
+        const std::string mag = print_magnitude(t, 1, s);
         if (out.empty())
             out = (t.coeff.is_negative() ? "-" : "") + mag;
         else
             out += (t.coeff.is_negative() ? " - " : " + ") + mag;
     }
-    if (den == 1) return out;
-    if (tx) return "(" + out + ")/" + str(den);
-    return "\\frac{" + out + "}{" + str(den) + "}";
+    if (sum.den == 1) return out;
+    if (tx) return "(" + out + ")/" + str(sum.den);
+    return "\\frac{" + out + "}{" + str(sum.den) + "}";
 }
+
+std::string print_sum(const ex& e, Style s) { return render_sum(sort_terms(e), s); }
 
 std::string print(const ex& e, Style s) {
     if (is_a<numeric>(e)) {
@@ -198,6 +215,18 @@ std::string print(const ex& e, Style s) {
     if (is_a<add>(e)) return print_sum(e, s);
     const Term t = split_term(e);
     return (t.coeff.is_negative() ? "-" : "") + print_magnitude(t, 1, s);
+}
+
+/// Both styles at once: a sum is split and ordered once, not once per style.
+Formula print_both(const ex& e) {
+    if (is_a<add>(e)) {
+        const SortedSum sum = sort_terms(e);
+        return {render_sum(sum, Style::text), render_sum(sum, Style::latex)};
+    }
+    if (is_a<numeric>(e)) return {print(e, Style::text), print(e, Style::latex)};
+    const Term t = split_term(e);
+    const std::string sign = t.coeff.is_negative() ? "-" : "";
+    return {sign + print_magnitude(t, 1, Style::text), sign + print_magnitude(t, 1, Style::latex)};
 }
 
 /// True if the printed coefficient needs brackets before a unit (a sum, or a fraction in text).
@@ -225,8 +254,9 @@ Formula show_linear(const std::vector<std::pair<ex, Formula>>& terms, bool full)
         const bool negative = !c.is_zero() && !is_a<add>(c) && quick_value(c) < 0;
         const ex m = negative ? canonical(-c) : c;
         Formula mag;
+        const Formula printed = print_both(m);
         for (Style s : {Style::text, Style::latex}) {
-            std::string p = print(m, s);
+            std::string p = s == Style::text ? printed.text : printed.latex;
             const std::string& u = s == Style::text ? unit.text : unit.latex;
             if (!u.empty()) {
                 if (m.is_equal(1)) p.clear();
@@ -254,8 +284,7 @@ Formula show_terms(const std::vector<std::pair<ex, std::string>>& terms, bool fu
 std::string text(const ex& e) { return print(canonical(e), Style::text); }
 std::string latex(const ex& e) { return print(canonical(e), Style::latex); }
 Formula show(const ex& e) {
-    const ex c = is_a<numeric>(e) ? e : canonical(e);
-    return {print(c, Style::text), print(c, Style::latex)};
+    return print_both(is_a<numeric>(e) ? e : canonical(e));
 }
 
 Formula show(const Quaternion& q) {
