@@ -18,7 +18,7 @@ if [ -n "${missing:-}" ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends $missing
 fi
 cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DHAMILTON_BENCH=ON -DHAMILTON_TESTS=OFF >/dev/null
-cmake --build build-bench -j2 --target hamilton bench_corpus bench_micro >/dev/null
+cmake --build build-bench -j2 --target hamilton bench_corpus bench_micro bench_solve >/dev/null
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -39,7 +39,8 @@ echo "== Maxima persistent";      /usr/bin/python3 bench_maxima.py --method rats
 echo "== Maxima STACK-like";      /usr/bin/python3 bench_maxima.py --method stackae --tag sbs $lim >/dev/null
 echo "== SymPy, solve rotation exercises"; /usr/bin/python3 bench_gen_sympy.py --n 200 --tag sbs >/dev/null
 
-"$root"/build-bench/bench/bench_micro --benchmark_filter='BM_solve/rotation_point$' --benchmark_format=json > micro.json 2>/dev/null
+echo "== hamilton, solve the same rotation exercises"
+"$root"/build-bench/bench/bench_solve results/gen_sympy_sbs.json 3 --json | tee solve.json
 
 /usr/bin/python3 - <<'PY'
 import json, glob
@@ -56,10 +57,15 @@ for name, pat in [("SymPy simplify", "results/sympy_simplify_sbs.json"), ("SymPy
         t = s["time"]
         print("| %s | %.2f ms | %.2f ms | %.2f%% | %.0fx | %.0fx |" % (name, t["median_us"] / 1e3, t["mean_us"] / 1e3,
               100 * s["accuracy"], t["median_us"] / h["median_us"], t["mean_us"] / h["mean_us"]))
-g = json.load(open("results/gen_sympy_sbs.json"))["summary"]["time"]
-m = [b for b in json.load(open("micro.json"))["benchmarks"] if b["name"].startswith("BM_solve/rotation_point")][0]
-hs = m["real_time"] * {"ns": 1e-3, "us": 1, "ms": 1e3}[m["time_unit"]]
+g = json.load(open("results/gen_sympy_sbs.json"))["summary"]
+hs = json.load(open("solve.json"))
 print()
-print("Solve one rotation.point exercise with steps: hamilton %.0f us; SymPy median %.1f ms, mean %.1f ms: %.0fx (median), %.0fx (mean)"
-      % (hs, g["median_us"] / 1e3, g["mean_us"] / 1e3, g["median_us"] / hs, g["mean_us"] / hs))
+print("Solve the same %d rotation.point exercises with every step (SymPy's draw):" % hs["n"])
+print("| | median | mean | median ratio | mean ratio |")
+print("|---|---|---|---|---|")
+print("| hamilton | %.0f us | %.0f us | 1 | 1 |" % (hs["median_us"], hs["mean_us"]))
+print("| SymPy | %.1f ms | %.1f ms | %.0fx | %.0fx |" % (g["time"]["median_us"] / 1e3, g["time"]["mean_us"] / 1e3,
+      g["time"]["median_us"] / hs["median_us"], g["time"]["mean_us"] / hs["mean_us"]))
+print("By angle (median us, hamilton / SymPy):", ", ".join("%s deg %.0f / %.0f" % (d, hs["median_us_by_angle"][d], g["median_us_by_angle"][d])
+      for d in sorted(hs["median_us_by_angle"], key=int) if d in g["median_us_by_angle"]))
 PY
