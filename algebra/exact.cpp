@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <unordered_map>
 #include <vector>
 
 namespace hamilton {
@@ -213,11 +214,32 @@ ex canon_power(const ex& e) {
     return expand(pow(reciprocal(root), -p));
 }
 
+// The table of the innermost live CanonicalMemo scope (null when none is).
+struct ExHash {
+    std::size_t operator()(const ex& e) const { return e.gethash(); }
+};
+constexpr std::size_t kMemoEntries = 4096;  // then start again: a bound, not a policy
+thread_local std::unordered_map<ex, ex, ExHash, ex_is_equal>* memo = nullptr;
+thread_local int memo_depth = 0;
+
+ex rebuild(const ex& e);
+
 ex canon(const ex& e) {
     if (is_a<numeric>(e) || is_a<symbol>(e) || is_a<constant>(e)) return e;
+    if ((is_a<add>(e) || is_a<mul>(e)) && is_canonical_flat(e)) return e;
+    if (is_small_prime_radical(e)) return e;
+    if (!memo) return rebuild(e);
+    if (const auto it = memo->find(e); it != memo->end()) return it->second;
+    ex out = rebuild(e);
+    if (memo->size() >= kMemoEntries) memo->clear();
+    memo->emplace(e, out);
+    return out;
+}
+
+/// canon() of an expression that is not canonical as it stands.
+ex rebuild(const ex& e) {
     if (is_a<power>(e)) return canon_power(e);
     if (is_a<add>(e) || is_a<mul>(e)) {
-        if (is_canonical_flat(e)) return e;
         exvector ops;
         ops.reserve(e.nops());
         for (std::size_t i = 0; i < e.nops(); ++i) ops.push_back(canon(e.op(i)));
@@ -322,6 +344,17 @@ ex exact_sin(const ex& e) {
 }
 
 ex canonical(const ex& e) { return canon(e); }
+
+CanonicalMemo::CanonicalMemo() {
+    if (memo_depth++ == 0) memo = new std::unordered_map<ex, ex, ExHash, ex_is_equal>();
+}
+
+CanonicalMemo::~CanonicalMemo() {
+    if (--memo_depth == 0) {
+        delete memo;
+        memo = nullptr;
+    }
+}
 
 ex exact_sqrt(const ex& e) { return canon(pow(canon(e), numeric(1, 2))); }
 

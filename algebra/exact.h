@@ -15,6 +15,20 @@ namespace hamilton {
 /// (√(2+√2)) and other functions are kept as atoms with canonical insides.
 GiNaC::ex canonical(const GiNaC::ex& e);
 
+/// While one is alive, canonical() remembers its results for expressions it had to rebuild
+/// (nested radicals, functions, sums not yet in canonical form). One check compares a
+/// student's component with the key's and with every misconception's, one solution shows
+/// each value several times: the same subexpressions come back. Scopes nest (the outermost
+/// owns the table); nothing is remembered between them, so a check or a solve costs the same
+/// whatever ran before it. Single-threaded, like GiNaC.
+class CanonicalMemo {
+public:
+    CanonicalMemo();
+    ~CanonicalMemo();
+    CanonicalMemo(const CanonicalMemo&) = delete;
+    CanonicalMemo& operator=(const CanonicalMemo&) = delete;
+};
+
 /// √e in canonical form (√18 → 3√2).
 GiNaC::ex exact_sqrt(const GiNaC::ex& e);
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <unordered_map>
 
 namespace hamilton {
 
@@ -109,13 +110,34 @@ Bound bfmss(const ex& e, std::set<ex, ex_is_less>& radicals, double& degree_log2
     return b;
 }
 
+/// evalf that evaluates each distinct subexpression once: GiNaC's own evalf visits every
+/// occurrence, and a student's e^(…) or cos(√2) can occur hundreds of times in a difference.
+class SharedEvalf : public map_function {
+public:
+    ex operator()(const ex& e) override {
+        if (e.nops() == 0) return e.evalf();  // numbers, π
+        const auto it = seen_.find(e);
+        if (it != seen_.end()) return it->second;
+        ex v = e.map(*this).evalf();  // the children as numbers, then this node
+        seen_.emplace(e, v);
+        return v;
+    }
+
+private:
+    struct Hash {
+        std::size_t operator()(const ex& e) const { return e.gethash(); }
+    };
+    std::unordered_map<ex, ex, Hash, ex_is_equal> seen_;
+};
+
 /// e evaluated with `digits` decimal digits.
 numeric evaluate(const ex& e, long digits) {
     const long saved = Digits;
     Digits = digits;
     ex v;
     try {
-        v = e.evalf();
+        SharedEvalf shared;
+        v = shared(e);
     } catch (...) {
         Digits = saved;
         throw;

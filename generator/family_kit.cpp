@@ -130,6 +130,7 @@ std::string angle_text(const ex& radians) {
 namespace hamilton {
 
 Solution FunctionFamily::solve(const Params& params) const {
+    const CanonicalMemo memo;  // the steps show each value more than once
     const ParamSet ps(*this, params);
     try {
         Solution s = fns_.solve(ps);
@@ -146,6 +147,7 @@ std::vector<Misconception> FunctionFamily::misconceptions(const Params& params, 
     // For particular numbers a mistake can give the right answer (i² taken as +1 when
     // bd = 0); the grader consults misconceptions only after the answer was not accepted.
     if (!fns_.misconceptions) return {};
+    const CanonicalMemo memo;
     return fns_.misconceptions(ParamSet(*this, params), part);
 }
 

@@ -1,6 +1,7 @@
 // check_answer: the order of the verdicts, their messages, and the cache of solved questions.
 #include "grader/check.h"
 
+#include "algebra/exact.h"
 #include "algebra/reader.h"
 
 #include <fmt/format.h>
@@ -244,6 +245,7 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
 Verdict check_answer(const PreparedQuestion& q, const GradingOptions& options, std::string_view typed) {
     // one student's answer must never stop a class's grading: whatever escapes the
     // comparison (an overflow deep in CLN) becomes a verdict
+    const CanonicalMemo memo;  // the answer meets the key and each misconception
     try {
         return check_read_answer(q, options, typed);
     } catch (const std::exception&) {

@@ -1,6 +1,7 @@
 // `hamilton compare`: JSON lines through the equivalence engine.
 #include "grader/compare.h"
 
+#include "algebra/exact.h"
 #include "algebra/fast_reader.h"
 #include "algebra/reader.h"
 #include "grader/check.h"
@@ -189,6 +190,7 @@ std::string compare_line(std::string_view line) {
     try {
         bool tried = false;
         if (auto fast = fast_line(line, tried)) return *std::move(fast);
+        const CanonicalMemo memo;  // both sides and their difference share subexpressions
         std::size_t b = 0;
         while (b < line.size() && (line[b] == ' ' || line[b] == '\t' || line[b] == '\r')) ++b;
         if (b == line.size()) return error_line(id, "empty line");
