@@ -86,7 +86,7 @@ int superscript_digit(char32_t c) {
 }
 
 struct Word {
-    const char* text;
+    std::string_view text;
     Tok kind;
     std::uint8_t aux;
 };
@@ -352,11 +352,12 @@ private:
         while (p < end) {
             if (s_[p] == ' ') { ++p; ++column; continue; }
             const Word* found = nullptr;
+            const char first = lower(s_[p]);
             for (const Word& w : kWords) {
-                const std::size_t n = std::strlen(w.text);
-                if (p + n > end) continue;
+                const std::size_t n = w.text.size();
+                if (w.text[0] != first || p + n > end) continue;
                 bool match = true;
-                for (std::size_t q = 0; q < n && match; ++q) match = lower(s_[p + q]) == w.text[q];
+                for (std::size_t q = 1; q < n && match; ++q) match = lower(s_[p + q]) == w.text[q];
                 if (match) { found = &w; break; }
             }
             if (!found) {
@@ -365,7 +366,7 @@ private:
                 fail(column, "found the unknown name '" + std::string(s_.substr(p, q - p)) +
                                  "'; expected a number, i, j, k, pi, e or a function (sqrt, cos, sin, tan, atan, cis, exp)");
             }
-            const std::size_t n = std::strlen(found->text);
+            const std::size_t n = found->text.size();
             push(found->kind, p, p + n, column, found->aux, latex_arg && found->kind == Tok::sqrt_sign);
             p += n;
             column += n;
