@@ -8,8 +8,11 @@
 #include "grader/equivalence.h"
 
 #include <nlohmann/json.hpp>
+#include <simdjson.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <istream>
 #include <ostream>
@@ -57,86 +60,58 @@ std::optional<FastVerdict> fast_verdict(const std::string& expected_text, const 
     return FastVerdict{*equal, std::move(answer->plain)};
 }
 
-/// The fields of a compare line, read by nlohmann's SAX parser without building a DOM.
-/// `usable` only for the plain case the fast path takes: a top-level object whose id (if
-/// any) is a scalar, whose kind, expected, answer (and mode, if any) are strings, and
-/// without a tolerance; anything else, and every syntax error, goes to the DOM path.
-class LineFields : public nlohmann::json_sax<ordered_json> {
-public:
+/// The fields of a compare line as the fast path needs them.
+struct LineFields {
     ordered_json id = nullptr;
     std::string kind, expected, answer, mode;
     bool has_mode = false;
-    bool usable = true;
-
-    bool complete() const { return usable && seen_ == 7; }  // kind, expected, answer as strings
-
-    bool null() override { return scalar(ordered_json(nullptr)); }
-    bool boolean(bool v) override { return scalar(ordered_json(v)); }
-    bool number_integer(number_integer_t v) override { return scalar(ordered_json(v)); }
-    bool number_unsigned(number_unsigned_t v) override { return scalar(ordered_json(v)); }
-    bool number_float(number_float_t v, const string_t&) override { return scalar(ordered_json(v)); }
-    bool string(string_t& v) override {
-        if (depth_ != 1) return true;
-        switch (field_) {
-        case Field::kind: kind = std::move(v); seen_ |= 1; break;
-        case Field::expected: expected = std::move(v); seen_ |= 2; break;
-        case Field::answer: answer = std::move(v); seen_ |= 4; break;
-        case Field::mode: mode = std::move(v); has_mode = true; break;
-        case Field::id: id = std::move(v); break;
-        case Field::other: break;
-        }
-        return true;
-    }
-    bool binary(binary_t&) override { return fail(); }
-    bool start_object(std::size_t) override { return open(); }
-    bool end_object() override { return close(); }
-    bool start_array(std::size_t) override {
-        if (depth_ == 0) return fail();
-        return open();
-    }
-    bool end_array() override { return close(); }
-    bool key(string_t& k) override {
-        if (depth_ != 1) return true;
-        field_ = k == "id" ? Field::id : k == "kind" ? Field::kind : k == "expected" ? Field::expected
-               : k == "answer" ? Field::answer : k == "mode" ? Field::mode : Field::other;
-        if (k == "tolerance") usable = false;
-        // a repeated key: the last value counts (as in the DOM); clear what the first said
-        if (field_ == Field::kind) seen_ &= ~1u;
-        if (field_ == Field::expected) seen_ &= ~2u;
-        if (field_ == Field::answer) seen_ &= ~4u;
-        if (field_ == Field::mode) has_mode = false;
-        return true;
-    }
-    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return fail(); }
-
-private:
-    enum class Field { id, kind, expected, answer, mode, other };
-    Field field_ = Field::other;
-    int depth_ = 0;
-    unsigned seen_ = 0;
-
-    bool fail() {
-        usable = false;
-        return false;
-    }
-    bool scalar(ordered_json v) {
-        if (depth_ == 0) return fail();
-        if (depth_ == 1) {
-            if (field_ == Field::id) id = std::move(v);
-            else if (field_ != Field::other) return fail();  // kind, expected, answer, mode: not strings
-        }
-        return true;
-    }
-    bool open() {
-        if (depth_ == 1 && field_ != Field::other) return fail();  // a compound id or field
-        ++depth_;
-        return true;
-    }
-    bool close() {
-        --depth_;
-        return true;
-    }
 };
+
+/// The fields of a compare line, read with simdjson's parser (which validates the whole line,
+/// trailing content included). Only the plain case the fast path takes: an object whose keys
+/// id, kind, expected, answer and mode come at most once (other keys are not read; a
+/// tolerance sends the line to the DOM path); kind, expected, answer and mode strings; id a
+/// string, an integer or null; no \u escape and no control character in the line. Anything else, and every syntax error, is left to the nlohmann DOM path, which
+/// decides it, and words any error, exactly as before: within these limits both parsers
+/// accept the same lines with the same values.
+std::optional<LineFields> read_fields(std::string_view line) {
+    namespace dom = simdjson::dom;
+    if (line.find("\\u") != std::string_view::npos) return std::nullopt;
+    if (std::any_of(line.begin(), line.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
+        return std::nullopt;
+    thread_local std::string buffer;  // simdjson reads a little past the end: padding
+    thread_local dom::parser parser;
+    buffer.reserve(line.size() + simdjson::SIMDJSON_PADDING);
+    buffer.assign(line.data(), line.size());
+    dom::object object;
+    if (parser.parse(buffer.data(), line.size(), false).get_object().get(object)) return std::nullopt;
+    LineFields f;
+    enum : unsigned { id = 1, kind = 2, expected = 4, answer = 8, mode = 16 };
+    unsigned seen = 0;
+    for (const auto [key, value] : object) {
+        const unsigned bit = key == "id" ? unsigned(id) : key == "kind" ? unsigned(kind) : key == "expected" ? unsigned(expected)
+                           : key == "answer" ? unsigned(answer) : key == "mode" ? unsigned(mode) : 0u;
+        if (key == "tolerance" || (seen & bit)) return std::nullopt;  // numeric mode, repeats: the DOM path
+        if (bit == 0) continue;                                           // other keys are not read
+        seen |= bit;
+        if (bit == id && value.is_null()) continue;
+        if (bit == id && value.is_int64()) {
+            f.id = std::int64_t(value.get_int64());
+            continue;
+        }
+        std::string_view text;
+        if (value.get_string().get(text)) return std::nullopt;
+        switch (bit) {
+        case id: f.id = std::string(text); break;
+        case kind: f.kind = text; break;
+        case expected: f.expected = text; break;
+        case answer: f.answer = text; break;
+        default: f.mode = text; f.has_mode = true; break;
+        }
+    }
+    if ((seen & (kind | expected | answer)) != (kind | expected | answer)) return std::nullopt;
+    return f;
+}
 
 /// s as nlohmann's dump() writes a string, for printable ASCII; false for anything else.
 bool append_json_string(std::string& out, const std::string& s) {
@@ -155,8 +130,9 @@ bool append_json_string(std::string& out, const std::string& s) {
 /// nullopt to take the DOM path (which then decides everything, errors included).
 /// `tried`: fast_verdict was asked, and declined.
 std::optional<std::string> fast_line(std::string_view line, bool& tried) {
-    LineFields f;
-    if (!ordered_json::sax_parse(line.begin(), line.end(), &f) || !f.complete()) return std::nullopt;
+    const std::optional<LineFields> fields = read_fields(line);
+    if (!fields) return std::nullopt;
+    const LineFields& f = *fields;
     Kind kind;
     GradingMode mode = GradingMode::exact;
     try {

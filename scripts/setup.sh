@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config ccache
   libginac-dev libcln-dev            # exact algebra
   libfmt-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
+  libsimdjson-dev                    # compare: the fast path reads its JSON lines
   libkainjow-mustache-dev            # templates with TeX-safe delimiters
   libcsv-dev                         # RFC 4180 submissions
   libpugixml-dev                     # Moodle XML export

@@ -361,3 +361,38 @@ TEST_CASE("fast path: compare_line keeps the slow path's lines for modes, kinds 
         else CHECK(got == slow);
     }
 }
+
+TEST_CASE("fast path: lines at the edge of the fast JSON reader give the DOM path's line") {
+    // each is either read alike by both parsers or left to the DOM path by the fast one
+    for (const char* line : {
+             R"J({"id": 7, "kind": "complex", "expected": "1+i", "answer": "i+1", "family": "x", "n": [1, {"a": null}]})J",
+             R"J({"id": 8, "kind": "complex", "expected": "2", "answer": "1", "answer": "2"})J",
+             R"J({"id": 9, "id": "nine", "kind": "scalar", "expected": "2", "answer": "2"})J",
+             R"J({"id": "\u0041", "kind": "scalar", "expected": "2", "answer": "\u0032"})J",
+             R"J({"id": "tab\tquote\"slash\/", "kind": "scalar", "expected": "2", "answer": "4/2"})J",
+             R"J({"id": 10, "kind": "scalar", "expected": "1/3", "answer": "0.3333", "mode": "numeric", "tolerance": 0.001})J",
+             R"J({"id": 123456789012345678901234, "kind": "scalar", "expected": "2", "answer": "2"})J",
+             R"J({"id": -0, "kind": "scalar", "expected": "2", "answer": "2"})J",
+             R"J({"id": 1e2, "kind": "scalar", "expected": "2", "answer": "2"})J",
+             R"J({"id": true, "kind": "scalar", "expected": "2", "answer": "2"})J",
+             R"J(  {"id": 11, "kind": "scalar", "expected": "sqrt(8)", "answer": "2sqrt(2)"}  )J",
+             "{\"id\": 12, \"kind\": \"scalar\", \"expected\": \"2\", \"answer\": \"2\"}\r",
+             "\xEF\xBB\xBF{\"id\": 13, \"kind\": \"scalar\", \"expected\": \"2\", \"answer\": \"2\"}",
+         }) {
+        const auto j = nlohmann::ordered_json::parse(line);
+        INFO(line);
+        CHECK(compare_line(line) == slow_line(j));
+    }
+    // not JSON for nlohmann: the DOM path's error line, whatever the fast reader thinks
+    for (const char* line : {
+             R"J({"id": 14, "kind": "scalar", "expected": "2", "answer": "2"} x)J",
+             R"J({"id": 15, "kind": "scalar", "expected": "2", "answer": "2"}})J",
+             R"J({"id": 01, "kind": "scalar", "expected": "2", "answer": "2"})J",
+             R"J({"id": "\ud800", "kind": "scalar", "expected": "2", "answer": "2"})J",
+             "{\"id\": \"a\x01\", \"kind\": \"scalar\", \"expected\": \"2\", \"answer\": \"2\"}",
+             "{\"id\": \"\xC3\", \"kind\": \"scalar\", \"expected\": \"2\", \"answer\": \"2\"}",
+         }) {
+        INFO(line);
+        CHECK(compare_line(line).find("\"error\":\"not valid JSON") != std::string::npos);
+    }
+}
