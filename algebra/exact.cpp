@@ -21,6 +21,29 @@ constexpr long kTrialLimit = 100000;
 
 ex canon(const ex& e);
 
+constexpr std::size_t kMaxProductTerms = 20000;
+
+std::size_t term_count(const ex& e) { return is_a<add>(e) ? e.nops() : 1; }
+
+/// a·b, saturating at kMaxProductTerms + 1.
+std::size_t times(std::size_t a, std::size_t b) {
+    return b != 0 && a > (kMaxProductTerms + 1) / b ? kMaxProductTerms + 1 : a * b;
+}
+
+/// Expanding multiplies the factors' term counts: refuse before expanding, not after.
+void bound_product(std::size_t terms) {
+    if (terms > kMaxProductTerms) throw CanonicalTooLarge("canonical(): a product too large to expand exactly");
+}
+
+/// The number of terms of base^n expanded is at most term_count(base)^n.
+void bound_power(const ex& base, const numeric& n) {
+    std::size_t terms = 1;
+    const std::size_t t = term_count(base);
+    if (t == 1) return;
+    for (numeric k = 0; k < n && terms <= kMaxProductTerms; k += 1) terms = times(terms, t);
+    bound_product(terms);
+}
+
 /// √n for a positive integer n as s·√p₁·√p₂… (p distinct primes, or one large cofactor).
 ex sqrt_of_integer(const numeric& n) {
     if (n < numeric(4611686018427387904L)) {
@@ -100,6 +123,21 @@ void collect_prime_radicals(const ex& e, std::set<ex, ex_is_less>& out) {
     for (std::size_t i = 0; i < e.nops(); ++i) collect_prime_radicals(e.op(i), out);
 }
 
+constexpr std::size_t kMaxRationalisedNodes = 400;
+
+/// Does e have more than `limit` nodes? Stops counting there.
+bool exceeds_nodes(const ex& e, std::size_t limit) {
+    std::size_t seen = 0;
+    std::vector<ex> stack{e};
+    while (!stack.empty()) {
+        const ex x = stack.back();
+        stack.pop_back();
+        if (++seen > limit) return true;
+        for (std::size_t i = 0; i < x.nops(); ++i) stack.push_back(x.op(i));
+    }
+    return false;
+}
+
 /// 1/b with the square roots of rationals cleared from the denominator by
 /// multiplying with conjugates, one prime radical at a time.
 ex reciprocal(const ex& b) {
@@ -107,12 +145,17 @@ ex reciprocal(const ex& b) {
         if (b.is_zero()) throw std::domain_error("canonical(): division by zero");
         return ex(ex_to<numeric>(b).inverse());
     }
+    // a divisor this large only comes from hostile input (functions and nested radicals
+    // inside): conjugating it would cost seconds for a form nobody reads, so 1/b stays as is
+    if (exceeds_nodes(b, kMaxRationalisedNodes)) return pow(b, -1);
     std::set<ex, ex_is_less> radicals;
     collect_prime_radicals(b, radicals);
     if (radicals.empty()) return pow(b, -1);
     ex numerator = 1, denominator = b;
     for (const ex& r : radicals) {
         const ex conj = denominator.subs(r == -r);
+        bound_product(times(term_count(numerator), term_count(conj)));
+        bound_product(times(term_count(denominator), term_count(conj)));
         numerator = expand(numerator * conj);
         denominator = expand(denominator * conj);
     }
@@ -201,17 +244,23 @@ ex canon_power(const ex& e) {
     if (!is_a<numeric>(expo) || !ex_to<numeric>(expo).is_rational()) return pow(base, canon(expo));
     const numeric x = ex_to<numeric>(expo);
     if (x.is_integer()) {
+        bound_power(base, abs(x));
         if (x.is_positive()) return expand(pow(base, x));
         if (x.is_zero()) return 1;
-        return expand(pow(reciprocal(base), -x));
+        const ex r = reciprocal(base);
+        bound_power(r, -x);
+        return expand(pow(r, -x));
     }
     if (is_a<numeric>(base) && ex_to<numeric>(base).is_rational() && ex_to<numeric>(base).is_positive())
         return rational_power(ex_to<numeric>(base), x);
     const numeric p = x.numer(), k = x.denom();
     ex root = (k == 2 && is_a<add>(base)) ? nested_sqrt(base) : pow(base, numeric(1) / k);
     if (root.is_zero()) return 0;
+    bound_power(root, abs(p));
     if (p.is_positive()) return expand(pow(root, p));
-    return expand(pow(reciprocal(root), -p));
+    const ex r = reciprocal(root);
+    bound_power(r, -p);
+    return expand(pow(r, -p));
 }
 
 // The table of the innermost live CanonicalMemo scope (null when none is).
@@ -244,6 +293,9 @@ ex rebuild(const ex& e) {
         ops.reserve(e.nops());
         for (std::size_t i = 0; i < e.nops(); ++i) ops.push_back(canon(e.op(i)));
         if (is_a<add>(e)) return expand(add(ops));
+        std::size_t terms = 1;
+        for (const ex& op : ops) terms = times(terms, term_count(op));
+        bound_product(terms);
         return expand(mul(ops));
     }
     if (is_ex_the_function(e, cos)) return exact_cos(canon(e.op(0)));

@@ -5,6 +5,7 @@
 #include <ginac/numeric.h>
 
 #include <optional>
+#include <stdexcept>
 
 namespace hamilton {
 
@@ -14,6 +15,14 @@ namespace hamilton {
 /// equal exactly when their canonical forms are structurally equal. Nested radicals
 /// (√(2+√2)) and other functions are kept as atoms with canonical insides.
 GiNaC::ex canonical(const GiNaC::ex& e);
+
+/// Thrown by canonical() instead of expanding a product of more than 20,000 terms (sums
+/// multiplied out, a divisor rationalised by conjugates): only hostile input gets there,
+/// and the expansion would take seconds and gigabytes.
+class CanonicalTooLarge : public std::length_error {
+public:
+    using std::length_error::length_error;
+};
 
 /// While one is alive, canonical() remembers its results for expressions it had to rebuild
 /// (nested radicals, functions, sums not yet in canonical form). One check compares a

@@ -35,6 +35,7 @@ using GiNaC::numeric;
 
 // Work bounds of the evaluator that ReadLimits does not name (docs/NOTATION.md):
 constexpr std::size_t kMaxExprNodes = 5000;       // GiNaC nodes in one intermediate quaternion
+constexpr std::size_t kMaxProductNodes = 200000;  // nodes(f)·nodes(v)·nodes(e^w) in e^(w + v)
 constexpr std::size_t kMaxWork = 400;             // term × term products in all multiplications and inverses
 constexpr std::size_t kMaxRadicals = 4;           // distinct radicals in a divisor
 constexpr long kMaxExpArgument = 1000;            // |Re x| in e^x: e^1000 < 2^1443
@@ -269,9 +270,20 @@ private:
             fail(col, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
         for (std::size_t i = 0; i < e.nops(); ++i) count_nodes(e.op(i), nodes, col);
     }
-    static void bound_nodes(const ex& e, std::uint32_t col) {
+    static std::size_t bound_nodes(const ex& e, std::uint32_t col) {
         std::size_t nodes = 0;
         count_nodes(e, nodes, col);
+        return nodes;
+    }
+
+    // In e^(w + v) each component is f·v·e^w, expanded by canonical(): with functions or
+    // nested radicals inside (the fast reader takes none of these) the cost grows with the
+    // product of the three sizes, each already within kMaxExprNodes: bound the product.
+    static void bound_exponential_products(const Val& q, const ex& ew, const ex& f, std::uint32_t col) {
+        if (!has_heavy_atoms(ew) && !has_heavy_atoms(q.x()) && !has_heavy_atoms(q.y()) && !has_heavy_atoms(q.z())) return;
+        const std::size_t v = bound_nodes(q.x(), col) + bound_nodes(q.y(), col) + bound_nodes(q.z(), col);
+        if (bound_nodes(f, col) * v * bound_nodes(ew, col) > kMaxProductNodes)
+            fail(col, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
     }
 
     const Val& checked(const Val& q, std::uint32_t col) const {
@@ -539,6 +551,7 @@ private:
         const ex f = canonical(s / len);
         // sin|v|/|v| of a nested |v| can be far larger than |v|: bound it before the products
         bound_nodes(f, col);
+        bound_exponential_products(q, ew, f, col);
         return checked(Val::canon_of(c * ew, f * q.x() * ew, f * q.y() * ew, f * q.z() * ew), col);
     }
 
@@ -777,6 +790,8 @@ Reading read_answer(std::string_view text, const ReadLimits& limits) {
         echo_latex(tree, text, out.latex);
     } catch (const ReadError&) {
         throw;
+    } catch (const CanonicalTooLarge&) {
+        throw ReadError(column, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
     } catch (const std::bad_alloc&) {
         throw ReadError(column, "found an answer too large to read; expected a shorter answer");
     } catch (const std::exception& e) {
