@@ -25,8 +25,14 @@ trap 'rm -rf "$work"' EXIT
 cp "$shared"/*.py "$shared"/*.mac "$shared"/corpus.jsonl "$work"/
 cd "$work"
 
-echo "== hamilton, in process (per check, 5 passes over the corpus)"
-"$root"/build-bench/bench/bench_corpus corpus.jsonl 5 --json | tee hamilton.json
+# hamilton is timed three times (before, between and after the baselines) and the median of
+# the three runs is used: one run of a few seconds is at the mercy of a noisy machine's
+# moment, while each baseline run lasts minutes
+hamilton_pass() {
+  echo "== hamilton, in process (per check, 5 passes over the corpus), run $1"
+  "$root"/build-bench/bench/bench_corpus corpus.jsonl 5 --json | tee "hamilton$1.json"
+}
+hamilton_pass 1
 echo "== hamilton compare, whole process (corpus repeated 20 times, start-up amortised)"
 for _ in $(seq 20); do cat corpus.jsonl; done > corpus20.jsonl
 hyperfine -w 1 -r 5 --export-json hamilton_process.json "$root/build-bench/hamilton compare corpus20.jsonl" >/dev/null
@@ -35,16 +41,23 @@ python3 -c "import json;t=json.load(open('hamilton_process.json'))['results'][0]
 lim=""; [ "$limit" -gt 0 ] && lim="--limit $limit"
 echo "== SymPy simplify";         /usr/bin/python3 bench_sympy.py --method simplify --tag sbs $lim >/dev/null
 echo "== SymPy equals";           /usr/bin/python3 bench_sympy.py --method equals --tag sbs $lim >/dev/null
+hamilton_pass 2
 echo "== Maxima persistent";      /usr/bin/python3 bench_maxima.py --method ratsimp --tag sbs $lim >/dev/null
 echo "== Maxima STACK-like";      /usr/bin/python3 bench_maxima.py --method stackae --tag sbs $lim >/dev/null
 echo "== SymPy, solve rotation exercises"; /usr/bin/python3 bench_gen_sympy.py --n 200 --tag sbs >/dev/null
 
+hamilton_pass 3
 echo "== hamilton, solve the same rotation exercises"
 "$root"/build-bench/bench/bench_solve results/gen_sympy_sbs.json 3 --json | tee solve.json
 
 /usr/bin/python3 - <<'PY'
 import json, glob
-h = json.load(open("hamilton.json"))
+runs = [json.load(open("hamilton%d.json" % k)) for k in (1, 2, 3)]
+h = {m: sorted(r[m] for r in runs)[1] for m in ("median_us", "mean_us")}
+h["accuracy"] = min(r["accuracy"] for r in runs)
+print()
+print("hamilton, three runs: median %s us, mean %s us (the middle value of each is used)" %
+      (" / ".join("%.2f" % r["median_us"] for r in runs), " / ".join("%.2f" % r["mean_us"] for r in runs)))
 print()
 print("| tool | median per check | mean | accuracy | median ratio | mean ratio |")
 print("|---|---|---|---|---|---|")
