@@ -125,19 +125,6 @@ void collect_prime_radicals(const ex& e, std::set<ex, ex_is_less>& out) {
 
 constexpr std::size_t kMaxRationalisedNodes = 400;
 
-/// Does e have more than `limit` nodes? Stops counting there.
-bool exceeds_nodes(const ex& e, std::size_t limit) {
-    std::size_t seen = 0;
-    std::vector<ex> stack{e};
-    while (!stack.empty()) {
-        const ex x = stack.back();
-        stack.pop_back();
-        if (++seen > limit) return true;
-        for (std::size_t i = 0; i < x.nops(); ++i) stack.push_back(x.op(i));
-    }
-    return false;
-}
-
 /// 1/b with the square roots of rationals cleared from the denominator by
 /// multiplying with conjugates, one prime radical at a time.
 ex reciprocal(const ex& b) {
@@ -147,7 +134,7 @@ ex reciprocal(const ex& b) {
     }
     // a divisor this large only comes from hostile input (functions and nested radicals
     // inside): conjugating it would cost seconds for a form nobody reads, so 1/b stays as is
-    if (exceeds_nodes(b, kMaxRationalisedNodes)) return pow(b, -1);
+    if (has_more_nodes_than(b, kMaxRationalisedNodes)) return pow(b, -1);
     std::set<ex, ex_is_less> radicals;
     collect_prime_radicals(b, radicals);
     if (radicals.empty()) return pow(b, -1);
@@ -396,6 +383,18 @@ ex exact_sin(const ex& e) {
 }
 
 ex canonical(const ex& e) { return canon(e); }
+
+bool has_more_nodes_than(const ex& e, std::size_t limit) {
+    std::size_t seen = 0;
+    std::vector<ex> stack{e};
+    while (!stack.empty()) {
+        const ex x = stack.back();
+        stack.pop_back();
+        if (++seen > limit) return true;
+        for (std::size_t i = 0; i < x.nops(); ++i) stack.push_back(x.op(i));
+    }
+    return false;
+}
 
 CanonicalMemo::CanonicalMemo() {
     if (memo_depth++ == 0) memo = new std::unordered_map<ex, ex, ExHash, ex_is_equal>();

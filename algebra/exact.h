@@ -4,6 +4,7 @@
 #include <ginac/ex.h>
 #include <ginac/numeric.h>
 
+#include <cstddef>
 #include <optional>
 #include <stdexcept>
 
@@ -37,6 +38,9 @@ public:
     CanonicalMemo(const CanonicalMemo&) = delete;
     CanonicalMemo& operator=(const CanonicalMemo&) = delete;
 };
+
+/// Does e have more than `limit` nodes? Stops counting there (a bound costs at most limit).
+bool has_more_nodes_than(const GiNaC::ex& e, std::size_t limit);
 
 /// √e in canonical form (√18 → 3√2).
 GiNaC::ex exact_sqrt(const GiNaC::ex& e);

@@ -131,19 +131,6 @@ private:
     std::unordered_map<ex, ex, Hash, ex_is_equal> seen_;
 };
 
-/// Does e have more than `limit` nodes? Stops counting there.
-bool has_more_nodes_than(const ex& e, std::size_t limit) {
-    std::size_t seen = 0;
-    std::vector<ex> stack{e};
-    while (!stack.empty()) {
-        const ex x = stack.back();
-        stack.pop_back();
-        if (++seen > limit) return true;
-        for (std::size_t i = 0; i < x.nops(); ++i) stack.push_back(x.op(i));
-    }
-    return false;
-}
-
 /// e evaluated with `digits` decimal digits.
 numeric evaluate(const ex& e, long digits) {
     const long saved = Digits;

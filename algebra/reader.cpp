@@ -766,6 +766,7 @@ void check_magnitude(const Value& v) {
 
 Reading read_answer(std::string_view text, const ReadLimits& limits) {
     using namespace reading;
+    const CanonicalMemo memo;  // an answer's pieces are canonicalised again as they combine
     Reading out;
     std::vector<Token> tokens;
     tokens.reserve(std::min<std::size_t>(text.size() + 1, 64));

@@ -43,6 +43,8 @@ void replay(const std::string& name, Harness h, std::size_t at_least) {
     const auto files = inputs(name);
     CHECK(files.size() >= at_least);
     std::size_t accepted = 0;
+    double slowest = 0;
+    std::string slowest_name;
     for (const fs::path& f : files) {
         const std::string data = bytes(f);
         INFO("input: " << f.string());
@@ -52,9 +54,14 @@ void replay(const std::string& name, Harness h, std::size_t at_least) {
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         // libFuzzer ran with -timeout=1; a replay this slow is a hang in waiting
         CHECK(ms < 1000.0);
+        if (ms > slowest) {
+            slowest = ms;
+            slowest_name = f.filename().string();
+        }
         if (outcome == hamilton::fuzz::Outcome::accepted) ++accepted;
     }
-    MESSAGE(name << ": replayed " << files.size() << " inputs, " << accepted << " accepted");
+    MESSAGE(name << ": replayed " << files.size() << " inputs, " << accepted << " accepted; slowest "
+                 << slowest << " ms (" << slowest_name << ")");
 }
 
 }  // namespace
