@@ -115,9 +115,17 @@ bool is_prime_radical(const ex& e) {
            e.op(1).is_equal(numeric(1, 2));
 }
 
+/// The prime radicals of e's terms and factors. Not those inside a nested radical or a
+/// function: conjugating √(2+√2) into √(2−√2) clears nothing from a divisor, it only makes
+/// it larger (and costs 2^k expansions of it).
 void collect_prime_radicals(const ex& e, std::set<ex, ex_is_less>& out) {
     if (is_prime_radical(e)) {
         out.insert(e);
+        return;
+    }
+    if (is_a<function>(e)) return;
+    if (is_a<power>(e)) {
+        if (is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_integer()) collect_prime_radicals(e.op(0), out);
         return;
     }
     for (std::size_t i = 0; i < e.nops(); ++i) collect_prime_radicals(e.op(i), out);

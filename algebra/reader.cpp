@@ -401,7 +401,9 @@ private:
             count_radicals(c, seen, col);
             squares += term_count(c) * term_count(c);
         }
-        spend(squares << seen.size(), col);
+        // as in multiply(): functions and nested radicals make every term costlier
+        const bool heavy = std::any_of(b.components().begin(), b.components().end(), has_heavy_atoms);
+        spend((heavy ? 8 : 1) * (squares << seen.size()), col);
         if (is_real(b)) return checked(scalar_q(canonical(ex(1) / b.w())), col);
         return checked(Val(b.quaternion().inverse()), col);
     }
@@ -413,7 +415,7 @@ private:
             std::vector<ex> seen;
             count_radicals(b.w(), seen, col);
             const std::size_t terms = term_count(b.w());
-            spend(terms << seen.size(), col);
+            spend((has_heavy_atoms(b.w()) ? 8 : 1) * (terms << seen.size()), col);
             const ex r = is_a<numeric>(b.w()) ? ex(ex_to<numeric>(b.w()).inverse()) : canonical(ex(1) / b.w());
             std::size_t at = 0;
             for (const ex& c : a.components())
