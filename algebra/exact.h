@@ -12,7 +12,9 @@ namespace hamilton {
 
 /// The canonical form used everywhere: expanded, every square root of a rational
 /// written as (rational) × √p₁ × √p₂ … over distinct primes, and denominators that
-/// contain such square roots rationalised. Two expressions in ℚ(√2, √3, √5, …) are
+/// contain such square roots among their terms rationalised (the radicals inside a nested
+/// radical or a function argument of a divisor are left alone: conjugating them clears
+/// nothing). Two expressions in ℚ(√2, √3, √5, …) are
 /// equal exactly when their canonical forms are structurally equal. Nested radicals
 /// (√(2+√2)) and other functions are kept as atoms with canonical insides.
 GiNaC::ex canonical(const GiNaC::ex& e);
