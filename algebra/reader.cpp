@@ -369,9 +369,9 @@ private:
         for (std::size_t i = 0; i < e.nops(); ++i) collect_square_roots(e.op(i), out);
     }
 
-    // canonical() clears the square roots of a divisor one prime at a time wherever they
-    // sit, inside nested roots and function arguments too: 2^k products for k primes. A
-    // divisor with none (π/12, a rational) costs nothing here, as the fast reader assumes.
+    // canonical() clears the square roots of a divisor one prime at a time: 2^k products
+    // for k primes (counted here wherever they sit, so an upper bound). A divisor with none
+    // (π/12, a rational) costs nothing here, as the fast reader assumes.
     void spend_on_reciprocal(const ex& b, std::uint32_t col) {
         std::vector<ex> roots;
         collect_square_roots(b, roots);

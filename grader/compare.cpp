@@ -71,9 +71,10 @@ struct LineFields {
 /// trailing content included). Only the plain case the fast path takes: an object whose keys
 /// id, kind, expected, answer and mode come at most once (other keys are not read; a
 /// tolerance sends the line to the DOM path); kind, expected, answer and mode strings; id a
-/// string, an integer or null; no \u escape and no control character in the line. Anything else, and every syntax error, is left to the nlohmann DOM path, which
-/// decides it, and words any error, exactly as before: within these limits both parsers
-/// accept the same lines with the same values.
+/// string, an integer or null; no \u escape and no control character in the line.
+/// Anything else, and every syntax error, is left to the nlohmann DOM path, which decides
+/// it, and words any error, exactly as before: within these limits both parsers accept the
+/// same lines with the same values.
 std::optional<LineFields> read_fields(std::string_view line) {
     namespace dom = simdjson::dom;
     if (line.find("\\u") != std::string_view::npos) return std::nullopt;
