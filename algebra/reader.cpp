@@ -322,10 +322,17 @@ private:
     }
 
     // Every square root inside e must have a radicand check_radicand accepts.
-    static void check_radicals(const ex& e, std::uint32_t col) {
+    static void check_radicals(const ex& e, std::uint32_t col, std::size_t& visits) {
+        // a walk of the tree, shared subexpressions once per occurrence: bounded like a value
+        if (++visits > kMaxExprNodes)
+            fail(col, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
         if (is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) && !ex_to<numeric>(e.op(1)).is_integer())
             check_radicand(e.op(0), col);
-        for (std::size_t i = 0; i < e.nops(); ++i) check_radicals(e.op(i), col);
+        for (std::size_t i = 0; i < e.nops(); ++i) check_radicals(e.op(i), col, visits);
+    }
+    static void check_radicals(const ex& e, std::uint32_t col) {
+        std::size_t visits = 0;
+        check_radicals(e, col, visits);
     }
 
     // GiNaC rewrites cos(atan x) as 1/√(1+x²): check what it would make before canonical() factors it.
@@ -361,12 +368,14 @@ private:
         return checked(Val(a.quaternion() * b.quaternion()), col);
     }
 
-    static void collect_square_roots(const ex& e, std::vector<ex>& out) {
+    static void collect_square_roots(const ex& e, std::vector<ex>& out, std::size_t& visits, std::uint32_t col) {
+        if (++visits > kMaxExprNodes)
+            fail(col, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
         if (is_a<GiNaC::power>(e) && e.op(1).is_equal(numeric(1, 2)) && is_a<numeric>(e.op(0))) {
             if (std::none_of(out.begin(), out.end(), [&](const ex& r) { return r.is_equal(e); })) out.push_back(e);
             return;
         }
-        for (std::size_t i = 0; i < e.nops(); ++i) collect_square_roots(e.op(i), out);
+        for (std::size_t i = 0; i < e.nops(); ++i) collect_square_roots(e.op(i), out, visits, col);
     }
 
     // canonical() clears the square roots of a divisor one prime at a time: 2^k products
@@ -374,7 +383,8 @@ private:
     // (π/12, a rational) costs nothing here, as the fast reader assumes.
     void spend_on_reciprocal(const ex& b, std::uint32_t col) {
         std::vector<ex> roots;
-        collect_square_roots(b, roots);
+        std::size_t visits = 0;
+        collect_square_roots(b, roots, visits, col);
         if (roots.empty()) return;
         spend(term_count(b) << std::min<std::size_t>(roots.size(), 16), col);
     }
