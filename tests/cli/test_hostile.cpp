@@ -1,6 +1,7 @@
 // Hostile input against the real binary (issue 4): every hostile answer is a verdict within
 // the time and memory bounds; a killed `grade` or `generate` never leaves a truncated file;
 // ids cannot leave --out; report cells cannot become formulas; TeX in a title is escaped.
+#include "../binary_runner.h"
 #include "../fuzz/harness.h"
 
 #include <doctest/doctest.h>
@@ -10,7 +11,6 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -49,21 +49,7 @@ struct Proc {
     long max_rss_kb = 0;  ///< peak resident set of the child
 };
 
-fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("hamilton-hostile-" + std::to_string(::getpid())) / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
-
-std::string read(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+fs::path scratch(const std::string& name) { return test::scratch("hostile", name); }
 
 /// Starts the binary with these arguments (no shell: hostile text is passed as is),
 /// stdout and stderr to files.
@@ -105,8 +91,8 @@ Proc finish(pid_t pid, const fs::path& out, const fs::path& err, std::chrono::st
     p.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     p.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -WTERMSIG(raw);
     p.max_rss_kb = ru.ru_maxrss;
-    p.out = read(out);
-    p.err = read(err);
+    p.out = test::slurp(out);
+    p.err = test::slurp(err);
     return p;
 }
 
@@ -261,20 +247,20 @@ std::string big_csv(int students, int salt) {
 
 TEST_CASE("hostile: grade killed with SIGKILL or SIGINT at any moment leaves the old report or the new, never a torn one") {
     const fs::path d = scratch("kill-grade");
-    write(d / "key.json", kKey);
-    write(d / "old.csv", big_csv(50, 0));
+    test::spit(d / "key.json", kKey);
+    test::spit(d / "old.csv", big_csv(50, 0));
     const int big = kSanitized ? 3000 : 20000;
-    write(d / "new.csv", big_csv(big, 1));
+    test::spit(d / "new.csv", big_csv(big, 1));
     const fs::path report = d / "report.csv";
 
     // the old complete report, and the complete report of the new submissions
     REQUIRE(run({"grade", (d / "key.json").string(), (d / "new.csv").string(), "--out", report.string()}).status == 0);
-    const std::string fresh = read(report);
+    const std::string fresh = test::slurp(report);
     REQUIRE(fresh.size() > 100000);
     REQUIRE(run({"grade", (d / "key.json").string(), (d / "new.csv").string(), "--out", report.string()}).status == 0);
-    CHECK(read(report) == fresh);  // re-running gives identical output
+    CHECK(test::slurp(report) == fresh);  // re-running gives identical output
     REQUIRE(run({"grade", (d / "key.json").string(), (d / "old.csv").string(), "--out", report.string()}).status == 0);
-    const std::string old = read(report);
+    const std::string old = test::slurp(report);
 
     int killed = 0;
     for (int delay_ms : {5, 20, 50, 100, 200, 400, 700, 1000, 1500}) {
@@ -287,7 +273,7 @@ TEST_CASE("hostile: grade killed with SIGKILL or SIGINT at any moment leaves the
             ::kill(pid, sig);
             const Proc p = finish(pid, d / "o", d / "e", start);
             if (p.status < 0) ++killed;
-            const std::string now = read(report);
+            const std::string now = test::slurp(report);
             CHECK((now == old || now == fresh));
             // put the old report back for the next round
             if (now != old)
@@ -305,10 +291,10 @@ TEST_CASE("hostile: grade killed with SIGKILL or SIGINT at any moment leaves the
     ::kill(pid, SIGKILL);
     const Proc p = finish(pid, d / "o", d / "e", std::chrono::steady_clock::now());
     if (p.status < 0) CHECK(!fs::exists(report));
-    else CHECK(read(report) == fresh);
+    else CHECK(test::slurp(report) == fresh);
     // and a re-run after any kill gives the identical complete report
     REQUIRE(run({"grade", (d / "key.json").string(), (d / "new.csv").string(), "--out", report.string()}).status == 0);
-    CHECK(read(report) == fresh);
+    CHECK(test::slurp(report) == fresh);
 }
 
 TEST_CASE("hostile: generate killed mid-run leaves the previous complete output (or none); a re-run is identical") {
@@ -317,12 +303,12 @@ TEST_CASE("hostile: generate killed mid-run leaves the previous complete output 
         "title: Kill me\nseed: 5\nvariants: 200\nexercises:\n"
         "  - id: a\n    family: rotation.triangle\n  - id: b\n    family: quaternion.inverse\n"
         "  - id: c\n    family: rotation.compose\n  - id: d\n    family: complex.polar\n";
-    write(d / "spec.yaml", spec);
+    test::spit(d / "spec.yaml", spec);
     const fs::path out = d / "out";
     REQUIRE(run({"generate", (d / "spec.yaml").string(), "--out", out.string(), "--variants", "3"}).status == 0);
-    const std::string old_key = read(out / "key.json");
+    const std::string old_key = test::slurp(out / "key.json");
     REQUIRE(run({"generate", (d / "spec.yaml").string(), "--out", (d / "full").string()}).status == 0);
-    const std::string full_key = read(d / "full" / "key.json");
+    const std::string full_key = test::slurp(d / "full" / "key.json");
 
     for (int delay_ms : {20, 100, 300, 600, 1000}) {
         INFO("SIGKILL after " << delay_ms << " ms");
@@ -330,26 +316,26 @@ TEST_CASE("hostile: generate killed mid-run leaves the previous complete output 
         std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
         ::kill(pid, SIGKILL);
         finish(pid, d / "o", d / "e", std::chrono::steady_clock::now());
-        const std::string key = read(out / "key.json");
+        const std::string key = test::slurp(out / "key.json");
         CHECK((key == old_key || key == full_key));
         // every sheet present is complete: it ends as a LaTeX document ends
         for (const auto& e : fs::directory_iterator(out)) {
             if (e.path().extension() != ".tex") continue;
-            const std::string t = read(e.path());
+            const std::string t = test::slurp(e.path());
             CHECK(t.find("\\end{document}") != std::string::npos);
         }
     }
     // a re-run gives the identical output
     REQUIRE(run({"generate", (d / "spec.yaml").string(), "--out", out.string()}).status == 0);
-    CHECK(read(out / "key.json") == full_key);
-    CHECK(read(out / "sheet-001.tex") == read(d / "full" / "sheet-001.tex"));
+    CHECK(test::slurp(out / "key.json") == full_key);
+    CHECK(test::slurp(out / "sheet-001.tex") == test::slurp(d / "full" / "sheet-001.tex"));
 }
 
 TEST_CASE("hostile: ids like ../../x never write outside --out") {
     const fs::path d = scratch("traversal");
     const fs::path deep = d / "a" / "b";
     fs::create_directories(deep);
-    write(deep / "spec.yaml",
+    test::spit(deep / "spec.yaml",
           "title: x\nseed: 1\nexercises:\n  - id: ../../x\n    family: complex.add\n"
           "  - id: /etc/passwd\n    family: complex.sub\n");
     const Proc p = run({"generate", (deep / "spec.yaml").string(), "--out", (deep / "out").string()});
@@ -370,8 +356,8 @@ TEST_CASE("hostile: ids like ../../x never write outside --out") {
 
 TEST_CASE("hostile: report cells that a spreadsheet would run as formulas are neutralised") {
     const fs::path d = scratch("formula");
-    write(d / "key.json", kKey);
-    write(d / "subs.csv",
+    test::spit(d / "key.json", kKey);
+    test::spit(d / "subs.csv",
           "student,variant,question,answer\n"
           "=cmd|' /C calc'!A0,1,q1,=1+1\n"
           "+alice,1,q2,@SUM(A1:A9)\n"
@@ -380,7 +366,7 @@ TEST_CASE("hostile: report cells that a spreadsheet would run as formulas are ne
     const fs::path report = d / "r.csv";
     const Proc p = run({"grade", (d / "key.json").string(), (d / "subs.csv").string(), "--out", report.string()});
     REQUIRE(p.status == 0);
-    const std::string r = read(report);
+    const std::string r = test::slurp(report);
     // every cell: after a separator (or a line start, or an opening quote) no formula character follows
     std::istringstream lines(r);
     std::string line;
@@ -408,7 +394,7 @@ TEST_CASE("hostile: report cells that a spreadsheet would run as formulas are ne
 
 TEST_CASE("hostile: TeX in a title or course reaches the .tex escaped, never as a command") {
     const fs::path d = scratch("tex");
-    write(d / "spec.yaml",
+    test::spit(d / "spec.yaml",
           "title: '\\input{/etc/passwd} \\write18{touch /tmp/pwned} \\catcode`\\@=11 ^^5cinput $x$ # & % ~ _'\n"
           "course: '\\immediate\\write18{id} \\def\\x{y} }{ \\end{document}'\n"
           "seed: 1\nexercises:\n  - id: q1\n    family: complex.add\n");
@@ -416,7 +402,7 @@ TEST_CASE("hostile: TeX in a title or course reaches the .tex escaped, never as 
     REQUIRE(p.status == 0);
     for (const char* f : {"sheet-01.tex", "solutions-01.tex"}) {
         INFO(f);
-        const std::string t = read(d / "out" / f);
+        const std::string t = test::slurp(d / "out" / f);
         REQUIRE(!t.empty());
         CHECK(t.find("\\input{/etc") == std::string::npos);
         CHECK(t.find("\\write18") == std::string::npos);

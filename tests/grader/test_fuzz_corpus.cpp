@@ -2,6 +2,7 @@
 // every crash ever found in tests/fuzz/regressions/*) through the very functions the
 // libFuzzer harnesses call (tests/fuzz/harness.h), in a fixed order. Each may end only in
 // an allowed outcome; anything else fails here, in the ordinary (and the sanitizer) suite.
+#include "../binary_runner.h"
 #include "../fuzz/harness.h"
 
 #include <doctest/doctest.h>
@@ -9,8 +10,6 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -30,13 +29,6 @@ std::vector<fs::path> inputs(const std::string& harness) {
     return out;
 }
 
-std::string bytes(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 using Harness = hamilton::fuzz::Outcome (*)(const std::uint8_t*, std::size_t);
 
 void replay(const std::string& name, Harness h, std::size_t at_least) {
@@ -46,7 +38,7 @@ void replay(const std::string& name, Harness h, std::size_t at_least) {
     double slowest = 0;
     std::string slowest_name;
     for (const fs::path& f : files) {
-        const std::string data = bytes(f);
+        const std::string data = hamilton::test::slurp(f);
         INFO("input: " << f.string());
         const auto start = std::chrono::steady_clock::now();
         hamilton::fuzz::Outcome outcome{};
