@@ -232,8 +232,8 @@ bool is_canonical_flat(const ex& e) {
     return true;
 }
 
+/// A power canon() has to rebuild (√p for a small prime never gets here).
 ex canon_power(const ex& e) {
-    if (is_small_prime_radical(e)) return e;  // a composite radicand is split below
     const ex base = canon(e.op(0));
     const ex expo = e.op(1);
     if (!is_a<numeric>(expo) || !ex_to<numeric>(expo).is_rational()) return pow(base, canon(expo));
@@ -258,10 +258,7 @@ ex canon_power(const ex& e) {
     return expand(pow(r, -p));
 }
 
-// The table of the innermost live CanonicalMemo scope (null when none is).
-struct ExHash {
-    std::size_t operator()(const ex& e) const { return e.gethash(); }
-};
+// The table of the outermost live CanonicalMemo scope (null when none is).
 constexpr std::size_t kMemoEntries = 4096;  // then start again: a bound, not a policy
 thread_local std::unordered_map<ex, ex, ExHash, ex_is_equal>* memo = nullptr;
 thread_local int memo_depth = 0;

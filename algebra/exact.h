@@ -41,6 +41,11 @@ public:
     CanonicalMemo& operator=(const CanonicalMemo&) = delete;
 };
 
+/// GiNaC's structural hash, for unordered maps keyed by expressions (with GiNaC::ex_is_equal).
+struct ExHash {
+    std::size_t operator()(const GiNaC::ex& e) const { return e.gethash(); }
+};
+
 /// Does e have more than `limit` nodes? Stops counting there (a bound costs at most limit).
 bool has_more_nodes_than(const GiNaC::ex& e, std::size_t limit);
 

@@ -125,10 +125,7 @@ public:
     }
 
 private:
-    struct Hash {
-        std::size_t operator()(const ex& e) const { return e.gethash(); }
-    };
-    std::unordered_map<ex, ex, Hash, ex_is_equal> seen_;
+    std::unordered_map<ex, ex, ExHash, ex_is_equal> seen_;
 };
 
 /// e evaluated with `digits` decimal digits.

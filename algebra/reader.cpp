@@ -279,10 +279,10 @@ private:
     // In e^(w + v) each component is f·v·e^w, expanded by canonical(): with functions or
     // nested radicals inside (the fast reader takes none of these) the cost grows with the
     // product of the three sizes, each already within kMaxExprNodes: bound the product.
-    static void bound_exponential_products(const Val& q, const ex& ew, const ex& f, std::uint32_t col) {
+    static void bound_exponential_products(const Val& q, const ex& ew, std::size_t f_nodes, std::uint32_t col) {
         if (!has_heavy_atoms(ew) && !has_heavy_atoms(q.x()) && !has_heavy_atoms(q.y()) && !has_heavy_atoms(q.z())) return;
         const std::size_t v = bound_nodes(q.x(), col) + bound_nodes(q.y(), col) + bound_nodes(q.z(), col);
-        if (bound_nodes(f, col) * v * bound_nodes(ew, col) > kMaxProductNodes)
+        if (f_nodes * v * bound_nodes(ew, col) > kMaxProductNodes)
             fail(col, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
     }
 
@@ -562,8 +562,7 @@ private:
         spend_on_reciprocal(len, col);
         const ex f = canonical(s / len);
         // sin|v|/|v| of a nested |v| can be far larger than |v|: bound it before the products
-        bound_nodes(f, col);
-        bound_exponential_products(q, ew, f, col);
+        bound_exponential_products(q, ew, bound_nodes(f, col), col);
         return checked(Val::canon_of(c * ew, f * q.x() * ew, f * q.y() * ew, f * q.z() * ew), col);
     }
 
