@@ -36,6 +36,7 @@ using GiNaC::numeric;
 // Work bounds of the evaluator that ReadLimits does not name (docs/NOTATION.md):
 constexpr std::size_t kMaxExprNodes = 5000;       // GiNaC nodes in one intermediate quaternion
 constexpr std::size_t kMaxProductNodes = 200000;  // nodes(f)·nodes(v)·nodes(e^w) in e^(w + v)
+constexpr std::size_t kMaxSquareNodes = 10000;    // Σ nodes(c)² in |v|² of a heavy v (e^v, |v|)
 constexpr std::size_t kMaxWork = 400;             // term × term products in all multiplications and inverses
 constexpr std::size_t kMaxRadicals = 4;           // distinct radicals in a divisor
 constexpr long kMaxExpArgument = 1000;            // |Re x| in e^x: e^1000 < 2^1443
@@ -386,7 +387,7 @@ private:
         std::size_t visits = 0;
         collect_square_roots(b, roots, visits, col);
         if (roots.empty()) return;
-        spend(term_count(b) << std::min<std::size_t>(roots.size(), 16), col);
+        spend((has_heavy_atoms(b) ? 8 : 1) * (term_count(b) << std::min<std::size_t>(roots.size(), 16)), col);
     }
 
     void count_radicals(const ex& e, std::vector<ex>& seen, std::uint32_t col) const {
@@ -528,6 +529,21 @@ private:
         if (all_pi) {
             check_radicand(ex(sum), col);
             return canonical(GiNaC::Pi * exact_sqrt(ex(sum)));
+        }
+        // |v|² = Σ c² expanded by canonical(): charged as in inverse(), before the work; with
+        // functions or nested radicals inside, each square costs about nodes(c)² (a 189-node
+        // component took 150 ms), so their sizes are bounded too
+        std::size_t products = 0, square_nodes = 0;
+        for (int i = 1; i <= 3; ++i) products += term_count(q[std::size_t(i)]) * term_count(q[std::size_t(i)]);
+        const bool heavy = has_heavy_atoms(q.x()) || has_heavy_atoms(q.y()) || has_heavy_atoms(q.z());
+        spend((heavy ? 8 : 1) * products, col);
+        if (heavy) {
+            for (int i = 1; i <= 3; ++i) {
+                const std::size_t n = bound_nodes(q[std::size_t(i)], col);
+                square_nodes += n * n;
+            }
+            if (square_nodes > kMaxSquareNodes)
+                fail(col, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
         }
         const ex squares = canonical(q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
         check_radicand(squares, col);

@@ -3,6 +3,7 @@
 // ids cannot leave --out; report cells cannot become formulas; TeX in a title is escaped.
 #include "../binary_runner.h"
 #include "../fuzz/harness.h"
+#include "../sanitized_build.h"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -26,21 +27,8 @@ using namespace hamilton;
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr double kSlowdown = 10;  // ASan/UBSan builds: time bounds scaled, memory not checked
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr double kSlowdown = 10;
-constexpr bool kSanitized = true;
-#else
-constexpr double kSlowdown = 1;
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr double kSlowdown = 1;
-constexpr bool kSanitized = false;
-#endif
+using test::kSanitized;
+using test::kSlowdown;
 
 struct Proc {
     int status = -1;      ///< exit status, or -signal

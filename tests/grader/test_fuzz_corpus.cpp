@@ -4,6 +4,7 @@
 // an allowed outcome; anything else fails here, in the ordinary (and the sanitizer) suite.
 #include "../binary_runner.h"
 #include "../fuzz/harness.h"
+#include "../sanitized_build.h"
 
 #include <doctest/doctest.h>
 
@@ -68,4 +69,28 @@ TEST_CASE("fuzz corpus: spec inputs end in a sheet or SpecError") {
 
 TEST_CASE("fuzz corpus: submissions CSV inputs end in a report or InputError, with no formula cells") {
     replay("csv", hamilton::fuzz::csv_one, 10);
+}
+
+// libFuzzer's timeout is wall-clock time under ASan, a coarse detector; the bound of
+// docs/HOSTILE-INPUT.md is 100 ms of the release build for any answer and any question.
+TEST_CASE("fuzz regressions: every slow answer ever found is graded within 100 ms against each of the eight questions") {
+    const auto& fixture = hamilton::fuzz::ReaderFixture::get();
+    double worst = 0;
+    std::string worst_name;
+    for (const fs::path& f : inputs("reader")) {
+        if (f.parent_path().filename() != "reader" || f.parent_path().parent_path().filename() != "regressions") continue;
+        const std::string answer = hamilton::test::slurp(f);
+        for (const auto& q : fixture.questions) {
+            INFO("input: " << f.string());
+            const auto start = std::chrono::steady_clock::now();
+            const hamilton::Verdict v = hamilton::check_answer(*q.prepared, q.options, answer);
+            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            CHECK(!v.feedback.empty());
+            // under the sanitizers some of these take a second or two: bounded by the replay above
+            if (!hamilton::test::kSanitized) CHECK(ms < 100.0);
+            if (ms > worst) worst = ms, worst_name = f.filename().string();
+        }
+    }
+    CHECK(!worst_name.empty());
+    MESSAGE("reader regressions: slowest check " << worst << " ms (" << worst_name << ")");
 }
