@@ -9,8 +9,10 @@
 # and starts again on the grown corpus. WORKDIR holds the corpus (new inputs land there; the
 # checked-in corpus is read as seeds), one log per chunk, the artifacts and `total`.
 # libFuzzer's timeout is wall-clock time: a niced fuzzer starved by a build is not a slow
-# input. So the hard timeout is 10 s, and any input slower than 1 s is saved as a slow-unit
-# artifact without stopping the run; replay the artifacts on the release build to judge them.
+# input (a -j2 build left one 10 s behind on a 0.5 s input). So the hard timeout is 60 s,
+# any input slower than 1 s is saved as a slow-unit artifact without stopping the run, and
+# the release build judges them: bench/bench_hostile WORKDIR/artifacts WORKDIR/corpus.
+# SIGTERM or SIGINT stops the campaign after counting the running chunk.
 # Needs the fuzz build: see docs/HOSTILE-INPUT.md §2.
 set -euo pipefail
 
@@ -28,13 +30,22 @@ run=$(find "$work" -maxdepth 1 -name 'run-*.log' | wc -l)
 export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0"
 export ASAN_OPTIONS="malloc_context_size=4:quarantine_size_mb=32"
 
-while (( total < target )); do
+stopping=0
+fuzzer=
+trap 'stopping=1; [[ -n $fuzzer ]] && kill -INT "$fuzzer" 2>/dev/null' TERM INT
+
+while (( total < target && !stopping )); do
     run=$((run + 1))
     log="$work/run-$run.log"
     status=0
-    nice -n 19 "$binary" -max_len=512 -timeout=10 -report_slow_units=1 -rss_limit_mb=4096 -max_total_time="$chunk" \
+    nice -n 19 "$binary" -max_len=512 -timeout=60 -report_slow_units=1 -rss_limit_mb=4096 -max_total_time="$chunk" \
         -runs=$((target - total)) -print_final_stats=1 -artifact_prefix="$work/artifacts/run$run-" \
-        "$work/corpus" "$root/tests/fuzz/corpus/$harness" >"$log" 2>&1 || status=$?
+        "$work/corpus" "$root/tests/fuzz/corpus/$harness" >"$log" 2>&1 &
+    fuzzer=$!
+    # a trapped signal interrupts wait: wait again for the fuzzer's final stats
+    wait "$fuzzer" || status=$?
+    while kill -0 "$fuzzer" 2>/dev/null; do wait "$fuzzer" || status=$?; done
+    fuzzer=
     # the final stats when libFuzzer printed them, else its last progress line (an undercount)
     executed=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
     [[ -n $executed ]] || executed=$(grep -oE '^#[0-9]+' "$log" | tail -1 | tr -d '#')
@@ -42,6 +53,7 @@ while (( total < target )); do
     echo "$total" >"$work/total"
     echo "$(date -u +%H:%M:%S) $harness run $run: ${executed:-0} executions, exit $status, total $total" \
         | tee -a "$work/campaign.log"
+    if (( stopping )); then break; fi
     if (( status != 0 )) && ! compgen -G "$work/artifacts/run$run-*" >/dev/null; then
         echo "fuzz_campaign: run $run stopped (exit $status) without an artifact; see $log" >&2
         exit 1
