@@ -136,6 +136,13 @@ std::vector<std::pair<std::string, std::string>> hostile_answers() {
         {"spreadsheet formula", "=HYPERLINK(\"http://x\",\"1\")"},
         {"scientific notation", "1e999999999"},
         {"many decimals", "0." + std::string(200, '3')},
+        // the third session's own tries
+        {"nested radicals to the 64th", "(sqrt(2+sqrt(3))+sqrt(2-sqrt(3))+sqrt(5+sqrt(7)))^64"},
+        {"a quaternion exponential to the 64th", "(e^(i+j+k))^64"},
+        {"de Moivre at an angle without exact values", "(cos(pi/7)+i sin(pi/7))^64"},
+        {"an exponential in the exponent's vector", "e^(e^(i+j)*(i+j+k))"},
+        {"quotient of eighth powers of radical sums", "(sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7))^8/(sqrt(11)+sqrt(13)+sqrt(17)+sqrt(19))^8"},
+        {"nested moduli to the 64th", "abs(abs(abs(abs(1+i+j+k)+i)+j)+k)^64"},
     };
     return v;
 }
