@@ -28,7 +28,9 @@ mkdir -p "$work/corpus" "$work/artifacts"
 total=$(cat "$work/total" 2>/dev/null || echo 0)
 run=$(find "$work" -maxdepth 1 -name 'run-*.log' | wc -l)
 export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0"
-export ASAN_OPTIONS="malloc_context_size=4:quarantine_size_mb=32"
+# no allocation stacks: recording them into ASan's stack depot took half of the spec harness's
+# time, more as the depot grew; replay an artifact without this for a report with stacks
+export ASAN_OPTIONS="malloc_context_size=0:quarantine_size_mb=32"
 
 stopping=0
 fuzzer=
