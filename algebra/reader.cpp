@@ -37,6 +37,7 @@ using GiNaC::numeric;
 constexpr std::size_t kMaxExprNodes = 5000;       // GiNaC nodes in one intermediate quaternion
 constexpr std::size_t kMaxProductNodes = 200000;  // nodes(f)·nodes(v)·nodes(e^w) in e^(w + v)
 constexpr std::size_t kMaxSquareNodes = 10000;    // Σ nodes(c)² in |v|² of a heavy v (e^v, |v|)
+constexpr std::size_t kMaxRootFactors = 16;       // roots (√, ∛, ∜, nested) in one term of a value
 constexpr std::size_t kMaxWork = 400;             // term × term products in all multiplications and inverses
 constexpr std::size_t kMaxRadicals = 4;           // distinct radicals in a divisor
 constexpr long kMaxExpArgument = 1000;            // |Re x| in e^x: e^1000 < 2^1443
@@ -263,6 +264,19 @@ private:
                               " bits while evaluating; expected smaller numbers");
             return;
         }
+        if (is_a<GiNaC::mul>(e)) {
+            // every product with a term of many roots costs GiNaC and canonical() a pass over
+            // all of them: 100 cube roots times a quaternion took 0.6 s. The fast reader's terms
+            // (one square-free radicand below 2^64) never hold more than 15 prime roots.
+            std::size_t roots = 0;
+            for (std::size_t i = 0; i < e.nops(); ++i) {
+                const ex& f = e.op(i);
+                if (is_a<GiNaC::power>(f) && is_a<numeric>(f.op(1)) && !ex_to<numeric>(f.op(1)).is_integer()) ++roots;
+            }
+            if (roots > kMaxRootFactors)
+                fail(col, "found a product of more than " + std::to_string(kMaxRootFactors) +
+                              " roots in one term; expected a simpler answer");
+        }
         for (std::size_t i = 0; i < e.nops(); ++i) scan(e.op(i), nodes, col);
     }
 
@@ -343,10 +357,15 @@ private:
         check_radicals(GiNaC::sin(x), col);
     }
 
+    // Atoms that cost canonical() far more per term than √p: functions, powers of sums
+    // (nested radicals), and cube and fourth roots, whose radicands it factors anew each time.
     static bool has_heavy_atoms(const ex& e) {
         if (is_a<GiNaC::numeric>(e)) return false;
         if (is_a<GiNaC::function>(e)) return true;
         if (is_a<GiNaC::power>(e) && !is_a<numeric>(e.op(0))) return true;
+        if (is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) && !ex_to<numeric>(e.op(1)).is_integer() &&
+            ex_to<numeric>(e.op(1)).denom() != 2)
+            return true;
         for (std::size_t i = 0; i < e.nops(); ++i)
             if (has_heavy_atoms(e.op(i))) return true;
         return false;
