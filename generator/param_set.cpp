@@ -30,6 +30,25 @@ bool all_real(const Value& v) {
     return true;
 }
 
+/// A function of something other than a rational multiple of π (tan 1, e^2, atan 3).
+bool has_transcendental_function(const ex& e) {
+    if (GiNaC::is_a<GiNaC::function>(e))
+        for (std::size_t i = 0; i < e.nops(); ++i)
+            if (!rational_multiple_of_pi(e.op(i))) return true;
+    for (std::size_t i = 0; i < e.nops(); ++i)
+        if (has_transcendental_function(e.op(i))) return true;
+    return false;
+}
+
+/// Solving with steps squares, normalises and rotates these values exactly: tan 1 in an
+/// axis made one rotation.point take 9 s (a fuzzer find), and no exercise needs it.
+void require_exact_numbers(const std::string& name, const std::string& text, const Value& v) {
+    for (const ex& c : v.components)
+        if (has_transcendental_function(c))
+            throw ParamError(name, "cannot use \"" + text + "\": give exact numbers such as 3/2 or sqrt(2), and functions "
+                                   "only of rational multiples of pi such as cos(pi/7)");
+}
+
 }  // namespace
 
 ParamSet::ParamSet(const Family& family, const Params& given) {
@@ -61,6 +80,7 @@ const std::string& ParamSet::text(const std::string& name) const {
 std::pair<ex, ex> ParamSet::complex(const std::string& name) const {
     const Reading r = read_param(name, text(name), "a complex number");
     const Value& v = r.value;
+    require_exact_numbers(name, text(name), v);
     if (v.kind == Kind::scalar && all_real(v)) return {v.components[0], 0};
     if (v.kind == Kind::complex && all_real(v)) return {v.components[0], v.components[1]};
     if (v.kind == Kind::polar && all_real(v))
@@ -78,6 +98,7 @@ std::pair<ex, ex> ParamSet::nonzero_complex(const std::string& name) const {
 Quaternion ParamSet::quaternion(const std::string& name) const {
     const Reading r = read_param(name, text(name), "a quaternion");
     const Value& v = r.value;
+    require_exact_numbers(name, text(name), v);
     if (!all_real(v)) throw ParamError(name, "cannot read \"" + text(name) + "\" as a quaternion with real components");
     switch (v.kind) {
         case Kind::scalar: return {v.components[0], 0, 0, 0};
@@ -96,6 +117,7 @@ Quaternion ParamSet::nonzero_quaternion(const std::string& name) const {
 Vec3 ParamSet::point(const std::string& name) const {
     const Reading r = read_param(name, text(name), "a point");
     const Value& v = r.value;
+    require_exact_numbers(name, text(name), v);
     if (all_real(v)) {
         if (v.kind == Kind::point) return {v.components[0], v.components[1], v.components[2]};
         if (v.kind == Kind::quaternion && v.components[0].is_zero())

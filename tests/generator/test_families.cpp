@@ -174,6 +174,22 @@ TEST_CASE("families: bad parameters are ParamErrors naming the parameter") {
     CHECK_THROWS_AS(find_family("complex.div")->solve({{"z", "1"}, {"w", "0"}}), ParamError);
 }
 
+TEST_CASE("families: parameters are exact numbers; functions only of rational multiples of pi") {
+    // a fuzzer find: tan 1 in an axis made solving take 9 s
+    try {
+        find_family("rotation.point")->solve({{"point", "(1,2,3)"}, {"axis", "(2,1,tan1)"}, {"angle", "75deg"}});
+        FAIL("no error");
+    } catch (const ParamError& e) {
+        CHECK(e.param() == "axis");
+    }
+    CHECK_THROWS_AS(find_family("complex.mul")->solve({{"z", "e^2"}, {"w", "1+i"}}), ParamError);
+    CHECK_THROWS_AS(find_family("quaternion.inverse")->solve({{"q", "1+atan(3)i"}}), ParamError);
+    // e^(i pi/3) is 1/2 + (sqrt(3)/2) i exactly, and cos(pi/7) stays a function of a multiple of pi
+    const Solution s = find_family("complex.polar")->solve({{"z", "2e^(i pi/3)"}});
+    CHECK(same_value(s.answer(), Value::polar(2, GiNaC::Pi / 3)));
+    CHECK_NOTHROW(find_family("complex.mul")->solve({{"z", "cos(pi/7)"}, {"w", "1+i"}}));
+}
+
 TEST_CASE("families: random draws are deterministic, solvable, and right by an independent route") {
     const unsigned long seed = hamilton::test::test_seed();
     for (const Family* f : all_families()) {
