@@ -80,6 +80,13 @@ Val scalar_q(const ex& v) { return Val(canon(v), 0, 0, 0); }
 
 bool is_real(const Val& q) { return q.x().is_zero() && q.y().is_zero() && q.z().is_zero(); }
 
+/// x^(p/k) with k > 1: √2, ∛3, √(2+√3) — a root, not an integer power.
+bool is_root(const ex& e) {
+    return is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) && !ex_to<numeric>(e.op(1)).is_integer();
+}
+
+constexpr const char* kTooLarge = "found an expression that grows too large to evaluate exactly; expected a simpler answer";
+
 // Canonical forms (exact.h) are expanded sums of monomials with rational coefficients, so
 // sums, differences and rational multiples of canonical forms are canonical as GiNaC builds
 // them; only a product of two non-rationals needs canonical() again.
@@ -195,6 +202,7 @@ public:
     [[noreturn]] static void fail(std::size_t column, const std::string& message) {
         throw ReadError(column, message);
     }
+    [[noreturn]] static void fail_too_large(std::size_t column) { fail(column, kTooLarge); }
 
     // 1 / 0 / -1 for an exact real expression.
     int sign_of(const ex& e, std::uint32_t col) const {
@@ -253,7 +261,7 @@ private:
 
     void scan(const ex& e, std::size_t& nodes, std::uint32_t col) const {
         if (++nodes > kMaxExprNodes)
-            fail(col, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
+            fail_too_large(col);
         if (is_a<numeric>(e)) {
             const numeric& v = ex_to<numeric>(e);
             if (!v.is_rational())
@@ -269,10 +277,8 @@ private:
             // all of them: 100 cube roots times a quaternion took 0.6 s. The fast reader's terms
             // (one square-free radicand below 2^64) never hold more than 15 prime roots.
             std::size_t roots = 0;
-            for (std::size_t i = 0; i < e.nops(); ++i) {
-                const ex& f = e.op(i);
-                if (is_a<GiNaC::power>(f) && is_a<numeric>(f.op(1)) && !ex_to<numeric>(f.op(1)).is_integer()) ++roots;
-            }
+            for (std::size_t i = 0; i < e.nops(); ++i)
+                if (is_root(e.op(i))) ++roots;
             if (roots > kMaxRootFactors)
                 fail(col, "found a product of more than " + std::to_string(kMaxRootFactors) +
                               " roots in one term; expected a simpler answer");
@@ -282,7 +288,7 @@ private:
 
     static void count_nodes(const ex& e, std::size_t& nodes, std::uint32_t col) {
         if (++nodes > kMaxExprNodes)
-            fail(col, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
+            fail_too_large(col);
         for (std::size_t i = 0; i < e.nops(); ++i) count_nodes(e.op(i), nodes, col);
     }
     static std::size_t bound_nodes(const ex& e, std::uint32_t col) {
@@ -298,7 +304,7 @@ private:
         if (!has_heavy_atoms(ew) && !has_heavy_atoms(q.x()) && !has_heavy_atoms(q.y()) && !has_heavy_atoms(q.z())) return;
         const std::size_t v = bound_nodes(q.x(), col) + bound_nodes(q.y(), col) + bound_nodes(q.z(), col);
         if (f_nodes * v * bound_nodes(ew, col) > kMaxProductNodes)
-            fail(col, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
+            fail_too_large(col);
     }
 
     const Val& checked(const Val& q, std::uint32_t col) const {
@@ -340,9 +346,8 @@ private:
     static void check_radicals(const ex& e, std::uint32_t col, std::size_t& visits) {
         // a walk of the tree, shared subexpressions once per occurrence: bounded like a value
         if (++visits > kMaxExprNodes)
-            fail(col, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
-        if (is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) && !ex_to<numeric>(e.op(1)).is_integer())
-            check_radicand(e.op(0), col);
+            fail_too_large(col);
+        if (is_root(e)) check_radicand(e.op(0), col);
         for (std::size_t i = 0; i < e.nops(); ++i) check_radicals(e.op(i), col, visits);
     }
     static void check_radicals(const ex& e, std::uint32_t col) {
@@ -363,9 +368,7 @@ private:
         if (is_a<GiNaC::numeric>(e)) return false;
         if (is_a<GiNaC::function>(e)) return true;
         if (is_a<GiNaC::power>(e) && !is_a<numeric>(e.op(0))) return true;
-        if (is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) && !ex_to<numeric>(e.op(1)).is_integer() &&
-            ex_to<numeric>(e.op(1)).denom() != 2)
-            return true;
+        if (is_root(e) && ex_to<numeric>(e.op(1)).denom() != 2) return true;
         for (std::size_t i = 0; i < e.nops(); ++i)
             if (has_heavy_atoms(e.op(i))) return true;
         return false;
@@ -390,7 +393,7 @@ private:
 
     static void collect_square_roots(const ex& e, std::vector<ex>& out, std::size_t& visits, std::uint32_t col) {
         if (++visits > kMaxExprNodes)
-            fail(col, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
+            fail_too_large(col);
         if (is_a<GiNaC::power>(e) && e.op(1).is_equal(numeric(1, 2)) && is_a<numeric>(e.op(0))) {
             if (std::none_of(out.begin(), out.end(), [&](const ex& r) { return r.is_equal(e); })) out.push_back(e);
             return;
@@ -410,7 +413,7 @@ private:
     }
 
     void count_radicals(const ex& e, std::vector<ex>& seen, std::uint32_t col) const {
-        if (is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) && !ex_to<numeric>(e.op(1)).is_integer()) {
+        if (is_root(e)) {
             for (const ex& s : seen)
                 if (s.is_equal(e.op(0))) return;
             seen.push_back(e.op(0));
@@ -562,7 +565,7 @@ private:
                 square_nodes += n * n;
             }
             if (square_nodes > kMaxSquareNodes)
-                fail(col, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
+                fail_too_large(col);
         }
         const ex squares = canonical(q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
         check_radicand(squares, col);
@@ -838,7 +841,7 @@ Reading read_answer(std::string_view text, const ReadLimits& limits) {
     } catch (const ReadError&) {
         throw;
     } catch (const CanonicalTooLarge&) {
-        throw ReadError(column, "found an expression that grows too large to evaluate exactly; expected a simpler answer");
+        throw ReadError(column, kTooLarge);
     } catch (const std::bad_alloc&) {
         throw ReadError(column, "found an answer too large to read; expected a shorter answer");
     } catch (const std::exception& e) {
