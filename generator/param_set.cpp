@@ -40,13 +40,16 @@ bool has_transcendental_function(const ex& e) {
     return false;
 }
 
-/// Solving with steps squares, normalises and rotates these values exactly: tan 1 in an
-/// axis made one rotation.point take 9 s (a fuzzer find), and no exercise needs it.
-void require_exact_numbers(const std::string& name, const std::string& text, const Value& v) {
-    for (const ex& c : v.components)
+/// A point, axis, complex number or quaternion: read, and made of exact numbers. Solving with
+/// steps squares, normalises and rotates these values exactly: tan 1 in an axis made one
+/// rotation.point take 9 s (a fuzzer find), and no exercise needs it.
+Reading read_exact_param(const std::string& name, const std::string& text, const std::string& what) {
+    Reading r = read_param(name, text, what);
+    for (const ex& c : r.value.components)
         if (has_transcendental_function(c))
             throw ParamError(name, "cannot use \"" + text + "\": give exact numbers such as 3/2 or sqrt(2), and functions "
                                    "only of rational multiples of pi such as cos(pi/7)");
+    return r;
 }
 
 }  // namespace
@@ -78,9 +81,8 @@ const std::string& ParamSet::text(const std::string& name) const {
 }
 
 std::pair<ex, ex> ParamSet::complex(const std::string& name) const {
-    const Reading r = read_param(name, text(name), "a complex number");
+    const Reading r = read_exact_param(name, text(name), "a complex number");
     const Value& v = r.value;
-    require_exact_numbers(name, text(name), v);
     if (v.kind == Kind::scalar && all_real(v)) return {v.components[0], 0};
     if (v.kind == Kind::complex && all_real(v)) return {v.components[0], v.components[1]};
     if (v.kind == Kind::polar && all_real(v))
@@ -96,9 +98,8 @@ std::pair<ex, ex> ParamSet::nonzero_complex(const std::string& name) const {
 }
 
 Quaternion ParamSet::quaternion(const std::string& name) const {
-    const Reading r = read_param(name, text(name), "a quaternion");
+    const Reading r = read_exact_param(name, text(name), "a quaternion");
     const Value& v = r.value;
-    require_exact_numbers(name, text(name), v);
     if (!all_real(v)) throw ParamError(name, "cannot read \"" + text(name) + "\" as a quaternion with real components");
     switch (v.kind) {
         case Kind::scalar: return {v.components[0], 0, 0, 0};
@@ -115,9 +116,8 @@ Quaternion ParamSet::nonzero_quaternion(const std::string& name) const {
 }
 
 Vec3 ParamSet::point(const std::string& name) const {
-    const Reading r = read_param(name, text(name), "a point");
+    const Reading r = read_exact_param(name, text(name), "a point");
     const Value& v = r.value;
-    require_exact_numbers(name, text(name), v);
     if (all_real(v)) {
         if (v.kind == Kind::point) return {v.components[0], v.components[1], v.components[2]};
         if (v.kind == Kind::quaternion && v.components[0].is_zero())
