@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -18,9 +19,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<fs::path> inputs(const std::string& harness) {
+std::vector<fs::path> inputs(const std::string& harness,
+                             std::initializer_list<const char*> rooms = {"corpus", "regressions"}) {
     std::vector<fs::path> out;
-    for (const char* room : {"corpus", "regressions"}) {
+    for (const char* room : rooms) {
         const fs::path dir = fs::path(HAMILTON_SOURCE_DIR) / "tests/fuzz" / room / harness;
         if (!fs::is_directory(dir)) continue;
         for (const auto& e : fs::directory_iterator(dir))
@@ -77,8 +79,7 @@ TEST_CASE("fuzz regressions: every slow answer ever found is graded within 100 m
     const auto& fixture = hamilton::fuzz::ReaderFixture::get();
     double worst = 0;
     std::string worst_name;
-    for (const fs::path& f : inputs("reader")) {
-        if (f.parent_path().filename() != "reader" || f.parent_path().parent_path().filename() != "regressions") continue;
+    for (const fs::path& f : inputs("reader", {"regressions"})) {
         const std::string answer = hamilton::test::slurp(f);
         for (const auto& q : fixture.questions) {
             INFO("input: " << f.string());
