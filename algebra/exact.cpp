@@ -1,6 +1,8 @@
 // The canonical form of radical expressions and the exact trig table.
 #include "algebra/exact.h"
 
+#include "algebra/trig_products.h"
+
 #include <ginac/ginac.h>
 
 #include <map>
@@ -170,6 +172,39 @@ numeric numeric_coefficient(const ex& term) {
     return 1;
 }
 
+bool is_canonical_term(const ex& t);
+
+/// √(A + B√c) = √x ± √y with x, y = (A ± d)/2 when d² = A² − B²c is a rational square
+/// (√(2 − √3) = (√6 − √2)/2); nullopt when R is not of that shape or does not denest.
+std::optional<ex> denested_sqrt(const ex& r) {
+    if (!is_a<add>(r) || r.nops() != 2) return std::nullopt;
+    numeric a = 0, b = 0;
+    ex radical;
+    for (std::size_t i = 0; i < 2; ++i) {
+        const ex& t = r.op(i);
+        if (is_a<numeric>(t)) {
+            a = ex_to<numeric>(t);
+            continue;
+        }
+        const numeric c = numeric_coefficient(t);
+        const ex rest = t / c;
+        if (!is_canonical_term(rest) || is_a<numeric>(rest)) return std::nullopt;
+        b = c;
+        radical = rest;
+    }
+    if (b.is_zero() || !a.is_rational() || !a.is_positive() || radical.is_zero()) return std::nullopt;
+    const ex square = expand(radical * radical);
+    if (!is_a<numeric>(square)) return std::nullopt;
+    const numeric d2 = a * a - b * b * ex_to<numeric>(square);
+    if (d2.is_negative()) return std::nullopt;
+    const numeric dn = isqrt(d2.numer()), dd = isqrt(d2.denom());
+    if (dn * dn != d2.numer() || dd * dd != d2.denom()) return std::nullopt;
+    const numeric d = dn / dd;
+    const numeric x = (a + d) / 2, y = (a - d) / 2;
+    const ex root_x = rational_power(x, numeric(1, 2)), root_y = y.is_zero() ? ex(0) : rational_power(y, numeric(1, 2));
+    return expand(b.is_positive() ? root_x + root_y : root_x - root_y);
+}
+
 /// √s for a sum s: integer coefficients inside, squares and denominators outside
 /// (√(1/2 + √2/4) → √(2+√2)/2, √(10+2√5) kept), so equal nested radicals print and compare alike.
 ex nested_sqrt(const ex& s) {
@@ -191,7 +226,9 @@ ex nested_sqrt(const ex& s) {
         if (is_a<numeric>(f)) a *= ex_to<numeric>(f);
         else m *= f.op(0);
     }
-    return expand(ex(a / q) * pow(expand(m * inner), numeric(1, 2)));
+    const ex radicand = expand(m * inner);
+    if (auto d = denested_sqrt(radicand)) return expand(ex(a / q) * *d);
+    return expand(ex(a / q) * pow(radicand, numeric(1, 2)));
 }
 
 /// Is n a prime below kTrialLimit? A sieve built once: the canonical-form check asks often.
@@ -277,18 +314,171 @@ ex canon(const ex& e) {
     return out;
 }
 
+/// √B for a radicand B that is a sum (a nested radical), or nullptr.
+bool is_nested_root(const ex& f) {
+    return is_a<power>(f) && f.op(1).is_equal(numeric(1, 2)) && is_a<add>(f.op(0));
+}
+
+/// True if x is a real number clearly above 0 (radicands that may be multiplied under one root).
+bool clearly_positive(const ex& x) {
+    if (!is_exact_real(x)) return false;
+    try {
+        const ex v = x.evalf();
+        return is_a<numeric>(v) && ex_to<numeric>(v).is_real() && ex_to<numeric>(v) > numeric(1, 1000000000);
+    } catch (...) {
+        return false;
+    }
+}
+
+std::size_t node_count(const ex& e, std::size_t limit) {
+    std::size_t n = 0;
+    std::vector<ex> stack{e};
+    while (!stack.empty() && n <= limit) {
+        const ex x = stack.back();
+        stack.pop_back();
+        ++n;
+        for (std::size_t i = 0; i < x.nops(); ++i) stack.push_back(x.op(i));
+    }
+    return n;
+}
+
+constexpr std::size_t kMaxMergedNodes = 200;  // radicands past this are left as they are
+
+/// One term with its nested square roots multiplied under one root when the result is no
+/// larger: √(8−2√6−2√2)·√(8+2√6+2√2) = √(32−16√3) = 2√6 − 2√2. Only positive radicands:
+/// √a√b = √(ab) needs them. Square roots of rationals stay outside, as coefficients that
+/// absorb_coefficients() may take in.
+ex merge_roots_in_term(const ex& term, bool& changed) {
+    if (!is_a<mul>(term)) return term;
+    exvector keep, roots;
+    for (const ex& f : term) {
+        if (is_nested_root(f))
+            roots.push_back(f);
+        else
+            keep.push_back(f);
+    }
+    if (roots.size() < 2) return term;
+    ex radicand = 1;
+    for (const ex& r : roots) {
+        if (!clearly_positive(r.op(0)) || has_more_nodes_than(r.op(0), kMaxMergedNodes)) return term;
+        radicand *= r.op(0);
+    }
+    std::size_t terms = 1;
+    for (const ex& r : roots) terms = times(terms, term_count(r.op(0)));
+    if (terms > 64) return term;
+    const ex merged = canon(pow(canon(expand(radicand)), numeric(1, 2)));
+    if (node_count(merged, 1000) > node_count(mul(roots), 1000)) return term;
+    changed = true;
+    return mul(keep) * merged;
+}
+
+/// A sum whose terms c·√N share one nested radical √N, written as ±√(C²N) for the sum C
+/// of their coefficients when that is smaller: (1+√5)/16·√(10−2√5) = √(10+2√5)/8, which
+/// is sin 72°/2, as half-angle products at 72° give it.
+ex absorb_coefficients(const ex& sum, bool& changed) {
+    std::map<ex, std::pair<ex, int>, ex_is_less> groups;  // √N → (C, terms)
+    exvector others;
+    for (std::size_t i = 0; i < (is_a<add>(sum) ? sum.nops() : 1); ++i) {
+        const ex t = is_a<add>(sum) ? sum.op(i) : sum;
+        ex root, coefficient = 1;
+        int roots = 0;
+        bool plain = true;
+        for (const ex& f : is_a<mul>(t) ? exvector(t.begin(), t.end()) : exvector{t}) {
+            if (is_nested_root(f)) {
+                root = f;
+                ++roots;
+            } else if (is_a<numeric>(f) || is_prime_radical(f)) {
+                coefficient *= f;
+            } else {
+                plain = false;
+            }
+        }
+        if (roots == 1 && plain) {
+            auto [it, fresh] = groups.emplace(root, std::make_pair(coefficient, 1));
+            if (!fresh) {
+                it->second.first += coefficient;
+                ++it->second.second;
+            }
+        } else {
+            others.push_back(t);
+        }
+    }
+    if (groups.empty()) return sum;
+    ex out = add(others);
+    bool any = false;
+    for (const auto& [root, group] : groups) {
+        const ex coefficient = expand(group.first);
+        const ex as_is = expand(coefficient * root);
+        // a lone term is left for the sum it will join: absorbing it now would hide its
+        // radical from the terms it shares it with
+        if (group.second < 2 || coefficient.is_zero() || is_a<numeric>(coefficient) || !clearly_positive(root.op(0))) {
+            out += as_is;
+            continue;
+        }
+        const ex v = coefficient.evalf();
+        if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) {
+            out += as_is;
+            continue;
+        }
+        const ex inside = canon(expand(coefficient * coefficient * root.op(0)));
+        if (has_more_nodes_than(inside, kMaxMergedNodes)) {
+            out += as_is;
+            continue;
+        }
+        const ex absorbed = canon(pow(inside, numeric(1, 2)));
+        if (node_count(absorbed, 1000) < node_count(as_is, 1000)) {
+            out += ex_to<numeric>(v).is_negative() ? -absorbed : absorbed;
+            any = true;
+        } else {
+            out += as_is;
+        }
+    }
+    if (!any) return sum;
+    changed = true;
+    return out;
+}
+
+/// The nested radicals of an expanded sum multiplied under one root where that is smaller
+/// (merge_roots_in_term); unchanged if nothing is nested.
+ex merge_nested_roots(const ex& e) {
+    bool changed = false;
+    exvector terms;
+    for (std::size_t i = 0; i < (is_a<add>(e) ? e.nops() : 1); ++i)
+        terms.push_back(merge_roots_in_term(is_a<add>(e) ? e.op(i) : e, changed));
+    return changed ? ex(expand(add(terms))) : e;
+}
+
+/// True if some term of the sum has a nested radical factor (the cheap gate for the above).
+bool has_nested_root_factor(const ex& e) {
+    for (std::size_t i = 0; i < (is_a<add>(e) ? e.nops() : 1); ++i) {
+        const ex t = is_a<add>(e) ? e.op(i) : e;
+        if (is_nested_root(t)) return true;
+        if (is_a<mul>(t))
+            for (const ex& f : t)
+                if (is_nested_root(f)) return true;
+    }
+    return false;
+}
+
+/// What every rebuilt sum or product goes through: trig products as sums, nested radicals merged.
+ex finish_sum(const ex& e) {
+    const ex linear = linearise_trig(e);
+    if (!has_nested_root_factor(linear)) return linear;
+    return merge_nested_roots(linear);
+}
+
 /// canon() of an expression that is not canonical as it stands.
 ex rebuild(const ex& e) {
-    if (is_a<power>(e)) return canon_power(e);
+    if (is_a<power>(e)) return finish_sum(canon_power(e));
     if (is_a<add>(e) || is_a<mul>(e)) {
         exvector ops;
         ops.reserve(e.nops());
         for (std::size_t i = 0; i < e.nops(); ++i) ops.push_back(canon(e.op(i)));
-        if (is_a<add>(e)) return expand(add(ops));
+        if (is_a<add>(e)) return finish_sum(expand(add(ops)));
         std::size_t terms = 1;
         for (const ex& op : ops) terms = times(terms, term_count(op));
         bound_product(terms);
-        return expand(mul(ops));
+        return finish_sum(expand(mul(ops)));
     }
     if (is_ex_the_function(e, cos)) return exact_cos(canon(e.op(0)));
     if (is_ex_the_function(e, sin)) return exact_sin(canon(e.op(0)));
@@ -374,20 +564,28 @@ std::optional<numeric> rational_multiple_of_pi(const ex& e) {
 }
 
 ex exact_cos(const ex& e) {
-    if (auto q = rational_multiple_of_pi(e))
-        if (auto v = exact_cos_pi(*q)) return *v;
+    if (auto q = rational_multiple_of_pi(e)) return trig_of_pi(false, *q);
     const ex c = cos(e);
     return is_ex_the_function(c, cos) ? c : canon(c);
 }
 
 ex exact_sin(const ex& e) {
-    if (auto q = rational_multiple_of_pi(e))
-        if (auto v = exact_sin_pi(*q)) return *v;
+    if (auto q = rational_multiple_of_pi(e)) return trig_of_pi(true, *q);
     const ex s = sin(e);
     return is_ex_the_function(s, sin) ? s : canon(s);
 }
 
 ex canonical(const ex& e) { return canon(e); }
+
+ex display_form(const ex& e) {
+    const ex c = canon(e);
+    if (!has_nested_root_factor(c)) return c;
+    bool changed = false;
+    const ex out = absorb_coefficients(c, changed);
+    return changed ? expand(out) : c;
+}
+
+bool is_flat_canonical(const ex& e) { return is_a<numeric>(e) ? ex_to<numeric>(e).is_rational() : is_canonical_flat(e); }
 
 bool has_more_nodes_than(const ex& e, std::size_t limit) {
     std::size_t seen = 0;

@@ -19,6 +19,17 @@ namespace hamilton {
 /// (√(2+√2)) and other functions are kept as atoms with canonical insides.
 GiNaC::ex canonical(const GiNaC::ex& e);
 
+/// canonical(e) as it is printed: terms sharing a nested radical √N written as one
+/// ±√(C²N) where that is smaller ((1+√5)/16·√(10−2√5) = √(10+2√5)/8, sin 72°/2).
+/// Not part of canonical(): the merged radicand is a new atom that other terms no longer
+/// share, so sums of such forms would stop cancelling structurally.
+GiNaC::ex display_form(const GiNaC::ex& e);
+
+/// True if e is an element of ℚ(√2, √3, …) written the canonical way (a sum of rationals
+/// times distinct small prime radicals): sums and expanded products of such stay canonical,
+/// while products of nested radicals or trig functions need canonical() again.
+bool is_flat_canonical(const GiNaC::ex& e);
+
 /// Thrown by canonical() instead of expanding a product of more than 20,000 terms (sums
 /// multiplied out, a divisor rationalised by conjugates): only hostile input gets there,
 /// and the expansion would take seconds and gigabytes.

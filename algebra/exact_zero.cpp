@@ -1,11 +1,14 @@
 // Zero testing that is sound: structure first, then numbers backed by a separation bound.
 #include "algebra/exact_zero.h"
 
+#include "algebra/arg_relations.h"
 #include "algebra/exact.h"
+#include "algebra/trig_products.h"
 
 #include <ginac/ginac.h>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <set>
 #include <unordered_map>
@@ -39,8 +42,18 @@ bool in_prime_radical_field(const ex& e) {
     return false;
 }
 
-/// True if e is built from rationals, +, ×, and integer or rational powers only.
+/// cos(qπ) or sin(qπ) for a rational q: an algebraic number (half an algebraic integer).
+bool is_trig_atom(const ex& e) {
+    bool sine;
+    numeric q;
+    long n;
+    return is_a<function>(e) && trig_power(e, sine, q, n);
+}
+
+/// True if e is built from rationals, cos and sin of rational multiples of π, +, ×, and
+/// integer or rational powers only: an algebraic number.
 bool is_radical_expression(const ex& e) {
+    if (is_trig_atom(e)) return true;
     if (is_a<numeric>(e)) return ex_to<numeric>(e).is_rational();
     if (is_a<power>(e))
         return is_radical_expression(e.op(0)) && is_a<numeric>(e.op(1)) &&
@@ -71,15 +84,46 @@ double log2_sum(double a, double b) {  // log₂(2^a + 2^b)
     return hi + std::log2(1 + std::exp2(lo - hi));
 }
 
-Bound bfmss(const ex& e, std::set<ex, ex_is_less>& radicals, double& degree_log2) {
+/// The degree bound of the trig atoms: all of them lie in ℚ(ζ_K), of degree φ(K).
+struct Cyclotomic {
+    numeric conductor = 1;
+
+    void add(const ex& atom) {
+        bool sine;
+        numeric q;
+        long n;
+        trig_power(atom, sine, q, n);
+        // cos(aπ/N) = Re ζ_{2N}^a; sin(aπ/N) = cos((N − 2a)π/2N) lies in ℚ(ζ_{4N})
+        conductor = lcm(conductor, (sine ? 4 : 2) * q.denom());
+    }
+    /// log₂ φ(K), or nullopt when K is too large to factor cheaply.
+    std::optional<double> log2_degree() const {
+        if (conductor > numeric(1000000000L)) return std::nullopt;
+        long k = conductor.to_long(), phi = k;
+        for (long p = 2; p * p <= k; ++p) {
+            if (k % p) continue;
+            while (k % p == 0) k /= p;
+            phi -= phi / p;
+        }
+        if (k > 1) phi -= phi / k;
+        return std::log2(static_cast<double>(phi));
+    }
+};
+
+Bound bfmss(const ex& e, std::set<ex, ex_is_less>& radicals, double& degree_log2, Cyclotomic& field) {
+    if (is_trig_atom(e)) {
+        // 2cos(qπ) and 2sin(qπ) are algebraic integers with every conjugate at most 2
+        field.add(e);
+        return {1, 1};
+    }
     if (is_a<numeric>(e)) {
         const numeric& n = ex_to<numeric>(e);
         return {log2_abs(n.numer()), log2_abs(n.denom())};
     }
     if (is_a<add>(e)) {
-        Bound acc = bfmss(e.op(0), radicals, degree_log2);
+        Bound acc = bfmss(e.op(0), radicals, degree_log2, field);
         for (std::size_t i = 1; i < e.nops(); ++i) {
-            const Bound b = bfmss(e.op(i), radicals, degree_log2);
+            const Bound b = bfmss(e.op(i), radicals, degree_log2, field);
             acc = {log2_sum(acc.log_u + b.log_l, acc.log_l + b.log_u), acc.log_l + b.log_l};
         }
         return acc;
@@ -87,14 +131,14 @@ Bound bfmss(const ex& e, std::set<ex, ex_is_less>& radicals, double& degree_log2
     if (is_a<mul>(e)) {
         Bound acc;
         for (std::size_t i = 0; i < e.nops(); ++i) {
-            const Bound b = bfmss(e.op(i), radicals, degree_log2);
+            const Bound b = bfmss(e.op(i), radicals, degree_log2, field);
             acc = {acc.log_u + b.log_u, acc.log_l + b.log_l};
         }
         return acc;
     }
     // power: base^(p/k) = (k-th root of base)^p
     const numeric x = ex_to<numeric>(e.op(1));
-    Bound b = bfmss(e.op(0), radicals, degree_log2);
+    Bound b = bfmss(e.op(0), radicals, degree_log2, field);
     const numeric k = x.denom();
     if (k > 1) {
         const double kd = k.to_double();
@@ -159,7 +203,11 @@ Truth radical_is_zero(const ex& c) {
     }
     std::set<ex, ex_is_less> radicals;
     double degree_log2 = 0;
-    const Bound b = bfmss(c, radicals, degree_log2);
+    Cyclotomic field;
+    const Bound b = bfmss(c, radicals, degree_log2, field);
+    const auto field_degree = field.log2_degree();
+    if (!field_degree) return Truth::unknown;
+    degree_log2 += *field_degree;
     // fast reject at modest precision; the error is relative to the terms' size (2^log_u)
     const numeric quick = evaluate(c, 30 + static_cast<long>(std::max(0.0, b.log_u) * 0.30103));
     if (!quick.is_real()) return Truth::no;
@@ -192,6 +240,71 @@ Truth is_zero_exactly(const ex& e) {
 
 namespace {
 
+/// A value clearly away from 0 at 40 digits is proven non-zero; otherwise nothing is known.
+Truth numeric_only(const ex& c) {
+    const numeric v = evaluate(c, 40);
+    if (!v.is_real() || abs(v) > numeric(1, 1000000000000000L)) return Truth::no;
+    return Truth::unknown;
+}
+
+/// The transcendental atoms of a canonical expression replaced by symbols: π, and atan,
+/// acos, asin through their decompositions r·π + Σ n_p θ_p (arg_relations.h). The algebraic
+/// atoms cos(qπ), sin(qπ) are hidden behind symbols of their own first, so that the π
+/// inside them is not taken for the transcendental one.
+class Transcendentals : public map_function {
+public:
+    ex operator()(const ex& e) override {
+        if (is_trig_atom(e)) return hide(e);
+        if (e.is_equal(Pi)) return pi_;
+        if (is_inverse_trig(e)) {
+            const auto d = decompose_inverse_trig(e);
+            if (!d) {
+                undecomposed_ = true;
+                return hide(e);
+            }
+            ex v = d->pi_multiple * pi_;
+            for (const auto& [p, n] : d->primes) v += n * theta(p);
+            return v;
+        }
+        if (is_a<function>(e) && e.has(Pi)) {
+            other_ = true;
+            return hide(e);
+        }
+        return e.map(*this);
+    }
+
+    const symbol& pi() const { return pi_; }
+    bool has_thetas() const { return !thetas_.empty(); }
+    bool undecomposed() const { return undecomposed_; }
+    bool other() const { return other_; }
+    bool is_transcendental(const ex& s) const {
+        if (s.is_equal(pi_)) return true;
+        for (const auto& [p, t] : thetas_)
+            if (s.is_equal(t)) return true;
+        return false;
+    }
+    ex unhide(const ex& e) const { return e.subs(hidden_); }
+
+private:
+    ex hide(const ex& e) {
+        for (const auto& [s, v] : hidden_)
+            if (v.is_equal(e)) return s;
+        const symbol s;
+        hidden_[s] = e;
+        return s;
+    }
+    const symbol& theta(long p) {
+        auto it = thetas_.find(p);
+        if (it == thetas_.end()) it = thetas_.emplace(p, symbol()).first;
+        return it->second;
+    }
+
+    symbol pi_;
+    std::map<long, symbol> thetas_;
+    exmap hidden_;
+    bool undecomposed_ = false, other_ = false;
+};
+
 Truth decide_zero(const ex& e) {
     ex c;
     try {
@@ -200,25 +313,36 @@ Truth decide_zero(const ex& e) {
         return Truth::unknown;
     }
     if (c.is_zero()) return Truth::yes;
-    if (!c.has(Pi)) return radical_is_zero(c);
-    // splitting by powers of π is sound only when nothing else is transcendental:
-    // atan(1/2) + atan(2) = π/2 ties atan to π
-    if (!is_radical_expression(c.subs(Pi == 1))) {
-        const numeric v = evaluate(c, 40);
-        if (!v.is_real() || abs(v) > numeric(1, 1000000000000000L)) return Truth::no;
-        return Truth::unknown;
+    if (!c.has(Pi) && !c.has(atan(wild())) && !c.has(acos(wild())) && !c.has(asin(wild()))) return radical_is_zero(c);
+    Transcendentals t;
+    const ex masked = expand(t(c));
+    if (t.other() || t.undecomposed()) return numeric_only(c);
+    // collect the monomials in π and the θ_p, each with its algebraic coefficient
+    std::map<ex, ex, ex_is_less> monomials;
+    for (std::size_t i = 0; i < (is_a<add>(masked) ? masked.nops() : 1); ++i) {
+        const ex term = is_a<add>(masked) ? masked.op(i) : masked;
+        ex mono = 1, coeff = 1;
+        for (const ex& f : is_a<mul>(term) ? exvector(term.begin(), term.end()) : exvector{term}) {
+            const ex base = is_a<power>(f) ? f.op(0) : f;
+            if (t.is_transcendental(base)) {
+                if (is_a<power>(f) && !(is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_pos_integer()))
+                    return numeric_only(c);  // 1/π: no polynomial
+                mono *= f;
+            } else {
+                coeff *= f;
+            }
+        }
+        monomials[mono] += coeff;
     }
-    // π is transcendental: a polynomial in π vanishes iff every coefficient does
-    const symbol s;
-    const ex p = c.subs(Pi == s).expand();
-    if (!p.is_polynomial(s)) return Truth::unknown;
+    // π is transcendental: a polynomial in π vanishes iff every coefficient does. With θ_p,
+    // Baker's theorem decides linear forms only: a product with one stays unknown.
     Truth result = Truth::yes;
-    for (int n = p.ldegree(s); n <= p.degree(s); ++n) {
-        const ex coeff = p.coeff(s, n);
-        if (coeff.has(s)) return Truth::unknown;
-        const Truth t = radical_is_zero(coeff);
-        if (t == Truth::no) return Truth::no;
-        if (t == Truth::unknown) result = Truth::unknown;
+    for (const auto& [mono, coeff] : monomials) {
+        const Truth z = radical_is_zero(t.unhide(coeff));
+        const bool linear = mono.is_equal(1) || t.is_transcendental(mono);
+        if (z == Truth::no && !linear && t.has_thetas()) return numeric_only(c);
+        if (z == Truth::no) return Truth::no;
+        if (z == Truth::unknown) result = Truth::unknown;
     }
     return result;
 }

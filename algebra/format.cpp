@@ -241,7 +241,7 @@ bool needs_brackets(const ex& c, const std::string& printed, Style s) {
 Formula show_linear(const std::vector<std::pair<ex, Formula>>& terms, bool full) {
     Formula out;
     for (const auto& [c_raw, unit] : terms) {
-        const ex c = canonical(c_raw);
+        const ex c = display_form(c_raw);
         if (c.is_zero() && !full) continue;
         const bool scalar_sum = is_a<add>(c) && unit.text.empty() && unit.latex.empty();
         if (scalar_sum) {
@@ -281,10 +281,10 @@ Formula show_terms(const std::vector<std::pair<ex, std::string>>& terms, bool fu
 }
 }  // namespace
 
-std::string text(const ex& e) { return print(canonical(e), Style::text); }
-std::string latex(const ex& e) { return print(canonical(e), Style::latex); }
+std::string text(const ex& e) { return print(display_form(e), Style::text); }
+std::string latex(const ex& e) { return print(display_form(e), Style::latex); }
 Formula show(const ex& e) {
-    return print_both(is_a<numeric>(e) ? e : canonical(e));
+    return print_both(is_a<numeric>(e) ? e : display_form(e));
 }
 
 Formula show(const Quaternion& q) {

@@ -15,8 +15,17 @@ using GiNaC::ex;
 Quaternion::Quaternion(const ex& w, const ex& x, const ex& y, const ex& z)
     : c_{canonical(w), canonical(x), canonical(y), canonical(z)} {}
 
+namespace {
+/// Sums and products of canonical elements of ℚ(√2, √3, …) stay canonical once expanded;
+/// nested radicals and trig functions need the whole canonical form (√a√b, cos²x + sin²x).
+ex expanded_canonical(const ex& e) {
+    const ex x = e.expand();
+    return is_flat_canonical(x) ? x : canonical(x);
+}
+}  // namespace
+
 Quaternion::Quaternion(std::array<ex, 4> c, Expanded)
-    : c_{c[0].expand(), c[1].expand(), c[2].expand(), c[3].expand()} {}
+    : c_{expanded_canonical(c[0]), expanded_canonical(c[1]), expanded_canonical(c[2]), expanded_canonical(c[3])} {}
 
 Quaternion Quaternion::pure(const ex& x, const ex& y, const ex& z) { return {0, x, y, z}; }
 

@@ -838,6 +838,8 @@ Reading read_answer(std::string_view text, const ReadLimits& limits) {
         out.plain.reserve(text.size() + 16);
         echo_plain(tree, text, out.plain);
         echo_latex(tree, text, out.latex);
+        out.undone = undone_work(tree);
+        out.unsimplified = unsimplified(tree, text);
     } catch (const ReadError&) {
         throw;
     } catch (const CanonicalTooLarge&) {

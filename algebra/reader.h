@@ -36,6 +36,8 @@ struct Reading {
     DecimalUse decimals;
     std::string plain;   ///< the reading in explicit plain syntax, every product and bracket shown
     std::string latex;   ///< the same in LaTeX
+    std::string undone;        ///< arithmetic left undone, as a phrase (empty: evaluated)
+    std::string unsimplified;  ///< why it is not in simplest form (empty: it is)
 };
 
 /// Reading failed at a column (1-based, in code points); what() is one sentence that

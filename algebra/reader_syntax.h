@@ -61,6 +61,15 @@ struct PolarShape {
 };
 std::optional<PolarShape> polar_shape(const Tree& tree);
 
+/// The arithmetic an answer leaves undone, as a phrase for the student ("a product of
+/// non-real numbers is left to multiply out"), or empty: a product, quotient or power of
+/// non-real values, arithmetic under a root (√(3²+4²)), like terms left in a sum
+/// (2(2+i) − 4(1+i), 1/2 + 1/3). algebra/reader_form.cpp.
+std::string undone_work(const Tree& tree);
+/// Why an evaluated answer is not in simplest form (√8, 2/4, a root in a denominator,
+/// a trig function squared), or empty.
+std::string unsimplified(const Tree& tree, std::string_view text);
+
 /// The echo of a parsed answer (docs/NOTATION.md, "The echo"), appended to `out`: explicit
 /// plain syntax, and LaTeX. algebra/reader_echo.cpp; the same for every reader of the tree.
 void echo_plain(const Tree& tree, std::string_view text, std::string& out);

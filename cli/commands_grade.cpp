@@ -38,7 +38,7 @@ struct CheckOptions {
     std::string family;
     std::vector<std::string> params;
     std::string part;
-    std::string mode;
+    std::string mode, form;
     std::string tolerance;
     std::string answer;
     bool json = false;
@@ -84,6 +84,13 @@ int run_check(const CheckOptions& o, const CLI::App& cmd) {
             options.mode = grading_mode_from_name(o.mode);
         } catch (const std::exception&) {
             throw UsageError("--mode must be exact, numeric or auto, not \"" + o.mode + "\"");
+        }
+    }
+    if (cmd.count("--form")) {
+        try {
+            options.form = answer_form_from_name(o.form);
+        } catch (const std::exception&) {
+            throw UsageError("--form must be evaluated, any or simplest, not \"" + o.form + "\"");
         }
     }
     if (cmd.count("--tolerance")) {
@@ -190,6 +197,7 @@ void add_grade_commands(CLI::App& app, int& exit_code) {
         cmd->add_option("params", o->params, "parameters as NAME=VALUE, e.g. p=\"2+3i+k\"");
         cmd->add_option("--part", o->part, "the part to grade (A, B, C, area …)");
         cmd->add_option("--mode", o->mode, "exact, numeric or auto (default auto)");
+        cmd->add_option("--form", o->form, "evaluated, any or simplest (default evaluated)");
         cmd->add_option("--tolerance", o->tolerance, "numeric mode: absolute tolerance (default 0.001·max(1,|value|))");
         cmd->add_option("--answer", o->answer, "the typed answer (use --answer=\"-i\" for one that starts with -)");
         cmd->add_flag("--json", o->json, "print the verdict as JSON");

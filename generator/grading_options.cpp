@@ -21,4 +21,20 @@ GradingMode grading_mode_from_name(const std::string& name) {
     throw std::invalid_argument("grading mode must be auto, exact or numeric, not \"" + name + "\"");
 }
 
+std::string answer_form_name(AnswerForm f) {
+    switch (f) {
+        case AnswerForm::evaluated: return "evaluated";
+        case AnswerForm::any: return "any";
+        case AnswerForm::simplest: return "simplest";
+    }
+    return "evaluated";
+}
+
+AnswerForm answer_form_from_name(const std::string& name) {
+    if (name == "evaluated") return AnswerForm::evaluated;
+    if (name == "any") return AnswerForm::any;
+    if (name == "simplest") return AnswerForm::simplest;
+    throw std::invalid_argument("answer form must be evaluated, any or simplest, not \"" + name + "\"");
+}
+
 }  // namespace hamilton

@@ -12,11 +12,21 @@ std::string grading_mode_name(GradingMode m);  ///< "auto", "exact", "numeric"
 /// Throws std::invalid_argument for another name.
 GradingMode grading_mode_from_name(const std::string& name);
 
+/// How far an equal answer must be worked out (CONTRACT.md, grading option `form`):
+/// `evaluated` (default: arithmetic left undone scores 0 as not-evaluated), `any` (every
+/// equal answer is correct), `simplest` (not-simplest scores 0 too).
+enum class AnswerForm { evaluated, any, simplest };
+
+std::string answer_form_name(AnswerForm f);  ///< "evaluated", "any", "simplest"
+/// Throws std::invalid_argument for another name.
+AnswerForm answer_form_from_name(const std::string& name);
+
 struct GradingOptions {
     GradingMode mode = GradingMode::automatic;
     std::optional<double> tolerance;   ///< numeric mode: absolute; default 0.001·max(1,|value|)
     double points = 1;
     bool partial_components = false;   ///< `partial: components`
+    AnswerForm form = AnswerForm::evaluated;
 };
 
 }  // namespace hamilton

@@ -167,6 +167,7 @@ nlohmann::ordered_json key_json(const Sheet& sheet) {
             grading["mode"] = grading_mode_name(ex.grading.mode);
             if (ex.grading.tolerance) grading["tolerance"] = *ex.grading.tolerance;
             if (ex.grading.partial_components) grading["partial"] = "components";
+            if (ex.grading.form != AnswerForm::evaluated) grading["form"] = answer_form_name(ex.grading.form);
             q["grading"] = grading;
             add_answers_json(e.solution, q);
             questions.push_back(std::move(q));

@@ -217,7 +217,7 @@ std::string param_text(const Reader& r, const YAML::Node& v, const std::string& 
 void read_grading(const Reader& r, const YAML::Node& g, ExerciseSpec& ex, const std::string& field,
                   int& tolerance_line) {
     if (!g.IsMap()) r.fail(g, field, "expected a mapping such as {mode: numeric, tolerance: 0.001}");
-    for (const auto& [name, v] : r.entries(g, field, {"mode", "tolerance", "partial", "points"}, "grading option")) {
+    for (const auto& [name, v] : r.entries(g, field, {"mode", "tolerance", "partial", "points", "form"}, "grading option")) {
         const std::string sub = field + "." + name;
         const int line = r.value_line(name, v);
         if (name == "mode") {
@@ -237,6 +237,13 @@ void read_grading(const Reader& r, const YAML::Node& g, ExerciseSpec& ex, const 
             if (p == "components") ex.grading.partial_components = true;
             else if (p == "none" || p == "false" || p == "no") ex.grading.partial_components = false;
             else r.fail(line, sub, "\"" + p + "\" is not a partial-credit rule; expected components or none");
+        } else if (name == "form") {
+            const std::string f = r.scalar(v, sub, "evaluated, any or simplest");
+            try {
+                ex.grading.form = answer_form_from_name(f);
+            } catch (const std::exception&) {
+                r.fail(line, sub, "\"" + f + "\" is not an answer form; expected evaluated, any or simplest");
+            }
         } else if (name == "points") {
             const double p = r.number(v, sub);
             if (!(p > 0) || p > 1000) r.fail(line, sub, "must be a number of points in (0, 1000]");

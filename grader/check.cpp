@@ -2,6 +2,7 @@
 #include "grader/check.h"
 
 #include "algebra/exact.h"
+#include "algebra/format.h"
 #include "algebra/reader.h"
 
 #include <fmt/format.h>
@@ -16,6 +17,9 @@ namespace hamilton {
 namespace {
 
 constexpr std::size_t kCacheLimit = 20000;
+
+constexpr const char* kUndecidedMessage =
+    "This answer could not be decided automatically, right or wrong; it is flagged for your teacher to review.";
 
 std::string cache_key(std::string_view family, const Params& params, const std::string& part) {
     std::string key(family);
@@ -249,7 +253,8 @@ Verdict check_answer(const PreparedQuestion& q, const GradingOptions& options, s
     try {
         return check_read_answer(q, options, typed);
     } catch (const std::exception&) {
-        return make(feedback::incorrect, "This answer could not be compared with the expected one exactly; it is not accepted.");
+        // never a silent 0: the teacher sees it flagged
+        return make(feedback::undecided, kUndecidedMessage);
     }
 }
 
@@ -276,15 +281,32 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
     eo.tolerance = options.tolerance;
     eo.principal = q.principal();
 
+    // an equal answer still has to be worked out, and be exact where exact is asked
+    const auto equal_verdict = [&](const Comparison& c, std::string message) {
+        if (options.form != AnswerForm::any && !reading.undone.empty())
+            return make(feedback::not_evaluated,
+                        "This has the right value, but " + reading.undone + ": the exercise asks you to do that work.");
+        if (options.mode == GradingMode::exact && reading.decimals.any)
+            return near_miss_verdict(Outcome::decimal_when_exact, q);
+        if (options.form != AnswerForm::any && !reading.unsimplified.empty()) {
+            Verdict v = make(feedback::not_simplest,
+                             "Right, but not in simplest form (" + reading.unsimplified + "); simplest is " +
+                                 show(q.expected().value()).text + ".",
+                             options.form == AnswerForm::simplest ? 0 : 1);
+            v.correct = options.form != AnswerForm::simplest;
+            return v;
+        }
+        if (c.by_decimals) message = "Correct to the precision you gave.";
+        return make(feedback::correct, std::move(message), 1);
+    };
     const Comparison main = compare(answer, reading.decimals, q.expected(), eo);
-    if (main.outcome == Outcome::equal)
-        return finish(make(feedback::correct, main.by_decimals ? "Correct to the precision you gave." : "Correct.", 1));
+    if (main.outcome == Outcome::equal) return finish(equal_verdict(main, "Correct."));
 
     std::optional<Outcome> near;
     if (near_miss(main.outcome)) near = main.outcome;
     for (const auto& alt : q.accepted()) {
         const Comparison c = compare(answer, reading.decimals, alt.value, eo);
-        if (c.outcome == Outcome::equal) return finish(make(feedback::correct, alt.message, 1));
+        if (c.outcome == Outcome::equal) return finish(equal_verdict(c, alt.message));
         if (!near && near_miss(c.outcome)) near = c.outcome;
     }
     if (near) return finish(near_miss_verdict(*near, q));
@@ -343,9 +365,7 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
         return finish(make(feedback::partly_correct,
                            fmt::format("{} of {} components are right; check the {}.", equal, n, join_names(wrong)),
                            share));
-    if (main.unproven)
-        return finish(make(feedback::incorrect,
-                           "This could not be proven equal to the expected answer; write it in a simpler form."));
+    if (main.undecided) return finish(make(feedback::undecided, kUndecidedMessage));
     return finish(make(feedback::incorrect, "This is not the expected answer."));
 }
 

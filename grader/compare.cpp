@@ -229,7 +229,12 @@ std::string compare_line(std::string_view line) {
         const Comparison c = compare(Operand::of(answer.value), answer.decimals, *target, eo);
         ordered_json out;
         out["id"] = id;
-        out["equal"] = c.outcome == Outcome::equal;
+        if (c.outcome != Outcome::equal && c.undecided) {
+            out["equal"] = nullptr;  // neither proven: a lecturer decides
+            out["undecided"] = true;
+        } else {
+            out["equal"] = c.outcome == Outcome::equal;
+        }
         out["parsed"] = answer.plain;
         return dump(out);
     } catch (const std::exception& e) {

@@ -48,6 +48,7 @@ struct Comparison {
     Outcome outcome = Outcome::different;
     bool by_decimals = false;     ///< accepted numerically, not by exact equality
     bool unproven = false;        ///< some component was neither proven equal nor different
+    bool undecided = false;       ///< different, but only through components neither proven equal nor different
     bool same_value = false;      ///< wrong_kind, yet the same number (Cartesian for polar)
     bool argument_quadrant = false;  ///< polar: r right, θ ≡ θₑ + π or θ ≡ −θₑ
     std::vector<ComponentMatch> components;  ///< empty for wrong_kind

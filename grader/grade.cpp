@@ -101,6 +101,15 @@ GradingOptions read_grading(const ordered_json& q, const std::string& file, cons
         else if (!(p.is_string() && p.get<std::string>() == "none") && !(p.is_boolean() && !p.get<bool>()))
             key_fail(file, path + ".grading.partial", "expected \"components\"");
     }
+    if (g.contains("form") && !g["form"].is_null()) {
+        const auto& f = g["form"];
+        try {
+            if (!f.is_string()) throw std::invalid_argument("form");
+            o.form = answer_form_from_name(f.get<std::string>());
+        } catch (const std::exception&) {
+            key_fail(file, path + ".grading.form", "expected \"evaluated\", \"any\" or \"simplest\"");
+        }
+    }
     return o;
 }
 

@@ -25,6 +25,10 @@ inline constexpr const char* decimal_when_exact = "decimal-when-exact";
 inline constexpr const char* too_imprecise = "too-imprecise";
 inline constexpr const char* partly_correct = "partly-correct";
 inline constexpr const char* incorrect = "incorrect";
+inline constexpr const char* not_evaluated = "not-evaluated";
+inline constexpr const char* not_simplest = "not-simplest";
+inline constexpr const char* undecided = "undecided";
+inline constexpr const char* degrees_as_radians = "degrees-as-radians";
 }  // namespace feedback
 
 /// The grade of one answer. `score` is in [0, 1] (multiplied by the question's points

@@ -23,7 +23,8 @@ TEST_CASE("bank: every typed answer gets its verdict, and no wrong answer is acc
         families.insert(r.family);
         codes.insert(r.code);
         const Verdict v = grade(r.family, r.params, r.answer, r.mode, r.part);
-        const bool should_accept = r.code == "correct";
+        // not-simplest is right at full score (under the default form: evaluated)
+        const bool should_accept = r.code == "correct" || r.code == "not-simplest";
         if (v.correct && !should_accept) {
             ++false_accepts;
             FAIL_CHECK("bank.tsv:" << r.line << ": ACCEPTED a wrong answer: " << r.family << " [" << r.params << "] "
@@ -37,7 +38,7 @@ TEST_CASE("bank: every typed answer gets its verdict, and no wrong answer is acc
         }
         CHECK(v.score >= 0);
         CHECK(v.score <= 1);
-        CHECK(v.correct == (v.score == 1 && first_code(v) == "correct"));
+        CHECK(v.correct == (v.score == 1 && (first_code(v) == "correct" || first_code(v) == "not-simplest")));
         CHECK(!v.message.empty());
     }
     MESSAGE(rows.size() << " bank cases, " << mismatches << " mismatches, " << false_accepts << " false accepts");
