@@ -234,7 +234,14 @@ private:
 
     // A decimal literal, exactly: 1.366 = 1366/1000.
     numeric literal(const Node& n) const {
-        const std::string_view digits = s_.substr(n.begin, n.end - n.begin);
+        std::string_view digits = s_.substr(n.begin, n.end - n.begin);
+        const long exponent = ten_exponent(digits);
+        if (exponent != 0 || digits.find_first_of("eE") != std::string_view::npos)
+            return literal_digits(digits.substr(0, digits.find_first_of("eE"))) * numeric(10).power(exponent);
+        return literal_digits(digits);
+    }
+
+    static numeric literal_digits(std::string_view digits) {
         numeric value = 0;
         long chunk = 0, chunk_scale = 1;
         int frac = 0;
@@ -501,7 +508,9 @@ private:
             fail(ecol, "found an exponent that is not a whole number or a fraction; expected an exponent such as 2, -1 or 1/2");
         const numeric q = ex_to<numeric>(e.w());
         const numeric p = q.numer(), k = q.denom();
-        if (GiNaC::abs(p) > numeric(limits_.max_exponent))
+        // 1.2345*10^82: a power of ten may go as far as scientific notation does
+        const bool power_of_ten = is_real(base) && base.w().is_equal(10);
+        if (GiNaC::abs(p) > numeric(power_of_ten ? kMaxTenExponent : limits_.max_exponent))
             fail(ecol, "found the exponent " + text_of(q) + "; expected an exponent of at most " +
                            std::to_string(limits_.max_exponent) + " in size");
         if (k > numeric(limits_.max_root_index))
@@ -649,7 +658,7 @@ private:
         const Fn fn = Fn(n.aux);
         const ex x = real(n.a, std::string("the argument of ") + fn_name(fn));
         column = n.column;
-        if (fn != Fn::atan) check_trig_argument(x, n.column);
+        if (fn != Fn::atan && fn != Fn::acos && fn != Fn::asin) check_trig_argument(x, n.column);
         switch (fn) {
         case Fn::cos: return checked(scalar_q(exact_cos(x)), n.column);
         case Fn::sin: return checked(scalar_q(exact_sin(x)), n.column);
@@ -660,10 +669,17 @@ private:
             return checked(scalar_q(canonical(exact_sin(x) / c)), n.column);
         }
         case Fn::atan: return checked(scalar_q(arctan(x)), n.column);
+        case Fn::acos:
+        case Fn::asin: {
+            if (sign_of(canonical(1 - x * x), n.column) < 0)
+                fail(n.column, std::string("found ") + fn_name(fn) +
+                                   " of a number outside [-1, 1]; expected an argument from -1 to 1");
+            return checked(scalar_q(canonical(fn == Fn::acos ? GiNaC::acos(x) : GiNaC::asin(x))), n.column);
+        }
         case Fn::cis: return checked(Val::canon_of(exact_cos(x), exact_sin(x), 0, 0), n.column);
         case Fn::exp: return exponential(scalar_q(x), n.column);
         }
-        fail(n.column, "found an unknown function; expected cos, sin, tan, atan, cis or exp");
+        fail(n.column, "found an unknown function; expected cos, sin, tan, atan, acos, asin, cis or exp");
     }
 
     Val root(const Node& n) {

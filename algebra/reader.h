@@ -17,8 +17,8 @@ struct ReadLimits {
     std::size_t max_length = 1000;   ///< characters (UTF-8 code points) of input
     int max_depth = 40;              ///< nesting of brackets, functions and powers
     int max_digits = 30;             ///< digits in one number literal
-    int max_exponent = 64;           ///< |n| for an integer exponent
-    int max_root_index = 4;          ///< k in x^(p/k) and nth roots
+    int max_exponent = 64;           ///< |n| for an integer exponent (400 for a power of ten)
+    int max_root_index = 12;         ///< k in x^(p/k) and nth roots
     std::size_t max_number_bits = 2048;  ///< size of any exact rational met while evaluating
     std::size_t max_nodes = 400;     ///< syntax-tree nodes
 };

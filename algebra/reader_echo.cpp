@@ -14,6 +14,8 @@ const char* fn_latex(Fn f) {
     case Fn::sin: return "\\sin";
     case Fn::tan: return "\\tan";
     case Fn::atan: return "\\arctan";
+    case Fn::acos: return "\\arccos";
+    case Fn::asin: return "\\arcsin";
     case Fn::cis: return "\\operatorname{cis}";
     case Fn::exp: return "\\exp";
     }

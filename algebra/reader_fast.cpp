@@ -136,7 +136,10 @@ public:
     Val eval(std::int32_t id) {
         const Node& n = tree_[id];
         switch (n.kind) {
-        case NodeKind::number: return scalar(Num(Surd(literal(n))));
+        case NodeKind::number:
+            if (s_.substr(n.begin, n.end - n.begin).find_first_of("eE") != std::string_view::npos)
+                decline();  // 5.1e-2: the full reader
+            return scalar(Num(Surd(literal(n))));
         case NodeKind::integer: return scalar(Num(Surd(Rational(n.value))));
         case NodeKind::unit: {
             Val q;
@@ -385,6 +388,8 @@ private:
             return {Num(cos_twelfths(m)), Num(cos_twelfths(6 - m)), Num(), Num()};
         }
         case Fn::exp: return exponential(scalar(x));
+        case Fn::acos:
+        case Fn::asin: decline();  // inverse trig: the full reader
         }
         decline();
     }

@@ -95,6 +95,8 @@ struct Word {
 constexpr Word kWords[] = {
     {"radians", Tok::radian, 0}, {"degrees", Tok::degree, 0},
     {"arctan", Tok::function, std::uint8_t(Fn::atan)}, {"degree", Tok::degree, 0},
+    {"acos", Tok::function, std::uint8_t(Fn::acos)}, {"asin", Tok::function, std::uint8_t(Fn::asin)},
+    {"arccos", Tok::function, std::uint8_t(Fn::acos)}, {"arcsin", Tok::function, std::uint8_t(Fn::asin)},
     {"sqrt", Tok::sqrt_sign, 0}, {"atan", Tok::function, std::uint8_t(Fn::atan)},
     {"cos", Tok::function, std::uint8_t(Fn::cos)}, {"sin", Tok::function, std::uint8_t(Fn::sin)},
     {"tan", Tok::function, std::uint8_t(Fn::tan)}, {"cis", Tok::function, std::uint8_t(Fn::cis)},
@@ -330,6 +332,28 @@ private:
             if (p < s_.size() && s_[p] == '.')
                 fail(col_ + (p - begin), "found a second decimal point in one number; expected one at most");
         }
+        // scientific notation, 5.1e-2 or 1.2345E82: digits right after e or E (or a sign
+        // and digits) make an exponent of ten; 2e and 2e^(iπ) keep Euler's e
+        long exponent = 0;
+        if (p + 1 < s_.size() && (s_[p] == 'e' || s_[p] == 'E')) {
+            std::size_t q = p + 1;
+            const bool negative = s_[q] == '-';
+            if ((s_[q] == '-' || s_[q] == '+') && q + 1 < s_.size()) ++q;
+            if (is_digit(s_[q])) {
+                std::size_t n = 0;
+                while (q < s_.size() && is_digit(s_[q])) {
+                    exponent = exponent * 10 + (s_[q] - '0');
+                    if (++n > 4) fail(col_ + (q - begin), "found an exponent of ten with more than 4 digits; expected at most 4");
+                    ++q;
+                }
+                if (exponent > kMaxTenExponent)
+                    fail(col_ + (p - begin), "found an exponent of ten above " + std::to_string(kMaxTenExponent) +
+                                                 "; expected a smaller one");
+                if (negative) exponent = -exponent;
+                decimal = true;
+                p = q;
+            }
+        }
         col_ += p - begin;  // all ASCII
         push(Tok::number, begin, p, column);
         if (decimal) {
@@ -340,7 +364,8 @@ private:
             GiNaC::numeric ten_pow = 1;
             const GiNaC::numeric ten(10), two(2);
             for (std::size_t n = 0; n < frac_digits; ++n) ten_pow = ten_pow * ten;
-            const GiNaC::numeric half = GiNaC::numeric(1) / (two * ten_pow);
+            GiNaC::numeric half = GiNaC::numeric(1) / (two * ten_pow);
+            half *= ten.power(exponent);
             if (half > dec_.half_unit) dec_.half_unit = half;
         }
         (void)int_digits;
@@ -545,6 +570,18 @@ private:
 
 }  // namespace
 
+long ten_exponent(std::string_view literal) {
+    const std::size_t e = literal.find_first_of("eE");
+    if (e == std::string_view::npos) return 0;
+    long v = 0;
+    bool negative = false;
+    for (std::size_t i = e + 1; i < literal.size(); ++i) {
+        if (literal[i] == '-') negative = true;
+        else if (literal[i] >= '0' && literal[i] <= '9') v = v * 10 + (literal[i] - '0');
+    }
+    return negative ? -v : v;
+}
+
 void lex(std::string_view text, const ReadLimits& limits, std::vector<Token>& out, DecimalUse& decimals) {
     out.clear();
     Lexer(text, limits, out, decimals).run();
@@ -570,6 +607,8 @@ const char* fn_name(Fn f) {
     case Fn::sin: return "sin";
     case Fn::tan: return "tan";
     case Fn::atan: return "atan";
+    case Fn::acos: return "acos";
+    case Fn::asin: return "asin";
     case Fn::cis: return "cis";
     case Fn::exp: return "exp";
     }

@@ -170,7 +170,11 @@ private:
                 left = make(t.kind == Tok::times ? NodeKind::mul : NodeKind::div, t.column, left, right);
             } else if (starts_factor(t.kind)) {
                 if (argument && (t.kind == Tok::unit || t.kind == Tok::function)) break;
-                if (t.kind == Tok::number) number_after_factor(t);
+                // i 90°, e^(i45°): an angle in degrees may follow the unit i
+                const Token* prev = previous();
+                const bool angle_after_i = prev && prev->kind == Tok::unit && prev->aux == 1 &&
+                                           peek(1).kind == Tok::degree;
+                if (t.kind == Tok::number && !angle_after_i) number_after_factor(t);
                 const std::uint32_t column = t.column;
                 const std::int32_t right = factor();
                 left = make(NodeKind::mul, column, left, right, 1);

@@ -371,7 +371,7 @@ TEST_CASE("reader: errors name the column where reading stopped") {
     CHECK(error_column("(1]") == 3);
     CHECK(error_column("") == 1);
     CHECK(error_column("   ") != 0);
-    CHECK(error_column("2^(1/5)") == 4);
+    CHECK(error_column("2^(1/13)") == 4);
 }
 
 TEST_CASE("reader: values outside the reals or the bounds are errors, not results") {
@@ -385,8 +385,8 @@ TEST_CASE("reader: values outside the reals or the bounds are errors, not result
     CHECK_THROWS_AS(read_answer("0^-1"), ReadError);
     CHECK_THROWS_AS(read_answer("1/(1-1)"), ReadError);
     CHECK_THROWS_AS(read_answer("(1+i)/(i-i)"), ReadError);
-    CHECK_THROWS_AS(read_answer("2^(1/5)"), ReadError);
-    CHECK_THROWS_AS(read_answer("\\sqrt[5]{2}"), ReadError);
+    CHECK_THROWS_AS(read_answer("2^(1/13)"), ReadError);
+    CHECK_THROWS_AS(read_answer("\\sqrt[13]{2}"), ReadError);
     CHECK_THROWS_AS(read_answer("sqrt(99999999977)"), ReadError);
     CHECK_THROWS_AS(read_answer("|3+4i|"), ReadError);
     CHECK_THROWS_AS(read_answer("x + 1"), ReadError);
@@ -497,4 +497,20 @@ TEST_CASE("reader: random input throws nothing but ReadError") {
     }
     CHECK(read + rejected == 3000);
     CHECK(read > 0);
+}
+
+TEST_CASE("reader: second edition notations: scientific notation, acos and asin, an angle after i, roots to 12") {
+    CHECK(same(read_answer("5.1e-2").value.components[0], numeric(51, 1000)));
+    CHECK(read_answer("5.1e-2").decimals.any);
+    CHECK(same(read_answer("1.2345E82").value.components[0], numeric(12345) * numeric(10).power(78)));
+    CHECK(same(read_answer("1.2345*10^82").value.components[0], numeric(12345) * numeric(10).power(78)));
+    CHECK(same(read_answer("acos(1/2)").value.components[0], Pi / 3));
+    CHECK(same(read_answer("arcsin(1)").value.components[0], Pi / 2));
+    CHECK_THROWS_AS(read_answer("acos(2)"), ReadError);
+    const Reading polar = read_answer("4 e^(i 90°)");
+    CHECK(polar.value.kind == Kind::polar);
+    CHECK(same(polar.value.components[1], Pi / 2));
+    CHECK(same(read_answer("64^(1/6)").value.components[0], 2));
+    // Euler's e is still e after a number
+    CHECK(read_answer("2e").plain == "2*e");
 }

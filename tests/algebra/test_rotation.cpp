@@ -76,3 +76,63 @@ TEST_CASE("rotation: random draws agree with the rotation matrix, undo with -the
         CHECK(same_point(rotate(q2, image), rotate(q2 * q, r)));
     }
 }
+
+namespace {
+/// True if e has a cos or sin squared (or to any power) or in a denominator.
+bool has_trig_power(const ex& e) {
+    if (is_a<power>(e) && (is_ex_the_function(e.op(0), cos) || is_ex_the_function(e.op(0), sin))) return true;
+    for (std::size_t i = 0; i < e.nops(); ++i)
+        if (has_trig_power(e.op(i))) return true;
+    return false;
+}
+}  // namespace
+
+TEST_CASE("rotation: at twenty non-table angles q r q^-1 agrees with Rodrigues' formula, with no trig squared") {
+    // Rodrigues: r' = r cos θ + (n × r) sin θ + n (n·r)(1 − cos θ), a second route that never
+    // builds a quaternion or a half angle
+    const std::vector<numeric> angles = {numeric(1, 9),  numeric(2, 9),   numeric(5, 18), numeric(7, 18),
+                                         numeric(4, 9),  numeric(5, 9),   numeric(11, 18), numeric(13, 18),
+                                         numeric(7, 9),  numeric(8, 9),   numeric(17, 18), numeric(10, 9),
+                                         numeric(1, 18), numeric(1, 7),   numeric(2, 7),  numeric(3, 7),
+                                         numeric(5, 7),  numeric(1, 11),  numeric(7, 36), numeric(25, 18)};
+    const std::vector<Vec3> axes = {{0, 0, 1}, {1, 2, 2}, {2, 3, 6}, {1, 1, 1}};
+    const Vec3 r{1, 2, 3};
+    int checked = 0;
+    for (std::size_t a = 0; a < angles.size(); ++a) {
+        const ex theta = angles[a] * Pi;
+        const Vec3 axis = axes[a % axes.size()];
+        CAPTURE(theta);
+        CAPTURE(axis[0]);
+        const Vec3 n = normalise(axis);
+        const ex c = exact_cos(theta), s = exact_sin(theta);
+        const Vec3 nxr = cross(n, r);
+        const ex nr = dot(n, r);
+        const Quaternion q = rotation_quaternion(axis, theta);
+        CHECK(same(q.squaredNorm(), 1));
+        const Vec3 image = rotate(q, r);
+        const auto m = rotation_matrix(q);
+        for (int i = 0; i < 3; ++i) {
+            const ex rodrigues = r[i] * c + nxr[i] * s + n[i] * nr * (1 - c);
+            CHECK(equal_exactly(image[i], rodrigues) == Truth::yes);
+            CHECK(canonical(image[i] - rodrigues).is_zero());  // the canonical form sees it too
+            CHECK_FALSE(has_trig_power(image[i]));
+            for (int j = 0; j < 3; ++j) CHECK_FALSE(has_trig_power(m[3 * i + j]));
+        }
+        // a nudged point is not equal
+        CHECK(equal_exactly(image[0], r[0] * c + nxr[0] * s + n[0] * nr * (1 - c) + numeric(1, 1000000)) == Truth::no);
+        ++checked;
+    }
+    CHECK(checked == 20);
+}
+
+TEST_CASE("rotation: at 72 and 15 degrees keys are combined radicals (sin 72 from the product of the half angles)") {
+    // about z, (1,0,0) goes to (cos θ, sin θ, 0): the display form names the table values
+    const Vec3 at72 = rotate(rotation_quaternion({0, 0, 1}, 2 * Pi / 5), {1, 0, 0});
+    CHECK(text(at72[0]) == "(sqrt(5) - 1)/4");
+    CHECK(text(at72[1]) == "sqrt(10 + 2*sqrt(5))/4");
+    const Vec3 at15 = rotate(rotation_quaternion({0, 0, 1}, Pi / 12), {1, 0, 0});
+    CHECK(text(at15[0]) == "(sqrt(6) + sqrt(2))/4");
+    CHECK(text(at15[1]) == "(sqrt(6) - sqrt(2))/4");
+    // √(2−√3) denests: (√6 − √2)/2
+    CHECK(text(exact_sqrt(2 - sqrt(ex(3)))) == "(sqrt(6) - sqrt(2))/2");
+}
