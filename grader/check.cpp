@@ -6,6 +6,7 @@
 #include "algebra/reader.h"
 
 #include <fmt/format.h>
+#include <ginac/ginac.h>
 
 #include <cctype>
 #include <mutex>
@@ -326,6 +327,16 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
         }
     }
 
+    // 3 cis 180: an angle typed as a bare number that is right in degrees
+    if (reading.value.kind == Kind::polar && GiNaC::is_a<GiNaC::numeric>(reading.value.components[1]) &&
+        !reading.value.components[1].is_zero()) {
+        const Value in_degrees = Value::polar(reading.value.components[0], reading.value.components[1] * GiNaC::Pi / 180);
+        const Comparison c = compare(Operand::of(in_degrees), reading.decimals, q.expected(), eo);
+        if (c.outcome == Outcome::equal || c.outcome == Outcome::not_principal)
+            return finish(make(feedback::degrees_as_radians,
+                               "That angle is right in degrees, but a bare number is read in radians: write " +
+                                   text(reading.value.components[1]) + "° (or the angle in radians, with π)."));
+    }
     if (main.outcome == Outcome::wrong_kind)
         return finish(make(feedback::wrong_kind, wrong_kind_message(main, answer, q)));
     if (main.argument_quadrant)
