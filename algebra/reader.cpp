@@ -687,6 +687,8 @@ private:
         const ex x = real(n.a, k == 2 ? "the argument of a square root" : "the argument of a root");
         column = n.column;
         const int sgn = sign_of(x, n.column);
+        if (sgn < 0 && k == 2 && (n.units & kHasI))  // √−4 = 2i, the principal root
+            return checked(Val::canon_of(0, kth_root(canonical(-x), 2, n.column), 0, 0), n.column);
         if (sgn < 0 && k % 2 == 0)
             fail(n.column, "found the square root of a negative number, which is not real; expected a number of at least 0 under the root");
         if (sgn == 0) return scalar_q(0);

@@ -404,7 +404,7 @@ private:
         bool negative = false;
         std::uint32_t sign_column = 0;
         if (peek().kind == Tok::minus) {
-            if (index % 2 == 0)
+            if (index % 2 == 0 && index != 2)
                 fail(peek(), "found '-' right after " + describe(r, s_) +
                                  "; expected a number or a bracket (an even root of a negative number is not real)");
             sign_column = take().column;  // ∛-8 = -2
@@ -420,7 +420,11 @@ private:
         else
             arg = postfix();
         if (negative) arg = make(NodeKind::neg, sign_column, arg);
-        return make(NodeKind::root, r.column, arg, -1, std::uint8_t(index));
+        const std::int32_t root = make(NodeKind::root, r.column, arg, -1, std::uint8_t(index));
+        // √−1, √(−4): the square root of a written negative is imaginary (i, 2i); the kind
+        // of the answer is decided by its form, so the node says it mentions i
+        if (index == 2 && node(arg).kind == NodeKind::neg && !node(arg).units) node(root).units |= kHasI;
+        return root;
     }
 
     // latex-arg = "{" expression "}" | digit | primary ;    (\frac12 = 1/2, \sqrt2)

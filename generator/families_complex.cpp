@@ -192,6 +192,10 @@ Family* complex_reciprocal() {
              if (!canonical(z.first * z.first + z.second * z.second - 1).is_zero())
                  out.push_back({"conjugate-not-inverse", complex_value(z.first, -z.second),
                                 "That is the conjugate; the reciprocal is the conjugate divided by |z|²."});
+             const ex n2 = canonical(z.first * z.first + z.second * z.second);
+             if (!z.second.is_zero())
+                 out.push_back({"incorrect", complex_value(canonical(z.first / n2), canonical(z.second / n2)),
+                                "That is z/|z|²: the reciprocal divides the conjugate z̄ (the imaginary part negated) by |z|²."});
              return out;
          },
          nullptr});

@@ -220,8 +220,9 @@ Family* quaternion_inverse() {
                  out.push_back({"modulus-squared", q.conjugate().scaled(1 / q.norm()).to_value(),
                                 "Divide the conjugate by |q|², not by |q|."});
              }
-             out.push_back({"sign-error", q.scaled(1 / q.squaredNorm()).to_value(),
-                            "The inverse uses the conjugate: change the signs of the i, j and k parts."});
+             // q/|q|² is no sign slip in one component: the conjugate is missing altogether
+             out.push_back({"incorrect", q.scaled(1 / q.squaredNorm()).to_value(),
+                            "That is q/|q|²: the inverse divides the conjugate q̄ (the i, j and k parts negated) by |q|²."});
              return out;
          },
          nullptr});

@@ -62,15 +62,51 @@ Quaternion unit_inverse(const Quaternion& q, std::vector<Step>& steps) {
     return inv;
 }
 
+/// When cos(θ/2) has no closed form (20°, 40°, π/7), the product (q r) q⁻¹ is quadratic in
+/// c = cos(θ/2), s = sin(θ/2), and the key speaks of cos θ, sin θ: this step shows that
+/// reduction — each coordinate as A c² + B s² + C cs, then with c² = (1 + cos θ)/2,
+/// s² = (1 − cos θ)/2, cs = (sin θ)/2. Nothing is added at table angles, whose values are
+/// numbers a student multiplies directly.
+void half_angle_reduction(const Vec3& axis, const ex& angle, const Vec3& point, const std::string& name,
+                          std::vector<Step>& steps) {
+    const ex half = canonical(angle / 2);
+    if (!is_ex_the_function(exact_cos(half), cos)) return;
+    const symbol c("c"), s("s");
+    const Vec3 n = normalise(axis);
+    const Quaternion qs{c, s * n[0], s * n[1], s * n[2]}, conj{c, -s * n[0], -s * n[1], -s * n[2]};
+    const Quaternion image = qs * Quaternion::pure(point[0], point[1], point[2]) * conj;
+    const ex cos_full = exact_cos(angle), sin_full = exact_sin(angle);
+    const Formula cos_name = sym("cos(theta)", "\\cos\\theta"), sin_name = sym("sin(theta)", "\\sin\\theta");
+    std::vector<MathLine> lines;
+    Vec3 reduced;
+    const char* coord[3] = {"x", "y", "z"};
+    const std::array<ex, 3> parts{image.x(), image.y(), image.z()};
+    for (int i = 0; i < 3; ++i) {
+        const ex p = expand(parts[i]);
+        const ex a = p.coeff(c, 2).coeff(s, 0), b = p.coeff(s, 2).coeff(c, 0), ab = p.coeff(c, 1).coeff(s, 1);
+        // c² + s² = 1 turns A c² + B s² into (A + B)/2 + (A − B)/2 cos θ; 2cs = sin θ
+        const ex constant = canonical((a + b) / 2), along_cos = canonical((a - b) / 2), along_sin = canonical(ab / 2);
+        reduced[i] = canonical(constant + along_cos * cos_full + along_sin * sin_full);
+        lines.push_back(line(sym(name + "'_" + coord[i], name + "'_" + coord[i]),
+                             show_linear({{a, sym("c^2", "c^2")}, {b, sym("s^2", "s^2")}, {ab, sym("c s", "cs")}})));
+        lines.push_back(cont(show_linear({{constant, Formula()}, {along_cos, cos_name}, {along_sin, sin_name}})));
+    }
+    lines.push_back(line(sym(name + "'"), show_point(reduced)));
+    steps.push_back(make_step("Simplify with the double-angle formulas", lines, std::nullopt,
+                              prose("With c = cos(θ/2) and s = sin(θ/2): c² + s² = 1, c² − s² = cos θ and 2cs = sin θ, "
+                                    "so every product of the half angles is a cosine or sine of θ itself.")));
+}
+
 /// q r, then (q r) q⁻¹, then the point read off: three steps, the image.
 Vec3 rotate_steps(const Quaternion& q, const Quaternion& inv, const Vec3& point, const std::string& name,
-                  std::vector<Step>& steps) {
+                  std::vector<Step>& steps, const Vec3& axis, const ex& angle) {
     const Quaternion r = Quaternion::pure(point[0], point[1], point[2]);
     const Quaternion qr = quick_product("Compute q " + name + ", with " + name + " = " + show(r).text + " as a pure quaternion",
                                         sym("q " + name), q, r, steps);
     const Quaternion image = quick_product("Then (q " + name + ") q⁻¹", sym("(q " + name + ") q^-1", "(q\\," + name + ")\\,q^{-1}"),
                                            qr, inv, steps);
     const Vec3 out{image.x(), image.y(), image.z()};
+    half_angle_reduction(axis, angle, point, name, steps);
     steps.push_back(make_step("Read off the rotated point: the scalar part is 0, as it must be",
                               {line(sym(name + "'"), show_point(out))}, point_value(out)));
     return out;
@@ -163,7 +199,7 @@ Family* rotation_point() {
              std::vector<Step> steps;
              const Quaternion q = build_rotation(p.axis("axis"), p.angle("angle"), steps);
              const Quaternion inv = unit_inverse(q, steps);
-             const Vec3 image = rotate_steps(q, inv, point, "r", steps);
+             const Vec3 image = rotate_steps(q, inv, point, "r", steps, p.axis("axis"), p.angle("angle"));
              return single_answer(prose("Using a quaternion, rotate the point ") + inline_math(sym("r = ") + show_point(point)) +
                                rotation_phrase(p) + prose("."),
                            steps, point_value(image));
@@ -196,9 +232,9 @@ Family* rotation_triangle() {
              std::vector<Step> steps;
              const Quaternion q = build_rotation(p.axis("axis"), p.angle("angle"), steps);
              const Quaternion inv = unit_inverse(q, steps);
-             const Vec3 a2 = rotate_steps(q, inv, a, "A", steps);
-             const Vec3 b2 = rotate_steps(q, inv, b, "B", steps);
-             const Vec3 c2 = rotate_steps(q, inv, c, "C", steps);
+             const Vec3 a2 = rotate_steps(q, inv, a, "A", steps, p.axis("axis"), p.angle("angle"));
+             const Vec3 b2 = rotate_steps(q, inv, b, "B", steps, p.axis("axis"), p.angle("angle"));
+             const Vec3 c2 = rotate_steps(q, inv, c, "C", steps, p.axis("axis"), p.angle("angle"));
              auto area_step = [&](const Vec3& x, const Vec3& y, const Vec3& z, const std::string& prime) {
                  const Vec3 xy{canonical(y[0] - x[0]), canonical(y[1] - x[1]), canonical(y[2] - x[2])};
                  const Vec3 xz{canonical(z[0] - x[0]), canonical(z[1] - x[1]), canonical(z[2] - x[2])};
@@ -271,10 +307,19 @@ Family* rotation_compose() {
              const Quaternion q2 = rotation_quaternion(p.axis("axis2"), p.angle("angle2"));
              std::vector<Misconception> out;
              const Quaternion right = q2 * q1, wrong = q1 * q2;
-             if (wrong != right && wrong != -right) {
-                 out.push_back({"order-reversed", wrong.to_value(), "The first rotation stands on the right: q = q₂ q₁, not q₁ q₂."});
-                 out.push_back({"order-reversed", (-wrong).to_value(), "The first rotation stands on the right: q = q₂ q₁, not q₁ q₂."});
-             }
+             auto add = [&](const char* code, const Quaternion& m, const char* msg) {
+                 if (m != right && m != -right) {
+                     out.push_back({code, m.to_value(), msg});
+                     out.push_back({code, (-m).to_value(), msg});
+                 }
+             };
+             add("order-reversed", wrong, "The first rotation stands on the right: q = q₂ q₁, not q₁ q₂.");
+             // q₁ and q₂ built from the full angles θ₁, θ₂ (in either order)
+             const Quaternion f1 = rotation_quaternion(p.axis("axis1"), 2 * p.angle("angle1"));
+             const Quaternion f2 = rotation_quaternion(p.axis("axis2"), 2 * p.angle("angle2"));
+             const char* full = "Each rotation quaternion uses the half angle: q = cos(θ/2) + sin(θ/2) n̂.";
+             add("full-angle", f2 * f1, full);
+             add("full-angle", f1 * f2, full);
              return out;
          },
          [](const ParamSet& p, const std::string&) {

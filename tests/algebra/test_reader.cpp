@@ -367,7 +367,7 @@ TEST_CASE("reader: errors name the column where reading stopped") {
     CHECK(error_column("π + θ") == 5);  // columns count code points, not bytes
     CHECK(error_column("1 + 2 = 3") == 7);
     CHECK(error_column("1/0") == 2);
-    CHECK(error_column("sqrt(-4)") == 1);
+    CHECK(error_column("sqrt(1-5)") == 1);
     CHECK(error_column("(1]") == 3);
     CHECK(error_column("") == 1);
     CHECK(error_column("   ") != 0);
@@ -375,8 +375,8 @@ TEST_CASE("reader: errors name the column where reading stopped") {
 }
 
 TEST_CASE("reader: values outside the reals or the bounds are errors, not results") {
-    CHECK_THROWS_AS(read_answer("sqrt(-4)"), ReadError);
-    CHECK_THROWS_AS(read_answer("√-4"), ReadError);
+    CHECK_THROWS_AS(read_answer("sqrt(1-5)"), ReadError);  // negative, but not written as a negative
+    CHECK_THROWS_AS(read_answer("\\sqrt[4]{-16}"), ReadError);
     CHECK_THROWS_AS(read_answer("(-8)^(1/3)"), ReadError);
     CHECK_THROWS_AS(read_answer("i^(1/2)"), ReadError);
     CHECK_THROWS_AS(read_answer("2^pi"), ReadError);
@@ -511,6 +511,12 @@ TEST_CASE("reader: second edition notations: scientific notation, acos and asin,
     CHECK(polar.value.kind == Kind::polar);
     CHECK(same(polar.value.components[1], Pi / 2));
     CHECK(same(read_answer("64^(1/6)").value.components[0], 2));
+    // the square root of a written negative is imaginary
+    const Reading root = read_answer("sqrt(-4)");
+    CHECK(root.value.kind == Kind::complex);
+    CHECK(same(root.value.components[0], 0));
+    CHECK(same(root.value.components[1], 2));
+    CHECK(read_answer("√-1").value.kind == Kind::complex);
     // Euler's e is still e after a number
     CHECK(read_answer("2e").plain == "2*e");
 }

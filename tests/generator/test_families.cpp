@@ -242,3 +242,21 @@ TEST_CASE("families: random draws are deterministic, solvable, and right by an i
         }
     }
 }
+
+TEST_CASE("families: at 20 degrees the rotation shows the double-angle reduction, and it ends at the answer") {
+    const Family* f = find_family("rotation.point");
+    REQUIRE(f);
+    const Solution s = f->solve({{"point", "(1,2,3)"}, {"axis", "(1,2,2)"}, {"angle", "20deg"}});
+    const Step* reduction = nullptr;
+    for (const Step& st : s.steps)
+        if (st.title == "Simplify with the double-angle formulas") reduction = &st;
+    REQUIRE(reduction);
+    // x' = c² + (13/9)s² + (4/3)cs = 11/9 − (2/9)cos θ + (2/3)sin θ, by hand from n = (1,2,2)/3
+    CHECK(reduction->lines[0].rhs.text == "c^2 + (13/9)s^2 + (4/3)c s");
+    CHECK(reduction->lines[1].rhs.text == "11/9 - (2/9)cos(theta) + (2/3)sin(theta)");
+    CHECK(reduction->lines.back().rhs.text == show(s.answer()).text);
+    CHECK(show(s.answer()).text == "((11 + 6*sin(pi/9) - 2*cos(pi/9))/9, (22 - 4*cos(pi/9) - 3*sin(pi/9))/9, (22 + 5*cos(pi/9))/9)");
+    // at a table angle there is nothing to reduce: the numbers multiply directly
+    const Solution table = f->solve({{"point", "(1,2,3)"}, {"axis", "(1,1,1)"}, {"angle", "120deg"}});
+    for (const Step& st : table.steps) CHECK(st.title != "Simplify with the double-angle formulas");
+}
