@@ -386,7 +386,7 @@ Family* complex_rotate() {
              auto [mul, zu] = multiply_steps(sym("z u"), z, {c, s});
              for (auto& st : mul) steps.push_back(std::move(st));
              return single_answer(prose("Turn ") + z_is("z", z) + prose(" anticlockwise about 0 through ") +
-                                    inline_math(show(phi)) + prose(" by multiplying it by a complex number of modulus 1."),
+                                    inline_math(p.angle_as_given("angle")) + prose(" by multiplying it by a complex number of modulus 1."),
                                 steps, complex_value(zu.first, zu.second));
          },
          [](const ParamSet& p, const std::string&) {

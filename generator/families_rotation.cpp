@@ -117,7 +117,7 @@ Vec3 rotate_by(const Vec3& axis, const ex& angle, const Vec3& point) {
 }
 
 Formula rotation_phrase(const ParamSet& p) {
-    return prose(" through ") + inline_math(show(p.angle("angle"))) + prose(" anticlockwise about the axis ") +
+    return prose(" through ") + inline_math(p.angle_as_given("angle")) + prose(" anticlockwise about the axis ") +
            inline_math(vec_sym("v") + sym(" = ") + show_point(p.axis("axis")));
 }
 
@@ -296,9 +296,9 @@ Family* rotation_compose() {
              const Quaternion q2 = build_rotation(p.axis("axis2"), p.angle("angle2"), steps, "q2", " 2");
              const Quaternion q = expand_product(sym("q2 q1", "q_2 q_1"), q2, q1, steps,
                                                  "Rotation 1 acts first, so it stands on the right: q = q₂ q₁");
-             return single_answer(prose("Find the single unit quaternion for the rotation through ") + inline_math(show(p.angle("angle1"))) +
+             return single_answer(prose("Find the single unit quaternion for the rotation through ") + inline_math(p.angle_as_given("angle1")) +
                                prose(" about ") + inline_math(show_point(p.axis("axis1"))) + prose(" followed by the rotation through ") +
-                               inline_math(show(p.angle("angle2"))) + prose(" about ") + inline_math(show_point(p.axis("axis2"))) +
+                               inline_math(p.angle_as_given("angle2")) + prose(" about ") + inline_math(show_point(p.axis("axis2"))) +
                                prose(" (both anticlockwise)."),
                            steps, q.to_value());
          },

@@ -141,6 +141,29 @@ ex ParamSet::angle(const std::string& name) const {
     return r.value.components[0];
 }
 
+Formula ParamSet::angle_as_given(const std::string& name) const {
+    const ex radians = angle(name);
+    const std::string& t = text(name);
+    const bool degrees = t.find("deg") != std::string::npos || t.find("\u00b0") != std::string::npos;
+    if (!degrees) return show(radians);
+    const ex degrees_value = canonical(radians * 180 / GiNaC::Pi);
+    // 22.5°, as typed, rather than 45/2°
+    if (GiNaC::is_a<GiNaC::numeric>(degrees_value) && !GiNaC::ex_to<GiNaC::numeric>(degrees_value).is_integer()) {
+        const GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(degrees_value);
+        for (int digits = 1; digits <= 3; ++digits) {
+            const GiNaC::numeric scaled = v * GiNaC::numeric(10).power(digits);
+            if (!scaled.is_integer()) continue;
+            std::string n = std::to_string(GiNaC::abs(scaled).to_long());
+            while (n.size() <= std::size_t(digits)) n = "0" + n;
+            n.insert(n.size() - std::size_t(digits), ".");
+            if (v.is_negative()) n = "-" + n;
+            return {n + "\u00b0", n + "^\\circ"};
+        }
+    }
+    const Formula d = show(degrees_value);
+    return {d.text + "\u00b0", d.latex + "^\\circ"};
+}
+
 ex ParamSet::scalar(const std::string& name) const {
     const Reading r = read_param(name, text(name), "a number");
     if (r.value.kind != Kind::scalar || !is_exact_real(r.value.components[0]))

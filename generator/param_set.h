@@ -1,6 +1,7 @@
 // A family's parameters read and checked: each text through the answer reader.
 #pragma once
 
+#include "algebra/format.h"
 #include "algebra/quaternion.h"
 #include "algebra/rotation.h"
 #include "generator/family.h"
@@ -27,6 +28,8 @@ public:
     Vec3 point(const std::string& name) const;
     Vec3 axis(const std::string& name) const;        ///< nonzero
     GiNaC::ex angle(const std::string& name) const;  ///< radians, a rational multiple of π
+    /// The angle in the unit the teacher gave it: 72° for "72deg" or "72°", 2π/5 for "2pi/5".
+    Formula angle_as_given(const std::string& name) const;
     GiNaC::ex scalar(const std::string& name) const;
 
     /// The params in the family's order with defaults filled in (what a key records).
