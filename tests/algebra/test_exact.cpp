@@ -58,8 +58,8 @@ TEST_CASE("exact: the zero test proves nested-radical identities and rejects nea
 }
 
 TEST_CASE("exact: atan terms tied to pi are never split off as independent of pi (regression)") {
-    // atan(1/2) + atan(2) = π/2: unknown is allowed, a wrong "no" is not
-    CHECK(equal_exactly(atan(ex(numeric(1, 2))) + atan(ex(2)), Pi / 2) != Truth::no);
+    // atan(1/2) + atan(2) = π/2: a wrong "no" was the bug; the Gaussian-prime layer proves it
+    CHECK(equal_exactly(atan(ex(numeric(1, 2))) + atan(ex(2)), Pi / 2) == Truth::yes);
     CHECK(equal_exactly(atan(ex(2)) + Pi, Pi + atan(ex(2))) == Truth::yes);
     CHECK(equal_exactly(atan(ex(2)), Pi / 3) == Truth::no);
 }
@@ -71,4 +71,47 @@ TEST_CASE("exact: a value beyond CLN's float range is undecided, not an exceptio
     CHECK(is_zero_exactly(huge - 1) != Truth::yes);
     const double a = approx(huge);
     CHECK((std::isnan(a) || a > 1e300));
+}
+
+TEST_CASE("exact: products of cos and sin of rational multiples of pi become sums (issue 11)") {
+    const ex c = cos(Pi / 18), s = sin(Pi / 18);
+    CHECK(canonical(c * c + s * s).is_equal(1));
+    CHECK(text(c * c - s * s) == "cos(pi/9)");
+    CHECK(text(2 * s * c) == "sin(pi/9)");
+    // no trig left squared, none in a denominator: |q|² of a 20° rotation quaternion is 1
+    CHECK(canonical(1 / (c * c + s * s)).is_equal(1));
+    // angles reduced into [0, π]: cos 200° = cos 160°, sin 200° = −sin 160°
+    CHECK(text(cos(Pi * numeric(10, 9))) == "cos(8*pi/9)");
+    CHECK(text(sin(Pi * numeric(10, 9))) == "-sin(8*pi/9)");
+    // a product of two different angles: cos a cos b = (cos(a−b) + cos(a+b))/2
+    CHECK(text(cos(Pi / 9) * cos(Pi / 18)) == "(sqrt(3) + 2*cos(pi/18))/4");
+}
+
+TEST_CASE("exact: nested radicals multiply under one root and denest (issue 11)") {
+    const ex p = sqrt(8 - 2 * sqrt(ex(6)) - 2 * sqrt(ex(2))) * sqrt(8 + 2 * sqrt(ex(6)) + 2 * sqrt(ex(2))) / 8;
+    CHECK(text(p) == "(sqrt(6) - sqrt(2))/4");
+    CHECK(text(sqrt(2 + sqrt(ex(3)))) == "(sqrt(6) + sqrt(2))/2");
+    CHECK(text(sqrt(3 - 2 * sqrt(ex(2)))) == "sqrt(2) - 1");
+    CHECK(text(sqrt(2 + sqrt(ex(2)))) == "sqrt(2 + sqrt(2))");  // 4 − 2 is no square: stays nested
+    // the printed form takes a shared coefficient inside: (1+√5)/16·√(10−2√5) = √(10+2√5)/8
+    CHECK(text((1 + sqrt(ex(5))) * sqrt(10 - 2 * sqrt(ex(5))) / 16) == "sqrt(10 + 2*sqrt(5))/8");
+}
+
+TEST_CASE("exact: the zero test decides cyclotomic identities and relations between arctangents (issue 11)") {
+    CHECK(equal_exactly(cos(Pi / 9), cos(2 * Pi / 9) + cos(4 * Pi / 9)) == Truth::yes);
+    CHECK(equal_exactly(cos(Pi / 7) - cos(2 * Pi / 7) + cos(3 * Pi / 7), numeric(1, 2)) == Truth::yes);
+    CHECK(equal_exactly(cos(Pi / 7) - cos(2 * Pi / 7) + cos(3 * Pi / 7), numeric(1, 2) + numeric(1, 1000000000)) == Truth::no);
+    // Gauss: 16 cos(2π/17) as radicals
+    const ex r17 = sqrt(ex(17));
+    const ex gauss = (-1 + r17 + sqrt(34 - 2 * r17) + 2 * sqrt(17 + 3 * r17 - sqrt(34 - 2 * r17) - 2 * sqrt(34 + 2 * r17))) / 16;
+    CHECK(equal_exactly(cos(2 * Pi / 17), gauss) == Truth::yes);
+    CHECK(equal_exactly(pow(5 * sqrt(ex(2)) - 7, 7), pow(19601 - 13860 * sqrt(ex(2)), numeric(7, 4))) == Truth::yes);
+    CHECK(equal_exactly(Pi / 2 - atan(ex(2)), atan(ex(numeric(1, 2)))) == Truth::yes);
+    CHECK(equal_exactly(4 * atan(ex(numeric(1, 5))) - atan(ex(numeric(1, 239))), Pi / 4) == Truth::yes);  // Machin
+    CHECK(equal_exactly(acos(ex(numeric(3, 5))), atan(ex(numeric(4, 3)))) == Truth::yes);
+    CHECK(equal_exactly(atan(ex(2)), atan(ex(3))) == Truth::no);
+    CHECK(equal_exactly(atan(ex(numeric(1, 2))) + atan(ex(numeric(1, 3))), Pi / 4 + numeric(1, 1000000000)) == Truth::no);
+    // atan of an irrational: no theorem here decides it; a clear difference is still a no
+    CHECK(equal_exactly(atan(sqrt(ex(2))) + atan(sqrt(ex(2)) / 2), Pi / 2) == Truth::unknown);
+    CHECK(equal_exactly(atan(sqrt(ex(2))), Pi / 2) == Truth::no);
 }

@@ -124,3 +124,19 @@ TEST_CASE("compare: the shared benchmark corpus is judged right, and nothing wro
     CHECK(errors == 0);
     CHECK(right == n);
 }
+
+TEST_CASE("compare: what cannot be decided is null with undecided, never false (issue 11)") {
+    json r = run(R"J({"id": 1, "kind": "scalar", "expected": "pi/2", "answer": "atan(sqrt(2)) + atan(sqrt(2)/2)"})J");
+    CHECK(r["equal"].is_null());
+    CHECK(r["undecided"] == true);
+    r = run(R"J({"id": 2, "kind": "scalar", "expected": "1", "answer": "cos(pi/18)^2 + sin(pi/18)^2"})J");
+    CHECK(r["equal"] == true);
+    CHECK_FALSE(r.contains("undecided"));
+    r = run(R"J({"id": 3, "kind": "scalar", "expected": "atan(1/2)", "answer": "pi/2 - atan(2)"})J");
+    CHECK(r["equal"] == true);
+    // a decimal in e notation is the number it says, not 5.1·e − 2
+    r = run(R"J({"id": 4, "kind": "scalar", "expected": "51/1000", "answer": "5.1e-2"})J");
+    CHECK(r["equal"] == true);
+    r = run(R"J({"id": 5, "kind": "complex", "expected": "i", "answer": "sqrt(-1)"})J");
+    CHECK(r["equal"] == true);
+}
