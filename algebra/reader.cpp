@@ -3,6 +3,7 @@
 // docs/NOTATION.md describes the notations, the readings of ambiguous input and the bounds.
 #include "algebra/reader.h"
 
+#include "algebra/angle.h"
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
 #include "algebra/quaternion.h"
@@ -519,8 +520,7 @@ private:
         const long pi = p.to_long();
         const int ki = k.to_int();
         if (ki == 1) return int_power(base, pi, n.column);
-        if (!is_real(base))
-            fail(n.column, "found a fractional power of a number with an i, j or k part; expected a fractional power of a positive real number");
+        if (!is_real(base)) return complex_root(base, pi, ki, n.column);
         const int sgn = sign_of(base.w(), n.column);
         if (sgn < 0)
             fail(n.column, "found a fractional power of a negative number; expected a positive base");
@@ -532,6 +532,25 @@ private:
         ex r = kth_root(bp.w(), ki, n.column);
         if (pi < 0) r = canonical(ex(1) / r);
         return checked(scalar_q(r), n.column);
+    }
+
+    // z^(p/k) for a complex z by its principal value |z|^(p/k) cis(p·Arg z/k), Arg z in
+    // (−π, π]: (4 + 4√3 i)^(1/5) = 8^(1/5) cis(π/15). Only where Arg z is a rational multiple
+    // of π, so the result stays in cos and sin of rational multiples of π.
+    Val complex_root(const Val& base, long p, int k, std::uint32_t col) {
+        if (!base.y().is_zero() || !base.z().is_zero())
+            fail(col, "found a fractional power of a quaternion with a j or k part; expected a fractional power of a real or complex number");
+        const Argument arg = principal_argument(base.w(), base.x(), ArgRange::minus_pi_to_pi);
+        if (!rational_multiple_of_pi(arg.theta))
+            fail(col, "found a fractional power of a complex number whose argument is no rational multiple of pi; "
+                      "expected a base such as 1 + i or 4 + 4*sqrt(3)*i");
+        const ex modulus = kth_root(canonical(base.w() * base.w() + base.x() * base.x()), 2, col);
+        ex rho = kth_root(modulus, k, col);
+        const long m = p < 0 ? -p : p;
+        rho = canonical(GiNaC::pow(rho, numeric(m)));
+        if (p < 0) rho = canonical(ex(1) / rho);
+        const ex phi = canonical(arg.theta * numeric(p) / numeric(k));
+        return checked(Val::canon_of(canonical(rho * exact_cos(phi)), canonical(rho * exact_sin(phi)), 0, 0), col);
     }
 
     static std::string text_of(const numeric& q) {

@@ -378,7 +378,8 @@ TEST_CASE("reader: values outside the reals or the bounds are errors, not result
     CHECK_THROWS_AS(read_answer("sqrt(1-5)"), ReadError);  // negative, but not written as a negative
     CHECK_THROWS_AS(read_answer("\\sqrt[4]{-16}"), ReadError);
     CHECK_THROWS_AS(read_answer("(-8)^(1/3)"), ReadError);
-    CHECK_THROWS_AS(read_answer("i^(1/2)"), ReadError);
+    CHECK_THROWS_AS(read_answer("(1+2i)^(1/3)"), ReadError);  // Arg(1+2i) is no rational multiple of π
+    CHECK_THROWS_AS(read_answer("(1+j)^(1/2)"), ReadError);   // quaternions: no principal root here
     CHECK_THROWS_AS(read_answer("2^pi"), ReadError);
     CHECK_THROWS_AS(read_answer("cos(i)"), ReadError);
     CHECK_THROWS_AS(read_answer("0^0"), ReadError);
@@ -517,6 +518,11 @@ TEST_CASE("reader: second edition notations: scientific notation, acos and asin,
     CHECK(same(root.value.components[0], 0));
     CHECK(same(root.value.components[1], 2));
     CHECK(read_answer("√-1").value.kind == Kind::complex);
+    // a complex root by its principal value: (4 + 4√3 i)^(1/5) = 8^(1/5) cis(π/15)
+    const Reading croot = read_answer("i^(1/2)");
+    CHECK(croot.value.kind == Kind::complex);
+    CHECK(same(croot.value.components[0], sqrt(ex(2)) / 2));
+    CHECK(same(croot.value.components[1], sqrt(ex(2)) / 2));
     // Euler's e is still e after a number
     CHECK(read_answer("2e").plain == "2*e");
 }
