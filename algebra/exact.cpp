@@ -1,6 +1,7 @@
 // The canonical form of radical expressions and the exact trig table.
 #include "algebra/exact.h"
 
+#include "algebra/angle_sums.h"
 #include "algebra/trig_products.h"
 
 #include <ginac/ginac.h>
@@ -565,12 +566,14 @@ std::optional<numeric> rational_multiple_of_pi(const ex& e) {
 
 ex exact_cos(const ex& e) {
     if (auto q = rational_multiple_of_pi(e)) return trig_of_pi(false, *q);
+    if (auto cs = cos_sin_of_angle_sum(e)) return cs->first;
     const ex c = cos(e);
     return is_ex_the_function(c, cos) ? c : canon(c);
 }
 
 ex exact_sin(const ex& e) {
     if (auto q = rational_multiple_of_pi(e)) return trig_of_pi(true, *q);
+    if (auto cs = cos_sin_of_angle_sum(e)) return cs->second;
     const ex s = sin(e);
     return is_ex_the_function(s, sin) ? s : canon(s);
 }

@@ -115,3 +115,15 @@ TEST_CASE("exact: the zero test decides cyclotomic identities and relations betw
     CHECK(equal_exactly(atan(sqrt(ex(2))) + atan(sqrt(ex(2)) / 2), Pi / 2) == Truth::unknown);
     CHECK(equal_exactly(atan(sqrt(ex(2))), Pi / 2) == Truth::no);
 }
+
+TEST_CASE("exact: cos and sin of sums and halves of inverse-trig angles (issue 11, STACK's acos row)") {
+    // cos(atan 2 + atan 3) = cos(3π/4)
+    CHECK(text(exact_cos(atan(ex(2)) + atan(ex(3)))) == "-sqrt(2)/2");
+    // half of acos(61√130/1040) − atan(11/3): cos² = (1 + cos(α − β))/2, by hand (1223 + 33√511)/2080
+    const ex alpha = acos(ex(numeric(61, 1040)) * sqrt(ex(130))), beta = atan(ex(numeric(11, 3)));
+    const ex c = exact_cos((alpha - beta) / 2);
+    CHECK(equal_exactly(c * c, (1223 + 33 * sqrt(ex(511))) / 2080) == Truth::yes);
+    CHECK(equal_exactly(pow(sqrt(4 * c * c + 21) - 2 * c, 2), (41 - sqrt(ex(511))) / 2) == Truth::yes);
+    // a rational number of radians has no closed form: left as it is
+    CHECK(is_ex_the_function(exact_cos(ex(1)), cos));
+}

@@ -44,9 +44,8 @@ std::vector<Row> stack_rows() {
 
 TEST_CASE("STACK's constant fixtures: no row decided wrongly; the ones not decided are the known refusals") {
     // Refused: notations outside this subject (cot, sinh, log, !), a fractional power of a
-    // negative number (principal value non-real), a 30th root, 0^0; s035 (half of acos of a
-    // surd minus an arctangent, inside a cosine) is undecided.
-    const std::set<std::string> not_decided = {"s022", "s023", "s027", "s028", "s029", "s033", "s035", "s067"};
+    // negative number (principal value non-real), a 30th root, 0^0.
+    const std::set<std::string> not_decided = {"s022", "s023", "s027", "s028", "s029", "s033", "s067"};
     const std::vector<Row> rows = stack_rows();
     CHECK(rows.size() == 239);
     int right = 0, wrong = 0;
@@ -72,5 +71,5 @@ TEST_CASE("STACK's constant fixtures: no row decided wrongly; the ones not decid
                         << " refused or undecided");
     CHECK(wrong == 0);
     CHECK(open == not_decided);
-    CHECK(right == 231);
+    CHECK(right == 232);
 }
