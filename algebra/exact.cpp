@@ -588,6 +588,22 @@ ex display_form(const ex& e) {
     return changed ? expand(out) : c;
 }
 
+bool has_atom_products(const ex& e) {
+    const auto special = [](const ex& f) {
+        return is_ex_the_function(f, cos) || is_ex_the_function(f, sin) || is_nested_root(f);
+    };
+    for (std::size_t i = 0; i < (is_a<add>(e) ? e.nops() : 1); ++i) {
+        const ex t = is_a<add>(e) ? e.op(i) : e;
+        int count = 0;
+        for (const ex& f : is_a<mul>(t) ? exvector(t.begin(), t.end()) : exvector{t}) {
+            if (special(f)) ++count;
+            else if (is_a<power>(f) && special(f.op(0))) count += 2;
+        }
+        if (count >= 2) return true;
+    }
+    return false;
+}
+
 bool is_flat_canonical(const ex& e) { return is_a<numeric>(e) ? ex_to<numeric>(e).is_rational() : is_canonical_flat(e); }
 
 bool has_more_nodes_than(const ex& e, std::size_t limit) {

@@ -25,6 +25,12 @@ GiNaC::ex canonical(const GiNaC::ex& e);
 /// share, so sums of such forms would stop cancelling structurally.
 GiNaC::ex display_form(const GiNaC::ex& e);
 
+/// True if some term of the expanded e multiplies two trig functions or two nested square
+/// roots (or raises one to a power): what an expanded product of canonical values needs
+/// canonical() again for (cos²x + sin²x, √a·√b). Cube roots and other atoms multiply by
+/// GiNaC's own rules.
+bool has_atom_products(const GiNaC::ex& e);
+
 /// True if e is an element of ℚ(√2, √3, …) written the canonical way (a sum of rationals
 /// times distinct small prime radicals): sums and expanded products of such stay canonical,
 /// while products of nested radicals or trig functions need canonical() again.

@@ -17,10 +17,11 @@ Quaternion::Quaternion(const ex& w, const ex& x, const ex& y, const ex& z)
 
 namespace {
 /// Sums and products of canonical elements of ℚ(√2, √3, …) stay canonical once expanded;
-/// nested radicals and trig functions need the whole canonical form (√a√b, cos²x + sin²x).
+/// products of nested radicals or of trig functions need the whole canonical form
+/// (√a√b, cos²x + sin²x).
 ex expanded_canonical(const ex& e) {
     const ex x = e.expand();
-    return is_flat_canonical(x) ? x : canonical(x);
+    return is_flat_canonical(x) || !has_atom_products(x) ? x : canonical(x);
 }
 }  // namespace
 
