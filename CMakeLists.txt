@@ -40,7 +40,8 @@ find_path(LIBCSV_INCLUDE_DIR csv.h REQUIRED)
 find_library(LIBCSV_LIBRARY csv REQUIRED)
 
 add_subdirectory(algebra)    # hamilton::algebra  — exact values, quaternions, the answer reader
-add_subdirectory(generator)  # hamilton::generator — families, solutions as steps, sheets, key
+add_subdirectory(families)   # hamilton::families — every exercise family, solutions as steps, the grading vocabulary
+add_subdirectory(generator)  # hamilton::generator — sheets, templates, diagrams, the key, Moodle export
 add_subdirectory(grader)     # hamilton::grader   — equivalence, misconceptions, CSV grading
 add_subdirectory(cli)        # the `hamilton` executable
 

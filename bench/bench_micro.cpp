@@ -2,7 +2,7 @@
 // family with its steps, and printing it. Run: build-bench/bench/bench_micro
 #include "algebra/exact_zero.h"
 #include "algebra/reader.h"
-#include "generator/family.h"
+#include "families/family.h"
 #include "generator/printers.h"
 
 #include <benchmark/benchmark.h>

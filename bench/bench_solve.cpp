@@ -5,8 +5,8 @@
 //   bench_solve --draw N [REPEATS] [--json]   (N exercises from the baseline's sets, seed 7)
 // Each exercise is solved REPEATS times (default 3) and its median kept; the first solve of
 // the run is a warm-up, as in the baseline.
-#include "generator/family.h"
-#include "generator/solution.h"
+#include "families/family.h"
+#include "families/solution.h"
 
 #include <nlohmann/json.hpp>
 

@@ -2,7 +2,7 @@
 #include "cli/commands_grade.h"
 
 #include "cli/family_args.h"
-#include "generator/family.h"
+#include "families/family.h"
 #include "grader/check.h"
 #include "grader/compare.h"
 #include "grader/grade.h"

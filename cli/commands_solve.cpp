@@ -2,7 +2,7 @@
 #include "cli/commands_solve.h"
 
 #include "cli/family_args.h"
-#include "generator/family.h"
+#include "families/family.h"
 #include "generator/latex_printer.h"
 #include "generator/printers.h"
 

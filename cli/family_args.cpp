@@ -1,7 +1,7 @@
 // NAME=VALUE argument parsing for family commands.
 #include "cli/family_args.h"
 
-#include "generator/family.h"
+#include "families/family.h"
 
 namespace hamilton::cli {
 

@@ -1,7 +1,7 @@
 // Reading NAME=VALUE arguments for a family (shared by solve and check).
 #pragma once
 
-#include "generator/solution.h"
+#include "families/solution.h"
 
 #include <stdexcept>
 #include <string>

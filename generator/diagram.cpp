@@ -6,9 +6,9 @@
 #include "algebra/exact_zero.h"
 #include "algebra/format.h"
 #include "algebra/rotation.h"
-#include "generator/family.h"
+#include "families/family.h"
 #include "generator/latex_printer.h"
-#include "generator/param_set.h"
+#include "families/param_set.h"
 
 #include <ginac/ginac.h>
 

@@ -1,7 +1,7 @@
 // TikZ diagrams drawn from an exercise's exact data: Argand diagrams and 3-D rotation pictures.
 #pragma once
 
-#include "generator/solution.h"
+#include "families/solution.h"
 
 #include <string>
 #include <string_view>

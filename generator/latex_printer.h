@@ -1,7 +1,7 @@
 // The worked solution as LaTeX: steps with run-in titles, aligned display lines, a framed answer.
 #pragma once
 
-#include "generator/solution.h"
+#include "families/solution.h"
 
 #include <string>
 #include <vector>

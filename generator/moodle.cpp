@@ -3,7 +3,7 @@
 
 #include "algebra/angle.h"
 #include "algebra/exact_zero.h"
-#include "generator/family.h"
+#include "families/family.h"
 #include "generator/latex_printer.h"
 
 #include <pugixml.hpp>

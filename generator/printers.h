@@ -1,7 +1,7 @@
 // The same worked solution printed as plain text (terminal) and as JSON (contract).
 #pragma once
 
-#include "generator/solution.h"
+#include "families/solution.h"
 
 #include <nlohmann/json_fwd.hpp>
 

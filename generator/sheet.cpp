@@ -2,10 +2,10 @@
 #include "generator/sheet.h"
 
 #include "generator/diagram.h"
-#include "generator/family.h"
+#include "families/family.h"
 #include "generator/latex_printer.h"
 #include "generator/printers.h"
-#include "generator/random.h"
+#include "families/random.h"
 
 #include <kainjow/mustache.hpp>
 #include <nlohmann/json.hpp>

@@ -1,7 +1,7 @@
 // A sheet's variants drawn and solved from the spec, rendered to LaTeX and the key, written all or nothing.
 #pragma once
 
-#include "generator/solution.h"
+#include "families/solution.h"
 #include "generator/spec.h"
 
 #include <nlohmann/json_fwd.hpp>

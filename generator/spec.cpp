@@ -1,7 +1,7 @@
 // Reading the YAML sheet spec with yaml-cpp; every error names the file, the line and the field.
 #include "generator/spec.h"
 
-#include "generator/family.h"
+#include "families/family.h"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,8 +1,8 @@
 // The sheet spec: a teacher's YAML file read and checked into data, every mistake named by line and field.
 #pragma once
 
-#include "generator/grading_options.h"
-#include "generator/solution.h"
+#include "families/grading_options.h"
+#include "families/solution.h"
 
 #include <cstdint>
 #include <optional>

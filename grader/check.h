@@ -2,8 +2,8 @@
 #pragma once
 
 #include "algebra/angle.h"
-#include "generator/family.h"
-#include "generator/grading_options.h"
+#include "families/family.h"
+#include "families/grading_options.h"
 #include "grader/equivalence.h"
 #include "grader/verdict.h"
 

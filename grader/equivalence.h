@@ -5,7 +5,7 @@
 #include "algebra/exact_zero.h"
 #include "algebra/reader.h"
 #include "algebra/value.h"
-#include "generator/grading_options.h"
+#include "families/grading_options.h"
 
 #include <ginac/ex.h>
 

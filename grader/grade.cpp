@@ -2,7 +2,7 @@
 #include "grader/grade.h"
 
 #include "algebra/reader.h"
-#include "generator/family.h"
+#include "families/family.h"
 
 #include <csv.h>
 #include <fmt/format.h>

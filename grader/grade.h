@@ -1,7 +1,7 @@
 // Grading a class: the answer key (key.json), the submissions CSV streamed row by row, the report.
 #pragma once
 
-#include "generator/grading_options.h"
+#include "families/grading_options.h"
 #include "grader/check.h"
 #include "grader/verdict.h"
 

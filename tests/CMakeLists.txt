@@ -18,5 +18,6 @@ endfunction()
 
 hamilton_room_tests(algebra hamilton::algebra)
 hamilton_room_tests(generator hamilton::generator)
-hamilton_room_tests(grader hamilton::grader)
+hamilton_room_tests(families hamilton::families hamilton::generator)  # the JSON printer renders the solutions checked there
+hamilton_room_tests(grader hamilton::grader hamilton::generator)
 hamilton_room_tests(cli hamilton::grader)

@@ -8,7 +8,7 @@
 #pragma once
 
 #include "algebra/reader.h"
-#include "generator/family.h"
+#include "families/family.h"
 #include "generator/sheet.h"
 #include "generator/spec.h"
 #include "grader/check.h"

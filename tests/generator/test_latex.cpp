@@ -4,7 +4,7 @@
 // regenerate them with:  HAMILTON_UPDATE_GOLDEN=1 ./test_generator -tc='latex: golden*'
 // and review the diff before committing.
 #include "generator/diagram.h"
-#include "generator/family.h"
+#include "families/family.h"
 #include "generator/latex_printer.h"
 
 #include <doctest/doctest.h>

@@ -1,7 +1,7 @@
 // Moodle export: the example sheet as Moodle XML, parsed back and checked against the key.
 #include "algebra/exact_zero.h"
 #include "algebra/reader.h"
-#include "generator/family.h"
+#include "families/family.h"
 #include "generator/moodle.h"
 #include "generator/sheet.h"
 #include "generator/spec.h"

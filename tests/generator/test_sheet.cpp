@@ -1,6 +1,6 @@
 // Sheets: variants drawn reproducibly and distinctly, the key's format, all-or-nothing output,
 // and (when pdflatex is installed) sheets that compile without errors or overfull boxes.
-#include "generator/family.h"
+#include "families/family.h"
 #include "generator/sheet.h"
 #include "generator/spec.h"
 

@@ -1,5 +1,5 @@
 // The sheet spec reader: every mistake names file, line and field; good specs read into data.
-#include "generator/family.h"
+#include "families/family.h"
 #include "generator/spec.h"
 
 #include <doctest/doctest.h>

@@ -1,8 +1,8 @@
 // Shared helpers for the grader tests: reading the bank, building options, a key from solved families.
 #pragma once
 
-#include "generator/family.h"
-#include "generator/grading_options.h"
+#include "families/family.h"
+#include "families/grading_options.h"
 #include "grader/check.h"
 
 #include <fstream>

@@ -1,7 +1,7 @@
 // `hamilton check`, `grade` and `compare` through the real binary: output, exit statuses, files.
 #include <doctest/doctest.h>
 
-#include "generator/family.h"
+#include "families/family.h"
 #include "generator/printers.h"
 #include "grader_support.h"
 

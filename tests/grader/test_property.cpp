@@ -2,7 +2,7 @@
 #include <doctest/doctest.h>
 
 #include "algebra/format.h"
-#include "generator/random.h"
+#include "families/random.h"
 #include "grader_support.h"
 
 #include <ginac/ginac.h>

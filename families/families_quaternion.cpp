@@ -1,9 +1,9 @@
 // The quaternion families: sums, products, conjugates, moduli, inverses and p q p̄.
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
-#include "generator/family_kit.h"
-#include "generator/param_set.h"
-#include "generator/quaternion_steps.h"
+#include "families/family_kit.h"
+#include "families/param_set.h"
+#include "families/quaternion_steps.h"
 
 #include <ginac/ginac.h>
 

@@ -3,9 +3,9 @@
 #include "algebra/angle.h"
 #include "algebra/reader.h"
 #include "algebra/rotation.h"
-#include "generator/family.h"
+#include "families/family.h"
 #include "generator/printers.h"
-#include "generator/random.h"
+#include "families/random.h"
 
 #include "tests/test_support.h"
 

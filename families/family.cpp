@@ -1,5 +1,5 @@
 // Family defaults and the registry of every family.
-#include "generator/family.h"
+#include "families/family.h"
 
 namespace hamilton {
 

@@ -1,8 +1,8 @@
 // Term-by-term quaternion products, written the way a lecturer expands them.
-#include "generator/quaternion_steps.h"
+#include "families/quaternion_steps.h"
 
 #include "algebra/exact.h"
-#include "generator/family_kit.h"
+#include "families/family_kit.h"
 
 #include <ginac/ginac.h>
 

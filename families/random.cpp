@@ -1,5 +1,5 @@
 // Seeded draws, identical on every platform.
-#include "generator/random.h"
+#include "families/random.h"
 
 namespace hamilton {
 

@@ -1,5 +1,5 @@
 // Reading a family's parameters with the same reader students' answers go through.
-#include "generator/param_set.h"
+#include "families/param_set.h"
 
 #include "algebra/exact.h"
 #include "algebra/reader.h"

@@ -1,9 +1,9 @@
 // The rotation families: the rotation quaternion, rotating points and triangles by q r q⁻¹,
 // composing rotations, and the rotation matrix.
 #include "algebra/exact.h"
-#include "generator/family_kit.h"
-#include "generator/param_set.h"
-#include "generator/quaternion_steps.h"
+#include "families/family_kit.h"
+#include "families/param_set.h"
+#include "families/quaternion_steps.h"
 
 #include <ginac/ginac.h>
 

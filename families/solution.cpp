@@ -1,5 +1,5 @@
 // Solution helpers: answer lookup, prose and inline math.
-#include "generator/solution.h"
+#include "families/solution.h"
 
 #include <stdexcept>
 

@@ -1,5 +1,5 @@
 // Grading mode names as the spec and the key write them.
-#include "generator/grading_options.h"
+#include "families/grading_options.h"
 
 #include <stdexcept>
 

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "algebra/quaternion.h"
-#include "generator/solution.h"
+#include "families/solution.h"
 
 #include <vector>
 

@@ -4,7 +4,7 @@
 #include "algebra/format.h"
 #include "algebra/quaternion.h"
 #include "algebra/rotation.h"
-#include "generator/family.h"
+#include "families/family.h"
 
 #include <ginac/ex.h>
 

@@ -1,5 +1,5 @@
 // Step-writing helpers and the random draws of nice parameters.
-#include "generator/family_kit.h"
+#include "families/family_kit.h"
 
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
@@ -125,7 +125,7 @@ std::string angle_text(const ex& radians) {
 
 }  // namespace hamilton
 
-#include "generator/param_set.h"
+#include "families/param_set.h"
 
 namespace hamilton {
 

@@ -1,8 +1,8 @@
 // The complex-number families: arithmetic, reciprocal, conjugate, modulus, polar form, rotation.
 #include "algebra/angle.h"
 #include "algebra/exact.h"
-#include "generator/family_kit.h"
-#include "generator/param_set.h"
+#include "families/family_kit.h"
+#include "families/param_set.h"
 
 #include <ginac/ginac.h>
 

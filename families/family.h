@@ -2,7 +2,7 @@
 #pragma once
 
 #include "algebra/value.h"
-#include "generator/solution.h"
+#include "families/solution.h"
 
 #include <stdexcept>
 #include <string>

@@ -5,8 +5,8 @@
 #include "algebra/format.h"
 #include "algebra/quaternion.h"
 #include "algebra/rotation.h"
-#include "generator/family.h"
-#include "generator/random.h"
+#include "families/family.h"
+#include "families/random.h"
 
 #include <ginac/ex.h>
 

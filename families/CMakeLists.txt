@@ -1,0 +1,5 @@
+file(GLOB FAMILIES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(hamilton_families STATIC ${FAMILIES_SOURCES})
+add_library(hamilton::families ALIAS hamilton_families)
+target_include_directories(hamilton_families PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hamilton_families PUBLIC hamilton::algebra PRIVATE fmt::fmt)
