@@ -80,7 +80,7 @@ Family* complex_sub() {
          [](const ParamSet& p, const std::string&) {
              const C z = p.complex("z"), w = p.complex("w");
              return std::vector<Misconception>{
-                 {"order-reversed", complex_value(w.first - z.first, w.second - z.second),
+                 {Feedback::order_reversed, complex_value(w.first - z.first, w.second - z.second),
                   "This is w − z; the exercise asks for z − w."}};
          },
          nullptr});
@@ -101,7 +101,7 @@ Family* complex_mul() {
              const C z = p.complex("z"), w = p.complex("w");
              // i² taken as +1
              return std::vector<Misconception>{
-                 {"sign-error", complex_value(z.first * w.first + z.second * w.second, z.first * w.second + z.second * w.first),
+                 {Feedback::sign_error, complex_value(z.first * w.first + z.second * w.second, z.first * w.second + z.second * w.first),
                   "The real part has the wrong sign of bd: remember i² = −1."}};
          },
          nullptr});
@@ -151,7 +151,7 @@ Family* complex_div() {
              std::vector<Misconception> out;
              if (!(z.first.is_zero() && z.second.is_zero())) {
                  const ex n2 = canonical(z.first * z.first + z.second * z.second);
-                 out.push_back({"order-reversed",
+                 out.push_back({Feedback::order_reversed,
                                 complex_value((w.first * z.first + w.second * z.second) / n2,
                                               (w.second * z.first - w.first * z.second) / n2),
                                 "This is w/z; the exercise asks for z/w."});
@@ -190,11 +190,11 @@ Family* complex_reciprocal() {
              const C z = p.nonzero_complex("z");
              std::vector<Misconception> out;
              if (!canonical(z.first * z.first + z.second * z.second - 1).is_zero())
-                 out.push_back({"conjugate-not-inverse", complex_value(z.first, -z.second),
+                 out.push_back({Feedback::conjugate_not_inverse, complex_value(z.first, -z.second),
                                 "That is the conjugate; the reciprocal is the conjugate divided by |z|²."});
              const ex n2 = canonical(z.first * z.first + z.second * z.second);
              if (!z.second.is_zero())
-                 out.push_back({"incorrect", complex_value(canonical(z.first / n2), canonical(z.second / n2)),
+                 out.push_back({Feedback::incorrect, complex_value(canonical(z.first / n2), canonical(z.second / n2)),
                                 "That is z/|z|²: the reciprocal divides the conjugate z̄ (the imaginary part negated) by |z|²."});
              return out;
          },
@@ -218,7 +218,7 @@ Family* complex_conjugate() {
              const C z = p.complex("z");
              std::vector<Misconception> out;
              if (!z.first.is_zero() && !z.second.is_zero())
-                 out.push_back({"sign-error", complex_value(-z.first, z.second),
+                 out.push_back({Feedback::sign_error, complex_value(-z.first, z.second),
                                 "The conjugate keeps the real part and changes the sign of the imaginary part."});
              return out;
          },
@@ -246,7 +246,7 @@ Family* complex_modulus() {
              const ex n2 = canonical(z.first * z.first + z.second * z.second);
              std::vector<Misconception> out;
              if (!canonical(n2 - 1).is_zero() && !n2.is_zero())
-                 out.push_back({"modulus-squared", Value::scalar(n2), "That is |z|²; take its square root."});
+                 out.push_back({Feedback::modulus_squared, Value::scalar(n2), "That is |z|²; take its square root."});
              return out;
          },
          nullptr});
@@ -356,13 +356,13 @@ Family* complex_polar() {
              std::vector<Misconception> out;
              auto quadrant = [&](const ex& theta, const std::string& why) {
                  const ex t = reduce_angle(canonical(theta), range);
-                 if (!canonical(t - arg.theta).is_zero()) out.push_back({"argument-quadrant", Value::polar(r, t), why});
+                 if (!canonical(t - arg.theta).is_zero()) out.push_back({Feedback::argument_quadrant, Value::polar(r, t), why});
              };
              quadrant(arg.theta + Pi, "The argument is off by π: check which quadrant z lies in.");
              quadrant(-arg.theta, "The argument has the wrong sign: check which quadrant z lies in.");
              const ex n2 = canonical(r * r);
              if (!canonical(n2 - r).is_zero())
-                 out.push_back({"modulus-squared", Value::polar(n2, arg.theta), "The modulus is √(x² + y²), not x² + y²."});
+                 out.push_back({Feedback::modulus_squared, Value::polar(n2, arg.theta), "The modulus is √(x² + y²), not x² + y²."});
              return out;
          },
          nullptr});
@@ -394,7 +394,7 @@ Family* complex_rotate() {
              const ex phi = p.angle("angle");
              const ex c = exact_cos(phi), s = exact_sin(phi);
              std::vector<Misconception> out;
-             out.push_back({"wrong-direction", complex_value(z.first * c + z.second * s, z.second * c - z.first * s),
+             out.push_back({Feedback::wrong_direction, complex_value(z.first * c + z.second * s, z.second * c - z.first * s),
                             "That turns z clockwise: use cos θ + i sin θ, not cos θ − i sin θ."});
              return out;
          },

@@ -68,7 +68,7 @@ Family* quaternion_sub() {
          [](const ParamSet& ps, const std::string&) {
              const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q");
              return std::vector<Misconception>{
-                 {"order-reversed", (q - p).to_value(), "This is q − p; the exercise asks for p − q."}};
+                 {Feedback::order_reversed, (q - p).to_value(), "This is q − p; the exercise asks for p − q."}};
          },
          nullptr});
 }
@@ -89,7 +89,7 @@ Family* quaternion_product() {
              const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q");
              std::vector<Misconception> out;
              if (q * p != p * q)
-                 out.push_back({"order-reversed", (q * p).to_value(),
+                 out.push_back({Feedback::order_reversed, (q * p).to_value(),
                                 "Quaternion products don't commute: this is q·p, the exercise asks for p·q."});
              return out;
          },
@@ -127,7 +127,7 @@ Family* quaternion_combine() {
              const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q");
              std::vector<Misconception> out;
              if (!canonical(a - b).is_zero())
-                 out.push_back({"incorrect", (p.scaled(b) + q.scaled(a)).to_value(),
+                 out.push_back({Feedback::incorrect, (p.scaled(b) + q.scaled(a)).to_value(),
                                 "The scalars are swapped: a multiplies p and b multiplies q."});
              return out;
          },
@@ -150,7 +150,7 @@ Family* quaternion_conjugate() {
              const Quaternion q = ps.quaternion("q");
              std::vector<Misconception> out;
              if (!q.w().is_zero())
-                 out.push_back({"sign-error", (-q).to_value(), "The conjugate keeps the scalar part w as it is."});
+                 out.push_back({Feedback::sign_error, (-q).to_value(), "The conjugate keeps the scalar part w as it is."});
              return out;
          },
          nullptr});
@@ -181,7 +181,7 @@ Family* quaternion_modulus() {
              const Quaternion q = ps.quaternion("q");
              std::vector<Misconception> out;
              if (!canonical(q.squaredNorm() - q.norm()).is_zero())
-                 out.push_back({"modulus-squared", Value::scalar(q.squaredNorm()), "That is |q|²; take its square root."});
+                 out.push_back({Feedback::modulus_squared, Value::scalar(q.squaredNorm()), "That is |q|²; take its square root."});
              return out;
          },
          nullptr});
@@ -215,13 +215,13 @@ Family* quaternion_inverse() {
              const Quaternion q = ps.nonzero_quaternion("q");
              std::vector<Misconception> out;
              if (!canonical(q.squaredNorm() - 1).is_zero()) {
-                 out.push_back({"conjugate-not-inverse", q.conjugate().to_value(),
+                 out.push_back({Feedback::conjugate_not_inverse, q.conjugate().to_value(),
                                 "That is the conjugate q̄; the inverse is q̄ divided by |q|²."});
-                 out.push_back({"modulus-squared", q.conjugate().scaled(1 / q.norm()).to_value(),
+                 out.push_back({Feedback::modulus_squared, q.conjugate().scaled(1 / q.norm()).to_value(),
                                 "Divide the conjugate by |q|², not by |q|."});
              }
              // q/|q|² is no sign slip in one component: the conjugate is missing altogether
-             out.push_back({"incorrect", q.scaled(1 / q.squaredNorm()).to_value(),
+             out.push_back({Feedback::incorrect, q.scaled(1 / q.squaredNorm()).to_value(),
                             "That is q/|q|²: the inverse divides the conjugate q̄ (the i, j and k parts negated) by |q|²."});
              return out;
          },
@@ -249,9 +249,9 @@ Family* quaternion_sandwich() {
              std::vector<Misconception> out;
              const Quaternion right = p * q * pc;
              if (pc * q * p != right)
-                 out.push_back({"order-reversed", (pc * q * p).to_value(), "This is p̄ q p; the exercise asks for p q p̄."});
+                 out.push_back({Feedback::order_reversed, (pc * q * p).to_value(), "This is p̄ q p; the exercise asks for p q p̄."});
              if (p * q * p != right)
-                 out.push_back({"incorrect", (p * q * p).to_value(), "The last factor is the conjugate p̄, not p."});
+                 out.push_back({Feedback::incorrect, (p * q * p).to_value(), "The last factor is the conjugate p̄, not p."});
              return out;
          },
          nullptr});

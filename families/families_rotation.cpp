@@ -125,24 +125,24 @@ Formula rotation_phrase(const ParamSet& p) {
 std::vector<Misconception> point_mistakes(const Vec3& axis, const ex& angle, const Vec3& point) {
     std::vector<Misconception> out;
     const Vec3 right = rotate_by(axis, angle, point);
-    auto add = [&](const std::string& code, const Vec3& v, const std::string& msg) {
+    auto add = [&](Feedback code, const Vec3& v, const std::string& msg) {
         Value val = point_value(v), ok = point_value(right);
         bool same = true;
         for (int i = 0; i < 3; ++i) same = same && canonical(val.components[i] - ok.components[i]).is_zero();
         if (!same) out.push_back({code, val, msg});
     };
-    add("full-angle", rotate_by(axis, 2 * angle, point),
+    add(Feedback::full_angle, rotate_by(axis, 2 * angle, point),
         "q was built with the full angle θ: use cos(θ/2) + sin(θ/2) n̂, which rotates by θ.");
-    add("wrong-direction", rotate_by(axis, -angle, point),
+    add(Feedback::wrong_direction, rotate_by(axis, -angle, point),
         "That is the clockwise rotation: anticlockwise about the axis means q = cos(θ/2) + sin(θ/2) n̂ with θ positive.");
     if (!canonical(length(axis) - 1).is_zero()) {
         const ex c = exact_cos(angle / 2), s = exact_sin(angle / 2);
         const Quaternion raw(c, s * axis[0], s * axis[1], s * axis[2]);
         const Quaternion r = Quaternion::pure(point[0], point[1], point[2]);
         const Quaternion with_conj = raw * r * raw.conjugate(), with_inv = raw * r * raw.inverse();
-        add("axis-not-normalised", {with_conj.x(), with_conj.y(), with_conj.z()},
+        add(Feedback::axis_not_normalised, {with_conj.x(), with_conj.y(), with_conj.z()},
             "The axis must be a unit vector: divide it by its length before building q.");
-        add("axis-not-normalised", {with_inv.x(), with_inv.y(), with_inv.z()},
+        add(Feedback::axis_not_normalised, {with_inv.x(), with_inv.y(), with_inv.z()},
             "The axis must be a unit vector: divide it by its length before building q.");
     }
     return out;
@@ -165,19 +165,19 @@ Family* rotation_quaternion_family() {
              // each mistake as typed first, then its negative (the same rotation): where two
              // coincide (θ = 120°: −q̄ is the full-angle quaternion) the one typed as such is named
              std::vector<Misconception> primary, negated;
-             auto add = [&](const std::string& code, const Quaternion& m, const std::string& msg) {
+             auto add = [&](Feedback code, const Quaternion& m, const std::string& msg) {
                  if (m != q && m != -q) {
                      primary.push_back({code, m.to_value(), msg});
                      negated.push_back({code, (-m).to_value(), msg});
                  }
              };
              const Vec3 n = normalise(axis);
-             add("full-angle", Quaternion(exact_cos(angle), exact_sin(angle) * n[0], exact_sin(angle) * n[1], exact_sin(angle) * n[2]),
+             add(Feedback::full_angle, Quaternion(exact_cos(angle), exact_sin(angle) * n[0], exact_sin(angle) * n[1], exact_sin(angle) * n[2]),
                  "Use the half angle: q = cos(θ/2) + sin(θ/2) n̂.");
-             add("wrong-direction", q.conjugate(), "That quaternion rotates clockwise: the sine term keeps the axis's direction.");
+             add(Feedback::wrong_direction, q.conjugate(), "That quaternion rotates clockwise: the sine term keeps the axis's direction.");
              const ex c = exact_cos(angle / 2), s = exact_sin(angle / 2);
              if (!canonical(length(axis) - 1).is_zero())
-                 add("axis-not-normalised", Quaternion(c, s * axis[0], s * axis[1], s * axis[2]),
+                 add(Feedback::axis_not_normalised, Quaternion(c, s * axis[0], s * axis[1], s * axis[2]),
                      "Normalise the axis first: n̂ = v/|v| makes q a unit quaternion.");
              std::vector<Misconception> out = std::move(primary);
              for (auto& m : negated) out.push_back(std::move(m));
@@ -274,8 +274,8 @@ Family* rotation_triangle() {
              if (part == "C") return point_mistakes(axis, angle, p.point("c"));
              const ex area = triangle_area(p.point("a"), p.point("b"), p.point("c"));
              return std::vector<Misconception>{
-                 {"incorrect", Value::scalar(canonical(2 * area)), "The area is half the length of the cross product AB × AC."},
-                 {"modulus-squared", Value::scalar(canonical(area * area)), "That is the square of the area: take the square root of |AB × AC|² before halving."}};
+                 {Feedback::incorrect, Value::scalar(canonical(2 * area)), "The area is half the length of the cross product AB × AC."},
+                 {Feedback::modulus_squared, Value::scalar(canonical(area * area)), "That is the square of the area: take the square root of |AB × AC|² before halving."}};
          },
          nullptr});
 }
@@ -307,19 +307,19 @@ Family* rotation_compose() {
              const Quaternion q2 = rotation_quaternion(p.axis("axis2"), p.angle("angle2"));
              std::vector<Misconception> out;
              const Quaternion right = q2 * q1, wrong = q1 * q2;
-             auto add = [&](const char* code, const Quaternion& m, const char* msg) {
+             auto add = [&](Feedback code, const Quaternion& m, const char* msg) {
                  if (m != right && m != -right) {
                      out.push_back({code, m.to_value(), msg});
                      out.push_back({code, (-m).to_value(), msg});
                  }
              };
-             add("order-reversed", wrong, "The first rotation stands on the right: q = q₂ q₁, not q₁ q₂.");
+             add(Feedback::order_reversed, wrong, "The first rotation stands on the right: q = q₂ q₁, not q₁ q₂.");
              // q₁ and q₂ built from the full angles θ₁, θ₂ (in either order)
              const Quaternion f1 = rotation_quaternion(p.axis("axis1"), 2 * p.angle("angle1"));
              const Quaternion f2 = rotation_quaternion(p.axis("axis2"), 2 * p.angle("angle2"));
              const char* full = "Each rotation quaternion uses the half angle: q = cos(θ/2) + sin(θ/2) n̂.";
-             add("full-angle", f2 * f1, full);
-             add("full-angle", f1 * f2, full);
+             add(Feedback::full_angle, f2 * f1, full);
+             add(Feedback::full_angle, f1 * f2, full);
              return out;
          },
          [](const ParamSet& p, const std::string&) {
@@ -358,11 +358,11 @@ Family* rotation_matrix_family() {
              std::vector<Misconception> out;
              const Quaternion q = rotation_quaternion(axis, angle);
              if (q.conjugate() != q && q.conjugate() != -q)
-                 out.push_back({"wrong-direction", matrix_value(q.conjugate()),
+                 out.push_back({Feedback::wrong_direction, matrix_value(q.conjugate()),
                                 "That is the transpose, the clockwise rotation: check the signs of the off-diagonal entries."});
              const Quaternion q2 = rotation_quaternion(axis, 2 * angle);
              if (q2 != q && q2 != -q)
-                 out.push_back({"full-angle", matrix_value(q2), "That matrix rotates by 2θ: q must be built from the half angle."});
+                 out.push_back({Feedback::full_angle, matrix_value(q2), "That matrix rotates by 2θ: q must be built from the half angle."});
              return out;
          },
          nullptr});

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "algebra/value.h"
+#include "families/feedback.h"
 #include "families/solution.h"
 
 #include <stdexcept>
@@ -32,7 +33,7 @@ struct PartInfo {
 /// one-sentence message for the student ("this is q·p; the exercise asks for p·q").
 /// Kept as data so it can also feed multiple-choice distractors.
 struct Misconception {
-    std::string code;
+    Feedback code;
     Value value;
     std::string message;
 };

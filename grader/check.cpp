@@ -168,7 +168,7 @@ void PreparedQuestion::load() const {
         }
         try {
             for (const Misconception& m : family_->misconceptions(params_, part_))
-                mistakes_.push_back({Operand::of(m.value), m.code, m.message});
+                mistakes_.push_back({Operand::of(m.value), std::string(feedback_name(m.code)), m.message});
         } catch (const std::exception&) {
             mistakes_.clear();
         }

@@ -87,7 +87,7 @@ TEST_CASE("families: the inverse of 2 - 3i + j + 4k is (2 + 3i - j - 4k)/30, and
     CHECK(has_step_result(s, quat("1", "0", "0", "0")));
     const auto mistakes = find_family("quaternion.inverse")->misconceptions({{"q", "2-3i+j+4k"}}, "");
     bool conj = false;
-    for (const auto& m : mistakes) conj = conj || (m.code == "conjugate-not-inverse" && same_value(m.value, quat("2", "3", "-1", "-4")));
+    for (const auto& m : mistakes) conj = conj || (m.code == Feedback::conjugate_not_inverse && same_value(m.value, quat("2", "3", "-1", "-4")));
     CHECK(conj);
 }
 
@@ -207,10 +207,13 @@ TEST_CASE("families: random draws are deterministic, solvable, and right by an i
                 // the printed answer reads back to the same value
                 const Reading back = read_answer(show(a.value).text);
                 if (a.value.kind == back.value.kind) CHECK(same_value(back.value, a.value));
-                // every misconception carries a contract code, a message, and a value of the part's kind
-                static const std::vector<std::string> codes = {
-                    "order-reversed", "conjugate-not-inverse", "modulus-squared", "full-angle", "wrong-direction",
-                    "axis-not-normalised", "argument-quadrant", "argument-not-principal", "sign-error", "incorrect"};
+                // every misconception carries a mistake's code (never correct, missing, …), a
+                // message, and a value of the part's kind
+                static const std::vector<Feedback> codes = {
+                    Feedback::order_reversed, Feedback::conjugate_not_inverse, Feedback::modulus_squared,
+                    Feedback::full_angle, Feedback::wrong_direction, Feedback::axis_not_normalised,
+                    Feedback::argument_quadrant, Feedback::argument_not_principal, Feedback::sign_error,
+                    Feedback::incorrect};
                 for (const auto& m : f->misconceptions(p, a.part)) {
                     CHECK(std::find(codes.begin(), codes.end(), m.code) != codes.end());
                     CHECK_FALSE(m.message.empty());

@@ -45,10 +45,12 @@ TEST_CASE("bank: every typed answer gets its verdict, and no wrong answer is acc
     CHECK(false_accepts == 0);
     // every family of the contract appears in the bank
     for (const Family* f : all_families()) CHECK_MESSAGE(families.count(std::string(f->name())), "no bank case for " << f->name());
-    // and every feedback code of the contract
+    // and every feedback code of the contract (follow-through and not-unit belong to exercises
+    // in steps, which come with their own bank), and no code the contract lacks
     for (const char* c : {"correct", "unreadable", "missing", "wrong-kind", "order-reversed", "conjugate-not-inverse",
                           "modulus-squared", "full-angle", "wrong-direction", "axis-not-normalised", "argument-quadrant",
                           "argument-not-principal", "sign-error", "decimal-when-exact", "too-imprecise", "partly-correct",
-                          "incorrect"})
+                          "incorrect", "not-evaluated", "not-simplest", "undecided", "degrees-as-radians"})
         CHECK_MESSAGE(codes.count(c), "no bank case for the code " << c);
+    for (const std::string& c : codes) CHECK_MESSAGE(feedback_from_name(c), "bank code " << c << " is no contract code");
 }
