@@ -56,7 +56,7 @@ Family* complex_add() {
                                            complex_value(re, im))},
                                 complex_value(re, im));
          },
-         nullptr, nullptr});
+         nullptr, nullptr}, {Figure::binary("z + w").with(&Figure::parallelogram)});
 }
 
 Family* complex_sub() {
@@ -83,7 +83,7 @@ Family* complex_sub() {
                  {Feedback::order_reversed, complex_value(w.first - z.first, w.second - z.second),
                   "This is w − z; the exercise asks for z − w."}};
          },
-         nullptr});
+         nullptr}, {Figure::binary("z - w").with(&Figure::difference)});
 }
 
 Family* complex_mul() {
@@ -104,7 +104,7 @@ Family* complex_mul() {
                  {Feedback::sign_error, complex_value(z.first * w.first + z.second * w.second, z.first * w.second + z.second * w.first),
                   "The real part has the wrong sign of bd: remember i² = −1."}};
          },
-         nullptr});
+         nullptr}, {Figure::binary("zw")});
 }
 
 /// z/w through the conjugate of w: the steps and the quotient.
@@ -158,7 +158,7 @@ Family* complex_div() {
              }
              return out;
          },
-         nullptr});
+         nullptr}, {Figure::binary("z/w")});
 }
 
 Family* complex_reciprocal() {
@@ -198,7 +198,7 @@ Family* complex_reciprocal() {
                                 "That is z/|z|²: the reciprocal divides the conjugate z̄ (the imaginary part negated) by |z|²."});
              return out;
          },
-         nullptr});
+         nullptr}, {Figure::unary("1/z").with(&Figure::unit_circle)});
 }
 
 Family* complex_conjugate() {
@@ -222,7 +222,7 @@ Family* complex_conjugate() {
                                 "The conjugate keeps the real part and changes the sign of the imaginary part."});
              return out;
          },
-         nullptr});
+         nullptr}, {Figure::unary("\\bar z").with(&Figure::mirror)});
 }
 
 Family* complex_modulus() {
@@ -249,7 +249,7 @@ Family* complex_modulus() {
                  out.push_back({Feedback::modulus_squared, Value::scalar(n2), "That is |z|²; take its square root."});
              return out;
          },
-         nullptr});
+         nullptr}, {Figure::length("|z|")});
 }
 
 Formula placement_sentence(Placement pl, const C& z) {
@@ -365,7 +365,7 @@ Family* complex_polar() {
                  out.push_back({Feedback::modulus_squared, Value::polar(n2, arg.theta), "The modulus is √(x² + y²), not x² + y²."});
              return out;
          },
-         nullptr});
+         nullptr}, {Figure::length("r").with(&Figure::argument)});
 }
 
 Family* complex_rotate() {
@@ -398,7 +398,7 @@ Family* complex_rotate() {
                             "That turns z clockwise: use cos θ + i sin θ, not cos θ − i sin θ."});
              return out;
          },
-         nullptr});
+         nullptr}, {Figure::turn("z'")});
 }
 
 }  // namespace

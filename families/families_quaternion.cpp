@@ -48,7 +48,7 @@ Family* quaternion_add() {
                                            s.to_value())},
                                 s.to_value());
          },
-         nullptr, nullptr});
+         nullptr, nullptr}, {Figure{}, "4.5cm"});
 }
 
 Family* quaternion_sub() {
@@ -70,7 +70,7 @@ Family* quaternion_sub() {
              return std::vector<Misconception>{
                  {Feedback::order_reversed, (q - p).to_value(), "This is q − p; the exercise asks for p − q."}};
          },
-         nullptr});
+         nullptr}, {Figure{}, "4.5cm"});
 }
 
 Family* quaternion_product() {
@@ -93,7 +93,7 @@ Family* quaternion_product() {
                                 "Quaternion products don't commute: this is q·p, the exercise asks for p·q."});
              return out;
          },
-         nullptr});
+         nullptr}, {Figure{}, "4.5cm"});
 }
 
 Family* quaternion_combine() {
@@ -131,7 +131,7 @@ Family* quaternion_combine() {
                                 "The scalars are swapped: a multiplies p and b multiplies q."});
              return out;
          },
-         nullptr});
+         nullptr}, {Figure{}, "4.5cm"});
 }
 
 Family* quaternion_conjugate() {
@@ -153,7 +153,7 @@ Family* quaternion_conjugate() {
                  out.push_back({Feedback::sign_error, (-q).to_value(), "The conjugate keeps the scalar part w as it is."});
              return out;
          },
-         nullptr});
+         nullptr}, {Figure{}, "4.5cm"});
 }
 
 Step modulus_squared_step(const Quaternion& q) {
@@ -184,7 +184,7 @@ Family* quaternion_modulus() {
                  out.push_back({Feedback::modulus_squared, Value::scalar(q.squaredNorm()), "That is |q|²; take its square root."});
              return out;
          },
-         nullptr});
+         nullptr}, {Figure{}, "4.5cm"});
 }
 
 Family* quaternion_inverse() {
@@ -225,7 +225,7 @@ Family* quaternion_inverse() {
                             "That is q/|q|²: the inverse divides the conjugate q̄ (the i, j and k parts negated) by |q|²."});
              return out;
          },
-         nullptr});
+         nullptr}, {Figure{}, "6cm"});
 }
 
 Family* quaternion_sandwich() {
@@ -254,7 +254,7 @@ Family* quaternion_sandwich() {
                  out.push_back({Feedback::incorrect, (p * q * p).to_value(), "The last factor is the conjugate p̄, not p."});
              return out;
          },
-         nullptr});
+         nullptr}, {Figure{}, "6cm"});
 }
 
 }  // namespace

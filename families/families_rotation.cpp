@@ -186,7 +186,7 @@ Family* rotation_quaternion_family() {
          [](const ParamSet& p, const std::string&) {
              const Quaternion q = rotation_quaternion(p.axis("axis"), p.angle("angle"));
              return std::vector<Accepted>{{(-q).to_value(), "Correct: −q describes the same rotation as q."}};
-         }});
+         }}, {Figure::rotation_axes({{"axis", "angle"}}), "7cm"});
 }
 
 Family* rotation_point() {
@@ -205,7 +205,7 @@ Family* rotation_point() {
                            steps, point_value(image));
          },
          [](const ParamSet& p, const std::string&) { return point_mistakes(p.axis("axis"), p.angle("angle"), p.point("point")); },
-         nullptr});
+         nullptr}, {Figure::turned_points({"point"}, {"P"}), "7cm"});
 }
 
 Family* rotation_triangle() {
@@ -213,7 +213,10 @@ Family* rotation_triangle() {
         "rotation.triangle", "the rotated triangle A'B'C' and its (unchanged) area",
         {{"a", ParamType::point, "vertex A", ""}, {"b", ParamType::point, "vertex B", ""},
          {"c", ParamType::point, "vertex C", ""}, kAxis, kAngle},
-        {{"A", Kind::point}, {"B", Kind::point}, {"C", Kind::point}, {"area", Kind::scalar}},
+        {{"A", Kind::point, "A'", "the image \\(A'\\) of \\(A\\)"},
+         {"B", Kind::point, "B'", "the image \\(B'\\) of \\(B\\)"},
+         {"C", Kind::point, "C'", "the image \\(C'\\) of \\(C\\)"},
+         {"area", Kind::scalar, "\\text{area}", "the area of the triangle"}},
         {[](Rng& r) {
              for (;;) {
                  Vec3 v[3];
@@ -277,7 +280,7 @@ Family* rotation_triangle() {
                  {Feedback::incorrect, Value::scalar(canonical(2 * area)), "The area is half the length of the cross product AB × AC."},
                  {Feedback::modulus_squared, Value::scalar(canonical(area * area)), "That is the square of the area: take the square root of |AB × AC|² before halving."}};
          },
-         nullptr});
+         nullptr}, {Figure::turned_points({"a", "b", "c"}, {"A", "B", "C"}), "3cm"});
 }
 
 Family* rotation_compose() {
@@ -326,7 +329,7 @@ Family* rotation_compose() {
              const Quaternion q = rotation_quaternion(p.axis("axis2"), p.angle("angle2")) *
                                   rotation_quaternion(p.axis("axis1"), p.angle("angle1"));
              return std::vector<Accepted>{{(-q).to_value(), "Correct: −q describes the same rotation as q."}};
-         }});
+         }}, {Figure::rotation_axes({{"axis1", "angle1"}, {"axis2", "angle2"}}), "7cm"});
 }
 
 Value matrix_value(const Quaternion& q) {
@@ -365,7 +368,7 @@ Family* rotation_matrix_family() {
                  out.push_back({Feedback::full_angle, matrix_value(q2), "That matrix rotates by 2θ: q must be built from the half angle."});
              return out;
          },
-         nullptr});
+         nullptr}, {Figure::rotation_axes({{"axis", "angle"}}), "7cm"});
 }
 
 }  // namespace

@@ -36,4 +36,9 @@ const Family* find_family(std::string_view name) {
     return nullptr;
 }
 
+const Figure& Family::figure() const {
+    static const Figure none;
+    return none;
+}
+
 }  // namespace hamilton

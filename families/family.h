@@ -3,6 +3,7 @@
 
 #include "algebra/value.h"
 #include "families/feedback.h"
+#include "families/figure.h"
 #include "families/solution.h"
 
 #include <stdexcept>
@@ -27,6 +28,10 @@ struct ParamInfo {
 struct PartInfo {
     std::string name;  ///< empty for a single-answer exercise
     Kind kind;
+    /// How sheets write the part: its symbol in an answer line (A' = …) and its label in the
+    /// statement ("the image A' of A"). Empty: the name itself, \text{name} and name.
+    std::string symbol_latex = {};
+    std::string label_latex = {};
 };
 
 /// An answer a typical mistake produces, with the contract's feedback code and a
@@ -73,6 +78,12 @@ public:
     /// for an answer that was not accepted.
     virtual std::vector<Misconception> misconceptions(const Params& params, const std::string& part) const;
     virtual std::vector<Accepted> also_accepted(const Params& params, const std::string& part) const;
+
+    /// What its diagram shows (Figure::Kind::none: no diagram, the default).
+    virtual const Figure& figure() const;
+    /// Writing room on the problem sheet for a hand calculation, as a TeX length (per part
+    /// for an exercise with parts); default 3.5cm.
+    virtual std::string_view answer_space() const { return "3.5cm"; }
 
     /// The kind of a part's answer; throws std::out_of_range for an unknown part.
     Kind part_kind(const std::string& part) const;

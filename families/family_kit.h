@@ -92,11 +92,20 @@ struct FamilyFns {
     std::function<std::vector<Accepted>(const ParamSet&, const std::string&)> accepted;
 };
 
+/// How a family appears on a sheet: its diagram and the room left for the working.
+struct Presentation {
+    Figure figure = {};
+    std::string answer_space = "3.5cm";
+};
+
 class FunctionFamily : public FamilyBase {
 public:
     FunctionFamily(std::string name, std::string summary, std::vector<ParamInfo> params,
-                   std::vector<PartInfo> parts, FamilyFns fns)
-        : FamilyBase(std::move(name), std::move(summary), std::move(params), std::move(parts)), fns_(std::move(fns)) {}
+                   std::vector<PartInfo> parts, FamilyFns fns, Presentation shown = {})
+        : FamilyBase(std::move(name), std::move(summary), std::move(params), std::move(parts)), fns_(std::move(fns)),
+          shown_(std::move(shown)) {}
+    const Figure& figure() const override { return shown_.figure; }
+    std::string_view answer_space() const override { return shown_.answer_space; }
     Params draw(Rng& rng) const override { return fns_.draw(rng); }
     Solution solve(const Params& params) const override;
     std::vector<Misconception> misconceptions(const Params& params, const std::string& part) const override;
@@ -104,6 +113,7 @@ public:
 
 private:
     FamilyFns fns_;
+    Presentation shown_;
 };
 
 }  // namespace hamilton

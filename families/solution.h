@@ -36,6 +36,8 @@ struct Step {
 struct PartAnswer {
     std::string part;  ///< empty for a single-answer exercise
     Value value;
+    std::string symbol_latex = {};  ///< from the family's PartInfo (solve fills it in)
+    std::string label_latex = {};
 };
 
 struct Solution {

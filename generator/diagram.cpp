@@ -273,11 +273,11 @@ std::string complex_latex(const std::pair<GiNaC::ex, GiNaC::ex>& z) {
 double arg(C2 z) { return std::atan2(z.im, z.re); }
 double modulus(C2 z) { return std::hypot(z.re, z.im); }
 
-std::string complex_diagram(const std::string& fam, const ParamSet& ps, const Solution& s, bool answer) {
+std::string complex_diagram(const Figure& fig, const ParamSet& ps, const Solution& s, bool answer) {
     const auto zx = ps.complex("z");
     const C2 z = cnum(zx);
     const std::string zl = "z = " + complex_latex(zx);
-    if (fam == "complex.add" || fam == "complex.sub" || fam == "complex.mul" || fam == "complex.div") {
+    if (fig.kind == Figure::Kind::argand_binary) {
         const auto wx = ps.complex("w");
         const C2 w = cnum(wx);
         const C2 r = cval(s.answer());
@@ -287,31 +287,30 @@ std::string complex_diagram(const std::string& fam, const ParamSet& ps, const So
         a.arrow(z, "z");
         a.arrow(w, "w");
         if (answer) {
-            const std::string name = fam == "complex.add" ? "z + w" : fam == "complex.sub" ? "z - w" : fam == "complex.mul" ? "zw" : "z/w";
-            if (fam == "complex.add") a.dashed(z, r), a.dashed(w, r);
-            if (fam == "complex.sub") a.dashed(w, z);
-            a.arrow(r, name, "very thick");
+            if (fig.parallelogram) a.dashed(z, r), a.dashed(w, r);
+            if (fig.difference) a.dashed(w, z);
+            a.arrow(r, fig.result, "very thick");
         }
         std::string caption = "\\(" + zl + "\\), \\(w = " + complex_latex(wx) + "\\)";
         return a.finish(caption);
     }
-    if (fam == "complex.reciprocal" || fam == "complex.conjugate") {
+    if (fig.kind == Figure::Kind::argand_unary) {
         const C2 r = cval(s.answer());
         std::vector<C2> fit{z};
         if (answer) fit.push_back(r);
-        if (fam == "complex.reciprocal") fit.push_back({1, 1}), fit.push_back({-1, -1});
+        if (fig.unit_circle) fit.push_back({1, 1}), fit.push_back({-1, -1});
         Argand a(fit);
-        if (fam == "complex.reciprocal") {
+        if (fig.unit_circle) {
             a.canvas().draw("\\draw[densely dotted] (0,0) circle[radius=" + num(a.unit()) + "];");
         }
         a.arrow(z, "z");
         if (answer) {
-            if (fam == "complex.conjugate") a.dashed(z, r);
-            a.arrow(r, fam == "complex.conjugate" ? "\\bar z" : "1/z", "very thick");
+            if (fig.mirror) a.dashed(z, r);
+            a.arrow(r, fig.result, "very thick");
         }
-        return a.finish("\\(" + zl + "\\)" + (fam == "complex.reciprocal" ? ", dotted: \\(|z| = 1\\)" : ""));
+        return a.finish("\\(" + zl + "\\)" + (fig.unit_circle ? ", dotted: \\(|z| = 1\\)" : ""));
     }
-    if (fam == "complex.modulus" || fam == "complex.polar") {
+    if (fig.kind == Figure::Kind::argand_length) {
         // short labels on the picture (r, θ), their values in the caption: fractions
         // such as -5π/6 next to the small arc would crowd the ticks
         Argand a({z});
@@ -319,10 +318,10 @@ std::string complex_diagram(const std::string& fam, const ParamSet& ps, const So
         std::string values;
         if (answer && modulus(z) > 0) {
             const P2 mid = 0.5 * a.at(z);
-            const std::string r = fam == "complex.modulus" ? "|z|" : "r";
+            const std::string& r = fig.result;
             a.canvas().label(mid, r, arg(z) * 180 / kPi + 90, 0.08);
             values = r + " = " + show(s.answer().components[0]).latex;
-            if (fam == "complex.polar") {
+            if (fig.argument) {
                 const double theta = approx(s.answer().components[1]);
                 const double rad = std::min(0.8, 0.45 * modulus(z) * a.unit());
                 if (std::fabs(theta) > 1e-9) a.arc(0, theta, rad, "\\theta");
@@ -331,7 +330,7 @@ std::string complex_diagram(const std::string& fam, const ParamSet& ps, const So
         }
         return a.finish("\\(" + zl + "\\)" + (values.empty() ? "" : ": \\(" + values + "\\)"));
     }
-    if (fam == "complex.rotate") {
+    if (fig.kind == Figure::Kind::argand_turn) {
         const GiNaC::ex angle = ps.angle("angle");
         const double t = approx(angle);
         const C2 r = answer ? cval(s.answer()) : C2{z.re * std::cos(t) - z.im * std::sin(t), z.re * std::sin(t) + z.im * std::cos(t)};
@@ -466,21 +465,15 @@ V3 unit3(V3 v) {
     return l > 0 ? (1 / l) * v : V3{0, 0, 1};
 }
 
-std::string rotation_diagram(const std::string& fam, const ParamSet& ps, const Solution& s, bool answer) {
-    if (fam == "rotation.point" || fam == "rotation.triangle") {
+std::string rotation_diagram(const Figure& fig, const ParamSet& ps, const Solution& s, bool answer) {
+    if (fig.kind == Figure::Kind::space_points) {
         const Vec3 axis_x = ps.axis("axis");
         const GiNaC::ex angle = ps.angle("angle");
         const V3 n = unit3(v3(axis_x));
         const double t = approx(angle);
         std::vector<V3> orig;
-        std::vector<std::string> names;
-        if (fam == "rotation.point") {
-            orig.push_back(v3(ps.point("point")));
-            names = {"P"};
-        } else {
-            orig = {v3(ps.point("a")), v3(ps.point("b")), v3(ps.point("c"))};
-            names = {"A", "B", "C"};
-        }
+        const std::vector<std::string>& names = fig.labels;
+        for (const std::string& p : fig.points) orig.push_back(v3(ps.point(p)));
         std::vector<V3> image;
         for (std::size_t k = 0; k < orig.size(); ++k) {
             if (answer && s.answers.size() == 1 && !s.has_parts()) image.push_back(v3(s.answer()));
@@ -502,19 +495,18 @@ std::string rotation_diagram(const std::string& fam, const ParamSet& ps, const S
             if (answer) sp.point(image[k], names[k] + "'", false);
         }
         std::string caption = "Rotation by \\(" + angle_latex(angle) + "\\) about \\(\\vec n = " + axis_latex(axis_x) + "\\)";
-        if (fam == "rotation.point")
-            caption += answer ? ": \\(P \\mapsto P'\\)" : "";
+        if (orig.size() == 1 && answer) caption += ": \\(" + names[0] + " \\mapsto " + names[0] + "'\\)";
         return sp.finish(caption);
     }
-    if (fam == "rotation.quaternion" || fam == "rotation.matrix" || fam == "rotation.compose") {
-        const bool two = fam == "rotation.compose";
-        const Vec3 a1 = ps.axis(two ? "axis1" : "axis");
-        const GiNaC::ex t1 = ps.angle(two ? "angle1" : "angle");
+    if (fig.kind == Figure::Kind::space_axes && !fig.rotations.empty()) {
+        const bool two = fig.rotations.size() > 1;
+        const Vec3 a1 = ps.axis(fig.rotations[0].first);
+        const GiNaC::ex t1 = ps.angle(fig.rotations[0].second);
         std::vector<std::pair<V3, GiNaC::ex>> rots{{unit3(v3(a1)), t1}};
         std::optional<Vec3> a2;
         if (two) {
-            a2 = ps.axis("axis2");
-            rots.push_back({unit3(v3(*a2)), ps.angle("angle2")});
+            a2 = ps.axis(fig.rotations[1].first);
+            rots.push_back({unit3(v3(*a2)), ps.angle(fig.rotations[1].second)});
         }
         Space sp({{1.6, 1.6, 1.6}});
         for (std::size_t k = 0; k < rots.size(); ++k) {
@@ -536,24 +528,19 @@ std::string rotation_diagram(const std::string& fam, const ParamSet& ps, const S
 
 }  // namespace
 
-bool has_diagram(std::string_view family) {
-    static const char* names[] = {"complex.add",       "complex.sub",         "complex.mul",
-                                  "complex.div",       "complex.reciprocal",  "complex.conjugate",
-                                  "complex.modulus",   "complex.polar",       "complex.rotate",
-                                  "rotation.point",    "rotation.triangle",   "rotation.quaternion",
-                                  "rotation.matrix",   "rotation.compose"};
-    return std::find(std::begin(names), std::end(names), family) != std::end(names);
-}
+bool has_diagram(const Family& family) { return family.figure().kind != Figure::Kind::none; }
 
 std::string diagram_latex(const Solution& s, DiagramMode mode) {
-    if (!has_diagram(s.family)) return "";
     const Family* f = find_family(s.family);
-    if (!f) return "";
+    if (!f || !has_diagram(*f)) return "";
     try {
         const ParamSet ps(*f, s.params);
         const bool answer = mode == DiagramMode::solution;
-        if (s.family.rfind("complex.", 0) == 0) return complex_diagram(s.family, ps, s, answer);
-        return rotation_diagram(s.family, ps, s, answer);
+        switch (f->figure().kind) {
+        case Figure::Kind::space_points:
+        case Figure::Kind::space_axes: return rotation_diagram(f->figure(), ps, s, answer);
+        default: return complex_diagram(f->figure(), ps, s, answer);
+        }
     } catch (const std::exception&) {
         return "";  // a picture is a help, never a reason to fail the sheet
     }

@@ -12,11 +12,13 @@ namespace hamilton {
 /// it also shows the answer (the rotated point, the argument θ, …).
 enum class DiagramMode { problem, solution };
 
-/// True if the family has a diagram (complex families, rotation.point/triangle/quaternion/matrix/compose).
-bool has_diagram(std::string_view family);
+class Family;
 
-/// A self-contained `tikzpicture` (needs \usepackage{tikz}) for the solution, or "" when the
-/// family has none or its data cannot be read. Coordinates come from approx() of the
+/// True if the family declares a diagram (families/figure.h).
+bool has_diagram(const Family& family);
+
+/// A self-contained `tikzpicture` (needs \usepackage{tikz}) for the solution, drawn from the
+/// family's declared Figure, or "" when the family has none or its data cannot be read. Coordinates come from approx() of the
 /// exact values; labels are placed to avoid each other; black and white only.
 std::string diagram_latex(const Solution& s, DiagramMode mode);
 

@@ -286,18 +286,15 @@ std::string render_steps_latex(const Solution& s, const LatexLayout& layout) {
     return out;
 }
 
-std::string part_symbol_latex(const std::string& part) {
-    if (part.empty()) return "";
-    if (part.size() == 1 && std::isupper(static_cast<unsigned char>(part[0]))) return part + "'";
+std::string part_symbol_latex(const PartAnswer& a) { return a.symbol_latex; }
+
+std::string part_symbol_latex(const Solution& s, const std::string& part) {
+    for (const PartAnswer& a : s.answers)
+        if (a.part == part) return a.symbol_latex;
     return "\\text{" + latex_escape(part) + "}";
 }
 
-std::string part_label_latex(const std::string& part) {
-    if (part.size() == 1 && std::isupper(static_cast<unsigned char>(part[0])))
-        return "the image \\(" + part + "'\\) of \\(" + part + "\\)";
-    if (part == "area") return "the area of the triangle";
-    return latex_escape(part);
-}
+std::string part_label_latex(const PartAnswer& a) { return a.label_latex; }
 
 std::string render_answer_latex(const Solution& s) {
     std::string body;
@@ -308,7 +305,7 @@ std::string render_answer_latex(const Solution& s) {
         for (std::size_t k = 0; k < s.answers.size(); ++k) {
             const PartAnswer& a = s.answers[k];
             body += (k == 0 ? " " : "\\\\\n\\phantom{\\textbf{Answers:}} ");
-            body += "\\(" + part_symbol_latex(a.part) + " = " + trim(show(a.value).latex) + "\\)";
+            body += "\\(" + part_symbol_latex(a) + " = " + trim(show(a.value).latex) + "\\)";
         }
     }
     return "\\par\\medskip\\noindent\\fbox{\\parbox{\\dimexpr\\linewidth-2\\fboxsep-2\\fboxrule\\relax}{" + body +

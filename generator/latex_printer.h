@@ -28,10 +28,12 @@ std::string render_steps_latex(const Solution& s, const LatexLayout& layout = {}
 /// The answer (or every part's answer) in a framed line that breaks like prose.
 std::string render_answer_latex(const Solution& s);
 
-/// How a part is named on a sheet: "A" → "\(A'\)" (the image of vertex A), "area" → "the area".
-std::string part_label_latex(const std::string& part);
-/// The left-hand side for a part's answer: "A'" / "\text{area}" (math mode); "" for none.
-std::string part_symbol_latex(const std::string& part);
+/// How a part is named in a statement, as its family declares it ("the image \(A'\) of \(A\)").
+std::string part_label_latex(const PartAnswer& a);
+/// The left-hand side for a part's answer, as its family declares it: "A'", "\text{area}" (math mode).
+std::string part_symbol_latex(const PartAnswer& a);
+/// The same for a part named by its id (\text{id} if the solution has no such part).
+std::string part_symbol_latex(const Solution& s, const std::string& part);
 
 /// One display line as align* rows (without the environment): "lhs &= a + b" or,
 /// when too wide, "lhs &= a \\ &\quad + b". `lhs_units` is the width reserved left of "&".

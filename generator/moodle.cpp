@@ -342,7 +342,7 @@ std::string moodle_question_html(const Sheet& sheet, const Exercise& e) {
             const char* tag = a.value.kind == Kind::matrix ? "div" : "p";
             out += std::string("<") + tag + ">";
             if (k < 26) out += std::string("(") + letters[k] + ") ";
-            out += "\\(" + tex_html(part_symbol_latex(a.part)) + " =\\) ";
+            out += "\\(" + tex_html(part_symbol_latex(a)) + " =\\) ";
             out += answer_fields_html(a.value, fields, next, argument) + "</" + tag + ">\n";
         }
     }
@@ -382,7 +382,7 @@ std::string moodle_feedback_html(const Sheet& sheet, const Exercise& e) {
     } else {
         out += "<p><strong>Answers:</strong></p>\n<ul>\n";
         for (const PartAnswer& a : s.answers)
-            out += "<li>\\(" + tex_html(part_symbol_latex(a.part)) + " = " + tex_html(trim(show(a.value).latex)) +
+            out += "<li>\\(" + tex_html(part_symbol_latex(a)) + " = " + tex_html(trim(show(a.value).latex)) +
                    "\\)</li>\n";
         out += "</ul>\n";
     }
@@ -392,7 +392,7 @@ std::string moodle_feedback_html(const Sheet& sheet, const Exercise& e) {
         const MoodleField& f = fields[k];
         if (k > 0) out += ", ";
         std::string name = label_tex(f.label);
-        if (!f.part.empty()) name = part_symbol_latex(f.part) + "\\colon " + name;
+        if (!f.part.empty()) name = part_symbol_latex(e.solution, f.part) + "\\colon " + name;
         out += "\\(" + tex_html(name) + "\\) " + moodle_decimal(f.value);
     }
     const bool same_tol = std::all_of(fields.begin(), fields.end(),

@@ -214,15 +214,6 @@ std::string points_text(double p) {
     return os.str() + (p == 1 ? " mark" : " marks");
 }
 
-/// Writing room on the problem sheet, by how long a hand calculation takes.
-std::string answer_space(const Family& f) {
-    const std::string_view n = f.name();
-    if (n == "rotation.triangle") return "3cm";  // per part
-    if (n.rfind("rotation.", 0) == 0) return "7cm";
-    if (n.rfind("quaternion.", 0) == 0) return n == "quaternion.sandwich" || n == "quaternion.inverse" ? "6cm" : "4.5cm";
-    return "3.5cm";
-}
-
 data header_data(const Sheet& sheet, const Variant& v) {
     data d;
     d.set("title", sheet.spec.title);
@@ -245,14 +236,14 @@ data exercise_data(const Sheet& sheet, const Exercise& e, std::size_t number, bo
     d.set("family", std::string(ex.family->name()));
     d.set("statement", render_statement_latex(e.solution));
     d.set("points", points_text(ex.grading.points));
-    d.set("space", answer_space(*ex.family));
+    d.set("space", std::string(ex.family->answer_space()));
     list parts;
     static const char* letters = "abcdefghijklmnopqrstuvwxyz";
     if (e.solution.has_parts()) {
         for (std::size_t k = 0; k < e.solution.answers.size() && k < 26; ++k) {
             data p;
             p.set("label", std::string("(") + letters[k] + ")");
-            p.set("text", part_label_latex(e.solution.answers[k].part));
+            p.set("text", part_label_latex(e.solution.answers[k]));
             p.set("part", e.solution.answers[k].part);
             parts.push_back(p);
         }

@@ -5,6 +5,7 @@
 // and review the diff before committing.
 #include "generator/diagram.h"
 #include "families/family.h"
+#include "families/random.h"
 #include "generator/latex_printer.h"
 
 #include <doctest/doctest.h>
@@ -118,8 +119,13 @@ TEST_CASE("latex: diagrams exist for the complex and rotation families, and hide
     CHECK(prob.find("z'") == std::string::npos);
     CHECK(prob.find("90^\\circ") != std::string::npos);
     CHECK(diagram_latex(solve("quaternion.modulus", {{"q", "1+i"}}), DiagramMode::solution).empty());
-    for (const Family* f : all_families())
-        CHECK_MESSAGE(has_diagram(f->name()) ==
-                          (f->name().rfind("complex.", 0) == 0 || f->name().rfind("rotation.", 0) == 0),
+    // every complex and rotation family declares a figure, and each declared one draws
+    Rng rng(7);
+    for (const Family* f : all_families()) {
+        CHECK_MESSAGE(has_diagram(*f) == (f->name().rfind("complex.", 0) == 0 || f->name().rfind("rotation.", 0) == 0),
                       f->name());
+        if (has_diagram(*f))
+            CHECK_MESSAGE(diagram_latex(f->solve(f->draw(rng)), DiagramMode::solution).rfind("\\begin{tikzpicture}", 0) == 0,
+                          f->name());
+    }
 }

@@ -1,0 +1,67 @@
+// What an exercise's diagram shows, declared by its family; the generator draws it (TikZ).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hamilton {
+
+/// A diagram as data: which picture, and what it labels. Families declare one in their own
+/// file; generator/diagram.cpp draws every kind the same way for every family that uses it,
+/// so a new family with an existing kind of picture touches no drawing code.
+struct Figure {
+    enum class Kind : std::uint8_t {
+        none,
+        argand_binary,  ///< z and w as arrows, the answer as a thick arrow (params z, w)
+        argand_unary,   ///< z, and the answer (param z)
+        argand_length,  ///< z with its modulus, and for polar forms the argument θ (param z)
+        argand_turn,    ///< z turned about 0 through the angle (params z, angle)
+        space_points,   ///< points (or a triangle) turned about an axis (params `points`, axis, angle)
+        space_axes,     ///< one or more rotations shown by their axes and angles (params `rotations`)
+    };
+    Kind kind = Kind::none;
+    std::string result;          ///< the answer's label: "z + w", "\\bar z", "|z|", "r", "z'"
+    bool parallelogram = false;  ///< argand_binary: dashed z → result and w → result (a sum)
+    bool difference = false;     ///< argand_binary: dashed w → z (a difference)
+    bool unit_circle = false;    ///< argand_unary: the dotted circle |z| = 1
+    bool mirror = false;         ///< argand_unary: dashed z → result (a reflection)
+    bool argument = false;       ///< argand_length: the arc of θ, the answer's second component
+    std::vector<std::string> points;  ///< space_points: the point parameters, in order
+    std::vector<std::string> labels;  ///< space_points: their labels (P; A, B, C)
+    std::vector<std::pair<std::string, std::string>> rotations;  ///< space_axes: (axis, angle) parameter names
+
+    static Figure binary(std::string result) { return make(Kind::argand_binary, std::move(result)); }
+    static Figure unary(std::string result) { return make(Kind::argand_unary, std::move(result)); }
+    static Figure length(std::string result) { return make(Kind::argand_length, std::move(result)); }
+    static Figure turn(std::string result) { return make(Kind::argand_turn, std::move(result)); }
+    static Figure turned_points(std::vector<std::string> params, std::vector<std::string> names) {
+        Figure f = make(Kind::space_points, "");
+        f.points = std::move(params);
+        f.labels = std::move(names);
+        return f;
+    }
+    static Figure rotation_axes(std::vector<std::pair<std::string, std::string>> axes_and_angles) {
+        Figure f = make(Kind::space_axes, "");
+        f.rotations = std::move(axes_and_angles);
+        return f;
+    }
+
+    // the flags above, set in a declaration: Figure::binary("z + w").with(&Figure::parallelogram)
+    Figure with(bool Figure::*flag) const {
+        Figure f = *this;
+        f.*flag = true;
+        return f;
+    }
+
+private:
+    static Figure make(Kind k, std::string result) {
+        Figure f;
+        f.kind = k;
+        f.result = std::move(result);
+        return f;
+    }
+};
+
+}  // namespace hamilton
