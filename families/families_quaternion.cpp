@@ -187,6 +187,54 @@ Family* quaternion_modulus() {
          nullptr}, {Figure{}, "4.5cm"});
 }
 
+/// A quaternion of whole-number modulus, so that q/|q| stays short: (1, 2, 2, 4) has |q| = 5.
+std::string draw_whole_modulus(Rng& rng) {
+    static const int kQuadruples[][4] = {{1, 1, 1, 1}, {1, 2, 2, 4}, {2, 3, 6, 0}, {1, 4, 8, 0}, {0, 3, 4, 0},
+                                         {1, 2, 2, 0}, {2, 4, 4, 0}, {4, 4, 7, 0}, {1, 1, 3, 5}, {2, 4, 5, 6}};
+    const auto& pick = kQuadruples[rng.uniform(0, 9)];
+    int c[4] = {pick[0], pick[1], pick[2], pick[3]};
+    for (int k = 3; k > 0; --k) std::swap(c[k], c[rng.uniform(0, k)]);  // a random order
+    for (int& x : c)
+        if (rng.uniform(0, 1)) x = -x;
+    return show(Quaternion(c[0], c[1], c[2], c[3])).text;
+}
+
+Family* quaternion_normalise() {
+    return new FunctionFamily(
+        "quaternion.normalise", "q/|q|, the unit quaternion in the direction of q", {kQ}, {{"", Kind::quaternion}},
+        {[](Rng& r) { return Params{{"q", draw_whole_modulus(r)}}; },
+         [](const ParamSet& ps) {
+             const Quaternion q = ps.nonzero_quaternion("q"), unit = q.normalized();
+             std::vector<Step> steps{modulus_squared_step(q)};
+             steps.push_back(make_step("Take the square root",
+                                       {line(sym("|q|"), sym("sqrt(" + show(q.squaredNorm()).text + ")",
+                                                             "\\sqrt{" + show(q.squaredNorm()).latex + "}")),
+                                        cont(show(q.norm()))},
+                                       Value::scalar(q.norm())));
+             steps.push_back(make_step("Divide every component by |q|",
+                                       {line(sym("q/|q|", "\\frac{q}{|q|}"), show_factored(unit)), cont(show(unit))},
+                                       unit.to_value(),
+                                       prose("A unit quaternion has modulus 1: dividing by |q| keeps its direction.")));
+             steps.push_back(make_step("Check: the result has modulus 1",
+                                       {line(sym("|q/|q||^2", "\\left|\\tfrac{q}{|q|}\\right|^2"), raw_sum(squares_of(
+                                            {unit.w(), unit.x(), unit.y(), unit.z()}))),
+                                        cont(show(unit.squaredNorm()))},
+                                       Value::scalar(unit.squaredNorm())));
+             return single_answer(prose("Normalise ") + q_is("q", q) + prose(": find the unit quaternion ") +
+                                      inline_math(sym("q/|q|", "\\frac{q}{|q|}")) + prose("."),
+                                  steps, unit.to_value());
+         },
+         [](const ParamSet& ps, const std::string&) {
+             const Quaternion q = ps.nonzero_quaternion("q");
+             std::vector<Misconception> out;
+             if (!canonical(q.squaredNorm() - q.norm()).is_zero())
+                 out.push_back({Feedback::modulus_squared, q.scaled(1 / q.squaredNorm()).to_value(),
+                                "That divides by |q|²: a unit quaternion is q divided by |q| itself."});
+             return out;
+         },
+         nullptr}, {Figure{}, "4.5cm"});
+}
+
 Family* quaternion_inverse() {
     return new FunctionFamily(
         "quaternion.inverse", "q⁻¹ = q̄ / |q|²", {kQ}, {{"", Kind::quaternion}},
@@ -261,7 +309,8 @@ Family* quaternion_sandwich() {
 
 void register_quaternion_families(std::vector<const Family*>& out) {
     for (Family* f : {quaternion_add(), quaternion_sub(), quaternion_product(), quaternion_combine(),
-                      quaternion_conjugate(), quaternion_inverse(), quaternion_modulus(), quaternion_sandwich()})
+                      quaternion_conjugate(), quaternion_inverse(), quaternion_modulus(), quaternion_sandwich(),
+                      quaternion_normalise()})
         out.push_back(f);
 }
 

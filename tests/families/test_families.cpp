@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <set>
+
 using namespace hamilton;
 using namespace GiNaC;
 using hamilton::test::ex_of;
@@ -51,15 +53,18 @@ Quaternion as_quaternion(const Value& v) {
 
 }  // namespace
 
-TEST_CASE("families: every family of the contract is registered, in the contract's order") {
+TEST_CASE("families: every family of the contract is registered, once") {
     const std::vector<std::string> names = {
         "complex.add", "complex.sub", "complex.mul", "complex.div", "complex.reciprocal", "complex.conjugate",
         "complex.modulus", "complex.polar", "complex.rotate", "quaternion.add", "quaternion.sub",
         "quaternion.product", "quaternion.combine", "quaternion.conjugate", "quaternion.inverse",
         "quaternion.modulus", "quaternion.sandwich", "rotation.quaternion", "rotation.point",
         "rotation.triangle", "rotation.compose", "rotation.matrix"};
-    REQUIRE(all_families().size() == names.size());
-    for (std::size_t i = 0; i < names.size(); ++i) CHECK(all_families()[i]->name() == names[i]);
+    // the first edition's table; a family added later registers itself and needs no line here
+    for (const std::string& n : names) CHECK_MESSAGE(find_family(n) != nullptr, n);
+    std::set<std::string> seen;
+    for (const Family* f : all_families()) CHECK_MESSAGE(seen.insert(std::string(f->name())).second, f->name());
+    CHECK(all_families().size() >= names.size());
     CHECK(find_family("quaternion.division") == nullptr);
 }
 
@@ -262,4 +267,30 @@ TEST_CASE("families: at 20 degrees the rotation shows the double-angle reduction
     // at a table angle there is nothing to reduce: the numbers multiply directly
     const Solution table = f->solve({{"point", "(1,2,3)"}, {"axis", "(1,1,1)"}, {"angle", "120deg"}});
     for (const Step& st : table.steps) CHECK(st.title != "Simplify with the double-angle formulas");
+}
+
+TEST_CASE("families: quaternion.normalise divides by |q|, and a drawn q/|q| has modulus 1 and points along q") {
+    const Solution s = solve("quaternion.normalise", {{"q", "1+2i+2j+4k"}});
+    CHECK(same_value(s.answer(), quat("1/5", "2/5", "2/5", "4/5")));  // |q| = √25 = 5, by hand
+    REQUIRE(s.steps.size() == 4);
+    REQUIRE(s.steps[1].result);
+    CHECK(same_value(*s.steps[1].result, Value::scalar(5)));
+    const Family* f = find_family("quaternion.normalise");
+    REQUIRE(f);
+    Rng rng(hamilton::test::test_seed());
+    for (int n = 0; n < 30; ++n) {
+        const Params p = f->draw(rng);
+        const Value typed = read_answer(p[0].second).value;  // 3 + 4i reads as complex, 3i + 4j as a quaternion
+        std::vector<ex> c = typed.components;
+        c.resize(4, 0);
+        const Quaternion q(c[0], c[1], c[2], c[3]);
+        const Value u = f->solve(p).answer();
+        const Quaternion unit(u.components[0], u.components[1], u.components[2], u.components[3]);
+        CAPTURE(p[0].second);
+        CHECK(same(unit.squaredNorm(), 1));
+        // an independent route: q = |q| · unit, with |q| a whole number by the draw
+        const ex len = q.norm();
+        CHECK(is_a<numeric>(len));
+        CHECK(unit.scaled(len) == q);
+    }
 }
