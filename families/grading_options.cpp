@@ -1,6 +1,7 @@
 // Grading mode names as the spec and the key write them.
 #include "families/grading_options.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace hamilton {
@@ -19,6 +20,11 @@ GradingMode grading_mode_from_name(const std::string& name) {
     if (name == "exact") return GradingMode::exact;
     if (name == "numeric") return GradingMode::numeric;
     throw std::invalid_argument("grading mode must be auto, exact or numeric, not \"" + name + "\"");
+}
+
+std::string points_problem(double p) {
+    if (!std::isfinite(p) || !(p > 0) || p > 1000) return "must be a number of points in (0, 1000]";
+    return {};
 }
 
 std::string answer_form_name(AnswerForm f) {

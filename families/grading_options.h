@@ -21,6 +21,11 @@ std::string answer_form_name(AnswerForm f);  ///< "evaluated", "any", "simplest"
 /// Throws std::invalid_argument for another name.
 AnswerForm answer_form_from_name(const std::string& name);
 
+/// The one rule for a question's (or a part's) points, shared by the spec and the key:
+/// a number in (0, 1000]. Returns what is wrong ("must be a number of points in (0, 1000]"),
+/// or an empty string when p is fine.
+std::string points_problem(double p);
+
 struct GradingOptions {
     GradingMode mode = GradingMode::automatic;
     std::optional<double> tolerance;   ///< numeric mode: absolute; default 0.001·max(1,|value|)

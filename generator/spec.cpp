@@ -246,7 +246,7 @@ void read_grading(const Reader& r, const YAML::Node& g, ExerciseSpec& ex, const 
             }
         } else if (name == "points") {
             const double p = r.number(v, sub);
-            if (!(p > 0) || p > 1000) r.fail(line, sub, "must be a number of points in (0, 1000]");
+            if (const std::string why = points_problem(p); !why.empty()) r.fail(line, sub, why);
             ex.grading.points = p;
         }
     }
@@ -274,7 +274,7 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
         else if (name == "grading") grading_node = v;
         else if (name == "points") {
             const double p = r.number(v, field + ".points");
-            if (!(p > 0) || p > 1000) r.fail(line, field + ".points", "must be a number of points in (0, 1000]");
+            if (const std::string why = points_problem(p); !why.empty()) r.fail(line, field + ".points", why);
             ex.grading.points = p;
         } else if (name == "partial") {
             const std::string p = r.scalar(v, field + ".partial", "components or none");

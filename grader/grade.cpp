@@ -73,8 +73,8 @@ GradingOptions read_grading(const ordered_json& q, const std::string& file, cons
     GradingOptions o;
     if (q.contains("points")) {
         const auto& p = q["points"];
-        if (!p.is_number() || p.get<double>() < 0 || !std::isfinite(p.get<double>()))
-            key_fail(file, path + ".points", "expected a number of points ≥ 0");
+        if (!p.is_number()) key_fail(file, path + ".points", points_problem(-1));
+        if (const std::string why = points_problem(p.get<double>()); !why.empty()) key_fail(file, path + ".points", why);
         o.points = p.get<double>();
     }
     if (!q.contains("grading")) return o;
@@ -228,8 +228,12 @@ AnswerKey parse_key(const ordered_json& key, const std::string& file) {
                 kq.options = options;
                 if (has_parts) {
                     kq.options.points = options.points / static_cast<double>(parts.size());
-                    if (answer->is_object() && answer->contains("points") && (*answer)["points"].is_number())
-                        kq.options.points = (*answer)["points"].get<double>();
+                    if (answer->is_object() && answer->contains("points")) {
+                        const auto& pp = (*answer)["points"];
+                        const std::string why = pp.is_number() ? points_problem(pp.get<double>()) : points_problem(-1);
+                        if (!why.empty()) key_fail(file, qpath + ".parts." + part + ".points", why);
+                        kq.options.points = pp.get<double>();
+                    }
                 }
                 const std::string apath = has_parts ? qpath + ".parts." + part : qpath + ".answer";
                 if (family) {

@@ -127,6 +127,16 @@ TEST_CASE("key: errors name the file and the field") {
     k = small_key();
     k["variants"][1]["variant"] = 1;
     fails_with(k, "variants[1].variant: variant 1 appears twice");
+    // points: the spec's rule, (0, 1000], for a question and for a part (-5 was accepted)
+    k = small_key();
+    k["variants"][0]["questions"][0]["points"] = -5;
+    fails_with(k, "variants[0].questions[0].points: must be a number of points in (0, 1000]");
+    k = small_key();
+    k["variants"][0]["questions"][0]["points"] = 0;
+    fails_with(k, "variants[0].questions[0].points");
+    k = small_key();
+    k["variants"][0]["questions"][1]["parts"]["A"]["points"] = -5;
+    fails_with(k, "variants[0].questions[1].parts.A.points: must be a number of points in (0, 1000]");
     fails_with(ordered_json::array(), "top level");
 }
 
