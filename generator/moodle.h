@@ -1,6 +1,8 @@
 // A sheet as a Moodle XML quiz: one Cloze question per exercise and variant, in a category per exercise.
 #pragma once
 
+#include "common/atomic_file.h"
+
 #include "generator/sheet.h"
 
 #include <filesystem>
@@ -65,6 +67,6 @@ std::string moodle_quiz_xml(const Sheet& sheet);
 /// Writes the file completely to a temporary file in the same directory (created if
 /// missing), then renames it over `path`: no partial file, an old file stays intact on
 /// failure. Throws std::runtime_error naming the file.
-void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
 
 }  // namespace hamilton

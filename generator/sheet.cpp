@@ -1,6 +1,8 @@
 // Building the variants of a sheet, rendering them through the templates, and staging the output.
 #include "generator/sheet.h"
 
+#include "common/atomic_file.h"
+
 #include "generator/diagram.h"
 #include "families/family.h"
 #include "generator/latex_printer.h"
@@ -356,12 +358,7 @@ Staging::~Staging() {
 
 void Staging::write(const OutputFile& f) {
     if (!plain_name(f.name)) throw std::logic_error("Staging::write(): not a plain file name: " + f.name);
-    const fs::path p = tmp_ / f.name;
-    std::ofstream out(p, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + p.string() + ": " + std::strerror(errno));
-    out.write(f.content.data(), static_cast<std::streamsize>(f.content.size()));
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + p.string() + " (disk full?)");
+    write_file_atomically(tmp_ / f.name, f.content);  // on disk before commit() renames it into place
 }
 
 void Staging::commit(const std::vector<std::string>& names) {

@@ -757,31 +757,6 @@ void write_report_csv(const GradeReport& report, std::ostream& out) {
     }
 }
 
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
-    const std::size_t slash = path.find_last_of('/');
-    const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash == 0 ? 1 : slash);
-    std::string tmpl = dir + "/.hamilton-report-XXXXXX";
-    const int fd = mkstemp(tmpl.data());
-    if (fd < 0) throw std::runtime_error(path + ": cannot write the report (" + std::strerror(errno) + ")");
-    const mode_t mask = umask(0);
-    umask(mask);
-    fchmod(fd, 0666 & ~mask);
-    close(fd);
-    try {
-        {
-            std::ofstream out(tmpl, std::ios::binary | std::ios::trunc);
-            write(out);
-            out.flush();
-            if (!out) throw std::runtime_error(path + ": cannot write the report");
-        }
-        if (std::rename(tmpl.c_str(), path.c_str()) != 0)
-            throw std::runtime_error(path + ": cannot write the report (" + std::strerror(errno) + ")");
-    } catch (...) {
-        std::remove(tmpl.c_str());
-        throw;
-    }
-}
-
 void write_report_file(const GradeReport& report, const std::string& path) {
     write_file_atomically(path, [&](std::ostream& out) { write_report_csv(report, out); });
 }

@@ -1,6 +1,8 @@
 // Grading a class: the answer key (key.json), the submissions CSV streamed row by row, the report.
 #pragma once
 
+#include "common/atomic_file.h"
+
 #include "families/grading_options.h"
 #include "grader/check.h"
 #include "grader/verdict.h"
@@ -107,7 +109,7 @@ StreamSummary grade_submissions_to_csv(const AnswerKey& key, const std::string& 
 
 /// Writes path through a temporary file in the same folder and a rename, so no partial
 /// file is ever left behind. Throws std::runtime_error.
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+
 
 /// The report CSV: header student,variant,question,answer,score,max,correct,feedback,message;
 /// one row per answer, then the student's total row (question "TOTAL", correct = the

@@ -184,11 +184,15 @@ TEST_CASE("cli grade: report file, JSON, problems on stderr, exit statuses") {
     CHECK(run_hamilton({"grade", (dir / "missing.json").string(), (dir / "subs.csv").string()}).status == 2);
     std::ofstream(dir / "header.csv") << "name,answer\n";
     CHECK(run_hamilton({"grade", (dir / "key.json").string(), (dir / "header.csv").string()}).status == 2);
-    // the report cannot be written: exit 1, nothing left behind
+    // missing folders are created, as export moodle does
+    CHECK(run_hamilton({"grade", (dir / "key.json").string(), (dir / "subs.csv").string(), "--out",
+                        (dir / "new" / "folder" / "r.csv").string()}).status == 0);
+    CHECK(fs::is_regular_file(dir / "new" / "folder" / "r.csv"));
+    // the report cannot be written (the path is a folder): exit 1, nothing left behind
     const Run nowrite = run_hamilton({"grade", (dir / "key.json").string(), (dir / "subs.csv").string(), "--out",
-                                  (dir / "no" / "such" / "r.csv").string()});
+                                  (dir / "new").string()});
     CHECK(nowrite.status == 1);
-    for (const auto& e : fs::directory_iterator(dir)) CHECK(e.path().filename().string().rfind(".hamilton-report", 0) != 0);
+    for (const auto& e : fs::recursive_directory_iterator(dir)) CHECK(e.path().filename().string().find(".hamilton-") == std::string::npos);
 }
 
 TEST_CASE("cli compare: JSON lines from stdin or a file, one line out per line in") {

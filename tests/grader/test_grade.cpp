@@ -293,7 +293,11 @@ TEST_CASE("report: written through a temporary file, nothing left behind") {
         CHECK(e.path().filename() == "report.csv");
     }
     CHECK(files == 1);
-    CHECK_THROWS(write_report_file(r, (dir / "no-such-dir" / "report.csv").string()));
+    write_report_file(r, (dir / "new-dir" / "report.csv").string());  // folders on the way are made
+    CHECK(std::filesystem::is_regular_file(dir / "new-dir" / "report.csv"));
+    CHECK_THROWS(write_report_file(r, (dir / "new-dir").string()));  // a folder is no report file
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+        CHECK(e.path().filename().string().find(".hamilton-") == std::string::npos);
     std::filesystem::remove_all(dir);
 }
 

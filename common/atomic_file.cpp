@@ -1,0 +1,74 @@
+// write_file_atomically: temporary file, fsync, rename.
+#include "common/atomic_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+namespace hamilton {
+
+namespace fs = std::filesystem;
+
+void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
+    const fs::path target = fs::absolute(path).lexically_normal();
+    if (target.filename().empty()) throw std::runtime_error(path.string() + ": not a file name");
+    std::error_code ec;
+    if (fs::is_directory(target, ec)) throw std::runtime_error(path.string() + " is a directory");
+    const fs::path dir = target.parent_path();
+    fs::create_directories(dir, ec);
+    if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+
+    std::string tmpl = (dir / ("." + target.filename().string() + ".hamilton-XXXXXX")).string();
+    std::vector<char> buf(tmpl.begin(), tmpl.end());
+    buf.push_back('\0');
+    const int fd = ::mkstemp(buf.data());
+    if (fd < 0) throw std::runtime_error("cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno));
+    const std::string tmp(buf.data());
+    const auto fail = [&](const std::string& what, int err) {
+        ::unlink(tmp.c_str());
+        throw std::runtime_error(what + (err ? std::string(": ") + std::strerror(err) : std::string()));
+    };
+    // mkstemp makes 0600; an output is an ordinary file (0666 less the umask)
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    if (::fchmod(fd, 0666 & ~mask) != 0) {
+        const int err = errno;
+        ::close(fd);
+        fail("cannot set the mode of " + tmp, err);
+    }
+    ::close(fd);
+    try {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        write(out);
+        out.flush();
+        if (!out) fail("cannot write " + path.string() + " (disk full?)", 0);
+    } catch (const std::runtime_error&) {
+        ::unlink(tmp.c_str());
+        throw;
+    } catch (...) {
+        ::unlink(tmp.c_str());
+        throw;
+    }
+    // on disk before the rename makes it visible: a crash leaves the old file or the new one
+    const int sync_fd = ::open(tmp.c_str(), O_RDONLY);
+    if (sync_fd < 0 || ::fsync(sync_fd) != 0) {
+        const int err = errno;
+        if (sync_fd >= 0) ::close(sync_fd);
+        fail("cannot write " + path.string(), err);
+    }
+    ::close(sync_fd);
+    if (std::rename(tmp.c_str(), target.c_str()) != 0) fail("cannot write " + path.string(), errno);
+}
+
+void write_file_atomically(const fs::path& path, const std::string& content) {
+    write_file_atomically(path, [&](std::ostream& out) { out.write(content.data(), static_cast<std::streamsize>(content.size())); });
+}
+
+}  // namespace hamilton
