@@ -36,29 +36,8 @@ std::string read_error(const char* field, const ReadError& e) {
     return std::string(field) + ": " + unreadable_message(e.column(), e.what());
 }
 
-struct FastVerdict {
-    bool equal = false;
-    std::string parsed;
-};
 
-/// The fast exact path (algebra/fast_reader.h): both strings read in ℚ(√2, √3, …) without
-/// GiNaC, compared term by term after the kind adaptation of adapt(). Only where the
-/// verdict is exact equality alone (mode exact, or auto without decimals in the answer);
-/// nullopt whenever either reader declines or the expected value does not adapt (the slow
-/// path then words the error). A Surd is canonical, so equal is proven and so is different.
-std::optional<FastVerdict> fast_verdict(const std::string& expected_text, const std::string& answer_text,
-                                        Kind kind, GradingMode mode) {
-    if (mode == GradingMode::numeric) return std::nullopt;
-    if (kind == Kind::polar) return std::nullopt;
-    const auto expected = read_fast(expected_text, {}, FastEcho::none);
-    if (!expected) return std::nullopt;
-    auto answer = read_fast(answer_text, {}, FastEcho::plain);
-    if (!answer) return std::nullopt;
-    if (mode != GradingMode::exact && answer->decimals.any) return std::nullopt;  // auto: decimal rules
-    const auto equal = fast_equal(*expected, *answer, kind);
-    if (!equal) return std::nullopt;
-    return FastVerdict{*equal, std::move(answer->plain)};
-}
+
 
 /// The fields of a compare line as the fast path needs them.
 struct LineFields {
@@ -161,6 +140,20 @@ std::optional<std::string> fast_line(std::string_view line, bool& tried) {
 }
 
 }  // namespace
+
+std::optional<FastVerdict> fast_verdict(const std::string& expected_text, const std::string& answer_text,
+                                        Kind kind, GradingMode mode) {
+    if (mode == GradingMode::numeric) return std::nullopt;
+    if (kind == Kind::polar) return std::nullopt;
+    const auto expected = read_fast(expected_text, {}, FastEcho::none);
+    if (!expected) return std::nullopt;
+    auto answer = read_fast(answer_text, {}, FastEcho::plain);
+    if (!answer) return std::nullopt;
+    if (mode != GradingMode::exact && answer->decimals.any) return std::nullopt;  // auto: decimal rules
+    const auto equal = fast_equal(*expected, *answer, kind);
+    if (!equal) return std::nullopt;
+    return FastVerdict{*equal, std::move(answer->plain)};
+}
 
 std::string compare_line(std::string_view line) {
     ordered_json id = nullptr;

@@ -91,18 +91,10 @@ TEST_CASE("compare: one output line per input line, in order") {
 }
 
 TEST_CASE("compare: the shared benchmark corpus is judged right, and nothing wrong is called equal") {
-    // /work/shared/bench/corpus.jsonl (2000 cases with exact ground truth), when it is at hand
-    std::string path;
-    for (const std::string& p : {std::string(HAMILTON_SOURCE_DIR) + "/../shared/bench/corpus.jsonl",
-                                 std::string("/work/shared/bench/corpus.jsonl")})
-        if (std::filesystem::exists(p)) {
-            path = p;
-            break;
-        }
-    if (path.empty()) {
-        MESSAGE("corpus.jsonl not found: skipped");
-        return;
-    }
+    // the baseline corpus (2000 cases with exact ground truth), carried in tests/: a copy
+    // of shared/bench/corpus.jsonl, so the test runs wherever the repository is
+    const std::string path = std::string(HAMILTON_SOURCE_DIR) + "/tests/grader/corpus.jsonl";
+    REQUIRE(std::filesystem::exists(path));
     std::ifstream in(path);
     std::size_t n = 0, right = 0, false_equal = 0, errors = 0;
     for (std::string line; std::getline(in, line);) {

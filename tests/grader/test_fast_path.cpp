@@ -98,30 +98,18 @@ std::optional<std::pair<bool, std::string>> slow_verdict(const std::string& expe
     return std::make_pair(c.outcome == Outcome::equal, a.plain);
 }
 
-/// The fast verdict as compare_line takes it: nullopt when it declines.
-std::optional<std::pair<bool, std::string>> fast_verdict(const std::string& expected, const std::string& answer,
-                                                         Kind kind, GradingMode mode) {
-    if (mode == GradingMode::numeric) return std::nullopt;
-    const auto e = read_fast(expected, {}, FastEcho::none);
-    const auto a = read_fast(answer, {}, FastEcho::plain);
-    if (!e || !a) return std::nullopt;
-    if (mode != GradingMode::exact && a->decimals.any) return std::nullopt;
-    const auto eq = fast_equal(*e, *a, kind);
-    if (!eq) return std::nullopt;
-    return std::make_pair(*eq, a->plain);
-}
-
 void check_pair(const std::string& expected, const std::string& answer, Kind kind, GradingMode mode, Tally& tally) {
     ++tally.pairs;
+    // the production fast path itself (grader/compare.h), against the GiNaC path
     const auto fast = fast_verdict(expected, answer, kind, mode);
     if (!fast) return;
     ++tally.pairs_fast;
     const auto slow = slow_verdict(expected, answer, kind, mode);
     INFO("kind " << kind_name(kind) << ", expected: " << expected << ", answer: " << answer);
     REQUIRE_MESSAGE(slow, "the slow path reports an error where the fast path decides");
-    CHECK(fast->first == slow->first);
-    CHECK(fast->second == slow->second);
-    if (fast->first) ++tally.pairs_equal;
+    CHECK(fast->equal == slow->first);
+    CHECK(fast->parsed == slow->second);
+    if (fast->equal) ++tally.pairs_equal;
 }
 
 /// The line compare_line wrote before the fast path, for a well-formed line.
@@ -266,11 +254,9 @@ TEST_CASE("fast path: every answer of the grading bank reads alike, and pairs ju
 }
 
 TEST_CASE("fast path: every line of the baseline corpus gives the slow path's line") {
-    const std::string path = "/work/shared/bench/corpus.jsonl";
-    if (!std::filesystem::exists(path)) {
-        MESSAGE("no " << path << ": skipped");
-        return;
-    }
+    // the baseline corpus, carried in tests/ (a copy of shared/bench/corpus.jsonl)
+    const std::string path = std::string(HAMILTON_SOURCE_DIR) + "/tests/grader/corpus.jsonl";
+    REQUIRE(std::filesystem::exists(path));
     std::ifstream in(path);
     Tally t;
     std::size_t lines = 0, fast_lines = 0;
