@@ -15,6 +15,7 @@ packages=(
   latexmk texlive-latex-base texlive-latex-recommended texlive-latex-extra
   texlive-pictures texlive-fonts-recommended
   poppler-utils                      # pdftoppm, to look at the sheets
+  libxml2-utils                      # xmllint: the Moodle export test checks well-formedness strictly
 )
 
 missing=()

@@ -227,15 +227,12 @@ TEST_CASE("moodle: the example sheet, 3 variants, parsed back") {
     // reproducible: the same sheet gives the same bytes
     CHECK(moodle_quiz_xml(sheet) == xml);
 
-    // a strict XML parser agrees, when one is installed (Debian: libxml2-utils)
-    if (std::system("command -v xmllint >/dev/null 2>&1") == 0) {
-        const fs::path f = scratch("xmllint") / "quiz.xml";
-        write_file_atomically(f, xml);
-        CHECK(std::system(("xmllint --noout '" + f.string() + "'").c_str()) == 0);
-        fs::remove_all(f.parent_path());
-    } else {
-        MESSAGE("xmllint not installed: strict well-formedness check skipped");
-    }
+    // a strict XML parser agrees (libxml2-utils, installed by scripts/setup.sh)
+    REQUIRE_MESSAGE(std::system("command -v xmllint >/dev/null 2>&1") == 0, "xmllint missing: run scripts/setup.sh");
+    const fs::path f = scratch("xmllint") / "quiz.xml";
+    write_file_atomically(f, xml);
+    CHECK(std::system(("xmllint --noout '" + f.string() + "'").c_str()) == 0);
+    fs::remove_all(f.parent_path());
 }
 
 TEST_CASE("moodle: category paths escape slashes as Moodle does") {

@@ -250,10 +250,8 @@ bool on_path(const std::string& tool) {
 }  // namespace
 
 TEST_CASE("sheet: generated sheets and solutions compile with pdflatex, without errors or overfull boxes") {
-    if (!on_path("pdflatex")) {
-        MESSAGE("pdflatex is not on PATH: skipping the LaTeX compile test");
-        return;
-    }
+    // scripts/setup.sh installs TeX Live: a missing pdflatex is a broken set-up, not a skip
+    REQUIRE_MESSAGE(on_path("pdflatex"), "pdflatex is not on PATH: run scripts/setup.sh");
     // every family once, drawn, plus the notes' fixed examples with diagrams
     std::string text = "title: Compile test\ncourse: Quaternions\nseed: 11\nvariants: 1\nexercises:\n";
     int k = 0;
