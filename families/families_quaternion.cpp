@@ -163,17 +163,20 @@ Step modulus_squared_step(const Quaternion& q) {
                      Value::scalar(n2));
 }
 
+/// |q| = √(|q|²), the root taken.
+Step modulus_step(const Quaternion& q) {
+    const Formula n2 = show(q.squaredNorm());
+    return make_step("Take the square root", {line(sym("|q|"), sym("sqrt(" + n2.text + ")", "\\sqrt{" + n2.latex + "}")), cont(show(q.norm()))},
+                     Value::scalar(q.norm()));
+}
+
 Family* quaternion_modulus() {
     return new FunctionFamily(
         "quaternion.modulus", "|q|", {kQ}, {{"", Kind::scalar}},
         {[](Rng& r) { return Params{{"q", draw_quaternion(r)}}; },
          [](const ParamSet& ps) {
              const Quaternion q = ps.quaternion("q");
-             std::vector<Step> steps{modulus_squared_step(q)};
-             steps.push_back(make_step("Take the square root",
-                                       {line(sym("|q|"), sym("sqrt(" + show(q.squaredNorm()).text + ")", "\\sqrt{" + show(q.squaredNorm()).latex + "}")),
-                                        cont(show(q.norm()))},
-                                       Value::scalar(q.norm())));
+             std::vector<Step> steps{modulus_squared_step(q), modulus_step(q)};
              return single_answer(prose("Find the modulus ") + inline_math(sym("|q|")) + prose(" of ") + q_is("q", q) + prose("."),
                                 steps, Value::scalar(q.norm()));
          },
@@ -205,12 +208,7 @@ Family* quaternion_normalise() {
         {[](Rng& r) { return Params{{"q", draw_whole_modulus(r)}}; },
          [](const ParamSet& ps) {
              const Quaternion q = ps.nonzero_quaternion("q"), unit = q.normalized();
-             std::vector<Step> steps{modulus_squared_step(q)};
-             steps.push_back(make_step("Take the square root",
-                                       {line(sym("|q|"), sym("sqrt(" + show(q.squaredNorm()).text + ")",
-                                                             "\\sqrt{" + show(q.squaredNorm()).latex + "}")),
-                                        cont(show(q.norm()))},
-                                       Value::scalar(q.norm())));
+             std::vector<Step> steps{modulus_squared_step(q), modulus_step(q)};
              steps.push_back(make_step("Divide every component by |q|",
                                        {line(sym("q/|q|", "\\frac{q}{|q|}"), show_factored(unit)), cont(show(unit))},
                                        unit.to_value(),
