@@ -76,6 +76,26 @@ std::optional<ArgDecomposition> factor_argument(Gaussian z) {
     return out;
 }
 
+/// The sign of a real exact number that is clearly away from 0 (50 digits, |x| > 10⁻³⁰);
+/// 0 when it is not, so that no decomposition rests on a sign a float could get wrong.
+int clear_sign(const ex& x) {
+    if (is_a<numeric>(x)) return ex_to<numeric>(x).is_zero() ? 0 : ex_to<numeric>(x).is_positive() ? 1 : -1;
+    const long saved = Digits;
+    Digits = 50;
+    ex v;
+    try {
+        v = x.evalf();
+    } catch (...) {
+        Digits = saved;
+        return 0;
+    }
+    Digits = saved;
+    if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) return 0;
+    const numeric n = ex_to<numeric>(v);
+    if (abs(n) < numeric(1, 1000000000) * numeric(1, 1000000000) * numeric(1, 1000000000000L)) return 0;
+    return n.is_positive() ? 1 : -1;
+}
+
 /// The point whose argument the function is: (x, y) exactly.
 std::optional<std::pair<ex, ex>> direction(const ex& atom) {
     const ex a = atom.op(0);
@@ -109,15 +129,16 @@ std::optional<ArgDecomposition> decompose_inverse_trig(const ex& atom) {
     const ex x = canonical(xy->first), y = canonical(xy->second);
     Gaussian g{0, 0};
     if (x.is_zero()) {
-        if (!is_a<numeric>(y) && is_zero_exactly(y) != Truth::no) return std::nullopt;
-        g = {0, approx(y) > 0 ? 1 : -1};
+        const int ys = clear_sign(y);
+        if (ys == 0) return std::nullopt;
+        g = {0, ys};
     } else {
         const ex t = canonical(y / x);
         if (!is_a<numeric>(t) || !ex_to<numeric>(t).is_rational()) return std::nullopt;
         const numeric& r = ex_to<numeric>(t);
         // x + iy = x·(1 + i r): a positive factor |x| away from ±(den + i num)
-        const double xs = approx(x);
-        if (!std::isfinite(xs) || xs == 0) return std::nullopt;
+        const int xs = clear_sign(x);
+        if (xs == 0) return std::nullopt;
         if (r.numer().int_length() > 40 || r.denom().int_length() > 40) return std::nullopt;
         const std::int64_t num = r.numer().to_long(), den = r.denom().to_long();
         g = xs > 0 ? Gaussian{den, num} : Gaussian{-den, -num};

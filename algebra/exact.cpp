@@ -417,7 +417,8 @@ ex absorb_coefficients(const ex& sum, bool& changed) {
             continue;
         }
         const ex v = coefficient.evalf();
-        if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) {
+        // the sign goes outside the root: only where the float cannot have it wrong
+        if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real() || abs(ex_to<numeric>(v)) < numeric(1, 1000000000000L)) {
             out += as_is;
             continue;
         }

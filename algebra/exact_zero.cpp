@@ -335,7 +335,10 @@ Truth decide_zero(const ex& e) {
         monomials[mono] += coeff;
     }
     // π is transcendental: a polynomial in π vanishes iff every coefficient does. With θ_p,
-    // Baker's theorem decides linear forms only: a product with one stays unknown.
+    // Baker's theorem decides linear forms only: a product with one stays unknown. Both need
+    // algebraic coefficients: e or cos 1 among them, and only the value itself can say no.
+    for (const auto& [mono, coeff] : monomials)
+        if (!is_radical_expression(t.unhide(coeff))) return numeric_only(c);
     Truth result = Truth::yes;
     for (const auto& [mono, coeff] : monomials) {
         const Truth z = radical_is_zero(t.unhide(coeff));

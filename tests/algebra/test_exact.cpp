@@ -127,3 +127,12 @@ TEST_CASE("exact: cos and sin of sums and halves of inverse-trig angles (issue 1
     // a rational number of radians has no closed form: left as it is
     CHECK(is_ex_the_function(exact_cos(ex(1)), cos));
 }
+
+TEST_CASE("exact: Baker's theorem is used only with algebraic coefficients (soundness)") {
+    // e·π − e·π cancels structurally; e·(π − 4 atan 1) is 0 through GiNaC's atan 1 = π/4; but a
+    // coefficient holding e or cos 1 must not be split as if it were algebraic: the value decides
+    const ex e1 = exp(ex(1));
+    CHECK(equal_exactly(e1 * Pi + atan(ex(2)), e1 * Pi + atan(ex(2))) == Truth::yes);
+    CHECK(equal_exactly(cos(ex(1)) * Pi + atan(ex(2)), cos(ex(1)) * Pi) == Truth::no);  // clearly apart
+    CHECK(equal_exactly(cos(ex(1)) * (atan(ex(2)) + atan(ex(numeric(1, 2)))), cos(ex(1)) * Pi / 2) != Truth::no);
+}
