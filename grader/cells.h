@@ -1,0 +1,25 @@
+// Text shared by the key reader, the submissions reader and the report: trimming, quoting,
+// UTF-8, CSV cells and scores (internal to grader/).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace hamilton {
+
+/// s without leading and trailing spaces and tabs.
+std::string trim(std::string_view s);
+/// s in ASCII lower case (question ids match case-insensitively).
+std::string lower(std::string s);
+/// s in double quotes for a message, cut after `max` bytes with "…".
+std::string quote_text(std::string_view s, std::size_t max = 40);
+/// True if s is well-formed UTF-8 (no overlong forms, no surrogates).
+bool valid_utf8(std::string_view s);
+/// One RFC 4180 cell: quoted when needed, and a leading = + - @ tab or CR neutralised with
+/// an apostrophe so a spreadsheet never runs it as a formula.
+std::string csv_cell(const std::string& s);
+/// A score as the report writes it: an integer, or up to 4 decimals without trailing zeros.
+std::string format_score(double x);
+
+}  // namespace hamilton

@@ -1,0 +1,432 @@
+// The submissions CSV streamed through libcsv, each answer graded as its row arrives.
+#include "grader/grade.h"
+
+#include "grader/cells.h"
+#include "grader/report_rows.h"
+
+#include "algebra/reader.h"
+#include "families/family.h"
+
+#include <csv.h>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <functional>
+#include <istream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace hamilton {
+
+using nlohmann::ordered_json;
+
+namespace {
+
+constexpr std::size_t kChunk = 64 * 1024;
+constexpr std::size_t kMaxCell = 64 * 1024;          // a longer cell makes its row a problem
+constexpr std::size_t kMaxPendingField = 1 << 20;    // a quoted cell this long: a quote is missing
+constexpr int kFieldBegun = 2;                        // libcsv's FIELD_BEGUN parser state
+
+/// Where graded answers go as they are decided: collected into a GradeReport, or
+/// written straight to a report CSV so memory does not grow with the rows.
+class AnswerSink {
+public:
+    virtual ~AnswerSink() = default;
+    virtual void student(std::size_t index, const std::string& name, const KeyVariant& kv) = 0;
+    virtual void answer(std::size_t student, std::size_t question, GradedAnswer a) = 0;
+    virtual void total(std::size_t student, double total, double max, std::size_t correct) = 0;
+};
+
+class Grading {
+public:
+    Grading(const AnswerKey& key, std::string file, AnswerSink& sink) : key_(key), file_(std::move(file)), sink_(sink) {
+        memo_.resize(key.variants.size());
+        for (std::size_t v = 0; v < key.variants.size(); ++v) memo_[v].resize(key.variants[v].questions.size());
+    }
+
+    // libcsv callbacks
+    // (no exception may cross libcsv's C frames: the first one is kept and rethrown by rethrow())
+    static void on_field(void* s, std::size_t len, void* self) {
+        auto* g = static_cast<Grading*>(self);
+        if (!g->error_) g->field(static_cast<const char*>(s), len);
+    }
+    static void on_row(int, void* self) {
+        auto* g = static_cast<Grading*>(self);
+        if (g->error_) return;
+        try {
+            g->row();
+        } catch (...) {
+            g->error_ = std::current_exception();
+        }
+    }
+    void rethrow() const {
+        if (error_) std::rethrow_exception(error_);
+    }
+
+    void field(const char* s, std::size_t len) {
+        if (count_ < fields_.size()) {
+            if (len > kMaxCell) {
+                too_long_ = true;
+                fields_[count_].clear();
+            } else {
+                fields_[count_].assign(s ? s : "", s ? len : 0);
+            }
+        }
+        for (const char* p = s; p && (p = static_cast<const char*>(std::memchr(p, '\n', len - static_cast<std::size_t>(p - s)))); ++p)
+            ++newlines_;
+        ++count_;
+    }
+
+    void row() {
+        const std::size_t start = line_ >= newlines_ ? line_ - newlines_ : 1;
+        handle(start);
+        count_ = 0;
+        newlines_ = 0;
+        too_long_ = false;
+    }
+
+    void set_line(std::size_t line) { line_ = line; }
+    /// Drops a half-read row (after an unclosed quote), to read on from a later line.
+    void drop_row() {
+        count_ = 0;
+        newlines_ = 0;
+        too_long_ = false;
+    }
+    void report(std::size_t line, std::string reason) { problem(line, std::move(reason)); }
+    bool header_seen() const { return header_seen_; }
+
+    /// The unsubmitted questions of every student as `missing`, then the totals.
+    std::vector<Problem> finish() {
+        static const auto missing = std::make_shared<const Verdict>([] {
+            Verdict v;
+            v.feedback = {feedback::missing};
+            v.message = "No answer was given.";
+            return v;
+        }());
+        for (std::size_t si = 0; si < students_.size(); ++si) {
+            Student& s = students_[si];
+            const KeyVariant& kv = key_.variants[s.variant_index];
+            for (std::size_t q = 0; q < kv.questions.size(); ++q) {
+                if (s.lines[q]) continue;
+                GradedAnswer a;
+                a.question = kv.questions[q].id;
+                a.max = kv.questions[q].options.points;
+                a.verdict = missing;
+                sink_.answer(si, q, std::move(a));
+            }
+            double max = 0;
+            for (const KeyQuestion& kq : kv.questions) max += kq.options.points;
+            sink_.total(si, s.total, max, s.correct);
+        }
+        std::stable_sort(problems_.begin(), problems_.end(),
+                         [](const Problem& a, const Problem& b) { return a.line < b.line; });
+        return std::move(problems_);
+    }
+
+private:
+    // Per student only what the totals and the missing answers need: O(questions), not O(rows).
+    struct Student {
+        std::string name;
+        std::size_t variant_index = 0;
+        std::vector<std::uint32_t> lines;  ///< per question: the line of the counted answer, 0 if none
+        double total = 0;
+        std::size_t correct = 0;
+    };
+    static constexpr std::size_t kMemoPerQuestion = 4096;  ///< distinct answers remembered per question
+
+    void problem(std::size_t line, std::string reason) { problems_.push_back({line, std::move(reason)}); }
+
+    void handle(std::size_t line) {
+        if (!header_seen_) {
+            header_seen_ = true;
+            static const char* names[] = {"student", "variant", "question", "answer"};
+            bool ok = count_ == 4;
+            for (std::size_t i = 0; ok && i < 4; ++i) ok = lower(trim(fields_[i])) == names[i];
+            if (!ok) {
+                std::string found;
+                for (std::size_t i = 0; i < std::min<std::size_t>(count_, fields_.size()); ++i)
+                    found += (i ? "," : "") + fields_[i];
+                throw InputError(fmt::format("{}: line {}: the header must be student,variant,question,answer, found {}",
+                                             file_, line, quote_text(found, 60)));
+            }
+            return;
+        }
+        if (count_ == 1 && trim(fields_[0]).empty()) return;  // a blank line
+        if (count_ != 4) {
+            problem(line, fmt::format("expected 4 cells (student,variant,question,answer), found {}", count_));
+            return;
+        }
+        if (too_long_) {
+            problem(line, "a cell is longer than 64 KB");
+            return;
+        }
+        for (std::size_t i = 0; i < 4; ++i)
+            if (!valid_utf8(fields_[i])) {
+                problem(line, "the row is not valid UTF-8 (save the file as UTF-8)");
+                return;
+            }
+        const std::string student = trim(fields_[0]);
+        const std::string variant_text = trim(fields_[1]);
+        const std::string question = trim(fields_[2]);
+        if (student.empty()) {
+            problem(line, "no student named");
+            return;
+        }
+        long variant = 0;
+        {
+            const bool digits = !variant_text.empty() && variant_text.size() <= 9 &&
+                                std::all_of(variant_text.begin(), variant_text.end(),
+                                            [](char c) { return c >= '0' && c <= '9'; });
+            if (!digits) {
+                problem(line, "variant " + quote_text(variant_text) + " is not a variant number");
+                return;
+            }
+            variant = std::strtol(variant_text.c_str(), nullptr, 10);
+        }
+        const auto vit = key_.index.find(variant);
+        if (vit == key_.index.end()) {
+            problem(line, fmt::format("variant {} is not in the key", variant));
+            return;
+        }
+        const std::size_t vi = vit->second;
+        const KeyVariant& kv = key_.variants[vi];
+        std::size_t qi = kv.questions.size();
+        if (auto qit = kv.index.find(question); qit != kv.index.end()) {
+            qi = qit->second;
+        } else {
+            const std::string lq = lower(question);
+            for (std::size_t i = 0; i < kv.questions.size(); ++i)
+                if (lower(kv.questions[i].id) == lq) {
+                    qi = i;
+                    break;
+                }
+        }
+        if (qi == kv.questions.size()) {
+            problem(line, fmt::format("question {} is not in variant {} of the key", quote_text(question), variant));
+            return;
+        }
+
+        std::string id = student;
+        id += '\x1f';
+        id += std::to_string(variant);
+        auto [sit, fresh] = student_index_.try_emplace(std::move(id), students_.size());
+        if (fresh) {
+            students_.push_back({student, vi, std::vector<std::uint32_t>(kv.questions.size(), 0), 0, 0});
+            sink_.student(sit->second, student, kv);
+        }
+        Student& st = students_[sit->second];
+        if (st.lines[qi]) {
+            // streamed reports cannot take a row back, so the first answer is the one that counts
+            problem(line, fmt::format("{} already answered {} (variant {}) on line {}: the first answer counts",
+                                      quote_text(student), kv.questions[qi].id, variant, st.lines[qi]));
+            return;
+        }
+
+        const std::string& answer = fields_[3];
+        const KeyQuestion& kq = kv.questions[qi];
+        auto& memo = memo_[vi][qi];
+        std::shared_ptr<const Verdict> verdict;
+        if (auto mit = memo.find(answer); mit != memo.end()) {
+            verdict = mit->second;
+        } else {
+            verdict = std::make_shared<const Verdict>(check_answer(*kq.prepared, kq.options, answer));
+            if (memo.size() < kMemoPerQuestion) memo.emplace(answer, verdict);
+        }
+        st.lines[qi] = static_cast<std::uint32_t>(std::min<std::size_t>(line, UINT32_MAX));
+        GradedAnswer a;
+        a.question = kq.id;
+        a.answer = answer;
+        a.max = kq.options.points;
+        a.score = verdict->score * a.max;
+        a.line = line;
+        a.verdict = std::move(verdict);
+        st.total += a.score;
+        st.correct += a.verdict->correct ? 1 : 0;
+        sink_.answer(sit->second, qi, std::move(a));
+    }
+
+    const AnswerKey& key_;
+    std::string file_;
+    std::vector<std::string> fields_ = std::vector<std::string>(5);
+    std::size_t count_ = 0, newlines_ = 0, line_ = 1;
+    bool too_long_ = false;
+    bool header_seen_ = false;
+    std::vector<Student> students_;
+    std::unordered_map<std::string, std::size_t> student_index_;
+    std::vector<std::vector<std::unordered_map<std::string, std::shared_ptr<const Verdict>>>> memo_;
+    std::vector<Problem> problems_;
+    std::exception_ptr error_;
+    AnswerSink& sink_;
+};
+
+struct Parser {
+    csv_parser p;
+    Parser() {
+        if (csv_init(&p, 0) != 0) throw std::runtime_error("csv_init(): out of memory");
+    }
+    ~Parser() { csv_free(&p); }
+    Parser(const Parser&) = delete;
+    Parser& operator=(const Parser&) = delete;
+};
+
+}  // namespace
+
+namespace {
+
+/// Collects every answer in memory, each student's in the key's order (for --json).
+class ReportCollector : public AnswerSink {
+public:
+    GradeReport report;
+    void student(std::size_t index, const std::string& name, const KeyVariant& kv) override {
+        if (report.students.size() <= index) report.students.resize(index + 1);
+        report.students[index].student = name;
+        report.students[index].variant = kv.variant;
+        report.students[index].answers.resize(kv.questions.size());
+    }
+    void answer(std::size_t student, std::size_t question, GradedAnswer a) override {
+        report.students[student].answers[question] = std::move(a);
+    }
+    void total(std::size_t student, double total, double max, std::size_t) override {
+        report.students[student].total = total;
+        report.students[student].max = max;
+    }
+};
+
+/// Writes each answer's row the moment it is graded; the unsubmitted answers and the
+/// totals follow at the end. Memory: the student list, not the rows.
+class CsvStreamer : public AnswerSink {
+public:
+    explicit CsvStreamer(std::ostream& out) : out_(out) { out_ << kReportHeader; }
+    std::size_t students = 0;
+    void student(std::size_t index, const std::string& name, const KeyVariant& kv) override {
+        if (names_.size() <= index) names_.resize(index + 1);
+        names_[index] = {name, kv.variant};
+        students = names_.size();
+    }
+    void answer(std::size_t student, std::size_t, GradedAnswer a) override {
+        out_ << csv_row(names_[student].first, names_[student].second, a);
+    }
+    void total(std::size_t student, double total, double max, std::size_t correct) override {
+        out_ << csv_total_row(names_[student].first, names_[student].second, total, max, correct);
+    }
+
+private:
+    std::ostream& out_;
+    std::vector<std::pair<std::string, long>> names_;
+};
+
+std::vector<Problem> run_grading(const AnswerKey& key, std::istream& in, const std::string& file, AnswerSink& sink) {
+    Grading g(key, file, sink);
+    auto parser = std::make_unique<Parser>();
+    std::vector<char> buffer(kChunk);
+    std::size_t line = 1;
+    bool first = true, ended_with_newline = false;
+    // where the row being read began: an unclosed quote there is reported, and reading
+    // resumes on the line after it (the file is seekable), so one bad row costs one row
+    std::size_t row_line = 1;
+    std::streamoff row_offset = 0;
+    bool row_open = false;
+    auto recover = [&](const std::string& why) {
+        const std::size_t bad = row_line;
+        in.clear();
+        in.seekg(row_offset);
+        std::string skipped;
+        if (!in || !std::getline(in, skipped))
+            throw InputError(fmt::format("{}: line {}: {}", file, bad, why));
+        g.report(bad, why + "; the row was not graded");
+        g.drop_row();
+        parser = std::make_unique<Parser>();
+        line = bad + 1;
+        row_open = false;
+        ended_with_newline = true;
+    };
+    for (;;) {
+        bool restart = false;
+        while (!restart && in) {
+            const std::streamoff base = in.tellg();
+            in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+            const std::size_t n = static_cast<std::size_t>(in.gcount());
+            if (n == 0) break;
+            const char* p = buffer.data();
+            const char* end = p + n;
+            if (first) {
+                first = false;
+                if (n >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0) p += 3;
+            }
+            // fed line by line so that every row knows the line it ends on
+            while (p < end) {
+                const char* nl = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+                const std::size_t len = nl ? static_cast<std::size_t>(nl - p + 1) : static_cast<std::size_t>(end - p);
+                if (!row_open && parser->p.pstate == 0) {  // ROW_NOT_BEGUN: this line starts a row
+                    row_line = line;
+                    row_offset = base + (p - buffer.data());
+                }
+                g.set_line(line);
+                if (csv_parse(&parser->p, p, len, Grading::on_field, Grading::on_row, &g) != len)
+                    throw InputError(fmt::format("{}: line {}: {}", file, line, csv_strerror(csv_error(&parser->p))));
+                g.rethrow();
+                row_open = parser->p.pstate == kFieldBegun && parser->p.quoted;
+                if (parser->p.entry_pos > kMaxPendingField) {
+                    recover("a quoted cell runs on for more than 1 MB: a closing quote is probably missing");
+                    restart = true;
+                    break;
+                }
+                ended_with_newline = nl != nullptr;
+                if (nl) ++line;
+                p += len;
+            }
+        }
+        if (restart) continue;
+        if (in.bad()) throw InputError(file + ": read error");
+        if (parser->p.pstate == kFieldBegun && parser->p.quoted) {
+            recover("a quoted cell opened on this line is never closed");
+            continue;
+        }
+        break;
+    }
+    const std::size_t last = ended_with_newline && line > 1 ? line - 1 : line;
+    g.set_line(last);
+    csv_fini(&parser->p, Grading::on_field, Grading::on_row, &g);
+    g.rethrow();
+    if (!g.header_seen())
+        throw InputError(file + ": line 1: the file is empty; expected the header student,variant,question,answer");
+    return g.finish();
+}
+
+}  // namespace
+
+GradeReport grade_submissions(const AnswerKey& key, std::istream& in, const std::string& file) {
+    ReportCollector collector;
+    std::vector<Problem> problems = run_grading(key, in, file, collector);
+    collector.report.problems = std::move(problems);
+    return std::move(collector.report);
+}
+
+StreamSummary grade_submissions_to_csv(const AnswerKey& key, const std::string& submissions, std::ostream& out) {
+    std::ifstream in(submissions, std::ios::binary);
+    if (!in) throw InputError(submissions + ": cannot open the submissions (" + std::strerror(errno) + ")");
+    CsvStreamer streamer(out);
+    StreamSummary summary;
+    summary.problems = run_grading(key, in, submissions, streamer);
+    summary.students = streamer.students;
+    return summary;
+}
+
+GradeReport grade_submissions_file(const AnswerKey& key, const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": cannot open the submissions (" + std::strerror(errno) + ")");
+    return grade_submissions(key, in, path);
+}
+
+}  // namespace hamilton
