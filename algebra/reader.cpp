@@ -24,7 +24,7 @@
 namespace hamilton {
 
 ReadError::ReadError(std::size_t column, const std::string& message)
-    : std::runtime_error("at column " + std::to_string(column) + ": " + message), column_(column) {}
+    : Error("at column " + std::to_string(column) + ": " + message, Status::usage), column_(column) {}
 
 namespace reading {
 namespace {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "algebra/value.h"
+#include "common/error.h"
 
 #include <ginac/numeric.h>
 
@@ -42,7 +43,7 @@ struct Reading {
 
 /// Reading failed at a column (1-based, in code points); what() is one sentence that
 /// says what was found there and what was expected.
-class ReadError : public std::runtime_error {
+class ReadError : public Error {
 public:
     ReadError(std::size_t column, const std::string& message);
     std::size_t column() const { return column_; }

@@ -23,13 +23,7 @@ struct MoodleOptions {
 };
 
 int export_moodle(const MoodleOptions& o) {
-    Sheet sheet;
-    try {
-        sheet = build_sheet(read_spec(o.spec, SpecOverrides{o.seed, o.variants}));
-    } catch (const SpecError& e) {
-        std::cerr << e.what() << "\n";
-        return 2;
-    }
+    const Sheet sheet = build_sheet(read_spec(o.spec, SpecOverrides{o.seed, o.variants}));
     const std::string xml = moodle_quiz_xml(sheet);
     write_file_atomically(o.out, xml);
     const std::size_t exercises = sheet.spec.exercises.size();
@@ -54,14 +48,7 @@ void add_export_commands(CLI::App& app, int& exit_code) {
     moodle->add_option("--seed", opt->seed, "the random seed (overrides the spec's seed)");
     moodle->add_option("--variants", opt->variants, "how many variants (overrides the spec; 1 to 500)");
     moodle->add_option("--out", opt->out, "the Moodle XML file to write")->required();
-    moodle->callback([opt, &exit_code] {
-        try {
-            exit_code = export_moodle(*opt);
-        } catch (const std::exception& e) {
-            std::cerr << "hamilton export moodle: " << e.what() << "\n";
-            exit_code = 1;
-        }
-    });
+    moodle->callback([opt, &exit_code] { exit_code = export_moodle(*opt); });
 }
 
 }  // namespace hamilton::cli

@@ -43,40 +43,30 @@ std::vector<std::string> stale_files(const fs::path& dir, const std::set<std::st
 }
 
 int generate(const GenerateOptions& o) {
-    SheetSpec spec;
-    try {
-        spec = read_spec(o.spec, SpecOverrides{o.seed, o.variants});
-    } catch (const SpecError& e) {
-        std::cerr << e.what() << "\n";
-        return 2;
-    }
-    if (o.pdf && find_latexmk().empty()) {
-        std::cerr << "hamilton generate: --pdf needs latexmk, which is not on PATH "
-                     "(Debian: apt install latexmk texlive-latex-extra); nothing was written\n";
-        return 1;
-    }
+    SheetSpec spec = read_spec(o.spec, SpecOverrides{o.seed, o.variants});
+    if (o.pdf && find_latexmk().empty())
+        throw Error("--pdf needs latexmk, which is not on PATH (Debian: apt install latexmk texlive-latex-extra); "
+                    "nothing was written",
+                    Error::Status::failure);
     const bool own_templates = !o.templates.empty();
     Templates templates;
     try {
         templates = Templates::load(own_templates ? fs::path(o.templates) : Templates::default_dir());
+    } catch (const Error&) {
+        throw;
     } catch (const std::exception& e) {
-        std::cerr << "hamilton generate: " << e.what() << "\n";
-        return own_templates ? 2 : 1;
+        // the teacher's own templates are input (2); the built-in ones missing is a broken install (1)
+        throw Error(e.what(), own_templates ? Error::Status::usage : Error::Status::failure);
     }
 
-    Sheet sheet;
+    Sheet sheet = build_sheet(std::move(spec));
     std::vector<OutputFile> files;
     try {
-        sheet = build_sheet(std::move(spec));
-    } catch (const SpecError& e) {
-        std::cerr << e.what() << "\n";
-        return 2;
-    }
-    try {
         files = sheet_files(sheet, templates);
+    } catch (const Error&) {
+        throw;
     } catch (const std::exception& e) {
-        std::cerr << "hamilton generate: " << e.what() << "\n";
-        return own_templates ? 2 : 1;
+        throw Error(e.what(), own_templates ? Error::Status::usage : Error::Status::failure);
     }
 
     Staging staging{fs::path(o.out)};
@@ -127,14 +117,7 @@ void add_generate_commands(CLI::App& app, int& exit_code) {
     gen->add_option("--out", opt->out, "the output directory (default: out)");
     gen->add_option("--templates", opt->templates, "a directory with sheet.tex and solutions.tex to use instead of the built-in templates");
     gen->add_flag("--pdf", opt->pdf, "also compile every .tex with latexmk (pdflatex, no shell escape)");
-    gen->callback([opt, &exit_code] {
-        try {
-            exit_code = generate(*opt);
-        } catch (const std::exception& e) {
-            std::cerr << "hamilton generate: " << e.what() << "\n";
-            exit_code = 1;
-        }
-    });
+    gen->callback([opt, &exit_code] { exit_code = generate(*opt); });
 }
 
 }  // namespace hamilton::cli

@@ -170,21 +170,10 @@ int run_grade(const GradeOptions& o) {
     return 0;
 }
 
-/// Runs a command body with the contract's exit statuses.
+/// Runs a command body; what it throws goes to main, which decides the exit status.
 template <class F>
-void guarded(const char* command, int& exit_code, F&& body) {
-    try {
-        exit_code = body();
-    } catch (const UsageError& e) {
-        std::cerr << "hamilton " << command << ": " << e.what() << "\n";
-        exit_code = 2;
-    } catch (const InputError& e) {
-        std::cerr << "hamilton " << command << ": " << e.what() << "\n";
-        exit_code = 2;
-    } catch (const std::exception& e) {
-        std::cerr << "hamilton " << command << ": " << e.what() << "\n";
-        exit_code = 1;
-    }
+void guarded(const char*, int& exit_code, F&& body) {
+    exit_code = body();
 }
 
 }  // namespace

@@ -55,12 +55,8 @@ void add_solve_commands(CLI::App& app, int& exit_code) {
                 std::cout << render_latex(s);
             else
                 std::cout << render_text(s);
-        } catch (const UsageError& e) {
-            std::cerr << "hamilton solve: " << e.what() << "\n";
-            exit_code = 2;
         } catch (const ParamError& e) {
-            std::cerr << "hamilton solve: " << opt->family << ": " << e.param() << ": " << e.what() << "\n";
-            exit_code = 2;
+            throw UsageError(opt->family + ": " + e.param() + ": " + e.what());  // with the family for context
         }
     });
 

@@ -1,6 +1,8 @@
 // Reading NAME=VALUE arguments for a family (shared by solve and check).
 #pragma once
 
+#include "common/error.h"
+
 #include "families/solution.h"
 
 #include <stdexcept>
@@ -14,8 +16,8 @@ class Family;
 namespace hamilton::cli {
 
 /// A usage error: printed as one line, exit status 2.
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
+struct UsageError : Error {
+    explicit UsageError(const std::string& message) : Error(message, Status::usage) {}
 };
 
 /// The family of that name, or UsageError listing how to see the names.

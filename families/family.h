@@ -2,6 +2,7 @@
 #pragma once
 
 #include "algebra/value.h"
+#include "common/error.h"
 #include "families/feedback.h"
 #include "families/figure.h"
 #include "families/solution.h"
@@ -50,10 +51,10 @@ struct Accepted {
 };
 
 /// A parameter that cannot be used: names it ("angle") and says why.
-class ParamError : public std::runtime_error {
+class ParamError : public Error {
 public:
     ParamError(std::string param, const std::string& reason)
-        : std::runtime_error(reason), param_(std::move(param)) {}
+        : Error(reason, Status::usage), param_(std::move(param)) {}
     const std::string& param() const { return param_; }
 
 private:

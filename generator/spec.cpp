@@ -31,7 +31,7 @@ std::string join_message(const std::string& file, int line, const std::string& f
 }  // namespace
 
 SpecError::SpecError(std::string file, int line, std::string field, std::string reason)
-    : std::runtime_error(join_message(file, line, field, reason)),
+    : Error(join_message(file, line, field, reason), Status::usage),
       file_(std::move(file)),
       line_(line),
       field_(std::move(field)),

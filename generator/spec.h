@@ -1,6 +1,8 @@
 // The sheet spec: a teacher's YAML file read and checked into data, every mistake named by line and field.
 #pragma once
 
+#include "common/error.h"
+
 #include "families/grading_options.h"
 #include "families/solution.h"
 
@@ -17,13 +19,14 @@ class Family;
 /// A spec that cannot be used. what() is one line: `spec.yaml:7: exercises[2].params.angle:
 /// cannot read "12o deg" as an angle` (file, 1-based line, field path, reason); the line
 /// and the field are left out when unknown (0 / empty). Indices in the field are 0-based.
-class SpecError : public std::runtime_error {
+class SpecError : public Error {
 public:
     SpecError(std::string file, int line, std::string field, std::string reason);
     const std::string& file() const { return file_; }
     int line() const { return line_; }
     const std::string& field() const { return field_; }
     const std::string& reason() const { return reason_; }
+    bool names_its_place() const override { return true; }
 
 private:
     std::string file_;

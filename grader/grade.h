@@ -2,6 +2,7 @@
 #pragma once
 
 #include "common/atomic_file.h"
+#include "common/error.h"
 
 #include "families/grading_options.h"
 #include "grader/check.h"
@@ -23,9 +24,9 @@ namespace hamilton {
 /// The key or the submissions file cannot be used at all: a one-line message naming
 /// the file and the field or line ("key.json: variants[0].questions[2].family: unknown
 /// family \"x\""). The CLI maps it to exit status 2.
-class InputError : public std::runtime_error {
+class InputError : public Error {
 public:
-    using std::runtime_error::runtime_error;
+    explicit InputError(const std::string& message) : Error(message, Status::usage) {}
 };
 
 /// One gradable question of a variant: an exercise id, or "id.part" for a part.
