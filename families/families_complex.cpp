@@ -368,6 +368,74 @@ Family* complex_polar() {
          nullptr}, {Figure::length("r").with(&Figure::argument)});
 }
 
+/// n read as a whole number from −12 to 12 (De Moivre's powers stay short).
+long power_exponent(const ParamSet& p) {
+    const ex n = p.scalar("n");
+    if (!is_a<numeric>(n) || !ex_to<numeric>(n).is_integer() || abs(ex_to<numeric>(n)) > 12)
+        throw ParamError("n", "cannot use \"" + p.text("n") + "\" as the power: give a whole number from -12 to 12");
+    return ex_to<numeric>(n).to_long();
+}
+
+Family* complex_power() {
+    return new FunctionFamily(
+        "complex.power", "zⁿ by De Moivre: the polar form, then back to x + yi",
+        {kZ, {"n", ParamType::scalar, "the power, a whole number from -12 to 12", ""}}, {{"", Kind::complex}},
+        {[](Rng& r) {
+             // a table direction, so nθ stays a table angle: 1 + i, 1 + √3 i, √3 + i and multiples
+             const ex s3 = sqrt(ex(3));
+             const std::vector<std::pair<ex, ex>> dirs = {{1, 1}, {1, s3}, {s3, 1}};
+             const auto& d = r.pick(dirs);
+             const long k = r.uniform(1, 2);
+             const long sx = r.coin() ? 1 : -1, sy = r.coin() ? 1 : -1;
+             return Params{{"z", show_complex(canonical(sx * k * d.first), canonical(sy * k * d.second)).text},
+                           {"n", std::to_string(r.uniform(2, 6))}};
+         },
+         [](const ParamSet& p) {
+             const C z = p.nonzero_complex("z");
+             const long n = power_exponent(p);
+             const ex r = exact_sqrt(canonical(z.first * z.first + z.second * z.second));
+             const Argument arg = principal_argument(z.first, z.second, ArgRange::zero_to_two_pi);
+             const ex rn = canonical(pow(r, n)), ntheta = canonical(n * arg.theta);
+             const ex re = canonical(rn * exact_cos(ntheta)), im = canonical(rn * exact_sin(ntheta));
+             const Formula ns = sym(std::to_string(n));
+             std::vector<Step> steps;
+             steps.push_back(make_step("The polar form of z",
+                                       {line(sym("r"), sym("sqrt(" + raw_sum({z.first * z.first, z.second * z.second}).text + ")",
+                                                           "\\sqrt{" + raw_sum({z.first * z.first, z.second * z.second}).latex + "}")),
+                                        cont(show(r)), line(sym("theta", "\\theta"), show(arg.theta))},
+                                       Value::polar(r, arg.theta), placement_sentence(arg.placement, z)));
+             steps.push_back(make_step("De Moivre: raise r to the power n and multiply the angle by n",
+                                       {line(sym("z^" + std::to_string(n), "z^{" + std::to_string(n) + "}"),
+                                             sym("r^n (cos(n theta) + i sin(n theta))", "r^n(\\cos n\\theta + i\\sin n\\theta)")),
+                                        line(sym("r^" + std::to_string(n), "r^{" + std::to_string(n) + "}"), show(rn)),
+                                        line(ns + sym(" theta", "\\theta"), show(ntheta))},
+                                       Value::polar(rn, ntheta)));
+             steps.push_back(make_step("Back to x + yi",
+                                       {line(sym("z^" + std::to_string(n), "z^{" + std::to_string(n) + "}"),
+                                             show(rn) + sym(" (cos(", "\\left(\\cos ") + show(ntheta) +
+                                                 sym(") + i sin(", " + i\\sin ") + show(ntheta) + sym("))", "\\right)")),
+                                        cont(show_complex(re, im))},
+                                       complex_value(re, im)));
+             return single_answer(prose("Use De Moivre's theorem to find ") +
+                                      inline_math(sym("z^" + std::to_string(n), "z^{" + std::to_string(n) + "}")) + prose(", where ") +
+                                      z_is("z", z) + prose(", and write it as ") + inline_math(sym("x + yi")) + prose("."),
+                                  steps, complex_value(re, im));
+         },
+         [](const ParamSet& p, const std::string&) {
+             const C z = p.nonzero_complex("z");
+             const long n = power_exponent(p);
+             const ex r = exact_sqrt(canonical(z.first * z.first + z.second * z.second));
+             const Argument arg = principal_argument(z.first, z.second, ArgRange::zero_to_two_pi);
+             const ex rn = canonical(pow(r, n)), ntheta = canonical(n * arg.theta);
+             return std::vector<Misconception>{
+                 {Feedback::angle_not_multiplied, complex_value(canonical(rn * exact_cos(arg.theta)), canonical(rn * exact_sin(arg.theta))),
+                  "The modulus is raised to the power n, but the angle must be multiplied by n too: rⁿ(cos nθ + i sin nθ)."},
+                 {Feedback::incorrect, complex_value(canonical(r * exact_cos(ntheta)), canonical(r * exact_sin(ntheta))),
+                  "The angle is multiplied by n, but the modulus must be raised to the power n: rⁿ, not r."}};
+         },
+         nullptr}, {Figure::powers(), "4.5cm"});
+}
+
 Family* complex_rotate() {
     return new FunctionFamily(
         "complex.rotate", "z turned anticlockwise about 0 by the angle",
@@ -405,7 +473,7 @@ Family* complex_rotate() {
 
 void register_complex_families(std::vector<const Family*>& out) {
     for (Family* f : {complex_add(), complex_sub(), complex_mul(), complex_div(), complex_reciprocal(),
-                      complex_conjugate(), complex_modulus(), complex_polar(), complex_rotate()})
+                      complex_conjugate(), complex_modulus(), complex_polar(), complex_rotate(), complex_power()})
         out.push_back(f);
 }
 

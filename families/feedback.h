@@ -32,7 +32,12 @@ namespace hamilton {
     X(undecided, "undecided")                         \
     X(degrees_as_radians, "degrees-as-radians")       \
     X(follow_through, "follow-through")               \
-    X(not_unit, "not-unit")
+    X(not_unit, "not-unit")                           \
+    X(long_arc, "long-arc")                           \
+    X(angle_not_doubled, "angle-not-doubled")         \
+    X(euler_order, "euler-order")                     \
+    X(angle_not_multiplied, "angle-not-multiplied")   \
+    X(missing_branch, "missing-branch")
 
 enum class Feedback : std::uint8_t {
 #define HAMILTON_FEEDBACK_ENUM(id, name) id,

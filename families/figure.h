@@ -18,6 +18,7 @@ struct Figure {
         argand_unary,   ///< z, and the answer (param z)
         argand_length,  ///< z with its modulus, and for polar forms the argument θ (param z)
         argand_turn,    ///< z turned about 0 through the angle (params z, angle)
+        argand_power,   ///< z, z², …, zⁿ spiralling out (or in), the answer zⁿ thick (params z, n)
         space_points,   ///< points (or a triangle) turned about an axis (params `points`, axis, angle)
         space_axes,     ///< one or more rotations shown by their axes and angles (params `rotations`)
     };
@@ -36,6 +37,7 @@ struct Figure {
     static Figure unary(std::string result) { return make(Kind::argand_unary, std::move(result)); }
     static Figure length(std::string result) { return make(Kind::argand_length, std::move(result)); }
     static Figure turn(std::string result) { return make(Kind::argand_turn, std::move(result)); }
+    static Figure powers() { return make(Kind::argand_power, ""); }
     static Figure turned_points(std::vector<std::string> params, std::vector<std::string> names) {
         Figure f = make(Kind::space_points, "");
         f.points = std::move(params);

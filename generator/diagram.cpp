@@ -344,6 +344,23 @@ std::string complex_diagram(const Figure& fig, const ParamSet& ps, const Solutio
         }
         return a.finish("\\(" + zl + "\\) turned by \\(" + angle_latex(angle) + "\\)");
     }
+    if (fig.kind == Figure::Kind::argand_power) {
+        const GiNaC::ex nx = ps.scalar("n");
+        const long n = GiNaC::is_a<GiNaC::numeric>(nx) ? GiNaC::ex_to<GiNaC::numeric>(nx).to_long() : 1;
+        // z, z², …: each power turns by θ and scales by r, a spiral; the last one is the answer
+        std::vector<C2> powers{z};
+        for (long k = 2; k <= std::labs(n) && k <= 12; ++k) {
+            const C2 p = powers.back();
+            powers.push_back({p.re * z.re - p.im * z.im, p.re * z.im + p.im * z.re});
+        }
+        Argand a(answer ? powers : std::vector<C2>{z});
+        a.arrow(z, "z");
+        if (answer && n > 1) {
+            for (std::size_t k = 1; k < powers.size(); ++k) a.dashed(powers[k - 1], powers[k]);
+            a.arrow(powers.back(), "z^{" + std::to_string(n) + "}", "very thick");
+        }
+        return a.finish("\\(" + zl + "\\), \\(n = " + std::to_string(n) + "\\)");
+    }
     return "";
 }
 

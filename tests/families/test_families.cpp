@@ -218,7 +218,8 @@ TEST_CASE("families: random draws are deterministic, solvable, and right by an i
                     Feedback::order_reversed, Feedback::conjugate_not_inverse, Feedback::modulus_squared,
                     Feedback::full_angle, Feedback::wrong_direction, Feedback::axis_not_normalised,
                     Feedback::argument_quadrant, Feedback::argument_not_principal, Feedback::sign_error,
-                    Feedback::incorrect};
+                    Feedback::incorrect, Feedback::long_arc, Feedback::angle_not_doubled, Feedback::euler_order,
+                    Feedback::angle_not_multiplied, Feedback::missing_branch, Feedback::not_unit};
                 for (const auto& m : f->misconceptions(p, a.part)) {
                     CHECK(std::find(codes.begin(), codes.end(), m.code) != codes.end());
                     CHECK_FALSE(m.message.empty());
@@ -292,5 +293,33 @@ TEST_CASE("families: quaternion.normalise divides by |q|, and a drawn q/|q| has 
         const ex len = q.norm();
         CHECK(is_a<numeric>(len));
         CHECK(unit.scaled(len) == q);
+    }
+}
+
+TEST_CASE("families: complex.power by De Moivre agrees with multiplying z out, for the notes' examples and drawn ones") {
+    // (1 + i)⁵ = (√2)⁵ cis(5π/4) = −4 − 4i; (1 + √3 i)³ = 8 cis π = −8; (3 + 4i)³ = −117 + 44i by hand
+    CHECK(same_value(solve("complex.power", {{"z", "1+i"}, {"n", "5"}}).answer(), Value::complex(-4, -4)));
+    CHECK(same_value(solve("complex.power", {{"z", "1+sqrt(3)i"}, {"n", "3"}}).answer(), Value::complex(-8, 0)));
+    CHECK(same_value(solve("complex.power", {{"z", "3+4i"}, {"n", "3"}}).answer(), Value::complex(-117, 44)));
+    CHECK_THROWS_AS(solve("complex.power", {{"z", "1+i"}, {"n", "1/2"}}), ParamError);
+    const Family* f = find_family("complex.power");
+    REQUIRE(f);
+    Rng rng(hamilton::test::test_seed());
+    for (int k = 0; k < 30; ++k) {
+        const Params p = f->draw(rng);
+        CAPTURE(p[0].second);
+        CAPTURE(p[1].second);
+        const Value z = read_answer(p[0].second).value;
+        std::vector<ex> c = z.components;
+        c.resize(2, 0);
+        const long n = std::stol(p[1].second);
+        // the second route: (x + yi)ⁿ multiplied out, no polar form at all
+        ex re = 1, im = 0;
+        for (long m = 0; m < n; ++m) {
+            const ex r2 = re * c[0] - im * c[1], i2 = re * c[1] + im * c[0];
+            re = canonical(r2);
+            im = canonical(i2);
+        }
+        CHECK(same_value(f->solve(p).answer(), Value::complex(re, im)));
     }
 }
