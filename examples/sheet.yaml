@@ -39,6 +39,12 @@ exercises:
     diagram: true
   - id: turn2
     family: complex.rotate
+  - id: pow1                        # De Moivre: (1 + i)^5 through the polar form
+    family: complex.power
+    params: {z: "1+i", n: "5"}
+    diagram: true
+  - id: pow2
+    family: complex.power
   # --- quaternion algebra ----------------------------------------------------------
   - id: q1
     family: quaternion.add
@@ -67,6 +73,8 @@ exercises:
     family: quaternion.sandwich
     params: {p: "1+i-4j+6k", q: "2+4i+3k"}
     points: 3
+  - id: unit1                       # normalising: keeping quaternions of length 1
+    family: quaternion.normalise
   # --- rotations -----------------------------------------------------------------------
   - id: r1
     family: rotation.quaternion
