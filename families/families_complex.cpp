@@ -376,6 +376,18 @@ long power_exponent(const ParamSet& p) {
     return ex_to<numeric>(n).to_long();
 }
 
+/// The pieces of De Moivre's zⁿ = rⁿ(cos nθ + i sin nθ), θ in [0, 2π).
+struct DeMoivre {
+    ex r, rn, ntheta;
+    Argument arg;
+    DeMoivre(const C& z, long n)
+        : r(exact_sqrt(canonical(z.first * z.first + z.second * z.second))),
+          rn(canonical(pow(r, n))),
+          arg(principal_argument(z.first, z.second, ArgRange::zero_to_two_pi)) {
+        ntheta = canonical(n * arg.theta);
+    }
+};
+
 Family* complex_power() {
     return new FunctionFamily(
         "complex.power", "zⁿ by De Moivre: the polar form, then back to x + yi",
@@ -393,9 +405,9 @@ Family* complex_power() {
          [](const ParamSet& p) {
              const C z = p.nonzero_complex("z");
              const long n = power_exponent(p);
-             const ex r = exact_sqrt(canonical(z.first * z.first + z.second * z.second));
-             const Argument arg = principal_argument(z.first, z.second, ArgRange::zero_to_two_pi);
-             const ex rn = canonical(pow(r, n)), ntheta = canonical(n * arg.theta);
+             const DeMoivre d(z, n);
+             const ex &r = d.r, &rn = d.rn, &ntheta = d.ntheta;
+             const Argument& arg = d.arg;
              const ex re = canonical(rn * exact_cos(ntheta)), im = canonical(rn * exact_sin(ntheta));
              const Formula ns = sym(std::to_string(n));
              std::vector<Step> steps;
@@ -422,11 +434,9 @@ Family* complex_power() {
                                   steps, complex_value(re, im));
          },
          [](const ParamSet& p, const std::string&) {
-             const C z = p.nonzero_complex("z");
-             const long n = power_exponent(p);
-             const ex r = exact_sqrt(canonical(z.first * z.first + z.second * z.second));
-             const Argument arg = principal_argument(z.first, z.second, ArgRange::zero_to_two_pi);
-             const ex rn = canonical(pow(r, n)), ntheta = canonical(n * arg.theta);
+             const DeMoivre d(p.nonzero_complex("z"), power_exponent(p));
+             const ex &r = d.r, &rn = d.rn, &ntheta = d.ntheta;
+             const Argument& arg = d.arg;
              return std::vector<Misconception>{
                  {Feedback::angle_not_multiplied, complex_value(canonical(rn * exact_cos(arg.theta)), canonical(rn * exact_sin(arg.theta))),
                   "The modulus is raised to the power n, but the angle must be multiplied by n too: rⁿ(cos nθ + i sin nθ)."},
