@@ -19,32 +19,24 @@ namespace {
 constexpr long kMaxMultiple = 12;
 constexpr std::size_t kMaxAtoms = 4;
 
-/// cos T and sin T of one atom.
-std::pair<ex, ex> of_atom(const ex& t) {
-    const ex a = t.op(0);
-    if (is_ex_the_function(t, atan)) {
-        const ex h = exact_sqrt(canonical(1 + a * a));
-        return {canonical(1 / h), canonical(a / h)};
-    }
-    const ex co = exact_sqrt(canonical(1 - a * a));
-    if (is_ex_the_function(t, acos)) return {a, co};
-    return {co, a};  // asin
-}
-
-/// (cos, sin) of n·T from those of T, by (cos T + i sin T)ⁿ multiplied out step by step.
-std::pair<ex, ex> multiple(const std::pair<ex, ex>& cs, long n) {
-    ex c = 1, s = 0;
-    const long m = n < 0 ? -n : n;
-    for (long k = 0; k < m; ++k) {
-        const ex c2 = canonical(c * cs.first - s * cs.second), s2 = canonical(s * cs.first + c * cs.second);
-        c = c2;
-        s = s2;
-    }
-    return {c, n < 0 ? canonical(-s) : s};
-}
-
+/// (cos, sin) of a + b from those of a and b.
 std::pair<ex, ex> angle_add(const std::pair<ex, ex>& a, const std::pair<ex, ex>& b) {
     return {canonical(a.first * b.first - a.second * b.second), canonical(a.second * b.first + a.first * b.second)};
+}
+
+/// cos T and sin T of one atom: its point (x, y) scaled to length 1 (only atan's is longer).
+std::optional<std::pair<ex, ex>> of_atom(const ex& t) {
+    const auto xy = inverse_trig_point(t);
+    if (!xy || !is_ex_the_function(t, atan)) return xy;
+    const ex h = exact_sqrt(canonical(1 + xy->second * xy->second));
+    return std::make_pair(canonical(1 / h), canonical(xy->second / h));
+}
+
+/// (cos, sin) of n·T from those of T, adding T to itself |n| times.
+std::pair<ex, ex> multiple(const std::pair<ex, ex>& cs, long n) {
+    std::pair<ex, ex> out{1, 0};
+    for (long k = 0; k < (n < 0 ? -n : n); ++k) out = angle_add(out, cs);
+    return n < 0 ? std::make_pair(out.first, canonical(-out.second)) : out;
 }
 
 }  // namespace
@@ -53,12 +45,10 @@ std::optional<std::pair<ex, ex>> cos_sin_of_angle_sum(const ex& angle) {
     // the angle as Σ c·atom + r·π, every coefficient rational
     std::map<ex, numeric, ex_is_less> atoms;
     numeric pi_part = 0;
-    const ex e = expand(angle);
-    for (std::size_t i = 0; i < (is_a<add>(e) ? e.nops() : 1); ++i) {
-        const ex term = is_a<add>(e) ? e.op(i) : e;
+    for (const ex& term : terms_of(expand(angle))) {
         numeric c = 1;
         ex atom;
-        for (const ex& f : is_a<mul>(term) ? exvector(term.begin(), term.end()) : exvector{term}) {
+        for (const ex& f : factors_of(term)) {
             if (is_a<numeric>(f) && ex_to<numeric>(f).is_rational()) c *= ex_to<numeric>(f);
             else if (atom.is_zero() && (is_inverse_trig(f) || f.is_equal(Pi))) atom = f;
             else return std::nullopt;
@@ -77,7 +67,11 @@ std::optional<std::pair<ex, ex>> cos_sin_of_angle_sum(const ex& angle) {
     if (!(2 * pi_part).is_integer()) return std::nullopt;
     const numeric scale = halves ? 2 : 1;
     std::pair<ex, ex> b{1, 0};
-    for (const auto& [t, c] : atoms) b = angle_add(b, multiple(of_atom(t), (scale * c).to_long()));
+    for (const auto& [t, c] : atoms) {
+        const auto cs = of_atom(t);
+        if (!cs) return std::nullopt;
+        b = angle_add(b, multiple(*cs, (scale * c).to_long()));
+    }
     const numeric pi_turns = scale * pi_part;  // cos(B + mπ) = (−1)^m cos B
     if (!(irem(pi_turns.numer(), 2)).is_zero()) b = {canonical(-b.first), canonical(-b.second)};
     if (!halves) return b;

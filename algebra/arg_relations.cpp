@@ -96,17 +96,6 @@ int clear_sign(const ex& x) {
     return n.is_positive() ? 1 : -1;
 }
 
-/// The point whose argument the function is: (x, y) exactly.
-std::optional<std::pair<ex, ex>> direction(const ex& atom) {
-    const ex a = atom.op(0);
-    if (!is_exact_real(a)) return std::nullopt;
-    if (is_ex_the_function(atom, atan)) return std::make_pair(ex(1), a);
-    const ex co = exact_sqrt(canonical(1 - a * a));
-    if (is_ex_the_function(atom, acos)) return std::make_pair(a, co);
-    if (is_ex_the_function(atom, asin)) return std::make_pair(co, a);
-    return std::nullopt;
-}
-
 double value_of(const ArgDecomposition& d) {
     double v = d.pi_multiple.to_double() * M_PI;
     for (const auto& [p, n] : d.primes) {
@@ -118,13 +107,22 @@ double value_of(const ArgDecomposition& d) {
 
 }  // namespace
 
+std::optional<std::pair<ex, ex>> inverse_trig_point(const ex& atom) {
+    if (!is_inverse_trig(atom)) return std::nullopt;
+    const ex a = atom.op(0);
+    if (!is_exact_real(a)) return std::nullopt;
+    if (is_ex_the_function(atom, atan)) return std::make_pair(ex(1), a);
+    const ex co = exact_sqrt(canonical(1 - a * a));
+    if (is_ex_the_function(atom, acos)) return std::make_pair(a, co);
+    return std::make_pair(co, a);  // asin
+}
+
 bool is_inverse_trig(const ex& e) {
     return is_ex_the_function(e, atan) || is_ex_the_function(e, acos) || is_ex_the_function(e, asin);
 }
 
 std::optional<ArgDecomposition> decompose_inverse_trig(const ex& atom) {
-    if (!is_inverse_trig(atom)) return std::nullopt;
-    const auto xy = direction(atom);
+    const auto xy = inverse_trig_point(atom);
     if (!xy) return std::nullopt;
     const ex x = canonical(xy->first), y = canonical(xy->second);
     Gaussian g{0, 0};

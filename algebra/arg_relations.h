@@ -6,6 +6,7 @@
 
 #include <map>
 #include <optional>
+#include <utility>
 
 namespace hamilton {
 
@@ -24,6 +25,10 @@ struct ArgDecomposition {
 /// √(1−a²) + ia — has y/x rational (or x = 0); nullopt otherwise, or when the Gaussian
 /// integer to factor exceeds 10¹² (trial division stays cheap below).
 std::optional<ArgDecomposition> decompose_inverse_trig(const GiNaC::ex& atom);
+
+/// The point x + iy whose argument atan(a), acos(a) or asin(a) is: (1, a), (a, √(1−a²)),
+/// (√(1−a²), a), exactly; nullopt for another function or an argument that is not real.
+std::optional<std::pair<GiNaC::ex, GiNaC::ex>> inverse_trig_point(const GiNaC::ex& atom);
 
 /// True if e is atan, acos or asin of something.
 bool is_inverse_trig(const GiNaC::ex& e);

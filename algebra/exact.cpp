@@ -210,8 +210,8 @@ std::optional<ex> denested_sqrt(const ex& r) {
 /// (√(1/2 + √2/4) → √(2+√2)/2, √(10+2√5) kept), so equal nested radicals print and compare alike.
 ex nested_sqrt(const ex& s) {
     numeric den = 1, num = 0;
-    for (std::size_t i = 0; i < (is_a<add>(s) ? s.nops() : 1); ++i) {
-        const numeric c = numeric_coefficient(is_a<add>(s) ? s.op(i) : s);
+    for (const ex& t : terms_of(s)) {
+        const numeric c = numeric_coefficient(t);
         den = lcm(den, c.denom());
         num = gcd(num, c.numer());
     }
@@ -223,7 +223,7 @@ ex nested_sqrt(const ex& s) {
     const ex root_pq = sqrt_of_integer(p * q);
     numeric a = 1;
     ex m = 1;
-    for (const ex& f : is_a<mul>(root_pq) ? exvector(root_pq.begin(), root_pq.end()) : exvector{root_pq}) {
+    for (const ex& f : factors_of(root_pq)) {
         if (is_a<numeric>(f)) a *= ex_to<numeric>(f);
         else m *= f.op(0);
     }
@@ -315,7 +315,7 @@ ex canon(const ex& e) {
     return out;
 }
 
-/// √B for a radicand B that is a sum (a nested radical), or nullptr.
+/// True if f is √B for a radicand B that is a sum (a nested radical).
 bool is_nested_root(const ex& f) {
     return is_a<power>(f) && f.op(1).is_equal(numeric(1, 2)) && is_a<add>(f.op(0));
 }
@@ -331,6 +331,7 @@ bool clearly_positive(const ex& x) {
     }
 }
 
+/// The nodes of e, counted up to limit + 1 (a bound costs at most that much).
 std::size_t node_count(const ex& e, std::size_t limit) {
     std::size_t n = 0;
     std::vector<ex> stack{e};
@@ -379,12 +380,11 @@ ex merge_roots_in_term(const ex& term, bool& changed) {
 ex absorb_coefficients(const ex& sum, bool& changed) {
     std::map<ex, std::pair<ex, int>, ex_is_less> groups;  // √N → (C, terms)
     exvector others;
-    for (std::size_t i = 0; i < (is_a<add>(sum) ? sum.nops() : 1); ++i) {
-        const ex t = is_a<add>(sum) ? sum.op(i) : sum;
+    for (const ex& t : terms_of(sum)) {
         ex root, coefficient = 1;
         int roots = 0;
         bool plain = true;
-        for (const ex& f : is_a<mul>(t) ? exvector(t.begin(), t.end()) : exvector{t}) {
+        for (const ex& f : factors_of(t)) {
             if (is_nested_root(f)) {
                 root = f;
                 ++roots;
@@ -445,20 +445,15 @@ ex absorb_coefficients(const ex& sum, bool& changed) {
 ex merge_nested_roots(const ex& e) {
     bool changed = false;
     exvector terms;
-    for (std::size_t i = 0; i < (is_a<add>(e) ? e.nops() : 1); ++i)
-        terms.push_back(merge_roots_in_term(is_a<add>(e) ? e.op(i) : e, changed));
+    for (const ex& t : terms_of(e)) terms.push_back(merge_roots_in_term(t, changed));
     return changed ? ex(expand(add(terms))) : e;
 }
 
 /// True if some term of the sum has a nested radical factor (the cheap gate for the above).
 bool has_nested_root_factor(const ex& e) {
-    for (std::size_t i = 0; i < (is_a<add>(e) ? e.nops() : 1); ++i) {
-        const ex t = is_a<add>(e) ? e.op(i) : e;
-        if (is_nested_root(t)) return true;
-        if (is_a<mul>(t))
-            for (const ex& f : t)
-                if (is_nested_root(f)) return true;
-    }
+    for (const ex& t : terms_of(e))
+        for (const ex& f : factors_of(t))
+            if (is_nested_root(f)) return true;
     return false;
 }
 
@@ -521,18 +516,6 @@ const std::vector<std::pair<numeric, ex>>& first_quadrant_cosines() {
     return table;
 }
 
-/// ⌊a/b⌋ for integers, b > 0.
-numeric floor_div(const numeric& a, const numeric& b) {
-    numeric q = iquo(a, b);
-    if (a.is_negative() && !irem(a, b).is_zero()) q -= 1;
-    return q;
-}
-
-/// q reduced into [0, 2).
-numeric mod_two(const numeric& q) {
-    return q - 2 * floor_div(q.numer(), 2 * q.denom());
-}
-
 std::optional<ex> cos_pi(numeric q, int depth) {
     q = mod_two(q);
     if (q > 1) q = 2 - q;                 // cos(qπ) = cos((2 − q)π)
@@ -581,6 +564,10 @@ ex exact_sin(const ex& e) {
 
 ex canonical(const ex& e) { return canon(e); }
 
+exvector terms_of(const ex& e) { return is_a<add>(e) ? exvector(e.begin(), e.end()) : exvector{e}; }
+
+exvector factors_of(const ex& e) { return is_a<mul>(e) ? exvector(e.begin(), e.end()) : exvector{e}; }
+
 ex display_form(const ex& e) {
     const ex c = canon(e);
     if (!has_nested_root_factor(c)) return c;
@@ -593,10 +580,9 @@ bool has_atom_products(const ex& e) {
     const auto special = [](const ex& f) {
         return is_ex_the_function(f, cos) || is_ex_the_function(f, sin) || is_nested_root(f);
     };
-    for (std::size_t i = 0; i < (is_a<add>(e) ? e.nops() : 1); ++i) {
-        const ex t = is_a<add>(e) ? e.op(i) : e;
+    for (const ex& t : terms_of(e)) {
         int count = 0;
-        for (const ex& f : is_a<mul>(t) ? exvector(t.begin(), t.end()) : exvector{t}) {
+        for (const ex& f : factors_of(t)) {
             if (special(f)) ++count;
             else if (is_a<power>(f) && special(f.op(0))) count += 2;
         }
@@ -607,17 +593,7 @@ bool has_atom_products(const ex& e) {
 
 bool is_flat_canonical(const ex& e) { return is_a<numeric>(e) ? ex_to<numeric>(e).is_rational() : is_canonical_flat(e); }
 
-bool has_more_nodes_than(const ex& e, std::size_t limit) {
-    std::size_t seen = 0;
-    std::vector<ex> stack{e};
-    while (!stack.empty()) {
-        const ex x = stack.back();
-        stack.pop_back();
-        if (++seen > limit) return true;
-        for (std::size_t i = 0; i < x.nops(); ++i) stack.push_back(x.op(i));
-    }
-    return false;
-}
+bool has_more_nodes_than(const ex& e, std::size_t limit) { return node_count(e, limit) > limit; }
 
 CanonicalMemo::CanonicalMemo() {
     if (memo_depth++ == 0) memo = new std::unordered_map<ex, ex, ExHash, ex_is_equal>();

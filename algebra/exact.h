@@ -25,6 +25,10 @@ GiNaC::ex canonical(const GiNaC::ex& e);
 /// share, so sums of such forms would stop cancelling structurally.
 GiNaC::ex display_form(const GiNaC::ex& e);
 
+/// The terms of a sum, or e alone when it is no sum; the factors of a product, or e alone.
+GiNaC::exvector terms_of(const GiNaC::ex& e);
+GiNaC::exvector factors_of(const GiNaC::ex& e);
+
 /// True if some term of the expanded e multiplies two trig functions or two nested square
 /// roots (or raises one to a power): what an expanded product of canonical values needs
 /// canonical() again for (cos²x + sin²x, √a·√b). Cube roots and other atoms multiply by

@@ -273,7 +273,6 @@ public:
         return e.map(*this);
     }
 
-    const symbol& pi() const { return pi_; }
     bool has_thetas() const { return !thetas_.empty(); }
     bool undecomposed() const { return undecomposed_; }
     bool other() const { return other_; }
@@ -319,10 +318,9 @@ Truth decide_zero(const ex& e) {
     if (t.other() || t.undecomposed()) return numeric_only(c);
     // collect the monomials in π and the θ_p, each with its algebraic coefficient
     std::map<ex, ex, ex_is_less> monomials;
-    for (std::size_t i = 0; i < (is_a<add>(masked) ? masked.nops() : 1); ++i) {
-        const ex term = is_a<add>(masked) ? masked.op(i) : masked;
+    for (const ex& term : terms_of(masked)) {
         ex mono = 1, coeff = 1;
-        for (const ex& f : is_a<mul>(term) ? exvector(term.begin(), term.end()) : exvector{term}) {
+        for (const ex& f : factors_of(term)) {
             const ex base = is_a<power>(f) ? f.op(0) : f;
             if (t.is_transcendental(base)) {
                 if (is_a<power>(f) && !(is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_pos_integer()))

@@ -82,7 +82,7 @@ struct Term {
 
 Term split_term(const ex& e) {
     Term t;
-    const exvector factors = is_a<mul>(e) ? exvector(e.begin(), e.end()) : exvector{e};
+    const exvector factors = factors_of(e);
     for (const ex& f : factors) {
         if (is_a<numeric>(f) && ex_to<numeric>(f).is_rational())
             t.coeff *= ex_to<numeric>(f);
@@ -298,7 +298,7 @@ Formula show_full(const Quaternion& q) {
 Formula show_factored(const Quaternion& q) {
     numeric den = 1;
     for (const ex& c : q.components()) {
-        const exvector terms = is_a<add>(c) ? exvector(c.begin(), c.end()) : exvector{c};
+        const exvector terms = terms_of(c);
         for (const ex& t : terms) den = lcm(den, split_term(t).coeff.denom());
     }
     if (den == 1) return show(q);

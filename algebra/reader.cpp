@@ -235,11 +235,10 @@ private:
 
     // A decimal literal, exactly: 1.366 = 1366/1000.
     numeric literal(const Node& n) const {
-        std::string_view digits = s_.substr(n.begin, n.end - n.begin);
-        const long exponent = ten_exponent(digits);
-        if (exponent != 0 || digits.find_first_of("eE") != std::string_view::npos)
-            return literal_digits(digits.substr(0, digits.find_first_of("eE"))) * numeric(10).power(exponent);
-        return literal_digits(digits);
+        const std::string_view digits = s_.substr(n.begin, n.end - n.begin);
+        const std::size_t e = digits.find_first_of("eE");  // 5.1e-2: the mantissa times 10^-2
+        if (e == std::string_view::npos) return literal_digits(digits);
+        return literal_digits(digits.substr(0, e)) * numeric(10).power(ten_exponent(digits));
     }
 
     static numeric literal_digits(std::string_view digits) {
@@ -511,9 +510,10 @@ private:
         const numeric p = q.numer(), k = q.denom();
         // 1.2345*10^82: a power of ten may go as far as scientific notation does
         const bool power_of_ten = is_real(base) && base.w().is_equal(10);
-        if (GiNaC::abs(p) > numeric(power_of_ten ? kMaxTenExponent : limits_.max_exponent))
+        const long max_exponent = power_of_ten ? kMaxTenExponent : limits_.max_exponent;
+        if (GiNaC::abs(p) > numeric(max_exponent))
             fail(ecol, "found the exponent " + text_of(q) + "; expected an exponent of at most " +
-                           std::to_string(limits_.max_exponent) + " in size");
+                           std::to_string(max_exponent) + " in size");
         if (k > numeric(limits_.max_root_index))
             fail(ecol, "found the exponent " + text_of(q) + "; expected a fraction with a denominator of at most " +
                            std::to_string(limits_.max_root_index));

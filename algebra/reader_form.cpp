@@ -2,9 +2,8 @@
 #include "algebra/reader_syntax.h"
 
 #include <optional>
-#include <vector>
-
 #include <string>
+#include <vector>
 
 namespace hamilton::reading {
 
@@ -44,12 +43,12 @@ std::int32_t strip_scalars(const Tree& t, std::int32_t n) {
 }
 
 /// The terms of a sum; a sum met as the right operand was bracketed, so it is one term.
-void terms_of(const Tree& t, std::int32_t n, std::vector<std::int32_t>& out) {
+void top_terms(const Tree& t, std::int32_t n, std::vector<std::int32_t>& out) {
     const Node& x = t[n];
     if (is_sum(x)) {
-        terms_of(t, x.a, out);
+        top_terms(t, x.a, out);
         if (is_sum(t[x.b])) out.push_back(x.b);  // a + (b + c): a bracketed sum
-        else terms_of(t, x.b, out);
+        else top_terms(t, x.b, out);
         return;
     }
     out.push_back(n);
@@ -59,7 +58,7 @@ void terms_of(const Tree& t, std::int32_t n, std::vector<std::int32_t>& out) {
 /// another non-real term (2(2+i) − 4(1+i), (2+3i) + (1−i)).
 bool like_terms_left(const Tree& t, std::int32_t n) {
     std::vector<std::int32_t> terms;
-    terms_of(t, n, terms);
+    top_terms(t, n, terms);
     int rational = 0, non_real = 0;
     bool bracketed = false;
     for (std::int32_t term : terms) {
@@ -72,9 +71,26 @@ bool like_terms_left(const Tree& t, std::int32_t n) {
     return rational >= 2 || (bracketed && non_real >= 2);
 }
 
-std::string undone_in(const Tree& t, std::int32_t n, bool top_of_sum) {
+/// The first reason `why(node, top_of_sum)` gives on a walk of the tree from n, parents before
+/// children: a node is the top of a sum unless its parent is a sum; a tuple's entries are
+/// tops of their own.
+template <class Why>
+std::string first_reason(const Tree& t, std::int32_t n, bool top_of_sum, const Why& why) {
     if (n < 0) return {};
     const Node& x = t[n];
+    if (x.kind == NodeKind::tuple) {
+        for (std::int32_t e = x.a; e >= 0; e = t[e].next)
+            if (auto r = first_reason(t, e, true, why); !r.empty()) return r;
+        return {};
+    }
+    if (auto r = why(x, n, top_of_sum); !r.empty()) return r;
+    for (std::int32_t child : {x.a, x.b, x.c})
+        if (auto r = first_reason(t, child, !is_sum(x), why); !r.empty()) return r;
+    return {};
+}
+
+/// What arithmetic this node leaves undone, if any.
+std::string undone_at(const Tree& t, const Node& x, std::int32_t n, bool top_of_sum) {
     switch (x.kind) {
     case NodeKind::mul:
         if (t[x.a].units && t[x.b].units) return "a product of non-real numbers is left to multiply out";
@@ -94,16 +110,9 @@ std::string undone_in(const Tree& t, std::int32_t n, bool top_of_sum) {
     case NodeKind::sub:
         if (top_of_sum && like_terms_left(t, n)) return "like terms are left to collect";
         break;
-    case NodeKind::tuple:
-        for (std::int32_t e = x.a; e >= 0; e = t[e].next)
-            if (auto why = undone_in(t, e, true); !why.empty()) return why;
-        return {};
     default:
         break;
     }
-    const bool sum = is_sum(x);
-    for (std::int32_t child : {x.a, x.b, x.c})
-        if (auto why = undone_in(t, child, !sum); !why.empty()) return why;
     return {};
 }
 
@@ -135,9 +144,8 @@ long gcd(long a, long b) {
     return a;
 }
 
-std::string unsimplified_in(const Tree& t, std::int32_t n, std::string_view text) {
-    if (n < 0) return {};
-    const Node& x = t[n];
+/// Why this node is not in simplest form, if it is not.
+std::string unsimplified_at(const Tree& t, const Node& x, std::string_view text) {
     switch (x.kind) {
     case NodeKind::root:
         if (x.aux == 2)
@@ -153,24 +161,24 @@ std::string unsimplified_in(const Tree& t, std::int32_t n, std::string_view text
     case NodeKind::pow:
         if (t[x.a].kind == NodeKind::func) return "a trig function is left squared";
         break;
-    case NodeKind::tuple:
-        for (std::int32_t e = x.a; e >= 0; e = t[e].next)
-            if (auto why = unsimplified_in(t, e, text); !why.empty()) return why;
-        return {};
     default:
         break;
     }
-    for (std::int32_t child : {x.a, x.b, x.c})
-        if (auto why = unsimplified_in(t, child, text); !why.empty()) return why;
     return {};
 }
 
 }  // namespace
 
-std::string undone_work(const Tree& tree) { return tree.root < 0 ? std::string() : undone_in(tree, tree.root, true); }
+std::string undone_work(const Tree& tree) {
+    return first_reason(tree, tree.root, true, [&](const Node& x, std::int32_t n, bool top) {
+        return undone_at(tree, x, n, top);
+    });
+}
 
 std::string unsimplified(const Tree& tree, std::string_view text) {
-    return tree.root < 0 ? std::string() : unsimplified_in(tree, tree.root, text);
+    return first_reason(tree, tree.root, true, [&](const Node& x, std::int32_t, bool) {
+        return unsimplified_at(tree, x, text);
+    });
 }
 
 }  // namespace hamilton::reading

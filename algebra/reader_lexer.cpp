@@ -337,19 +337,14 @@ private:
         long exponent = 0;
         if (p + 1 < s_.size() && (s_[p] == 'e' || s_[p] == 'E')) {
             std::size_t q = p + 1;
-            const bool negative = s_[q] == '-';
             if ((s_[q] == '-' || s_[q] == '+') && q + 1 < s_.size()) ++q;
             if (is_digit(s_[q])) {
-                std::size_t n = 0;
-                while (q < s_.size() && is_digit(s_[q])) {
-                    exponent = exponent * 10 + (s_[q] - '0');
-                    if (++n > 4) fail(col_ + (q - begin), "found an exponent of ten with more than 4 digits; expected at most 4");
-                    ++q;
-                }
-                if (exponent > kMaxTenExponent)
+                for (std::size_t n = 1; q < s_.size() && is_digit(s_[q]); ++n, ++q)
+                    if (n > 4) fail(col_ + (q - begin), "found an exponent of ten with more than 4 digits; expected at most 4");
+                exponent = ten_exponent(s_.substr(p, q - p));  // the evaluator reads it the same way
+                if (exponent > kMaxTenExponent || -exponent > kMaxTenExponent)
                     fail(col_ + (p - begin), "found an exponent of ten above " + std::to_string(kMaxTenExponent) +
                                                  "; expected a smaller one");
-                if (negative) exponent = -exponent;
                 decimal = true;
                 p = q;
             }

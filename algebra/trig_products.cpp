@@ -17,30 +17,21 @@ namespace {
 constexpr long kMaxTrigDegree = 64;        // cos(x)^64 is already hostile
 constexpr std::size_t kMaxTrigTerms = 512; // distinct angles while multiplying out
 
-/// q reduced into [0, 2).
-numeric mod_two(const numeric& q) {
-    const numeric twice = 2 * q.denom();
-    numeric r = irem(q.numer(), twice);
-    if (r.is_negative()) r += twice;
-    return r / q.denom();
+/// qπ reduced into [0, π] (cos(2π − x) = cos x, sin(2π − x) = −sin x); returns the sign
+/// that the reduction puts in front of sin (always 1 for cos).
+int reduce_into_half_turn(bool sine, numeric& q) {
+    q = mod_two(q);
+    if (q <= 1) return 1;
+    q = 2 - q;
+    return sine ? -1 : 1;
 }
 
 /// A sum of coef·cos(qπ) and coef·sin(qπ), keyed by (sine, q) with q in [0, 1].
-using TrigSum = std::map<std::pair<bool, numeric>, numeric,
-                         bool (*)(const std::pair<bool, numeric>&, const std::pair<bool, numeric>&)>;
-
-bool key_less(const std::pair<bool, numeric>& a, const std::pair<bool, numeric>& b) {
-    if (a.first != b.first) return a.first < b.first;
-    return a.second < b.second;
-}
+using TrigSum = std::map<std::pair<bool, numeric>, numeric>;
 
 /// Adds c·(sin|cos)(qπ) with the angle reduced into [0, 1]·π.
 void accumulate(TrigSum& sum, bool sine, numeric q, numeric c) {
-    q = mod_two(q);
-    if (q > 1) {
-        q = 2 - q;
-        if (sine) c = -c;
-    }
+    c *= reduce_into_half_turn(sine, q);
     if (sine && (q.is_zero() || q == 1)) return;  // sin 0 = sin π = 0
     auto [it, fresh] = sum.emplace(std::make_pair(sine, q), c);
     if (!fresh) {
@@ -51,7 +42,7 @@ void accumulate(TrigSum& sum, bool sine, numeric q, numeric c) {
 
 /// sum · (sin|cos)(bπ), by the product-to-sum rules.
 TrigSum times(const TrigSum& sum, bool sine_b, const numeric& b) {
-    TrigSum out(key_less);
+    TrigSum out;
     const numeric half(1, 2);
     for (const auto& [key, c] : sum) {
         const bool sine_a = key.first;
@@ -78,8 +69,7 @@ ex linearise_term(const ex& term, bool& changed) {
     exvector rest;
     std::vector<std::pair<bool, numeric>> factors;
     long degree = 0;
-    const exvector ops = is_a<mul>(term) ? exvector(term.begin(), term.end()) : exvector{term};
-    for (const ex& f : ops) {
+    for (const ex& f : factors_of(term)) {
         bool sine;
         numeric q;
         long n;
@@ -92,7 +82,7 @@ ex linearise_term(const ex& term, bool& changed) {
         }
     }
     if (degree < 2) return term;
-    TrigSum sum(key_less);
+    TrigSum sum;
     sum.emplace(std::make_pair(false, numeric(0)), numeric(1));
     for (const auto& [sine, q] : factors) {
         sum = times(sum, sine, q);
@@ -106,14 +96,17 @@ ex linearise_term(const ex& term, bool& changed) {
 
 }  // namespace
 
+numeric mod_two(const numeric& q) {
+    const numeric twice = 2 * q.denom();
+    numeric r = irem(q.numer(), twice);
+    if (r.is_negative()) r += twice;
+    return r / q.denom();
+}
+
 ex trig_of_pi(bool sine, const numeric& q) {
     if (auto v = sine ? exact_sin_pi(q) : exact_cos_pi(q)) return *v;
-    numeric r = mod_two(q);
-    int sign = 1;
-    if (r > 1) {
-        r = 2 - r;
-        if (sine) sign = -1;
-    }
+    numeric r = q;
+    const int sign = reduce_into_half_turn(sine, r);
     return sine ? sign * sin(r * Pi) : cos(r * Pi);
 }
 
@@ -138,15 +131,9 @@ bool trig_power(const ex& f, bool& sine, numeric& q, long& n) {
 }
 
 ex linearise_trig(const ex& e) {
-    if (!is_a<add>(e)) {
-        bool changed = false;
-        const ex out = linearise_term(e, changed);
-        return changed ? canonical(expand(out)) : e;
-    }
     bool changed = false;
     exvector terms;
-    terms.reserve(e.nops());
-    for (std::size_t i = 0; i < e.nops(); ++i) terms.push_back(linearise_term(e.op(i), changed));
+    for (const ex& t : terms_of(e)) terms.push_back(linearise_term(t, changed));
     return changed ? canonical(expand(add(terms))) : e;
 }
 

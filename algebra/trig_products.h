@@ -6,6 +6,9 @@
 
 namespace hamilton {
 
+/// q reduced into [0, 2): the angle qπ taken modulo 2π.
+GiNaC::numeric mod_two(const GiNaC::numeric& q);
+
 /// cos(qπ) (sine false) or sin(qπ) (sine true) exactly: the table value of exact.h when
 /// there is one, else the function of the angle reduced into [0, π] (cos(2π − x) = cos x,
 /// sin(2π − x) = −sin x), so that equal atoms are written alike.

@@ -48,12 +48,9 @@ void write_file_atomically(const fs::path& path, const std::function<void(std::o
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         write(out);
         out.flush();
-        if (!out) fail("cannot write " + path.string() + " (disk full?)", 0);
-    } catch (const std::runtime_error&) {
-        ::unlink(tmp.c_str());
-        throw;
+        if (!out) throw std::runtime_error("cannot write " + path.string() + " (disk full?)");
     } catch (...) {
-        ::unlink(tmp.c_str());
+        ::unlink(tmp.c_str());  // whatever stopped the writer, no temporary file stays behind
         throw;
     }
     // on disk before the rename makes it visible: a crash leaves the old file or the new one
