@@ -286,24 +286,19 @@ Comparison compare(const Operand& answer, const DecimalUse& decimals, const Oper
     const std::size_t n = expected.exact.size();
     const bool polar = expected.kind == Kind::polar;
     c.components.resize(n);
-    std::vector<bool> unknown(n, false);
+    bool any_unknown = false, proven_different = false;
     for (std::size_t i = 0; i < n; ++i) {
         bool u = false;
         c.components[i] = (polar && i == 1)
                               ? angle_match(g.exact[i], g.approx[i], expected.exact[i], expected.approx[i], u)
                               : exact_match(g.exact[i], g.approx[i], expected.exact[i], expected.approx[i], u);
-        unknown[i] = u && c.components[i] == ComponentMatch::different;
         c.unproven = c.unproven || u;
+        if (c.components[i] == ComponentMatch::equal) continue;
+        if (u && c.components[i] == ComponentMatch::different) any_unknown = true;
+        else proven_different = true;
     }
     // undecided: nothing proven different, something not proven equal
-    c.undecided = true;
-    bool any_unknown = false;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (c.components[i] == ComponentMatch::equal) continue;
-        if (unknown[i]) any_unknown = true;
-        else c.undecided = false;
-    }
-    c.undecided = c.undecided && any_unknown;
+    c.undecided = any_unknown && !proven_different;
     const auto principal_ok = [&] { return !(polar && options.principal) || angle_in_range(g.exact[1], *options.principal); };
     if (all_equal(c.components)) {
         c.unproven = false;
