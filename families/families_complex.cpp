@@ -188,11 +188,11 @@ Family* complex_reciprocal() {
          },
          [](const ParamSet& p, const std::string&) {
              const C z = p.nonzero_complex("z");
+             const ex n2 = canonical(z.first * z.first + z.second * z.second);
              std::vector<Misconception> out;
-             if (!canonical(z.first * z.first + z.second * z.second - 1).is_zero())
+             if (!canonical(n2 - 1).is_zero())
                  out.push_back({Feedback::conjugate_not_inverse, complex_value(z.first, -z.second),
                                 "That is the conjugate; the reciprocal is the conjugate divided by |z|²."});
-             const ex n2 = canonical(z.first * z.first + z.second * z.second);
              if (!z.second.is_zero())
                  out.push_back({Feedback::incorrect, complex_value(canonical(z.first / n2), canonical(z.second / n2)),
                                 "That is z/|z|²: the reciprocal divides the conjugate z̄ (the imaginary part negated) by |z|²."});
@@ -234,9 +234,8 @@ Family* complex_modulus() {
              const ex n2 = canonical(z.first * z.first + z.second * z.second), r = exact_sqrt(n2);
              return single_answer(prose("Find the modulus ") + inline_math(sym("|z|")) + prose(" of ") + z_is("z", z) + prose("."),
                                 {make_step("The distance from the origin: |z| = √(x² + y²)",
-                                           {line(sym("|z|"), sym("sqrt(" + raw_sum({z.first * z.first, z.second * z.second}).text + ")",
-                                                                 "\\sqrt{" + raw_sum({z.first * z.first, z.second * z.second}).latex + "}")),
-                                            cont(sym("sqrt(" + show(n2).text + ")", "\\sqrt{" + show(n2).latex + "}")),
+                                           {line(sym("|z|"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))),
+                                            cont(sqrt_of(show(n2))),
                                             cont(show(r))},
                                            Value::scalar(r))},
                                 Value::scalar(r));
@@ -297,8 +296,7 @@ Family* complex_polar() {
              const Argument arg = principal_argument(z.first, z.second, range);
              std::vector<Step> steps;
              steps.push_back(make_step("The modulus r = √(x² + y²)",
-                                       {line(sym("r"), sym("sqrt(" + raw_sum({z.first * z.first, z.second * z.second}).text + ")",
-                                                           "\\sqrt{" + raw_sum({z.first * z.first, z.second * z.second}).latex + "}")),
+                                       {line(sym("r"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))),
                                         cont(show(r))},
                                        Value::scalar(r)));
              const bool on_axis = arg.placement != Placement::first && arg.placement != Placement::second &&
@@ -409,27 +407,25 @@ Family* complex_power() {
              const ex &r = d.r, &rn = d.rn, &ntheta = d.ntheta;
              const Argument& arg = d.arg;
              const ex re = canonical(rn * exact_cos(ntheta)), im = canonical(rn * exact_sin(ntheta));
-             const Formula ns = sym(std::to_string(n));
+             const std::string ns = std::to_string(n);
+             const Formula zn = sym("z^" + ns, "z^{" + ns + "}");
              std::vector<Step> steps;
              steps.push_back(make_step("The polar form of z",
-                                       {line(sym("r"), sym("sqrt(" + raw_sum({z.first * z.first, z.second * z.second}).text + ")",
-                                                           "\\sqrt{" + raw_sum({z.first * z.first, z.second * z.second}).latex + "}")),
+                                       {line(sym("r"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))),
                                         cont(show(r)), line(sym("theta", "\\theta"), show(arg.theta))},
                                        Value::polar(r, arg.theta), placement_sentence(arg.placement, z)));
              steps.push_back(make_step("De Moivre: raise r to the power n and multiply the angle by n",
-                                       {line(sym("z^" + std::to_string(n), "z^{" + std::to_string(n) + "}"),
-                                             sym("r^n (cos(n theta) + i sin(n theta))", "r^n(\\cos n\\theta + i\\sin n\\theta)")),
-                                        line(sym("r^" + std::to_string(n), "r^{" + std::to_string(n) + "}"), show(rn)),
-                                        line(ns + sym(" theta", "\\theta"), show(ntheta))},
+                                       {line(zn, sym("r^n (cos(n theta) + i sin(n theta))", "r^n(\\cos n\\theta + i\\sin n\\theta)")),
+                                        line(sym("r^" + ns, "r^{" + ns + "}"), show(rn)),
+                                        line(sym(ns + " theta", ns + "\\theta"), show(ntheta))},
                                        Value::polar(rn, ntheta)));
              steps.push_back(make_step("Back to x + yi",
-                                       {line(sym("z^" + std::to_string(n), "z^{" + std::to_string(n) + "}"),
-                                             show(rn) + sym(" (cos(", "\\left(\\cos ") + show(ntheta) +
+                                       {line(zn, show(rn) + sym(" (cos(", "\\left(\\cos ") + show(ntheta) +
                                                  sym(") + i sin(", " + i\\sin ") + show(ntheta) + sym("))", "\\right)")),
                                         cont(show_complex(re, im))},
                                        complex_value(re, im)));
              return single_answer(prose("Use De Moivre's theorem to find ") +
-                                      inline_math(sym("z^" + std::to_string(n), "z^{" + std::to_string(n) + "}")) + prose(", where ") +
+                                      inline_math(zn) + prose(", where ") +
                                       z_is("z", z) + prose(", and write it as ") + inline_math(sym("x + yi")) + prose("."),
                                   steps, complex_value(re, im));
          },

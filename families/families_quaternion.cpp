@@ -165,8 +165,7 @@ Step modulus_squared_step(const Quaternion& q) {
 
 /// |q| = √(|q|²), the root taken.
 Step modulus_step(const Quaternion& q) {
-    const Formula n2 = show(q.squaredNorm());
-    return make_step("Take the square root", {line(sym("|q|"), sym("sqrt(" + n2.text + ")", "\\sqrt{" + n2.latex + "}")), cont(show(q.norm()))},
+    return make_step("Take the square root", {line(sym("|q|"), sqrt_of(show(q.squaredNorm()))), cont(show(q.norm()))},
                      Value::scalar(q.norm()));
 }
 

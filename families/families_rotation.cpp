@@ -29,7 +29,7 @@ Quaternion build_rotation(const Vec3& axis, const ex& angle, std::vector<Step>& 
                                   {line(sym("n" + suffix, "\\hat{n}" + suffix), show_point(n))}, point_value(n)));
     } else {
         steps.push_back(make_step("Normalise the axis" + suffix,
-                                  {line(sym("|v|"), sym("sqrt(" + raw_sum(squares).text + ")", "\\sqrt{" + raw_sum(squares).latex + "}")),
+                                  {line(sym("|v|"), sqrt_of(raw_sum(squares))),
                                    cont(show(len)),
                                    line(sym("n" + suffix, "\\hat{n}" + suffix), sym("v/|v|", "\\frac{\\vec{v}}{|\\vec{v}|}")),
                                    cont(show_point(n))},
@@ -197,9 +197,11 @@ Family* rotation_point() {
          [](const ParamSet& p) {
              const Vec3 point = p.point("point");
              std::vector<Step> steps;
-             const Quaternion q = build_rotation(p.axis("axis"), p.angle("angle"), steps);
+             const Vec3 axis = p.axis("axis");
+             const ex angle = p.angle("angle");
+             const Quaternion q = build_rotation(axis, angle, steps);
              const Quaternion inv = unit_inverse(q, steps);
-             const Vec3 image = rotate_steps(q, inv, point, "r", steps, p.axis("axis"), p.angle("angle"));
+             const Vec3 image = rotate_steps(q, inv, point, "r", steps, axis, angle);
              return single_answer(prose("Using a quaternion, rotate the point ") + inline_math(sym("r = ") + show_point(point)) +
                                rotation_phrase(p) + prose("."),
                            steps, point_value(image));
@@ -233,11 +235,13 @@ Family* rotation_triangle() {
          [](const ParamSet& p) {
              const Vec3 a = p.point("a"), b = p.point("b"), c = p.point("c");
              std::vector<Step> steps;
-             const Quaternion q = build_rotation(p.axis("axis"), p.angle("angle"), steps);
+             const Vec3 axis = p.axis("axis");
+             const ex angle = p.angle("angle");
+             const Quaternion q = build_rotation(axis, angle, steps);
              const Quaternion inv = unit_inverse(q, steps);
-             const Vec3 a2 = rotate_steps(q, inv, a, "A", steps, p.axis("axis"), p.angle("angle"));
-             const Vec3 b2 = rotate_steps(q, inv, b, "B", steps, p.axis("axis"), p.angle("angle"));
-             const Vec3 c2 = rotate_steps(q, inv, c, "C", steps, p.axis("axis"), p.angle("angle"));
+             const Vec3 a2 = rotate_steps(q, inv, a, "A", steps, axis, angle);
+             const Vec3 b2 = rotate_steps(q, inv, b, "B", steps, axis, angle);
+             const Vec3 c2 = rotate_steps(q, inv, c, "C", steps, axis, angle);
              auto area_step = [&](const Vec3& x, const Vec3& y, const Vec3& z, const std::string& prime) {
                  const Vec3 xy{canonical(y[0] - x[0]), canonical(y[1] - x[1]), canonical(y[2] - x[2])};
                  const Vec3 xz{canonical(z[0] - x[0]), canonical(z[1] - x[1]), canonical(z[2] - x[2])};

@@ -38,6 +38,8 @@ inline Formula sym(const std::string& text, const std::string& latex) { return {
 inline Formula sym(const std::string& both) { return Formula::same(both); }
 /// ( f ) with \left( \right) in LaTeX.
 Formula paren(const Formula& f);
+/// √f written out: sqrt(f) in text, \sqrt{f} in LaTeX.
+inline Formula sqrt_of(const Formula& f) { return {"sqrt(" + f.text + ")", "\\sqrt{" + f.latex + "}"}; }
 MathLine line(const Formula& lhs, const Formula& rhs);
 /// A continuation line "= rhs" under the previous one.
 MathLine cont(const Formula& rhs);

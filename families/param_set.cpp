@@ -4,6 +4,7 @@
 #include "algebra/exact.h"
 #include "algebra/reader.h"
 
+#include <fmt/format.h>
 #include <ginac/ginac.h>
 
 namespace hamilton {
@@ -151,12 +152,9 @@ Formula ParamSet::angle_as_given(const std::string& name) const {
     if (GiNaC::is_a<GiNaC::numeric>(degrees_value) && !GiNaC::ex_to<GiNaC::numeric>(degrees_value).is_integer()) {
         const GiNaC::numeric v = GiNaC::ex_to<GiNaC::numeric>(degrees_value);
         for (int digits = 1; digits <= 3; ++digits) {
-            const GiNaC::numeric scaled = v * GiNaC::numeric(10).power(digits);
-            if (!scaled.is_integer()) continue;
-            std::string n = std::to_string(GiNaC::abs(scaled).to_long());
-            while (n.size() <= std::size_t(digits)) n = "0" + n;
-            n.insert(n.size() - std::size_t(digits), ".");
-            if (v.is_negative()) n = "-" + n;
+            if (!(v * GiNaC::numeric(10).power(digits)).is_integer()) continue;
+            // a decimal with at most 3 places: the double prints it exactly at that precision
+            const std::string n = fmt::format("{:.{}f}", v.to_double(), digits);
             return {n + "\u00b0", n + "^\\circ"};
         }
     }
