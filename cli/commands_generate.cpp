@@ -49,25 +49,21 @@ int generate(const GenerateOptions& o) {
                     "nothing was written",
                     Error::Status::failure);
     const bool own_templates = !o.templates.empty();
-    Templates templates;
-    try {
-        templates = Templates::load(own_templates ? fs::path(o.templates) : Templates::default_dir());
-    } catch (const Error&) {
-        throw;
-    } catch (const std::exception& e) {
-        // the teacher's own templates are input (2); the built-in ones missing is a broken install (1)
-        throw Error(e.what(), own_templates ? Error::Status::usage : Error::Status::failure);
-    }
-
+    // a template that cannot be read or rendered: the teacher's own are input (2), the
+    // built-in ones failing is a broken install (1)
+    const auto with_templates = [own_templates](auto&& work) {
+        try {
+            return work();
+        } catch (const Error&) {
+            throw;
+        } catch (const std::exception& e) {
+            throw Error(e.what(), own_templates ? Error::Status::usage : Error::Status::failure);
+        }
+    };
+    const Templates templates = with_templates(
+        [&] { return Templates::load(own_templates ? fs::path(o.templates) : Templates::default_dir()); });
     Sheet sheet = build_sheet(std::move(spec));
-    std::vector<OutputFile> files;
-    try {
-        files = sheet_files(sheet, templates);
-    } catch (const Error&) {
-        throw;
-    } catch (const std::exception& e) {
-        throw Error(e.what(), own_templates ? Error::Status::usage : Error::Status::failure);
-    }
+    const std::vector<OutputFile> files = with_templates([&] { return sheet_files(sheet, templates); });
 
     Staging staging{fs::path(o.out)};
     std::vector<std::string> names, tex;

@@ -170,12 +170,6 @@ int run_grade(const GradeOptions& o) {
     return 0;
 }
 
-/// Runs a command body; what it throws goes to main, which decides the exit status.
-template <class F>
-void guarded(const char*, int& exit_code, F&& body) {
-    exit_code = body();
-}
-
 }  // namespace
 
 void add_grade_commands(CLI::App& app, int& exit_code) {
@@ -190,7 +184,7 @@ void add_grade_commands(CLI::App& app, int& exit_code) {
         cmd->add_option("--tolerance", o->tolerance, "numeric mode: absolute tolerance (default 0.001·max(1,|value|))");
         cmd->add_option("--answer", o->answer, "the typed answer (use --answer=\"-i\" for one that starts with -)");
         cmd->add_flag("--json", o->json, "print the verdict as JSON");
-        cmd->callback([o, cmd, &exit_code] { guarded("check", exit_code, [&] { return run_check(*o, *cmd); }); });
+        cmd->callback([o, cmd, &exit_code] { exit_code = run_check(*o, *cmd); });
     }
     {
         auto* cmd = app.add_subcommand("grade", "Grade a submissions CSV against a key.json");
@@ -199,24 +193,23 @@ void add_grade_commands(CLI::App& app, int& exit_code) {
         cmd->add_option("submissions", o->submissions, "CSV with header student,variant,question,answer");
         cmd->add_option("--out", o->out, "write the per-answer report CSV here");
         cmd->add_flag("--json", o->json, "print the report as JSON");
-        cmd->callback([o, &exit_code] { guarded("grade", exit_code, [&] { return run_grade(*o); }); });
+        cmd->callback([o, &exit_code] { exit_code = run_grade(*o); });
     }
     {
         auto* cmd = app.add_subcommand("compare", "Compare expected and typed answers in bulk (JSON lines)");
         auto file = std::make_shared<std::string>();
         cmd->add_option("file", *file, "JSON lines {id, kind, expected, answer} (default: standard input)");
+        // what a command throws goes to main, which decides the exit status (cli/main.cpp)
         cmd->callback([file, &exit_code] {
-            guarded("compare", exit_code, [&] {
-                if (file->empty()) {
-                    std::ios::sync_with_stdio(false);
-                    compare_stream(std::cin, std::cout);
-                    return 0;
-                }
-                std::ifstream in(*file, std::ios::binary);
-                if (!in) throw InputError(*file + ": cannot open");
-                compare_stream(in, std::cout);
-                return 0;
-            });
+            exit_code = 0;
+            if (file->empty()) {
+                std::ios::sync_with_stdio(false);
+                compare_stream(std::cin, std::cout);
+                return;
+            }
+            std::ifstream in(*file, std::ios::binary);
+            if (!in) throw InputError(*file + ": cannot open");
+            compare_stream(in, std::cout);
         });
     }
 }
