@@ -6,6 +6,7 @@
 
 #include <ginac/ginac.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -96,6 +97,22 @@ ex reduce_angle(const ex& theta, ArgRange range) {
 
 bool in_range(const ex& theta, ArgRange range) {
     return is_zero_exactly(reduce_angle(theta, range) - theta) == Truth::yes;
+}
+
+std::optional<ex> table_acos(const ex& c) {
+    if (!is_exact_real(c)) return std::nullopt;
+    const double x = approx(c);
+    if (!(std::fabs(x) <= 1 + 1e-12)) return std::nullopt;
+    const double turns = std::acos(std::clamp(x, -1.0, 1.0)) / M_PI;
+    // the denominators of the table and of its halvings (exact.h: exact_cos_pi)
+    for (long den : {1L, 2L, 3L, 4L, 5L, 6L, 8L, 10L, 12L, 16L, 20L, 24L}) {
+        const double num = std::round(turns * static_cast<double>(den));
+        if (std::fabs(turns * static_cast<double>(den) - num) > 1e-9) continue;
+        const numeric q(static_cast<long>(num), den);
+        const auto exact = exact_cos_pi(q);
+        if (exact && equal_exactly(*exact, c) == Truth::yes) return ex(q * Pi);
+    }
+    return std::nullopt;
 }
 
 }  // namespace hamilton

@@ -3,6 +3,7 @@
 
 #include <ginac/ex.h>
 
+#include <optional>
 #include <string>
 
 namespace hamilton {
@@ -36,5 +37,11 @@ GiNaC::ex reduce_angle(const GiNaC::ex& theta, ArgRange range);
 
 /// True if theta lies in the range (exact comparison).
 bool in_range(const GiNaC::ex& theta, ArgRange range);
+
+/// The angle θ in [0, π] with cos θ = c, when θ is a rational multiple of π whose cosine the
+/// exact table knows (acos(−1/2) = 2π/3, acos((√6+√2)/4) = π/12); nullopt otherwise, also for
+/// |c| > 1. Reading a rotation angle back off a quaternion (θ = 2 acos w) and the slerp
+/// angle (cos Ω = q₁·q₂) need this rather than GiNaC's acos, which leaves most of them unevaluated.
+std::optional<GiNaC::ex> table_acos(const GiNaC::ex& c);
 
 }  // namespace hamilton
