@@ -61,7 +61,12 @@ int run_check(const CheckOptions& o, const CLI::App& cmd) {
         value = strip_quotes(value);
     }
 
-    const auto parts = family.parts();
+    std::vector<PartInfo> parts;
+    try {
+        parts = family.parts_for(params);
+    } catch (const ParamError&) {
+        parts = family.parts();  // the parameter's own error comes with the grading below
+    }
     const bool single = parts.size() == 1 && parts[0].name.empty();
     std::vector<std::string> part_names;
     for (const auto& p : parts) part_names.push_back(p.name);

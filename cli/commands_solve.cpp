@@ -24,6 +24,7 @@ std::string param_type_name(ParamType t) {
         case ParamType::angle: return "angle";
         case ParamType::scalar: return "number";
         case ParamType::arg_range: return "range";
+        case ParamType::matrix: return "matrix";
     }
     return "?";
 }

@@ -7,6 +7,8 @@ std::vector<Misconception> Family::misconceptions(const Params&, const std::stri
 
 std::vector<Accepted> Family::also_accepted(const Params&, const std::string&) const { return {}; }
 
+std::optional<std::string> Family::accepts(const Params&, const std::string&, const Value&) const { return std::nullopt; }
+
 Kind Family::part_kind(const std::string& part) const {
     for (const auto& p : parts())
         if (p.name == part) return p.kind;
@@ -17,6 +19,7 @@ Kind Family::part_kind(const std::string& part) const {
 void register_complex_families(std::vector<const Family*>& out);
 void register_quaternion_families(std::vector<const Family*>& out);
 void register_rotation_families(std::vector<const Family*>& out);
+void register_orientation_families(std::vector<const Family*>& out);
 
 const std::vector<const Family*>& all_families() {
     // never destroyed: the families live as long as the program (and LeakSanitizer agrees)
@@ -25,6 +28,7 @@ const std::vector<const Family*>& all_families() {
         register_complex_families(*out);
         register_quaternion_families(*out);
         register_rotation_families(*out);
+        register_orientation_families(*out);
         return out;
     }();
     return families;

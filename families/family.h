@@ -7,6 +7,7 @@
 #include "families/figure.h"
 #include "families/solution.h"
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -17,7 +18,7 @@ namespace hamilton {
 class Rng;
 
 /// What a parameter holds; decides how its text is read and checked.
-enum class ParamType { complex, quaternion, point, axis, angle, scalar, arg_range };
+enum class ParamType { complex, quaternion, point, axis, angle, scalar, arg_range, matrix };
 
 struct ParamInfo {
     std::string name;
@@ -79,6 +80,12 @@ public:
     /// for an answer that was not accepted.
     virtual std::vector<Misconception> misconceptions(const Params& params, const std::string& part) const;
     virtual std::vector<Accepted> also_accepted(const Params& params, const std::string& part) const;
+    /// For an answer right by a rule rather than equal to one value (any unit axis for the
+    /// identity rotation, θ = 0): the message to show. Default: none. Consulted after also_accepted.
+    virtual std::optional<std::string> accepts(const Params& params, const std::string& part, const Value& answer) const;
+    /// The parts of this exercise: parts() unless they depend on the parameters (the n roots
+    /// k0 … k{n−1} of complex.roots, whose parts() lists every part any n can have).
+    virtual std::vector<PartInfo> parts_for(const Params& params) const { (void)params; return parts(); }
 
     /// What its diagram shows (Figure::Kind::none: no diagram, the default).
     virtual const Figure& figure() const;

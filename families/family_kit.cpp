@@ -93,7 +93,9 @@ std::string draw_point(Rng& rng, long m) {
     }
 }
 
-std::string draw_axis(Rng& rng) {
+std::string draw_axis(Rng& rng) { return show_point(draw_axis_vector(rng)).text; }
+
+Vec3 draw_axis_vector(Rng& rng) {
     static const std::vector<std::vector<long>> axes = {
         {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {1, 1, 1}, {1, 2, 2}, {0, 3, 4}, {2, 3, 6}, {1, 4, 8}, {0, 1, 1}, {1, 1, 0}};
     std::vector<long> a = rng.pick(axes);
@@ -101,7 +103,7 @@ std::string draw_axis(Rng& rng) {
     for (std::size_t i = a.size() - 1; i > 0; --i) std::swap(a[i], a[static_cast<std::size_t>(rng.uniform(0, static_cast<long>(i)))]);
     for (auto& x : a)
         if (x != 0 && rng.coin()) x = -x;
-    return show_point({a[0], a[1], a[2]}).text;
+    return {a[0], a[1], a[2]};
 }
 
 std::string draw_angle(Rng& rng) {
@@ -163,6 +165,17 @@ std::vector<Misconception> FunctionFamily::misconceptions(const Params& params, 
 std::vector<Accepted> FunctionFamily::also_accepted(const Params& params, const std::string& part) const {
     if (!fns_.accepted) return {};
     return fns_.accepted(ParamSet(*this, params), part);
+}
+
+std::optional<std::string> FunctionFamily::accepts(const Params& params, const std::string& part, const Value& answer) const {
+    if (!fns_.accepts) return std::nullopt;
+    const CanonicalMemo memo;
+    return fns_.accepts(ParamSet(*this, params), part, answer);
+}
+
+std::vector<PartInfo> FunctionFamily::parts_for(const Params& params) const {
+    if (!fns_.parts_for) return parts();
+    return fns_.parts_for(ParamSet(*this, params));
 }
 
 }  // namespace hamilton

@@ -67,6 +67,8 @@ std::string draw_point(Rng& rng, long m = 4);
 /// An axis whose normalisation stays exact: a coordinate axis, (1,1,1), (1,2,2), (2,3,6)…
 /// with random signs and order.
 std::string draw_axis(Rng& rng);
+/// The same draw as a vector.
+Vec3 draw_axis_vector(Rng& rng);
 /// A nice angle in degrees: multiples of 30° and 45° up to 330°, as "120deg".
 std::string draw_angle(Rng& rng);
 /// A nice angle whose half angle is in the exact table as a multiple of π/12.
@@ -92,6 +94,10 @@ struct FamilyFns {
     std::function<Solution(const ParamSet&)> solve;
     std::function<std::vector<Misconception>(const ParamSet&, const std::string&)> misconceptions;
     std::function<std::vector<Accepted>(const ParamSet&, const std::string&)> accepted;
+    /// Optional: an answer right by a rule (Family::accepts).
+    std::function<std::optional<std::string>(const ParamSet&, const std::string&, const Value&)> accepts = nullptr;
+    /// Optional: parts that depend on the parameters (Family::parts_for).
+    std::function<std::vector<PartInfo>(const ParamSet&)> parts_for = nullptr;
 };
 
 /// How a family appears on a sheet: its diagram and the room left for the working.
@@ -112,6 +118,8 @@ public:
     Solution solve(const Params& params) const override;
     std::vector<Misconception> misconceptions(const Params& params, const std::string& part) const override;
     std::vector<Accepted> also_accepted(const Params& params, const std::string& part) const override;
+    std::optional<std::string> accepts(const Params& params, const std::string& part, const Value& answer) const override;
+    std::vector<PartInfo> parts_for(const Params& params) const override;
 
 private:
     FamilyFns fns_;

@@ -1,12 +1,24 @@
 // What an exercise's diagram shows, declared by its family; the generator draws it (TikZ).
 #pragma once
 
+#include "algebra/quaternion.h"
+
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace hamilton {
+
+class ParamSet;
+
+/// A frame to draw: the coordinate axes turned by q, with a label ("t = 1/2"; may be empty).
+struct Orientation {
+    Quaternion q;
+    std::string label;
+    bool given = false;  ///< part of the exercise's data, so drawn on the problem sheet too
+};
 
 /// A diagram as data: which picture, and what it labels. Families declare one in their own
 /// file; generator/diagram.cpp draws every kind the same way for every family that uses it,
@@ -21,6 +33,8 @@ struct Figure {
         argand_power,   ///< z, z², …, zⁿ spiralling out (or in), the answer zⁿ thick (params z, n)
         space_points,   ///< points (or a triangle) turned about an axis (params `points`, axis, angle)
         space_axes,     ///< one or more rotations shown by their axes and angles (params `rotations`)
+        argand_roots,   ///< the n-th roots of z as a regular polygon on their circle (params z, n; answers k0 …)
+        space_frames,   ///< the coordinate frame turned by each of `orientations`, with its axis and angle
     };
     Kind kind = Kind::none;
     std::string result;          ///< the answer's label: "z + w", "\\bar z", "|z|", "r", "z'"
@@ -32,6 +46,9 @@ struct Figure {
     std::vector<std::string> points;  ///< space_points: the point parameters, in order
     std::vector<std::string> labels;  ///< space_points: their labels (P; A, B, C)
     std::vector<std::pair<std::string, std::string>> rotations;  ///< space_axes: (axis, angle) parameter names
+    /// space_frames: the rotations to draw, computed from the exercise's parameters (one frame:
+    /// drawn with its axis and angle; several: the path of the turned x-axis from the first to the last)
+    std::function<std::vector<Orientation>(const ParamSet&)> orientations;
 
     static Figure binary(std::string result) { return make(Kind::argand_binary, std::move(result)); }
     static Figure unary(std::string result) { return make(Kind::argand_unary, std::move(result)); }
@@ -42,6 +59,12 @@ struct Figure {
         Figure f = make(Kind::space_points, "");
         f.points = std::move(params);
         f.labels = std::move(names);
+        return f;
+    }
+    static Figure roots() { return make(Kind::argand_roots, ""); }
+    static Figure frames(std::function<std::vector<Orientation>(const ParamSet&)> of) {
+        Figure f = make(Kind::space_frames, "");
+        f.orientations = std::move(of);
         return f;
     }
     static Figure rotation_axes(std::vector<std::pair<std::string, std::string>> axes_and_angles) {

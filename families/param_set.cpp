@@ -14,10 +14,12 @@ using GiNaC::ex;
 namespace {
 
 constexpr std::size_t kMaxParamLength = 200;
+constexpr std::size_t kMaxMatrixLength = 600;  // nine entries such as (sqrt(6)-sqrt(2))/4
 
-Reading read_param(const std::string& name, const std::string& text, const std::string& what) {
-    if (text.size() > kMaxParamLength)
-        throw ParamError(name, "the value of " + name + " is longer than " + std::to_string(kMaxParamLength) + " characters");
+Reading read_param(const std::string& name, const std::string& text, const std::string& what,
+                   std::size_t max_length = kMaxParamLength) {
+    if (text.size() > max_length)
+        throw ParamError(name, "the value of " + name + " is longer than " + std::to_string(max_length) + " characters");
     try {
         return read_answer(text);
     } catch (const ReadError& e) {
@@ -44,8 +46,9 @@ bool has_transcendental_function(const ex& e) {
 /// A point, axis, complex number or quaternion: read, and made of exact numbers. Solving with
 /// steps squares, normalises and rotates these values exactly: tan 1 in an axis made one
 /// rotation.point take 9 s (a fuzzer find), and no exercise needs it.
-Reading read_exact_param(const std::string& name, const std::string& text, const std::string& what) {
-    Reading r = read_param(name, text, what);
+Reading read_exact_param(const std::string& name, const std::string& text, const std::string& what,
+                         std::size_t max_length = kMaxParamLength) {
+    Reading r = read_param(name, text, what, max_length);
     for (const ex& c : r.value.components)
         if (has_transcendental_function(c))
             throw ParamError(name, "cannot use \"" + text + "\": give exact numbers such as 3/2 or sqrt(2), and functions "
@@ -167,6 +170,15 @@ ex ParamSet::scalar(const std::string& name) const {
     if (r.value.kind != Kind::scalar || !is_exact_real(r.value.components[0]))
         throw ParamError(name, "cannot read \"" + text(name) + "\" as a real number");
     return r.value.components[0];
+}
+
+std::array<ex, 9> ParamSet::matrix(const std::string& name) const {
+    const Reading r = read_exact_param(name, text(name), "a matrix", kMaxMatrixLength);
+    if (r.value.kind != Kind::matrix || !all_real(r.value))
+        throw ParamError(name, "cannot read \"" + text(name) + "\" as a 3×3 matrix [[a, b, c], [d, e, f], [g, h, i]]");
+    std::array<ex, 9> m;
+    for (std::size_t k = 0; k < 9; ++k) m[k] = r.value.components[k];
+    return m;
 }
 
 }  // namespace hamilton

@@ -8,6 +8,7 @@
 
 #include <ginac/ex.h>
 
+#include <array>
 #include <string>
 #include <utility>
 
@@ -31,6 +32,8 @@ public:
     /// The angle in the unit the teacher gave it: 72° for "72deg" or "72°", 2π/5 for "2pi/5".
     Formula angle_as_given(const std::string& name) const;
     GiNaC::ex scalar(const std::string& name) const;
+    /// A 3×3 matrix [[a, b, c], [d, e, f], [g, h, i]] of exact reals, row by row.
+    std::array<GiNaC::ex, 9> matrix(const std::string& name) const;
 
     /// The params in the family's order with defaults filled in (what a key records).
     const Params& all() const { return params_; }

@@ -185,6 +185,15 @@ const std::vector<PreparedQuestion::Mistake>& PreparedQuestion::mistakes() const
     return mistakes_;
 }
 
+std::optional<std::string> PreparedQuestion::accepted_by_rule(const Value& answer) const {
+    if (!family_) return std::nullopt;
+    try {
+        return family_->accepts(params_, part_, answer);
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
+
 namespace {
 
 std::mutex cache_mutex;
@@ -310,6 +319,7 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
         if (c.outcome == Outcome::equal) return finish(equal_verdict(c, alt.message));
         if (!near && near_miss(c.outcome)) near = c.outcome;
     }
+    if (auto message = q.accepted_by_rule(reading.value)) return finish(equal_verdict(main, *message));
     if (near) return finish(near_miss_verdict(*near, q));
 
     // Misconceptions: the same equivalence, decimals allowed at their stated precision.

@@ -39,6 +39,8 @@ public:
     const std::optional<ArgRange>& principal() const { return principal_; }
     const std::vector<Alternative>& accepted() const;
     const std::vector<Mistake>& mistakes() const;
+    /// The family's message if the answer is right by a rule (Family::accepts).
+    std::optional<std::string> accepted_by_rule(const Value& answer) const;
     const std::string& part() const { return part_; }
 
 private:
