@@ -18,38 +18,6 @@ const ParamInfo kAngle{"angle", ParamType::angle, "the angle, anticlockwise abou
 
 Formula vec_sym(const std::string& name) { return sym(name, "\\vec{" + name + "}"); }
 
-/// Normalise the axis and build q = cos(θ/2) + sin(θ/2) n̂: the two steps, and q.
-Quaternion build_rotation(const Vec3& axis, const ex& angle, std::vector<Step>& steps, const std::string& qname = "q",
-                          const std::string& suffix = "") {
-    const ex len = length(axis);
-    const Vec3 n = normalise(axis);
-    const std::vector<ex> squares = squares_of({axis[0], axis[1], axis[2]});
-    if (canonical(len - 1).is_zero()) {
-        steps.push_back(make_step("The axis" + suffix + " is already a unit vector",
-                                  {line(sym("n" + suffix, "\\hat{n}" + suffix), show_point(n))}, point_value(n)));
-    } else {
-        steps.push_back(make_step("Normalise the axis" + suffix,
-                                  {line(sym("|v|"), sqrt_of(raw_sum(squares))),
-                                   cont(show(len)),
-                                   line(sym("n" + suffix, "\\hat{n}" + suffix), sym("v/|v|", "\\frac{\\vec{v}}{|\\vec{v}|}")),
-                                   cont(show_point(n))},
-                                  point_value(n)));
-    }
-    const ex half = canonical(angle / 2);
-    const ex c = exact_cos(half), s = exact_sin(half);
-    const Quaternion q = rotation_quaternion(axis, angle);
-    const Formula nvec = show(Quaternion::pure(n[0], n[1], n[2]));
-    steps.push_back(make_step(
-        "Build " + qname + " from the half angle",
-        {line(sym("theta/2", "\\tfrac{\\theta}{2}"), show(half)),
-         line(sym(qname), sym("cos(theta/2) + sin(theta/2)(l i + m j + n k)",
-                              "\\cos\\tfrac{\\theta}{2} + \\sin\\tfrac{\\theta}{2}\\,(l i + m j + n k)")),
-         cont(show(c) + sym(" + ") + (s.is_equal(1) ? Formula() : show(s)) + paren(nvec)),
-         cont(show(q))},
-        q.to_value(), prose("A rotation through θ uses cos(θ/2) and sin(θ/2): half the angle.")));
-    return q;
-}
-
 /// q⁻¹ = q̄ for a unit quaternion, with |q|² = 1 shown.
 Quaternion unit_inverse(const Quaternion& q, std::vector<Step>& steps) {
     const std::vector<ex> squares = squares_of({q.w(), q.x(), q.y(), q.z()});

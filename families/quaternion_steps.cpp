@@ -2,13 +2,14 @@
 #include "families/quaternion_steps.h"
 
 #include "algebra/exact.h"
+#include "algebra/rotation.h"
 #include "families/family_kit.h"
 
 #include <ginac/ginac.h>
 
 namespace hamilton {
 
-using GiNaC::ex;
+using namespace GiNaC;
 
 namespace {
 
@@ -73,8 +74,11 @@ Quaternion expand_product(const Formula& lhs, const Quaternion& p, const Quatern
         collected = collected.text.empty() ? part : collected + Formula::same(" + ") + part;
     }
     if (collected.text.empty()) collected = Formula::same("0");
-    steps.push_back(make_step("Use i² = j² = k² = −1, ij = −ji = k, jk = −kj = i, ki = −ik = j and collect",
-                              {line(lhs, collected), cont(show(pq))}, pq.to_value()));
+    std::vector<MathLine> lines{line(lhs, collected)};
+    const Formula result = show(pq);
+    if (result.text != collected.text) lines.push_back(cont(result));  // no "= X = X" when nothing was left to add
+    steps.push_back(make_step("Use i² = j² = k² = −1, ij = −ji = k, jk = −kj = i, ki = −ik = j and collect", lines,
+                              pq.to_value()));
     return pq;
 }
 
@@ -83,6 +87,45 @@ Quaternion quick_product(const std::string& title, const Formula& lhs, const Qua
     const Quaternion pq = p * q;
     steps.push_back(make_step(title, {line(lhs, paren(show(p)) + paren(show(q))), cont(show(pq))}, pq.to_value()));
     return pq;
+}
+
+/// Normalise the axis and build q = cos(θ/2) + sin(θ/2) n̂: the two steps, and q.
+Quaternion build_rotation(const Vec3& axis, const ex& angle, std::vector<Step>& steps, const std::string& qname,
+                          const std::string& suffix) {
+    const ex len = length(axis);
+    const Vec3 n = normalise(axis);
+    const std::vector<ex> squares = squares_of({axis[0], axis[1], axis[2]});
+    // " 1" names rotation 1: n₁ and q₁, subscripts in LaTeX
+    const std::string index = suffix.empty() ? "" : suffix.substr(suffix.find_first_not_of(' '));
+    const Formula n_name = index.empty() ? sym("n", "\\hat{n}") : sym("n" + index, "\\hat{n}_{" + index + "}");
+    const Formula q_name = index.empty() || qname.size() <= index.size() ? sym(qname)
+                                                                        : sym(qname, qname.substr(0, qname.size() - index.size()) + "_{" + index + "}");
+    const std::string axis_name = index.empty() ? "the axis" : "axis " + index;
+    if (canonical(len - 1).is_zero()) {
+        steps.push_back(make_step((index.empty() ? "The axis" : "Axis " + index) + " is already a unit vector",
+                                  {line(n_name, show_point(n))}, point_value(n)));
+    } else {
+        steps.push_back(make_step("Normalise " + axis_name,
+                                  {line(sym("|v|"), sqrt_of(raw_sum(squares))),
+                                   cont(show(len)),
+                                   line(n_name, sym("v/|v|", "\\frac{\\vec{v}}{|\\vec{v}|}")),
+                                   cont(show_point(n))},
+                                  point_value(n)));
+    }
+    const ex half = canonical(angle / 2);
+    const ex c = exact_cos(half), s = exact_sin(half);
+    const Quaternion q = rotation_quaternion(axis, angle);
+    const Formula nvec = show(Quaternion::pure(n[0], n[1], n[2]));
+    std::vector<MathLine> lines{line(sym("theta/2", "\\tfrac{\\theta}{2}"), show(half)),
+                                line(q_name, sym("cos(theta/2) + sin(theta/2)(l i + m j + n k)",
+                                                 "\\cos\\tfrac{\\theta}{2} + \\sin\\tfrac{\\theta}{2}\\,(l i + m j + n k)"))};
+    // the values put in, leaving out a zero cosine ("0 + …") or a zero sine ("… + 0(k)")
+    if (!c.is_zero() && !s.is_zero()) lines.push_back(cont(show(c) + sym(" + ") + (s.is_equal(1) ? Formula() : show(s)) + paren(nvec)));
+    lines.push_back(cont(show(q)));
+    const std::string subscript = index == "1" ? "\u2081" : index == "2" ? "\u2082" : index;
+    steps.push_back(make_step("Build " + (index.empty() ? qname : "q" + subscript) + " from the half angle", lines, q.to_value(),
+                              prose("A rotation through θ uses cos(θ/2) and sin(θ/2): half the angle.")));
+    return q;
 }
 
 }  // namespace hamilton

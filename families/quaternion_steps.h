@@ -2,8 +2,10 @@
 #pragma once
 
 #include "algebra/quaternion.h"
+#include "algebra/rotation.h"
 #include "families/solution.h"
 
+#include <string>
 #include <vector>
 
 namespace hamilton {
@@ -17,5 +19,10 @@ Quaternion expand_product(const Formula& lhs, const Quaternion& p, const Quatern
 /// A one-line product step "lhs = (p)(q) = pq" for products whose expansion was shown before.
 Quaternion quick_product(const std::string& title, const Formula& lhs, const Quaternion& p, const Quaternion& q,
                          std::vector<Step>& steps);
+
+/// Normalise the axis and build q = cos(θ/2) + sin(θ/2) n̂ (suffix " 1" names the axis of
+/// rotation 1): appends the two steps, returns q.
+Quaternion build_rotation(const Vec3& axis, const GiNaC::ex& angle, std::vector<Step>& steps,
+                          const std::string& qname = "q", const std::string& suffix = "");
 
 }  // namespace hamilton
