@@ -360,6 +360,10 @@ constexpr UnicodeMath kUnicodeMath[] = {
     {"\u2082", "\\ensuremath{_2}"},      {"\u00b0", "\\ensuremath{^\\circ}"}, {"\u2032", "\\ensuremath{'}"},
     {"\u2260", "\\ensuremath{\\ne}"},    {"\u2192", "\\ensuremath{\\to}"},    {"\u2013", "--"},
     {"\u2014", "---"},                   {"\u2019", "'"},
+    {"\u03c8", "\\ensuremath{\\psi}"},   {"\u03a9", "\\ensuremath{\\Omega}"}, {"\u03c1", "\\ensuremath{\\rho}"},
+    {"\u207f", "\\ensuremath{^n}"},      {"\u2265", "\\ensuremath{\\ge}"},    {"\u2264", "\\ensuremath{\\le}"},
+    {"\u2080", "\\ensuremath{_0}"},      {"\u2083", "\\ensuremath{_3}"},      {"\u00b1", "\\ensuremath{\\pm}"},
+    {"\u2033", "\\ensuremath{''}"},      {"\u2026", "\\ldots{}"},           {"\u1d40", "\\ensuremath{^{T}}"},
 };
 
 }  // namespace

@@ -364,6 +364,14 @@ const char* unicode_latex(char32_t cp) {
         case U'α': return "\\(\\alpha\\)";
         case U'β': return "\\(\\beta\\)";
         case U'φ': return "\\(\\varphi\\)";
+        case U'ψ': return "\\(\\psi\\)";
+        case U'ρ': return "\\(\\rho\\)";
+        case U'Ω': return "\\(\\Omega\\)";
+        case U'±': return "\\(\\pm\\)";
+        case U'ⁿ': return "\\textsuperscript{\\(n\\)}";
+        case U'ᵀ': return "\\textsuperscript{T}";
+        case U'₀': return "\\textsubscript{0}";
+        case U'″': return "''";
         case U'λ': return "\\(\\lambda\\)";
         case U'μ': return "\\(\\mu\\)";
         case U'→': return "\\(\\to\\)";
@@ -399,11 +407,11 @@ std::string prose_latex(const std::string& text) {
     while (i < text.size()) {
         const std::size_t start = i;
         const char32_t cp = next_code_point(text, i);
-        // a letter with a combining macron (q̄, z̄) or a superscript minus one (q⁻¹)
+        // a letter with a combining macron or hat (q̄, n̂) or a superscript minus one (q⁻¹)
         std::size_t j = i;
         const char32_t after = j < text.size() ? next_code_point(text, j) : 0;
-        if (cp < 0x80 && std::isalpha(static_cast<int>(cp)) && after == 0x0304) {
-            out += std::string("\\(\\bar{") + static_cast<char>(cp) + "}\\)";
+        if (cp < 0x80 && std::isalpha(static_cast<int>(cp)) && (after == 0x0304 || after == 0x0302)) {
+            out += std::string(after == 0x0304 ? "\\(\\bar{" : "\\(\\hat{") + static_cast<char>(cp) + "}\\)";
             i = j;
             continue;
         }
@@ -412,7 +420,7 @@ std::string prose_latex(const std::string& text) {
             i = j;
             continue;
         }
-        if (cp == 0x0304) continue;  // a stray combining macron
+        if (cp == 0x0304 || cp == 0x0302) continue;  // a stray combining macron or hat
         if (const char* l = unicode_latex(cp)) {
             out += l;
             continue;
