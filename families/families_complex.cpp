@@ -6,6 +6,8 @@
 
 #include <ginac/ginac.h>
 
+#include <cmath>
+
 namespace hamilton {
 
 using namespace GiNaC;
@@ -442,6 +444,128 @@ Family* complex_power() {
          nullptr}, {Figure::powers(), "4.5cm"});
 }
 
+/// n for the roots: a whole number from 2 to 12.
+long root_count(const ParamSet& p) {
+    const ex n = p.scalar("n");
+    if (!is_a<numeric>(n) || !ex_to<numeric>(n).is_integer() || ex_to<numeric>(n) < 2 || ex_to<numeric>(n) > 12)
+        throw ParamError("n", "cannot use \"" + p.text("n") + "\" as the number of roots: give a whole number from 2 to 12");
+    return ex_to<numeric>(n).to_long();
+}
+
+constexpr long kMostRoots = 12;
+
+std::string root_part(long k) { return "k" + std::to_string(k); }
+
+/// The parts k0 … k{count−1}, written w₀ … in the sheets.
+std::vector<PartInfo> root_parts(long count) {
+    std::vector<PartInfo> parts;
+    for (long k = 0; k < count; ++k) {
+        const std::string ks = std::to_string(k);
+        parts.push_back({root_part(k), Kind::complex, "w_{" + ks + "}", "the root \\(w_{" + ks + "}\\) (\\(k = " + ks + "\\))"});
+    }
+    return parts;
+}
+
+/// The n-th roots of z: modulus r^(1/n), arguments (θ + 2πk)/n with θ = arg z in [0, 2π).
+struct Roots {
+    ex r, root_r;
+    Argument arg;
+    std::vector<ex> angles;
+    std::vector<C> values;
+    Roots(const C& z, long n)
+        : r(exact_sqrt(canonical(z.first * z.first + z.second * z.second))),
+          root_r(canonical(pow(r, numeric(1, n)))),
+          arg(principal_argument(z.first, z.second, ArgRange::zero_to_two_pi)) {
+        for (long k = 0; k < n; ++k) {
+            angles.push_back(canonical((arg.theta + 2 * Pi * k) / n));
+            values.push_back({canonical(root_r * exact_cos(angles.back())), canonical(root_r * exact_sin(angles.back()))});
+        }
+    }
+};
+
+Family* complex_roots() {
+    return new FunctionFamily(
+        "complex.roots", "the n n-th roots of z: modulus r^(1/n), arguments (θ + 2πk)/n",
+        {kZ, {"n", ParamType::scalar, "how many roots, a whole number from 2 to 12", ""}}, root_parts(kMostRoots),
+        {[](Rng& r) {
+             // z = mⁿ times 1, −1, i or −i: the roots have whole moduli and table arguments
+             for (;;) {
+                 const long n = r.pick(std::vector<long>{2, 3, 4, 6, 3, 4, 5});
+                 const long m = n >= 5 ? 1 : r.uniform(1, 2);
+                 const long mn = static_cast<long>(std::pow(m, n));
+                 const std::vector<C> units = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+                 const C u = n == 5 ? C{r.coin() ? 1 : -1, 0} : r.pick(units);
+                 const C z{canonical(mn * u.first), canonical(mn * u.second)};
+                 const Roots roots(z, n);
+                 bool short_enough = true;
+                 for (const C& w : roots.values)
+                     short_enough = short_enough && !has_more_nodes_than(w.first, 14) && !has_more_nodes_than(w.second, 14);
+                 if (short_enough) return Params{{"z", show_complex(z.first, z.second).text}, {"n", std::to_string(n)}};
+             }
+         },
+         [](const ParamSet& p) {
+             const C z = p.nonzero_complex("z");
+             const long n = root_count(p);
+             const Roots roots(z, n);
+             const std::string ns = std::to_string(n);
+             std::vector<Step> steps;
+             steps.push_back(make_step("The polar form of z",
+                                       {line(sym("r"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))),
+                                        cont(show(roots.r)), line(sym("theta", "\\theta"), show(roots.arg.theta))},
+                                       Value::polar(roots.r, roots.arg.theta), placement_sentence(roots.arg.placement, z)));
+             steps.push_back(make_step("Every root has modulus r^(1/n)",
+                                       {line(sym("r^(1/" + ns + ")", "r^{1/" + ns + "}"), show(roots.root_r))},
+                                       Value::scalar(roots.root_r),
+                                       prose("If w = ρ(cos φ + i sin φ) and wⁿ = z, then ρⁿ = r and nφ = θ + 2πk for a whole number k.")));
+             std::vector<MathLine> angle_lines{line(sym("phi_k", "\\phi_k"), sym("(theta + 2 pi k)/" + ns, "\\frac{\\theta + 2\\pi k}{" + ns + "}"))};
+             for (long k = 0; k < n; ++k)
+                 angle_lines.push_back(line(sym("phi_" + std::to_string(k), "\\phi_{" + std::to_string(k) + "}"), show(roots.angles[static_cast<std::size_t>(k)])));
+             steps.push_back(make_step("The arguments, k = 0, …, n − 1", angle_lines, std::nullopt,
+                                       prose("k = n gives the argument of k = 0 again plus 2π: there are exactly n roots, 2π/n apart.")));
+             std::vector<MathLine> root_lines;
+             Solution s;
+             for (long k = 0; k < n; ++k) {
+                 const auto i = static_cast<std::size_t>(k);
+                 const std::string ks = std::to_string(k);
+                 const Formula a = show(roots.angles[i]);
+                 root_lines.push_back(line(sym("w_" + ks, "w_{" + ks + "}"),
+                                           show(roots.root_r) + sym(" (cos(", "\\left(\\cos ") + a + sym(") + i sin(", " + i\\sin ") + a +
+                                               sym("))", "\\right)")));
+                 root_lines.push_back(cont(show_complex(roots.values[i].first, roots.values[i].second)));
+                 s.answers.push_back({root_part(k), complex_value(roots.values[i].first, roots.values[i].second)});
+             }
+             steps.push_back(make_step("The roots in the form x + yi", root_lines, std::nullopt,
+                                       prose("They are the corners of a regular " + ns + "-gon on the circle of radius r^(1/n).")));
+             s.statement = prose("Find the " + ns + " complex numbers ") + inline_math(sym("w")) + prose(" with ") +
+                           inline_math(sym("w^" + ns + " = z", "w^{" + ns + "} = z")) + prose(", where ") + z_is("z", z) +
+                           prose(": root ") + inline_math(sym("w_k")) + prose(" has argument ") +
+                           inline_math(sym("(theta + 2 pi k)/" + ns, "(\\theta + 2\\pi k)/" + ns)) + prose(" with ") +
+                           inline_math(sym("theta", "\\theta")) + prose(" = arg z in ") + inline_math(sym("[0, 2pi)", "[0, 2\\pi)")) +
+                           prose(". Write each as ") + inline_math(sym("x + yi")) + prose(".");
+             s.steps = std::move(steps);
+             return s;
+         },
+         [](const ParamSet& p, const std::string& part) {
+             const long n = root_count(p);
+             const Roots roots(p.nonzero_complex("z"), n);
+             const long asked = std::stol(part.substr(1));
+             std::vector<Misconception> out;
+             for (long k = 0; k < n; ++k)
+                 if (k != asked)
+                     out.push_back({Feedback::missing_branch, complex_value(roots.values[static_cast<std::size_t>(k)].first, roots.values[static_cast<std::size_t>(k)].second),
+                                    "That is the root with k = " + std::to_string(k) + ": root k = " + std::to_string(asked) +
+                                        " has argument (θ + 2π·" + std::to_string(asked) + ")/n."});
+             const ex a = roots.angles[static_cast<std::size_t>(asked)];
+             if (!canonical(roots.root_r - roots.r).is_zero())
+                 out.push_back({Feedback::incorrect, complex_value(canonical(roots.r * exact_cos(a)), canonical(roots.r * exact_sin(a))),
+                                "The argument is right, but the modulus of a root is r^(1/n), not r."});
+             return out;
+         },
+         nullptr, nullptr,
+         [](const ParamSet& p) { return root_parts(root_count(p)); }},
+        {Figure::roots(), "5cm"});
+}
+
 Family* complex_rotate() {
     return new FunctionFamily(
         "complex.rotate", "z turned anticlockwise about 0 by the angle",
@@ -479,7 +603,7 @@ Family* complex_rotate() {
 
 void register_complex_families(std::vector<const Family*>& out) {
     for (Family* f : {complex_add(), complex_sub(), complex_mul(), complex_div(), complex_reciprocal(),
-                      complex_conjugate(), complex_modulus(), complex_polar(), complex_rotate(), complex_power()})
+                      complex_conjugate(), complex_modulus(), complex_polar(), complex_rotate(), complex_power(), complex_roots()})
         out.push_back(f);
 }
 

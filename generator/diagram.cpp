@@ -3,6 +3,7 @@
 // greedily where they overlap least with lines, points and other labels.
 #include "generator/diagram.h"
 
+#include "algebra/exact.h"
 #include "algebra/exact_zero.h"
 #include "algebra/format.h"
 #include "algebra/rotation.h"
@@ -344,6 +345,29 @@ std::string complex_diagram(const Figure& fig, const ParamSet& ps, const Solutio
         }
         return a.finish("\\(" + zl + "\\) turned by \\(" + angle_latex(angle) + "\\)");
     }
+    if (fig.kind == Figure::Kind::argand_roots) {
+        // the roots on their circle, a regular polygon; z itself only where it fits beside them
+        std::vector<C2> roots;
+        for (const PartAnswer& a : s.answers) roots.push_back(cval(a.value));
+        if (roots.empty()) return "";
+        const double rho = modulus(roots[0]);
+        const bool show_z = modulus(z) <= 2.5 * rho;
+        std::vector<C2> fit{{rho, rho}, {-rho, -rho}};
+        if (show_z) fit.push_back(z);
+        Argand a(fit);
+        if (show_z) a.arrow(z, "z", "thin");
+        if (!answer) return a.finish("\\(" + zl + "\\)");
+        a.canvas().draw("\\draw[densely dotted] (0,0) circle[radius=" + num(rho * a.unit()) + "];");
+        if (roots.size() > 2) {
+            std::string path = "\\draw[dashed] ";
+            for (const C2& w : roots) path += pt(a.at(w)) + " -- ";
+            a.canvas().draw(path + "cycle;");
+        }
+        for (std::size_t k = 0; k < roots.size(); ++k) a.arrow(roots[k], "w_{" + std::to_string(k) + "}", "very thick");
+        const auto& w0 = s.answers[0].value.components;
+        const GiNaC::ex radius = exact_sqrt(canonical(w0[0] * w0[0] + w0[1] * w0[1]));
+        return a.finish("\\(" + zl + "\\): the " + std::to_string(roots.size()) + " roots on \\(|w| = " + latex(radius) + "\\)");
+    }
     if (fig.kind == Figure::Kind::argand_power) {
         const GiNaC::ex nx = ps.scalar("n");
         const long n = GiNaC::is_a<GiNaC::numeric>(nx) ? GiNaC::ex_to<GiNaC::numeric>(nx).to_long() : 1;
@@ -482,6 +506,97 @@ V3 unit3(V3 v) {
     return l > 0 ? (1 / l) * v : V3{0, 0, 1};
 }
 
+/// A unit quaternion as doubles, for drawing.
+struct Q4 {
+    double w = 1;
+    V3 u;
+};
+
+Q4 q4(const Quaternion& q) { return {approx(q.w()), {approx(q.x()), approx(q.y()), approx(q.z())}}; }
+
+/// p turned by q: p + 2w (u × p) + 2 u × (u × p).
+V3 turn_by(const Q4& q, V3 p) {
+    const V3 t = cross3(q.u, p);
+    return p + (2 * q.w) * t + 2.0 * cross3(q.u, t);
+}
+
+/// slerp between unit quaternions as doubles, the path drawn between two frames.
+Q4 slerp4(const Q4& a, const Q4& b, double t) {
+    const double d = std::clamp(a.w * b.w + dot3(a.u, b.u), -1.0, 1.0), om = std::acos(d);
+    if (std::sin(om) < 1e-9) return a;
+    const double ka = std::sin((1 - t) * om) / std::sin(om), kb = std::sin(t * om) / std::sin(om);
+    return {ka * a.w + kb * b.w, ka * a.u + kb * b.u};
+}
+
+std::string degrees_latex(double radians) {
+    const double deg = radians * 180 / kPi;
+    if (std::fabs(deg - std::round(deg)) < 1e-6) return std::to_string(static_cast<long>(std::round(deg))) + "^\\circ";
+    return "\\theta";
+}
+
+/// The frame turned by each orientation. One frame: x', y', z' with the rotation's axis and
+/// the path of one axis tip through θ. Several (slerp): the turned x-axis of each, labelled,
+/// and the path its tip takes from the first to the last.
+std::string frames_diagram(const Figure& fig, const ParamSet& ps, bool answer) {
+    std::vector<Orientation> all = fig.orientations(ps);
+    std::vector<Orientation> shown;
+    for (const auto& o : all)
+        if (answer || o.given) shown.push_back(o);
+    if (shown.empty()) return "";
+    Space sp({{1.25, 1.25, 1.25}});
+    const V3 e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    if (all.size() == 1) {
+        const Q4 q = q4(shown[0].q);
+        const double s_half = len3(q.u);
+        if (s_half > 1e-9) {
+            const double sign = q.w < 0 ? -1 : 1;  // θ in [0, π]: the axis of the q with w ≥ 0
+            const V3 n = (sign / s_half) * q.u;
+            const double theta = 2 * std::atan2(s_half, sign * q.w);
+            sp.rotation_axis(n, "\\hat n");
+            // the tip of the coordinate axis furthest from n, carried round it
+            int k = 0;
+            for (int i = 1; i < 3; ++i)
+                if (std::fabs(dot3(e[i], n)) < std::fabs(dot3(e[k], n))) k = i;
+            sp.path(e[k], n, theta, degrees_latex(theta), false);
+        }
+        const char* names[3] = {"x'", "y'", "z'"};
+        for (int i = 0; i < 3; ++i) {
+            const V3 tip = turn_by(q, e[i]);
+            sp.segment({0, 0, 0}, tip, "->, very thick");
+            sp.point(tip, names[i], false);
+        }
+        return sp.finish("The frame turned by \\(q\\): axes \\(x', y', z'\\)");
+    }
+    // the path of one axis tip along the interpolation, then that axis in each frame: the axis
+    // whose tip travels furthest on the page, so the arc is not seen end-on
+    const Q4 first = q4(all.front().q), last = q4(all.back().q);
+    auto tip_path = [&](V3 v) {
+        std::vector<P2> ps;
+        for (int k = 0; k <= 24; ++k) ps.push_back(sp.at(turn_by(slerp4(first, last, k / 24.0), v)));
+        return ps;
+    };
+    auto drawn_length = [](const std::vector<P2>& ps) {
+        double l = 0;
+        for (std::size_t k = 1; k < ps.size(); ++k) l += norm(ps[k] - ps[k - 1]);
+        return l;
+    };
+    int best = 0;
+    for (int i = 1; i < 3; ++i)
+        if (drawn_length(tip_path(e[i])) > drawn_length(tip_path(e[best])) + 1e-6) best = i;
+    const std::vector<P2> tip = tip_path(e[best]);
+    std::string path = "\\draw[->, densely dotted, thick] ";
+    for (std::size_t k = 0; k < tip.size(); ++k) path += (k ? " -- " : "") + pt(tip[k]);
+    sp.canvas().draw(path + ";");
+    sp.canvas().polyline_obstacle(tip);
+    for (const auto& o : shown) {
+        const V3 end = turn_by(q4(o.q), e[best]);
+        sp.segment({0, 0, 0}, end, "->, very thick");
+        sp.point(end, o.label, true);
+    }
+    const char* axis_names[3] = {"x", "y", "z"};
+    return sp.finish(std::string("The \\(") + axis_names[best] + "\\)-axis turned by each orientation, and the path of its tip");
+}
+
 std::string rotation_diagram(const Figure& fig, const ParamSet& ps, const Solution& s, bool answer) {
     if (fig.kind == Figure::Kind::space_points) {
         const Vec3 axis_x = ps.axis("axis");
@@ -556,6 +671,7 @@ std::string diagram_latex(const Solution& s, DiagramMode mode) {
         switch (f->figure().kind) {
         case Figure::Kind::space_points:
         case Figure::Kind::space_axes: return rotation_diagram(f->figure(), ps, s, answer);
+        case Figure::Kind::space_frames: return frames_diagram(f->figure(), ps, answer);
         default: return complex_diagram(f->figure(), ps, s, answer);
         }
     } catch (const std::exception&) {

@@ -207,7 +207,7 @@ TEST_CASE("families: random draws are deterministic, solvable, and right by an i
             CAPTURE(f->name());
             CAPTURE(shown);
             const Solution s = f->solve(p);
-            REQUIRE(s.answers.size() == f->parts().size());
+            REQUIRE(s.answers.size() == f->parts_for(p).size());
             for (const auto& a : s.answers) {
                 // the printed answer reads back to the same value
                 const Reading back = read_answer(show(a.value).text);
@@ -219,7 +219,7 @@ TEST_CASE("families: random draws are deterministic, solvable, and right by an i
                     Feedback::full_angle, Feedback::wrong_direction, Feedback::axis_not_normalised,
                     Feedback::argument_quadrant, Feedback::argument_not_principal, Feedback::sign_error,
                     Feedback::incorrect, Feedback::long_arc, Feedback::angle_not_doubled, Feedback::euler_order,
-                    Feedback::angle_not_multiplied, Feedback::missing_branch, Feedback::not_unit};
+                    Feedback::angle_not_multiplied, Feedback::missing_branch, Feedback::not_unit, Feedback::degrees_as_radians};
                 for (const auto& m : f->misconceptions(p, a.part)) {
                     CHECK(std::find(codes.begin(), codes.end(), m.code) != codes.end());
                     CHECK_FALSE(m.message.empty());

@@ -144,7 +144,7 @@ TEST_CASE("moodle: the example sheet, 3 variants, parsed back") {
         REQUIRE(type == "cloze");
         ++clozes;
         const std::string name = q.child("name").child("text").text().get();
-        static const std::regex name_re("([A-Za-z0-9_-]+) \\(([a-z.]+)\\), variant ([0-9]+)");
+        static const std::regex name_re("([A-Za-z0-9_-]+) \\(([a-z._]+)\\), variant ([0-9]+)");
         std::smatch m;
         REQUIRE_MESSAGE(std::regex_match(name, m, name_re), name);
         const std::string id = m[1].str();
