@@ -103,3 +103,43 @@ exercises:
   - id: r4
     family: rotation.matrix
     points: 3
+  # --- orientations: the notes' last chapter ----------------------------------------
+  - id: aa1                         # axis and angle back from q, with w < 0 so -q is needed
+    family: rotation.axis_angle
+    params: {q: "-1/2+1/2i+1/2j+1/2k"}
+    points: 2
+    diagram: true
+  - id: aa2
+    family: rotation.axis_angle
+    points: 2
+  - id: mat1                        # a matrix whose largest diagonal term is R11: the x branch
+    family: rotation.from_matrix
+    params: {matrix: "[[1,0,0],[0,0,-1],[0,1,0]]"}
+    points: 3
+  - id: mat2
+    family: rotation.from_matrix
+    points: 3
+  - id: eul1
+    family: rotation.euler
+    params: {yaw: "90deg", pitch: "60deg", roll: "-90deg"}
+    points: 3
+  - id: gim1
+    family: rotation.gimbal
+    params: {yaw: "30deg", roll: "300deg"}
+    points: 2
+  - id: slerp1                      # q1.q2 < 0: the shorter arc goes to -q2
+    family: rotation.slerp
+    params: {axis1: "(0,0,1)", angle1: "0deg", axis2: "(0,0,1)", angle2: "270deg", t: "1/3"}
+    points: 3
+    diagram: true
+  - id: slerp2
+    family: rotation.slerp
+    points: 3
+  - id: roots1                      # the cube roots of 8i: a triangle on |w| = 2
+    family: complex.roots
+    params: {z: "8i", n: "3"}
+    points: 3
+    diagram: true
+  - id: roots2
+    family: complex.roots
+    points: 3

@@ -145,7 +145,7 @@ TEST_CASE("cli: export moodle writes one Cloze question per exercise and variant
     const std::string xml = read(d / "quiz.xml");
     std::size_t cloze = 0;
     for (std::size_t at = 0; (at = xml.find("type=\"cloze\"", at)) != std::string::npos; ++at) ++cloze;
-    CHECK(cloze == 2 * 32);  // the example's 32 exercises, twice
+    CHECK(cloze == 2 * 42);  // the example's 42 exercises, twice
     CHECK(xml.find(":NUMERICAL:=") != std::string::npos);
     write(d / "bad.yaml", "title: t\nexercises: [\n");
     const Run bad = run("export moodle " + (d / "bad.yaml").string() + " --out " + (d / "q2.xml").string());
