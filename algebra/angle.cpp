@@ -104,13 +104,12 @@ std::optional<ex> table_acos(const ex& c) {
     const double x = approx(c);
     if (!(std::fabs(x) <= 1 + 1e-12)) return std::nullopt;
     const double turns = std::acos(std::clamp(x, -1.0, 1.0)) / M_PI;
-    // the denominators of the table and of its halvings (exact.h: exact_cos_pi)
-    for (long den : {1L, 2L, 3L, 4L, 5L, 6L, 8L, 10L, 12L, 16L, 20L, 24L}) {
+    // denominators to 24: the table's radicals, and cos(π/9)-style values written with cos
+    for (long den = 1; den <= 24; ++den) {
         const double num = std::round(turns * static_cast<double>(den));
         if (std::fabs(turns * static_cast<double>(den) - num) > 1e-9) continue;
         const numeric q(static_cast<long>(num), den);
-        const auto exact = exact_cos_pi(q);
-        if (exact && equal_exactly(*exact, c) == Truth::yes) return ex(q * Pi);
+        if (equal_exactly(exact_cos(q * Pi), c) == Truth::yes) return ex(q * Pi);
     }
     return std::nullopt;
 }

@@ -85,7 +85,8 @@ AxisAngle axis_angle_of(const Quaternion& q) {
     const ex w = a.used.w();
     const auto half = table_acos(w);
     a.theta = canonical(2 * (half ? *half : acos(w)));
-    a.half_sin = exact_sqrt(canonical(1 - w * w));
+    // sin(θ/2) as the table or the angle itself gives it (sin(π/9), not √(1 − cos²(π/9)))
+    a.half_sin = half ? exact_sin(*half) : exact_sqrt(canonical(1 - w * w));
     a.identity = a.half_sin.is_zero();
     a.axis = a.identity ? Vec3{0, 0, 1}
                         : Vec3{canonical(a.used.x() / a.half_sin), canonical(a.used.y() / a.half_sin),
