@@ -37,6 +37,7 @@ import time
 
 import sympy as sp
 
+sys.dont_write_bytecode = True          # no bench/__pycache__ left behind by the import below
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from cross_check_sympy import vec  # noqa: E402  (the rotation cross-check's axis reader)
 from cross_check_sympy import angle_of as _angle_of  # noqa: E402
