@@ -1,6 +1,9 @@
 // `hamilton generate`: spec → variants → .tex sheets and key.json, staged and renamed into place.
 #include "cli/commands_generate.h"
 
+#include "cli/family_args.h"
+#include "common/roster.h"
+
 #include "generator/pdf.h"
 #include "generator/sheet.h"
 #include "generator/spec.h"
@@ -25,6 +28,7 @@ struct GenerateOptions {
     std::optional<int> variants;
     std::string out = "out";
     std::string templates;
+    std::string roster;
     bool pdf = false;
 };
 
@@ -62,7 +66,12 @@ int generate(const GenerateOptions& o) {
     };
     const Templates templates = with_templates(
         [&] { return Templates::load(own_templates ? fs::path(o.templates) : Templates::default_dir()); });
-    Sheet sheet = build_sheet(std::move(spec));
+    std::vector<Student> roster;
+    if (!o.roster.empty()) {
+        if (o.variants) throw UsageError("--roster gives every student their own variant; leave out --variants");
+        roster = read_roster(o.roster);
+    }
+    Sheet sheet = build_sheet(std::move(spec), std::move(roster));
     const std::vector<OutputFile> files = with_templates([&] { return sheet_files(sheet, templates); });
 
     Staging staging{fs::path(o.out)};
@@ -92,6 +101,7 @@ int generate(const GenerateOptions& o) {
     staging.commit(names);
 
     const int v = sheet.spec.variants;
+    if (!sheet.roster.empty()) std::cout << "one personal variant for each of " << v << " students; ";
     std::cout << "wrote " << v << (v == 1 ? " problem sheet, " : " problem sheets, ") << v
               << (v == 1 ? " solutions sheet" : " solutions sheets") << " and key.json (" << sheet.spec.exercises.size()
               << (sheet.spec.exercises.size() == 1 ? " exercise" : " exercises") << ", seed " << sheet.spec.seed << ") to "
@@ -111,6 +121,7 @@ void add_generate_commands(CLI::App& app, int& exit_code) {
     gen->add_option("--seed", opt->seed, "the random seed (overrides the spec's seed)");
     gen->add_option("--variants", opt->variants, "how many variants (overrides the spec; 1 to 500)");
     gen->add_option("--out", opt->out, "the output directory (default: out)");
+    gen->add_option("--roster", opt->roster, "a class list CSV (student,name[,email]): one personal variant per student, drawn from the seed and the student's id");
     gen->add_option("--templates", opt->templates, "a directory with sheet.tex and solutions.tex to use instead of the built-in templates");
     gen->add_flag("--pdf", opt->pdf, "also compile every .tex with latexmk (pdflatex, no shell escape)");
     gen->callback([opt, &exit_code] { exit_code = generate(*opt); });

@@ -34,4 +34,10 @@ std::uint64_t derive_seed(std::uint64_t sheet_seed, int variant, std::string_vie
     return mix(h ^ static_cast<std::uint64_t>(attempt));
 }
 
+std::uint64_t student_seed(std::uint64_t sheet_seed, std::string_view student) {
+    std::uint64_t h = mix(sheet_seed ^ 0x53545544454e54ULL);  // "STUDENT": apart from the variant seeds
+    for (unsigned char c : student) h = mix(h ^ c);
+    return mix(h ^ student.size());
+}
+
 }  // namespace hamilton

@@ -33,4 +33,8 @@ private:
 std::uint64_t derive_seed(std::uint64_t sheet_seed, int variant, std::string_view exercise_id,
                           int attempt = 0);
 
+/// The sheet seed of one student's personal variant: from the sheet's seed and the student's
+/// id only, so adding a student (anywhere in the roster) changes no one else's sheet.
+std::uint64_t student_seed(std::uint64_t sheet_seed, std::string_view student);
+
 }  // namespace hamilton

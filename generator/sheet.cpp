@@ -66,16 +66,20 @@ std::string context(const ExerciseSpec& ex, int variant) {
 
 }  // namespace
 
-Sheet build_sheet(SheetSpec spec) {
+Sheet build_sheet(SheetSpec spec, std::vector<Student> roster) {
     Sheet sheet;
     sheet.spec = std::move(spec);
+    sheet.roster = std::move(roster);
+    if (!sheet.roster.empty()) sheet.spec.variants = static_cast<int>(sheet.roster.size());
     const SheetSpec& sp = sheet.spec;
+    const bool personal = !sheet.roster.empty();
     std::vector<std::set<std::string>> seen(sp.exercises.size());
     std::vector<std::optional<Exercise>> fixed_cache(sp.exercises.size());
 
     for (int v = 1; v <= sp.variants; ++v) {
         Variant variant;
         variant.number = v;
+        if (personal) variant.student = sheet.roster[static_cast<std::size_t>(v - 1)];
         for (std::size_t i = 0; i < sp.exercises.size(); ++i) {
             const ExerciseSpec& ex = sp.exercises[i];
             if (ex.fully_fixed()) {
@@ -101,10 +105,12 @@ Sheet build_sheet(SheetSpec spec) {
             std::optional<Exercise> chosen, duplicate;
             std::string last_error, last_param;
             for (int attempt = 0; attempt < kMaxDrawAttempts && !chosen; ++attempt) {
-                Rng rng(derive_seed(sp.seed, v, ex.id, attempt));
+                Rng rng(personal ? derive_seed(student_seed(sp.seed, variant.student->id), 1, ex.id, attempt)
+                                 : derive_seed(sp.seed, v, ex.id, attempt));
                 Params params = merge(*ex.family, ex.params, ex.family->draw(rng));
                 const std::string key = params_key(params);
-                const bool repeat = seen[i].count(key) > 0;
+                // a personal sheet depends on its student alone, never on who came before
+                const bool repeat = !personal && seen[i].count(key) > 0;
                 if (repeat && duplicate) continue;  // one usable repeat is enough as a fallback
                 Exercise e;
                 e.spec_index = i;
@@ -178,6 +184,12 @@ nlohmann::ordered_json key_json(const Sheet& sheet) {
         variants.push_back(std::move(jv));
     }
     key["variants"] = std::move(variants);
+    if (!sheet.roster.empty()) {
+        json students = json::array();
+        for (const Variant& v : sheet.variants)
+            students.push_back({{"student", v.student->id}, {"name", v.student->name}, {"variant", v.number}});
+        key["students"] = std::move(students);
+    }
     return key;
 }
 
@@ -224,6 +236,9 @@ data header_data(const Sheet& sheet, const Variant& v) {
     d.set("variant", std::to_string(v.number));
     d.set("variants", std::to_string(sheet.spec.variants));
     d.set("seed", std::to_string(sheet.spec.seed));
+    d.set("has_student", v.student.has_value());
+    d.set("student", v.student ? v.student->id : std::string());
+    d.set("student_name", v.student ? v.student->name : std::string());
     double total = 0;
     for (const Exercise& e : v.exercises) total += sheet.spec_of(e).grading.points;
     d.set("total_points", points_text(total));
@@ -298,7 +313,7 @@ std::string render_solutions_sheet(const Sheet& sheet, const Variant& v, const T
 }
 
 std::string variant_file_name(const std::string& stem, int variant, int variant_count, const std::string& ext) {
-    const int width = variant_count > 99 ? 3 : 2;
+    const int width = variant_count > 999 ? 4 : variant_count > 99 ? 3 : 2;
     std::string n = std::to_string(variant);
     while (static_cast<int>(n.size()) < width) n = "0" + n;
     return stem + "-" + n + ext;

@@ -1,12 +1,14 @@
 // A sheet's variants drawn and solved from the spec, rendered to LaTeX and the key, written all or nothing.
 #pragma once
 
+#include "common/roster.h"
 #include "families/solution.h"
 #include "generator/spec.h"
 
 #include <nlohmann/json_fwd.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,10 +25,12 @@ struct Exercise {
 struct Variant {
     int number = 1;  ///< 1-based
     std::vector<Exercise> exercises;
+    std::optional<Student> student;  ///< with a roster: whose sheet this is
 };
 
 struct Sheet {
     SheetSpec spec;
+    std::vector<Student> roster;  ///< empty without --roster
     std::vector<Variant> variants;
 
     const ExerciseSpec& spec_of(const Exercise& e) const { return spec.exercises.at(e.spec_index); }
@@ -40,7 +44,11 @@ constexpr int kMaxDrawAttempts = 64;
 /// drawn with Rng(derive_seed(seed, variant, id, attempt)); a draw that repeats the same
 /// exercise of an earlier variant is redrawn (bounded). Throws SpecError when a fixed
 /// parameter is rejected in combination with drawn ones.
-Sheet build_sheet(SheetSpec spec);
+///
+/// With a roster, variant k is the k-th student's own: drawn from student_seed(seed, id)
+/// alone (no redraw against other students), so adding a student changes no one else's
+/// sheet; spec.variants becomes the roster's size.
+Sheet build_sheet(SheetSpec spec, std::vector<Student> roster = {});
 
 /// CONTRACT.md's key.json object.
 nlohmann::ordered_json key_json(const Sheet& sheet);
@@ -60,7 +68,7 @@ struct Templates {
 std::string render_problem_sheet(const Sheet& sheet, const Variant& v, const Templates& t);
 std::string render_solutions_sheet(const Sheet& sheet, const Variant& v, const Templates& t);
 
-/// "sheet-07.tex": two digits, three when there are more than 99 variants.
+/// "sheet-07.tex": two digits, three when there are more than 99 variants, four past 999.
 std::string variant_file_name(const std::string& stem, int variant, int variant_count, const std::string& ext);
 
 struct OutputFile {
