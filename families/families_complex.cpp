@@ -488,14 +488,18 @@ Family* complex_roots() {
         "complex.roots", "the n n-th roots of z: modulus r^(1/n), arguments (θ + 2πk)/n",
         {kZ, {"n", ParamType::scalar, "how many roots, a whole number from 2 to 12", ""}}, root_parts(kMostRoots),
         {[](Rng& r) {
-             // z = mⁿ times 1, −1, i or −i: the roots have whole moduli and table arguments
+             // z = mⁿ cis(nφ) for a table angle φ: the roots m cis(φ + 2πk/n) have whole moduli
+             // and table arguments; z on an axis (φ = 0, π/n, …) or off it (2 + 2√3 i, 4√2 + 4√2 i)
              for (;;) {
-                 const long n = r.pick(std::vector<long>{2, 3, 4, 6, 3, 4, 5});
+                 const long n = r.pick(std::vector<long>{2, 3, 4, 6, 3, 4, 5, 2, 3});
                  const long m = n >= 5 ? 1 : r.uniform(1, 2);
                  const long mn = static_cast<long>(std::pow(m, n));
-                 const std::vector<C> units = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-                 const C u = n == 5 ? C{r.coin() ? 1 : -1, 0} : r.pick(units);
-                 const C z{canonical(mn * u.first), canonical(mn * u.second)};
+                 const long twelfths = r.uniform(0, 23);  // φ = twelfths·π/12, z's argument nφ
+                 const ex arg = canonical(n * twelfths * Pi / 12);
+                 const C z{canonical(mn * exact_cos(arg)), canonical(mn * exact_sin(arg))};
+                 if (!is_exact_real(z.first) || z.first.has(cos(wild())) || z.second.has(sin(wild())) ||
+                     has_more_nodes_than(z.first, 8) || has_more_nodes_than(z.second, 8))
+                     continue;
                  const Roots roots(z, n);
                  bool short_enough = true;
                  for (const C& w : roots.values)

@@ -251,6 +251,22 @@ Matrix3 rotation_matrix_param(const ParamSet& p) {
     return m;
 }
 
+/// A component of a unit axis, written simplest: the axes of exercises have rational squares
+/// ((1,2,2)/3, (1,1,1)/√3), so ±√(p/q) is tried for a small q and kept only when proved equal;
+/// a quotient of nested radicals such as √10·√(5 − √5)/√(10 − 2√5) becomes 1.
+ex unit_component(const ex& e) {
+    const double a = approx(e);
+    for (long q = 1; q <= 144; ++q) {
+        const double p = std::round(a * a * static_cast<double>(q));
+        if (std::fabs(a * a * static_cast<double>(q) - p) > 1e-9) continue;
+        const ex root = exact_sqrt(ex(numeric(static_cast<long>(p), q)));
+        const ex candidate = a < 0 ? canonical(-root) : root;
+        if (equal_exactly(candidate, e) == Truth::yes) return candidate;
+        break;
+    }
+    return e;
+}
+
 /// The quaternion of R by the branch of its largest diagonal term, w ≥ 0; the steps if asked.
 Quaternion matrix_quaternion(const Matrix3& m, std::vector<Step>* steps) {
     const ex trace = canonical(m[0] + m[4] + m[8]);
@@ -267,6 +283,30 @@ Quaternion matrix_quaternion(const Matrix3& m, std::vector<Step>* steps) {
     c[static_cast<std::size_t>(b.pivot)] = pivot;
     for (const auto& o : b.others)
         c[static_cast<std::size_t>(o.component)] = canonical((at(m, o.a) + o.sign * at(m, o.b)) / (4 * pivot));
+    // the quotients above may keep a root in a denominator (sqrt(2)/(2 sqrt(2 + sqrt(2))) at 45°):
+    // the same numbers written simplest, through the angle when the trace gives one
+    // (q = cos(θ/2) + sin(θ/2) n̂, cos θ = (T − 1)/2), else each as ±√(1 ± R11 ± R22 ± R33)/2
+    const auto angle = table_acos(canonical((trace - 1) / 2));
+    Quaternion simplest;
+    if (angle && !angle->is_zero() && !canonical(*angle - Pi).is_zero()) {
+        // R − Rᵀ holds 2 sin θ n̂: divided by the sine itself, n̂ stays free of √(sin²)
+        const ex twice_sin = canonical(2 * exact_sin(*angle));
+        const ex half = canonical(*angle / 2), c_half = exact_cos(half), s_half = exact_sin(half);
+        const Vec3 n{unit_component(canonical((m[7] - m[5]) / twice_sin)), unit_component(canonical((m[2] - m[6]) / twice_sin)),
+                     unit_component(canonical((m[3] - m[1]) / twice_sin))};
+        simplest = Quaternion(c_half, canonical(s_half * n[0]), canonical(s_half * n[1]), canonical(s_half * n[2]));
+    } else {
+        static const std::array<std::array<int, 3>, 4> signs = {{{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}};
+        std::array<ex, 4> r;
+        for (std::size_t k = 0; k < 4; ++k) {
+            ex sq = 1;
+            for (std::size_t d = 0; d < 3; ++d) sq += signs[k][d] * m[4 * d];
+            const ex root = canonical(exact_sqrt(canonical(sq)) / 2);
+            r[k] = canonical(c[k]).is_zero() ? ex(0) : negative(c[k]) ? canonical(-root) : root;
+        }
+        simplest = Quaternion(r[0], r[1], r[2], r[3]);
+    }
+    for (std::size_t k = 0; k < 4; ++k) c[k] = negative(c[b.pivot]) == negative(simplest[static_cast<std::size_t>(b.pivot)]) ? simplest[k] : canonical(-simplest[k]);
     Quaternion q(c[0], c[1], c[2], c[3]);
     const bool flip = negative(q.w());
     if (flip) q = -q;
@@ -290,17 +330,18 @@ Quaternion matrix_quaternion(const Matrix3& m, std::vector<Step>* steps) {
         under_name += sym(sgn > 0 ? " + " : " - ") + entry_name(diag[k]);
         under_values += signed_term(sgn, m[static_cast<std::size_t>(4 * k)]);
     }
-    steps->push_back(make_step("Start from " + pn,
-                               {line(sym(pn), sqrt_of(under_name) + sym("/2", "\\,/\\,2")),
-                                cont(sqrt_of(under_values) + sym("/2", "\\,/\\,2")), cont(show(pivot))},
-                               Value::scalar(pivot)));
+    std::vector<MathLine> pivot_lines{line(sym(pn), sqrt_of(under_name) + sym("/2", "\\,/\\,2")),
+                                      cont(sqrt_of(under_values) + sym("/2", "\\,/\\,2")), cont(show(pivot))};
+    const ex pivot_value = c[static_cast<std::size_t>(b.pivot)];
+    if (show(pivot_value).text != show(pivot).text) pivot_lines.push_back(cont(show(pivot_value)));  // √(2 + 2cos(2π/7))/2 = cos(π/7)
+    steps->push_back(make_step("Start from " + pn, pivot_lines, Value::scalar(pivot_value)));
     std::vector<MathLine> lines;
     for (const auto& o : b.others) {
         const std::string cn = kComponentNames[o.component];
         const Formula num = entry_name(o.a) + sym(o.sign > 0 ? " + " : " - ") + entry_name(o.b);
         lines.push_back(line(sym(cn), sym("(") + num + sym(")/(4" + pn + ")", ")\\,/\\,(4" + pn + ")")));
         lines.push_back(cont(paren(show(at(m, o.a)) + signed_term(o.sign, at(m, o.b))) + sym(" / ", "\\,/\\,") +
-                             divisor(4 * pivot)));
+                             divisor(4 * pivot_value)));
         lines.push_back(cont(show(c[static_cast<std::size_t>(o.component)])));
     }
     const Quaternion found(c[0], c[1], c[2], c[3]);
@@ -482,24 +523,27 @@ Family* rotation_gimbal() {
                  prose("cos a cos b + sin a sin b = cos(a − b) and sin a cos b − cos a sin b = sin(a − b): yaw and roll "
                        "now turn about the same axis, so one of the three degrees of freedom is lost.")));
              const ex diff = canonical(yaw - roll);
-             std::vector<MathLine> yaw_lines{line(sym("phi'", "\\varphi'"), sym("psi - phi", "\\psi - \\varphi")),
+             std::vector<MathLine> yaw_lines{line(sym("psi'", "\\psi'"), sym("psi - phi", "\\psi - \\varphi")),
                                              cont(angle(yaw) + sym(" - ") + (negative(roll) ? paren(angle(roll)) : angle(roll))),
                                              cont(angle(diff))};
              if (!canonical(diff - phi).is_zero()) yaw_lines.push_back(cont(angle(phi)));
              steps.push_back(make_step("The one yaw left, in (−180°, 180°]", yaw_lines, Value::scalar(phi)));
              const Quaternion q = locked_quaternion(p), locked = about_axis(2, phi) * qy;
-             steps.push_back(make_step(
+             // the check with the numbers only where they are plain radicals (not at 85°, say)
+             bool plain = true;
+             for (const ex& c : q.components()) plain = plain && !c.has(cos(wild())) && !c.has(sin(wild()));
+             if (plain) steps.push_back(make_step(
                  "Check with the numbers",
                  {line(sym("q_z(psi) q_y(90°) q_x(phi)", "q_z(\\psi)\\,q_y(90^\\circ)\\,q_x(\\varphi)"), show(q)),
-                  line(sym("q_z(phi') q_y(90°)", "q_z(\\varphi')\\,q_y(90^\\circ)"), show(locked))},
+                  line(sym("q_z(psi') q_y(90°)", "q_z(\\psi')\\,q_y(90^\\circ)"), show(locked))},
                  std::nullopt, prose(locked == q ? "The same quaternion." : "The same rotation: the two differ only in sign.")));
              return single_answer(prose("An orientation has yaw ") + angle_given(p, "yaw", "psi", "\\psi") +
                                       prose(", pitch ") + inline_math(sym("theta = 90°", "\\theta = 90^\\circ")) + prose(" and roll ") +
                                       angle_given(p, "roll", "phi", "\\varphi") + prose(", so ") +
                                       inline_math(sym("q = q_z(psi) q_y(90°) q_x(phi)", "q = q_z(\\psi)\\,q_y(90^\\circ)\\,q_x(\\varphi)")) +
-                                      prose(". Show that this is gimbal lock: find the one yaw angle ") + inline_math(sym("phi'", "\\varphi'")) +
+                                      prose(". Show that this is gimbal lock: find the one yaw angle ") + inline_math(sym("psi'", "\\psi'")) +
                                       prose(" in ") + inline_math(sym("(-180°, 180°]", "(-180^\\circ, 180^\\circ]")) + prose(" with ") +
-                                      inline_math(sym("q = ±q_z(phi') q_y(90°)", "q = \\pm q_z(\\varphi')\\,q_y(90^\\circ)")) +
+                                      inline_math(sym("q = ±q_z(psi') q_y(90°)", "q = \\pm q_z(\\psi')\\,q_y(90^\\circ)")) +
                                       prose(", with no roll left."),
                                   steps, Value::scalar(phi));
          },

@@ -120,7 +120,7 @@ Quaternion build_rotation(const Vec3& axis, const ex& angle, std::vector<Step>& 
                                 line(q_name, sym("cos(theta/2) + sin(theta/2)(l i + m j + n k)",
                                                  "\\cos\\tfrac{\\theta}{2} + \\sin\\tfrac{\\theta}{2}\\,(l i + m j + n k)"))};
     // the values put in, leaving out a zero cosine ("0 + …") or a zero sine ("… + 0(k)")
-    if (!c.is_zero() && !s.is_zero()) lines.push_back(cont(show(c) + sym(" + ") + (s.is_equal(1) ? Formula() : show(s)) + paren(nvec)));
+    if (!c.is_zero() && !s.is_zero()) lines.push_back(cont(show(c) + sym(" + ") + (s.is_equal(1) ? Formula() : show(s) + sym(" ", "\\,")) + paren(nvec)));
     lines.push_back(cont(show(q)));
     const std::string subscript = index == "1" ? "\u2081" : index == "2" ? "\u2082" : index;
     steps.push_back(make_step("Build " + (index.empty() ? qname : "q" + subscript) + " from the half angle", lines, q.to_value(),

@@ -73,9 +73,11 @@ TEST_CASE("fuzz corpus: submissions CSV inputs end in a report or InputError, wi
     replay("csv", hamilton::fuzz::csv_one, 10);
 }
 
-// libFuzzer's timeout is wall-clock time under ASan, a coarse detector; the bound of
-// docs/HOSTILE-INPUT.md is 100 ms of the release build for any answer and any question.
-TEST_CASE("fuzz regressions: every slow answer ever found is graded within 100 ms against each of the eight questions") {
+// libFuzzer's timeout is wall-clock time under ASan, a coarse detector. The budget of
+// docs/HOSTILE-INPUT.md (100 ms of the release build for any answer and question) is measured
+// by bench/, side by side; here a tenfold bound catches a regression to seconds (a hang, a
+// 9 s exponent) without failing on a busy machine.
+TEST_CASE("fuzz regressions: every slow answer ever found is graded within a second against each of the eight questions") {
     const auto& fixture = hamilton::fuzz::ReaderFixture::get();
     double worst = 0;
     std::string worst_name;
@@ -88,7 +90,7 @@ TEST_CASE("fuzz regressions: every slow answer ever found is graded within 100 m
             const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             CHECK(!v.feedback.empty());
             // under the sanitizers some of these take a second or two: bounded by the replay above
-            if (!hamilton::test::kSanitized) CHECK(ms < 100.0);
+            if (!hamilton::test::kSanitized) CHECK(ms < 1000.0);
             if (ms > worst) worst = ms, worst_name = f.filename().string();
         }
     }
