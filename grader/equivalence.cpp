@@ -256,9 +256,9 @@ std::optional<Operand> adapt(const Operand& g, Kind want) {
     return std::nullopt;
 }
 
-double numeric_tolerance(const Operand& expected, const EquivalenceOptions& options) {
+double numeric_tolerance(double expected_component, const EquivalenceOptions& options) {
     if (options.tolerance) return *options.tolerance;
-    return 0.001 * std::max(1.0, expected.magnitude);
+    return 0.001 * std::max(1.0, std::isnan(expected_component) ? 1.0 : std::fabs(expected_component));
 }
 
 Comparison compare(const Operand& answer, const DecimalUse& decimals, const Operand& expected,
@@ -309,7 +309,6 @@ Comparison compare(const Operand& answer, const DecimalUse& decimals, const Oper
 
     const bool numeric = options.mode == GradingMode::numeric;
     if (decimals.any || numeric) {
-        const double tol = numeric_tolerance(expected, options);
         const double half = decimals.any ? decimals.half_unit.to_double() : 0.0;
         std::vector<ComponentMatch> m = c.components;
         bool imprecise = false;  // an approximate component typed with fewer than 3 significant figures
@@ -317,7 +316,7 @@ Comparison compare(const Operand& answer, const DecimalUse& decimals, const Oper
             if (m[i] == ComponentMatch::equal) continue;  // exact: its decimals are no approximation
             const double ed = expected.approx[i];
             const double slack = 1e-12 * std::max(1.0, std::isnan(ed) ? 1.0 : std::fabs(ed));
-            double allowance = tol;
+            double allowance = numeric_tolerance(ed, options);  // per component, as Moodle's Cloze fields
             if (!numeric) {
                 double h = half;
                 const auto shape = decimal_shape(g.exact[i]);
@@ -356,7 +355,7 @@ Comparison compare(const Operand& answer, const DecimalUse& decimals, const Oper
                 c.argument_quadrant = true;
             else if ((decimals.any || numeric) &&
                      approx_angle_match(g.approx[1], sd,
-                                        numeric ? numeric_tolerance(expected, options)
+                                        numeric ? numeric_tolerance(expected.approx[1], options)
                                                 : decimals.half_unit.to_double() * (1 + 1e-9) + 1e-12) ==
                          ComponentMatch::equal)
                 c.argument_quadrant = true;

@@ -88,7 +88,9 @@ Comparison compare(const Operand& answer, const DecimalUse& decimals, const Oper
                    const EquivalenceOptions& options);
 Comparison compare(const Reading& answer, const Value& expected, const EquivalenceOptions& options);
 
-/// The tolerance numeric mode uses for an expected value.
-double numeric_tolerance(const Operand& expected, const EquivalenceOptions& options);
+/// The tolerance numeric mode allows one component: the option's, else 0.001·max(1, |c|) of
+/// the expected component c. Per component, as Moodle's Cloze fields check it, so `grade` and
+/// the LMS agree (100 + 1.09i is not 100 + i within 0.001 in either).
+double numeric_tolerance(double expected_component, const EquivalenceOptions& options);
 
 }  // namespace hamilton

@@ -188,3 +188,12 @@ TEST_CASE("decimals: polar answers compare r and θ (mod 2π) at the stated prec
           Outcome::not_principal);
     CHECK(cmp("1.414 cis(3.927)", p).argument_quadrant);
 }
+
+TEST_CASE("equivalence: numeric mode's default tolerance is per component, as Moodle's Cloze fields") {
+    // 100 + i: the real part allows 0.1, the imaginary part 0.001 (0.001·max(1, |c|) each);
+    // the norm of the whole value (≈ 100) would have let 1.09 pass for 1
+    const Value z = Value::complex(100, 1);
+    CHECK(cmp("100.05+1.0005i", z, GradingMode::numeric).outcome == Outcome::equal);
+    CHECK(cmp("100+1.09i", z, GradingMode::numeric).outcome != Outcome::equal);
+    CHECK(cmp("100.2+i", z, GradingMode::numeric).outcome != Outcome::equal);
+}
