@@ -11,11 +11,16 @@ namespace {
 
 enum class TokKind { atom, binop, rel, left, right, space };
 
+/// One unit of a maths line. A bracket is a left/right pair; `sized` marks \left…\right,
+/// which may be closed with \right. and reopened with \left. on the next row.
 struct Token {
     std::string text;
     double width = 0;
     TokKind kind = TokKind::atom;
+    bool sized = false;
 };
+
+double matrix_width(const std::string& body);
 
 /// A tokenizer for the LaTeX math the house-style printers produce; estimates widths
 /// in digit units (0.5em). Unknown commands count as one letter: a rough guide is enough.
@@ -72,6 +77,36 @@ private:
         return latex_width(inner);
     }
 
+    /// After "\\begin": skips the environment up to its matching \\end{…} and returns its
+    /// width, so that a matrix is one unit of the line, never split.
+    double environment_width() {
+        while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+        const std::size_t name_open = i_;
+        argument_width();
+        const std::string env = s_.substr(name_open, i_ - name_open);  // "{pmatrix}"
+        const std::size_t body = i_;
+        int depth = 1;
+        std::size_t j = body;
+        std::size_t body_end = s_.size();
+        while (j < s_.size()) {
+            if (s_.compare(j, 6, "\\begin") == 0) {
+                ++depth;
+                j += 6;
+            } else if (s_.compare(j, 4, "\\end") == 0) {
+                if (--depth == 0) {
+                    body_end = j;
+                    j += 4 + env.size();
+                    break;
+                }
+                j += 4;
+            } else {
+                j += s_[j] == '\\' ? 2 : 1;
+            }
+        }
+        i_ = std::min(j, s_.size());
+        return matrix_width(s_.substr(body, body_end - body));
+    }
+
     std::string command_name() {  // at '\\'
         std::size_t j = i_ + 1;
         if (j < s_.size() && !std::isalpha(static_cast<unsigned char>(s_[j]))) return s_.substr(i_ + 1, 1);
@@ -95,6 +130,7 @@ private:
                     ++i_;
                 }
                 t.kind = name == "left" ? TokKind::left : name == "right" ? TokKind::right : TokKind::atom;
+                t.sized = true;
                 t.width = 1.1;
             } else if (name == "frac" || name == "dfrac" || name == "tfrac") {
                 const double a = argument_width();
@@ -110,7 +146,7 @@ private:
                 t.width = argument_width() + 1.8 + idx;
             } else if (name == "text" || name == "mathrm" || name == "textbf" || name == "mathbf" ||
                        name == "operatorname" || name == "mathit" || name == "textit" || name == "bar" ||
-                       name == "overline" || name == "vec" || name == "hat" || name == "tilde" ||
+                       name == "overline" || name == "overrightarrow" || name == "vec" || name == "hat" || name == "tilde" ||
                        name == "mathbb" || name == "displaystyle") {
                 t.width = name == "displaystyle" ? 0 : argument_width();
             } else if (name == "boxed") {
@@ -143,7 +179,9 @@ private:
                 t.width = 2.6;
             } else if (name == "{" || name == "}" || name == "|") {
                 t.width = 1;
-            } else if (name == "begin" || name == "end") {
+            } else if (name == "begin") {
+                t.width = environment_width();
+            } else if (name == "end") {
                 argument_width();
                 t.width = 0;
             } else {
@@ -170,6 +208,8 @@ private:
             else if (u >= 0xe0) len = 3;
             else if (u >= 0xc0) len = 2;
             i_ += len;
+            if (c == '(' || c == '[') t.kind = TokKind::left;
+            if (c == ')' || c == ']') t.kind = TokKind::right;
             t.width = (c == '(' || c == ')' || c == '[' || c == ']') ? 0.8
                       : (c == ',' || c == '.' || c == ';' || c == '\'' || c == '|') ? 0.6
                       : 1.0;
@@ -180,12 +220,47 @@ private:
     }
 };
 
+/// The width of an array-like environment's body: its widest cell per column, side by side,
+/// with the column gaps and the delimiters (rows split at "\\\\", cells at "&", outside braces).
+double matrix_width(const std::string& body) {
+    std::vector<double> columns;
+    std::size_t column = 0;
+    std::size_t cell_start = 0;
+    int depth = 0;
+    auto close_cell = [&](std::size_t end) {
+        if (columns.size() <= column) columns.resize(column + 1, 0);
+        columns[column] = std::max(columns[column], latex_width(body.substr(cell_start, end - cell_start)));
+    };
+    for (std::size_t j = 0; j < body.size(); ++j) {
+        const char c = body[j];
+        if (c == '{') ++depth;
+        else if (c == '}') --depth;
+        else if (depth == 0 && c == '&') {
+            close_cell(j);
+            ++column;
+            cell_start = j + 1;
+        } else if (c == '\\' && j + 1 < body.size()) {
+            if (depth == 0 && body[j + 1] == '\\') {
+                close_cell(j);
+                column = 0;
+                cell_start = j + 2;
+            }
+            ++j;
+        }
+    }
+    close_cell(body.size());
+    double w = 2;  // the delimiters
+    for (double c : columns) w += c;
+    return w + 2 * static_cast<double>(columns.size() - 1);
+}
+
 bool is_operand(const Token& t) { return t.kind == TokKind::atom || t.kind == TokKind::right; }
 
-/// A row of tokens with a running \left…\right depth at its start.
-std::string row_text(const std::vector<Token>& toks, std::size_t from, std::size_t to, int depth_in, int depth_out) {
+/// A row of tokens, closing the `open_out` sized brackets it leaves open with \right.
+/// and reopening the `open_in` ones it continues with \left..
+std::string row_text(const std::vector<Token>& toks, std::size_t from, std::size_t to, int open_in, int open_out) {
     std::string s;
-    for (int d = 0; d < depth_in; ++d) s += "\\left. ";
+    for (int d = 0; d < open_in; ++d) s += "\\left. ";
     for (std::size_t k = from; k < to; ++k) {
         if (k > from) {
             // a space keeps "\pi" from running into a following letter
@@ -193,8 +268,52 @@ std::string row_text(const std::vector<Token>& toks, std::size_t from, std::size
         }
         s += toks[k].text;
     }
-    for (int d = 0; d < depth_out; ++d) s += " \\right.";
+    for (int d = 0; d < open_out; ++d) s += " \\right.";
     return s;
+}
+
+/// Where a maths line may break, and how many brackets are open there. A line breaks
+/// before a relation or a sum sign (not a leading sign) at the top level; inside a
+/// \left…\right bracket only when that bracket alone is wider than a row; never inside
+/// plain parentheses, a group, a fraction or a matrix (those are single tokens or
+/// brackets that cannot be reopened).
+struct BreakPoints {
+    std::vector<bool> allowed;  // before token k
+    std::vector<int> open;      // brackets open before token k
+};
+
+BreakPoints break_points(const std::vector<Token>& toks, double row_room) {
+    const std::size_t n = toks.size();
+    // the matching close of each opening bracket (n when unmatched)
+    std::vector<std::size_t> close(n, n);
+    std::vector<std::size_t> stack;
+    for (std::size_t k = 0; k < n; ++k) {
+        if (toks[k].kind == TokKind::left) stack.push_back(k);
+        else if (toks[k].kind == TokKind::right && !stack.empty()) {
+            close[stack.back()] = k;
+            stack.pop_back();
+        }
+    }
+    BreakPoints bp{std::vector<bool>(n, false), std::vector<int>(n, 0)};
+    std::vector<bool> sealed;    // per bracket open at token k: may it not be broken inside?
+    int sealed_around = 0;       // how many of them are sealed
+    for (std::size_t k = 0; k < n; ++k) {
+        if (toks[k].kind == TokKind::right && !sealed.empty()) {
+            if (sealed.back()) --sealed_around;
+            sealed.pop_back();
+        }
+        bp.open[k] = static_cast<int>(sealed.size());
+        const bool sign = toks[k].kind == TokKind::binop || toks[k].kind == TokKind::rel;
+        bp.allowed[k] = k > 0 && sign && is_operand(toks[k - 1]) && sealed_around == 0;
+        if (toks[k].kind == TokKind::left) {
+            double w = 0;
+            for (std::size_t j = k; j < std::min(close[k] + 1, n); ++j) w += toks[j].width;
+            const bool seal = !toks[k].sized || w <= row_room;
+            sealed.push_back(seal);
+            if (seal) ++sealed_around;
+        }
+    }
+    return bp;
 }
 
 std::string trim(const std::string& s) {
@@ -203,6 +322,10 @@ std::string trim(const std::string& s) {
     const auto e = s.find_last_not_of(" \n\t");
     return s.substr(b, e - b + 1);
 }
+
+/// A step with more align rows than this may not fit on a page, so it is not kept in
+/// one block (rows of fractions are about 1cm; the text block is about 25cm).
+constexpr std::size_t kMaxRowsKeptTogether = 18;
 
 }  // namespace
 
@@ -221,15 +344,8 @@ std::vector<std::string> align_rows(const MathLine& line, double lhs_units, cons
     if (latex_width(rhs) <= first_room) return {head + rhs};
 
     const std::vector<Token> toks = MathLexer(rhs).tokens();
-    // depth[k]: \left…\right nesting before token k
-    std::vector<int> depth(toks.size() + 1, 0);
-    for (std::size_t k = 0; k < toks.size(); ++k) {
-        depth[k + 1] = depth[k] + (toks[k].kind == TokKind::left ? 1 : toks[k].kind == TokKind::right ? -1 : 0);
-        if (depth[k + 1] < 0) depth[k + 1] = 0;
-    }
-    auto breakable = [&](std::size_t k) {
-        return k > 0 && toks[k].kind == TokKind::binop && is_operand(toks[k - 1]);
-    };
+    const double row_room = layout.line_units - lhs_units - rel_units - 2;  // continuation rows start with \quad
+    const BreakPoints bp = break_points(toks, row_room);
 
     std::vector<std::string> rows;
     std::size_t from = 0;
@@ -238,20 +354,20 @@ std::vector<std::string> align_rows(const MathLine& line, double lhs_units, cons
     std::size_t last_break = 0;  // candidate break position within the current row (0 = none)
     double width_at_break = 0;
     for (std::size_t k = 0; k < toks.size(); ++k) {
-        if (k > from && breakable(k)) {
+        if (k > from && bp.allowed[k]) {
             last_break = k;
             width_at_break = used;
         }
         used += toks[k].width;
         if (used > room && last_break > from) {
-            rows.push_back(row_text(toks, from, last_break, from == 0 ? 0 : depth[from], depth[last_break]));
+            rows.push_back(row_text(toks, from, last_break, from == 0 ? 0 : bp.open[from], bp.open[last_break]));
             from = last_break;
             used -= width_at_break;
             last_break = 0;
-            room = layout.line_units - lhs_units - rel_units - 2;  // continuation rows start with \quad
+            room = row_room;
         }
     }
-    rows.push_back(row_text(toks, from, toks.size(), from == 0 ? 0 : depth[from], 0));
+    rows.push_back(row_text(toks, from, toks.size(), from == 0 ? 0 : bp.open[from], 0));
 
     std::vector<std::string> out;
     for (std::size_t r = 0; r < rows.size(); ++r)
@@ -264,24 +380,33 @@ std::string render_statement_latex(const Solution& s) { return trim(prose_formul
 std::string render_steps_latex(const Solution& s, const LatexLayout& layout) {
     std::string out;
     for (const Step& step : s.steps) {
-        out += "\\par\\medskip\\noindent";
+        std::string head;
         if (!step.title.empty()) {
             std::string title = prose_latex(step.title);
             if (!title.empty() && std::strchr(".:?!", title.back()) == nullptr) title += ".";
-            out += "\\textbf{" + title + "}";
+            head += "\\textbf{" + title + "}";
         }
         const std::string note = trim(prose_formula_latex(step.note));
-        if (!note.empty()) out += " " + note;
-        out += "\n";
-        if (step.lines.empty()) continue;
+        if (!note.empty()) head += (head.empty() ? "" : " ") + note;
+        if (step.lines.empty()) {
+            out += "\\par\\medskip\\noindent" + head + "\n";
+            continue;
+        }
         double lhs_units = 0;
         for (const MathLine& l : step.lines) lhs_units = std::max(lhs_units, latex_width(l.lhs.latex));
-        out += "\\begin{align*}\n";
         std::vector<std::string> rows;
         for (const MathLine& l : step.lines)
             for (std::string& r : align_rows(l, lhs_units, layout)) rows.push_back(std::move(r));
-        for (std::size_t r = 0; r < rows.size(); ++r) out += "  " + rows[r] + (r + 1 < rows.size() ? " \\\\\n" : "\n");
-        out += "\\end{align*}\n";
+        std::string display = "\\begin{align*}\n";
+        for (std::size_t r = 0; r < rows.size(); ++r)
+            display += "  " + rows[r] + (r + 1 < rows.size() ? " \\\\\n" : "\n");
+        display += "\\end{align*}\n";
+        // A step is one unbreakable block, so that no page break falls between its title and
+        // its lines or between two of its rows; only one too tall for a page may break.
+        if (rows.size() <= kMaxRowsKeptTogether)
+            out += "\\par\\medskip\\noindent\\begin{minipage}{\\linewidth}" + head + "\n" + display + "\\end{minipage}\n";
+        else
+            out += "\\par\\medskip\\noindent" + head + "\n" + display;
     }
     return out;
 }
@@ -297,15 +422,17 @@ std::string part_symbol_latex(const Solution& s, const std::string& part) {
 std::string part_label_latex(const PartAnswer& a) { return a.label_latex; }
 
 std::string render_answer_latex(const Solution& s) {
+    // inline maths, so that a long answer breaks like prose, with fractions at display size
+    // as in the steps above it (inline \frac is script size)
     std::string body;
     if (!s.has_parts()) {
-        body = "\\textbf{Answer:} \\(" + trim(show(s.answers.at(0).value).latex) + "\\)";
+        body = "\\textbf{Answer:} \\(\\displaystyle " + trim(show(s.answers.at(0).value).latex) + "\\)";
     } else {
         body = "\\textbf{Answers:}";
         for (std::size_t k = 0; k < s.answers.size(); ++k) {
             const PartAnswer& a = s.answers[k];
             body += (k == 0 ? " " : "\\\\\n\\phantom{\\textbf{Answers:}} ");
-            body += "\\(" + part_symbol_latex(a) + " = " + trim(show(a.value).latex) + "\\)";
+            body += "\\(\\displaystyle " + part_symbol_latex(a) + " = " + trim(show(a.value).latex) + "\\)";
         }
     }
     return "\\par\\medskip\\noindent\\fbox{\\parbox{\\dimexpr\\linewidth-2\\fboxsep-2\\fboxrule\\relax}{" + body +

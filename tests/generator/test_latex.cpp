@@ -101,6 +101,48 @@ TEST_CASE("latex: a long display line is broken across align rows at + and insid
     CHECK(align_rows(shortl, 2, layout) == std::vector<std::string>{"p q &= 2 + 13i + 8j + 13k"});
 }
 
+TEST_CASE("latex: a rotation matrix keeps its three rows (regression: 2(xz / -wy) split across align rows)") {
+    const Solution s = solve("rotation.matrix", {{"axis", "(1,2,2)"}, {"angle", "120deg"}});
+    const LatexLayout layout;
+    int matrices = 0;
+    for (const Step& step : s.steps) {
+        for (const MathLine& l : step.lines) {
+            if (l.rhs.latex.find("\\begin{pmatrix}") == std::string::npos) continue;
+            ++matrices;
+            const auto rows = align_rows(l, latex_width(l.lhs.latex), layout);
+            REQUIRE(rows.size() == 1);
+            const std::string& row = rows[0];
+            const std::size_t begin = row.find("\\begin{pmatrix}");
+            const std::size_t end = row.find("\\end{pmatrix}");
+            REQUIRE(end != std::string::npos);
+            CHECK(count(row.substr(begin, end - begin), "\\\\") == 2);  // three matrix rows
+        }
+    }
+    CHECK(matrices == 2);  // the formula for R, then R itself
+}
+
+TEST_CASE("latex: a long line breaks at top-level signs, never inside a bracket that fits a row") {
+    MathLine line;
+    line.lhs = Formula::same("x");
+    std::string rhs;
+    for (int k = 0; k < 8; ++k) rhs += (k ? " + " : "") + std::string("2(xz - wy)\\left(\\frac{1}{3} - \\frac{\\sqrt{3}}{2}j\\right)");
+    line.rhs = Formula::same(rhs);
+    const LatexLayout layout;
+    const auto rows = align_rows(line, 1, layout);
+    REQUIRE(rows.size() >= 2);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        CHECK(count(rows[k], "(") - count(rows[k], "\\left(") == count(rows[k], ")") - count(rows[k], "\\right)"));
+        CHECK(count(rows[k], "\\left(") == count(rows[k], "\\right)"));
+        CHECK(rows[k].find("\\right.") == std::string::npos);
+        if (k) CHECK(rows[k].rfind("&\\quad + 2 ( x z - w y )", 0) == 0);  // each row starts at a top-level +
+    }
+}
+
+TEST_CASE("latex: the width of a matrix is its widest cells side by side, not all its cells") {
+    const std::string m = "\\begin{pmatrix} 1 & 2 \\\\ 3 & 4 \\end{pmatrix}";
+    CHECK(latex_width(m) == doctest::Approx(6));  // two digits, one gap of 2, the delimiters 2
+}
+
 TEST_CASE("latex: prose keeps its Unicode mathematics and escapes TeX's specials") {
     CHECK(prose_latex("Use i² = −1") == "Use i\\textsuperscript{2} = \\(-\\)1");
     CHECK(prose_latex("q̄ and q⁻¹") == "\\(\\bar{q}\\) and q\\textsuperscript{\\(-\\)1}");
@@ -128,4 +170,9 @@ TEST_CASE("latex: diagrams exist for the complex and rotation families, and hide
             CHECK_MESSAGE(diagram_latex(f->solve(f->draw(rng)), DiagramMode::solution).rfind("\\begin{tikzpicture}", 0) == 0,
                           f->name());
     }
+}
+
+TEST_CASE("latex: the answer box sets its fractions at display size (regression: script-size fractions in the frame)") {
+    const std::string a = render_answer_latex(solve("quaternion.inverse", {{"q", "2-3i+j+4k"}}));
+    CHECK(a.find("\\textbf{Answer:} \\(\\displaystyle \\frac{1}{15}") != std::string::npos);
 }
