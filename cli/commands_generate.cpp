@@ -86,6 +86,8 @@ int generate(const GenerateOptions& o) {
             fs::remove(staging.target() / (f.file.substr(0, f.file.size() - 4) + ".pdf"), ec);
             status = 1;
         }
+        for (const PdfWarning& w : report.warnings)
+            std::cerr << "hamilton generate: warning: " << (fs::path(o.out) / w.file).string() << ": " << w.message << "\n";
         pdf_summary = "; built " + std::to_string(report.built.size()) + " of " + std::to_string(tex.size()) + " PDFs";
     }
     const std::vector<std::string> stale = stale_files(staging.target(), {names.begin(), names.end()});

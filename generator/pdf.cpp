@@ -97,12 +97,64 @@ std::string first_error(const fs::path& log) {
     return error;
 }
 
+std::string file_text(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+/// The number of the exercise whose text holds line `line` of the .tex ("" before the first).
+std::string exercise_at(const std::string& tex, long line) {
+    static const std::string heading = "\\exerciseheading{";
+    std::string number;
+    long at = 1;
+    std::size_t pos = 0;
+    while (pos < tex.size() && at <= line) {
+        const std::size_t end = std::min(tex.find('\n', pos), tex.size());
+        if (tex.compare(pos, heading.size(), heading) == 0) {
+            const std::size_t close = tex.find('}', pos);
+            if (close != std::string::npos && close < end) number = tex.substr(pos + heading.size(), close - pos - heading.size());
+        }
+        pos = end + 1;
+        ++at;
+    }
+    return number;
+}
+
 std::string stem(const std::string& tex) {
     const auto dot = tex.rfind('.');
     return dot == std::string::npos ? tex : tex.substr(0, dot);
 }
 
 }  // namespace
+
+std::vector<std::string> overfull_lines(const std::string& log, const std::string& tex) {
+    // pdflatex writes "Overfull \hbox (81.2pt too wide) in paragraph at lines 120--125"
+    // or "... detected at line 130" (an alignment row)
+    static const std::string overfull = "Overfull \\hbox (";
+    std::vector<std::string> out;
+    std::istringstream in(log);
+    std::string l;
+    while (std::getline(in, l)) {
+        if (l.rfind(overfull, 0) != 0) continue;
+        const double pt = std::strtod(l.c_str() + overfull.size(), nullptr);
+        if (pt <= kOverfullReportPt) continue;
+        long line = 0;
+        const std::size_t at = l.find("line");
+        if (at != std::string::npos) {
+            const std::size_t digits = l.find_first_of("0123456789", at);
+            if (digits != std::string::npos) line = std::strtol(l.c_str() + digits, nullptr, 10);
+        }
+        std::ostringstream msg;
+        const std::string exercise = line > 0 ? exercise_at(tex, line) : "";
+        if (!exercise.empty()) msg << "exercise " << exercise << ": ";
+        msg << "a line " << l.substr(overfull.size(), l.find("pt") - overfull.size()) << "pt too wide";
+        if (line > 0) msg << " (line " << line << ")";
+        out.push_back(msg.str());
+    }
+    return out;
+}
 
 PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_files, unsigned jobs) {
     const std::string latexmk = find_latexmk();
@@ -114,6 +166,7 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
     const bool tty = ::isatty(2) != 0;
     std::vector<int> ok(tex_files.size(), 0);
     std::vector<std::string> errors(tex_files.size());
+    std::vector<std::vector<std::string>> overfull(tex_files.size());
     std::atomic<std::size_t> next{0};
     std::size_t done = 0;
     std::mutex mu;
@@ -130,6 +183,7 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
             std::error_code ec;
             if (rc == 0 && fs::exists(pdf, ec)) {
                 ok[k] = 1;
+                overfull[k] = overfull_lines(file_text(dir / (stem(tex) + ".log")), file_text(dir / tex));
                 run(latexmk, {"-c", "-silent", tex}, dir);
             } else {
                 std::string err = first_error(dir / (stem(tex) + ".log"));
@@ -156,6 +210,7 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
     for (std::size_t k = 0; k < tex_files.size(); ++k) {
         if (ok[k]) report.built.push_back(stem(tex_files[k]) + ".pdf");
         else report.failures.push_back({tex_files[k], errors[k]});
+        for (const std::string& w : overfull[k]) report.warnings.push_back({tex_files[k], w});
     }
     return report;
 }

@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -230,6 +231,23 @@ data header_data(const Sheet& sheet, const Variant& v) {
     return d;
 }
 
+/// What the problem sheet says of an exercise graded otherwise than its header promises
+/// (exact answers): "" for exact and auto grading.
+std::string grading_note(const GradingOptions& g) {
+    if (g.mode != GradingMode::numeric) return "";
+    if (!g.tolerance) return "decimal answers within 0.001 (0.1% of a value larger than 1) are accepted";
+    std::ostringstream os;
+    os << *g.tolerance;
+    return "decimal answers within " + os.str() + " are accepted";
+}
+
+/// The marks of each part when the exercise's marks share out into whole marks, else none.
+std::optional<double> marks_per_part(double points, std::size_t parts) {
+    const double each = points / static_cast<double>(parts);
+    if (each >= 1 && std::floor(each) == each) return each;
+    return std::nullopt;
+}
+
 data exercise_data(const Sheet& sheet, const Exercise& e, std::size_t number, bool solutions) {
     const ExerciseSpec& ex = sheet.spec_of(e);
     data d;
@@ -239,17 +257,29 @@ data exercise_data(const Sheet& sheet, const Exercise& e, std::size_t number, bo
     d.set("statement", render_statement_latex(e.solution));
     d.set("points", points_text(ex.grading.points));
     d.set("space", std::string(ex.family->answer_space()));
+    const std::string grading = grading_note(ex.grading);
+    d.set("grading_note", grading);
+    d.set("has_grading_note", !grading.empty());
     list parts;
     static const char* letters = "abcdefghijklmnopqrstuvwxyz";
+    std::string marks_note;
     if (e.solution.has_parts()) {
+        // the parts share the marks equally (docs/GRADING.md): each part shows its share
+        // when that is whole, otherwise one line says how they are shared
+        const std::optional<double> each = marks_per_part(ex.grading.points, e.solution.answers.size());
+        if (!each) marks_note = "the parts share the marks equally";
         for (std::size_t k = 0; k < e.solution.answers.size() && k < 26; ++k) {
             data p;
             p.set("label", std::string("(") + letters[k] + ")");
             p.set("text", part_label_latex(e.solution.answers[k]));
             p.set("part", e.solution.answers[k].part);
+            p.set("part_points", each ? points_text(*each) : std::string());
+            p.set("has_part_points", each.has_value());
             parts.push_back(p);
         }
     }
+    d.set("marks_note", marks_note);
+    d.set("has_marks_note", !marks_note.empty());
     d.set("has_parts", e.solution.has_parts());
     d.set("parts", parts);
     const std::string diagram =
@@ -274,6 +304,9 @@ std::string render(const std::string& tmpl_text, const std::string& name, const 
     m.set_custom_escape([](const std::string& s) { return prose_latex(s); });
     std::string out = m.render(d);
     if (!m.is_valid()) throw std::runtime_error("template " + name + ": " + m.error_message());
+    // a template comment or a delimiter tag at the top leaves empty lines (the mustache
+    // library keeps their newlines); the file starts at its first line of content
+    out.erase(0, out.find_first_not_of('\n'));
     return out;
 }
 

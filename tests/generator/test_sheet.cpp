@@ -1,6 +1,7 @@
 // Sheets: variants drawn reproducibly and distinctly, the key's format, all-or-nothing output,
 // and (when pdflatex is installed) sheets that compile without errors or overfull boxes.
 #include "families/family.h"
+#include "generator/pdf.h"
 #include "generator/sheet.h"
 #include "generator/spec.h"
 
@@ -276,4 +277,80 @@ TEST_CASE("sheet: generated sheets and solutions compile with pdflatex, without 
             CHECK_MESSAGE(line.find("Overfull") == std::string::npos, name << ": " << line);
         }
     }
+}
+
+TEST_CASE("sheet: a generated .tex opens with a readable comment (regression: the template's own tags rendered away)") {
+    const Sheet s = build_sheet(parse_spec(kSpec, "t.yaml"));
+    const std::string sheet = render_problem_sheet(s, s.variants[1], templates());
+    const std::string sol = render_solutions_sheet(s, s.variants[1], templates());
+    CHECK(sheet.substr(0, sheet.find('\n')) == "% hamilton problem sheet, variant 2 of 4 (seed 2026).");
+    CHECK(sol.substr(0, sol.find('\n')) == "% hamilton worked solutions, variant 2 of 4 (seed 2026).");
+    CHECK(sheet.find("%  ") == std::string::npos);
+    CHECK(sol.find("%  ") == std::string::npos);
+}
+
+TEST_CASE("sheet: in the solutions each step is one unbreakable block, and a diagram shares one with its answer") {
+    const Sheet s = build_sheet(parse_spec(kSpec, "t.yaml"));
+    const std::string sol = render_solutions_sheet(s, s.variants[0], templates());
+    // every align* sits inside a minipage opened in the same step
+    std::size_t aligns = 0;
+    for (std::size_t at = sol.find("\\begin{align*}"); at != std::string::npos; at = sol.find("\\begin{align*}", at + 1)) {
+        ++aligns;
+        const std::size_t open = sol.rfind("\\begin{minipage}", at), close = sol.rfind("\\end{minipage}", at);
+        CHECK(open != std::string::npos);
+        CHECK((close == std::string::npos || close < open));
+    }
+    CHECK(aligns > 10);
+    // every picture is drawn in the block of its answer, right after it
+    std::size_t pictures = 0;
+    for (std::size_t at = sol.find("\\begin{tikzpicture}"); at != std::string::npos; at = sol.find("\\begin{tikzpicture}", at + 1)) {
+        ++pictures;
+        const std::size_t block = sol.rfind("\\answerwithdiagram{", at);
+        REQUIRE(block != std::string::npos);
+        const std::string between = sol.substr(block, at - block);
+        CHECK(between.find("\\textbf{Answer") != std::string::npos);
+        CHECK(between.find("\\exerciseheading") == std::string::npos);
+    }
+    CHECK(pictures == 4);  // q3, q4, p1, t1
+}
+
+TEST_CASE("sheet: a part exercise shows its marks per part when they share out whole, and says so otherwise") {
+    const std::string spec_head = "title: T\nseed: 1\nexercises:\n";
+    const std::string triangle =
+        "family: rotation.triangle, params: {a: \"(1,-1,0)\", b: \"(2,1,-1)\", c: \"(-1,1,2)\", axis: \"(0,0,1)\", angle: 60deg}";
+    const Sheet whole = build_sheet(parse_spec(spec_head + "  - {id: t, " + triangle + ", points: 4}\n", "t.yaml"));
+    const std::string a = render_problem_sheet(whole, whole.variants[0], templates());
+    CHECK(a.find("\\exerciseheading{1}{4 marks}") != std::string::npos);
+    int per_part = 0;
+    for (std::size_t at = a.find(".\\hfill\\textit{[1 mark]}\\answerspace"); at != std::string::npos;
+         at = a.find(".\\hfill\\textit{[1 mark]}\\answerspace", at + 1))
+        ++per_part;
+    CHECK(per_part == 4);  // A', B', C' and the area
+    CHECK(a.find("share the marks") == std::string::npos);
+
+    const Sheet shared = build_sheet(parse_spec(spec_head + "  - {id: t, " + triangle + "}\n", "t.yaml"));
+    const std::string b = render_problem_sheet(shared, shared.variants[0], templates());
+    CHECK(b.find(".\\hfill\\textit{[") == std::string::npos);
+    CHECK(b.find("(the parts share the marks equally.)") != std::string::npos);
+}
+
+TEST_CASE("sheet: an exercise graded numerically says so under its statement; exact ones say nothing") {
+    const Sheet s = build_sheet(parse_spec(kSpec, "t.yaml"));
+    const std::string sheet = render_problem_sheet(s, s.variants[0], templates());
+    CHECK(sheet.find("(decimal answers within 0.001 are accepted.)") != std::string::npos);
+    int notes = 0;
+    for (std::size_t at = sheet.find("are accepted.)"); at != std::string::npos; at = sheet.find("are accepted.)", at + 1)) ++notes;
+    CHECK(notes == 1);  // only q3 is numeric
+}
+
+TEST_CASE("pdf: overfull lines wider than 10pt are reported with their exercise; TeX's small slack is not") {
+    const std::string tex = "\\begin{document}\n\\exerciseheading{1}{1 mark}\nx\n\\exerciseheading{2}{2 marks}\ny\nz\n";
+    const std::string log =
+        "Overfull \\hbox (81.2pt too wide) in paragraph at lines 5--6\n"
+        "Overfull \\hbox (3.1pt too wide) in paragraph at lines 3--3\n"
+        "Overfull \\hbox (12.5pt too wide) detected at line 3\n"
+        "Overfull \\hbox (20.0pt too wide) in paragraph at lines 1--1\n";
+    CHECK(overfull_lines(log, tex) == std::vector<std::string>{"exercise 2: a line 81.2pt too wide (line 5)",
+                                                              "exercise 1: a line 12.5pt too wide (line 3)",
+                                                              "a line 20.0pt too wide (line 1)"});
 }
