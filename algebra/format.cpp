@@ -187,19 +187,27 @@ SortedSum sort_terms(const ex& e) {
     return out;
 }
 
+/// True if every term of the sum is negative (positive terms sort first, so the first tells).
+bool all_negative(const SortedSum& sum) { return !sum.terms.empty() && sum.terms.front().coeff.is_negative(); }
+
 std::string render_sum(const SortedSum& sum, Style s) {
     const bool tx = s == Style::text;
+    // a fraction whose numerator is all minus signs is written with its sign in front,
+    // as a lecturer does: -(1 + √3)/4, not (-1 - √3)/4
+    const bool sign_in_front = sum.den != 1 && all_negative(sum);
     std::string out;
     for (const Term& t : sum.terms) {
         const std::string mag = print_magnitude(t, 1, s);
+        const bool minus = t.coeff.is_negative() != sign_in_front;
         if (out.empty())
-            out = (t.coeff.is_negative() ? "-" : "") + mag;
+            out = (minus ? "-" : "") + mag;
         else
-            out += (t.coeff.is_negative() ? " - " : " + ") + mag;
+            out += (minus ? " - " : " + ") + mag;
     }
     if (sum.den == 1) return out;
-    if (tx) return "(" + out + ")/" + str(sum.den);
-    return "\\frac{" + out + "}{" + str(sum.den) + "}";
+    const std::string sign = sign_in_front ? "-" : "";
+    if (tx) return sign + "(" + out + ")/" + str(sum.den);
+    return sign + "\\frac{" + out + "}{" + str(sum.den) + "}";
 }
 
 std::string print_sum(const ex& e, Style s) { return render_sum(sort_terms(e), s); }
@@ -250,8 +258,10 @@ Formula show_linear(const std::vector<std::pair<ex, Formula>>& terms, bool full)
             out = out.text.empty() ? f : out + Formula::same(" + ") + Formula("(" + f.text + ")", "\\left(" + f.latex + "\\right)");
             continue;
         }
-        // a sum keeps its own signs inside its brackets: + (2 - 2*sqrt(3))i
-        const bool negative = !c.is_zero() && !is_a<add>(c) && quick_value(c) < 0;
+        // a sum keeps its own signs inside its brackets, + (2 - 2*sqrt(3))i, unless all of
+        // them are minus: then the term is subtracted, - (1 + sqrt(3))i
+        const bool negative =
+            !c.is_zero() && (is_a<add>(c) ? all_negative(sort_terms(c)) : quick_value(c) < 0);
         const ex m = negative ? canonical(-c) : c;
         Formula mag;
         const Formula printed = print_both(m);

@@ -304,14 +304,13 @@ Family* complex_polar() {
              const bool on_axis = arg.placement != Placement::first && arg.placement != Placement::second &&
                                   arg.placement != Placement::third && arg.placement != Placement::fourth;
              if (!on_axis) {
-                 const ex t = canonical(abs(z.second) / abs(z.first));
+                 // |y|/|x| reduced, as a lecturer writes it: tan⁻¹ √3, not tan⁻¹(√3/1)
+                 const Formula ratio = show(canonical(abs(z.second) / abs(z.first)));
                  steps.push_back(make_step("The reference angle α from tan α = |y|/|x|",
                                            {line(sym("alpha", "\\alpha"),
-                                                 sym("atan(" + show(canonical(GiNaC::abs(z.second))).text + "/" + show(canonical(GiNaC::abs(z.first))).text + ")",
-                                                     "\\tan^{-1}\\frac{" + show(canonical(GiNaC::abs(z.second))).latex + "}{" + show(canonical(GiNaC::abs(z.first))).latex + "}")),
+                                                 sym("atan(" + ratio.text + ")", "\\tan^{-1}\\left(" + ratio.latex + "\\right)")),
                                             cont(show(arg.reference))},
                                            Value::scalar(arg.reference)));
-                 (void)t;
              }
              Step quadrant = make_step("The quadrant decides θ in " + std::string(range == ArgRange::zero_to_two_pi ? "[0, 2π)" : "(−π, π]"),
                                        {line(sym("theta", "\\theta"), show(arg.theta))}, Value::scalar(arg.theta),

@@ -244,14 +244,19 @@ Family* quaternion_inverse() {
                                        {line(sym("q^-1", "q^{-1}"), sym("conj(q)/|q|^2", "\\frac{1}{|q|^2}\\bar{q}")),
                                         cont(show_factored(inv))},
                                        inv.to_value()));
-             // the check the notes make: q q⁻¹ = (1/|q|²)(|q|² + 0i + 0j + 0k) = 1
-             const Quaternion qc = q * c;
-             steps.push_back(make_step("Check: q q⁻¹ = 1",
-                                       {line(sym("q q^-1", "q q^{-1}"),
-                                             sym("1/" + show(q.squaredNorm()).text + " ", "\\frac{1}{" + show(q.squaredNorm()).latex + "}") +
-                                                 paren(show_full(qc))),
-                                        cont(show_full(q * inv))},
-                                       (q * inv).to_value()));
+             // the check the notes make: q q⁻¹ = (1/|q|²)(q)(q̄) = (1/|q|²)(|q|² + 0i + 0j + 0k) = 1,
+             // the product shown; a unit q has no 1/1 in front
+             const bool unit = canonical(q.squaredNorm() - 1).is_zero();
+             const Formula scale = unit ? Formula()
+                                        : sym("1/" + show(q.squaredNorm()).text + " ",
+                                              "\\frac{1}{" + show(q.squaredNorm()).latex + "}");
+             std::vector<MathLine> check{
+                 line(sym("q q^-1", "q q^{-1}"),
+                      unit ? sym("q conj(q)", "q\\bar{q}") : sym("q conj(q)/|q|^2", "\\frac{1}{|q|^2}\\,q\\bar{q}")),
+                 cont(scale + paren(show(q)) + paren(show(c)))};
+             if (!unit) check.push_back(cont(scale + paren(show_full(q * c))));
+             check.push_back(cont(show_full(q * inv)));
+             steps.push_back(make_step("Check: q q⁻¹ = 1", check, (q * inv).to_value()));
              return single_answer(prose("Find the inverse ") + inline_math(sym("q^-1", "q^{-1}")) + prose(" of ") + q_is("q", q) +
                                     prose(", and check that ") + inline_math(sym("q q^-1 = 1", "q q^{-1} = 1")) + prose("."),
                                 steps, inv.to_value());

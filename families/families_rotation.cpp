@@ -18,6 +18,12 @@ const ParamInfo kAngle{"angle", ParamType::angle, "the angle, anticlockwise abou
 
 Formula vec_sym(const std::string& name) { return sym(name, "\\vec{" + name + "}"); }
 
+/// The vector from one point to another, AB: \vec's arrow is one letter wide, so it would
+/// stand over B alone; \overrightarrow spans both.
+std::string segment_latex(const std::string& from, const std::string& to) {
+    return "\\overrightarrow{" + from + to + "}";
+}
+
 /// q⁻¹ = q̄ for a unit quaternion, with |q|² = 1 shown.
 Quaternion unit_inverse(const Quaternion& q, std::vector<Step>& steps) {
     const std::vector<ex> squares = squares_of({q.w(), q.x(), q.y(), q.z()});
@@ -69,8 +75,9 @@ void half_angle_reduction(const Vec3& axis, const ex& angle, const Vec3& point, 
 Vec3 rotate_steps(const Quaternion& q, const Quaternion& inv, const Vec3& point, const std::string& name,
                   std::vector<Step>& steps, const Vec3& axis, const ex& angle) {
     const Quaternion r = Quaternion::pure(point[0], point[1], point[2]);
-    const Quaternion qr = quick_product("Compute q " + name + ", with " + name + " = " + show(r).text + " as a pure quaternion",
-                                        sym("q " + name), q, r, steps);
+    const Quaternion qr = quick_product("Compute q " + name, sym("q " + name), q, r, steps,
+                                        prose("With ") + inline_math(sym(name + " = ") + show(r)) +
+                                            prose(" as a pure quaternion."));
     const Quaternion image = quick_product("Then (q " + name + ") q⁻¹", sym("(q " + name + ") q^-1", "(q\\," + name + ")\\,q^{-1}"),
                                            qr, inv, steps);
     const Vec3 out{image.x(), image.y(), image.z()};
@@ -218,10 +225,11 @@ Family* rotation_triangle() {
                  const std::string A = "A" + prime, B = "B" + prime, C = "C" + prime;
                  steps.push_back(make_step(
                      "The area of " + A + B + C + " from the cross product",
-                     {line(sym(A + B), show_point(xy)), line(sym(A + C), show_point(xz)),
-                      line(sym(A + B + " x " + A + C, "\\vec{" + A + B + "}\\times\\vec{" + A + C + "}"), show_point(n)),
+                     {line(sym(A + B, segment_latex(A, B)), show_point(xy)), line(sym(A + C, segment_latex(A, C)), show_point(xz)),
+                      line(sym(A + B + " x " + A + C, segment_latex(A, B) + "\\times" + segment_latex(A, C)), show_point(n)),
                       line(sym("area", "\\text{area}"), sym("|" + A + B + " x " + A + C + "|/2",
-                                                           "\\tfrac{1}{2}\\left|\\vec{" + A + B + "}\\times\\vec{" + A + C + "}\\right|")),
+                                                           "\\tfrac{1}{2}\\left|" + segment_latex(A, B) + "\\times" +
+                                                               segment_latex(A, C) + "\\right|")),
                       cont(show(area))},
                      Value::scalar(area)));
                  return area;

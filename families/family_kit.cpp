@@ -6,6 +6,7 @@
 
 #include <ginac/ginac.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace hamilton {
@@ -131,6 +132,33 @@ std::string angle_text(const ex& radians) {
 
 namespace hamilton {
 
+namespace {
+
+/// Equal up to spacing in either notation: "pi - atan(2)" and "pi - atan(2)" built two ways.
+bool same_formula(const Formula& a, const Formula& b) {
+    auto squeeze = [](std::string s) {
+        s.erase(std::remove(s.begin(), s.end(), ' '), s.end());
+        return s;
+    };
+    return squeeze(a.text) == squeeze(b.text) || squeeze(a.latex) == squeeze(b.latex);
+}
+
+/// A chain never ends "= X = X": a continuation that repeats the line above says nothing,
+/// however the step built it (a value shown again after its own working).
+void drop_repeated_lines(std::vector<Step>& steps) {
+    for (Step& step : steps) {
+        std::vector<MathLine> kept;
+        for (MathLine& l : step.lines) {
+            const bool continues = l.lhs.text.empty() && l.lhs.latex.empty() && l.relation == "=";
+            if (continues && !kept.empty() && same_formula(kept.back().rhs, l.rhs)) continue;
+            kept.push_back(std::move(l));
+        }
+        step.lines = std::move(kept);
+    }
+}
+
+}  // namespace
+
 Solution FunctionFamily::solve(const Params& params) const {
     const CanonicalMemo memo;  // the steps show each value more than once
     const ParamSet ps(*this, params);
@@ -138,6 +166,7 @@ Solution FunctionFamily::solve(const Params& params) const {
         Solution s = fns_.solve(ps);
         s.family = std::string(name());
         s.params = ps.all();
+        drop_repeated_lines(s.steps);
         // the parts as the family declares them to be written (defaults: the name)
         for (PartAnswer& a : s.answers) {
             if (a.part.empty()) continue;

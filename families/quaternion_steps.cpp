@@ -2,6 +2,7 @@
 #include "families/quaternion_steps.h"
 
 #include "algebra/exact.h"
+#include "algebra/exact_zero.h"
 #include "algebra/rotation.h"
 #include "families/family_kit.h"
 
@@ -74,18 +75,15 @@ Quaternion expand_product(const Formula& lhs, const Quaternion& p, const Quatern
         collected = collected.text.empty() ? part : collected + Formula::same(" + ") + part;
     }
     if (collected.text.empty()) collected = Formula::same("0");
-    std::vector<MathLine> lines{line(lhs, collected)};
-    const Formula result = show(pq);
-    if (result.text != collected.text) lines.push_back(cont(result));  // no "= X = X" when nothing was left to add
-    steps.push_back(make_step("Use i² = j² = k² = −1, ij = −ji = k, jk = −kj = i, ki = −ik = j and collect", lines,
-                              pq.to_value()));
+    steps.push_back(make_step("Use i² = j² = k² = −1, ij = −ji = k, jk = −kj = i, ki = −ik = j and collect",
+                              {line(lhs, collected), cont(show(pq))}, pq.to_value()));
     return pq;
 }
 
 Quaternion quick_product(const std::string& title, const Formula& lhs, const Quaternion& p, const Quaternion& q,
-                         std::vector<Step>& steps) {
+                         std::vector<Step>& steps, const Formula& note) {
     const Quaternion pq = p * q;
-    steps.push_back(make_step(title, {line(lhs, paren(show(p)) + paren(show(q))), cont(show(pq))}, pq.to_value()));
+    steps.push_back(make_step(title, {line(lhs, paren(show(p)) + paren(show(q))), cont(show(pq))}, pq.to_value(), note));
     return pq;
 }
 
@@ -120,7 +118,12 @@ Quaternion build_rotation(const Vec3& axis, const ex& angle, std::vector<Step>& 
                                 line(q_name, sym("cos(theta/2) + sin(theta/2)(l i + m j + n k)",
                                                  "\\cos\\tfrac{\\theta}{2} + \\sin\\tfrac{\\theta}{2}\\,(l i + m j + n k)"))};
     // the values put in, leaving out a zero cosine ("0 + …") or a zero sine ("… + 0(k)")
-    if (!c.is_zero() && !s.is_zero()) lines.push_back(cont(show(c) + sym(" + ") + (s.is_equal(1) ? Formula() : show(s)) + paren(nvec)));
+    // a negative sine is subtracted: √2/2 − (√2/2)(…), never "+ −√2/2(…)"
+    const bool s_negative = approx(s) < 0;
+    const ex s_size = s_negative ? canonical(-s) : s;
+    if (!c.is_zero() && !s.is_zero())
+        lines.push_back(cont(show(c) + sym(s_negative ? " - " : " + ") + (s_size.is_equal(1) ? Formula() : show(s_size)) +
+                             paren(nvec)));
     lines.push_back(cont(show(q)));
     const std::string subscript = index == "1" ? "\u2081" : index == "2" ? "\u2082" : index;
     steps.push_back(make_step("Build " + (index.empty() ? qname : "q" + subscript) + " from the half angle", lines, q.to_value(),

@@ -16,9 +16,10 @@ namespace hamilton {
 Quaternion expand_product(const Formula& lhs, const Quaternion& p, const Quaternion& q, std::vector<Step>& steps,
                           const std::string& title = "Expand the product term by term");
 
-/// A one-line product step "lhs = (p)(q) = pq" for products whose expansion was shown before.
+/// A one-line product step "lhs = (p)(q) = pq" for products whose expansion was shown before;
+/// `note` is the sentence after the title (maths in a title would be set as bold text).
 Quaternion quick_product(const std::string& title, const Formula& lhs, const Quaternion& p, const Quaternion& q,
-                         std::vector<Step>& steps);
+                         std::vector<Step>& steps, const Formula& note = {});
 
 /// Normalise the axis and build q = cos(θ/2) + sin(θ/2) n̂ (suffix " 1" names the axis of
 /// rotation 1): appends the two steps, returns q.

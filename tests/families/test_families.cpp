@@ -323,3 +323,83 @@ TEST_CASE("families: complex.power by De Moivre agrees with multiplying z out, f
         CHECK(same_value(f->solve(p).answer(), Value::complex(re, im)));
     }
 }
+
+TEST_CASE("families: no step ends by repeating its last line (regression: pq = k = k, theta = pi - atan 2 = pi - atan 2)") {
+    auto check_no_repeat = [](const Solution& s) {
+        for (const Step& st : s.steps)
+            for (std::size_t k = 1; k < st.lines.size(); ++k)
+                if (st.lines[k].lhs.text.empty())
+                    CHECK_MESSAGE(st.lines[k].rhs.text != st.lines[k - 1].rhs.text,
+                                  s.family << ", step \"" << st.title << "\": " << st.lines[k].rhs.text);
+    };
+    check_no_repeat(solve("quaternion.product", {{"p", "i"}, {"q", "j"}}));
+    check_no_repeat(solve("complex.polar", {{"z", "-1+2i"}}));
+    Rng rng(12);
+    for (const Family* f : all_families())
+        for (int k = 0; k < 5; ++k) check_no_repeat(f->solve(f->draw(rng)));
+}
+
+TEST_CASE("families: the polar reference angle is tan^-1 of |y|/|x| reduced (regression: atan(sqrt(3)/1))") {
+    const Solution s = solve("complex.polar", {{"z", "1+sqrt(3)i"}});
+    bool found = false;
+    for (const Step& st : s.steps)
+        for (const MathLine& l : st.lines)
+            if (l.lhs.text == "alpha") {
+                found = true;
+                CHECK(l.rhs.text == "atan(sqrt(3))");
+                CHECK(l.rhs.latex == "\\tan^{-1}\\left(\\sqrt{3}\\right)");
+            }
+    CHECK(found);
+}
+
+TEST_CASE("families: the check q q^-1 = 1 shows the product, and a unit q has no 1/1 in front") {
+    auto check_lines = [](const Solution& s) {
+        for (const Step& st : s.steps)
+            if (st.title.rfind("Check", 0) == 0) {
+                std::vector<std::string> out;
+                for (const MathLine& l : st.lines) out.push_back(l.rhs.text);
+                return out;
+            }
+        return std::vector<std::string>{};
+    };
+    CHECK(check_lines(solve("quaternion.inverse", {{"q", "2-3i+j+4k"}})) ==
+          std::vector<std::string>{"q conj(q)/|q|^2", "1/30 (2 - 3i + j + 4k)(2 + 3i - j - 4k)", "1/30 (30 + 0i + 0j + 0k)",
+                                   "1 + 0i + 0j + 0k"});
+    CHECK(check_lines(solve("quaternion.inverse", {{"q", "j"}})) ==
+          std::vector<std::string>{"q conj(q)", "(j)(-j)", "1 + 0i + 0j + 0k"});
+}
+
+TEST_CASE("families: a negative half-angle sine is subtracted when q is built (regression: sqrt2/2 + -sqrt2/2(-k))") {
+    const Solution s = solve("rotation.quaternion", {{"axis", "(0,0,-1)"}, {"angle", "-90deg"}});
+    bool built = false;
+    for (const Step& st : s.steps)
+        for (const MathLine& l : st.lines) {
+            CHECK_MESSAGE(l.rhs.text.find("+ -") == std::string::npos, l.rhs.text);
+            CHECK_MESSAGE(l.rhs.latex.find("+ -") == std::string::npos, l.rhs.latex);
+            if (l.rhs.text == "sqrt(2)/2 - sqrt(2)/2(-k)") built = true;
+        }
+    CHECK(built);
+}
+
+TEST_CASE("families: the area step writes the vector AB with an arrow over both letters") {
+    const Solution s = solve("rotation.triangle",
+                             {{"a", "(1,-1,0)"}, {"b", "(2,1,-1)"}, {"c", "(-1,1,2)"}, {"axis", "(0,0,1)"}, {"angle", "60deg"}});
+    std::string all;
+    for (const Step& st : s.steps)
+        for (const MathLine& l : st.lines) all += l.lhs.latex + " " + l.rhs.latex + "\n";
+    CHECK(all.find("\\overrightarrow{AB}\\times\\overrightarrow{AC}") != std::string::npos);
+    CHECK(all.find("\\vec{AB}") == std::string::npos);
+}
+
+TEST_CASE("families: the step q r keeps its maths out of the bold title (regression: 'with r = -i - 2j + 4k' as text)") {
+    const Solution s = solve("rotation.point", {{"point", "(1,2,3)"}, {"axis", "(1,1,1)"}, {"angle", "120deg"}});
+    bool found = false;
+    for (const Step& st : s.steps) {
+        CHECK_MESSAGE(st.title.find(" = ") == std::string::npos, st.title);
+        if (st.title == "Compute q r") {
+            found = true;
+            CHECK(st.note.latex == "With \\(r = i + 2j + 3k\\) as a pure quaternion.");
+        }
+    }
+    CHECK(found);
+}
