@@ -403,3 +403,10 @@ TEST_CASE("families: the step q r keeps its maths out of the bold title (regress
     }
     CHECK(found);
 }
+
+TEST_CASE("families: a coefficient whose numerator is all minus signs is subtracted (regression: + (-1-sqrt3)/4 k)") {
+    const Formula f = show(Quaternion(ex_of("1/2"), 0, 0, ex_of("(-1-sqrt(3))/4")));
+    CHECK(f.latex == "\\frac{1}{2} - \\frac{1 + \\sqrt{3}}{4}k");
+    CHECK(f.text == "1/2 - ((1 + sqrt(3))/4)k");
+    CHECK(text(ex_of("(-1-sqrt(3))/4")) == "-(1 + sqrt(3))/4");
+}
