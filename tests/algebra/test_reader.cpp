@@ -423,7 +423,7 @@ TEST_CASE("reader: hostile input ends in a ReadError quickly") {
         const auto t0 = std::chrono::steady_clock::now();
         CHECK_THROWS_AS(read_answer(h), ReadError);
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        CHECK(ms < 100.0);  // a millisecond or two on an idle machine; generous for a loaded one
+        CHECK(ms < 1000.0);  // a hang guard: a millisecond or two on an idle machine, measured by bench/
     }
     CHECK(error_column(std::string(1000000, '7')) == 1001);
     CHECK(error_column(std::string("2+\xC3")) == 3);

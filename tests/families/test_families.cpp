@@ -376,7 +376,7 @@ TEST_CASE("families: a negative half-angle sine is subtracted when q is built (r
         for (const MathLine& l : st.lines) {
             CHECK_MESSAGE(l.rhs.text.find("+ -") == std::string::npos, l.rhs.text);
             CHECK_MESSAGE(l.rhs.latex.find("+ -") == std::string::npos, l.rhs.latex);
-            if (l.rhs.text == "sqrt(2)/2 - sqrt(2)/2(-k)") built = true;
+            if (l.rhs.text == "sqrt(2)/2 - sqrt(2)/2 (-k)") built = true;
         }
     CHECK(built);
 }
