@@ -16,6 +16,7 @@ function(hamilton_room_tests room)
   set_tests_properties(${room} PROPERTIES TIMEOUT 1500)
 endfunction()
 
+hamilton_room_tests(common hamilton::common)
 hamilton_room_tests(algebra hamilton::algebra)
 hamilton_room_tests(generator hamilton::generator)
 hamilton_room_tests(families hamilton::families hamilton::generator)  # the JSON printer renders the solutions checked there
