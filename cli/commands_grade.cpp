@@ -2,6 +2,7 @@
 #include "cli/commands_grade.h"
 
 #include "cli/family_args.h"
+#include "common/number_format.h"
 #include "families/family.h"
 #include "grader/check.h"
 #include "grader/compare.h"
@@ -31,8 +32,6 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
     for (const auto& s : v) out += (out.empty() ? "" : sep) + s;
     return out;
 }
-
-std::string score_text(double s) { return format_score(s); }
 
 struct CheckOptions {
     std::string family;
@@ -131,7 +130,7 @@ int run_check(const CheckOptions& o, const CLI::App& cmd) {
         j["parsed_latex"] = v.parsed_latex;
         std::cout << j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
     } else {
-        std::cout << join(v.feedback, ", ") << " (score " << score_text(v.score) << ")\n" << v.message << "\n";
+        std::cout << join(v.feedback, ", ") << " (score " << format_decimal(v.score) << ")\n" << v.message << "\n";
         if (!v.parsed.empty()) std::cout << "read as: " << v.parsed << "\n";
     }
     return 0;

@@ -3,6 +3,7 @@
 
 #include "algebra/angle.h"
 #include "algebra/exact_zero.h"
+#include "common/number_format.h"
 #include "families/family.h"
 #include "generator/latex_printer.h"
 
@@ -18,8 +19,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <iomanip>
-#include <locale>
 #include <sstream>
 #include <stdexcept>
 
@@ -264,25 +263,12 @@ std::string moodle_decimal(double x, int significant) {
     if (x == 0) return "0";
     significant = std::clamp(significant, 1, 17);
     const int exponent = static_cast<int>(std::floor(std::log10(std::fabs(x))));
-    const int places = std::max(0, significant - 1 - exponent);
-    std::ostringstream os;
-    os.imbue(std::locale::classic());
-    os << std::fixed << std::setprecision(places) << x;
-    std::string s = os.str();
-    if (s.find('.') != std::string::npos) {
-        while (s.back() == '0') s.pop_back();
-        if (s.back() == '.') s.pop_back();
-    }
-    if (places == 0 && exponent >= significant) {
+    if (exponent >= significant) {
         // beyond the significant digits: zeros, not the double's noise
-        std::ostringstream r;
-        r.imbue(std::locale::classic());
-        const double scale = std::pow(10.0, exponent - significant + 1);
-        r << std::fixed << std::setprecision(0) << std::round(x / scale);
-        s = r.str() + std::string(static_cast<std::size_t>(exponent - significant + 1), '0');
+        const int zeros = exponent - significant + 1;
+        return format_decimal(std::round(x / std::pow(10.0, zeros)), 0) + std::string(static_cast<std::size_t>(zeros), '0');
     }
-    if (s == "-0") s = "0";
-    return s;
+    return format_decimal(x, significant - 1 - exponent);
 }
 
 std::string cloze_numerical(double value, double tolerance) {

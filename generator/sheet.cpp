@@ -2,6 +2,7 @@
 #include "generator/sheet.h"
 
 #include "common/atomic_file.h"
+#include "common/number_format.h"
 
 #include "generator/diagram.h"
 #include "families/family.h"
@@ -224,9 +225,8 @@ using kainjow::mustache::list;
 using kainjow::mustache::mustache;
 
 std::string points_text(double p) {
-    std::ostringstream os;
-    os << p;
-    return os.str() + (p == 1 ? " mark" : " marks");
+    const std::string n = format_decimal(p);
+    return n + (n == "1" ? " mark" : " marks");
 }
 
 data header_data(const Sheet& sheet, const Variant& v) {

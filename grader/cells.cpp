@@ -1,10 +1,7 @@
-// Text helpers of the grader: trimming, quoting, UTF-8 validation, CSV cells, scores.
+// Text helpers of the grader: trimming, quoting, UTF-8 validation, CSV cells.
 #include "grader/cells.h"
 
-#include <fmt/format.h>
-
 #include <cctype>
-#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -71,16 +68,6 @@ std::string csv_cell(const std::string& s) {
         out += c;
     }
     return out + "\"";
-}
-
-std::string format_score(double x) {
-    if (!std::isfinite(x)) return "0";
-    const double r = std::round(x);
-    if (std::fabs(x - r) < 1e-9) return fmt::format("{}", static_cast<long long>(r));
-    std::string s = fmt::format("{:.4f}", x);
-    while (!s.empty() && s.back() == '0') s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
-    return s;
 }
 
 }  // namespace hamilton

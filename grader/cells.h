@@ -1,5 +1,5 @@
 // Text shared by the key reader, the submissions reader and the report: trimming, quoting,
-// UTF-8, CSV cells and scores (internal to grader/).
+// UTF-8 and CSV cells (internal to grader/; scores are common/number_format.h's).
 #pragma once
 
 #include <cstddef>
@@ -19,7 +19,5 @@ bool valid_utf8(std::string_view s);
 /// One RFC 4180 cell: quoted when needed, and a leading = + - @ tab or CR neutralised with
 /// an apostrophe so a spreadsheet never runs it as a formula.
 std::string csv_cell(const std::string& s);
-/// A score as the report writes it: an integer, or up to 4 decimals without trailing zeros.
-std::string format_score(double x);
 
 }  // namespace hamilton

@@ -125,9 +125,6 @@ void write_report_file(const GradeReport& report, const std::string& path);
 /// "score", "max", "correct", "feedback", "message", "parsed"}]}], "problems": [{"line", "reason"}]}.
 nlohmann::ordered_json report_json(const GradeReport& report);
 
-/// A number as the reports print it: integers without a point, else up to 4 decimals.
-std::string format_score(double x);
-
 /// One CSV cell, formula-neutralised and quoted when needed.
 std::string csv_cell(const std::string& s);
 

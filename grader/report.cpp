@@ -1,6 +1,7 @@
 // The reports: the CSV (rows, totals) and the JSON of CONTRACT.md, written whole or not at all.
 #include "grader/grade.h"
 
+#include "common/number_format.h"
 #include "grader/cells.h"
 #include "grader/report_rows.h"
 
@@ -17,13 +18,13 @@ std::string csv_row(const std::string& student, long variant, const GradedAnswer
     std::string codes;
     for (const auto& c : a.verdict->feedback) codes += (codes.empty() ? "" : ";") + c;
     return csv_cell(student) + ',' + std::to_string(variant) + ',' + csv_cell(a.question) + ',' + csv_cell(a.answer) +
-           ',' + format_score(a.score) + ',' + format_score(a.max) + ',' + (a.verdict->correct ? "true" : "false") + ',' +
+           ',' + format_decimal(a.score) + ',' + format_decimal(a.max) + ',' + (a.verdict->correct ? "true" : "false") + ',' +
            csv_cell(codes) + ',' + csv_cell(a.verdict->message) + "\r\n";
 }
 
 std::string csv_total_row(const std::string& student, long variant, double total, double max, std::size_t correct) {
-    return csv_cell(student) + ',' + std::to_string(variant) + ",TOTAL,," + format_score(total) + ',' +
-           format_score(max) + ',' + std::to_string(correct) + ",,\r\n";
+    return csv_cell(student) + ',' + std::to_string(variant) + ",TOTAL,," + format_decimal(total) + ',' +
+           format_decimal(max) + ',' + std::to_string(correct) + ",,\r\n";
 }
 
 const char* const kReportHeader = "student,variant,question,answer,score,max,correct,feedback,message\r\n";

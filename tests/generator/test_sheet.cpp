@@ -170,6 +170,22 @@ TEST_CASE("sheet: templates escape teacher text and the diagram flag puts a pict
     CHECK(sol.find("\\begin{align*}") != std::string::npos);
 }
 
+TEST_CASE("sheet: points are written as the report writes scores, one mark in the singular") {
+    const Sheet s = build_sheet(parse_spec(
+        "title: T\nseed: 1\nexercises:\n"
+        "  - {id: a, family: quaternion.inverse}\n"
+        "  - {id: b, family: quaternion.inverse, points: 0.5}\n"
+        "  - {id: c, family: quaternion.inverse, points: 0.3333333}\n"
+        "  - {id: d, family: quaternion.inverse, points: 1000}\n",
+        "t.yaml"));
+    const std::string sheet = render_problem_sheet(s, s.variants[0], templates());
+    CHECK(sheet.find("\\exerciseheading{1}{1 mark}") != std::string::npos);
+    CHECK(sheet.find("\\exerciseheading{2}{0.5 marks}") != std::string::npos);
+    CHECK(sheet.find("\\exerciseheading{3}{0.3333 marks}") != std::string::npos);  // a stream wrote 0.333333
+    CHECK(sheet.find("\\exerciseheading{4}{1000 marks}") != std::string::npos);
+    CHECK(sheet.find("Total: 1001.8333 marks.") != std::string::npos);
+}
+
 TEST_CASE("sheet: a template that does not parse is an error naming it") {
     Templates t = templates();
     t.sheet = "<<#exercises>> unclosed";

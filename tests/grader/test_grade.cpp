@@ -275,9 +275,6 @@ TEST_CASE("report: CSV cells are quoted and neutralised; totals follow each stud
     CHECK(csv_cell("+1") == "'+1");
     CHECK(csv_cell("@x") == "'@x");
     CHECK(csv_cell("plain") == "plain");
-    CHECK(format_score(0.25) == "0.25");
-    CHECK(format_score(1.0 / 3) == "0.3333");
-    CHECK(format_score(3) == "3");
 }
 
 TEST_CASE("report: written through a temporary file, nothing left behind") {
