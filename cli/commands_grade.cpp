@@ -121,9 +121,7 @@ int run_check(const CheckOptions& o, const CLI::App& cmd) {
     if (o.json) {
         nlohmann::ordered_json j;
         j["correct"] = v.correct;
-        const double r = std::round(v.score);
-        if (std::fabs(v.score - r) < 1e-12) j["score"] = static_cast<int>(r);
-        else j["score"] = v.score;
+        j["score"] = score_json(v.score);
         j["feedback"] = v.feedback;
         j["message"] = v.message;
         j["parsed"] = v.parsed;

@@ -125,6 +125,10 @@ void write_report_file(const GradeReport& report, const std::string& path);
 /// "score", "max", "correct", "feedback", "message", "parsed"}]}], "problems": [{"line", "reason"}]}.
 nlohmann::ordered_json report_json(const GradeReport& report);
 
+/// A score or a maximum as a JSON number: a whole number (within 1e-9) as an integer, else
+/// rounded to 6 decimals, so 1/3 of a point is 0.333333 wherever hamilton writes JSON.
+nlohmann::ordered_json score_json(double x);
+
 /// One CSV cell, formula-neutralised and quoted when needed.
 std::string csv_cell(const std::string& s);
 

@@ -47,13 +47,11 @@ void write_report_file(const GradeReport& report, const std::string& path) {
     write_file_atomically(path, [&](std::ostream& out) { write_report_csv(report, out); });
 }
 
-namespace {
-ordered_json number(double x) {
+ordered_json score_json(double x) {
     const double r = std::round(x);
     if (std::fabs(x - r) < 1e-9 && std::fabs(r) < 9e15) return static_cast<long long>(r);
     return std::round(x * 1e6) / 1e6;
 }
-}  // namespace
 
 ordered_json report_json(const GradeReport& report) {
     ordered_json students = ordered_json::array();
@@ -62,16 +60,16 @@ ordered_json report_json(const GradeReport& report) {
         for (const GradedAnswer& a : s.answers)
             answers.push_back({{"question", a.question},
                                {"answer", a.answer},
-                               {"score", number(a.score)},
-                               {"max", number(a.max)},
+                               {"score", score_json(a.score)},
+                               {"max", score_json(a.max)},
                                {"correct", a.verdict->correct},
                                {"feedback", a.verdict->feedback},
                                {"message", a.verdict->message},
                                {"parsed", a.verdict->parsed}});
         students.push_back({{"student", s.student},
                             {"variant", s.variant},
-                            {"total", number(s.total)},
-                            {"max", number(s.max)},
+                            {"total", score_json(s.total)},
+                            {"max", score_json(s.max)},
                             {"answers", std::move(answers)}});
     }
     ordered_json problems = ordered_json::array();

@@ -315,6 +315,14 @@ TEST_CASE("report: JSON as in CONTRACT.md") {
     CHECK(j["problems"][0]["reason"].get<std::string>().find("variant 9") != std::string::npos);
 }
 
+TEST_CASE("report: JSON scores are integers when whole, else rounded to 6 decimals") {
+    CHECK(score_json(2).is_number_integer());
+    CHECK(score_json(2) == 2);
+    CHECK(score_json(3 - 1e-12).is_number_integer());  // float noise in a sum of shares
+    CHECK(score_json(1.0 / 3) == 0.333333);
+    CHECK(score_json(0.25) == 0.25);
+}
+
 TEST_CASE("grade: a class of 300 students × 20 answers is graded in full, with no problem rows") {
     // speed is a benchmark (docs/PERFORMANCE.md), not an assertion: the time is only reported
     // a 20-question key over 3 variants, answered with a realistic spread of typed forms
