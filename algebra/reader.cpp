@@ -7,6 +7,7 @@
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
 #include "algebra/quaternion.h"
+#include "algebra/reader_bounds.h"
 #include "algebra/reader_syntax.h"
 
 #include <ginac/ginac.h>
@@ -34,19 +35,9 @@ using GiNaC::ex_to;
 using GiNaC::is_a;
 using GiNaC::numeric;
 
-// Work bounds of the evaluator that ReadLimits does not name (docs/NOTATION.md):
-constexpr std::size_t kMaxExprNodes = 5000;       // GiNaC nodes in one intermediate quaternion
-constexpr std::size_t kMaxProductNodes = 200000;  // nodes(f)·nodes(v)·nodes(e^w) in e^(w + v)
-constexpr std::size_t kMaxSquareNodes = 10000;    // Σ nodes(c)² in |v|² of a heavy v (e^v, |v|)
-constexpr std::size_t kMaxRootFactors = 16;       // roots (√, ∛, ∜, nested) in one term of a value
-constexpr std::size_t kMaxWork = 400;             // term × term products in all multiplications and inverses
-constexpr std::size_t kMaxRadicals = 4;           // distinct radicals in a divisor
-constexpr long kMaxExpArgument = 1000;            // |Re x| in e^x: e^1000 < 2^1443
-constexpr long kMaxMagnitudeBits = 4096;          // |component| of an answer below 2^4096
-// A square root's radicand (numerator × denominator, as exact.cpp factors it) stays below
-// 10^10: canonical() factors by trial division to 10^5, exact_zero.cpp relies on it.
-// A lower bound, 10^8, keeps that trial division under a millisecond.
-const GiNaC::numeric kMaxRadicand(100000000L);
+// The evaluator's fixed bounds are ReaderBounds (reader_bounds.h), shared with read_fast.
+// max_radicand as a GiNaC number, for comparing with CLN's rationals
+const numeric kMaxRadicand(static_cast<long>(ReaderBounds::max_radicand));
 
 /// canonical(e), skipping the call for numbers (already canonical).
 ex canon(const ex& e) { return is_a<numeric>(e) ? e : canonical(e); }
@@ -225,11 +216,11 @@ private:
     std::string_view s_;
     const Tree& tree_;
     const ReadLimits& limits_;
-    std::size_t work_ = 0;  // term products so far (kMaxWork)
+    std::size_t work_ = 0;  // term products so far (max_work)
 
     void spend(std::size_t amount, std::uint32_t col) {
         work_ += amount;
-        if (work_ > kMaxWork)
+        if (work_ > ReaderBounds::max_work)
             fail(col, "found products that grow too large to evaluate exactly; expected a simpler answer");
     }
 
@@ -267,7 +258,7 @@ private:
     }
 
     void scan(const ex& e, std::size_t& nodes, std::uint32_t col) const {
-        if (++nodes > kMaxExprNodes)
+        if (++nodes > ReaderBounds::max_expr_nodes)
             fail_too_large(col);
         if (is_a<numeric>(e)) {
             const numeric& v = ex_to<numeric>(e);
@@ -286,15 +277,15 @@ private:
             std::size_t roots = 0;
             for (std::size_t i = 0; i < e.nops(); ++i)
                 if (is_root(e.op(i))) ++roots;
-            if (roots > kMaxRootFactors)
-                fail(col, "found a product of more than " + std::to_string(kMaxRootFactors) +
+            if (roots > ReaderBounds::max_root_factors)
+                fail(col, "found a product of more than " + std::to_string(ReaderBounds::max_root_factors) +
                               " roots in one term; expected a simpler answer");
         }
         for (std::size_t i = 0; i < e.nops(); ++i) scan(e.op(i), nodes, col);
     }
 
     static void count_nodes(const ex& e, std::size_t& nodes, std::uint32_t col) {
-        if (++nodes > kMaxExprNodes)
+        if (++nodes > ReaderBounds::max_expr_nodes)
             fail_too_large(col);
         for (std::size_t i = 0; i < e.nops(); ++i) count_nodes(e.op(i), nodes, col);
     }
@@ -306,11 +297,11 @@ private:
 
     // In e^(w + v) each component is f·v·e^w, expanded by canonical(): with functions or
     // nested radicals inside (the fast reader takes none of these) the cost grows with the
-    // product of the three sizes, each already within kMaxExprNodes: bound the product.
+    // product of the three sizes, each already within max_expr_nodes: bound the product.
     static void bound_exponential_products(const Val& q, const ex& ew, std::size_t f_nodes, std::uint32_t col) {
         if (!has_heavy_atoms(ew) && !has_heavy_atoms(q.x()) && !has_heavy_atoms(q.y()) && !has_heavy_atoms(q.z())) return;
         const std::size_t v = bound_nodes(q.x(), col) + bound_nodes(q.y(), col) + bound_nodes(q.z(), col);
-        if (f_nodes * v * bound_nodes(ew, col) > kMaxProductNodes)
+        if (f_nodes * v * bound_nodes(ew, col) > ReaderBounds::max_product_nodes)
             fail_too_large(col);
     }
 
@@ -346,13 +337,14 @@ private:
             if (den > kMaxRadicand) break;
         }
         if (GiNaC::abs(num) * den > kMaxRadicand)
-            fail(col, "found a root of a number too large to simplify exactly (numerator times denominator beyond 10^8); expected a smaller number under the root");
+            fail(col, "found a root of a number too large to simplify exactly (numerator times denominator beyond 10^" +
+                          std::to_string(ReaderBounds::max_radicand_ten_power) + "); expected a smaller number under the root");
     }
 
     // Every square root inside e must have a radicand check_radicand accepts.
     static void check_radicals(const ex& e, std::uint32_t col, std::size_t& visits) {
         // a walk of the tree, shared subexpressions once per occurrence: bounded like a value
-        if (++visits > kMaxExprNodes)
+        if (++visits > ReaderBounds::max_expr_nodes)
             fail_too_large(col);
         if (is_root(e)) check_radicand(e.op(0), col);
         for (std::size_t i = 0; i < e.nops(); ++i) check_radicals(e.op(i), col, visits);
@@ -392,14 +384,14 @@ private:
         // nested radicals and functions (√(2+√3), cos 1) cost canonical() far more per term
         const bool heavy = std::any_of(a.components().begin(), a.components().end(), has_heavy_atoms) ||
                            std::any_of(b.components().begin(), b.components().end(), has_heavy_atoms);
-        spend(heavy ? 8 * products : products, col);
+        spend((heavy ? ReaderBounds::heavy_work_factor : 1) * products, col);
         if (is_real(a)) return checked(scaled(b, a.w()), col);
         if (is_real(b)) return checked(scaled(a, b.w()), col);
         return checked(Val(a.quaternion() * b.quaternion()), col);
     }
 
     static void collect_square_roots(const ex& e, std::vector<ex>& out, std::size_t& visits, std::uint32_t col) {
-        if (++visits > kMaxExprNodes)
+        if (++visits > ReaderBounds::max_expr_nodes)
             fail_too_large(col);
         if (is_a<GiNaC::power>(e) && e.op(1).is_equal(numeric(1, 2)) && is_a<numeric>(e.op(0))) {
             if (std::none_of(out.begin(), out.end(), [&](const ex& r) { return r.is_equal(e); })) out.push_back(e);
@@ -416,7 +408,7 @@ private:
         std::size_t visits = 0;
         collect_square_roots(b, roots, visits, col);
         if (roots.empty()) return;
-        spend((has_heavy_atoms(b) ? 8 : 1) * (term_count(b) << std::min<std::size_t>(roots.size(), 16)), col);
+        spend((has_heavy_atoms(b) ? ReaderBounds::heavy_work_factor : 1) * (term_count(b) << std::min<std::size_t>(roots.size(), 16)), col);
     }
 
     void count_radicals(const ex& e, std::vector<ex>& seen, std::uint32_t col) const {
@@ -424,8 +416,8 @@ private:
             for (const ex& s : seen)
                 if (s.is_equal(e.op(0))) return;
             seen.push_back(e.op(0));
-            if (seen.size() > kMaxRadicals)
-                fail(col, "found a division by an expression with more than " + std::to_string(kMaxRadicals) +
+            if (seen.size() > ReaderBounds::max_divisor_radicals)
+                fail(col, "found a division by an expression with more than " + std::to_string(ReaderBounds::max_divisor_radicals) +
                               " different roots; expected a simpler divisor");
             return;
         }
@@ -443,7 +435,7 @@ private:
         }
         // as in multiply(): functions and nested radicals make every term costlier
         const bool heavy = std::any_of(b.components().begin(), b.components().end(), has_heavy_atoms);
-        spend((heavy ? 8 : 1) * (squares << seen.size()), col);
+        spend((heavy ? ReaderBounds::heavy_work_factor : 1) * (squares << seen.size()), col);
         if (is_real(b)) return checked(scalar_q(canonical(ex(1) / b.w())), col);
         return checked(Val(b.quaternion().inverse()), col);
     }
@@ -455,7 +447,7 @@ private:
             std::vector<ex> seen;
             count_radicals(b.w(), seen, col);
             const std::size_t terms = term_count(b.w());
-            spend((has_heavy_atoms(b.w()) ? 8 : 1) * (terms << seen.size()), col);
+            spend((has_heavy_atoms(b.w()) ? ReaderBounds::heavy_work_factor : 1) * (terms << seen.size()), col);
             const ex r = is_a<numeric>(b.w()) ? ex(ex_to<numeric>(b.w()).inverse()) : canonical(ex(1) / b.w());
             std::size_t at = 0;
             for (const ex& c : a.components())
@@ -510,7 +502,7 @@ private:
         const numeric p = q.numer(), k = q.denom();
         // 1.2345*10^82: a power of ten may go as far as scientific notation does
         const bool power_of_ten = is_real(base) && base.w().is_equal(10);
-        const long max_exponent = power_of_ten ? kMaxTenExponent : limits_.max_exponent;
+        const long max_exponent = power_of_ten ? ReaderBounds::max_ten_exponent : limits_.max_exponent;
         if (GiNaC::abs(p) > numeric(max_exponent))
             fail(ecol, "found the exponent " + text_of(q) + "; expected an exponent of at most " +
                            std::to_string(max_exponent) + " in size");
@@ -586,13 +578,13 @@ private:
         std::size_t products = 0, square_nodes = 0;
         for (int i = 1; i <= 3; ++i) products += term_count(q[std::size_t(i)]) * term_count(q[std::size_t(i)]);
         const bool heavy = has_heavy_atoms(q.x()) || has_heavy_atoms(q.y()) || has_heavy_atoms(q.z());
-        spend((heavy ? 8 : 1) * products, col);
+        spend((heavy ? ReaderBounds::heavy_work_factor : 1) * products, col);
         if (heavy) {
             for (int i = 1; i <= 3; ++i) {
                 const std::size_t n = bound_nodes(q[std::size_t(i)], col);
                 square_nodes += n * n;
             }
-            if (square_nodes > kMaxSquareNodes)
+            if (square_nodes > ReaderBounds::max_square_nodes)
                 fail_too_large(col);
         }
         const ex squares = canonical(q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
@@ -607,11 +599,11 @@ private:
         bool ok = false;
         try {
             const ex v = w.evalf();
-            ok = is_a<numeric>(v) && GiNaC::abs(ex_to<numeric>(v)) <= numeric(kMaxExpArgument);
+            ok = is_a<numeric>(v) && GiNaC::abs(ex_to<numeric>(v)) <= numeric(ReaderBounds::max_exp_argument);
         } catch (const std::exception&) {
         }
         if (!ok)
-            fail(col, "found e to a power beyond ±" + std::to_string(kMaxExpArgument) +
+            fail(col, "found e to a power beyond ±" + std::to_string(ReaderBounds::max_exp_argument) +
                           ", a number too large to work with; expected a smaller exponent");
     }
 
@@ -829,11 +821,11 @@ private:
 namespace {
 
 /// The last safety net on size: every component must evaluate numerically (CLN's float
-/// exponent range is finite) to less than 2^kMaxMagnitudeBits, so that what the grader
-/// does with the value next (numeric approximations, the zero test) cannot overflow.
+/// exponent range is finite) to less than 2^max_magnitude_bits, so that what the grader does
+/// with the value next (numeric approximations, the zero test) cannot overflow.
 void check_magnitude(const Value& v) {
     using namespace reading;
-    static const numeric limit = numeric(2).power(kMaxMagnitudeBits);
+    static const numeric limit = numeric(2).power(ReaderBounds::max_magnitude_bits);
     for (const ex& c : v.components) {
         if (is_a<numeric>(c)) continue;  // rationals: bounded by max_number_bits already
         bool ok = false;
@@ -843,7 +835,7 @@ void check_magnitude(const Value& v) {
         } catch (const std::exception&) {
         }
         if (!ok)
-            throw ReadError(1, "found a value too large to work with (beyond 2^" + std::to_string(kMaxMagnitudeBits) +
+            throw ReadError(1, "found a value too large to work with (beyond 2^" + std::to_string(ReaderBounds::max_magnitude_bits) +
                                    "); expected smaller numbers");
     }
 }

@@ -13,12 +13,13 @@
 
 namespace hamilton {
 
-/// Bounds that keep hostile input cheap (docs/NOTATION.md lists them with their reasons).
+/// Bounds that keep hostile input cheap, set per caller (docs/NOTATION.md lists them with their
+/// reasons); the fixed ones, shared with the fast reader, are reading::ReaderBounds (reader_bounds.h).
 struct ReadLimits {
     std::size_t max_length = 1000;   ///< characters (UTF-8 code points) of input
     int max_depth = 40;              ///< nesting of brackets, functions and powers
     int max_digits = 30;             ///< digits in one number literal
-    int max_exponent = 64;           ///< |n| for an integer exponent (400 for a power of ten)
+    int max_exponent = 64;           ///< |n| for an integer exponent (a power of ten: max_ten_exponent)
     int max_root_index = 12;         ///< k in x^(p/k) and nth roots
     std::size_t max_number_bits = 2048;  ///< size of any exact rational met while evaluating
     std::size_t max_nodes = 400;     ///< syntax-tree nodes

@@ -4,6 +4,7 @@
 // cannot read to exactly the same value. Declining is always safe: read_answer decides then.
 #include "algebra/fast_reader.h"
 
+#include "algebra/reader_bounds.h"
 #include "algebra/reader_syntax.h"
 
 #include <algorithm>
@@ -24,11 +25,10 @@ struct Decline {};
 
 [[noreturn]] void decline() { throw Decline{}; }
 
-// The evaluator's own bounds, as in reader.cpp (docs/NOTATION.md, "Bounds").
-constexpr std::size_t kMaxWork = 400;        // term × term products in all multiplications and inverses
-constexpr std::size_t kMaxRadicals = 4;      // distinct radicals in a divisor
-constexpr std::uint64_t kMaxRadicand = 100000000;  // numerator × denominator under a square root
-constexpr std::size_t kMaxTerms = Surd::kCapacity;  // far below reader.cpp's 5000 GiNaC nodes per value
+// The bounds are read_answer's own (reader_bounds.h); only the term count is ours: what a
+// Surd holds, so a value read_answer keeps within max_expr_nodes may still decline here.
+constexpr std::size_t kMaxTerms = Surd::kCapacity;
+static_assert(kMaxTerms < ReaderBounds::max_expr_nodes, "a value the fast reader keeps is within read_answer's bound");
 
 /// A real value during evaluation: a surd s, or a rational multiple of π (angles only).
 /// π and the surds are linearly independent over ℚ (π is transcendental), so a sum of
@@ -178,7 +178,7 @@ private:
 
     void spend(std::size_t amount) {
         work_ += amount;
-        if (work_ > kMaxWork) decline();  // read_answer: "products that grow too large"
+        if (work_ > ReaderBounds::max_work) decline();  // read_answer: "products that grow too large"
     }
 
     // A literal, exactly: 1.366 = 1366/1000 (at most 18 digits here).
@@ -211,7 +211,7 @@ private:
                 all[n++] = ps[i];
             }
         }
-        if (n > kMaxRadicals) decline();  // read_answer: "more than 4 different roots"
+        if (n > ReaderBounds::max_divisor_radicals) decline();  // read_answer: "more than 4 different roots"
         return n;
     }
 
@@ -280,9 +280,10 @@ private:
     /// √x of a rational x ≥ 0 under read_answer's radicand bound (numerator × denominator ≤ 10⁸).
     static Num square_root(const Rational& x) {
         if (x.num < 0) decline();
+        constexpr std::uint64_t max = ReaderBounds::max_radicand;
         const std::uint64_t num = std::uint64_t(x.num), den = std::uint64_t(x.den);
-        if (num > kMaxRadicand || den > kMaxRadicand || num * den > kMaxRadicand) decline();
-        return Num(Surd::sqrt(x, kMaxRadicand));
+        if (num > max || den > max || num * den > max) decline();
+        return Num(Surd::sqrt(x, max));
     }
 
     Val power(const Node& n) {

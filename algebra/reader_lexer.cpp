@@ -3,6 +3,8 @@
 // token vector.
 #include "algebra/reader_lexer.h"
 
+#include "algebra/reader_bounds.h"
+
 #include <ginac/numeric.h>
 #include <ginac/operators.h>
 
@@ -339,11 +341,14 @@ private:
             std::size_t q = p + 1;
             if ((s_[q] == '-' || s_[q] == '+') && q + 1 < s_.size()) ++q;
             if (is_digit(s_[q])) {
+                constexpr std::size_t max_digits = ReaderBounds::max_ten_exponent_digits;
                 for (std::size_t n = 1; q < s_.size() && is_digit(s_[q]); ++n, ++q)
-                    if (n > 4) fail(col_ + (q - begin), "found an exponent of ten with more than 4 digits; expected at most 4");
+                    if (n > max_digits)
+                        fail(col_ + (q - begin), "found an exponent of ten with more than " + std::to_string(max_digits) +
+                                                     " digits; expected at most " + std::to_string(max_digits));
                 exponent = ten_exponent(s_.substr(p, q - p));  // the evaluator reads it the same way
-                if (exponent > kMaxTenExponent || -exponent > kMaxTenExponent)
-                    fail(col_ + (p - begin), "found an exponent of ten above " + std::to_string(kMaxTenExponent) +
+                if (exponent > ReaderBounds::max_ten_exponent || -exponent > ReaderBounds::max_ten_exponent)
+                    fail(col_ + (p - begin), "found an exponent of ten above " + std::to_string(ReaderBounds::max_ten_exponent) +
                                                  "; expected a smaller one");
                 decimal = true;
                 p = q;

@@ -32,10 +32,6 @@ enum class Tok : std::uint8_t {
 
 enum class Fn : std::uint8_t { cos, sin, tan, atan, cis, exp, acos, asin };
 
-/// The largest |n| in a number's exponent of ten (1.2345e82): values a student can reach
-/// are far below; CLN's exact rationals stay small enough this far.
-inline constexpr long kMaxTenExponent = 400;
-
 /// The exponent of ten of a number literal's text ("5.1e-2" → -2), 0 if it has none.
 long ten_exponent(std::string_view literal);
 /// The plain name of a function ("atan"), for messages and the echo.

@@ -12,6 +12,8 @@
 // want proven answers catch it and fall back to a slower exact route.
 #pragma once
 
+#include "algebra/reader_bounds.h"
+
 #include <array>
 #include <cstdint>
 #include <exception>
@@ -73,8 +75,8 @@ public:
     /// c·√r for a square-free r (not checked: use sqrt() for arbitrary rationals).
     static Surd term(const Rational& c, std::uint64_t square_free);
     /// √x for a rational x ≥ 0: √(p/q) = √(pq)/q, pq split into s²·m by trial division.
-    /// Throws SurdOverflow when pq exceeds max_radicand or x < 0.
-    static Surd sqrt(const Rational& x, std::uint64_t max_radicand = 100000000);
+    /// Throws SurdOverflow when pq exceeds max_radicand (by default the answer reader's) or x < 0.
+    static Surd sqrt(const Rational& x, std::uint64_t max_radicand = reading::ReaderBounds::max_radicand);
 
     std::size_t size() const { return n_; }      ///< number of terms (0 for zero)
     const Term& operator[](std::size_t i) const { return t_.t[i]; }

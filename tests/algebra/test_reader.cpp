@@ -2,6 +2,7 @@
 // echo strings, error columns and hostile input. Expected values are computed by hand.
 #include "algebra/exact.h"
 #include "algebra/reader.h"
+#include "algebra/reader_bounds.h"
 #include "algebra/value.h"
 
 #include <doctest/doctest.h>
@@ -470,6 +471,36 @@ TEST_CASE("reader: every bound of ReadLimits is enforced") {
     small.max_nodes = 5;
     CHECK_NOTHROW(read_answer("1+2", small));
     CHECK_THROWS_AS(read_answer("1+2+3+4", small), ReadError);
+}
+
+TEST_CASE("reader: the fixed bounds of ReaderBounds hold at their edges, and the messages print them") {
+    using reading::ReaderBounds;
+    const auto names = [](const std::string& text, const std::string& bound) {
+        INFO("answer: ", text, ", bound: ", bound);
+        const std::string m = error_message(text);
+        CHECK(m.find(bound) != std::string::npos);
+    };
+    const std::string ten = std::to_string(ReaderBounds::max_ten_exponent);
+    const std::string past_ten = std::to_string(ReaderBounds::max_ten_exponent + 1);
+    CHECK_NOTHROW(read_answer("1e" + ten));
+    names("1e" + past_ten, "above " + ten);
+    CHECK_NOTHROW(read_answer("10^" + ten));
+    names("10^" + past_ten, "at most " + ten);
+    const std::size_t digits = ReaderBounds::max_ten_exponent_digits;
+    CHECK_NOTHROW(read_answer("1e" + std::string(digits - 1, '0') + "1"));
+    names("1e" + std::string(digits, '0') + "1", "more than " + std::to_string(digits) + " digits");
+
+    const std::uint64_t radicand = ReaderBounds::max_radicand;
+    CHECK_NOTHROW(read_answer("sqrt(" + std::to_string(radicand) + ")"));
+    names("sqrt(" + std::to_string(radicand + 1) + ")", "beyond 10^" + std::to_string(ReaderBounds::max_radicand_ten_power));
+
+    CHECK_NOTHROW(read_answer("1/(sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7))"));
+    names("1/(sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)+sqrt(11))",
+          "more than " + std::to_string(ReaderBounds::max_divisor_radicals) + " different roots");
+
+    const std::string exp = std::to_string(ReaderBounds::max_exp_argument);
+    CHECK_NOTHROW(read_answer("e^" + exp));
+    names("e^" + std::to_string(ReaderBounds::max_exp_argument + 1), "beyond ±" + exp);
 }
 
 TEST_CASE("reader: random input throws nothing but ReadError") {

@@ -7,6 +7,7 @@
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
 #include "algebra/fast_reader.h"
+#include "algebra/reader_bounds.h"
 #include "grader/compare.h"
 #include "grader/equivalence.h"
 #include "grader_support.h"
@@ -324,6 +325,22 @@ TEST_CASE("fast path: the evaluator's work bound is mirrored: read_answer's erro
     }
     MESSAGE(t.fast << " of " << t.readings << " read fast, " << t.errors << " errors (all declined)");
     CHECK(t.errors > 50);
+}
+
+TEST_CASE("fast path: the radicand and divisor bounds of ReaderBounds are one for both readers") {
+    using reading::ReaderBounds;
+    const std::string inside = std::to_string(ReaderBounds::max_radicand);
+    const std::string past = std::to_string(ReaderBounds::max_radicand + 1);
+    Tally t;
+    for (const std::string& s : std::vector<std::string>{"sqrt(" + inside + ")", "sqrt(" + past + ")",
+                                                         "sqrt(1/" + inside + ")", "sqrt(1/" + past + ")",
+                                                         "1/(sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7))",
+                                                         "1/(sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7)+sqrt(11))"})
+        check_reading(s, t);
+    CHECK(t.errors == 3);
+    // inside the bound the fast reader reads it too, rather than declining
+    CHECK(read_fast("sqrt(" + inside + ")"));
+    CHECK(read_fast("sqrt(1/" + inside + ")"));
 }
 
 TEST_CASE("fast path: compare_line keeps the slow path's lines for modes, kinds and errors") {
