@@ -39,7 +39,7 @@ find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
 find_path(LIBCSV_INCLUDE_DIR csv.h REQUIRED)
 find_library(LIBCSV_LIBRARY csv REQUIRED)
 
-add_subdirectory(common)     # hamilton::common   — what every room shares: the atomic file writer
+add_subdirectory(common)     # hamilton::common   — what every room shares: the atomic file writer, the number formatter
 add_subdirectory(algebra)    # hamilton::algebra  — exact values, quaternions, the answer reader
 add_subdirectory(families)   # hamilton::families — every exercise family, solutions as steps, the grading vocabulary
 add_subdirectory(generator)  # hamilton::generator — sheets, templates, diagrams, the key, Moodle export
