@@ -2,6 +2,7 @@
 #include "cli/commands_grade.h"
 
 #include "cli/family_args.h"
+#include "common/number_format.h"
 #include "families/family.h"
 #include "grader/check.h"
 #include "grader/compare.h"
@@ -31,8 +32,6 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
     for (const auto& s : v) out += (out.empty() ? "" : sep) + s;
     return out;
 }
-
-std::string score_text(double s) { return format_score(s); }
 
 struct CheckOptions {
     std::string family;
@@ -122,16 +121,14 @@ int run_check(const CheckOptions& o, const CLI::App& cmd) {
     if (o.json) {
         nlohmann::ordered_json j;
         j["correct"] = v.correct;
-        const double r = std::round(v.score);
-        if (std::fabs(v.score - r) < 1e-12) j["score"] = static_cast<int>(r);
-        else j["score"] = v.score;
+        j["score"] = score_json(v.score);
         j["feedback"] = v.feedback;
         j["message"] = v.message;
         j["parsed"] = v.parsed;
         j["parsed_latex"] = v.parsed_latex;
         std::cout << j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
     } else {
-        std::cout << join(v.feedback, ", ") << " (score " << score_text(v.score) << ")\n" << v.message << "\n";
+        std::cout << join(v.feedback, ", ") << " (score " << format_decimal(v.score) << ")\n" << v.message << "\n";
         if (!v.parsed.empty()) std::cout << "read as: " << v.parsed << "\n";
     }
     return 0;

@@ -1,6 +1,7 @@
 // The reports: the CSV (rows, totals) and the JSON of CONTRACT.md, written whole or not at all.
 #include "grader/grade.h"
 
+#include "common/number_format.h"
 #include "grader/cells.h"
 #include "grader/report_rows.h"
 
@@ -17,13 +18,13 @@ std::string csv_row(const std::string& student, long variant, const GradedAnswer
     std::string codes;
     for (const auto& c : a.verdict->feedback) codes += (codes.empty() ? "" : ";") + c;
     return csv_cell(student) + ',' + std::to_string(variant) + ',' + csv_cell(a.question) + ',' + csv_cell(a.answer) +
-           ',' + format_score(a.score) + ',' + format_score(a.max) + ',' + (a.verdict->correct ? "true" : "false") + ',' +
+           ',' + format_decimal(a.score) + ',' + format_decimal(a.max) + ',' + (a.verdict->correct ? "true" : "false") + ',' +
            csv_cell(codes) + ',' + csv_cell(a.verdict->message) + "\r\n";
 }
 
 std::string csv_total_row(const std::string& student, long variant, double total, double max, std::size_t correct) {
-    return csv_cell(student) + ',' + std::to_string(variant) + ",TOTAL,," + format_score(total) + ',' +
-           format_score(max) + ',' + std::to_string(correct) + ",,\r\n";
+    return csv_cell(student) + ',' + std::to_string(variant) + ",TOTAL,," + format_decimal(total) + ',' +
+           format_decimal(max) + ',' + std::to_string(correct) + ",,\r\n";
 }
 
 const char* const kReportHeader = "student,variant,question,answer,score,max,correct,feedback,message\r\n";
@@ -46,13 +47,11 @@ void write_report_file(const GradeReport& report, const std::string& path) {
     write_file_atomically(path, [&](std::ostream& out) { write_report_csv(report, out); });
 }
 
-namespace {
-ordered_json number(double x) {
+ordered_json score_json(double x) {
     const double r = std::round(x);
     if (std::fabs(x - r) < 1e-9 && std::fabs(r) < 9e15) return static_cast<long long>(r);
     return std::round(x * 1e6) / 1e6;
 }
-}  // namespace
 
 ordered_json report_json(const GradeReport& report) {
     ordered_json students = ordered_json::array();
@@ -61,16 +60,16 @@ ordered_json report_json(const GradeReport& report) {
         for (const GradedAnswer& a : s.answers)
             answers.push_back({{"question", a.question},
                                {"answer", a.answer},
-                               {"score", number(a.score)},
-                               {"max", number(a.max)},
+                               {"score", score_json(a.score)},
+                               {"max", score_json(a.max)},
                                {"correct", a.verdict->correct},
                                {"feedback", a.verdict->feedback},
                                {"message", a.verdict->message},
                                {"parsed", a.verdict->parsed}});
         students.push_back({{"student", s.student},
                             {"variant", s.variant},
-                            {"total", number(s.total)},
-                            {"max", number(s.max)},
+                            {"total", score_json(s.total)},
+                            {"max", score_json(s.max)},
                             {"answers", std::move(answers)}});
     }
     ordered_json problems = ordered_json::array();

@@ -275,9 +275,6 @@ TEST_CASE("report: CSV cells are quoted and neutralised; totals follow each stud
     CHECK(csv_cell("+1") == "'+1");
     CHECK(csv_cell("@x") == "'@x");
     CHECK(csv_cell("plain") == "plain");
-    CHECK(format_score(0.25) == "0.25");
-    CHECK(format_score(1.0 / 3) == "0.3333");
-    CHECK(format_score(3) == "3");
 }
 
 TEST_CASE("report: written through a temporary file, nothing left behind") {
@@ -316,6 +313,14 @@ TEST_CASE("report: JSON as in CONTRACT.md") {
     CHECK(s["answers"][1]["score"] == 0);
     CHECK(j["problems"][0]["line"] == 3);
     CHECK(j["problems"][0]["reason"].get<std::string>().find("variant 9") != std::string::npos);
+}
+
+TEST_CASE("report: JSON scores are integers when whole, else rounded to 6 decimals") {
+    CHECK(score_json(2).is_number_integer());
+    CHECK(score_json(2) == 2);
+    CHECK(score_json(3 - 1e-12).is_number_integer());  // float noise in a sum of shares
+    CHECK(score_json(1.0 / 3) == 0.333333);
+    CHECK(score_json(0.25) == 0.25);
 }
 
 TEST_CASE("grade: a class of 300 students × 20 answers is graded in full, with no problem rows") {
