@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <cctype>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <set>
@@ -252,6 +253,54 @@ void read_grading(const Reader& r, const YAML::Node& g, ExerciseSpec& ex, const 
     }
 }
 
+/// The `serve:` block (docs/SERVE.md): mode, attempts, penalty, solutions, deadline.
+ServeSpec read_serve(const Reader& r, const YAML::Node& node, int line) {
+    ServeSpec s;
+    s.line = line;
+    if (!node.IsMap()) r.fail(line, "serve", "expected a mapping such as {mode: assignment, attempts: 3}");
+    bool attempts_given = false;
+    for (const auto& [name, v] :
+         r.entries(node, "serve", {"mode", "attempts", "penalty", "solutions", "deadline"}, "serve option")) {
+        const std::string sub = "serve." + name;
+        const int at = r.value_line(name, v);
+        if (name == "mode") {
+            const std::string m = r.scalar(v, sub, "assignment or practice");
+            if (m == "assignment") s.mode = ServeSpec::Mode::assignment;
+            else if (m == "practice") s.mode = ServeSpec::Mode::practice;
+            else r.fail(at, sub, "\"" + m + "\" is not a mode; expected assignment or practice");
+        } else if (name == "attempts") {
+            attempts_given = true;
+            const std::string a = r.scalar(v, sub, "a number of attempts or unlimited");
+            if (a == "unlimited") {
+                s.attempts.reset();
+                continue;
+            }
+            const std::uint64_t n = r.unsigned_integer(v, sub);
+            if (n < 1 || n > static_cast<std::uint64_t>(SpecLimits::max_attempts))
+                r.fail(at, sub, "must be between 1 and " + std::to_string(SpecLimits::max_attempts) + ", or unlimited");
+            s.attempts = static_cast<int>(n);
+        } else if (name == "penalty") {
+            const double p = r.number(v, sub);
+            if (!(p >= 0 && p <= 1)) r.fail(at, sub, "must be between 0 and 1 (the share of the points lost per attempt)");
+            s.penalty = p;
+        } else if (name == "solutions") {
+            const std::string w = r.scalar(v, sub, "after-attempt, after-deadline or never");
+            if (w == "after-attempt") s.solutions = ServeSpec::Solutions::after_attempt;
+            else if (w == "after-deadline") s.solutions = ServeSpec::Solutions::after_deadline;
+            else if (w == "never") s.solutions = ServeSpec::Solutions::never;
+            else r.fail(at, sub, "\"" + w + "\" is not a solutions rule; expected after-attempt, after-deadline or never");
+        } else if (name == "deadline") {
+            const std::string d = r.scalar(v, sub, "a UTC time such as 2027-01-15T17:00:00Z");
+            s.deadline = parse_utc_time(d);
+            if (!s.deadline) r.fail(at, sub, "\"" + d + "\" is not a UTC time such as 2027-01-15T17:00:00Z");
+        }
+    }
+    if (!attempts_given && s.mode == ServeSpec::Mode::practice) s.attempts.reset();
+    if (s.solutions == ServeSpec::Solutions::after_deadline && !s.deadline)
+        r.fail(line, "serve.solutions", "after-deadline needs a deadline (serve.deadline)");
+    return s;
+}
+
 ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, std::set<std::string>& ids,
                            std::map<std::string, int>& id_lines) {
     ExerciseSpec ex;
@@ -371,7 +420,7 @@ SheetSpec parse_spec(const std::string& text, const std::string& file, const Spe
         bool have_title = false, have_seed = false;
         int exercises_line = 0;
         for (const auto& [name, v] :
-             r.entries(root, "", {"title", "course", "seed", "variants", "exercises"}, "field")) {
+             r.entries(root, "", {"title", "course", "seed", "variants", "exercises", "serve"}, "field")) {
             const int line = r.value_line(name, v);
             if (name == "title") {
                 spec.title = r.scalar(v, "title");
@@ -389,6 +438,8 @@ SheetSpec parse_spec(const std::string& text, const std::string& file, const Spe
             } else if (name == "exercises") {
                 exercises = v;
                 exercises_line = line;
+            } else if (name == "serve") {
+                if (!v.IsNull()) spec.serve = read_serve(r, v, line);
             }
         }
         if (!have_title) r.fail(0, "title", "missing; give the sheet a title");
@@ -420,6 +471,79 @@ SheetSpec parse_spec(const std::string& text, const std::string& file, const Spe
         r.fail(e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg);
     }
     return spec;
+}
+
+const char* serve_mode_name(ServeSpec::Mode m) { return m == ServeSpec::Mode::practice ? "practice" : "assignment"; }
+
+const char* solutions_rule_name(ServeSpec::Solutions s) {
+    switch (s) {
+        case ServeSpec::Solutions::after_deadline: return "after-deadline";
+        case ServeSpec::Solutions::never: return "never";
+        default: return "after-attempt";
+    }
+}
+
+namespace {
+
+/// Days from 1970-01-01 to y-m-d in the proleptic Gregorian calendar (H. Hinnant's days_from_civil).
+std::int64_t days_from_civil(std::int64_t y, unsigned m, unsigned d) {
+    y -= m <= 2;
+    const std::int64_t era = (y >= 0 ? y : y - 399) / 400;
+    const unsigned yoe = static_cast<unsigned>(y - era * 400);
+    const unsigned doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
+    const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+    return era * 146097 + static_cast<std::int64_t>(doe) - 719468;
+}
+
+bool leap(int y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
+
+}  // namespace
+
+std::optional<std::int64_t> parse_utc_time(const std::string& t) {
+    int y = 0, mo = 0, d = 0, h = 0, mi = 0, sec = 0;
+    const auto digits = [&](std::size_t at, std::size_t n, int& out) {
+        if (at + n > t.size()) return false;
+        out = 0;
+        for (std::size_t i = at; i < at + n; ++i) {
+            if (!std::isdigit(static_cast<unsigned char>(t[i]))) return false;
+            out = out * 10 + (t[i] - '0');
+        }
+        return true;
+    };
+    // YYYY-MM-DDTHH:MM[:SS]Z
+    if (!(digits(0, 4, y) && t.size() > 4 && t[4] == '-' && digits(5, 2, mo) && t.size() > 7 && t[7] == '-' &&
+          digits(8, 2, d) && t.size() > 10 && (t[10] == 'T' || t[10] == 't') && digits(11, 2, h) && t.size() > 13 &&
+          t[13] == ':' && digits(14, 2, mi)))
+        return std::nullopt;
+    std::size_t at = 16;
+    if (at < t.size() && t[at] == ':') {
+        if (!digits(at + 1, 2, sec)) return std::nullopt;
+        at += 3;
+    }
+    if (at + 1 != t.size() || (t[at] != 'Z' && t[at] != 'z')) return std::nullopt;
+    static constexpr int month_days[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+    if (mo < 1 || mo > 12 || d < 1 || d > month_days[mo - 1] + (mo == 2 && leap(y) ? 1 : 0) || h > 23 || mi > 59 || sec > 59)
+        return std::nullopt;
+    return days_from_civil(y, static_cast<unsigned>(mo), static_cast<unsigned>(d)) * 86400 + h * 3600 + mi * 60 + sec;
+}
+
+std::string format_utc_time(std::int64_t seconds) {
+    std::int64_t days = seconds >= 0 ? seconds / 86400 : -((-seconds + 86399) / 86400);
+    const std::int64_t rem = seconds - days * 86400;
+    // civil_from_days (H. Hinnant)
+    days += 719468;
+    const std::int64_t era = (days >= 0 ? days : days - 146096) / 146097;
+    const unsigned doe = static_cast<unsigned>(days - era * 146097);
+    const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+    const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    const unsigned mp = (5 * doy + 2) / 153;
+    const unsigned d = doy - (153 * mp + 2) / 5 + 1;
+    const unsigned m = mp < 10 ? mp + 3 : mp - 9;
+    const std::int64_t y = static_cast<std::int64_t>(yoe) + era * 400 + (m <= 2);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%04lld-%02u-%02uT%02lld:%02lld:%02lldZ", static_cast<long long>(y), m, d,
+                  static_cast<long long>(rem / 3600), static_cast<long long>(rem / 60 % 60), static_cast<long long>(rem % 60));
+    return buf;
 }
 
 SheetSpec read_spec(const std::string& path, const SpecOverrides& overrides) {

@@ -56,6 +56,30 @@ struct ExerciseSpec {
     int line_of_param(const std::string& name) const;
 };
 
+/// The `serve:` block: how `hamilton serve` lets students answer (docs/SERVE.md). The
+/// other commands read it (so one spec serves both) and ignore it.
+struct ServeSpec {
+    enum class Mode { assignment, practice };
+    enum class Solutions { after_attempt, after_deadline, never };
+    Mode mode = Mode::assignment;
+    /// Attempts per question; nullopt: unlimited (the default in practice mode, else 3).
+    std::optional<int> attempts = 3;
+    /// Share of a question's points lost for each earlier attempt, in [0, 1].
+    double penalty = 0;
+    Solutions solutions = Solutions::after_attempt;
+    /// Seconds since 1970-01-01T00:00:00Z; nullopt: no deadline.
+    std::optional<std::int64_t> deadline;
+    int line = 0;  ///< of the block, 0 when the spec has none
+};
+
+/// "assignment"/"practice", "after-attempt"/"after-deadline"/"never": the spec's own words.
+const char* serve_mode_name(ServeSpec::Mode m);
+const char* solutions_rule_name(ServeSpec::Solutions s);
+/// Reads "2027-01-15T17:00:00Z" (UTC, seconds optional: "2027-01-15T17:00Z"); nullopt if not that form.
+std::optional<std::int64_t> parse_utc_time(const std::string& text);
+/// The inverse: "2027-01-15T17:00:00Z".
+std::string format_utc_time(std::int64_t seconds);
+
 struct SheetSpec {
     std::string file;    ///< the path as given, for messages
     std::string title;
@@ -63,6 +87,7 @@ struct SheetSpec {
     std::uint64_t seed = 0;
     int variants = 1;
     std::vector<ExerciseSpec> exercises;
+    ServeSpec serve;
 };
 
 /// Bounds that keep a hostile or mistaken spec cheap.
@@ -72,6 +97,7 @@ struct SpecLimits {
     static constexpr std::size_t max_text = 200;        ///< characters of a parameter value, title, course
     static constexpr std::size_t max_id = 40;           ///< characters of an exercise id
     static constexpr std::size_t max_file_bytes = 1 << 20;
+    static constexpr int max_attempts = 1000;           ///< serve.attempts
 };
 
 /// Overrides from the command line (--seed, --variants); they win over the spec's values.
