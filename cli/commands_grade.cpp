@@ -120,16 +120,7 @@ int run_check(const CheckOptions& o, const CLI::App& cmd) {
     }
     const Verdict v = check_answer(*question, options, o.answer);
     if (o.json) {
-        nlohmann::ordered_json j;
-        j["correct"] = v.correct;
-        const double r = std::round(v.score);
-        if (std::fabs(v.score - r) < 1e-12) j["score"] = static_cast<int>(r);
-        else j["score"] = v.score;
-        j["feedback"] = v.feedback;
-        j["message"] = v.message;
-        j["parsed"] = v.parsed;
-        j["parsed_latex"] = v.parsed_latex;
-        std::cout << j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
+        std::cout << check_json(v).dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
     } else {
         std::cout << join(v.feedback, ", ") << " (score " << score_text(v.score) << ")\n" << v.message << "\n";
         if (!v.parsed.empty()) std::cout << "read as: " << v.parsed << "\n";

@@ -254,7 +254,27 @@ std::shared_ptr<const PreparedQuestion> prepare_value(const Value& expected) {
 
 namespace {
 Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& options, std::string_view typed);
+const char* const kMissingMessage = "No answer was given.";
 }  // namespace
+
+AnswerEcho echo_answer(std::string_view typed) {
+    AnswerEcho e;
+    if (blank(typed)) {
+        e.message = kMissingMessage;
+        return e;
+    }
+    try {
+        const Reading reading = read_answer(typed);
+        e.readable = true;
+        e.parsed = reading.plain;
+        e.parsed_latex = reading.latex;
+    } catch (const ReadError& err) {
+        e.message = unreadable_message(err.column(), err.what());
+    } catch (const std::exception& err) {
+        e.message = unreadable_message(1, err.what());
+    }
+    return e;
+}
 
 Verdict check_answer(const PreparedQuestion& q, const GradingOptions& options, std::string_view typed) {
     // one student's answer must never stop a class's grading: whatever escapes the
@@ -271,7 +291,7 @@ Verdict check_answer(const PreparedQuestion& q, const GradingOptions& options, s
 namespace {
 
 Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& options, std::string_view typed) {
-    if (blank(typed)) return make(feedback::missing, "No answer was given.");
+    if (blank(typed)) return make(feedback::missing, kMissingMessage);
     Reading reading;
     try {
         reading = read_answer(typed);

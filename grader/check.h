@@ -84,6 +84,17 @@ Verdict check_answer(const PreparedQuestion& question, const GradingOptions& opt
 Verdict check_answer(const Family& family, const Params& params, const std::string& part,
                      const GradingOptions& options, std::string_view typed);
 
+/// How a typed answer is read, without grading it: exactly the reading check_answer grades
+/// (`parsed`, `parsed_latex`), or, when it cannot be read, the message check_answer gives
+/// with `missing` or `unreadable`. Says nothing about right or wrong. Never throws.
+struct AnswerEcho {
+    bool readable = false;
+    std::string parsed;
+    std::string parsed_latex;
+    std::string message;  ///< empty when readable
+};
+AnswerEcho echo_answer(std::string_view typed);
+
 /// The one-sentence message of a reading failure: "Reading stopped at column 7: …".
 std::string unreadable_message(std::size_t column, const std::string& what);
 

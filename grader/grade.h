@@ -125,6 +125,10 @@ void write_report_file(const GradeReport& report, const std::string& path);
 /// "score", "max", "correct", "feedback", "message", "parsed"}]}], "problems": [{"line", "reason"}]}.
 nlohmann::ordered_json report_json(const GradeReport& report);
 
+/// CONTRACT.md's `check --json` object of one verdict: {"correct", "score" (an integer when
+/// whole), "feedback", "message", "parsed", "parsed_latex"}. `check --json` and `serve` print it.
+nlohmann::ordered_json check_json(const Verdict& v);
+
 /// A number as the reports print it: integers without a point, else up to 4 decimals.
 std::string format_score(double x);
 

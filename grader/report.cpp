@@ -30,6 +30,19 @@ const char* const kReportHeader = "student,variant,question,answer,score,max,cor
 
 // ---------------------------------------------------------------- the reports
 
+ordered_json check_json(const Verdict& v) {
+    ordered_json j;
+    j["correct"] = v.correct;
+    const double r = std::round(v.score);
+    if (std::fabs(v.score - r) < 1e-12) j["score"] = static_cast<int>(r);
+    else j["score"] = v.score;
+    j["feedback"] = v.feedback;
+    j["message"] = v.message;
+    j["parsed"] = v.parsed;
+    j["parsed_latex"] = v.parsed_latex;
+    return j;
+}
+
 void write_report_csv(const GradeReport& report, std::ostream& out) {
     out << kReportHeader;
     for (const StudentReport& s : report.students) {
