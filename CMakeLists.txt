@@ -38,12 +38,18 @@ find_package(pugixml REQUIRED)
 find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
 find_path(LIBCSV_INCLUDE_DIR csv.h REQUIRED)
 find_library(LIBCSV_LIBRARY csv REQUIRED)
+# hamilton serve: cpp-httplib (compiled library), SQLite, libsodium
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
 
 add_subdirectory(common)     # hamilton::common   — what every room shares: the atomic file writer
 add_subdirectory(algebra)    # hamilton::algebra  — exact values, quaternions, the answer reader
 add_subdirectory(families)   # hamilton::families — every exercise family, solutions as steps, the grading vocabulary
 add_subdirectory(generator)  # hamilton::generator — sheets, templates, diagrams, the key, Moodle export
 add_subdirectory(grader)     # hamilton::grader   — equivalence, misconceptions, CSV grading
+add_subdirectory(server)     # hamilton::server   — hamilton serve: routes, sessions, pages, storage
 add_subdirectory(cli)        # the `hamilton` executable
 
 option(HAMILTON_TESTS "Build the test suite" ON)

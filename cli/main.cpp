@@ -3,6 +3,7 @@
 #include "cli/commands_export.h"
 #include "cli/commands_generate.h"
 #include "cli/commands_grade.h"
+#include "cli/commands_serve.h"
 #include "cli/commands_solve.h"
 
 #include "common/error.h"
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
     hamilton::cli::add_generate_commands(app, exit_code);
     hamilton::cli::add_grade_commands(app, exit_code);
     hamilton::cli::add_export_commands(app, exit_code);
+    hamilton::cli::add_serve_commands(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

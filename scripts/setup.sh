@@ -16,14 +16,33 @@ packages=(
   texlive-pictures texlive-fonts-recommended
   poppler-utils                      # pdftoppm, to look at the sheets
   libxml2-utils                      # xmllint: the Moodle export test checks well-formedness strictly
+  libcpp-httplib-dev                 # hamilton serve: the HTTP server
+  libsqlite3-dev                     # hamilton serve: the course database
+  libsodium-dev                      # hamilton serve: random tokens, hashes, constant-time comparison
+  libjs-katex                        # hamilton serve: maths in the browser, served from /usr/share/javascript/katex
+  chromium nodejs npm                # the browser test (tests/browser): Debian's chromium driven from node
 )
+
+# the browser test's node modules (puppeteer-core, pinned in package-lock.json; it downloads no browser)
+browser_modules() {
+  local dir
+  dir="$(dirname "$0")/../tests/browser"
+  if [ ! -d "$dir/node_modules/puppeteer-core" ]; then
+    echo "setup: npm ci in tests/browser"
+    (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+  fi
+}
 
 missing=()
 for p in "${packages[@]}"; do
+  # nodejs and npm may come from another source than Debian's packages: a working node and npm will do
+  if [ "$p" = nodejs ] && command -v node >/dev/null; then continue; fi
+  if [ "$p" = npm ] && command -v npm >/dev/null; then continue; fi
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
+  browser_modules
   exit 0
 fi
 
@@ -36,3 +55,4 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 $sudo apt-get update -qq
 $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+browser_modules

@@ -1,0 +1,192 @@
+// hamilton serve: typesets the page with KaTeX and talks to the JSON API. No framework,
+// no inline script (the Content-Security-Policy forbids it); text goes in with textContent only.
+"use strict";
+
+(function () {
+  var csrf = null;
+
+  /// Typesets LaTeX maths into el (KaTeX, HTML and MathML for screen readers); on a KaTeX
+  /// error the source is shown as text.
+  function math(el, tex, display) {
+    try {
+      katex.render(tex, el, { displayMode: !!display, output: "htmlAndMathml", throwOnError: true, strict: "ignore" });
+    } catch (e) {
+      el.textContent = tex;
+    }
+  }
+
+  /// The escapes latex_escape writes in prose, back to the characters they stand for.
+  var textEscapes = [
+    ["\\textbackslash{}", "\\"], ["\\^{}", "^"], ["\\~{}", "~"], ["\\ldots{}", "\u2026"],
+    ["---", "\u2014"], ["--", "\u2013"], ["\\{", "{"], ["\\}", "}"], ["\\$", "$"], ["\\&", "&"],
+    ["\\#", "#"], ["\\_", "_"], ["\\%", "%"]
+  ];
+
+  function appendText(el, s) {
+    for (var i = 0; i < textEscapes.length; i++) s = s.split(textEscapes[i][0]).join(textEscapes[i][1]);
+    el.appendChild(document.createTextNode(s));
+  }
+
+  /// The end of a brace group that opens at s[open] ("{"), or -1.
+  function closingBrace(s, open) {
+    var depth = 0;
+    for (var i = open; i < s.length; i++) {
+      if (s[i] === "\\") { i++; continue; }
+      if (s[i] === "{") depth++;
+      else if (s[i] === "}" && --depth === 0) return i;
+    }
+    return -1;
+  }
+
+  /// Prose with inline maths (\( … \) and \ensuremath{…}), as the statements are written.
+  function prose(el, s) {
+    el.textContent = "";
+    var i = 0;
+    while (i < s.length) {
+      var a = s.indexOf("\\(", i), b = s.indexOf("\\ensuremath{", i);
+      var next = a < 0 ? b : b < 0 ? a : Math.min(a, b);
+      if (next < 0) { appendText(el, s.slice(i)); break; }
+      appendText(el, s.slice(i, next));
+      var span = document.createElement("span"), end, tex;
+      if (next === a) {
+        end = s.indexOf("\\)", a + 2);
+        if (end < 0) { appendText(el, s.slice(a)); break; }
+        tex = s.slice(a + 2, end);
+        i = end + 2;
+      } else {
+        end = closingBrace(s, b + 11);
+        if (end < 0) { appendText(el, s.slice(b)); break; }
+        tex = s.slice(b + 12, end);
+        i = end + 1;
+      }
+      math(span, tex, false);
+      el.appendChild(span);
+    }
+  }
+
+  function api(method, path, body) {
+    var init = { method: method, credentials: "same-origin", headers: {} };
+    if (body !== undefined) {
+      init.headers["Content-Type"] = "application/json";
+      init.headers["X-CSRF-Token"] = csrf || "";
+      init.body = JSON.stringify(body);
+    }
+    return fetch(path, init).then(function (r) {
+      return r.json().then(function (j) { return { status: r.status, body: j }; },
+                           function () { return { status: r.status, body: { error: "HTTP " + r.status } }; });
+    });
+  }
+
+  function setPreview(line, res) {
+    line.textContent = "";
+    if (res.status !== 200) { line.textContent = res.body.error || ""; return; }
+    if (res.body.readable) {
+      line.appendChild(document.createTextNode("Interpreted as: "));
+      var m = document.createElement("span");
+      math(m, res.body.parsed_latex, false);
+      line.appendChild(m);
+      line.dataset.readable = "true";
+    } else {
+      line.textContent = res.body.message;
+      line.dataset.readable = "false";
+    }
+  }
+
+  function attemptsText(left) { return left === null ? "Attempts: unlimited" : "Attempts left: " + left; }
+
+  function setupPart(form) {
+    var question = form.dataset.question;
+    var input = form.querySelector("input");
+    var button = form.querySelector("button[type=submit]");
+    var line = form.querySelector(".preview");
+    var verdict = form.querySelector(".verdict");
+    var attempts = form.querySelector(".attempts");
+    var timer = null, sent = 0;
+
+    input.addEventListener("input", function () {
+      clearTimeout(timer);
+      timer = setTimeout(function () {
+        var mine = ++sent, typed = input.value;
+        if (typed.trim() === "") { line.textContent = ""; return; }
+        api("POST", "/api/preview", { question: question, answer: typed }).then(function (res) {
+          if (mine === sent) setPreview(line, res);  // only the latest reply counts
+        });
+      }, 300);
+    });
+
+    form.addEventListener("submit", function (ev) {
+      ev.preventDefault();
+      button.disabled = true;
+      api("POST", "/api/answer", { question: question, answer: input.value }).then(function (res) {
+        verdict.textContent = "";
+        var p = document.createElement("p");
+        if (res.status === 200) {
+          var strong = document.createElement("strong");
+          strong.textContent = res.body.correct ? "Correct" : "Not correct";
+          p.appendChild(strong);
+          p.appendChild(document.createTextNode(" \u2014 " + res.body.message));
+          verdict.dataset.correct = res.body.correct ? "true" : "false";
+          attempts.textContent = attemptsText(res.body.attempts_left) + " \u00b7 score " +
+            (Math.round(res.body.score * 10000) / 10000) + " (this attempt, before any penalty)";
+          if (res.body.parsed_latex) setPreview(line, { status: 200, body: { readable: true, parsed_latex: res.body.parsed_latex } });
+          if (res.body.attempts_left === 0) { input.disabled = true; button.disabled = true; return; }
+        } else {
+          p.textContent = res.body.error || ("HTTP " + res.status);
+        }
+        verdict.appendChild(p);
+        button.disabled = false;
+      });
+    });
+  }
+
+  function showSolution(button) {
+    var box = button.nextElementSibling;
+    api("GET", "/api/solution/" + encodeURIComponent(button.dataset.exercise)).then(function (res) {
+      box.textContent = "";
+      if (res.status !== 200) {
+        var p = document.createElement("p");
+        p.textContent = res.body.error || ("HTTP " + res.status);
+        box.appendChild(p);
+        return;
+      }
+      var list = document.createElement("ol");
+      res.body.steps.forEach(function (step) {
+        var li = document.createElement("li");
+        var h = document.createElement("strong");
+        h.textContent = step.title;
+        li.appendChild(h);
+        if (step.note_latex) { var n = document.createElement("p"); prose(n, step.note_latex); li.appendChild(n); }
+        if (step.latex) {
+          var d = document.createElement("div");
+          d.className = "display";
+          math(d, "\\begin{aligned}" + step.latex + "\\end{aligned}", true);
+          li.appendChild(d);
+        }
+        list.appendChild(li);
+      });
+      box.appendChild(list);
+      var ans = document.createElement("div");
+      ans.className = "answer display";
+      math(ans, res.body.answer_latex, true);
+      box.appendChild(ans);
+    });
+  }
+
+  function start() {
+    document.querySelectorAll(".tex-prose").forEach(function (el) { prose(el, el.textContent); });
+    document.querySelectorAll(".tex-math").forEach(function (el) { math(el, el.textContent, false); });
+    if (document.body.dataset.role !== "student") return;
+    api("GET", "/api/me").then(function (res) {
+      if (res.status !== 200) return;
+      csrf = res.body.csrf;
+      document.querySelectorAll("form.part").forEach(setupPart);
+      document.querySelectorAll(".show-solution").forEach(function (b) {
+        b.addEventListener("click", function () { showSolution(b); });
+      });
+      document.body.dataset.ready = "true";
+    });
+  }
+
+  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);
+  else start();
+})();

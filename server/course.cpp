@@ -1,0 +1,168 @@
+// Opening a course: sheet and key from spec and roster, stored at the first start, checked at later ones.
+#include "server/course.h"
+
+#include "families/family.h"
+#include "generator/printers.h"
+#include "generator/sheet.h"
+#include "server/secrets.h"
+
+#include <algorithm>
+#include <ctime>
+
+namespace hamilton::server {
+
+using nlohmann::ordered_json;
+
+namespace {
+
+/// Why two keys differ, in a few words, for the one-line error.
+std::string key_difference(const ordered_json& stored, const ordered_json& now) {
+    if (stored.value("title", "") != now.value("title", "")) return "the title differs";
+    if (stored.value("seed", ordered_json()) != now.value("seed", ordered_json())) return "the seed differs";
+    const ordered_json none = ordered_json::array();
+    const ordered_json& a = stored.contains("students") ? stored["students"] : none;
+    const ordered_json& b = now.contains("students") ? now["students"] : none;
+    if (a.size() != b.size())
+        return "the roster has " + std::to_string(b.size()) + " students, the course " + std::to_string(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (a[i] != b[i]) return "student " + a[i].value("student", "?") + " differs";
+    const ordered_json& va = stored["variants"];
+    const ordered_json& vb = now["variants"];
+    for (std::size_t i = 0; i < std::min(va.size(), vb.size()); ++i)
+        if (va[i] != vb[i]) {
+            const std::string who = i < a.size() ? "student " + a[i].value("student", "?") : "variant " + std::to_string(i + 1);
+            return "the exercises of " + who + " differ";
+        }
+    return "the key differs";
+}
+
+std::string answer_latex(const Solution& s) {
+    std::string out;
+    for (const PartAnswer& a : s.answers) {
+        if (!out.empty()) out += ",\\quad ";
+        if (!a.symbol_latex.empty()) out += a.symbol_latex + " = ";
+        out += show(a.value).latex;
+    }
+    return out;
+}
+
+ordered_json solution_json(const Solution& s) {
+    const ordered_json full = render_json(s);
+    ordered_json steps = ordered_json::array();
+    for (std::size_t i = 0; i < s.steps.size(); ++i) {
+        ordered_json st;
+        st["title"] = s.steps[i].title;
+        st["note_latex"] = s.steps[i].note.latex;
+        st["latex"] = full["steps"][i]["latex"];
+        steps.push_back(std::move(st));
+    }
+    ordered_json j;
+    j["steps"] = std::move(steps);
+    j["answer_latex"] = answer_latex(s);
+    return j;
+}
+
+}  // namespace
+
+std::unique_ptr<Course> Course::open(const SheetSpec& spec, const std::vector<Student>& roster, Storage& db, const std::string& db_file,
+                    std::optional<FreshLinks>& fresh) {
+    fresh.reset();
+    if (roster.empty()) throw CourseError(db_file + ": the roster lists no student");
+    const Sheet sheet = build_sheet(spec, roster);
+    const ordered_json key = key_json(sheet);
+    const std::string key_text = key.dump();
+
+    std::unique_ptr<Course> owned(new Course);
+    Course& c = *owned;
+    c.rules_ = spec.serve;
+    c.title_ = spec.title;
+    if (std::optional<CourseRecord> stored = db.course()) {
+        if (stored->key_json != key_text) {
+            const std::string why = key_difference(ordered_json::parse(stored->key_json, nullptr, false), key);
+            throw CourseError(db_file + ": the course in it was made from another spec or roster (" + why +
+                              "); serve it with the spec and roster it was made from, or start a new --db");
+        }
+        c.teacher_token_ = stored->teacher_token;
+        c.students_ = db.students();
+    } else {
+        FreshLinks links;
+        links.teacher = random_token();
+        CourseRecord record{spec.title, key_text, token_hash(links.teacher), static_cast<std::int64_t>(std::time(nullptr))};
+        std::vector<StudentRecord> students;
+        for (const Variant& v : sheet.variants) {
+            const std::string token = random_token();
+            links.students.emplace_back(*v.student, token);
+            students.push_back({v.student->id, v.student->name, v.number, token_hash(token)});
+        }
+        db.create_course(record, students);
+        c.teacher_token_ = record.teacher_token;
+        c.students_ = std::move(students);
+        fresh = std::move(links);
+    }
+    for (std::size_t i = 0; i < c.students_.size(); ++i) c.student_index_[c.students_[i].id] = i;
+
+    c.key_ = parse_key(key, db_file);
+    for (const Variant& v : sheet.variants) {
+        const KeyVariant* kv = c.key_.find(v.number);
+        if (!kv) throw CourseError(db_file + ": variant " + std::to_string(v.number) + " is missing from the key");
+        CourseVariant cv;
+        cv.number = v.number;
+        std::map<std::string, CourseQuestion> questions;
+        for (const KeyQuestion& q : kv->questions) {
+            const std::string exercise = q.id.substr(0, q.id.find('.'));
+            questions[q.id] = CourseQuestion{q.id, exercise, &q};
+            if (v.number == 1) c.question_ids_.push_back(q.id);
+        }
+        for (const Exercise& e : v.exercises) {
+            const ExerciseSpec& es = sheet.spec_of(e);
+            CourseExercise ce;
+            ce.id = es.id;
+            ce.statement_latex = e.solution.statement.latex;
+            ce.points = es.grading.points;
+            for (const PartAnswer& a : e.solution.answers) {
+                CourseExercise::Part p;
+                p.question = a.part.empty() ? es.id : es.id + "." + a.part;
+                p.label_latex = a.part.empty() ? std::string() : a.label_latex;
+                auto it = questions.find(p.question);
+                if (it == questions.end()) throw CourseError(db_file + ": question " + p.question + " is missing from the key");
+                p.points = it->second.key->options.points;
+                cv.question_exercise[p.question] = cv.exercises.size();
+                ce.parts.push_back(std::move(p));
+            }
+            ce.solution = solution_json(e.solution);
+            cv.exercises.push_back(std::move(ce));
+        }
+        c.variants_.push_back(std::move(cv));
+        c.questions_.push_back(std::move(questions));
+    }
+    return owned;
+}
+
+const StudentRecord* Course::student(const std::string& id) const {
+    auto it = student_index_.find(id);
+    return it == student_index_.end() ? nullptr : &students_[it->second];
+}
+
+const CourseVariant& Course::variant_of(const StudentRecord& s) const {
+    return variants_.at(static_cast<std::size_t>(s.variant - 1));
+}
+
+const KeyVariant& Course::key_variant(const StudentRecord& s) const { return *key_.find(s.variant); }
+
+const CourseQuestion* Course::question(const StudentRecord& s, const std::string& id) const {
+    const auto& qs = questions_.at(static_cast<std::size_t>(s.variant - 1));
+    auto it = qs.find(id);
+    return it == qs.end() ? nullptr : &it->second;
+}
+
+double awarded_points(const ServeSpec& rules, double score, double points, int number) {
+    const double factor = rules.mode == ServeSpec::Mode::practice ? 1.0 : 1.0 - rules.penalty * (number - 1);
+    return std::max(0.0, score * points * factor);
+}
+
+std::optional<int> attempts_left(const ServeSpec& rules, int made) {
+    if (!rules.attempts) return std::nullopt;
+    return std::max(0, *rules.attempts - made);
+}
+
+}  // namespace hamilton::server

@@ -1,0 +1,111 @@
+// A served course: the sheet built from spec and roster, checked against (or stored in) the database.
+#pragma once
+
+#include "common/roster.h"
+#include "generator/spec.h"
+#include "grader/grade.h"
+#include "server/storage.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hamilton::server {
+
+/// The database holds another course than spec and roster make: "COURSE.db: the course
+/// in it was made from another spec or roster (variant of s3 differs); …". Exit 2.
+class CourseError : public Error {
+public:
+    explicit CourseError(const std::string& message) : Error(message, Status::usage) {}
+    bool names_its_place() const override { return true; }
+};
+
+/// One gradable question of a student's variant ("q1", "q4.A").
+struct CourseQuestion {
+    std::string id;
+    std::string exercise;  ///< the exercise id ("q4")
+    const KeyQuestion* key = nullptr;
+};
+
+/// One exercise of a variant as the page shows it, its worked solution, and its questions.
+struct CourseExercise {
+    std::string id;
+    std::string statement_latex;  ///< prose with \( … \) inline maths
+    double points = 1;
+    struct Part {
+        std::string question;     ///< "q4.A", or "q4" for a single answer
+        std::string label_latex;  ///< prose; empty for a single answer
+        double points = 1;
+    };
+    std::vector<Part> parts;
+    nlohmann::ordered_json solution;  ///< {"steps": [{"title", "note", "latex"}], "answer_latex"}
+};
+
+struct CourseVariant {
+    int number = 0;
+    std::vector<CourseExercise> exercises;
+    std::map<std::string, std::size_t> question_exercise;  ///< question id → index into exercises
+};
+
+/// Fresh login tokens, known only at the first start (the database keeps their hashes).
+struct FreshLinks {
+    std::string teacher;
+    std::vector<std::pair<Student, std::string>> students;  ///< (student, token), roster order
+};
+
+/// The course being served. Immutable after open: safe to read from every thread.
+class Course {
+public:
+    Course(const Course&) = delete;
+    Course& operator=(const Course&) = delete;
+
+    /// Builds the sheet (build_sheet(spec, roster)) and its key. A fresh database gets the
+    /// course, the students and new login tokens, returned in `fresh`; a database that has
+    /// a course must hold exactly this key (else CourseError), and `fresh` stays empty.
+    /// The serve rules (mode, attempts, penalty, solutions, deadline) are the spec's, at
+    /// every start. Throws SpecError (from the sheet), CourseError, StorageError.
+    static std::unique_ptr<Course> open(const SheetSpec& spec, const std::vector<Student>& roster, Storage& db,
+                       const std::string& db_file, std::optional<FreshLinks>& fresh);
+
+    const ServeSpec& rules() const { return rules_; }
+    const std::string& title() const { return title_; }
+    const std::vector<StudentRecord>& students() const { return students_; }
+    const StudentRecord* student(const std::string& id) const;
+    /// The teacher's login-token hash.
+    const SecretHash& teacher_token() const { return teacher_token_; }
+
+    /// The student's variant.
+    const CourseVariant& variant_of(const StudentRecord& s) const;
+    /// The question of the student's variant, or null when it has none of that id.
+    const CourseQuestion* question(const StudentRecord& s, const std::string& id) const;
+    /// Every question id of the sheet, in the key's order (the gradebook's columns).
+    const std::vector<std::string>& question_ids() const { return question_ids_; }
+    /// The key's grading of a question (its points, mode, form).
+    const KeyVariant& key_variant(const StudentRecord& s) const;
+
+private:
+    Course() = default;
+
+    ServeSpec rules_;
+    std::string title_;
+    SecretHash teacher_token_;
+    std::vector<StudentRecord> students_;
+    std::map<std::string, std::size_t> student_index_;
+    AnswerKey key_;
+    std::vector<CourseVariant> variants_;                              ///< by variant number − 1
+    std::vector<std::map<std::string, CourseQuestion>> questions_;     ///< by variant number − 1
+    std::vector<std::string> question_ids_;
+};
+
+/// Points awarded for an attempt: score × points × (1 − penalty·(number − 1)), never below 0.
+double awarded_points(const ServeSpec& rules, double score, double points, int number);
+
+/// Attempts left after `made` attempts; nullopt when unlimited.
+std::optional<int> attempts_left(const ServeSpec& rules, int made);
+
+}  // namespace hamilton::server

@@ -1,0 +1,479 @@
+// The routes of `hamilton serve` on cpp-httplib: log-in links, the JSON API, the pages, the static files.
+#include "server/routes.h"
+
+#include "grader/check.h"
+#include "grader/grade.h"
+#include "server/rate_limit.h"
+#include "server/sessions.h"
+
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <mutex>
+#include <stdexcept>
+
+namespace hamilton::server {
+
+using nlohmann::ordered_json;
+
+namespace {
+
+/// GiNaC is single-threaded (reference counts are not atomic): every reading and grading
+/// of an answer happens under this one lock. Everything else runs in parallel.
+std::mutex& algebra_mutex() {
+    static std::mutex m;
+    return m;
+}
+
+constexpr const char* kJson = "application/json; charset=utf-8";
+constexpr const char* kHtml = "text/html; charset=utf-8";
+
+/// No inline script or style, nothing from elsewhere; KaTeX's fonts and styles from here.
+constexpr const char* kContentSecurityPolicy =
+    "default-src 'none'; script-src 'self'; style-src 'self'; font-src 'self'; img-src 'self' data:; "
+    "connect-src 'self'; form-action 'self'; base-uri 'none'; frame-ancestors 'none'";
+
+/// The error of one request: its HTTP status and the sentence for {"error": …}.
+struct HttpError {
+    int status;
+    std::string message;
+};
+
+std::string dump(const ordered_json& j) { return j.dump(-1, ' ', false, ordered_json::error_handler_t::replace); }
+
+void send_json(httplib::Response& res, const ordered_json& j, int status = 200) {
+    res.status = status;
+    res.set_content(dump(j), kJson);
+}
+
+void send_error(httplib::Response& res, int status, const std::string& message) {
+    send_json(res, ordered_json{{"error", message}}, status);
+}
+
+std::int64_t now_seconds() { return static_cast<std::int64_t>(std::time(nullptr)); }
+
+std::int64_t now_ms() {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+std::string join_codes(const std::vector<std::string>& codes) {
+    std::string out;
+    for (const auto& c : codes) out += (out.empty() ? "" : ";") + c;
+    return out;
+}
+
+ordered_json number(double x) {
+    const double r = std::round(x);
+    if (std::fabs(x - r) < 1e-9 && std::fabs(r) < 1e15) return static_cast<long long>(r);
+    return std::round(x * 1e4) / 1e4;
+}
+
+ordered_json left_json(std::optional<int> left) { return left ? ordered_json(*left) : ordered_json(nullptr); }
+
+/// {"question", "answer"} of a POST body; 400 for anything else.
+std::pair<std::string, std::string> question_and_answer(const httplib::Request& req) {
+    const ordered_json j = ordered_json::parse(req.body, nullptr, false);
+    if (j.is_discarded()) throw HttpError{400, "the body is not JSON (or not UTF-8)"};
+    if (!j.is_object()) throw HttpError{400, "the body must be a JSON object {\"question\", \"answer\"}"};
+    const auto q = j.find("question");
+    const auto a = j.find("answer");
+    if (q == j.end() || !q->is_string()) throw HttpError{400, "\"question\" must be a string"};
+    if (a == j.end() || !a->is_string()) throw HttpError{400, "\"answer\" must be a string"};
+    return {q->get<std::string>(), a->get<std::string>()};
+}
+
+}  // namespace
+
+struct Server::Impl {
+    const Course& course;
+    Storage& db;
+    ServerOptions options;
+    Sessions sessions;
+    Assets assets;
+    RateLimiter session_limit;
+    RateLimiter anonymous_limit;
+    httplib::Server http;
+    int port = 0;
+
+    Impl(const Course& c, Storage& s, ServerOptions o)
+        : course(c),
+          db(s),
+          options(std::move(o)),
+          sessions(c, s, options.session_seconds),
+          assets(options.asset_dir.empty() ? default_asset_dir() : options.asset_dir,
+                 options.katex_dir.empty() ? default_katex_dir() : options.katex_dir),
+          session_limit(options.session_rate, options.session_burst),
+          anonymous_limit(options.anonymous_rate, options.anonymous_burst) {
+        configure();
+        routes();
+    }
+
+    // ------------------------------------------------------------------ set-up
+
+    void configure() {
+        const std::size_t threads = options.threads;
+        http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+        // without it a small response waits for the peer's delayed ACK: 280 requests/s instead of thousands
+        http.set_tcp_nodelay(true);
+        // a half-open or slow client must not hold a worker for long
+        http.set_read_timeout(options.read_timeout_seconds, 0);
+        http.set_write_timeout(options.write_timeout_seconds, 0);
+        http.set_keep_alive_timeout(options.keep_alive_seconds);
+        http.set_keep_alive_max_count(1000);
+        http.set_payload_max_length(options.max_body);
+        http.set_post_routing_handler([](const httplib::Request&, httplib::Response& res) {
+            res.set_header("Content-Security-Policy", kContentSecurityPolicy);
+            res.set_header("X-Content-Type-Options", "nosniff");
+            res.set_header("Referrer-Policy", "no-referrer");
+            res.set_header("X-Frame-Options", "DENY");
+            if (!res.has_header("Cache-Control")) res.set_header("Cache-Control", "no-store");
+        });
+        http.set_error_handler([](const httplib::Request&, httplib::Response& res) {
+            if (!res.body.empty()) return;  // a route's own {"error": …}
+            std::string why = "HTTP " + std::to_string(res.status);
+            switch (res.status) {
+                case 400: why = "bad request"; break;
+                case 404: why = "no such page"; break;
+                case 405: why = "method not allowed"; break;
+                case 413: why = "the body is larger than 16 KiB"; break;
+                case 414: why = "the address is too long"; break;
+                case 431: why = "the headers are too large"; break;
+            }
+            send_error(res, res.status, why);
+        });
+        http.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+            std::string why = "internal error";
+            try {
+                std::rethrow_exception(ep);
+            } catch (const std::exception& e) {
+                why = std::string("internal error: ") + e.what();
+            } catch (...) {
+            }
+            send_error(res, 500, why);
+        });
+    }
+
+    /// Runs a handler, turning an HttpError into its JSON reply.
+    template <class F>
+    httplib::Server::Handler guarded(F f) {
+        return [this, f](const httplib::Request& req, httplib::Response& res) {
+            try {
+                (this->*f)(req, res);
+            } catch (const HttpError& e) {
+                send_error(res, e.status, e.message);
+            }
+        };
+    }
+
+    /// The request's session, counted against its rate limit; 401 without one, 429 over the limit.
+    Session session(const httplib::Request& req) {
+        std::optional<Session> s = sessions.find(req.get_header_value("Cookie"));
+        if (!s) {
+            if (!anonymous_limit.allow("")) throw HttpError{429, "too many requests; wait a moment"};
+            throw HttpError{401, "not logged in; open your personal link"};
+        }
+        if (!session_limit.allow(s->limit_key)) throw HttpError{429, "too many requests; wait a moment"};
+        return *s;
+    }
+
+    Session post_session(const httplib::Request& req) {
+        Session s = session(req);
+        if (!Sessions::csrf_ok(s, req.get_header_value("X-CSRF-Token"))) throw HttpError{403, "missing or wrong X-CSRF-Token"};
+        return s;
+    }
+
+    static bool teacher(const Session& s) { return s.who.role == Principal::Role::teacher; }
+
+    /// The student a request is about: a student's own self; for the teacher ?student=ID
+    /// (required when `need` is true). A student naming another student gets 403.
+    const StudentRecord* subject(const httplib::Request& req, const Session& s, bool need) {
+        if (!teacher(s)) {
+            if (req.has_param("student") && req.get_param_value("student") != s.who.student)
+                throw HttpError{403, "a student sees only their own work"};
+            const StudentRecord* me = course.student(s.who.student);
+            if (!me) throw HttpError{401, "not logged in; open your personal link"};
+            return me;
+        }
+        if (!req.has_param("student")) {
+            if (need) throw HttpError{400, "name the student: ?student=ID"};
+            return nullptr;
+        }
+        const StudentRecord* r = course.student(req.get_param_value("student"));
+        if (!r) throw HttpError{404, "no such student"};
+        return r;
+    }
+
+    bool past_deadline() const { return course.rules().deadline && now_seconds() >= *course.rules().deadline; }
+
+    // ------------------------------------------------------------------ routes
+
+    void routes() {
+        http.Get(R"(/s/([^/]+))", guarded(&Impl::login_student));
+        http.Get(R"(/t/([^/]+))", guarded(&Impl::login_teacher));
+        http.Get("/", guarded(&Impl::home));
+        http.Get("/teacher/attempts", guarded(&Impl::teacher_attempts));
+        http.Get("/api/me", guarded(&Impl::me));
+        http.Get("/api/exercises", guarded(&Impl::exercises));
+        http.Post("/api/preview", guarded(&Impl::preview));
+        http.Post("/api/answer", guarded(&Impl::answer));
+        http.Get(R"(/api/solution/([^/]+))", guarded(&Impl::solution));
+        http.Get("/api/attempts", guarded(&Impl::attempts));
+        http.Get("/api/gradebook.csv", guarded(&Impl::gradebook));
+        http.Get(R"(/static/(.+))", guarded(&Impl::static_file));
+    }
+
+    void login(const httplib::Request& req, httplib::Response& res, Principal::Role role) {
+        const std::string token = req.matches[1];
+        std::optional<std::string> id = sessions.login(token, role);
+        if (!id) {
+            if (!anonymous_limit.allow("")) throw HttpError{429, "too many requests; wait a moment"};
+            throw HttpError{404, "this link is not valid"};
+        }
+        res.set_header("Set-Cookie", sessions.cookie(*id));
+        res.set_redirect("/", 303);
+    }
+    void login_student(const httplib::Request& req, httplib::Response& res) { login(req, res, Principal::Role::student); }
+    void login_teacher(const httplib::Request& req, httplib::Response& res) { login(req, res, Principal::Role::teacher); }
+
+    void home(const httplib::Request& req, httplib::Response& res) {
+        std::optional<Session> s = sessions.find(req.get_header_value("Cookie"));
+        if (!s) {
+            res.status = 401;
+            res.set_content(message_page(course.title(), "Open the personal link you were sent to log in."), kHtml);
+            return;
+        }
+        if (!session_limit.allow(s->limit_key)) throw HttpError{429, "too many requests; wait a moment"};
+        if (teacher(*s)) {
+            res.set_content(teacher_page(course, db.attempts("")), kHtml);
+            return;
+        }
+        const StudentRecord* me = course.student(s->who.student);
+        res.set_content(student_page(course, *me, db.attempts(me->id)), kHtml);
+    }
+
+    void teacher_attempts(const httplib::Request& req, httplib::Response& res) {
+        const Session s = session(req);
+        if (!teacher(s)) throw HttpError{403, "for the teacher only"};
+        const StudentRecord* who = subject(req, s, true);
+        res.set_content(attempts_page(course, *who, db.attempts(who->id)), kHtml);
+    }
+
+    void me(const httplib::Request& req, httplib::Response& res) {
+        const Session s = session(req);
+        ordered_json j;
+        j["role"] = teacher(s) ? "teacher" : "student";
+        const StudentRecord* st = teacher(s) ? nullptr : course.student(s.who.student);
+        j["student"] = st ? ordered_json(st->id) : ordered_json(nullptr);
+        j["name"] = st ? ordered_json(st->name) : ordered_json(nullptr);
+        j["csrf"] = s.csrf;
+        send_json(res, j);
+    }
+
+    void exercises(const httplib::Request& req, httplib::Response& res) {
+        const Session s = session(req);
+        const StudentRecord* who = subject(req, s, true);
+        const auto states = question_states(db.attempts(who->id));
+        ordered_json list = ordered_json::array();
+        for (const CourseExercise& e : course.variant_of(*who).exercises) {
+            ordered_json ex;
+            ex["id"] = e.id;
+            ex["statement_latex"] = e.statement_latex;
+            ex["points"] = number(e.points);
+            ordered_json parts = ordered_json::array();
+            std::optional<int> fewest;
+            bool unlimited = false;
+            double score = 0;
+            for (const CourseExercise::Part& p : e.parts) {
+                auto it = states.find(p.question);
+                const int made = it == states.end() ? 0 : it->second.made;
+                const double best = it == states.end() ? 0 : it->second.best;
+                const std::optional<int> left = attempts_left(course.rules(), made);
+                if (!left) unlimited = true;
+                else fewest = fewest ? std::min(*fewest, *left) : *left;
+                score += best;
+                parts.push_back({{"id", p.question}, {"label_latex", p.label_latex}, {"points", number(p.points)},
+                                 {"attempts_left", left_json(left)}, {"score", number(best)}});
+            }
+            ex["parts"] = std::move(parts);
+            ex["attempts_left"] = unlimited ? ordered_json(nullptr) : left_json(fewest);
+            ex["score"] = number(score);
+            list.push_back(std::move(ex));
+        }
+        send_json(res, ordered_json{{"exercises", std::move(list)}});
+    }
+
+    const CourseQuestion& question_of(const StudentRecord& who, const std::string& id) {
+        const CourseQuestion* q = course.question(who, id);
+        if (!q) throw HttpError{404, "no question \"" + id + "\" on this sheet"};
+        return *q;
+    }
+
+    void preview(const httplib::Request& req, httplib::Response& res) {
+        const Session s = post_session(req);
+        const auto [qid, typed] = question_and_answer(req);
+        if (!teacher(s)) question_of(*course.student(s.who.student), qid);
+        AnswerEcho e;
+        {
+            std::lock_guard<std::mutex> lock(algebra_mutex());
+            e = echo_answer(typed);
+        }
+        send_json(res, ordered_json{{"readable", e.readable}, {"parsed", e.parsed}, {"parsed_latex", e.parsed_latex},
+                                    {"message", e.message}});
+    }
+
+    void answer(const httplib::Request& req, httplib::Response& res) {
+        const Session s = post_session(req);
+        if (teacher(s)) throw HttpError{403, "only students answer"};
+        const auto [qid, typed] = question_and_answer(req);
+        const StudentRecord& who = *course.student(s.who.student);
+        const CourseQuestion& q = question_of(who, qid);
+        if (course.rules().mode == ServeSpec::Mode::assignment && past_deadline())
+            throw HttpError{403, "the deadline has passed"};
+        Verdict v;
+        {
+            std::lock_guard<std::mutex> lock(algebra_mutex());
+            v = check_answer(*q.key->prepared, q.key->options, typed);
+        }
+        AttemptRecord a;
+        a.student = who.id;
+        a.question = q.id;
+        a.answer = typed;
+        a.parsed = v.parsed;
+        a.parsed_latex = v.parsed_latex;
+        a.correct = v.correct;
+        a.score = v.score;
+        a.feedback = join_codes(v.feedback);
+        a.message = v.message;
+        a.time_ms = now_ms();
+        const ServeSpec& rules = course.rules();
+        const double points = q.key->options.points;
+        // stored, and fsynced, before the reply says anything
+        const std::optional<AttemptRecord> stored =
+            db.add_attempt(a, rules.attempts, [&](int n) { return awarded_points(rules, v.score, points, n); });
+        if (!stored) throw HttpError{403, "no attempts left at this question"};
+        ordered_json j = check_json(v);
+        j["attempts_left"] = left_json(attempts_left(rules, stored->number));
+        send_json(res, j);
+    }
+
+    /// Whether the solution of an exercise may be shown to this student now (docs/SERVE.md).
+    bool solution_allowed(const StudentRecord& who, const CourseExercise& e) {
+        const ServeSpec& rules = course.rules();
+        switch (rules.solutions) {
+            case ServeSpec::Solutions::never: return false;
+            case ServeSpec::Solutions::after_deadline: return past_deadline();
+            case ServeSpec::Solutions::after_attempt: break;
+        }
+        if (past_deadline()) return true;
+        // every part settled: right, or out of attempts (unlimited: tried once)
+        const auto states = question_states(db.attempts(who.id));
+        for (const CourseExercise::Part& p : e.parts) {
+            auto it = states.find(p.question);
+            if (it == states.end()) return false;
+            if (rules.attempts && it->second.made < *rules.attempts && !it->second.any_correct) return false;
+        }
+        return true;
+    }
+
+    void solution(const httplib::Request& req, httplib::Response& res) {
+        const Session s = session(req);
+        const StudentRecord* who = subject(req, s, true);
+        std::string id = req.matches[1];
+        const CourseVariant& v = course.variant_of(*who);
+        const CourseExercise* e = nullptr;
+        for (const CourseExercise& x : v.exercises)
+            if (x.id == id) e = &x;
+        if (!e) {
+            auto it = v.question_exercise.find(id);
+            if (it == v.question_exercise.end()) throw HttpError{404, "no question \"" + id + "\" on this sheet"};
+            e = &v.exercises[it->second];
+        }
+        if (!teacher(s) && !solution_allowed(*who, *e)) {
+            const ServeSpec::Solutions r = course.rules().solutions;
+            throw HttpError{403, r == ServeSpec::Solutions::never ? "worked solutions are not shown for this sheet"
+                                 : r == ServeSpec::Solutions::after_deadline
+                                     ? "the worked solution is shown after the deadline"
+                                     : "the worked solution is shown once every part is right or out of attempts"};
+        }
+        send_json(res, e->solution);
+    }
+
+    void attempts(const httplib::Request& req, httplib::Response& res) {
+        const Session s = session(req);
+        const StudentRecord* who = subject(req, s, false);
+        ordered_json list = ordered_json::array();
+        for (const AttemptRecord& a : db.attempts(who ? who->id : std::string())) {
+            ordered_json feedback = ordered_json::array();
+            for (std::size_t i = 0; i < a.feedback.size();) {
+                const std::size_t end = std::min(a.feedback.find(';', i), a.feedback.size());
+                feedback.push_back(a.feedback.substr(i, end - i));
+                i = end + 1;
+            }
+            list.push_back({{"student", a.student}, {"question", a.question}, {"answer", a.answer}, {"parsed", a.parsed},
+                            {"score", number(a.awarded)}, {"feedback", std::move(feedback)},
+                            {"time", format_utc_time(a.time_ms / 1000)}, {"attempt", a.number}, {"correct", a.correct},
+                            {"message", a.message}});
+        }
+        send_json(res, ordered_json{{"attempts", std::move(list)}});
+    }
+
+    void gradebook(const httplib::Request& req, httplib::Response& res) {
+        const Session s = session(req);
+        if (!teacher(s)) throw HttpError{403, "the gradebook is for the teacher only"};
+        std::map<std::string, std::vector<AttemptRecord>> by_student;
+        for (AttemptRecord& a : db.attempts("")) by_student[a.student].push_back(std::move(a));
+        std::string csv = "student,name,total,max";
+        for (const std::string& q : course.question_ids()) csv += "," + csv_cell(q);
+        csv += "\r\n";
+        for (const StudentRecord& st : course.students()) {
+            const auto states = question_states(by_student[st.id]);
+            const KeyVariant& kv = course.key_variant(st);
+            double total = 0, max = 0;
+            for (const KeyQuestion& q : kv.questions) {
+                max += q.options.points;
+                auto it = states.find(q.id);
+                if (it != states.end()) total += it->second.best;
+            }
+            csv += csv_cell(st.id) + "," + csv_cell(st.name) + "," + format_score(total) + "," + format_score(max);
+            for (const std::string& q : course.question_ids()) {
+                auto it = states.find(q);
+                csv += "," + format_score(it == states.end() ? 0 : it->second.best);
+            }
+            csv += "\r\n";
+        }
+        res.set_header("Content-Disposition", "attachment; filename=\"gradebook.csv\"");
+        res.set_content(csv, "text/csv; charset=utf-8");
+    }
+
+    void static_file(const httplib::Request& req, httplib::Response& res) {
+        const Assets::File* f = assets.find(req.matches[1]);
+        if (!f) throw HttpError{404, "no such file"};
+        res.set_header("Cache-Control", "public, max-age=3600");
+        res.set_content(f->content, f->type);
+    }
+};
+
+Server::Server(const Course& course, Storage& db, ServerOptions options)
+    : impl_(std::make_unique<Impl>(course, db, std::move(options))) {}
+
+Server::~Server() = default;
+
+int Server::bind() {
+    Impl& i = *impl_;
+    if (i.options.port == 0) i.port = i.http.bind_to_any_port(i.options.host);
+    else i.port = i.http.bind_to_port(i.options.host, i.options.port) ? i.options.port : -1;
+    if (i.port <= 0)
+        throw std::runtime_error("cannot listen on " + i.options.host + ":" + std::to_string(i.options.port) +
+                                 " (in use, or not an address of this machine)");
+    return i.port;
+}
+
+bool Server::run() { return impl_->http.listen_after_bind(); }
+
+void Server::stop() { impl_->http.stop(); }
+
+}  // namespace hamilton::server

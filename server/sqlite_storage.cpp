@@ -1,0 +1,305 @@
+// Storage in one SQLite file: WAL journal, synchronous=FULL, one connection behind a mutex.
+#include "server/storage.h"
+
+#include <sqlite3.h>
+
+#include <ctime>
+#include <mutex>
+
+namespace hamilton::server {
+
+namespace {
+
+/// The schema (docs/SERVE.md). user_version says which one a file has.
+constexpr int kSchemaVersion = 1;
+constexpr const char* kSchema = R"sql(
+CREATE TABLE course (
+  id INTEGER PRIMARY KEY CHECK (id = 1),
+  title TEXT NOT NULL,
+  key_json TEXT NOT NULL,
+  teacher_token BLOB NOT NULL,
+  created INTEGER NOT NULL
+);
+CREATE TABLE students (
+  position INTEGER PRIMARY KEY,
+  id TEXT NOT NULL UNIQUE,
+  name TEXT NOT NULL,
+  variant INTEGER NOT NULL,
+  token BLOB NOT NULL UNIQUE
+);
+CREATE TABLE sessions (
+  id_hash BLOB PRIMARY KEY,
+  role TEXT NOT NULL CHECK (role IN ('student', 'teacher')),
+  student TEXT,
+  csrf TEXT NOT NULL,
+  expires INTEGER NOT NULL
+);
+CREATE TABLE attempts (
+  id INTEGER PRIMARY KEY,
+  student TEXT NOT NULL REFERENCES students(id),
+  question TEXT NOT NULL,
+  number INTEGER NOT NULL,
+  answer TEXT NOT NULL,
+  parsed TEXT NOT NULL,
+  parsed_latex TEXT NOT NULL,
+  correct INTEGER NOT NULL,
+  score REAL NOT NULL,
+  awarded REAL NOT NULL,
+  feedback TEXT NOT NULL,
+  message TEXT NOT NULL,
+  time_ms INTEGER NOT NULL,
+  UNIQUE (student, question, number)
+);
+CREATE INDEX attempts_by_student ON attempts(student, question);
+)sql";
+
+/// A prepared statement, finalized on scope exit.
+class Statement {
+public:
+    Statement(sqlite3* db, const char* sql, const std::string& file) : db_(db), file_(file) {
+        if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) fail();
+    }
+    ~Statement() { sqlite3_finalize(stmt_); }
+    Statement(const Statement&) = delete;
+    Statement& operator=(const Statement&) = delete;
+
+    Statement& bind(int i, const std::string& s) {
+        check(sqlite3_bind_text(stmt_, i, s.data(), static_cast<int>(s.size()), SQLITE_TRANSIENT));
+        return *this;
+    }
+    Statement& bind_blob(int i, const std::string& s) {
+        check(sqlite3_bind_blob(stmt_, i, s.data(), static_cast<int>(s.size()), SQLITE_TRANSIENT));
+        return *this;
+    }
+    Statement& bind(int i, std::int64_t v) {
+        check(sqlite3_bind_int64(stmt_, i, v));
+        return *this;
+    }
+    Statement& bind(int i, double v) {
+        check(sqlite3_bind_double(stmt_, i, v));
+        return *this;
+    }
+    Statement& bind_null(int i) {
+        check(sqlite3_bind_null(stmt_, i));
+        return *this;
+    }
+    /// Ready to run again with new bindings.
+    void reset() {
+        sqlite3_reset(stmt_);
+        sqlite3_clear_bindings(stmt_);
+    }
+    /// True while there is a row.
+    bool step() {
+        const int rc = sqlite3_step(stmt_);
+        if (rc == SQLITE_ROW) return true;
+        if (rc == SQLITE_DONE) return false;
+        fail();
+    }
+    std::string text(int col) const {
+        const auto* p = reinterpret_cast<const char*>(sqlite3_column_blob(stmt_, col));
+        return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, col))) : std::string();
+    }
+    std::int64_t integer(int col) const { return sqlite3_column_int64(stmt_, col); }
+    double real(int col) const { return sqlite3_column_double(stmt_, col); }
+
+private:
+    void check(int rc) {
+        if (rc != SQLITE_OK) fail();
+    }
+    [[noreturn]] void fail() { throw StorageError(file_ + ": " + sqlite3_errmsg(db_)); }
+
+    sqlite3* db_;
+    sqlite3_stmt* stmt_ = nullptr;
+    const std::string& file_;
+};
+
+class SqliteStorage final : public Storage {
+public:
+    explicit SqliteStorage(const std::string& path) : file_(path) {
+        if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
+                            nullptr) != SQLITE_OK) {
+            const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
+            sqlite3_close(db_);
+            throw StorageError(path + ": cannot open the database: " + why);
+        }
+        sqlite3_busy_timeout(db_, 5000);
+        // WAL: readers never block the writer; FULL: a commit is fsynced before it returns,
+        // so an answer acknowledged to a browser survives kill -9 and a power cut
+        pragma("PRAGMA journal_mode=WAL", "wal");
+        exec("PRAGMA synchronous=FULL");
+        exec("PRAGMA foreign_keys=ON");
+        Statement check(db_, "PRAGMA integrity_check", file_);
+        if (!check.step() || check.text(0) != "ok") throw StorageError(path + ": the database is damaged: " + check.text(0));
+        Statement v(db_, "PRAGMA user_version", file_);
+        v.step();
+        const std::int64_t version = v.integer(0);
+        if (version == 0) {
+            Statement tables(db_, "SELECT count(*) FROM sqlite_master", file_);
+            tables.step();
+            if (tables.integer(0) != 0) throw StorageError(path + ": not a hamilton course database");
+            exec("BEGIN IMMEDIATE");
+            try {
+                exec(kSchema);
+                exec(("PRAGMA user_version=" + std::to_string(kSchemaVersion)).c_str());
+                exec("COMMIT");
+            } catch (...) {
+                sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+                throw;
+            }
+        } else if (version != kSchemaVersion) {
+            throw StorageError(path + ": a course database of another version (" + std::to_string(version) + ")");
+        }
+    }
+    ~SqliteStorage() override { sqlite3_close(db_); }
+
+    std::optional<CourseRecord> course() override {
+        std::lock_guard<std::mutex> lock(mu_);
+        Statement s(db_, "SELECT title, key_json, teacher_token, created FROM course WHERE id = 1", file_);
+        if (!s.step()) return std::nullopt;
+        return CourseRecord{s.text(0), s.text(1), s.text(2), s.integer(3)};
+    }
+
+    void create_course(const CourseRecord& c, const std::vector<StudentRecord>& students) override {
+        std::lock_guard<std::mutex> lock(mu_);
+        Transaction t(*this);
+        Statement s(db_, "INSERT INTO course (id, title, key_json, teacher_token, created) VALUES (1, ?, ?, ?, ?)", file_);
+        s.bind(1, c.title).bind(2, c.key_json).bind_blob(3, c.teacher_token).bind(4, c.created).step();
+        Statement st(db_, "INSERT INTO students (position, id, name, variant, token) VALUES (?, ?, ?, ?, ?)", file_);
+        std::int64_t position = 0;
+        for (const StudentRecord& r : students) {
+            st.reset();
+            st.bind(1, ++position).bind(2, r.id).bind(3, r.name).bind(4, static_cast<std::int64_t>(r.variant)).bind_blob(5, r.token);
+            st.step();
+        }
+        t.commit();
+    }
+
+    std::vector<StudentRecord> students() override {
+        std::lock_guard<std::mutex> lock(mu_);
+        Statement s(db_, "SELECT id, name, variant, token FROM students ORDER BY position", file_);
+        std::vector<StudentRecord> out;
+        while (s.step()) out.push_back({s.text(0), s.text(1), static_cast<int>(s.integer(2)), s.text(3)});
+        return out;
+    }
+
+    void add_session(const SecretHash& id, const SessionRecord& r) override {
+        std::lock_guard<std::mutex> lock(mu_);
+        Transaction t(*this);
+        Statement purge(db_, "DELETE FROM sessions WHERE expires <= ?", file_);
+        purge.bind(1, static_cast<std::int64_t>(std::time(nullptr))).step();
+        Statement s(db_, "INSERT INTO sessions (id_hash, role, student, csrf, expires) VALUES (?, ?, ?, ?, ?)", file_);
+        s.bind_blob(1, id).bind(2, std::string(r.who.role == Principal::Role::teacher ? "teacher" : "student"));
+        if (r.who.role == Principal::Role::teacher) s.bind_null(3);
+        else s.bind(3, r.who.student);
+        s.bind(4, r.csrf).bind(5, r.expires).step();
+        t.commit();
+    }
+
+    std::optional<SessionRecord> find_session(const SecretHash& id, std::int64_t now) override {
+        std::lock_guard<std::mutex> lock(mu_);
+        Statement s(db_, "SELECT role, student, csrf, expires FROM sessions WHERE id_hash = ? AND expires > ?", file_);
+        s.bind_blob(1, id).bind(2, now);
+        if (!s.step()) return std::nullopt;
+        SessionRecord r;
+        r.who.role = s.text(0) == "teacher" ? Principal::Role::teacher : Principal::Role::student;
+        r.who.student = s.text(1);
+        r.csrf = s.text(2);
+        r.expires = s.integer(3);
+        return r;
+    }
+
+    std::optional<AttemptRecord> add_attempt(AttemptRecord a, std::optional<int> max_attempts,
+                                             const std::function<double(int)>& award) override {
+        std::lock_guard<std::mutex> lock(mu_);
+        Transaction t(*this);
+        Statement count(db_, "SELECT count(*) FROM attempts WHERE student = ? AND question = ?", file_);
+        count.bind(1, a.student).bind(2, a.question).step();
+        const std::int64_t made = count.integer(0);
+        if (max_attempts && made >= *max_attempts) return std::nullopt;  // the transaction rolls back
+        a.number = static_cast<int>(made + 1);
+        a.awarded = award(a.number);
+        Statement s(db_,
+                    "INSERT INTO attempts (student, question, number, answer, parsed, parsed_latex, correct, score, "
+                    "awarded, feedback, message, time_ms) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                    file_);
+        s.bind(1, a.student).bind(2, a.question).bind(3, static_cast<std::int64_t>(a.number)).bind(4, a.answer);
+        s.bind(5, a.parsed).bind(6, a.parsed_latex).bind(7, static_cast<std::int64_t>(a.correct ? 1 : 0));
+        s.bind(8, a.score).bind(9, a.awarded).bind(10, a.feedback).bind(11, a.message).bind(12, a.time_ms).step();
+        a.id = sqlite3_last_insert_rowid(db_);
+        t.commit();  // with synchronous=FULL the WAL is fsynced here, before the reply
+        return a;
+    }
+
+    std::vector<AttemptRecord> attempts(const std::string& student) override {
+        std::lock_guard<std::mutex> lock(mu_);
+        const char* all =
+            "SELECT id, student, question, number, answer, parsed, parsed_latex, correct, score, awarded, feedback, "
+            "message, time_ms FROM attempts ORDER BY id";
+        const char* one =
+            "SELECT id, student, question, number, answer, parsed, parsed_latex, correct, score, awarded, feedback, "
+            "message, time_ms FROM attempts WHERE student = ? ORDER BY id";
+        Statement s(db_, student.empty() ? all : one, file_);
+        if (!student.empty()) s.bind(1, student);
+        std::vector<AttemptRecord> out;
+        while (s.step()) {
+            AttemptRecord a;
+            a.id = s.integer(0);
+            a.student = s.text(1);
+            a.question = s.text(2);
+            a.number = static_cast<int>(s.integer(3));
+            a.answer = s.text(4);
+            a.parsed = s.text(5);
+            a.parsed_latex = s.text(6);
+            a.correct = s.integer(7) != 0;
+            a.score = s.real(8);
+            a.awarded = s.real(9);
+            a.feedback = s.text(10);
+            a.message = s.text(11);
+            a.time_ms = s.integer(12);
+            out.push_back(std::move(a));
+        }
+        return out;
+    }
+
+private:
+    /// BEGIN IMMEDIATE … COMMIT; rolled back when left without commit().
+    class Transaction {
+    public:
+        explicit Transaction(SqliteStorage& s) : s_(s) { s_.exec("BEGIN IMMEDIATE"); }
+        ~Transaction() {
+            if (!done_) sqlite3_exec(s_.db_, "ROLLBACK", nullptr, nullptr, nullptr);
+        }
+        void commit() {
+            s_.exec("COMMIT");
+            done_ = true;
+        }
+
+    private:
+        SqliteStorage& s_;
+        bool done_ = false;
+    };
+
+    void exec(const char* sql) {
+        char* err = nullptr;
+        if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+            const std::string why = err ? err : sqlite3_errmsg(db_);
+            sqlite3_free(err);
+            throw StorageError(file_ + ": " + why);
+        }
+    }
+    void pragma(const char* sql, const std::string& expected) {
+        Statement s(db_, sql, file_);
+        if (!s.step() || s.text(0) != expected)
+            throw StorageError(file_ + ": cannot switch to " + expected + " journal mode (a network file system?)");
+    }
+
+    std::string file_;
+    sqlite3* db_ = nullptr;
+    std::mutex mu_;
+};
+
+}  // namespace
+
+std::unique_ptr<Storage> open_sqlite_storage(const std::string& path) { return std::make_unique<SqliteStorage>(path); }
+
+}  // namespace hamilton::server

@@ -1,0 +1,104 @@
+// Where a served course lives: the course and its key, students, secrets (as hashes), sessions, attempts.
+#pragma once
+
+#include "common/error.h"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hamilton::server {
+
+/// A 32-byte hash of a secret (crypto_generichash of a login token or a session id).
+using SecretHash = std::string;
+
+/// The course as created at the first start: its key.json text is what later starts
+/// compare against (docs/SERVE.md).
+struct CourseRecord {
+    std::string title;
+    std::string key_json;      ///< the key of build_sheet(spec, roster), dumped
+    SecretHash teacher_token;  ///< hash of the teacher's login token
+    std::int64_t created = 0;  ///< seconds since the epoch
+};
+
+struct StudentRecord {
+    std::string id;
+    std::string name;
+    int variant = 0;
+    SecretHash token;  ///< hash of the student's login token
+};
+
+/// Who a session or a login token belongs to: the teacher, or one student.
+struct Principal {
+    enum class Role { student, teacher };
+    Role role = Role::student;
+    std::string student;  ///< empty for the teacher
+};
+
+struct SessionRecord {
+    Principal who;
+    std::string csrf;  ///< the token every POST of this session must carry
+    std::int64_t expires = 0;
+};
+
+/// One submitted answer, as stored: the typed text, how it was read, the verdict, the score
+/// awarded (in points, after the attempt penalty) and when.
+struct AttemptRecord {
+    std::int64_t id = 0;
+    std::string student;
+    std::string question;
+    int number = 0;  ///< 1 for the student's first attempt at this question
+    std::string answer;
+    std::string parsed;
+    std::string parsed_latex;
+    bool correct = false;
+    double score = 0;    ///< the verdict's score, 0..1
+    double awarded = 0;  ///< points: score × points × (1 − penalty·(number − 1)), at least 0
+    std::string feedback;  ///< codes joined by ';'
+    std::string message;
+    std::int64_t time_ms = 0;  ///< milliseconds since the epoch
+};
+
+/// The storage a server uses; SQLite today (SqliteStorage), written against this interface
+/// so a PostgreSQL backend can take its place. Every method is safe to call from several
+/// threads at once. A method that writes returns only once the write is durable (on disk,
+/// surviving a kill -9 or a power cut as far as the disk keeps its promises). Every failure
+/// is a StorageError.
+class Storage {
+public:
+    virtual ~Storage() = default;
+
+    /// The course, or nullopt for a fresh database.
+    virtual std::optional<CourseRecord> course() = 0;
+    /// Creates the course and its students at once (all or nothing). Throws StorageError if
+    /// a course exists.
+    virtual void create_course(const CourseRecord& course, const std::vector<StudentRecord>& students) = 0;
+    /// The students in roster order.
+    virtual std::vector<StudentRecord> students() = 0;
+
+    /// Sessions: looked up by the hash of their id; expired ones are not found.
+    virtual void add_session(const SecretHash& id, const SessionRecord& s) = 0;
+    virtual std::optional<SessionRecord> find_session(const SecretHash& id, std::int64_t now) = 0;
+
+    /// Stores an attempt if the student has fewer than max_attempts (nullopt: no limit) at
+    /// that question, numbering it; `award(number)` gives its awarded points from its number.
+    /// Returns the stored record, or nullopt (nothing stored) when no attempt is left.
+    virtual std::optional<AttemptRecord> add_attempt(AttemptRecord a, std::optional<int> max_attempts,
+                                                     const std::function<double(int number)>& award) = 0;
+    /// Attempts in the order they were made: one student's (empty student: everyone's).
+    virtual std::vector<AttemptRecord> attempts(const std::string& student) = 0;
+};
+
+/// Storage cannot be used: "COURSE.db: database disk image is malformed".
+class StorageError : public Error {
+public:
+    explicit StorageError(const std::string& message) : Error(message, Status::failure) {}
+};
+
+/// Opens (creating if missing) the SQLite database at path: WAL journal, synchronous=FULL.
+std::unique_ptr<Storage> open_sqlite_storage(const std::string& path);
+
+}  // namespace hamilton::server
