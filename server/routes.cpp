@@ -32,9 +32,12 @@ std::mutex& algebra_mutex() {
 constexpr const char* kJson = "application/json; charset=utf-8";
 constexpr const char* kHtml = "text/html; charset=utf-8";
 
-/// No inline script or style, nothing from elsewhere; KaTeX's fonts and styles from here.
+/// No inline script, no inline <style>, nothing from elsewhere; KaTeX's script, fonts and
+/// stylesheet from here. Style *attributes* are allowed (style-src-attr): KaTeX sizes its
+/// stretchy SVG glyphs (\vec, \sqrt, wide brackets) with them; they cannot run script.
 constexpr const char* kContentSecurityPolicy =
-    "default-src 'none'; script-src 'self'; style-src 'self'; font-src 'self'; img-src 'self' data:; "
+    "default-src 'none'; script-src 'self'; style-src 'self'; style-src-elem 'self'; style-src-attr 'unsafe-inline'; "
+    "font-src 'self'; img-src 'self' data:; "
     "connect-src 'self'; form-action 'self'; base-uri 'none'; frame-ancestors 'none'";
 
 /// The error of one request: its HTTP status and the sentence for {"error": …}.
@@ -224,6 +227,7 @@ struct Server::Impl {
         http.Get("/api/attempts", guarded(&Impl::attempts));
         http.Get("/api/gradebook.csv", guarded(&Impl::gradebook));
         http.Get(R"(/static/(.+))", guarded(&Impl::static_file));
+        http.Get("/favicon.ico", [](const httplib::Request&, httplib::Response& res) { res.status = 204; });
     }
 
     void login(const httplib::Request& req, httplib::Response& res, Principal::Role role) {
@@ -349,6 +353,7 @@ struct Server::Impl {
         a.feedback = join_codes(v.feedback);
         a.message = v.message;
         a.time_ms = now_ms();
+        // an unreadable answer is an attempt too (the live preview showed the reading before Submit)
         const ServeSpec& rules = course.rules();
         const double points = q.key->options.points;
         // stored, and fsynced, before the reply says anything

@@ -21,3 +21,16 @@ hamilton_room_tests(generator hamilton::generator)
 hamilton_room_tests(families hamilton::families hamilton::generator)  # the JSON printer renders the solutions checked there
 hamilton_room_tests(grader hamilton::grader hamilton::generator)
 hamilton_room_tests(cli hamilton::grader)
+hamilton_room_tests(server hamilton::server PkgConfig::HTTPLIB Threads::Threads)
+
+# hamilton serve in a real browser: Debian's chromium driven by puppeteer-core from npm
+# (tests/browser, `npm ci` by scripts/setup.sh). Missing node, chromium or the modules
+# is a failure, never a skip.
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE)
+  add_test(NAME browser COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/student_page.test.js)
+else()
+  add_test(NAME browser COMMAND sh -c "echo 'browser test: node is not installed (scripts/setup.sh installs it)' >&2; exit 1")
+endif()
+set_tests_properties(browser PROPERTIES TIMEOUT 300
+  ENVIRONMENT "HAMILTON_BINARY=$<TARGET_FILE:hamilton>;HAMILTON_SCREENSHOT_DIR=${PROJECT_BINARY_DIR}")

@@ -1,0 +1,184 @@
+// hamilton serve in a real browser: Debian's chromium, driven by puppeteer-core (no browser download).
+// Log in from the link, type (keyboard only), see the preview, submit, see the verdict, reload:
+// everything still there; hostile answers shown as text; no CSP violation; no sideways scrolling
+// at 200% zoom. Fails (never skips) when chromium is missing. Writes a screenshot.
+"use strict";
+
+const assert = require("node:assert/strict");
+const { spawn } = require("node:child_process");
+const fs = require("node:fs");
+const net = require("node:net");
+const os = require("node:os");
+const path = require("node:path");
+
+const binary = process.env.HAMILTON_BINARY;
+const chromium = process.env.CHROMIUM || "/usr/bin/chromium";
+const shots = process.env.HAMILTON_SCREENSHOT_DIR || os.tmpdir();
+
+function fail(message) {
+  console.error("browser test: " + message);
+  process.exit(1);
+}
+
+if (!binary || !fs.existsSync(binary)) fail("HAMILTON_BINARY is not set to the hamilton binary");
+if (!fs.existsSync(chromium)) fail(chromium + " is missing: install Debian's chromium (scripts/setup.sh)");
+let puppeteer;
+try {
+  puppeteer = require("puppeteer-core");
+} catch (e) {
+  fail("puppeteer-core is missing: run `npm ci` in tests/browser (scripts/setup.sh does)");
+}
+
+const spec = `title: Browser test
+seed: 11
+exercises:
+  - id: q1
+    family: quaternion.product
+    params: {p: "2+3i+k", q: "4+2i+3j"}
+  - id: q2
+    family: rotation.point
+    params: {point: "(1,2,3)", axis: "(1,1,1)", angle: "120deg"}
+serve: {mode: assignment, attempts: 3, penalty: 0.1, solutions: after-attempt}
+`;
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = net.createServer();
+    s.listen(0, "127.0.0.1", () => {
+      const port = s.address().port;
+      s.close(() => resolve(port));
+    });
+    s.on("error", reject);
+  });
+}
+
+async function waitReady(port, child) {
+  for (let i = 0; i < 600; i++) {
+    if (child.exitCode !== null) throw new Error("hamilton serve exited with " + child.exitCode);
+    try {
+      const r = await fetch(`http://127.0.0.1:${port}/api/me`);
+      if (r.status === 401) return;
+    } catch (e) { /* not listening yet */ }
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  throw new Error("hamilton serve did not start");
+}
+
+async function main() {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), "hamilton-browser-"));
+  fs.writeFileSync(path.join(dir, "spec.yaml"), spec);
+  fs.writeFileSync(path.join(dir, "roster.csv"), "student,name\ns1,Ada Lovelace\n");
+  const port = await freePort();
+  const child = spawn(binary, ["serve", path.join(dir, "spec.yaml"), "--roster", path.join(dir, "roster.csv"),
+    "--db", path.join(dir, "course.db"), "--listen", `127.0.0.1:${port}`, "--links", path.join(dir, "links.csv")],
+    { stdio: ["ignore", "ignore", "pipe"] });
+  let stderr = "";
+  child.stderr.on("data", (d) => { stderr += d; });
+  let browser;
+  try {
+    await waitReady(port, child);
+    const link = fs.readFileSync(path.join(dir, "links.csv"), "utf8").trim().split(/\r?\n/)[1].split(",").pop();
+
+    browser = await puppeteer.launch({
+      executablePath: chromium,
+      headless: true,
+      args: ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"],
+    });
+    const page = await browser.newPage();
+    // 200% zoom of a 1280-pixel-wide window: 640 CSS pixels at device scale 2
+    await page.setViewport({ width: 640, height: 900, deviceScaleFactor: 2 });
+    const problems = [];
+    // every console error counts (a CSP violation is one), except a failed fetch that is checked below
+    page.on("console", (m) => {
+      if (m.type() === "error" && !m.text().startsWith("Failed to load resource")) problems.push(m.text() + " @ " + m.location().url);
+    });
+    const failures = [];
+    page.on("response", (r) => { if (r.status() >= 400) failures.push(r.status() + " " + new URL(r.url()).pathname); });
+    page.on("pageerror", (e) => problems.push(String(e)));
+    page.on("dialog", async (d) => { problems.push("a dialog opened: " + d.message()); await d.dismiss(); });
+
+    await page.goto(link, { waitUntil: "networkidle0" });
+    assert.equal(new URL(page.url()).pathname, "/", "the login link redirects to /");
+    await page.waitForSelector("body[data-ready=true]", { timeout: 10000 });
+    assert.ok(await page.$(".statement .katex .katex-mathml math"), "statements are typeset with MathML for screen readers");
+
+    // keyboard only: Tab from the top of the page lands in the first answer box
+    await page.keyboard.press("Tab");  // the skip link
+    let focused = await page.evaluate(() => document.activeElement.className);
+    assert.equal(focused, "skip", "the first Tab reaches the skip link");
+    await page.keyboard.press("Tab");
+    focused = await page.evaluate(() => document.activeElement.id);
+    assert.equal(focused, "a-q1", "the next Tab reaches the first answer box");
+    await page.keyboard.type("(2+3i+k)*(4+2i+3j) - 2k");
+    await page.waitForFunction(() => document.querySelector("#p-q1").textContent.startsWith("Interpreted as"), { timeout: 5000 });
+    assert.equal(await page.$eval("#p-q1", (e) => e.getAttribute("aria-live")), "polite");
+    assert.ok(await page.$("#p-q1 .katex"), "the preview is typeset");
+    // select all and type the wrong answer: the preview follows
+    await page.keyboard.down("Control");
+    await page.keyboard.press("a");
+    await page.keyboard.up("Control");
+    await page.keyboard.type("2+11i+16j-5k");
+    await page.waitForFunction(() => /11/.test(document.querySelector("#p-q1").textContent), { timeout: 5000 });
+    await page.keyboard.press("Enter");
+    await page.waitForFunction(() => document.querySelector("#v-q1").textContent.includes("Not correct"), { timeout: 5000 });
+    assert.match(await page.$eval("#v-q1", (e) => e.textContent), /order|reverse|not the expected/i);
+    assert.match(await page.$eval("form[data-question=q1] .attempts", (e) => e.textContent), /Attempts left: 2/);
+
+    // an unreadable answer: the preview says where reading stopped
+    await page.focus("#a-q2");
+    await page.keyboard.type("(3, 1,");
+    await page.waitForFunction(() => /column/.test(document.querySelector("#p-q2").textContent), { timeout: 5000 });
+    // a hostile answer is shown as text, never run
+    await page.keyboard.down("Control");
+    await page.keyboard.press("a");
+    await page.keyboard.up("Control");
+    await page.keyboard.type("</textarea><script>alert(1)</script><img src=x onerror=alert(2)>");
+    await page.keyboard.press("Enter");
+    await page.waitForFunction(() => document.querySelector("#v-q2").textContent.length > 0, { timeout: 5000 });
+
+    // the right answer, then the worked solution, opened from the keyboard
+    await page.focus("#a-q1");
+    await page.keyboard.down("Control");
+    await page.keyboard.press("a");
+    await page.keyboard.up("Control");
+    await page.keyboard.type("2 + 13i + 8j + 13k");
+    await page.keyboard.press("Enter");
+    await page.waitForFunction(() => document.querySelector("#v-q1").textContent.startsWith("Correct"), { timeout: 5000 });
+    await page.focus("section[data-exercise=q1] .show-solution");
+    await page.keyboard.press("Enter");
+    await page.waitForSelector("section[data-exercise=q1] .solution ol li .katex", { timeout: 5000 });
+
+    // reload: the answers and verdicts are still there (from the database)
+    await page.reload({ waitUntil: "networkidle0" });
+    await page.waitForSelector("body[data-ready=true]");
+    assert.equal(await page.$eval("#a-q1", (e) => e.value), "2 + 13i + 8j + 13k");
+    assert.match(await page.$eval("#v-q1", (e) => e.textContent), /^Correct/);
+    assert.equal(await page.$eval("#a-q2", (e) => e.value), "</textarea><script>alert(1)</script><img src=x onerror=alert(2)>");
+    assert.equal(await page.$$eval("main img, main script", (l) => l.length), 0, "no element from an answer");
+
+    // readable at 200%: nothing wider than the window
+    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+    assert.ok(overflow <= 0, "the page scrolls sideways by " + overflow + " px at 200% zoom");
+    await page.focus("section[data-exercise=q2] .show-solution");
+    await page.keyboard.press("Enter");
+    await new Promise((r) => setTimeout(r, 300));
+    const shot = path.join(shots, "browser-student.png");
+    await page.screenshot({ path: shot, fullPage: true });
+    console.log("browser test: screenshot " + shot);
+
+    assert.deepEqual(problems, [], "console errors, CSP violations or dialogs");
+    // the one refusal expected: q2's solution, with attempts left and no right answer yet
+    assert.deepEqual(failures, ["403 /api/solution/q2"]);
+    assert.match(await page.$eval("section[data-exercise=q2] .solution", (e) => e.textContent), /shown once every part/);
+    console.log("browser test: passed");
+  } finally {
+    if (browser) await browser.close();
+    child.kill("SIGTERM");
+    if (stderr && process.exitCode) console.error(stderr);
+  }
+}
+
+main().catch((e) => {
+  console.error("browser test: FAILED: " + (e && e.stack ? e.stack : e));
+  process.exit(1);
+});
