@@ -119,14 +119,7 @@ int run_check(const CheckOptions& o, const CLI::App& cmd) {
     }
     const Verdict v = check_answer(*question, options, o.answer);
     if (o.json) {
-        nlohmann::ordered_json j;
-        j["correct"] = v.correct;
-        j["score"] = score_json(v.score);
-        j["feedback"] = v.feedback;
-        j["message"] = v.message;
-        j["parsed"] = v.parsed;
-        j["parsed_latex"] = v.parsed_latex;
-        std::cout << j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
+        std::cout << check_json(v).dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
     } else {
         std::cout << join(v.feedback, ", ") << " (score " << format_decimal(v.score) << ")\n" << v.message << "\n";
         if (!v.parsed.empty()) std::cout << "read as: " << v.parsed << "\n";

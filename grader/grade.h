@@ -129,6 +129,10 @@ nlohmann::ordered_json report_json(const GradeReport& report);
 /// rounded to 6 decimals, so 1/3 of a point is 0.333333 wherever hamilton writes JSON.
 nlohmann::ordered_json score_json(double x);
 
+/// CONTRACT.md's `check --json` object of one verdict: {"correct", "score" (an integer when
+/// whole), "feedback", "message", "parsed", "parsed_latex"}. `check --json` and `serve` print it.
+nlohmann::ordered_json check_json(const Verdict& v);
+
 /// One CSV cell, formula-neutralised and quoted when needed.
 std::string csv_cell(const std::string& s);
 

@@ -31,6 +31,17 @@ const char* const kReportHeader = "student,variant,question,answer,score,max,cor
 
 // ---------------------------------------------------------------- the reports
 
+ordered_json check_json(const Verdict& v) {
+    ordered_json j;
+    j["correct"] = v.correct;
+    j["score"] = score_json(v.score);
+    j["feedback"] = v.feedback;
+    j["message"] = v.message;
+    j["parsed"] = v.parsed;
+    j["parsed_latex"] = v.parsed_latex;
+    return j;
+}
+
 void write_report_csv(const GradeReport& report, std::ostream& out) {
     out << kReportHeader;
     for (const StudentReport& s : report.students) {
