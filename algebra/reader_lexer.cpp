@@ -374,6 +374,7 @@ private:
 
     // Splits a run of letters [p, end) into known words; `column` is the run's first column.
     void split_words(std::size_t p, std::size_t end, std::size_t column, bool latex_arg) {
+        const std::size_t run = p, run_column = column;
         while (p < end) {
             if (s_[p] == ' ') { ++p; ++column; continue; }
             const Word* found = nullptr;
@@ -386,9 +387,11 @@ private:
                 if (match) { found = &w; break; }
             }
             if (!found) {
-                std::size_t q = p;
+                // the whole word it stops in: "idk", not the "dk" left after reading i
+                std::size_t b = p, q = p;
+                while (b > run && is_ascii_letter(s_[b - 1])) --b;
                 while (q < end && is_ascii_letter(s_[q])) ++q;
-                fail(column, "found the unknown name '" + std::string(s_.substr(p, q - p)) +
+                fail(run_column + (b - run), "found the unknown name '" + std::string(s_.substr(b, q - b)) +
                                  "'; expected a number, i, j, k, pi, e or a function (sqrt, cos, sin, tan, atan, cis, exp)");
             }
             const std::size_t n = found->text.size();

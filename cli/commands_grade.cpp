@@ -4,14 +4,18 @@
 #include "cli/family_args.h"
 #include "common/number_format.h"
 #include "families/family.h"
+#include "grader/cells.h"
 #include "grader/check.h"
 #include "grader/compare.h"
+#include "generator/pdf.h"
 #include "grader/grade.h"
+#include "grader/summary.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -20,6 +24,8 @@
 namespace hamilton::cli {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 std::string strip_quotes(const std::string& v) {
     if (v.size() >= 2 && (v.front() == '"' || v.front() == '\'') && v.back() == v.front())
@@ -47,6 +53,7 @@ int run_check(const CheckOptions& o, const CLI::App& cmd) {
     if (o.family.empty()) throw UsageError("name a family (see `hamilton families`)");
     const Family& family = family_or_usage_error(o.family);
     Params params = parse_assignments(o.params);
+    std::string part_name = o.part;  // the part as the family spells it
     const auto infos = family.params();
     for (auto& [name, value] : params) {
         bool known = false;
@@ -75,8 +82,13 @@ int run_check(const CheckOptions& o, const CLI::App& cmd) {
         if (!cmd.count("--part"))
             throw UsageError(std::string(family.name()) + " has parts " + join(part_names, ", ") +
                              ": choose one with --part");
+        // part names match case-insensitively, as question ids do in grade (--part Area)
         bool known = false;
-        for (const auto& n : part_names) known = known || n == o.part;
+        for (const auto& n : part_names)
+            if (lower(n) == lower(o.part)) {
+                known = true;
+                part_name = n;
+            }
         if (!known)
             throw UsageError(std::string(family.name()) + " has no part \"" + o.part + "\" (parts: " +
                              join(part_names, ", ") + ")");
@@ -111,7 +123,7 @@ int run_check(const CheckOptions& o, const CLI::App& cmd) {
 
     std::shared_ptr<const PreparedQuestion> question;
     try {
-        question = prepare_question(family, params, single ? std::string() : o.part);
+        question = prepare_question(family, params, single ? std::string() : part_name);
     } catch (const ParamError& e) {
         throw UsageError(std::string(family.name()) + ": " + e.param() + ": " + e.what());
     } catch (const std::out_of_range& e) {
@@ -128,41 +140,58 @@ int run_check(const CheckOptions& o, const CLI::App& cmd) {
 }
 
 struct GradeOptions {
-    std::string key, submissions, out;
+    std::string key, submissions, out, gradebook, summary, overrides;
     bool json = false;
 };
 
-int run_grade(const GradeOptions& o) {
-    if (o.key.empty() || o.submissions.empty()) throw UsageError("usage: hamilton grade KEY.json SUBMISSIONS.csv [--out REPORT.csv] [--json]");
-    const AnswerKey key = load_key(o.key);
-    std::vector<Problem> problems;
-    if (o.json) {
-        // the JSON report is one document: it is built in memory (a class, not a million rows)
-        const GradeReport report = grade_submissions_file(key, o.submissions);
-        if (!o.out.empty()) write_report_file(report, o.out);
-        std::cout << report_json(report).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
-        problems = report.problems;
-    } else if (!o.out.empty()) {
-        // streamed into a temporary file and renamed: memory stays flat, no partial report
-        write_file_atomically(o.out, [&](std::ostream& out) {
-            problems = grade_submissions_to_csv(key, o.submissions, out).problems;
-        });
-    } else {
-        problems = grade_submissions_to_csv(key, o.submissions, std::cout).problems;
+/// summary.csv and summary.pdf in DIR (the folder made if missing; the .tex kept beside them).
+int write_summary(const GradeReport& report, const AnswerKey& key, const std::string& dir) {
+    const std::vector<QuestionSummary> summary = summarise(report);
+    const fs::path d(dir);
+    write_file_atomically(d / "summary.csv", [&](std::ostream& out) { write_summary_csv(summary, out); });
+    write_file_atomically(d / "summary.tex", summary_latex(summary, key.title));
+    if (find_latexmk().empty()) {
+        std::cerr << "hamilton grade: " << (d / "summary.pdf").string()
+                  << " not built: latexmk is not on PATH (Debian: apt install latexmk texlive-pictures)\n";
+        return 1;
     }
+    const PdfReport pdf = build_pdfs(d, {"summary.tex"}, 1);
+    for (const PdfFailure& f : pdf.failures) {
+        std::cerr << "hamilton grade: " << (d / "summary.pdf").string() << ": " << f.error << "\n";
+        return 1;
+    }
+    return 0;
+}
+
+int run_grade(const GradeOptions& o) {
+    if (o.key.empty() || o.submissions.empty())
+        throw UsageError("usage: hamilton grade KEY.json SUBMISSIONS.csv [--out REPORT.csv] [--gradebook G.csv] [--summary DIR] "
+                         "[--overrides O.csv] [--json]");
+    const AnswerKey key = load_key(o.key);
+    // the whole class in memory (grouped by student), then every output from it
+    GradeReport report = grade_submissions_file(key, o.submissions);
+    if (!o.overrides.empty()) apply_overrides(report, o.overrides);
+    if (!o.out.empty()) write_report_file(report, o.out);
+    if (!o.gradebook.empty())
+        write_file_atomically(o.gradebook, [&](std::ostream& out) { write_gradebook_csv(report, out); });
+    int status = 0;
+    if (!o.summary.empty()) status = write_summary(report, key, o.summary);
+    if (o.json) std::cout << report_json(report).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
+    else if (o.out.empty()) write_report_csv(report, std::cout);
     std::cout.flush();
+    const auto& problems = report.problems;
     if (!problems.empty()) {
-        std::cerr << "hamilton grade: " << problems.size() << " row(s) of " << o.submissions << " were not graded:\n";
+        std::cerr << "hamilton grade: " << problems.size() << " row(s) were not graded (status problem in the report):\n";
         std::size_t shown = 0;
         for (const Problem& p : problems) {
             if (++shown > 20) {
-                std::cerr << "  … and " << problems.size() - 20 << " more (see --json)\n";
+                std::cerr << "  … and " << problems.size() - 20 << " more (see the report)\n";
                 break;
             }
-            std::cerr << "  " << o.submissions << ":" << p.line << ": " << p.reason << "\n";
+            std::cerr << "  " << (p.file.empty() ? o.submissions : p.file) << ":" << p.line << ": " << p.reason << "\n";
         }
     }
-    return 0;
+    return status;
 }
 
 }  // namespace
@@ -185,8 +214,11 @@ void add_grade_commands(CLI::App& app, int& exit_code) {
         auto* cmd = app.add_subcommand("grade", "Grade a submissions CSV against a key.json");
         auto o = std::make_shared<GradeOptions>();
         cmd->add_option("key", o->key, "the answer key (key.json from `hamilton generate`)");
-        cmd->add_option("submissions", o->submissions, "CSV with header student,variant,question,answer");
+        cmd->add_option("submissions", o->submissions, "CSV with header student,variant,question,answer (variant optional with a roster key)");
         cmd->add_option("--out", o->out, "write the per-answer report CSV here");
+        cmd->add_option("--gradebook", o->gradebook, "write the gradebook CSV here (student,name,total,max,<questions>; Moodle's grade import)");
+        cmd->add_option("--summary", o->summary, "write summary.csv and summary.pdf (charts per question) into this folder");
+        cmd->add_option("--overrides", o->overrides, "apply scores set by hand: CSV student,question,score,comment");
         cmd->add_flag("--json", o->json, "print the report as JSON");
         cmd->callback([o, &exit_code] { exit_code = run_grade(*o); });
     }

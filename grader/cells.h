@@ -2,6 +2,8 @@
 // UTF-8 and CSV cells (internal to grader/; scores are common/number_format.h's).
 #pragma once
 
+#include "common/utf8.h"
+
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -14,8 +16,6 @@ std::string trim(std::string_view s);
 std::string lower(std::string s);
 /// s in double quotes for a message, cut after `max` bytes with "…".
 std::string quote_text(std::string_view s, std::size_t max = 40);
-/// True if s is well-formed UTF-8 (no overlong forms, no surrogates).
-bool valid_utf8(std::string_view s);
 /// One RFC 4180 cell: quoted when needed, and a leading = + - @ tab or CR neutralised with
 /// an apostrophe so a spreadsheet never runs it as a formula.
 std::string csv_cell(const std::string& s);

@@ -1,6 +1,8 @@
 // Grading a class: the answer key (key.json), the submissions CSV streamed row by row, the report.
 #pragma once
 
+#include "common/utf8.h"
+
 #include "common/atomic_file.h"
 #include "common/error.h"
 
@@ -42,12 +44,22 @@ struct KeyVariant {
     std::unordered_map<std::string, std::size_t> index;  ///< id → position in questions
 };
 
+/// A student of a key made with --roster, and their personal variant.
+struct KeyStudent {
+    std::string id;
+    std::string name;
+    long variant = 0;
+};
+
 struct AnswerKey {
     std::string title;
     std::vector<KeyVariant> variants;
     std::unordered_map<long, std::size_t> index;  ///< variant number → position
+    std::vector<KeyStudent> students;             ///< the roster, in class order (empty without one)
+    std::unordered_map<std::string, std::size_t> student_index;  ///< id → position in students
 
     const KeyVariant* find(long variant) const;
+    const KeyStudent* student(const std::string& id) const;
 };
 
 /// Reads a key object ("hamilton-key/1"): each question is re-solved from its family and
@@ -58,6 +70,11 @@ AnswerKey parse_key(const nlohmann::ordered_json& key, const std::string& file);
 /// Reads and parses a key file. Throws InputError.
 AnswerKey load_key(const std::string& path);
 
+/// What a report row is (CONTRACT.md): an answer graded, one flagged for the teacher (an
+/// undecided verdict), a row that could not be graded, a score the teacher set by hand.
+enum class RowStatus { graded, review, problem, override_mark };
+std::string_view row_status_name(RowStatus s);
+
 /// One graded answer of a student (or the `missing` verdict for a question not submitted).
 struct GradedAnswer {
     std::string question;
@@ -66,64 +83,73 @@ struct GradedAnswer {
     double max = 0;
     std::size_t line = 0;  ///< the submissions line, 0 when not submitted
     std::shared_ptr<const Verdict> verdict;
+    RowStatus status = RowStatus::graded;
+    std::string comment;  ///< an override's comment
 };
 
-/// A student is a (student, variant) pair seen in the submissions; every question of
-/// that variant is listed, in the key's order.
+/// A student is a (student, variant) pair seen in the submissions (with a roster key: every
+/// student of the roster, in class order); every question of that variant is listed, in the
+/// key's order.
 struct StudentReport {
     std::string student;
+    std::string name;  ///< from the key's roster, else empty
     long variant = 0;
     double total = 0;
     double max = 0;
     std::vector<GradedAnswer> answers;
 };
 
+/// A row that was not graded: its line, why, and what it said (for the report's problem rows).
 struct Problem {
     std::size_t line = 0;
     std::string reason;
+    std::string student;   ///< as typed (the row is listed with that student's rows when known)
+    std::string question;
+    std::string answer;
+    std::string file = {};  ///< empty: the submissions; else the overrides file
 };
 
 struct GradeReport {
-    std::vector<StudentReport> students;  ///< in order of first appearance
-    std::vector<Problem> problems;        ///< by line
+    std::vector<StudentReport> students;  ///< roster order with a roster key, else order of first appearance
+    std::vector<Problem> problems;        ///< by line: submissions first, then overrides
 };
 
 /// Grades a submissions CSV (RFC 4180, UTF-8, optional BOM, LF or CRLF; header
-/// student,variant,question,answer) read from `in` chunk by chunk. Rows that cannot be
-/// graded (wrong column count, invalid UTF-8, unknown variant or question, no student,
-/// a second answer of the same student, variant and question: the first counts) are
-/// reported as problems with their line. Throws InputError for a missing or wrong header.
+/// student,variant,question,answer in any order, or student,question,answer with a roster
+/// key, where an empty variant means the student's own). Rows that cannot be graded (wrong
+/// column count, invalid UTF-8, unknown variant, question or roster student, a variant that
+/// is not the student's, no student, a second answer of the same student and question: the
+/// first that is not blank counts) are problems with their line. Throws InputError for a
+/// missing or wrong header.
 GradeReport grade_submissions(const AnswerKey& key, std::istream& in, const std::string& file);
 /// The same for a file. Throws InputError when it cannot be opened.
 GradeReport grade_submissions_file(const AnswerKey& key, const std::string& path);
 
-/// What a streamed grading leaves besides the report: the rows not graded, and how many students.
-struct StreamSummary {
-    std::vector<Problem> problems;
-    std::size_t students = 0;
-};
+/// The teacher's own scores (student,question,score,comment), applied after grading: the
+/// row's status becomes `override`, the totals follow. A row naming a student or question
+/// the report does not have is a problem row. Throws InputError naming the file and line
+/// for a bad header, a score that is not a number in [0, the question's points], or a
+/// second override of the same answer.
+void apply_overrides(GradeReport& report, const std::string& path);
 
-/// Grades the submissions file straight into the report CSV: each answer's row is written
-/// as it is graded, then every student's unsubmitted answers and total row. Memory grows
-/// with the number of students, not of rows (docs/PERFORMANCE.md). Throws InputError.
-StreamSummary grade_submissions_to_csv(const AnswerKey& key, const std::string& submissions, std::ostream& out);
-
-/// Writes path through a temporary file in the same folder and a rename, so no partial
-/// file is ever left behind. Throws std::runtime_error.
-
-
-/// The report CSV: header student,variant,question,answer,score,max,correct,feedback,message;
-/// one row per answer, then the student's total row (question "TOTAL", correct = the
-/// number of correct answers); feedback codes joined by ';'; cells that a spreadsheet
-/// would run as a formula (= + - @ tab CR first) get a leading '.
+/// The report CSV (docs/GRADING.md): header
+/// student,name,variant,question,line,answer,parsed,score,max,correct,status,feedback,message;
+/// each student's rows together — every question of their variant, then their problem rows,
+/// then one row with question TOTAL and status `total` — and last the problem rows of no
+/// known student. Feedback codes joined by ';'; cells a spreadsheet would run as a formula
+/// (= + - @ tab CR first) get a leading '.
 void write_report_csv(const GradeReport& report, std::ostream& out);
-/// Writes it to path through a temporary file in the same folder and a rename, so no
-/// partial file is ever left behind. Throws std::runtime_error.
+/// Writes it to path whole or not at all. Throws std::runtime_error.
 void write_report_file(const GradeReport& report, const std::string& path);
 
-/// {"students": [{"student", "variant", "total", "max", "answers": [{"question", "answer",
-/// "score", "max", "correct", "feedback", "message", "parsed"}]}], "problems": [{"line", "reason"}]}.
+/// {"students": [{"student", "name", "variant", "total", "max", "answers": [{"question",
+/// "answer", "parsed", "score", "max", "correct", "status", "feedback", "message"}]}],
+/// "problems": [{"line", "reason", "student", "question", "answer"}]}.
 nlohmann::ordered_json report_json(const GradeReport& report);
+
+/// The gradebook: student,name,total,max,<question ids…>, one row per student in report
+/// order, in the shape Moodle's CSV grade import reads (docs/MOODLE.md).
+void write_gradebook_csv(const GradeReport& report, std::ostream& out);
 
 /// A score or a maximum as a JSON number: a whole number (within 1e-9) as an integer, else
 /// rounded to 6 decimals, so 1/3 of a point is 0.333333 wherever hamilton writes JSON.
@@ -136,7 +162,5 @@ nlohmann::ordered_json check_json(const Verdict& v);
 /// One CSV cell, formula-neutralised and quoted when needed.
 std::string csv_cell(const std::string& s);
 
-/// True if s is valid UTF-8 (no overlong forms, no surrogates, nothing above U+10FFFF).
-bool valid_utf8(std::string_view s);
 
 }  // namespace hamilton

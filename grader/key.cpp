@@ -122,6 +122,11 @@ const KeyVariant* AnswerKey::find(long variant) const {
     return it == index.end() ? nullptr : &variants[it->second];
 }
 
+const KeyStudent* AnswerKey::student(const std::string& id) const {
+    auto it = student_index.find(id);
+    return it == student_index.end() ? nullptr : &students[it->second];
+}
+
 AnswerKey parse_key(const ordered_json& key, const std::string& file) {
     if (!key.is_object()) key_fail(file, "(top level)", "expected a JSON object, found " + json_type(key));
     if (!key.contains("format") || !key["format"].is_string() || key["format"].get<std::string>() != "hamilton-key/1")
@@ -237,6 +242,27 @@ AnswerKey parse_key(const ordered_json& key, const std::string& file) {
         }
         out.index.emplace(kv.variant, out.variants.size());
         out.variants.push_back(std::move(kv));
+    }
+    if (key.contains("students")) {
+        // the roster of generate --roster: who has which variant
+        if (!key["students"].is_array()) key_fail(file, "students", "expected an array");
+        std::size_t si = 0;
+        for (const auto& st : key["students"]) {
+            const std::string spath = fmt::format("students[{}]", si++);
+            if (!st.is_object() || !st.contains("student") || !st["student"].is_string() || st["student"].get<std::string>().empty())
+                key_fail(file, spath + ".student", "expected the student's id");
+            KeyStudent ks;
+            ks.id = st["student"].get<std::string>();
+            if (st.contains("name") && st["name"].is_string()) ks.name = st["name"].get<std::string>();
+            if (!st.contains("variant") || !st["variant"].is_number_integer())
+                key_fail(file, spath + ".variant", "expected a variant number");
+            ks.variant = st["variant"].get<long>();
+            if (!out.index.count(ks.variant))
+                key_fail(file, spath + ".variant", fmt::format("variant {} is not in the key", ks.variant));
+            if (out.student_index.count(ks.id)) key_fail(file, spath + ".student", "student " + quote_text(ks.id) + " appears twice");
+            out.student_index.emplace(ks.id, out.students.size());
+            out.students.push_back(std::move(ks));
+        }
     }
     return out;
 }

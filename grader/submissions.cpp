@@ -2,7 +2,6 @@
 #include "grader/grade.h"
 
 #include "grader/cells.h"
-#include "grader/report_rows.h"
 
 #include "algebra/reader.h"
 #include "families/family.h"
@@ -53,6 +52,15 @@ public:
     Grading(const AnswerKey& key, std::string file, AnswerSink& sink) : key_(key), file_(std::move(file)), sink_(sink) {
         memo_.resize(key.variants.size());
         for (std::size_t v = 0; v < key.variants.size(); ++v) memo_[v].resize(key.variants[v].questions.size());
+        // a roster key lists every student, in class order, whether they answered or not
+        for (const KeyStudent& ks : key.students) {
+            const std::size_t vi = key.index.at(ks.variant);
+            const KeyVariant& kv = key.variants[vi];
+            student_index_.emplace(ks.id, students_.size());
+            students_.push_back({ks.id, vi, std::vector<std::uint32_t>(kv.questions.size(), 0),
+                                 std::vector<bool>(kv.questions.size(), false), 0, 0});
+            sink_.student(students_.size() - 1, ks.id, kv);
+        }
     }
 
     // libcsv callbacks
@@ -140,59 +148,72 @@ private:
         std::string name;
         std::size_t variant_index = 0;
         std::vector<std::uint32_t> lines;  ///< per question: the line of the counted answer, 0 if none
+        std::vector<bool> blank;           ///< per question: the counted answer was blank (a later one replaces it)
         double total = 0;
         std::size_t correct = 0;
     };
     static constexpr std::size_t kMemoPerQuestion = 4096;  ///< distinct answers remembered per question
 
-    void problem(std::size_t line, std::string reason) { problems_.push_back({line, std::move(reason)}); }
+    void problem(std::size_t line, std::string reason) {
+        Problem p;
+        p.line = line;
+        p.reason = std::move(reason);
+        // what the row said, so the report can list it with its student
+        if (col_student_ >= 0 && static_cast<std::size_t>(col_student_) < count_) p.student = trim(fields_[col_student_]);
+        if (col_question_ >= 0 && static_cast<std::size_t>(col_question_) < count_) p.question = trim(fields_[col_question_]);
+        if (col_answer_ >= 0 && static_cast<std::size_t>(col_answer_) < count_) p.answer = fields_[col_answer_];
+        problems_.push_back(std::move(p));
+    }
 
     void handle(std::size_t line) {
         if (!header_seen_) {
             header_seen_ = true;
-            static const char* names[] = {"student", "variant", "question", "answer"};
-            bool ok = count_ == 4;
-            for (std::size_t i = 0; ok && i < 4; ++i) ok = lower(trim(fields_[i])) == names[i];
-            if (!ok) {
-                std::string found;
-                for (std::size_t i = 0; i < std::min<std::size_t>(count_, fields_.size()); ++i)
-                    found += (i ? "," : "") + fields_[i];
-                throw InputError(fmt::format("{}: line {}: the header must be student,variant,question,answer, found {}",
-                                             file_, line, quote_text(found, 60)));
-            }
+            read_header(line);
             return;
         }
         if (count_ == 1 && trim(fields_[0]).empty()) return;  // a blank line
-        if (count_ != 4) {
-            problem(line, fmt::format("expected 4 cells (student,variant,question,answer), found {}", count_));
+        if (count_ != columns_) {
+            problem(line, fmt::format("expected {} cells ({}), found {}", columns_, header_text(), count_));
             return;
         }
         if (too_long_) {
             problem(line, "a cell is longer than 64 KB");
             return;
         }
-        for (std::size_t i = 0; i < 4; ++i)
+        for (std::size_t i = 0; i < columns_; ++i)
             if (!valid_utf8(fields_[i])) {
                 problem(line, "the row is not valid UTF-8 (save the file as UTF-8)");
                 return;
             }
-        const std::string student = trim(fields_[0]);
-        const std::string variant_text = trim(fields_[1]);
-        const std::string question = trim(fields_[2]);
+        const std::string student = trim(fields_[col_student_]);
+        const std::string variant_text = col_variant_ >= 0 ? trim(fields_[col_variant_]) : std::string();
+        const std::string question = trim(fields_[col_question_]);
         if (student.empty()) {
             problem(line, "no student named");
             return;
         }
+        const KeyStudent* on_roster = key_.students.empty() ? nullptr : key_.student(student);
+        if (!key_.students.empty() && !on_roster) {
+            problem(line, "student " + quote_text(student) + " is not on the key's roster");
+            return;
+        }
         long variant = 0;
-        {
+        if (variant_text.empty() && on_roster) {
+            variant = on_roster->variant;
+        } else {
             const bool digits = !variant_text.empty() && variant_text.size() <= 9 &&
                                 std::all_of(variant_text.begin(), variant_text.end(),
                                             [](char c) { return c >= '0' && c <= '9'; });
             if (!digits) {
-                problem(line, "variant " + quote_text(variant_text) + " is not a variant number");
+                problem(line, variant_text.empty() ? "no variant given" : "variant " + quote_text(variant_text) + " is not a variant number");
                 return;
             }
             variant = std::strtol(variant_text.c_str(), nullptr, 10);
+            if (on_roster && variant != on_roster->variant) {
+                problem(line, fmt::format("variant {} is not {}'s: their sheet is variant {}", variant, quote_text(student),
+                                          on_roster->variant));
+                return;
+            }
         }
         const auto vit = key_.index.find(variant);
         if (vit == key_.index.end()) {
@@ -217,23 +238,31 @@ private:
             return;
         }
 
+        // a roster names each student once; otherwise a student is a (student, variant) pair
         std::string id = student;
-        id += '\x1f';
-        id += std::to_string(variant);
+        if (!on_roster) {
+            id += '\x1f';
+            id += std::to_string(variant);
+        }
         auto [sit, fresh] = student_index_.try_emplace(std::move(id), students_.size());
         if (fresh) {
-            students_.push_back({student, vi, std::vector<std::uint32_t>(kv.questions.size(), 0), 0, 0});
+            students_.push_back({student, vi, std::vector<std::uint32_t>(kv.questions.size(), 0),
+                                 std::vector<bool>(kv.questions.size(), false), 0, 0});
             sink_.student(sit->second, student, kv);
         }
         Student& st = students_[sit->second];
+        const std::string& answer = fields_[col_answer_];
+        const bool blank_answer = trim(answer).empty();
         if (st.lines[qi]) {
-            // streamed reports cannot take a row back, so the first answer is the one that counts
-            problem(line, fmt::format("{} already answered {} (variant {}) on line {}: the first answer counts",
-                                      quote_text(student), kv.questions[qi].id, variant, st.lines[qi]));
-            return;
+            // a blank row never blocks a real answer: the first answer that says something counts
+            if (blank_answer) return;
+            if (!st.blank[qi]) {
+                problem(line, fmt::format("{} already answered {} (variant {}) on line {}: the first answer counts",
+                                          quote_text(student), kv.questions[qi].id, variant, st.lines[qi]));
+                return;
+            }
         }
-
-        const std::string& answer = fields_[3];
+        st.blank[qi] = blank_answer;
         const KeyQuestion& kq = kv.questions[qi];
         auto& memo = memo_[vi][qi];
         std::shared_ptr<const Verdict> verdict;
@@ -256,6 +285,37 @@ private:
         sink_.answer(sit->second, qi, std::move(a));
     }
 
+    /// The header names the columns, in any order: student, question, answer, and variant
+    /// (which a roster key does not need).
+    void read_header(std::size_t line) {
+        col_student_ = col_variant_ = col_question_ = col_answer_ = -1;
+        bool ok = count_ >= 3 && count_ <= 4;
+        for (std::size_t i = 0; ok && i < count_; ++i) {
+            const std::string h = lower(trim(fields_[i]));
+            int* slot = h == "student" ? &col_student_ : h == "variant" ? &col_variant_ : h == "question" ? &col_question_
+                      : h == "answer" ? &col_answer_ : nullptr;
+            if (!slot || *slot >= 0) ok = false;
+            else *slot = static_cast<int>(i);
+        }
+        ok = ok && col_student_ >= 0 && col_question_ >= 0 && col_answer_ >= 0;
+        if (ok && col_variant_ < 0 && key_.students.empty()) {
+            throw InputError(fmt::format("{}: line {}: the header has no variant column, and the key has no roster to find "
+                                         "each student's variant: expected student,variant,question,answer",
+                                         file_, line));
+        }
+        if (!ok) {
+            std::string found;
+            for (std::size_t i = 0; i < std::min<std::size_t>(count_, fields_.size()); ++i) found += (i ? "," : "") + fields_[i];
+            throw InputError(fmt::format("{}: line {}: the header must be student,variant,question,answer{}, found {}", file_,
+                                         line, key_.students.empty() ? "" : " (or student,question,answer)",
+                                         quote_text(found, 60)));
+        }
+        columns_ = count_;
+    }
+    std::string header_text() const { return col_variant_ >= 0 ? "student,variant,question,answer" : "student,question,answer"; }
+
+    int col_student_ = -1, col_variant_ = -1, col_question_ = -1, col_answer_ = -1;
+    std::size_t columns_ = 4;
     const AnswerKey& key_;
     std::string file_;
     std::vector<std::string> fields_ = std::vector<std::string>(5);
@@ -301,29 +361,6 @@ public:
         report.students[student].total = total;
         report.students[student].max = max;
     }
-};
-
-/// Writes each answer's row the moment it is graded; the unsubmitted answers and the
-/// totals follow at the end. Memory: the student list, not the rows.
-class CsvStreamer : public AnswerSink {
-public:
-    explicit CsvStreamer(std::ostream& out) : out_(out) { out_ << kReportHeader; }
-    std::size_t students = 0;
-    void student(std::size_t index, const std::string& name, const KeyVariant& kv) override {
-        if (names_.size() <= index) names_.resize(index + 1);
-        names_[index] = {name, kv.variant};
-        students = names_.size();
-    }
-    void answer(std::size_t student, std::size_t, GradedAnswer a) override {
-        out_ << csv_row(names_[student].first, names_[student].second, a);
-    }
-    void total(std::size_t student, double total, double max, std::size_t correct) override {
-        out_ << csv_total_row(names_[student].first, names_[student].second, total, max, correct);
-    }
-
-private:
-    std::ostream& out_;
-    std::vector<std::pair<std::string, long>> names_;
 };
 
 std::vector<Problem> run_grading(const AnswerKey& key, std::istream& in, const std::string& file, AnswerSink& sink) {
@@ -410,17 +447,14 @@ GradeReport grade_submissions(const AnswerKey& key, std::istream& in, const std:
     ReportCollector collector;
     std::vector<Problem> problems = run_grading(key, in, file, collector);
     collector.report.problems = std::move(problems);
+    for (StudentReport& st : collector.report.students) {
+        if (const KeyStudent* ks = key.student(st.student)) st.name = ks->name;
+        for (GradedAnswer& a : st.answers)
+            if (a.verdict && std::find(a.verdict->feedback.begin(), a.verdict->feedback.end(), feedback::undecided) !=
+                                 a.verdict->feedback.end())
+                a.status = RowStatus::review;
+    }
     return std::move(collector.report);
-}
-
-StreamSummary grade_submissions_to_csv(const AnswerKey& key, const std::string& submissions, std::ostream& out) {
-    std::ifstream in(submissions, std::ios::binary);
-    if (!in) throw InputError(submissions + ": cannot open the submissions (" + std::strerror(errno) + ")");
-    CsvStreamer streamer(out);
-    StreamSummary summary;
-    summary.problems = run_grading(key, in, submissions, streamer);
-    summary.students = streamer.students;
-    return summary;
 }
 
 GradeReport grade_submissions_file(const AnswerKey& key, const std::string& path) {

@@ -1,8 +1,8 @@
 // The routes of `hamilton serve` on cpp-httplib: log-in links, the JSON API, the pages, the static files.
 #include "server/routes.h"
 
-#include "grader/check.h"
 #include "common/number_format.h"
+#include "grader/check.h"
 #include "grader/grade.h"
 #include "server/rate_limit.h"
 #include "server/sessions.h"

@@ -557,3 +557,19 @@ TEST_CASE("reader: second edition notations: scientific notation, acos and asin,
     // Euler's e is still e after a number
     CHECK(read_answer("2e").plain == "2*e");
 }
+
+TEST_CASE("reader: an unknown word is named whole, even when it starts with i, j or k (regression: 'idk' read as i·'dk')") {
+    auto message = [](const std::string& text) {
+        try {
+            read_answer(text);
+        } catch (const ReadError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    CHECK(message("idk").find("unknown name 'idk'") != std::string::npos);
+    CHECK(error_column("idk") == 1);
+    CHECK(error_column("2 + idk") == 5);
+    CHECK(message("jump").find("unknown name 'jump'") != std::string::npos);
+    CHECK_NOTHROW(read_answer("ijk"));  // units written together still multiply
+}

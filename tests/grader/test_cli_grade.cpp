@@ -158,8 +158,13 @@ TEST_CASE("cli grade: report file, JSON, problems on stderr, exit statuses") {
     CHECK(r.out.empty());
     CHECK(r.err.find("subs.csv:4:") != std::string::npos);
     const std::string csv = slurp(report);
-    CHECK(csv.find("ann,1,q1,2+13i+8j+13k,2,2,true,correct,Correct.") != std::string::npos);
-    CHECK(csv.find("bob,1,TOTAL,,0,2,0,,") != std::string::npos);
+    CHECK(csv.find("ann,,1,q1,2,2+13i+8j+13k,2 + 13*i + 8*j + 13*k,2,2,true,graded,correct,Correct.") != std::string::npos);
+    // bob's unknown question is a problem row among his rows, before his total (typed: status total)
+    const auto problem_at = csv.find("bob,,,q7,4,1,,,,,problem,,\"question \"\"q7\"\" is not in variant 1 of the key\"");
+    const auto total_at = csv.find("bob,,1,TOTAL,,,,0,2,,total,,");
+    CHECK(problem_at != std::string::npos);
+    CHECK(total_at != std::string::npos);
+    CHECK(problem_at < total_at);
 
     const Run j = run_hamilton({"grade", (dir / "key.json").string(), (dir / "subs.csv").string(), "--json"});
     REQUIRE(j.status == 0);
@@ -169,7 +174,7 @@ TEST_CASE("cli grade: report file, JSON, problems on stderr, exit statuses") {
     CHECK(rep["problems"][0]["line"] == 4);
 
     const Run to_stdout = run_hamilton({"grade", (dir / "key.json").string(), (dir / "subs.csv").string()});
-    CHECK(to_stdout.out.rfind("student,variant,question,answer,score,max,correct,feedback,message", 0) == 0);
+    CHECK(to_stdout.out.rfind("student,name,variant,question,line,answer,parsed,score,max,correct,status,feedback,message", 0) == 0);
 
     // an unusable key: exit 2, one line naming the file and the field, no report written
     std::ofstream(dir / "bad.json") << R"({"format": "hamilton-key/9", "variants": []})";
@@ -213,4 +218,43 @@ TEST_CASE("cli compare: JSON lines from stdin or a file, one line out per line i
     std::ofstream(scratch() / "in.jsonl") << input;
     CHECK(run_hamilton({"compare", (scratch() / "in.jsonl").string()}).out == r.out);
     CHECK(run_hamilton({"compare", (scratch() / "none.jsonl").string()}).status == 2);
+}
+
+TEST_CASE("cli grade: a roster key's class, overrides, gradebook and summary files; a bad header prints no report") {
+    const fs::path dir = scratch() / "class";
+    fs::create_directories(dir);
+    write_key(dir / "key.json");
+    {
+        // the same key with a roster: ann and bo both on variant 1
+        std::ifstream in(dir / "key.json");
+        json key = json::parse(in);
+        key["students"] = {{{"student", "ann"}, {"name", "Ann"}, {"variant", 1}}, {{"student", "bo"}, {"name", "Bo"}, {"variant", 1}}};
+        std::ofstream(dir / "key.json") << key.dump(2);
+    }
+    std::ofstream(dir / "subs.csv") << "student,question,answer\nann,q1,2+13i+8j+13k\nbo,q1,(4+2i+3j)(2+3i+k)\n";
+    std::ofstream(dir / "ov.csv") << "student,question,score,comment\nbo,q1,1,fair attempt\n";
+    const fs::path out = dir / "new" / "folder";
+    const Run r = run_hamilton({"grade", (dir / "key.json").string(), (dir / "subs.csv").string(), "--out", (out / "r.csv").string(),
+                                "--gradebook", (out / "g.csv").string(), "--overrides", (dir / "ov.csv").string(), "--summary",
+                                (out / "summary").string()});
+    CHECK(r.status == 0);
+    CHECK(r.err.empty());
+    CHECK(slurp(out / "g.csv") == "student,name,total,max,q1\r\nann,Ann,2,2,2\r\nbo,Bo,1,2,1\r\n");
+    CHECK(slurp(out / "r.csv").find("bo,Bo,1,q1,3,(4+2i+3j)(2+3i+k),") != std::string::npos);
+    CHECK(slurp(out / "r.csv").find(",override,order-reversed,fair attempt") != std::string::npos);
+    CHECK(slurp(out / "summary" / "summary.csv").find("q1,2,2,1.5,2,0.5,") != std::string::npos);
+    CHECK(slurp(out / "summary" / "summary.pdf").rfind("%PDF", 0) == 0);
+
+    std::ofstream(dir / "bad.csv") << "name,question,answer\nann,q1,1\n";
+    const Run bad = run_hamilton({"grade", (dir / "key.json").string(), (dir / "bad.csv").string()});
+    CHECK(bad.status == 2);
+    CHECK(bad.out.empty());  // no report header before the error (regression)
+    CHECK(lines(bad.err) == 1);
+}
+
+TEST_CASE("cli check: --part matches case-insensitively, as question ids do") {
+    const Run r = run_hamilton({"check", "rotation.triangle", "a=(1,0,0)", "b=(0,1,0)", "c=(0,0,1)", "axis=(0,0,1)", "angle=90deg",
+                                "--part", "Area", "--answer", "sqrt(3)/2"});
+    CHECK(r.status == 0);
+    CHECK(r.out.rfind("correct (score 1)", 0) == 0);
 }

@@ -266,10 +266,10 @@ TEST_CASE("report: CSV cells are quoted and neutralised; totals follow each stud
     std::ostringstream out;
     write_report_csv(r, out);
     const std::string csv = out.str();
-    CHECK(csv.rfind("student,variant,question,answer,score,max,correct,feedback,message\r\n", 0) == 0);
-    CHECK(csv.find("'=cmd|' /C calc'!A0,1,q1,'-2+13i+8j+13k,0,1,false,sign-error,") != std::string::npos);
-    CHECK(csv.find("'=cmd|' /C calc'!A0,1,TOTAL,,0,4,0,,\r\n") != std::string::npos);
-    CHECK(csv.find(",q2.B,,0,0.25,false,missing,No answer was given.\r\n") != std::string::npos);
+    CHECK(csv.rfind("student,name,variant,question,line,answer,parsed,score,max,correct,status,feedback,message\r\n", 0) == 0);
+    CHECK(csv.find("'=cmd|' /C calc'!A0,,1,q1,2,'-2+13i+8j+13k,'-2 + 13*i + 8*j + 13*k,0,1,false,graded,sign-error,") != std::string::npos);
+    CHECK(csv.find("'=cmd|' /C calc'!A0,,1,TOTAL,,,,0,4,,total,,\r\n") != std::string::npos);
+    CHECK(csv.find(",q2.B,,,,0,0.25,false,graded,missing,No answer was given.\r\n") != std::string::npos);
     CHECK(csv_cell("a,b") == "\"a,b\"");
     CHECK(csv_cell("say \"hi\"") == "\"say \"\"hi\"\"\"");
     CHECK(csv_cell("+1") == "'+1");
