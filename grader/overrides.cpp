@@ -47,16 +47,7 @@ void apply_overrides(GradeReport& report, const std::string& path) {
         const double score = std::strtod(score_text.c_str(), &end);
         if (score_text.empty() || errno != 0 || *end != '\0' || !std::isfinite(score))
             throw fail(line, "the score " + quote_text(score_text) + " is not a number");
-        auto problem = [&](const std::string& why) {
-            Problem p;
-            p.line = line;
-            p.reason = why;
-            p.student = student;
-            p.question = question;
-            p.answer = score_text;
-            p.file = path;
-            report.problems.push_back(std::move(p));
-        };
+        auto problem = [&](const std::string& why) { report.problems.push_back({line, why, student, question, score_text, path}); };
         // the student's report (with a roster, one per student; else possibly one per variant)
         std::vector<StudentReport*> matches;
         for (StudentReport& s : report.students)
