@@ -1,6 +1,6 @@
-// TikZ diagrams: Argand diagrams for the complex families, oblique 3-D pictures for rotations.
-// Coordinates are computed here (cm) from approx() of the exact data, and labels are placed
-// greedily where they overlap least with lines, points and other labels.
+// TikZ diagrams: Argand diagrams for the complex families, 3-D pictures for rotations.
+// Coordinates are computed here (cm) from approx() of the exact data; the Canvas places the
+// labels, the View chooses where a 3-D picture is seen from.
 #include "generator/diagram.h"
 
 #include "algebra/exact.h"
@@ -8,8 +8,9 @@
 #include "algebra/format.h"
 #include "algebra/rotation.h"
 #include "families/family.h"
-#include "generator/latex_printer.h"
 #include "families/param_set.h"
+#include "generator/canvas.h"
+#include "generator/view.h"
 
 #include <ginac/ginac.h>
 
@@ -17,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <optional>
 
 namespace hamilton {
@@ -24,14 +26,6 @@ namespace hamilton {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-struct P2 {
-    double x = 0, y = 0;
-};
-P2 operator+(P2 a, P2 b) { return {a.x + b.x, a.y + b.y}; }
-P2 operator-(P2 a, P2 b) { return {a.x - b.x, a.y - b.y}; }
-P2 operator*(double s, P2 a) { return {s * a.x, s * a.y}; }
-double norm(P2 a) { return std::hypot(a.x, a.y); }
 
 /// A coordinate with three decimals; never "-0.000".
 std::string num(double v) {
@@ -42,120 +36,21 @@ std::string num(double v) {
 }
 std::string pt(P2 p) { return "(" + num(p.x) + "," + num(p.y) + ")"; }
 
-struct Box {
-    double x0, y0, x1, y1;
-    double overlap(const Box& o) const {
-        const double w = std::min(x1, o.x1) - std::max(x0, o.x0);
-        const double h = std::min(y1, o.y1) - std::max(y0, o.y0);
-        return w > 0 && h > 0 ? w * h : 0;
-    }
-    bool contains(P2 p) const { return p.x > x0 && p.x < x1 && p.y > y0 && p.y < y1; }
-};
+/// Points along a curve for its label to slide on: the middle first, then out to a third
+/// either side, each with the direction (degrees) the label prefers there.
+std::vector<Canvas::Anchor> anchors_along(const std::function<P2(double)>& at, const std::function<double(double)>& prefer) {
+    std::vector<Canvas::Anchor> out;
+    for (double t : {0.5, 0.42, 0.58, 0.34, 0.66})
+        out.push_back({at(t), prefer(t)});
+    return out;
+}
 
-/// A TikZ picture being assembled: drawing commands, and what labels must avoid.
-class Canvas {
-public:
-    void draw(const std::string& cmd) { cmds_.push_back(cmd); }
-    void obstacle(P2 a, P2 b) { segs_.push_back({a, b}); }
-    void polyline_obstacle(const std::vector<P2>& ps) {
-        for (std::size_t k = 1; k < ps.size(); ++k) obstacle(ps[k - 1], ps[k]);
-    }
-    void dot(P2 p) { dots_.push_back(p); }
-    /// A label already fixed in place (tick labels), as a box to avoid.
-    void fixed_box(const Box& b) { fixed_.push_back(b); }
-
-    /// A label in math mode at a point, preferably in direction `prefer` (degrees).
-    void label(P2 at, const std::string& math, double prefer, double gap = 0.1) {
-        labels_.push_back({at, math, prefer, gap});
-    }
-
-    std::string finish(const std::string& caption = "") {
-        std::string out = "\\begin{tikzpicture}[line cap=round, line join=round, >=stealth]\n";
-        for (const auto& c : cmds_) out += "  " + c + "\n";
-        std::vector<Box> placed = fixed_;
-        // points drawn on top of each other get one label: "z = zw"
-        std::vector<Label> merged;
-        for (const auto& l : labels_) {
-            auto same = std::find_if(merged.begin(), merged.end(), [&](const Label& m) { return norm(m.at - l.at) < 0.05; });
-            if (same != merged.end() && same->gap == l.gap) same->math += " = " + l.math;
-            else merged.push_back(l);
-        }
-        for (const auto& l : merged) out += "  " + place(l, placed) + "\n";
-        if (!caption.empty())
-            out += "  \\node[below=2pt, font=\\small] at (current bounding box.south) {" +
-                   caption + "};\n";
-        out += "\\end{tikzpicture}\n";
-        return out;
-    }
-
-private:
-    struct Seg {
-        P2 a, b;
-    };
-    struct Label {
-        P2 at;
-        std::string math;
-        double prefer, gap;
-    };
-    std::vector<std::string> cmds_;
-    std::vector<Seg> segs_;
-    std::vector<P2> dots_;
-    std::vector<Box> fixed_;
-    std::vector<Label> labels_;
-
-    static double width_cm(const std::string& math) { return 0.18 * latex_width(math) + 0.12; }
-    static double height_cm(const std::string& math) {
-        return math.find("\\frac") != std::string::npos ? 0.78 : math.find("\\sqrt") != std::string::npos ? 0.5 : 0.42;
-    }
-
-    std::string place(const Label& l, std::vector<Box>& placed) const {
-        const double w = width_cm(l.math), h = height_cm(l.math);
-        double best_cost = 1e18;
-        double best_angle = l.prefer, best_gap = l.gap;
-        Box best_box{};
-        for (int k = 0; k < 48; ++k) {
-            const double a = l.prefer + 22.5 * (((k % 16) + 1) / 2) * (k % 2 ? 1 : -1);
-            const double gap = l.gap + 0.25 * (k / 16);
-            const double r = a * kPi / 180;
-            // the node's border point at angle a+180 sits at `at + gap·dir`
-            const P2 dir{std::cos(r), std::sin(r)};
-            const double ex = std::fabs(dir.x) * w / 2, ey = std::fabs(dir.y) * h / 2;
-            // centre of a box whose border point towards -dir touches at+gap·dir
-            const double t = std::min(ex > 1e-9 ? (w / 2) / std::fabs(dir.x) : 1e9, ey > 1e-9 ? (h / 2) / std::fabs(dir.y) : 1e9);
-            const P2 c = l.at + (gap + t) * dir;
-            const Box b{c.x - w / 2, c.y - h / 2, c.x + w / 2, c.y + h / 2};
-            double cost = 0.004 * std::fabs(a - l.prefer) + 0.8 * (gap - l.gap);
-            for (const Box& o : placed) cost += 40 * b.overlap(o);
-            for (const P2& d : dots_)
-                if (b.contains(d)) cost += 3;
-            for (const Seg& s : segs_) {
-                const double len = norm(s.b - s.a);
-                const int n = std::max(2, static_cast<int>(len / 0.06));
-                int inside = 0;
-                for (int i = 0; i <= n; ++i)
-                    if (b.contains(s.a + (static_cast<double>(i) / n) * (s.b - s.a))) ++inside;
-                cost += 0.25 * inside;
-            }
-            if (cost < best_cost - 1e-9) best_cost = cost, best_angle = a, best_box = b, best_gap = gap;
-        }
-        placed.push_back(best_box);
-        const double r = best_angle * kPi / 180;
-        const P2 at = l.at + best_gap * P2{std::cos(r), std::sin(r)};
-        double anchor = std::fmod(best_angle + 180, 360);
-        if (anchor < 0) anchor += 360;
-        return "\\node[anchor=" + num(anchor) + ", inner sep=1pt, font=\\small] at " + pt(at) + " {\\(" + l.math + "\\)};";
-    }
-};
-
-/// A nice tick step for data of extent R: 1, 2, 5, 10, … with at most ~5 ticks.
-double tick_step(double R) {
-    double step = 1;
-    while (R / step > 5) {
-        if (R / (step * 2) <= 5) return step * 2;
-        if (R / (step * 5) <= 5) return step * 5;
-        step *= 10;
-    }
-    return step;
+/// A nice tick step for data of extent R drawn at `unit` cm: 1, 2, 5, 10, … with at most ~5
+/// ticks, and never closer than 0.6 cm, where the numbers "−4" and "−3" would touch.
+double tick_step(double R, double unit) {
+    for (double step = 1;; step *= 10)
+        for (double m : {1.0, 2.0, 5.0})
+            if (R / (m * step) <= 5 && m * step * unit >= 0.6) return m * step;
 }
 
 /// An angle for a label: "120^\circ" when it is a whole number of degrees, else its exact form.
@@ -173,6 +68,8 @@ struct C2 {
 
 class Argand {
 public:
+    /// Scaled so that the points of `fit` take about 4.4 cm; the axes are drawn last,
+    /// sized to what was drawn and labelled.
     explicit Argand(const std::vector<C2>& fit) {
         double minx = 0, maxx = 0, miny = 0, maxy = 0, R = 0;
         for (const C2& z : fit) {
@@ -182,11 +79,10 @@ public:
         }
         if (R <= 0) R = 1;
         const double pad = 0.3 * R;
-        x0_ = minx - pad, x1_ = maxx + pad, y0_ = miny - pad, y1_ = maxy + pad;
-        const double span = std::max(x1_ - x0_, y1_ - y0_);
+        const double span = std::max(maxx - minx, maxy - miny) + 2 * pad;
         unit_ = std::min(1.0, 4.4 / span);
-        step_ = tick_step(R);
-        axes();
+        step_ = tick_step(R, unit_);
+        frame_ = {(minx - pad) * unit_, (miny - pad) * unit_, (maxx + pad) * unit_, (maxy + pad) * unit_};
     }
 
     P2 at(C2 z) const { return {z.re * unit_, z.im * unit_}; }
@@ -205,7 +101,28 @@ public:
         c_.draw("\\draw[dashed] " + pt(at(a)) + " -- " + pt(at(b)) + ";");
         c_.obstacle(at(a), at(b));
     }
-    /// An arc about 0 from angle a to angle b (radians) at radius r (cm), with a label.
+    /// A closed polygon through the points, dashed.
+    void dashed_polygon(const std::vector<C2>& zs) {
+        std::string path = "\\draw[dashed] ";
+        for (const C2& w : zs) path += pt(at(w)) + " -- ";
+        c_.draw(path + "cycle;");
+        for (std::size_t k = 0; k < zs.size(); ++k) c_.obstacle(at(zs[k]), at(zs[(k + 1) % zs.size()]));
+    }
+    /// A dotted circle about 0 of radius r (data units).
+    void circle(double r) {
+        c_.draw("\\draw[densely dotted] (0,0) circle[radius=" + num(r * unit_) + "];");
+        std::vector<P2> ps;
+        for (int k = 0; k <= 72; ++k) ps.push_back({r * unit_ * std::cos(k * kPi / 36), r * unit_ * std::sin(k * kPi / 36)});
+        c_.polyline_obstacle(ps);
+    }
+    /// A label that may slide along the segment from 0 to z, beside it.
+    void segment_label(C2 z, const std::string& label) {
+        const P2 p = at(z);
+        const double side = std::atan2(z.im, z.re) * 180 / kPi + 90;
+        c_.label_along(anchors_along([&](double t) { return t * p; }, [&](double) { return side; }), label, 0.08);
+    }
+    /// An arc about 0 from angle a to angle b (radians) at radius r (cm), with a label that
+    /// stays by the arc.
     void arc(double a, double b, double r, const std::string& label, const std::string& style = "->") {
         std::vector<P2> ps;
         const int n = std::max(8, static_cast<int>(std::fabs(b - a) * 12));
@@ -218,43 +135,86 @@ public:
         c_.draw(path);
         c_.polyline_obstacle(ps);
         if (!label.empty()) {
-            const double m = (a + b) / 2;
-            c_.label({r * std::cos(m), r * std::sin(m)}, label, m * 180 / kPi, 0.06);
+            auto angle = [&](double t) { return a + (b - a) * t; };
+            c_.label_along(anchors_along([&](double t) { return P2{r * std::cos(angle(t)), r * std::sin(angle(t))}; },
+                                         [&](double t) { return angle(t) * 180 / kPi; }),
+                           label, 0.06);
         }
     }
-    std::string finish(const std::string& caption = "") { return c_.finish(caption); }
+
+    /// The picture with its axes: long enough to hold every line, point and label drawn, so
+    /// that no arc runs past an axis's end or through its name. Each time the labels placed
+    /// along the axes need more room, the axes grow and the labels are placed again.
+    Picture finish(const std::string& caption = "") const {
+        Box frame = frame_;
+        if (const auto ink = c_.ink()) frame = frame.joined(ink->grown(kFrameMargin));
+        frame = frame.joined({-kMinStub, -kMinStub, kMinStub, kMinStub});
+        Canvas c;
+        for (int round = 0; round < 6; ++round) {
+            c = c_;
+            axes(c, frame);
+            Box need = frame;
+            for (const Box& b : c.placed_boxes()) need = need.joined(b.grown(kFrameMargin / 2));
+            if (frame.holds(need)) break;
+            frame = need;
+        }
+        return c.finish(caption);
+    }
 
 private:
+    /// Room left between what is drawn and the axes' ends, and the least length of an axis
+    /// on either side of 0 (cm).
+    static constexpr double kFrameMargin = 0.3, kMinStub = 0.4;
     Canvas c_;
-    double x0_, x1_, y0_, y1_, unit_, step_;
+    double unit_ = 1, step_ = 1;
+    Box frame_;
 
-    void axes() {
-        const P2 a{x0_ * unit_, 0}, b{x1_ * unit_, 0}, c{0, y0_ * unit_}, d{0, y1_ * unit_};
-        c_.draw("\\draw[->] " + pt(a) + " -- " + pt(b) + " node[right, font=\\small] {Re};");
-        c_.draw("\\draw[->] " + pt(c) + " -- " + pt(d) + " node[above, font=\\small] {Im};");
-        c_.obstacle(a, b);
-        c_.obstacle(c, d);
-        c_.fixed_box({b.x, -0.2, b.x + 0.7, 0.2});
-        c_.fixed_box({-0.3, d.y, 0.3, d.y + 0.4});
-        const double tick = 0.07;
+    void axes(Canvas& c, const Box& f) const {
+        c.set_frame(f);
+        c.set_unit(unit_);
+        c.underlay("\\draw[->] " + pt({f.x0, 0}) + " -- " + pt({f.x1, 0}) + " node[right, font=\\small] {Re};");
+        c.underlay("\\draw[->] " + pt({0, f.y0}) + " -- " + pt({0, f.y1}) + " node[above, font=\\small] {Im};");
+        c.obstacle({f.x0, 0}, {f.x1, 0}, true);
+        c.obstacle({0, f.y0}, {0, f.y1}, true);
+        c.fixed_label({f.x1, -0.2, f.x1 + 0.6, 0.2});
+        c.fixed_label({-0.3, f.y1, 0.3, f.y1 + 0.4});
+        // tick numbers in \scriptsize: a digit about 0.13 cm, the minus sign 0.2 cm, 1.5pt of padding
+        auto width = [](const std::string& t) {
+            double w = 0.1;
+            for (char ch : t) w += ch == '-' ? 0.2 : 0.13;
+            return w;
+        };
+        const double tick = 0.07, height = 0.3;
         for (int axis = 0; axis < 2; ++axis) {
-            const double lo = axis == 0 ? x0_ : y0_, hi = axis == 0 ? x1_ : y1_;
+            const double lo = (axis == 0 ? f.x0 : f.y0) / unit_, hi = (axis == 0 ? f.x1 : f.y1) / unit_;
             for (long k = static_cast<long>(std::ceil(lo / step_)); k * step_ <= hi; ++k) {
-                if (k == 0) continue;
                 const double v = k * step_ * unit_;
-                if (std::fabs(v) > (axis == 0 ? std::fabs(x1_ * unit_) : std::fabs(y1_ * unit_)) - 0.3 && v > 0) continue;
+                // none at 0, nor under the arrow heads
+                if (k == 0 || v > (axis == 0 ? f.x1 : f.y1) - 0.3 || v < (axis == 0 ? f.x0 : f.y0) + 0.1) continue;
                 const std::string txt = std::to_string(static_cast<long>(k * step_));
+                const double w = width(txt);
                 if (axis == 0) {
-                    c_.draw("\\draw " + pt({v, -tick}) + " -- " + pt({v, tick}) + " node[pos=0, below, font=\\scriptsize, inner sep=1.5pt] {$" + txt + "$};");
-                    c_.fixed_box({v - 0.15, -0.4, v + 0.15, -tick});
+                    c.underlay("\\draw " + pt({v, -tick}) + " -- " + pt({v, tick}) + ";");
+                    if (c.fixed_label({v - w / 2, -tick - height, v + w / 2, -tick}))
+                        c.underlay("\\node[below, font=\\scriptsize, inner sep=1.5pt] at " + pt({v, -tick}) + " {$" + txt + "$};");
                 } else {
-                    c_.draw("\\draw " + pt({-tick, v}) + " -- " + pt({tick, v}) + " node[pos=0, left, font=\\scriptsize, inner sep=1.5pt] {$" + txt + "$};");
-                    c_.fixed_box({-0.45, v - 0.12, -tick, v + 0.12});
+                    c.underlay("\\draw " + pt({-tick, v}) + " -- " + pt({tick, v}) + ";");
+                    if (c.fixed_label({-tick - w, v - height / 2, -tick, v + height / 2}))
+                        c.underlay("\\node[left, font=\\scriptsize, inner sep=1.5pt] at " + pt({-tick, v}) + " {$" + txt + "$};");
                 }
             }
         }
-        c_.draw("\\node[below left, font=\\scriptsize, inner sep=1.5pt] at (0,0) {$0$};");
-        c_.fixed_box({-0.3, -0.35, 0, 0});
+        // the origin's 0 in the first free corner, or none
+        const double w0 = width("0");
+        const struct {
+            Box box;
+            const char* where;
+        } corners[] = {{{-w0, -height, 0, 0}, "below left"}, {{0, -height, w0, 0}, "below right"}, {{-w0, 0, 0, height}, "above left"}};
+        for (const auto& corner : corners)
+            if (c.fixed_label(corner.box)) {
+                c.underlay(std::string("\\node[") + corner.where + ", font=\\scriptsize, inner sep=1.5pt] at (0,0) {$0$};");
+                break;
+            }
     }
 };
 
@@ -274,7 +234,7 @@ std::string complex_latex(const std::pair<GiNaC::ex, GiNaC::ex>& z) {
 double arg(C2 z) { return std::atan2(z.im, z.re); }
 double modulus(C2 z) { return std::hypot(z.re, z.im); }
 
-std::string complex_diagram(const Figure& fig, const ParamSet& ps, const Solution& s, bool answer) {
+Picture complex_diagram(const Figure& fig, const ParamSet& ps, const Solution& s, bool answer) {
     const auto zx = ps.complex("z");
     const C2 z = cnum(zx);
     const std::string zl = "z = " + complex_latex(zx);
@@ -301,9 +261,7 @@ std::string complex_diagram(const Figure& fig, const ParamSet& ps, const Solutio
         if (answer) fit.push_back(r);
         if (fig.unit_circle) fit.push_back({1, 1}), fit.push_back({-1, -1});
         Argand a(fit);
-        if (fig.unit_circle) {
-            a.canvas().draw("\\draw[densely dotted] (0,0) circle[radius=" + num(a.unit()) + "];");
-        }
+        if (fig.unit_circle) a.circle(1);
         a.arrow(z, "z");
         if (answer) {
             if (fig.mirror) a.dashed(z, r);
@@ -318,9 +276,8 @@ std::string complex_diagram(const Figure& fig, const ParamSet& ps, const Solutio
         a.arrow(z, "z");
         std::string values;
         if (answer && modulus(z) > 0) {
-            const P2 mid = 0.5 * a.at(z);
             const std::string& r = fig.result;
-            a.canvas().label(mid, r, arg(z) * 180 / kPi + 90, 0.08);
+            a.segment_label(z, r);
             values = r + " = " + show(s.answer().components[0]).latex;
             if (fig.argument) {
                 const double theta = approx(s.answer().components[1]);
@@ -349,7 +306,7 @@ std::string complex_diagram(const Figure& fig, const ParamSet& ps, const Solutio
         // the roots on their circle, a regular polygon; z itself only where it fits beside them
         std::vector<C2> roots;
         for (const PartAnswer& a : s.answers) roots.push_back(cval(a.value));
-        if (roots.empty()) return "";
+        if (roots.empty()) return {};
         const double rho = modulus(roots[0]);
         const bool show_z = modulus(z) <= 2.5 * rho;
         std::vector<C2> fit{{rho, rho}, {-rho, -rho}};
@@ -357,12 +314,8 @@ std::string complex_diagram(const Figure& fig, const ParamSet& ps, const Solutio
         Argand a(fit);
         if (show_z) a.arrow(z, "z", "thin");
         if (!answer) return a.finish("\\(" + zl + "\\)");
-        a.canvas().draw("\\draw[densely dotted] (0,0) circle[radius=" + num(rho * a.unit()) + "];");
-        if (roots.size() > 2) {
-            std::string path = "\\draw[dashed] ";
-            for (const C2& w : roots) path += pt(a.at(w)) + " -- ";
-            a.canvas().draw(path + "cycle;");
-        }
+        a.circle(rho);
+        if (roots.size() > 2) a.dashed_polygon(roots);
         for (std::size_t k = 0; k < roots.size(); ++k) a.arrow(roots[k], "w_{" + std::to_string(k) + "}", "very thick");
         const auto& w0 = s.answers[0].value.components;
         const GiNaC::ex radius = exact_sqrt(canonical(w0[0] * w0[0] + w0[1] * w0[1]));
@@ -385,20 +338,11 @@ std::string complex_diagram(const Figure& fig, const ParamSet& ps, const Solutio
         }
         return a.finish("\\(" + zl + "\\), \\(n = " + std::to_string(n) + "\\)");
     }
-    return "";
+    return {};
 }
 
 // --- 3-D pictures ----------------------------------------------------------------------
 
-struct V3 {
-    double x = 0, y = 0, z = 0;
-};
-V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
-double dot3(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-V3 cross3(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-double len3(V3 a) { return std::sqrt(dot3(a, a)); }
 V3 v3(const Vec3& v) { return {approx(v[0]), approx(v[1]), approx(v[2])}; }
 V3 v3(const Value& v) { return {approx(v.components[0]), approx(v.components[1]), approx(v.components[2])}; }
 
@@ -407,23 +351,18 @@ V3 turn(V3 p, V3 n, double t) {
     return std::cos(t) * p + std::sin(t) * cross3(n, p) + (1 - std::cos(t)) * dot3(n, p) * n;
 }
 
-/// A cabinet-style oblique projection: y to the right, z up, x towards the viewer
-/// (drawn down-left at 30° below the horizontal, foreshortened to 0.6), scaled so the data fit ~5 cm.
+/// A 3-D picture seen orthographically from a View (z up), scaled so the data fit ~5 cm.
 class Space {
 public:
-    explicit Space(const std::vector<V3>& fit) {
+    Space(const std::vector<V3>& fit, const View& view) : view_(view) {
         double M = 1;
         for (const V3& p : fit) M = std::max({M, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
         M_ = M;
         unit_ = 2.3 / M;
+        c_.set_unit(unit_);
         axes();
     }
-    P2 at(V3 p) const {
-        // x at 210° rather than the usual 225°: at 45° the common axis (1, 1, 1) would be
-        // drawn on top of the x-axis
-        const double k = 0.6, cx = k * std::cos(kPi / 6), cy = k * std::sin(kPi / 6);
-        return {unit_ * (p.y - cx * p.x), unit_ * (p.z - cy * p.x)};
-    }
+    P2 at(V3 p) const { return unit_ * view_.at(p); }
     double extent() const { return M_; }
     Canvas& canvas() { return c_; }
 
@@ -442,7 +381,10 @@ public:
         for (const V3& p : ps) path += pt(at(p)) + " -- ";
         path += "cycle;";
         c_.draw(path);
-        for (std::size_t k = 0; k < ps.size(); ++k) c_.obstacle(at(ps[k]), at(ps[(k + 1) % ps.size()]));
+        std::vector<P2> drawn;
+        for (const V3& p : ps) drawn.push_back(at(p));
+        for (std::size_t k = 0; k < ps.size(); ++k) c_.obstacle(drawn[k], drawn[(k + 1) % ps.size()]);
+        c_.face(drawn);
     }
     /// The rotation axis through 0 along the unit vector n, with its name at the tip.
     void rotation_axis(V3 n, const std::string& name) {
@@ -467,19 +409,25 @@ public:
             segment(c, p, "densely dashed, thin");
             segment(c, turn(p, n, t), "densely dashed, thin");
             c_.draw("\\fill " + pt(at(c)) + " circle[radius=1pt];");
+            c_.dot(at(c));
         }
         if (!label.empty()) {
-            const P2 mid = at(turn(p, n, t / 2));
+            // beside the path, away from its centre, anywhere along its middle third
             const P2 centre = at(c);
-            c_.label(mid, label, std::atan2(mid.y - centre.y, mid.x - centre.x) * 180 / kPi, 0.06);
+            c_.label_along(anchors_along([&](double s) { return at(turn(p, n, t * s)); },
+                                         [&](double s) {
+                                             const P2 m = at(turn(p, n, t * s));
+                                             return std::atan2(m.y - centre.y, m.x - centre.x) * 180 / kPi;
+                                         }),
+                           label, 0.06);
         }
     }
-    std::string finish(const std::string& caption) { return c_.finish(caption); }
+    Picture finish(const std::string& caption) const { return c_.finish(caption); }
 
 private:
     Canvas c_;
+    View view_;
     double M_ = 1, unit_ = 1;
-    P2 centre_{};
 
     double prefer_away(P2 q) const {
         return norm(q) < 1e-6 ? 45 : std::atan2(q.y, q.x) * 180 / kPi;
@@ -537,20 +485,20 @@ std::string degrees_latex(double radians) {
 /// The frame turned by each orientation. One frame: x', y', z' with the rotation's axis and
 /// the path of one axis tip through θ. Several (slerp): the turned x-axis of each, labelled,
 /// and the path its tip takes from the first to the last.
-std::string frames_diagram(const Figure& fig, const ParamSet& ps, bool answer) {
+Picture frames_diagram(const Figure& fig, const ParamSet& ps, bool answer) {
     std::vector<Orientation> all = fig.orientations(ps);
     std::vector<Orientation> shown;
     for (const auto& o : all)
         if (answer || o.given) shown.push_back(o);
-    if (shown.empty()) return "";
-    Space sp({{1.25, 1.25, 1.25}});
+    if (shown.empty()) return {};
     const V3 e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     if (all.size() == 1) {
         const Q4 q = q4(shown[0].q);
         const double s_half = len3(q.u);
+        const double sign = q.w < 0 ? -1 : 1;  // θ in [0, π]: the axis of the q with w ≥ 0
+        const V3 n = s_half > 1e-9 ? (sign / s_half) * q.u : V3{0, 0, 1};
+        Space sp({{1.25, 1.25, 1.25}}, View::choose({}, {n}, {n}));
         if (s_half > 1e-9) {
-            const double sign = q.w < 0 ? -1 : 1;  // θ in [0, π]: the axis of the q with w ≥ 0
-            const V3 n = (sign / s_half) * q.u;
             const double theta = 2 * std::atan2(s_half, sign * q.w);
             sp.rotation_axis(n, "\\hat n");
             // the tip of the coordinate axis furthest from n, carried round it
@@ -569,6 +517,7 @@ std::string frames_diagram(const Figure& fig, const ParamSet& ps, bool answer) {
     }
     // the path of one axis tip along the interpolation, then that axis in each frame: the axis
     // whose tip travels furthest on the page, so the arc is not seen end-on
+    Space sp({{1.25, 1.25, 1.25}}, View::standard());
     const Q4 first = q4(all.front().q), last = q4(all.back().q);
     auto tip_path = [&](V3 v) {
         std::vector<P2> ps;
@@ -597,7 +546,10 @@ std::string frames_diagram(const Figure& fig, const ParamSet& ps, bool answer) {
     return sp.finish(std::string("The \\(") + axis_names[best] + "\\)-axis turned by each orientation, and the path of its tip");
 }
 
-std::string rotation_diagram(const Figure& fig, const ParamSet& ps, const Solution& s, bool answer) {
+/// The unit normal of the triangle a, b, c (0 for a degenerate one).
+V3 face_normal(const std::vector<V3>& t) { return unit3(cross3(t[1] - t[0], t[2] - t[0])); }
+
+Picture rotation_diagram(const Figure& fig, const ParamSet& ps, const Solution& s, bool answer) {
     if (fig.kind == Figure::Kind::space_points) {
         const Vec3 axis_x = ps.axis("axis");
         const GiNaC::ex angle = ps.angle("angle");
@@ -614,7 +566,14 @@ std::string rotation_diagram(const Figure& fig, const ParamSet& ps, const Soluti
         }
         std::vector<V3> fit = orig;
         fit.insert(fit.end(), image.begin(), image.end());
-        Space sp(fit);
+        // a triangle and its image each seen with a fair share of its area, not edge-on
+        std::vector<V3> faces;
+        if (orig.size() == 3) {
+            faces.push_back(face_normal(orig));
+            if (answer) faces.push_back(face_normal(image));
+        }
+        // a single point: its circular path open
+        Space sp(fit, orig.size() == 3 ? View::choose(faces, {n}) : View::choose({}, {n}, {n}));
         sp.rotation_axis(n, "\\vec n");
         if (orig.size() == 3) {
             sp.polygon(orig, "thick, fill=black!12");
@@ -640,7 +599,9 @@ std::string rotation_diagram(const Figure& fig, const ParamSet& ps, const Soluti
             a2 = ps.axis(fig.rotations[1].first);
             rots.push_back({unit3(v3(*a2)), ps.angle(fig.rotations[1].second)});
         }
-        Space sp({{1.6, 1.6, 1.6}});
+        std::vector<V3> lines;
+        for (const auto& r : rots) lines.push_back(r.first);
+        Space sp({{1.6, 1.6, 1.6}}, View::choose({}, lines, lines));
         for (std::size_t k = 0; k < rots.size(); ++k) {
             const V3 n = rots[k].first;
             const std::string sub = two ? "_" + std::to_string(k + 1) : "";
@@ -655,16 +616,13 @@ std::string rotation_diagram(const Figure& fig, const ParamSet& ps, const Soluti
                                   : "Rotation by \\(" + angle_latex(t1) + "\\) about \\(\\vec n = " + axis_latex(a1) + "\\)";
         return sp.finish(caption);
     }
-    return "";
+    return {};
 }
 
-}  // namespace
-
-bool has_diagram(const Family& family) { return family.figure().kind != Figure::Kind::none; }
-
-std::string diagram_latex(const Solution& s, DiagramMode mode) {
+/// The picture of the solution's family, or none (Picture{} with empty TikZ).
+Picture draw(const Solution& s, DiagramMode mode) {
     const Family* f = find_family(s.family);
-    if (!f || !has_diagram(*f)) return "";
+    if (!f || !has_diagram(*f)) return {};
     try {
         const ParamSet ps(*f, s.params);
         const bool answer = mode == DiagramMode::solution;
@@ -675,8 +633,16 @@ std::string diagram_latex(const Solution& s, DiagramMode mode) {
         default: return complex_diagram(f->figure(), ps, s, answer);
         }
     } catch (const std::exception&) {
-        return "";  // a picture is a help, never a reason to fail the sheet
+        return {};  // a picture is a help, never a reason to fail the sheet
     }
 }
+
+}  // namespace
+
+bool has_diagram(const Family& family) { return family.figure().kind != Figure::Kind::none; }
+
+std::string diagram_latex(const Solution& s, DiagramMode mode) { return draw(s, mode).tikz; }
+
+PictureLayout diagram_layout(const Solution& s, DiagramMode mode) { return draw(s, mode).layout; }
 
 }  // namespace hamilton

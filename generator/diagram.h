@@ -2,6 +2,7 @@
 #pragma once
 
 #include "families/solution.h"
+#include "generator/canvas.h"
 
 #include <string>
 #include <string_view>
@@ -18,8 +19,13 @@ class Family;
 bool has_diagram(const Family& family);
 
 /// A self-contained `tikzpicture` (needs \usepackage{tikz}) for the solution, drawn from the
-/// family's declared Figure, or "" when the family has none or its data cannot be read. Coordinates come from approx() of the
-/// exact values; labels are placed to avoid each other; black and white only.
+/// family's declared Figure, or "" when the family has none or its data cannot be read.
+/// Coordinates come from approx() of the exact values; no label overlaps another or covers
+/// a point while there is room; black and white only.
 std::string diagram_latex(const Solution& s, DiagramMode mode);
+
+/// Where diagram_latex puts the labels, points and faces of the same picture (empty when it
+/// draws none), for checking its layout.
+PictureLayout diagram_layout(const Solution& s, DiagramMode mode);
 
 }  // namespace hamilton

@@ -1,0 +1,53 @@
+// The direction a 3-D picture is seen from, chosen so that its faces are not seen edge-on.
+#pragma once
+
+#include "generator/canvas.h"
+
+#include <cmath>
+#include <vector>
+
+namespace hamilton {
+
+/// A point or direction in space (the data's units).
+struct V3 {
+    double x = 0, y = 0, z = 0;
+};
+inline V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
+inline double dot3(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline V3 cross3(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+inline double len3(V3 a) { return std::sqrt(dot3(a, a)); }
+
+/// An orthographic view with z drawn up: the viewer in direction d = (cos e cos φ, cos e sin φ,
+/// sin e), azimuth φ from the x-axis towards y and elevation e above the xy-plane (degrees).
+class View {
+public:
+    View(double azimuth, double elevation);
+    /// The usual view: x towards the viewer and down-left, y to the right, z up.
+    static View standard() { return {30, 20}; }
+    /// The view, among a few hundred all round, that shows the faces (by their normals)
+    /// with the largest smallest share of their true area, and each circle about one of
+    /// `circles` (a rotation's path about its axis) open, its axis not seen end-on either;
+    /// among views within 0.02 of the best, the one nearest the usual. Every view kept draws
+    /// the coordinate axes apart and each of `lines` (the rotation axes) clear of them, so
+    /// none is drawn on top of another.
+    static View choose(const std::vector<V3>& normals, const std::vector<V3>& lines = {},
+                       const std::vector<V3>& circles = {});
+
+    /// Where p is drawn: (right, up) on the picture plane, in the data's units.
+    P2 at(V3 p) const { return {dot3(right_, p), dot3(up_, p)}; }
+    /// The share of a face's true area that the view shows: |d·N| for the face's normal N.
+    double area_fraction(V3 normal) const;
+    double azimuth() const { return azimuth_; }
+    double elevation() const { return elevation_; }
+
+private:
+    double azimuth_, elevation_;
+    V3 towards_viewer_, right_, up_;
+    /// True if each coordinate axis and each of the lines is drawn long enough and at an
+    /// angle from the others on the page.
+    bool keeps_apart(const std::vector<V3>& lines) const;
+};
+
+}  // namespace hamilton

@@ -1,0 +1,121 @@
+// Diagram layout: drawn exercises of every family with a figure, checked for labels that
+// collide, axes too short for what they carry, and triangles seen edge-on.
+#include "algebra/exact_zero.h"
+#include "families/family.h"
+#include "families/random.h"
+#include "generator/diagram.h"
+
+#include "tests/test_support.h"
+
+#include <cmath>
+#include <sstream>
+
+using namespace hamilton;
+
+namespace {
+
+constexpr int kDraws = 30;
+
+std::string describe(const Params& p) {
+    std::string out;
+    for (const auto& [k, v] : p) out += k + "=" + v + " ";
+    return out;
+}
+
+std::string describe(const Box& b) {
+    std::ostringstream os;
+    os << "[" << b.x0 << ", " << b.x1 << "] x [" << b.y0 << ", " << b.y1 << "]";
+    return os.str();
+}
+
+/// The area of a polygon drawn on the page (cm²), by the shoelace formula.
+double drawn_area(const std::vector<P2>& ps) {
+    double twice = 0;
+    for (std::size_t k = 0; k < ps.size(); ++k) {
+        const P2 a = ps[k], b = ps[(k + 1) % ps.size()];
+        twice += a.x * b.y - a.y * b.x;
+    }
+    return std::fabs(twice) / 2;
+}
+
+/// Every box of the picture apart from every other, no box on a dot, and for an Argand
+/// diagram every line, point and placed label inside its axes.
+void check_layout(const PictureLayout& l) {
+    std::vector<Box> all = l.labels;
+    all.insert(all.end(), l.frame_labels.begin(), l.frame_labels.end());
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        for (std::size_t j = i + 1; j < all.size(); ++j)
+            CHECK_MESSAGE(all[i].overlap(all[j]) == 0, "labels overlap: " << describe(all[i]) << " and " << describe(all[j]));
+        for (const P2& d : l.dots)
+            CHECK_MESSAGE(!all[i].near(d, Canvas::kDotRadius), "label " << describe(all[i]) << " covers the point (" << d.x << ", " << d.y << ")");
+    }
+    if (!l.frame) return;
+    REQUIRE(l.ink);
+    CHECK_MESSAGE(l.frame->holds(*l.ink), "axes " << describe(*l.frame) << " too short for the drawing " << describe(*l.ink));
+    for (const Box& b : l.labels)
+        CHECK_MESSAGE(l.frame->holds(b), "axes " << describe(*l.frame) << " too short for the label " << describe(b));
+}
+
+}  // namespace
+
+TEST_CASE("diagram: no label overlaps another or covers a point, and the axes hold everything, in drawn exercises of every family") {
+    const unsigned long seed = hamilton::test::test_seed();
+    int pictures = 0;
+    for (const Family* f : all_families()) {
+        if (!has_diagram(*f)) continue;
+        for (int n = 0; n < kDraws; ++n) {
+            Rng rng(derive_seed(seed, n, f->name()));
+            const Params p = f->draw(rng);
+            const Solution s = f->solve(p);
+            for (const DiagramMode mode : {DiagramMode::problem, DiagramMode::solution}) {
+                CAPTURE(f->name());
+                CAPTURE(describe(p));
+                CAPTURE(mode == DiagramMode::solution ? "solution" : "problem");
+                const PictureLayout l = diagram_layout(s, mode);
+                if (l.labels.empty() && l.dots.empty()) continue;  // no picture without the answer
+                ++pictures;
+                check_layout(l);
+            }
+        }
+    }
+    CHECK(pictures > 500);
+}
+
+TEST_CASE("diagram: the notes' awkward cases keep their labels apart (regressions: theta past a short Im axis, 90 degrees on a tick)") {
+    const std::vector<std::pair<std::string, Params>> cases = {
+        {"complex.polar", {{"z", "-3"}}},                                  // the θ arc over a short Im axis
+        {"complex.polar", {{"z", "1-2i"}}},                                // θ near 2π, beyond the negative axes
+        {"complex.polar", {{"z", "-4i"}, {"argument", "(-pi,pi]"}}},       // a clockwise arc
+        {"complex.rotate", {{"z", "3+i"}, {"angle", "90deg"}}},            // "90°" by its small arc
+        {"complex.rotate", {{"z", "2-i"}, {"angle", "270deg"}}},           // a path larger than the Re axis
+        {"complex.reciprocal", {{"z", "4+3i"}}},                           // the unit circle beyond z's box
+    };
+    for (const auto& [family, params] : cases) {
+        CAPTURE(family);
+        CAPTURE(describe(params));
+        check_layout(diagram_layout(find_family(family)->solve(params), DiagramMode::solution));
+    }
+}
+
+TEST_CASE("diagram: a drawn triangle and its image are each seen with at least 0.4 of their true area (regression: a line and a sliver)") {
+    const unsigned long seed = hamilton::test::test_seed();
+    const Family* f = find_family("rotation.triangle");
+    REQUIRE(f);
+    double worst = 1;
+    for (int n = 0; n < 100; ++n) {
+        Rng rng(derive_seed(seed, n, f->name()));
+        const Params p = f->draw(rng);
+        CAPTURE(describe(p));
+        const Solution s = f->solve(p);
+        const PictureLayout l = diagram_layout(s, DiagramMode::solution);
+        REQUIRE(l.faces.size() == 2);
+        const double area = approx(s.answer("area").components[0]);
+        for (const auto& face : l.faces) {
+            const double seen = drawn_area(face) / (l.unit * l.unit) / area;
+            worst = std::min(worst, seen);
+            CHECK(seen >= 0.4);
+            CHECK(seen <= 1 + 1e-9);  // an orthographic view never enlarges a face
+        }
+    }
+    MESSAGE("the smallest share of a triangle's area seen: " << worst);
+}
