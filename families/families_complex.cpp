@@ -276,9 +276,10 @@ Family* complex_polar() {
         {kZ, {"argument", ParamType::arg_range, "the principal range: [0,2pi) or (-pi,pi]", "[0,2pi)"}},
         {{"", Kind::polar}},
         {[](Rng& r) {
-             // points whose argument is a table angle: integer multiples of nice directions
+             // points whose argument is a table angle: integer multiples of nice directions, off
+             // the axes (4 or −3i would need no reference angle and no quadrant: trivial beside the rest)
              const ex s3 = sqrt(ex(3));
-             const std::vector<std::pair<ex, ex>> dirs = {{1, 1}, {1, s3}, {s3, 1}, {1, 0}, {0, 1}};
+             const std::vector<std::pair<ex, ex>> dirs = {{1, 1}, {1, s3}, {s3, 1}};
              const auto& d = r.pick(dirs);
              const long k = r.uniform(1, 4);
              const long sx = r.coin() ? 1 : -1, sy = r.coin() ? 1 : -1;

@@ -232,10 +232,14 @@ Family* quaternion_normalise() {
          nullptr}, {Figure{}, "4.5cm"});
 }
 
+/// The |q|² a drawn inverse divides by: of one size in every variant (not 4 in one and 54 in
+/// the next), and never 1, where the inverse is just the conjugate.
+constexpr NormBand kInverseNorm{10, 60};
+
 Family* quaternion_inverse() {
     return new FunctionFamily(
         "quaternion.inverse", "q⁻¹ = q̄ / |q|²", {kQ}, {{"", Kind::quaternion}},
-        {[](Rng& r) { return Params{{"q", draw_quaternion(r)}}; },
+        {[](Rng& r) { return Params{{"q", draw_quaternion(r, 5, kInverseNorm)}}; },
          [](const ParamSet& ps) {
              const Quaternion q = ps.nonzero_quaternion("q"), c = q.conjugate(), inv = q.inverse();
              std::vector<Step> steps{modulus_squared_step(q)};

@@ -73,15 +73,17 @@ std::string draw_complex(Rng& rng, long m) {
     return show_complex(rng.nonzero(m), rng.nonzero(m)).text;
 }
 
-std::string draw_quaternion(Rng& rng, long m) {
+std::string draw_quaternion(Rng& rng, long m, NormBand band) {
     for (;;) {
-        ex c[4];
+        long c[4];
         int nonzero = 0;
-        for (auto& x : c) {
+        long n2 = 0;
+        for (long& x : c) {
             x = rng.uniform(-m, m);
-            nonzero += !x.is_zero();
+            nonzero += x != 0;
+            n2 += x * x;
         }
-        if (nonzero >= 2) return show(Quaternion(c[0], c[1], c[2], c[3])).text;
+        if (nonzero >= 2 && n2 >= band.lo && n2 <= band.hi) return show(Quaternion(c[0], c[1], c[2], c[3])).text;
     }
 }
 

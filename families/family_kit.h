@@ -10,6 +10,7 @@
 
 #include <ginac/ex.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -59,10 +60,15 @@ Step make_step(std::string title, std::vector<MathLine> lines, std::optional<Val
 
 // --- draws -------------------------------------------------------------------
 
-/// Nonzero Gaussian integer with parts in [-m, m] (one part may be 0), as text.
+/// A Gaussian integer off the axes, both parts nonzero in [-m, m], as text.
 std::string draw_complex(Rng& rng, long m = 6);
-/// Nonzero quaternion with integer components in [-m, m], at least two nonzero.
-std::string draw_quaternion(Rng& rng, long m = 5);
+/// A range of |q|² a draw keeps to, lo ≤ |q|² ≤ hi.
+struct NormBand {
+    long lo = 0;
+    long hi = std::numeric_limits<long>::max();
+};
+/// Nonzero quaternion with integer components in [-m, m], at least two nonzero, |q|² in the band.
+std::string draw_quaternion(Rng& rng, long m = 5, NormBand band = {});
 std::string draw_point(Rng& rng, long m = 4);
 /// An axis whose normalisation stays exact: a coordinate axis, (1,1,1), (1,2,2), (2,3,6)…
 /// with random signs and order.

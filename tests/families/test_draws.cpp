@@ -1,0 +1,60 @@
+// Balanced draws: every drawn variant of an exercise is of the same kind of difficulty.
+#include "algebra/reader.h"
+#include "families/family.h"
+#include "families/random.h"
+
+#include "tests/test_support.h"
+
+using namespace hamilton;
+using hamilton::test::same;
+
+namespace {
+
+constexpr int kSeeds = 300;
+
+}  // namespace
+
+TEST_CASE("draws: every drawn complex parameter lies off the axes (regression: 4, -3, 4i among 30 polar variants)") {
+    const unsigned long seed = hamilton::test::test_seed();
+    int checked = 0;
+    for (const Family* f : all_families()) {
+        // the roots of 8 or of −16i are as much work as those of 2 + 2√3 i: complex.roots
+        // draws z on an axis on purpose
+        if (f->name() == "complex.roots") continue;
+        for (int n = 0; n < kSeeds; ++n) {
+            Rng rng(derive_seed(seed, n, f->name()));
+            const Params p = f->draw(rng);
+            for (const ParamInfo& info : f->params()) {
+                if (info.type != ParamType::complex) continue;
+                for (const auto& [name, text] : p) {
+                    if (name != info.name) continue;
+                    CAPTURE(f->name());
+                    CAPTURE(text);
+                    const Value z = read_answer(text).value;
+                    REQUIRE(z.kind == Kind::complex);
+                    CHECK_FALSE(same(z.components[0], 0));
+                    CHECK_FALSE(same(z.components[1], 0));
+                    ++checked;
+                }
+            }
+        }
+    }
+    CHECK(checked >= 10 * kSeeds);  // add, sub, mul, div (z and w), reciprocal, …, polar, rotate, power
+}
+
+TEST_CASE("draws: a drawn quaternion.inverse divides by |q|^2 from 10 to 60 (regression: denominators 4 and 504)") {
+    const unsigned long seed = hamilton::test::test_seed();
+    const Family* f = find_family("quaternion.inverse");
+    REQUIRE(f);
+    for (int n = 0; n < kSeeds; ++n) {
+        Rng rng(derive_seed(seed, n, f->name()));
+        const Params p = f->draw(rng);
+        CAPTURE(p[0].second);
+        const Value q = read_answer(p[0].second).value;
+        GiNaC::ex n2 = 0;
+        for (const GiNaC::ex& c : q.components) n2 += c * c;
+        const double norm2 = approx(n2);
+        CHECK(norm2 >= 10);
+        CHECK(norm2 <= 60);
+    }
+}
