@@ -33,7 +33,7 @@ std::pair<std::vector<Step>, C> multiply_steps(const Formula& lhs, const C& z, c
     std::vector<Step> steps;
     steps.push_back(make_step("Expand the product term by term",
                               {line(lhs, paren(show_complex(a, b)) + paren(show_complex(c, d))), cont(expanded)}));
-    steps.push_back(make_step("Use i² = −1 and collect the real and imaginary parts",
+    steps.push_back(make_step(prose("Use ") + inline_math("i² = −1", "i^2 = -1") + prose(" and collect the real and imaginary parts"),
                               {line(lhs, paren(raw_sum({a * c, -b * d})) + sym(" + ") + paren(raw_sum({a * d, b * c})) + sym("i")),
                                cont(show_complex(re, im))},
                               complex_value(re, im)));
@@ -123,7 +123,7 @@ std::pair<std::vector<Step>, C> divide_steps(const Formula& lhs, const std::stri
                                line(sym("conj(" + wname + ")", "\\bar{" + wname + "}"), show_complex(c, -d))},
                               complex_value(c, -d)));
     for (auto& s : num_steps) steps.push_back(std::move(s));
-    steps.push_back(make_step("The denominator is real: |w|² = u² + v²",
+    steps.push_back(make_step(prose("The denominator is real: ") + inline_math("|w|² = u² + v²", "|w|^2 = u^2 + v^2"),
                               {line(sym(wname + " conj(" + wname + ")", wname + "\\bar{" + wname + "}"),
                                     raw_sum({c * c, d * d})),
                                cont(show(n2))},
@@ -181,7 +181,7 @@ Family* complex_reciprocal() {
                                        {line(sym("1/z", "z^{-1}"), sym("conj(z)/|z|^2", "\\frac{\\bar{z}}{|z|^2}")),
                                         cont(show_complex(re, im))},
                                        complex_value(re, im)));
-             steps.push_back(make_step("Check: z times its reciprocal is 1",
+             steps.push_back(make_step(prose("Check: ") + inline_math(sym("z")) + prose(" times its reciprocal is 1"),
                                        {line(sym("z z^-1", "z z^{-1}"), show_complex(canonical(z.first * re - z.second * im),
                                                                                     canonical(z.first * im + z.second * re)))}));
              return single_answer(prose("Find the reciprocal ") + inline_math(sym("1/z", "z^{-1}")) + prose(" of ") +
@@ -235,7 +235,7 @@ Family* complex_modulus() {
              const C z = p.complex("z");
              const ex n2 = canonical(z.first * z.first + z.second * z.second), r = exact_sqrt(n2);
              return single_answer(prose("Find the modulus ") + inline_math(sym("|z|")) + prose(" of ") + z_is("z", z) + prose("."),
-                                {make_step("The distance from the origin: |z| = √(x² + y²)",
+                                {make_step(prose("The distance from the origin: ") + inline_math("|z| = √(x² + y²)", "|z| = \\sqrt{x^2 + y^2}"),
                                            {line(sym("|z|"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))),
                                             cont(sqrt_of(show(n2))),
                                             cont(show(r))},
@@ -298,7 +298,7 @@ Family* complex_polar() {
              const ex n2 = canonical(z.first * z.first + z.second * z.second), r = exact_sqrt(n2);
              const Argument arg = principal_argument(z.first, z.second, range);
              std::vector<Step> steps;
-             steps.push_back(make_step("The modulus r = √(x² + y²)",
+             steps.push_back(make_step(prose("The modulus ") + inline_math("r = √(x² + y²)", "r = \\sqrt{x^2 + y^2}"),
                                        {line(sym("r"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))),
                                         cont(show(r))},
                                        Value::scalar(r)));
@@ -307,13 +307,16 @@ Family* complex_polar() {
              if (!on_axis) {
                  // |y|/|x| reduced, as a lecturer writes it: tan⁻¹ √3, not tan⁻¹(√3/1)
                  const Formula ratio = show(canonical(abs(z.second) / abs(z.first)));
-                 steps.push_back(make_step("The reference angle α from tan α = |y|/|x|",
+                 steps.push_back(make_step(prose("The reference angle ") + inline_math("α", "\\alpha") + prose(" from ") +
+                                               inline_math("tan α = |y|/|x|", "\\tan\\alpha = |y|/|x|"),
                                            {line(sym("alpha", "\\alpha"),
                                                  sym("atan(" + ratio.text + ")", "\\tan^{-1}\\left(" + ratio.latex + "\\right)")),
                                             cont(show(arg.reference))},
                                            Value::scalar(arg.reference)));
              }
-             Step quadrant = make_step("The quadrant decides θ in " + std::string(range == ArgRange::zero_to_two_pi ? "[0, 2π)" : "(−π, π]"),
+             Step quadrant = make_step(prose("The quadrant decides ") + inline_math("θ", "\\theta") + prose(" in ") +
+                                           (range == ArgRange::zero_to_two_pi ? inline_math("[0, 2π)", "[0, 2\\pi)")
+                                                                              : inline_math("(−π, π]", "(-\\pi, \\pi]")),
                                        {line(sym("theta", "\\theta"), show(arg.theta))}, Value::scalar(arg.theta),
                                        placement_sentence(arg.placement, z));
              if (!on_axis && !arg.theta.is_equal(arg.reference)) {
@@ -339,7 +342,7 @@ Family* complex_polar() {
              }
              steps.push_back(quadrant);
              const Value answer = Value::polar(r, arg.theta);
-             steps.push_back(make_step("Write z in polar form", {line(sym("z"), show(answer))}, answer));
+             steps.push_back(make_step(prose("Write ") + inline_math(sym("z")) + prose(" in polar form"), {line(sym("z"), show(answer))}, answer));
              return single_answer(prose("Write ") + z_is("z", z) + prose(" in polar form ") +
                                     inline_math(sym("r(cos(theta) + i sin(theta))", "r(\\cos\\theta + i\\sin\\theta)")) +
                                     prose(", with ") + inline_math(sym("theta", "\\theta")) + prose(" the principal argument in ") +
@@ -412,16 +415,17 @@ Family* complex_power() {
              const std::string ns = std::to_string(n);
              const Formula zn = sym("z^" + ns, "z^{" + ns + "}");
              std::vector<Step> steps;
-             steps.push_back(make_step("The polar form of z",
+             steps.push_back(make_step(prose("The polar form of ") + inline_math(sym("z")),
                                        {line(sym("r"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))),
                                         cont(show(r)), line(sym("theta", "\\theta"), show(arg.theta))},
                                        Value::polar(r, arg.theta), placement_sentence(arg.placement, z)));
-             steps.push_back(make_step("De Moivre: raise r to the power n and multiply the angle by n",
+             steps.push_back(make_step(prose("De Moivre: raise ") + inline_math(sym("r")) + prose(" to the power ") + inline_math(sym("n")) +
+                                           prose(" and multiply the angle by ") + inline_math(sym("n")),
                                        {line(zn, sym("r^n (cos(n theta) + i sin(n theta))", "r^n(\\cos n\\theta + i\\sin n\\theta)")),
                                         line(sym("r^" + ns, "r^{" + ns + "}"), show(rn)),
                                         line(sym(ns + " theta", ns + "\\theta"), show(ntheta))},
                                        Value::polar(rn, ntheta)));
-             steps.push_back(make_step("Back to x + yi",
+             steps.push_back(make_step(prose("Back to ") + inline_math(sym("x + yi")),
                                        {line(zn, show(rn) + sym(" (cos(", "\\left(\\cos ") + show(ntheta) +
                                                  sym(") + i sin(", " + i\\sin ") + show(ntheta) + sym("))", "\\right)")),
                                         cont(show_complex(re, im))},
@@ -513,18 +517,18 @@ Family* complex_roots() {
              const Roots roots(z, n);
              const std::string ns = std::to_string(n);
              std::vector<Step> steps;
-             steps.push_back(make_step("The polar form of z",
+             steps.push_back(make_step(prose("The polar form of ") + inline_math(sym("z")),
                                        {line(sym("r"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))),
                                         cont(show(roots.r)), line(sym("theta", "\\theta"), show(roots.arg.theta))},
                                        Value::polar(roots.r, roots.arg.theta), placement_sentence(roots.arg.placement, z)));
-             steps.push_back(make_step("Every root has modulus r^(1/n)",
+             steps.push_back(make_step(prose("Every root has modulus ") + inline_math("r^(1/n)", "r^{1/n}"),
                                        {line(sym("r^(1/" + ns + ")", "r^{1/" + ns + "}"), show(roots.root_r))},
                                        Value::scalar(roots.root_r),
                                        prose("If w = ρ(cos φ + i sin φ) and wⁿ = z, then ρⁿ = r and nφ = θ + 2πk for a whole number k.")));
              std::vector<MathLine> angle_lines{line(sym("phi_k", "\\phi_k"), sym("(theta + 2 pi k)/" + ns, "\\frac{\\theta + 2\\pi k}{" + ns + "}"))};
              for (long k = 0; k < n; ++k)
                  angle_lines.push_back(line(sym("phi_" + std::to_string(k), "\\phi_{" + std::to_string(k) + "}"), show(roots.angles[static_cast<std::size_t>(k)])));
-             steps.push_back(make_step("The arguments, k = 0, …, n − 1", angle_lines, std::nullopt,
+             steps.push_back(make_step(prose("The arguments, ") + inline_math("k = 0, …, n − 1", "k = 0, \\dots, n - 1"), angle_lines, std::nullopt,
                                        prose("k = n gives the argument of k = 0 again plus 2π: there are exactly n roots, 2π/n apart.")));
              std::vector<MathLine> root_lines;
              Solution s;
@@ -538,7 +542,7 @@ Family* complex_roots() {
                  root_lines.push_back(cont(show_complex(roots.values[i].first, roots.values[i].second)));
                  s.answers.push_back({root_part(k), complex_value(roots.values[i].first, roots.values[i].second)});
              }
-             steps.push_back(make_step("The roots in the form x + yi", root_lines, std::nullopt,
+             steps.push_back(make_step(prose("The roots in the form ") + inline_math(sym("x + yi")), root_lines, std::nullopt,
                                        prose("They are the corners of a regular " + ns + "-gon on the circle of radius r^(1/n).")));
              s.statement = prose("Find the " + ns + " complex numbers ") + inline_math(sym("w")) + prose(" with ") +
                            inline_math(sym("w^" + ns + " = z", "w^{" + ns + "} = z")) + prose(", where ") + z_is("z", z) +

@@ -119,27 +119,30 @@ Family* rotation_axis_angle() {
              const Quaternion q = unit_quaternion_param(p, "q");
              const AxisAngle a = axis_angle_of(q);
              std::vector<Step> steps;
-             steps.push_back(make_step("q is a unit quaternion, so it describes a rotation",
+             steps.push_back(make_step(inline_math(sym("q")) + prose(" is a unit quaternion, so it describes a rotation"),
                                        {line(sym("|q|^2"), raw_sum(squares_of({q.w(), q.x(), q.y(), q.z()}))), cont(sym("1"))},
                                        std::nullopt, prose("A rotation through θ about the unit axis n̂ is q = cos(θ/2) + sin(θ/2) n̂.")));
              if (a.used != q)
-                 steps.push_back(make_step("w < 0: use −q, the same rotation, so that θ lies in [0, π]",
+                 steps.push_back(make_step(inline_math("w < 0", "w < 0") + prose(": use ") + inline_math("−q", "-q") + prose(", the same rotation, so that ") +
+                                               inline_math("θ", "\\theta") + prose(" lies in ") + inline_math("[0, π]", "[0, \\pi]"),
                                            {line(sym("-q"), show(a.used))}, a.used.to_value(),
                                            prose("q and −q rotate every point alike; cos(θ/2) ≥ 0 exactly when θ is in [0, π].")));
              const Formula w = show(a.used.w());
-             steps.push_back(make_step("The scalar part is cos(θ/2)",
+             steps.push_back(make_step(prose("The scalar part is ") + inline_math("cos(θ/2)", "\\cos\\tfrac{\\theta}{2}"),
                                        {line(sym("cos(theta/2)", "\\cos\\tfrac{\\theta}{2}"), w),
                                         line(sym("theta", "\\theta"), sym("2 acos(", "2\\arccos\\left(") + w + sym(")", "\\right)")),
                                         cont(show(a.theta))},
                                        Value::scalar(a.theta)));
              if (a.identity) {
-                 steps.push_back(make_step("θ = 0: q is the identity, and every axis describes it",
+                 steps.push_back(make_step(inline_math("θ = 0", "\\theta = 0") + prose(": ") + inline_math(sym("q")) +
+                                               prose(" is the identity, and every axis describes it"),
                                            {line(sym("q"), show(a.used))}, point_value(a.axis),
                                            prose("Any unit vector is a right axis; (0, 0, 1) is one.")));
              } else {
                  const Formula v = show_point({a.used.x(), a.used.y(), a.used.z()});
                  steps.push_back(make_step(
-                     "The vector part is sin(θ/2) n̂: divide by sin(θ/2)",
+                     prose("The vector part is ") + inline_math("sin(θ/2) n̂", "\\sin\\tfrac{\\theta}{2}\\,\\hat{n}") +
+                         prose(": divide by ") + inline_math("sin(θ/2)", "\\sin\\tfrac{\\theta}{2}"),
                      {line(sym("sin(theta/2)", "\\sin\\tfrac{\\theta}{2}"), sqrt_of(sym("1 - ", "1 - ") + paren(w) + sym("^2"))),
                       cont(show(a.half_sin)),
                       line(sym("n", "\\hat{n}"), sym("(x, y, z)/sin(theta/2)", "\\frac{(x, y, z)}{\\sin\\tfrac{\\theta}{2}}")),
@@ -314,7 +317,7 @@ Quaternion matrix_quaternion(const Matrix3& m, std::vector<Step>* steps) {
 
     const Entry diag[3] = {{1, 1}, {2, 2}, {3, 3}};
     steps->push_back(make_step(
-        "The trace, and the largest of T, R₁₁, R₂₂, R₃₃",
+        prose("The trace, and the largest of ") + inline_math("T, R₁₁, R₂₂, R₃₃", "T, R_{11}, R_{22}, R_{33}"),
         {line(sym("T"), sym("R11 + R22 + R33", "R_{11} + R_{22} + R_{33}")), cont(raw_sum({m[0], m[4], m[8]})), cont(show(trace)),
          line(sym("max(T, R11, R22, R33)", "\\max(T, R_{11}, R_{22}, R_{33})"),
               best == 0 ? sym("T") : entry_name(diag[best - 1])),
@@ -334,7 +337,7 @@ Quaternion matrix_quaternion(const Matrix3& m, std::vector<Step>* steps) {
                                       cont(sqrt_of(under_values) + sym("/2", "\\,/\\,2")), cont(show(pivot))};
     const ex pivot_value = c[static_cast<std::size_t>(b.pivot)];
     if (show(pivot_value).text != show(pivot).text) pivot_lines.push_back(cont(show(pivot_value)));  // √(2 + 2cos(2π/7))/2 = cos(π/7)
-    steps->push_back(make_step("Start from " + pn, pivot_lines, Value::scalar(pivot_value)));
+    steps->push_back(make_step(prose("Start from ") + inline_math(sym(pn)), pivot_lines, Value::scalar(pivot_value)));
     std::vector<MathLine> lines;
     for (const auto& o : b.others) {
         const std::string cn = kComponentNames[o.component];
@@ -348,7 +351,8 @@ Quaternion matrix_quaternion(const Matrix3& m, std::vector<Step>* steps) {
     lines.push_back(line(sym("q"), show(found)));
     steps->push_back(make_step("The other components from the off-diagonal entries", lines, found.to_value()));
     if (flip)
-        steps->push_back(make_step("w < 0: take −q, the same rotation, so that w ≥ 0", {line(sym("q"), show(q))}, q.to_value()));
+        steps->push_back(make_step(inline_math("w < 0", "w < 0") + prose(": take ") + inline_math("−q", "-q") + prose(", the same rotation, so that ") +
+                                       inline_math("w ≥ 0", "w \\ge 0"), {line(sym("q"), show(q))}, q.to_value()));
     return q;
 }
 
@@ -446,8 +450,8 @@ Family* rotation_euler() {
              const EulerFactors f = euler_factors(yaw, pitch, roll);
              std::vector<Step> steps{axis_quaternions_step(f, yaw, pitch, roll)};
              const Quaternion zy = expand_product(sym("q_z q_y"), f.yaw, f.pitch, steps,
-                                                  "Multiply yaw by pitch term by term: roll acts first, so it stands on the right");
-             const Quaternion q = expand_product(sym("q = (q_z q_y) q_x"), zy, f.roll, steps, "Then multiply by the roll on the right");
+                                                  prose("Multiply yaw by pitch term by term: roll acts first, so it stands on the right"));
+             const Quaternion q = expand_product(sym("q = (q_z q_y) q_x"), zy, f.roll, steps, prose("Then multiply by the roll on the right"));
              return single_answer(prose("Find the unit quaternion of the orientation with yaw ") + angle_given(p, "yaw", "psi", "\\psi") +
                                       prose(", pitch ") + angle_given(p, "pitch", "theta", "\\theta") + prose(" and roll ") +
                                       angle_given(p, "roll", "phi", "\\varphi") +
@@ -503,13 +507,15 @@ Family* rotation_gimbal() {
              auto angle = [&](const ex& a) { return deg ? degrees(a) : show(a); };
              std::vector<Step> steps;
              const Quaternion qy = about_axis(1, Pi / 2);
-             steps.push_back(make_step("At pitch 90°, the pitch quaternion is (1 + j)/√2",
+             steps.push_back(make_step(prose("At pitch ") + inline_math("90°", "90^\\circ") + prose(", the pitch quaternion is ") +
+                                           inline_math("(1 + j)/√2", "(1 + j)/\\sqrt{2}"),
                                        {line(sym("q_y(90°)", "q_y(90^\\circ)"), sym("cos 45° + sin 45° j", "\\cos 45^\\circ + \\sin 45^\\circ\\, j")),
                                         cont(show(qy))},
                                        qy.to_value()));
              // the product in the half angles a = ψ/2, b = φ/2, as the notes expand it
              steps.push_back(make_step(
-                 "Multiply out with a = ψ/2 and b = φ/2: only a − b survives",
+                 prose("Multiply out with ") + inline_math("a = ψ/2", "a = \\psi/2") + prose(" and ") +
+                     inline_math("b = φ/2", "b = \\varphi/2") + prose(": only ") + inline_math("a − b", "a - b") + prose(" survives"),
                  {line(sym("q"), sym("(cos a + sin a k) (sqrt(2)/2)(1 + j) (cos b + sin b i)",
                                      "(\\cos a + \\sin a\\,k)\\,\\tfrac{\\sqrt{2}}{2}(1 + j)\\,(\\cos b + \\sin b\\,i)")),
                   cont(sym("(sqrt(2)/2)(cos a + sin a k)(cos b + sin b i + cos b j - sin b k)",
@@ -527,7 +533,7 @@ Family* rotation_gimbal() {
                                              cont(angle(yaw) + sym(" - ") + (negative(roll) ? paren(angle(roll)) : angle(roll))),
                                              cont(angle(diff))};
              if (!canonical(diff - phi).is_zero()) yaw_lines.push_back(cont(angle(phi)));
-             steps.push_back(make_step("The one yaw left, in (−180°, 180°]", yaw_lines, Value::scalar(phi)));
+             steps.push_back(make_step(prose("The one yaw left, in ") + inline_math("(−180°, 180°]", "(-180^\\circ, 180^\\circ]"), yaw_lines, Value::scalar(phi)));
              const Quaternion q = locked_quaternion(p), locked = about_axis(2, phi) * qy;
              // the check with the numbers only where they are plain radicals (not at 85°, say)
              bool plain = true;
@@ -663,28 +669,30 @@ Family* rotation_slerp() {
              const Formula dot_name = sym("q1.q2", "q_1 \\cdot q_2");
              std::vector<ex> products;
              for (std::size_t k = 0; k < 4; ++k) products.push_back(canonical(q1[k] * q2[k]));
-             steps.push_back(make_step("The dot product q₁·q₂ = cos Ω",
+             steps.push_back(make_step(prose("The dot product ") + inline_math("q₁·q₂ = cos Ω", "q_1 \\cdot q_2 = \\cos\\Omega"),
                                        {line(dot_name, sym("w1 w2 + x1 x2 + y1 y2 + z1 z2", "w_1w_2 + x_1x_2 + y_1y_2 + z_1z_2")),
                                         cont(raw_sum(products)), cont(show(dot4(q1, q2)))},
                                        Value::scalar(dot4(q1, q2))));
              if (s.flipped)
-                 steps.push_back(make_step("q₁·q₂ < 0: take −q₂, the same rotation, for the shorter arc",
+                 steps.push_back(make_step(inline_math("q₁·q₂ < 0", "q_1 \\cdot q_2 < 0") + prose(": take ") + inline_math("−q₂", "-q_2") +
+                                               prose(", the same rotation, for the shorter arc"),
                                            {line(sym("-q2", "-q_2"), show(s.end)), line(sym("q1.(-q2)", "q_1 \\cdot (-q_2)"), show(s.dot))},
                                            s.end.to_value(),
                                            prose("q₂ and −q₂ are the same orientation; the one nearer q₁ gives the shorter path.")));
              const Formula tt = show(s.t);
              if (s.same) {
-                 steps.push_back(make_step("q₁ and q₂ are the same orientation: nothing to interpolate",
+                 steps.push_back(make_step(inline_math("q₁", "q_1") + prose(" and ") + inline_math("q₂", "q_2") +
+                                               prose(" are the same orientation: nothing to interpolate"),
                                            {line(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)"), show(s.result))},
                                            s.result.to_value()));
              } else {
-                 steps.push_back(make_step("The angle Ω between them",
+                 steps.push_back(make_step(prose("The angle ") + inline_math("Ω", "\\Omega") + prose(" between them"),
                                            {line(omega_sym(), sym("acos(", "\\arccos\\left(") + show(s.dot) + sym(")", "\\right)")),
                                             cont(show(s.omega)), line(sym("sin(Omega)", "\\sin\\Omega"), show(exact_sin(s.omega)))},
                                            Value::scalar(s.omega)));
                  const ex first = canonical((1 - s.t) * s.omega), second = canonical(s.t * s.omega);
                  steps.push_back(make_step(
-                     "The weights, with t = " + tt.text,
+                     prose("The weights, with ") + inline_math(sym("t = ") + tt),
                      {line(sym("sin((1 - t) Omega)/sin(Omega)", "\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}"),
                            sym("sin(", "\\sin ") + show(first) + sym(")/sin(", " \\,/\\, \\sin ") + show(s.omega) + sym(")", "")),
                       cont(show(s.a)),
@@ -693,7 +701,8 @@ Family* rotation_slerp() {
                       cont(show(s.b))}));
                  const Formula end_name = s.flipped ? sym("(-q2)", "(-q_2)") : sym("q2", "q_2");
                  steps.push_back(make_step(
-                     "Combine: slerp = (weight) q₁ + (weight) q₂",
+                     prose("Combine: ") + inline_math("slerp = (weight) q₁ + (weight) q₂",
+                                                      "\\operatorname{slerp} = (\\text{weight})\\,q_1 + (\\text{weight})\\,q_2"),
                      {line(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)"),
                            show(s.a) + sym(" ") + paren(show(q1)) + sym(" + ") + show(s.b) + sym(" ") + paren(show(s.end))),
                       cont(show(s.result))},

@@ -159,7 +159,7 @@ Family* quaternion_conjugate() {
 Step modulus_squared_step(const Quaternion& q) {
     const ex n2 = q.squaredNorm();
     const std::vector<ex> squares = squares_of({q.w(), q.x(), q.y(), q.z()});
-    return make_step("The squared modulus |q|² = w² + x² + y² + z²", {line(sym("|q|^2"), raw_sum(squares)), cont(show(n2))},
+    return make_step(prose("The squared modulus ") + inline_math("|q|² = w² + x² + y² + z²", "|q|^2 = w^2 + x^2 + y^2 + z^2"), {line(sym("|q|^2"), raw_sum(squares)), cont(show(n2))},
                      Value::scalar(n2));
 }
 
@@ -208,7 +208,7 @@ Family* quaternion_normalise() {
          [](const ParamSet& ps) {
              const Quaternion q = ps.nonzero_quaternion("q"), unit = q.normalized();
              std::vector<Step> steps{modulus_squared_step(q), modulus_step(q)};
-             steps.push_back(make_step("Divide every component by |q|",
+             steps.push_back(make_step(prose("Divide every component by ") + inline_math(sym("|q|")),
                                        {line(sym("q/|q|", "\\frac{q}{|q|}"), show_factored(unit)), cont(show(unit))},
                                        unit.to_value(),
                                        prose("A unit quaternion has modulus 1: dividing by |q| keeps its direction.")));
@@ -244,7 +244,7 @@ Family* quaternion_inverse() {
              const Quaternion q = ps.nonzero_quaternion("q"), c = q.conjugate(), inv = q.inverse();
              std::vector<Step> steps{modulus_squared_step(q)};
              steps.push_back(make_step("The conjugate", {line(sym("conj(q)", "\\bar{q}"), show(c))}, c.to_value()));
-             steps.push_back(make_step("Divide the conjugate by |q|²",
+             steps.push_back(make_step(prose("Divide the conjugate by ") + inline_math("|q|²", "|q|^2"),
                                        {line(sym("q^-1", "q^{-1}"), sym("conj(q)/|q|^2", "\\frac{1}{|q|^2}\\bar{q}")),
                                         cont(show_factored(inv))},
                                        inv.to_value()));
@@ -260,7 +260,7 @@ Family* quaternion_inverse() {
                  cont(scale + paren(show(q)) + paren(show(c)))};
              if (!unit) check.push_back(cont(scale + paren(show_full(q * c))));
              check.push_back(cont(show_full(q * inv)));
-             steps.push_back(make_step("Check: q q⁻¹ = 1", check, (q * inv).to_value()));
+             steps.push_back(make_step(prose("Check: ") + inline_math("q q⁻¹ = 1", "q\\,q^{-1} = 1"), check, (q * inv).to_value()));
              return single_answer(prose("Find the inverse ") + inline_math(sym("q^-1", "q^{-1}")) + prose(" of ") + q_is("q", q) +
                                     prose(", and check that ") + inline_math(sym("q q^-1 = 1", "q q^{-1} = 1")) + prose("."),
                                 steps, inv.to_value());
@@ -289,10 +289,12 @@ Family* quaternion_sandwich() {
          [](const ParamSet& ps) {
              const Quaternion p = ps.quaternion("p"), q = ps.quaternion("q"), pc = p.conjugate();
              std::vector<Step> steps;
-             steps.push_back(make_step("The conjugate of p", {line(sym("conj(p)", "\\bar{p}"), show(pc))}, pc.to_value()));
-             const Quaternion pq = expand_product(sym("p q"), p, q, steps, "First the product p q, term by term");
+             steps.push_back(make_step(prose("The conjugate of ") + inline_math(sym("p")), {line(sym("conj(p)", "\\bar{p}"), show(pc))}, pc.to_value()));
+             const Quaternion pq = expand_product(sym("p q"), p, q, steps,
+                                                  prose("First the product ") + inline_math("p q", "p\\,q") + prose(", term by term"));
              const Quaternion r = expand_product(sym("(p q) conj(p)", "(p q)\\bar{p}"), pq, pc, steps,
-                                                 "Then multiply p q on the right by p̄");
+                                                 prose("Then multiply ") + inline_math("p q", "p\\,q") + prose(" on the right by ") +
+                                                     inline_math("p̄", "\\bar{p}"));
              return single_answer(prose("Find ") + inline_math(sym("p q conj(p)", "p\\,q\\,\\bar{p}")) + prose(", where ") +
                                     q_is("p", p) + prose(" and ") + q_is("q", q) + prose(", and ") +
                                     inline_math(sym("conj(p)", "\\bar{p}")) + prose(" is the conjugate of p."),

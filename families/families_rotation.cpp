@@ -28,7 +28,7 @@ std::string segment_latex(const std::string& from, const std::string& to) {
 Quaternion unit_inverse(const Quaternion& q, std::vector<Step>& steps) {
     const std::vector<ex> squares = squares_of({q.w(), q.x(), q.y(), q.z()});
     const Quaternion inv = q.inverse();
-    steps.push_back(make_step("q is a unit quaternion, so its inverse is its conjugate",
+    steps.push_back(make_step(inline_math(sym("q")) + prose(" is a unit quaternion, so its inverse is its conjugate"),
                               {line(sym("|q|^2"), raw_sum(squares)), cont(show(q.squaredNorm())),
                                line(sym("q^-1", "q^{-1}"), sym("conj(q)/|q|^2", "\\frac{\\bar{q}}{|q|^2}")),
                                cont(show(inv))},
@@ -75,10 +75,10 @@ void half_angle_reduction(const Vec3& axis, const ex& angle, const Vec3& point, 
 Vec3 rotate_steps(const Quaternion& q, const Quaternion& inv, const Vec3& point, const std::string& name,
                   std::vector<Step>& steps, const Vec3& axis, const ex& angle) {
     const Quaternion r = Quaternion::pure(point[0], point[1], point[2]);
-    const Quaternion qr = quick_product("Compute q " + name, sym("q " + name), q, r, steps,
+    const Quaternion qr = quick_product(prose("Compute ") + inline_math("q " + name, "q\\," + name), sym("q " + name), q, r, steps,
                                         prose("With ") + inline_math(sym(name + " = ") + show(r)) +
                                             prose(" as a pure quaternion."));
-    const Quaternion image = quick_product("Then (q " + name + ") q⁻¹", sym("(q " + name + ") q^-1", "(q\\," + name + ")\\,q^{-1}"),
+    const Quaternion image = quick_product(prose("Then ") + inline_math("(q " + name + ") q⁻¹", "(q\\," + name + ")\\,q^{-1}"), sym("(q " + name + ") q^-1", "(q\\," + name + ")\\,q^{-1}"),
                                            qr, inv, steps);
     const Vec3 out{image.x(), image.y(), image.z()};
     half_angle_reduction(axis, angle, point, name, steps);
@@ -224,7 +224,7 @@ Family* rotation_triangle() {
                  const ex area = triangle_area(x, y, z);
                  const std::string A = "A" + prime, B = "B" + prime, C = "C" + prime;
                  steps.push_back(make_step(
-                     "The area of " + A + B + C + " from the cross product",
+                     prose("The area of ") + inline_math(A + B + C, A + B + C) + prose(" from the cross product"),
                      {line(sym(A + B, segment_latex(A, B)), show_point(xy)), line(sym(A + C, segment_latex(A, C)), show_point(xz)),
                       line(sym(A + B + " x " + A + C, segment_latex(A, B) + "\\times" + segment_latex(A, C)), show_point(n)),
                       line(sym("area", "\\text{area}"), sym("|" + A + B + " x " + A + C + "|/2",
@@ -278,7 +278,8 @@ Family* rotation_compose() {
              const Quaternion q1 = build_rotation(p.axis("axis1"), p.angle("angle1"), steps, "q1", " 1");
              const Quaternion q2 = build_rotation(p.axis("axis2"), p.angle("angle2"), steps, "q2", " 2");
              const Quaternion q = expand_product(sym("q2 q1", "q_2 q_1"), q2, q1, steps,
-                                                 "Rotation 1 acts first, so it stands on the right: q = q₂ q₁");
+                                                 prose("Rotation 1 acts first, so it stands on the right: ") +
+                                                     inline_math("q = q₂ q₁", "q = q_2 q_1"));
              return single_answer(prose("Find the single unit quaternion for the rotation through ") + inline_math(p.angle_as_given("angle1")) +
                                prose(" about ") + inline_math(show_point(p.axis("axis1"))) + prose(" followed by the rotation through ") +
                                inline_math(p.angle_as_given("angle2")) + prose(" about ") + inline_math(show_point(p.axis("axis2"))) +
@@ -326,7 +327,7 @@ Family* rotation_matrix_family() {
              const Quaternion q = build_rotation(p.axis("axis"), p.angle("angle"), steps);
              const Value m = matrix_value(q);
              steps.push_back(make_step(
-                 "Read the matrix off the components of q = w + xi + yj + zk",
+                 prose("Read the matrix off the components of ") + inline_math("q = w + xi + yj + zk", "q = w + xi + yj + zk"),
                  {line(sym("R"), sym("[[1-2(y^2+z^2), 2(xy-wz), 2(xz+wy)], [2(xy+wz), 1-2(x^2+z^2), 2(yz-wx)], [2(xz-wy), 2(yz+wx), 1-2(x^2+y^2)]]",
                                      "\\begin{pmatrix} 1-2(y^2+z^2) & 2(xy-wz) & 2(xz+wy) \\\\ 2(xy+wz) & 1-2(x^2+z^2) & 2(yz-wx) \\\\ 2(xz-wy) & 2(yz+wx) & 1-2(x^2+y^2) \\end{pmatrix}")),
                   cont(show(m))},

@@ -59,7 +59,11 @@ Solution single_answer(Formula statement, std::vector<Step> steps, Value answer)
     return s;
 }
 
-Step make_step(std::string title, std::vector<MathLine> lines, std::optional<Value> result, Formula note) {
+Step make_step(const std::string& title, std::vector<MathLine> lines, std::optional<Value> result, Formula note) {
+    return make_step(prose(title), std::move(lines), std::move(result), std::move(note));
+}
+
+Step make_step(Formula title, std::vector<MathLine> lines, std::optional<Value> result, Formula note) {
     Step s;
     s.title = std::move(title);
     s.lines = std::move(lines);

@@ -54,8 +54,11 @@ Formula show_complex(const GiNaC::ex& re, const GiNaC::ex& im);
 Formula show_point(const Vec3& v);
 /// The solution of a single-answer exercise.
 Solution single_answer(Formula statement, std::vector<Step> steps, Value answer);
-/// A step with one chain of lines and a result.
-Step make_step(std::string title, std::vector<MathLine> lines, std::optional<Value> result = std::nullopt,
+/// A step with one chain of lines and a result; its title prose with inline math.
+Step make_step(Formula title, std::vector<MathLine> lines, std::optional<Value> result = std::nullopt,
+               Formula note = {});
+/// The same, for a title of words only.
+Step make_step(const std::string& title, std::vector<MathLine> lines, std::optional<Value> result = std::nullopt,
                Formula note = {});
 
 // --- draws -------------------------------------------------------------------

@@ -37,7 +37,7 @@ Formula unit_pair(int u, int v) {
 }  // namespace
 
 Quaternion expand_product(const Formula& lhs, const Quaternion& p, const Quaternion& q, std::vector<Step>& steps,
-                          const std::string& title) {
+                          const Formula& title) {
     // first line: one bracket per term of p
     Formula expanded;
     std::vector<ex> contributions[4];
@@ -75,12 +75,15 @@ Quaternion expand_product(const Formula& lhs, const Quaternion& p, const Quatern
         collected = collected.text.empty() ? part : collected + Formula::same(" + ") + part;
     }
     if (collected.text.empty()) collected = Formula::same("0");
-    steps.push_back(make_step("Use i² = j² = k² = −1, ij = −ji = k, jk = −kj = i, ki = −ik = j and collect",
+    steps.push_back(make_step(prose("Use ") +
+                                  inline_math("i² = j² = k² = −1, ij = −ji = k, jk = −kj = i, ki = −ik = j",
+                                              "i^2 = j^2 = k^2 = -1,\\ ij = -ji = k,\\ jk = -kj = i,\\ ki = -ik = j") +
+                                  prose(" and collect"),
                               {line(lhs, collected), cont(show(pq))}, pq.to_value()));
     return pq;
 }
 
-Quaternion quick_product(const std::string& title, const Formula& lhs, const Quaternion& p, const Quaternion& q,
+Quaternion quick_product(const Formula& title, const Formula& lhs, const Quaternion& p, const Quaternion& q,
                          std::vector<Step>& steps, const Formula& note) {
     const Quaternion pq = p * q;
     steps.push_back(make_step(title, {line(lhs, paren(show(p)) + paren(show(q))), cont(show(pq))}, pq.to_value(), note));
@@ -126,8 +129,9 @@ Quaternion build_rotation(const Vec3& axis, const ex& angle, std::vector<Step>& 
                              (s_size.is_equal(1) ? Formula() : show(s_size) + sym(" ", "\\,")) + paren(nvec)));
     lines.push_back(cont(show(q)));
     const std::string subscript = index == "1" ? "\u2081" : index == "2" ? "\u2082" : index;
-    steps.push_back(make_step("Build " + (index.empty() ? qname : "q" + subscript) + " from the half angle", lines, q.to_value(),
-                              prose("A rotation through θ uses cos(θ/2) and sin(θ/2): half the angle.")));
+    steps.push_back(make_step(prose("Build ") + inline_math(index.empty() ? qname : "q" + subscript, q_name.latex) +
+                                  prose(" from the half angle"),
+                              lines, q.to_value(), prose("A rotation through θ uses cos(θ/2) and sin(θ/2): half the angle.")));
     return q;
 }
 

@@ -14,11 +14,11 @@ namespace hamilton {
 /// then i² = j² = k² = −1, ij = k, jk = i, ki = j (and their reverses) applied and
 /// the components collected. Appends two steps; returns p q.
 Quaternion expand_product(const Formula& lhs, const Quaternion& p, const Quaternion& q, std::vector<Step>& steps,
-                          const std::string& title = "Expand the product term by term");
+                          const Formula& title = prose("Expand the product term by term"));
 
 /// A one-line product step "lhs = (p)(q) = pq" for products whose expansion was shown before;
-/// `note` is the sentence after the title (maths in a title would be set as bold text).
-Quaternion quick_product(const std::string& title, const Formula& lhs, const Quaternion& p, const Quaternion& q,
+/// `note` is the sentence after the title.
+Quaternion quick_product(const Formula& title, const Formula& lhs, const Quaternion& p, const Quaternion& q,
                          std::vector<Step>& steps, const Formula& note = {});
 
 /// Normalise the axis and build q = cos(θ/2) + sin(θ/2) n̂ (suffix " 1" names the axis of

@@ -15,4 +15,6 @@ Formula prose(const std::string& s) { return {s, latex_escape(s)}; }
 
 Formula inline_math(const Formula& f) { return {f.text, "\\(" + f.latex + "\\)"}; }
 
+Formula inline_math(const std::string& text, const std::string& latex) { return inline_math(Formula(text, latex)); }
+
 }  // namespace hamilton

@@ -23,10 +23,10 @@ struct MathLine {
     std::string relation = "=";  ///< "=", "\\ne", … (LaTeX; printed as is in text, "\\ne" as "!=")
 };
 
-/// One step: a title ("Build q from the half angle"), optional prose, display lines,
-/// and the named quantity it produces (the JSON `result`).
+/// One step: a title ("Build q from the half angle", prose with inline math like a
+/// statement), optional prose, display lines, and the named quantity it produces (the JSON `result`).
 struct Step {
-    std::string title;
+    Formula title;
     Formula note;                 ///< a sentence of reasoning (prose with inline math), may be empty
     std::vector<MathLine> lines;
     std::optional<Value> result;
@@ -56,5 +56,8 @@ struct Solution {
 Formula prose(const std::string& s);
 /// Inline math inside prose: \( … \) in LaTeX.
 Formula inline_math(const Formula& f);
+/// Inline math written out twice: `text` as the plain renderings show it, in Unicode
+/// ("|q|² = w² + x² + y² + z²"), and `latex` typeset in \( … \).
+Formula inline_math(const std::string& text, const std::string& latex);
 
 }  // namespace hamilton

@@ -381,10 +381,11 @@ std::string render_steps_latex(const Solution& s, const LatexLayout& layout) {
     std::string out;
     for (const Step& step : s.steps) {
         std::string head;
-        if (!step.title.empty()) {
-            std::string title = prose_latex(step.title);
+        if (!step.title.text.empty()) {
+            // its maths set in bold too (\boldmath), as the words around it are
+            std::string title = trim(prose_formula_latex(step.title));
             if (!title.empty() && std::strchr(".:?!", title.back()) == nullptr) title += ".";
-            head += "\\textbf{" + title + "}";
+            head += "{\\bfseries\\boldmath " + title + "}";
         }
         const std::string note = trim(prose_formula_latex(step.note));
         if (!note.empty()) head += (head.empty() ? "" : " ") + note;

@@ -345,13 +345,13 @@ std::string moodle_feedback_html(const Sheet& sheet, const Exercise& e) {
     std::string out;
     for (const Step& step : s.steps) {
         out += "<p>";
-        if (!step.title.empty()) {
-            std::string title = step.title;
+        if (!step.title.text.empty()) {
+            std::string title = trim(formula_html(step.title));
             if (std::strchr(".:?!", title.back()) == nullptr) title += ".";
-            out += "<strong>" + html_escape(title) + "</strong>";
+            out += "<strong>" + title + "</strong>";
         }
         const std::string note = trim(formula_html(step.note));
-        if (!note.empty()) out += (step.title.empty() ? "" : " ") + note;
+        if (!note.empty()) out += (step.title.text.empty() ? "" : " ") + note;
         out += "</p>\n";
         if (step.lines.empty()) continue;
         double lhs_units = 0;

@@ -55,7 +55,7 @@ nlohmann::ordered_json render_json(const Solution& s) {
     nlohmann::ordered_json steps = nlohmann::ordered_json::array();
     for (const Step& step : s.steps) {
         nlohmann::ordered_json st;
-        st["title"] = step.title;
+        st["title"] = step.title.text;
         if (!step.note.text.empty()) st["note"] = step.note.text;
         st["latex"] = align_body(step);
         if (step.result) st["result"] = value_json(*step.result);
@@ -73,7 +73,7 @@ std::string render_text(const Solution& s) {
     out << "\n" << s.statement.text << "\n";
     int n = 0;
     for (const Step& step : s.steps) {
-        out << "\n" << ++n << ". " << step.title << "\n";
+        out << "\n" << ++n << ". " << step.title.text << "\n";
         if (!step.note.text.empty()) out << "   " << step.note.text << "\n";
         std::size_t width = 0;
         for (const MathLine& l : step.lines) width = std::max(width, l.lhs.text.size());

@@ -258,7 +258,7 @@ TEST_CASE("families: at 20 degrees the rotation shows the double-angle reduction
     const Solution s = f->solve({{"point", "(1,2,3)"}, {"axis", "(1,2,2)"}, {"angle", "20deg"}});
     const Step* reduction = nullptr;
     for (const Step& st : s.steps)
-        if (st.title == "Simplify with the double-angle formulas") reduction = &st;
+        if (st.title.text == "Simplify with the double-angle formulas") reduction = &st;
     REQUIRE(reduction);
     // x' = c² + (13/9)s² + (4/3)cs = 11/9 − (2/9)cos θ + (2/3)sin θ, by hand from n = (1,2,2)/3
     CHECK(reduction->lines[0].rhs.text == "c^2 + (13/9)s^2 + (4/3)c s");
@@ -267,7 +267,7 @@ TEST_CASE("families: at 20 degrees the rotation shows the double-angle reduction
     CHECK(show(s.answer()).text == "((11 + 6*sin(pi/9) - 2*cos(pi/9))/9, (22 - 4*cos(pi/9) - 3*sin(pi/9))/9, (22 + 5*cos(pi/9))/9)");
     // at a table angle there is nothing to reduce: the numbers multiply directly
     const Solution table = f->solve({{"point", "(1,2,3)"}, {"axis", "(1,1,1)"}, {"angle", "120deg"}});
-    for (const Step& st : table.steps) CHECK(st.title != "Simplify with the double-angle formulas");
+    for (const Step& st : table.steps) CHECK(st.title.text != "Simplify with the double-angle formulas");
 }
 
 TEST_CASE("families: quaternion.normalise divides by |q|, and a drawn q/|q| has modulus 1 and points along q") {
@@ -330,7 +330,7 @@ TEST_CASE("families: no step ends by repeating its last line (regression: pq = k
             for (std::size_t k = 1; k < st.lines.size(); ++k)
                 if (st.lines[k].lhs.text.empty())
                     CHECK_MESSAGE(st.lines[k].rhs.text != st.lines[k - 1].rhs.text,
-                                  s.family << ", step \"" << st.title << "\": " << st.lines[k].rhs.text);
+                                  s.family << ", step \"" << st.title.text << "\": " << st.lines[k].rhs.text);
     };
     check_no_repeat(solve("quaternion.product", {{"p", "i"}, {"q", "j"}}));
     check_no_repeat(solve("complex.polar", {{"z", "-1+2i"}}));
@@ -355,7 +355,7 @@ TEST_CASE("families: the polar reference angle is tan^-1 of |y|/|x| reduced (reg
 TEST_CASE("families: the check q q^-1 = 1 shows the product, and a unit q has no 1/1 in front") {
     auto check_lines = [](const Solution& s) {
         for (const Step& st : s.steps)
-            if (st.title.rfind("Check", 0) == 0) {
+            if (st.title.text.rfind("Check", 0) == 0) {
                 std::vector<std::string> out;
                 for (const MathLine& l : st.lines) out.push_back(l.rhs.text);
                 return out;
@@ -395,8 +395,8 @@ TEST_CASE("families: the step q r keeps its maths out of the bold title (regress
     const Solution s = solve("rotation.point", {{"point", "(1,2,3)"}, {"axis", "(1,1,1)"}, {"angle", "120deg"}});
     bool found = false;
     for (const Step& st : s.steps) {
-        CHECK_MESSAGE(st.title.find(" = ") == std::string::npos, st.title);
-        if (st.title == "Compute q r") {
+        CHECK_MESSAGE(st.title.text.find(" = ") == std::string::npos, st.title.text);
+        if (st.title.text == "Compute q r") {
             found = true;
             CHECK(st.note.latex == "With \\(r = i + 2j + 3k\\) as a pure quaternion.");
         }
@@ -409,4 +409,33 @@ TEST_CASE("families: a coefficient whose numerator is all minus signs is subtrac
     CHECK(f.latex == "\\frac{1}{2} - \\frac{1 + \\sqrt{3}}{4}k");
     CHECK(f.text == "1/2 - ((1 + sqrt(3))/4)k");
     CHECK(text(ex_of("(-1-sqrt(3))/4")) == "-(1 + sqrt(3))/4");
+}
+
+TEST_CASE("families: a step title sets its maths as maths (regression: bold titles with text-mode maths, hyphens for minus)") {
+    // outside \( … \) a title's LaTeX is words: no relation, power, root, Greek letter or minus
+    // left as text, in drawn solutions of every family
+    static const std::vector<std::string> maths_as_text = {"=", "<", "≥", "²", "⁻", "√", "−", "θ", "α", "Ω", "π", "|", "^", "₁", "₂"};
+    Rng rng(hamilton::test::test_seed());
+    for (const Family* f : all_families()) {
+        for (int n = 0; n < 8; ++n) {
+            const Solution s = f->solve(f->draw(rng));
+            for (const Step& st : s.steps) {
+                std::string words;
+                for (std::size_t at = 0; at < st.title.latex.size();) {
+                    const std::size_t open = st.title.latex.find("\\(", at);
+                    words += st.title.latex.substr(at, open == std::string::npos ? std::string::npos : open - at);
+                    if (open == std::string::npos) break;
+                    const std::size_t close = st.title.latex.find("\\)", open);
+                    REQUIRE_MESSAGE(close != std::string::npos, st.title.latex);
+                    at = close + 2;
+                }
+                for (const std::string& m : maths_as_text)
+                    CHECK_MESSAGE(words.find(m) == std::string::npos, f->name() << ": \"" << st.title.latex << "\" has " << m << " as text");
+            }
+        }
+    }
+    // the plain renderings keep the title as it reads: Unicode, no TeX
+    const Solution p = solve("complex.polar", {{"z", "1+i"}});
+    CHECK(p.steps[0].title.text == "The modulus r = √(x² + y²)");
+    CHECK(p.steps[0].title.latex == "The modulus \\(r = \\sqrt{x^2 + y^2}\\)");
 }

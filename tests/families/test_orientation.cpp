@@ -85,7 +85,7 @@ TEST_CASE("rotation.axis_angle: theta = 2 acos w and n = v / sin(theta/2), with 
     s = f.solve({{"q", "-1/2+1/2i+1/2j+1/2k"}});
     CHECK(same(s.answer("angle").components[0], 2 * Pi / 3));
     CHECK(same(s.answer("axis").components[0], -sqrt(ex(3)) / 3));
-    CHECK(s.steps[1].title.find("w < 0") == 0);
+    CHECK(s.steps[1].title.text.find("w < 0") == 0);
     // a half turn: q = i, θ = π about (1,0,0), and −n̂ is right too
     s = f.solve({{"q", "i"}});
     CHECK(same(s.answer("angle").components[0], Pi));
@@ -120,7 +120,7 @@ TEST_CASE("rotation.from_matrix: the branch of the largest of T, R11, R22, R33, 
     // a half turn about x: T = −1 < R11 = 1, so x comes first: x = √(1 + 1 + 1 + 1)/2 = 1
     const Solution half = f.solve({{"matrix", "[[1,0,0],[0,-1,0],[0,0,-1]]"}});
     CHECK(quaternion_of(half.answer()) == Quaternion(0, 1, 0, 0));
-    CHECK(half.steps[1].title == "Start from x");
+    CHECK(half.steps[1].title.text == "Start from x");
     // 120° about (1,1,1): the cyclic permutation, q = (1 + i + j + k)/2
     CHECK(quaternion_of(f.solve({{"matrix", "[[0,0,1],[1,0,0],[0,1,0]]"}}).answer()) == Quaternion(ex(1) / 2, ex(1) / 2, ex(1) / 2, ex(1) / 2));
     CHECK_THROWS_AS(f.solve({{"matrix", "[[1,0,0],[0,1,0],[0,0,-1]]"}}), ParamError);  // a reflection
