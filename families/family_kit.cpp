@@ -59,7 +59,11 @@ Solution single_answer(Formula statement, std::vector<Step> steps, Value answer)
     return s;
 }
 
-Step make_step(std::string title, std::vector<MathLine> lines, std::optional<Value> result, Formula note) {
+Step make_step(const std::string& title, std::vector<MathLine> lines, std::optional<Value> result, Formula note) {
+    return make_step(prose(title), std::move(lines), std::move(result), std::move(note));
+}
+
+Step make_step(Formula title, std::vector<MathLine> lines, std::optional<Value> result, Formula note) {
     Step s;
     s.title = std::move(title);
     s.lines = std::move(lines);
@@ -73,15 +77,17 @@ std::string draw_complex(Rng& rng, long m) {
     return show_complex(rng.nonzero(m), rng.nonzero(m)).text;
 }
 
-std::string draw_quaternion(Rng& rng, long m) {
+std::string draw_quaternion(Rng& rng, long m, NormBand band) {
     for (;;) {
-        ex c[4];
+        long c[4];
         int nonzero = 0;
-        for (auto& x : c) {
+        long n2 = 0;
+        for (long& x : c) {
             x = rng.uniform(-m, m);
-            nonzero += !x.is_zero();
+            nonzero += x != 0;
+            n2 += x * x;
         }
-        if (nonzero >= 2) return show(Quaternion(c[0], c[1], c[2], c[3])).text;
+        if (nonzero >= 2 && n2 >= band.lo && n2 <= band.hi) return show(Quaternion(c[0], c[1], c[2], c[3])).text;
     }
 }
 

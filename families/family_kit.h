@@ -10,6 +10,7 @@
 
 #include <ginac/ex.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -53,16 +54,24 @@ Formula show_complex(const GiNaC::ex& re, const GiNaC::ex& im);
 Formula show_point(const Vec3& v);
 /// The solution of a single-answer exercise.
 Solution single_answer(Formula statement, std::vector<Step> steps, Value answer);
-/// A step with one chain of lines and a result.
-Step make_step(std::string title, std::vector<MathLine> lines, std::optional<Value> result = std::nullopt,
+/// A step with one chain of lines and a result; its title prose with inline math.
+Step make_step(Formula title, std::vector<MathLine> lines, std::optional<Value> result = std::nullopt,
+               Formula note = {});
+/// The same, for a title of words only.
+Step make_step(const std::string& title, std::vector<MathLine> lines, std::optional<Value> result = std::nullopt,
                Formula note = {});
 
 // --- draws -------------------------------------------------------------------
 
-/// Nonzero Gaussian integer with parts in [-m, m] (one part may be 0), as text.
+/// A Gaussian integer off the axes, both parts nonzero in [-m, m], as text.
 std::string draw_complex(Rng& rng, long m = 6);
-/// Nonzero quaternion with integer components in [-m, m], at least two nonzero.
-std::string draw_quaternion(Rng& rng, long m = 5);
+/// A range of |q|² a draw keeps to, lo ≤ |q|² ≤ hi.
+struct NormBand {
+    long lo = 0;
+    long hi = std::numeric_limits<long>::max();
+};
+/// Nonzero quaternion with integer components in [-m, m], at least two nonzero, |q|² in the band.
+std::string draw_quaternion(Rng& rng, long m = 5, NormBand band = {});
 std::string draw_point(Rng& rng, long m = 4);
 /// An axis whose normalisation stays exact: a coordinate axis, (1,1,1), (1,2,2), (2,3,6)…
 /// with random signs and order.
