@@ -51,7 +51,8 @@ ordered_json solution_json(const Solution& s) {
     ordered_json steps = ordered_json::array();
     for (std::size_t i = 0; i < s.steps.size(); ++i) {
         ordered_json st;
-        st["title"] = s.steps[i].title;
+        st["title"] = s.steps[i].title.text;
+        st["title_latex"] = s.steps[i].title.latex;
         st["note_latex"] = s.steps[i].note.latex;
         st["latex"] = full["steps"][i]["latex"];
         steps.push_back(std::move(st));
