@@ -1,6 +1,7 @@
 // The complex-number families: arithmetic, reciprocal, conjugate, modulus, polar form, rotation.
 #include "algebra/angle.h"
 #include "algebra/exact.h"
+#include "algebra/exact_zero.h"
 #include "families/family_kit.h"
 #include "families/param_set.h"
 
@@ -270,8 +271,142 @@ Formula placement_sentence(Placement pl, const C& z) {
     return {};
 }
 
+/// The spec's principal range (the `argument` parameter).
+ArgRange polar_range(const ParamSet& p) {
+    try {
+        return arg_range_from_text(p.text("argument"));
+    } catch (const std::invalid_argument& e) {
+        throw ParamError("argument", e.what());
+    }
+}
+
+/// r = √(x² + y²): one step, r.
+ex modulus_step(const C& z, std::vector<Step>& steps) {
+    const ex n2 = canonical(z.first * z.first + z.second * z.second), r = exact_sqrt(n2);
+    steps.push_back(make_step("The modulus r = √(x² + y²)",
+                              {line(sym("r"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))),
+                               cont(show(r))},
+                              Value::scalar(r)));
+    return r;
+}
+
+/// The reference angle (off the axes) and the quadrant's θ in the range: one or two steps, θ.
+Argument argument_steps(const C& z, ArgRange range, std::vector<Step>& steps) {
+    const Argument arg = principal_argument(z.first, z.second, range);
+    const bool on_axis = arg.placement != Placement::first && arg.placement != Placement::second &&
+                         arg.placement != Placement::third && arg.placement != Placement::fourth;
+    if (!on_axis) {
+        // |y|/|x| reduced, as a lecturer writes it: tan⁻¹ √3, not tan⁻¹(√3/1)
+        const Formula ratio = show(canonical(abs(z.second) / abs(z.first)));
+        steps.push_back(make_step("The reference angle α from tan α = |y|/|x|",
+                                  {line(sym("alpha", "\\alpha"),
+                                        sym("atan(" + ratio.text + ")", "\\tan^{-1}\\left(" + ratio.latex + "\\right)")),
+                                   cont(show(arg.reference))},
+                                  Value::scalar(arg.reference)));
+    }
+    Step quadrant = make_step("The quadrant decides θ in " + std::string(range == ArgRange::zero_to_two_pi ? "[0, 2π)" : "(−π, π]"),
+                              {line(sym("theta", "\\theta"), show(arg.theta))}, Value::scalar(arg.theta),
+                              placement_sentence(arg.placement, z));
+    if (!on_axis && !arg.theta.is_equal(arg.reference)) {
+        ex form;
+        switch (arg.placement) {
+            case Placement::second: form = Pi - arg.reference; break;
+            case Placement::third: form = range == ArgRange::zero_to_two_pi ? Pi + arg.reference : -Pi + arg.reference; break;
+            default: form = range == ArgRange::zero_to_two_pi ? 2 * Pi - arg.reference : -arg.reference; break;
+        }
+        std::string t_text, t_latex;
+        const std::string a_text = show(arg.reference).text, a_latex = show(arg.reference).latex;
+        switch (arg.placement) {
+            case Placement::second: t_text = "pi - " + a_text; t_latex = "\\pi - " + a_latex; break;
+            case Placement::third:
+                t_text = range == ArgRange::zero_to_two_pi ? "pi + " + a_text : "-pi + " + a_text;
+                t_latex = range == ArgRange::zero_to_two_pi ? "\\pi + " + a_latex : "-\\pi + " + a_latex;
+                break;
+            default:
+                t_text = range == ArgRange::zero_to_two_pi ? "2pi - " + a_text : "-" + a_text;
+                t_latex = range == ArgRange::zero_to_two_pi ? "2\\pi - " + a_latex : "-" + a_latex;
+        }
+        quadrant.lines = {line(sym("theta", "\\theta"), sym(t_text, t_latex)), cont(show(arg.theta))};
+    }
+    steps.push_back(quadrant);
+    return arg;
+}
+
+/// True when θ₁ ≡ θ₂ (mod 2π), exactly.
+bool same_angle(const ex& a, const ex& b) {
+    const ex k = canonical((a - b) / (2 * Pi));
+    return is_a<numeric>(k) && ex_to<numeric>(k).is_integer();
+}
+
+/// The chain's modulus r = |z| (complex.polar and complex.power): as the worked solution's step.
+ChainStep modulus_part() {
+    ChainStep r{{"r", Kind::scalar, "r", "the modulus \\(r = |z|\\)"}, "r", {},
+                [](const ParamSet& p, const std::vector<Value>&) -> std::optional<Value> {
+                    std::vector<Step> scratch;
+                    return Value::scalar(modulus_step(p.nonzero_complex("z"), scratch));
+                }};
+    // r > 0; r = 1 would make rⁿ free, so it is admissible only where it is right
+    r.admissible = [](const ParamSet& p, const Value& v) -> std::optional<Inadmissible> {
+        const ex given = canonical(v.components.at(0));
+        const double d = approx(given);
+        if (!(d > 0)) return Inadmissible{std::nullopt, "a modulus r is positive"};
+        const C z = p.nonzero_complex("z");
+        const ex right = exact_sqrt(canonical(z.first * z.first + z.second * z.second));
+        if (nearly_zero(given - 1) && !nearly_zero(right - 1)) return Inadmissible{std::nullopt, "r = 1 leaves nothing to raise"};
+        return std::nullopt;
+    };
+    r.misconceptions = [](const ParamSet& p) {
+        const C z = p.nonzero_complex("z");
+        const ex n2 = canonical(z.first * z.first + z.second * z.second), right = exact_sqrt(n2);
+        std::vector<Misconception> out;
+        if (!canonical(n2 - right).is_zero())
+            out.push_back({Feedback::modulus_squared, Value::scalar(n2), "That is r² = x² + y²; take its square root."});
+        return out;
+    };
+    return r;
+}
+
+/// The chain's argument θ in the asked range: the reference angle and the quadrant, as the worked solution.
+ChainStep argument_part(std::function<ArgRange(const ParamSet&)> range_of) {
+    ChainStep theta{{"theta", Kind::scalar, "\\theta", "the argument \\(\\theta\\)"}, "θ", {},
+                    [range_of](const ParamSet& p, const std::vector<Value>&) -> std::optional<Value> {
+                        std::vector<Step> scratch;
+                        return Value::scalar(argument_steps(p.nonzero_complex("z"), range_of(p), scratch).theta);
+                    }};
+    // an angle on an axis makes the power need no De Moivre: admissible only where it is right
+    theta.admissible = [range_of](const ParamSet& p, const Value& v) -> std::optional<Inadmissible> {
+        const ex given = canonical(v.components.at(0));
+        const ex quarters = canonical(2 * given / Pi);
+        const bool on_axis = is_a<numeric>(quarters) && ex_to<numeric>(quarters).is_integer();
+        const C z = p.nonzero_complex("z");
+        if (on_axis && !same_angle(given, principal_argument(z.first, z.second, range_of(p)).theta))
+            return Inadmissible{std::nullopt, "θ = " + show(given).text + " puts z on an axis, where no De Moivre is needed"};
+        return std::nullopt;
+    };
+    theta.misconceptions = [range_of](const ParamSet& p) {
+        const C z = p.nonzero_complex("z");
+        const ArgRange range = range_of(p);
+        const ex right = principal_argument(z.first, z.second, range).theta;
+        std::vector<Misconception> out;
+        // a bare angle is compared exactly, so each wrong angle is listed in both ranges (−π/4 and 7π/4)
+        const ArgRange other = range == ArgRange::zero_to_two_pi ? ArgRange::minus_pi_to_pi : ArgRange::zero_to_two_pi;
+        auto quadrant = [&](const ex& t, const std::string& why) {
+            if (same_angle(t, right)) return;
+            for (ArgRange in : {range, other}) out.push_back({Feedback::argument_quadrant, Value::scalar(reduce_angle(canonical(t), in)), why});
+        };
+        quadrant(right + Pi, "The argument is off by π: check which quadrant z lies in.");
+        quadrant(-right, "The argument has the wrong sign: check which quadrant z lies in.");
+        const std::string why = "The angle is right modulo 2π, but the principal argument lies in " +
+                                std::string(range == ArgRange::zero_to_two_pi ? "[0, 2π)" : "(−π, π]") + ".";
+        for (const ex& t : {canonical(right + 2 * Pi), canonical(right - 2 * Pi), reduce_angle(right, other)})
+            if (!canonical(t - right).is_zero()) out.push_back({Feedback::argument_not_principal, Value::scalar(t), why});
+        return out;
+    };
+    return theta;
+}
+
 Family* complex_polar() {
-    return new FunctionFamily(
+    return (new FunctionFamily(
         "complex.polar", "r(cos θ + i sin θ) with θ the principal argument",
         {kZ, {"argument", ParamType::arg_range, "the principal range: [0,2pi) or (-pi,pi]", "[0,2pi)"}},
         {{"", Kind::polar}},
@@ -288,55 +423,10 @@ Family* complex_polar() {
          },
          [](const ParamSet& p) {
              const C z = p.nonzero_complex("z");
-             ArgRange range;
-             try {
-                 range = arg_range_from_text(p.text("argument"));
-             } catch (const std::invalid_argument& e) {
-                 throw ParamError("argument", e.what());
-             }
-             const ex n2 = canonical(z.first * z.first + z.second * z.second), r = exact_sqrt(n2);
-             const Argument arg = principal_argument(z.first, z.second, range);
+             const ArgRange range = polar_range(p);
              std::vector<Step> steps;
-             steps.push_back(make_step("The modulus r = √(x² + y²)",
-                                       {line(sym("r"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))),
-                                        cont(show(r))},
-                                       Value::scalar(r)));
-             const bool on_axis = arg.placement != Placement::first && arg.placement != Placement::second &&
-                                  arg.placement != Placement::third && arg.placement != Placement::fourth;
-             if (!on_axis) {
-                 // |y|/|x| reduced, as a lecturer writes it: tan⁻¹ √3, not tan⁻¹(√3/1)
-                 const Formula ratio = show(canonical(abs(z.second) / abs(z.first)));
-                 steps.push_back(make_step("The reference angle α from tan α = |y|/|x|",
-                                           {line(sym("alpha", "\\alpha"),
-                                                 sym("atan(" + ratio.text + ")", "\\tan^{-1}\\left(" + ratio.latex + "\\right)")),
-                                            cont(show(arg.reference))},
-                                           Value::scalar(arg.reference)));
-             }
-             Step quadrant = make_step("The quadrant decides θ in " + std::string(range == ArgRange::zero_to_two_pi ? "[0, 2π)" : "(−π, π]"),
-                                       {line(sym("theta", "\\theta"), show(arg.theta))}, Value::scalar(arg.theta),
-                                       placement_sentence(arg.placement, z));
-             if (!on_axis && !arg.theta.is_equal(arg.reference)) {
-                 ex form;
-                 switch (arg.placement) {
-                     case Placement::second: form = Pi - arg.reference; break;
-                     case Placement::third: form = range == ArgRange::zero_to_two_pi ? Pi + arg.reference : -Pi + arg.reference; break;
-                     default: form = range == ArgRange::zero_to_two_pi ? 2 * Pi - arg.reference : -arg.reference; break;
-                 }
-                 std::string t_text, t_latex;
-                 const std::string a_text = show(arg.reference).text, a_latex = show(arg.reference).latex;
-                 switch (arg.placement) {
-                     case Placement::second: t_text = "pi - " + a_text; t_latex = "\\pi - " + a_latex; break;
-                     case Placement::third:
-                         t_text = range == ArgRange::zero_to_two_pi ? "pi + " + a_text : "-pi + " + a_text;
-                         t_latex = range == ArgRange::zero_to_two_pi ? "\\pi + " + a_latex : "-\\pi + " + a_latex;
-                         break;
-                     default:
-                         t_text = range == ArgRange::zero_to_two_pi ? "2pi - " + a_text : "-" + a_text;
-                         t_latex = range == ArgRange::zero_to_two_pi ? "2\\pi - " + a_latex : "-" + a_latex;
-                 }
-                 quadrant.lines = {line(sym("theta", "\\theta"), sym(t_text, t_latex)), cont(show(arg.theta))};
-             }
-             steps.push_back(quadrant);
+             const ex r = modulus_step(z, steps);
+             const Argument arg = argument_steps(z, range, steps);
              const Value answer = Value::polar(r, arg.theta);
              steps.push_back(make_step("Write z in polar form", {line(sym("z"), show(answer))}, answer));
              return single_answer(prose("Write ") + z_is("z", z) + prose(" in polar form ") +
@@ -364,7 +454,8 @@ Family* complex_polar() {
                  out.push_back({Feedback::modulus_squared, Value::polar(n2, arg.theta), "The modulus is √(x² + y²), not x² + y²."});
              return out;
          },
-         nullptr}, {Figure::length("r").with(&Figure::argument)});
+         nullptr}, {Figure::length("r").with(&Figure::argument)}))
+        ->in_steps({{modulus_part(), argument_part(polar_range)}});
 }
 
 /// n read as a whole number from −12 to 12 (De Moivre's powers stay short).
@@ -387,8 +478,51 @@ struct DeMoivre {
     }
 };
 
+/// zⁿ = rⁿ(cos nθ + i sin nθ) from r and θ, then back to x + yi: two steps, (x, y).
+C de_moivre_steps(const ex& r, const ex& theta, long n, std::vector<Step>& steps) {
+    const ex rn = canonical(pow(r, n)), ntheta = canonical(n * theta);
+    const ex re = canonical(rn * exact_cos(ntheta)), im = canonical(rn * exact_sin(ntheta));
+    const std::string ns = std::to_string(n);
+    const Formula zn = sym("z^" + ns, "z^{" + ns + "}");
+    steps.push_back(make_step("De Moivre: raise r to the power n and multiply the angle by n",
+                              {line(zn, sym("r^n (cos(n theta) + i sin(n theta))", "r^n(\\cos n\\theta + i\\sin n\\theta)")),
+                               line(sym("r^" + ns, "r^{" + ns + "}"), show(rn)),
+                               line(sym(ns + " theta", ns + "\\theta"), show(ntheta))},
+                              Value::polar(rn, ntheta)));
+    steps.push_back(make_step("Back to x + yi",
+                              {line(zn, show(rn) + sym(" (cos(", "\\left(\\cos ") + show(ntheta) +
+                                        sym(") + i sin(", " + i\\sin ") + show(ntheta) + sym("))", "\\right)")),
+                               cont(show_complex(re, im))},
+                              complex_value(re, im)));
+    return {re, im};
+}
+
+/// The typical mistakes of De Moivre's zⁿ: the angle not multiplied, the modulus not raised.
+std::vector<Misconception> power_mistakes(const ParamSet& p) {
+    const DeMoivre d(p.nonzero_complex("z"), power_exponent(p));
+    const ex &r = d.r, &rn = d.rn, &ntheta = d.ntheta;
+    const Argument& arg = d.arg;
+    return std::vector<Misconception>{
+        {Feedback::angle_not_multiplied, complex_value(canonical(rn * exact_cos(arg.theta)), canonical(rn * exact_sin(arg.theta))),
+         "The modulus is raised to the power n, but the angle must be multiplied by n too: rⁿ(cos nθ + i sin nθ)."},
+        {Feedback::incorrect, complex_value(canonical(r * exact_cos(ntheta)), canonical(r * exact_sin(ntheta))),
+         "The angle is multiplied by n, but the modulus must be raised to the power n: rⁿ, not r."}};
+}
+
+/// complex.power's last step: zⁿ from r and θ by De Moivre, as in the worked solution.
+ChainStep power_part() {
+    ChainStep power{{"power", Kind::complex, "z^n", "the power \\(z^n = x + yi\\)"}, "zⁿ", {"r", "theta"},
+                    [](const ParamSet& p, const std::vector<Value>& in) -> std::optional<Value> {
+                        std::vector<Step> scratch;
+                        const C z = de_moivre_steps(in[0].components[0], in[1].components[0], power_exponent(p), scratch);
+                        return complex_value(z.first, z.second);
+                    }};
+    power.misconceptions = power_mistakes;
+    return power;
+}
+
 Family* complex_power() {
-    return new FunctionFamily(
+    return (new FunctionFamily(
         "complex.power", "zⁿ by De Moivre: the polar form, then back to x + yi",
         {kZ, {"n", ParamType::scalar, "the power, a whole number from -12 to 12", ""}}, {{"", Kind::complex}},
         {[](Rng& r) {
@@ -405,9 +539,8 @@ Family* complex_power() {
              const C z = p.nonzero_complex("z");
              const long n = power_exponent(p);
              const DeMoivre d(z, n);
-             const ex &r = d.r, &rn = d.rn, &ntheta = d.ntheta;
+             const ex& r = d.r;
              const Argument& arg = d.arg;
-             const ex re = canonical(rn * exact_cos(ntheta)), im = canonical(rn * exact_sin(ntheta));
              const std::string ns = std::to_string(n);
              const Formula zn = sym("z^" + ns, "z^{" + ns + "}");
              std::vector<Step> steps;
@@ -415,32 +548,16 @@ Family* complex_power() {
                                        {line(sym("r"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))),
                                         cont(show(r)), line(sym("theta", "\\theta"), show(arg.theta))},
                                        Value::polar(r, arg.theta), placement_sentence(arg.placement, z)));
-             steps.push_back(make_step("De Moivre: raise r to the power n and multiply the angle by n",
-                                       {line(zn, sym("r^n (cos(n theta) + i sin(n theta))", "r^n(\\cos n\\theta + i\\sin n\\theta)")),
-                                        line(sym("r^" + ns, "r^{" + ns + "}"), show(rn)),
-                                        line(sym(ns + " theta", ns + "\\theta"), show(ntheta))},
-                                       Value::polar(rn, ntheta)));
-             steps.push_back(make_step("Back to x + yi",
-                                       {line(zn, show(rn) + sym(" (cos(", "\\left(\\cos ") + show(ntheta) +
-                                                 sym(") + i sin(", " + i\\sin ") + show(ntheta) + sym("))", "\\right)")),
-                                        cont(show_complex(re, im))},
-                                       complex_value(re, im)));
+             const C power = de_moivre_steps(r, arg.theta, n, steps);
              return single_answer(prose("Use De Moivre's theorem to find ") +
                                       inline_math(zn) + prose(", where ") +
                                       z_is("z", z) + prose(", and write it as ") + inline_math(sym("x + yi")) + prose("."),
-                                  steps, complex_value(re, im));
+                                  steps, complex_value(power.first, power.second));
          },
-         [](const ParamSet& p, const std::string&) {
-             const DeMoivre d(p.nonzero_complex("z"), power_exponent(p));
-             const ex &r = d.r, &rn = d.rn, &ntheta = d.ntheta;
-             const Argument& arg = d.arg;
-             return std::vector<Misconception>{
-                 {Feedback::angle_not_multiplied, complex_value(canonical(rn * exact_cos(arg.theta)), canonical(rn * exact_sin(arg.theta))),
-                  "The modulus is raised to the power n, but the angle must be multiplied by n too: rⁿ(cos nθ + i sin nθ)."},
-                 {Feedback::incorrect, complex_value(canonical(r * exact_cos(ntheta)), canonical(r * exact_sin(ntheta))),
-                  "The angle is multiplied by n, but the modulus must be raised to the power n: rⁿ, not r."}};
-         },
-         nullptr}, {Figure::powers(), "4.5cm"});
+         [](const ParamSet& p, const std::string&) { return power_mistakes(p); },
+         nullptr}, {Figure::powers(), "4.5cm"}))
+        ->in_steps({{modulus_part(), argument_part([](const ParamSet&) { return ArgRange::zero_to_two_pi; }),
+                     power_part()}});
 }
 
 /// n for the roots: a whole number from 2 to 12.

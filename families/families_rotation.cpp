@@ -71,15 +71,24 @@ void half_angle_reduction(const Vec3& axis, const ex& angle, const Vec3& point, 
                                     "so every product of the half angles is a cosine or sine of θ itself.")));
 }
 
+/// q r, the point as a pure quaternion multiplied by q: one step.
+Quaternion times_point(const Quaternion& q, const Vec3& point, const std::string& name, std::vector<Step>& steps) {
+    const Quaternion r = Quaternion::pure(point[0], point[1], point[2]);
+    return quick_product("Compute q " + name, sym("q " + name), q, r, steps,
+                         prose("With ") + inline_math(sym(name + " = ") + show(r)) + prose(" as a pure quaternion."));
+}
+
+/// (q r) q⁻¹: one step.
+Quaternion times_inverse(const Quaternion& qr, const Quaternion& inv, const std::string& name, std::vector<Step>& steps) {
+    return quick_product("Then (q " + name + ") q⁻¹", sym("(q " + name + ") q^-1", "(q\\," + name + ")\\,q^{-1}"), qr, inv,
+                         steps);
+}
+
 /// q r, then (q r) q⁻¹, then the point read off: three steps, the image.
 Vec3 rotate_steps(const Quaternion& q, const Quaternion& inv, const Vec3& point, const std::string& name,
                   std::vector<Step>& steps, const Vec3& axis, const ex& angle) {
-    const Quaternion r = Quaternion::pure(point[0], point[1], point[2]);
-    const Quaternion qr = quick_product("Compute q " + name, sym("q " + name), q, r, steps,
-                                        prose("With ") + inline_math(sym(name + " = ") + show(r)) +
-                                            prose(" as a pure quaternion."));
-    const Quaternion image = quick_product("Then (q " + name + ") q⁻¹", sym("(q " + name + ") q^-1", "(q\\," + name + ")\\,q^{-1}"),
-                                           qr, inv, steps);
+    const Quaternion qr = times_point(q, point, name, steps);
+    const Quaternion image = times_inverse(qr, inv, name, steps);
     const Vec3 out{image.x(), image.y(), image.z()};
     half_angle_reduction(axis, angle, point, name, steps);
     steps.push_back(make_step("Read off the rotated point: the scalar part is 0, as it must be",
@@ -123,6 +132,31 @@ std::vector<Misconception> point_mistakes(const Vec3& axis, const ex& angle, con
     return out;
 }
 
+/// The rotation quaternion's typical mistakes: full angle, clockwise, raw axis (each also negated).
+std::vector<Misconception> rotation_quaternion_mistakes(const Vec3& axis, const ex& angle) {
+    const Quaternion q = rotation_quaternion(axis, angle);
+    // each mistake as typed first, then its negative (the same rotation): where two
+    // coincide (θ = 120°: −q̄ is the full-angle quaternion) the one typed as such is named
+    std::vector<Misconception> primary, negated;
+    auto add = [&](Feedback code, const Quaternion& m, const std::string& msg) {
+        if (m != q && m != -q) {
+            primary.push_back({code, m.to_value(), msg});
+            negated.push_back({code, (-m).to_value(), msg});
+        }
+    };
+    const Vec3 n = normalise(axis);
+    add(Feedback::full_angle, Quaternion(exact_cos(angle), exact_sin(angle) * n[0], exact_sin(angle) * n[1], exact_sin(angle) * n[2]),
+        "Use the half angle: q = cos(θ/2) + sin(θ/2) n̂.");
+    add(Feedback::wrong_direction, q.conjugate(), "That quaternion rotates clockwise: the sine term keeps the axis's direction.");
+    const ex c = exact_cos(angle / 2), s = exact_sin(angle / 2);
+    if (!canonical(length(axis) - 1).is_zero())
+        add(Feedback::axis_not_normalised, Quaternion(c, s * axis[0], s * axis[1], s * axis[2]),
+            "Normalise the axis first: n̂ = v/|v| makes q a unit quaternion.");
+    std::vector<Misconception> out = std::move(primary);
+    for (auto& m : negated) out.push_back(std::move(m));
+    return out;
+}
+
 Family* rotation_quaternion_family() {
     return new FunctionFamily(
         "rotation.quaternion", "the unit quaternion of a rotation", {kAxis, kAngle}, {{"", Kind::quaternion}},
@@ -133,39 +167,90 @@ Family* rotation_quaternion_family() {
              return single_answer(prose("Find the unit quaternion q of the rotation") + rotation_phrase(p) + prose("."), steps,
                            q.to_value());
          },
-         [](const ParamSet& p, const std::string&) {
-             const Vec3 axis = p.axis("axis");
-             const ex angle = p.angle("angle");
-             const Quaternion q = rotation_quaternion(axis, angle);
-             // each mistake as typed first, then its negative (the same rotation): where two
-             // coincide (θ = 120°: −q̄ is the full-angle quaternion) the one typed as such is named
-             std::vector<Misconception> primary, negated;
-             auto add = [&](Feedback code, const Quaternion& m, const std::string& msg) {
-                 if (m != q && m != -q) {
-                     primary.push_back({code, m.to_value(), msg});
-                     negated.push_back({code, (-m).to_value(), msg});
-                 }
-             };
-             const Vec3 n = normalise(axis);
-             add(Feedback::full_angle, Quaternion(exact_cos(angle), exact_sin(angle) * n[0], exact_sin(angle) * n[1], exact_sin(angle) * n[2]),
-                 "Use the half angle: q = cos(θ/2) + sin(θ/2) n̂.");
-             add(Feedback::wrong_direction, q.conjugate(), "That quaternion rotates clockwise: the sine term keeps the axis's direction.");
-             const ex c = exact_cos(angle / 2), s = exact_sin(angle / 2);
-             if (!canonical(length(axis) - 1).is_zero())
-                 add(Feedback::axis_not_normalised, Quaternion(c, s * axis[0], s * axis[1], s * axis[2]),
-                     "Normalise the axis first: n̂ = v/|v| makes q a unit quaternion.");
-             std::vector<Misconception> out = std::move(primary);
-             for (auto& m : negated) out.push_back(std::move(m));
-             return out;
-         },
+         [](const ParamSet& p, const std::string&) { return rotation_quaternion_mistakes(p.axis("axis"), p.angle("angle")); },
          [](const ParamSet& p, const std::string&) {
              const Quaternion q = rotation_quaternion(p.axis("axis"), p.angle("angle"));
              return std::vector<Accepted>{{(-q).to_value(), "Correct: −q describes the same rotation as q."}};
          }}, {Figure::rotation_axes({{"axis", "angle"}}), "7cm"});
 }
 
+Quaternion quaternion_of(const Value& v) { return {v.components[0], v.components[1], v.components[2], v.components[3]}; }
+
+/// The chain's first step, q, as rotation.quaternion asks it (kAxis, kAngle named axis, angle).
+ChainStep q_step(const std::string& axis_name, const std::string& angle_name, const std::string& id,
+                 const std::string& symbol, const std::string& symbol_latex, const std::string& label) {
+    ChainStep q{{id, Kind::quaternion, symbol_latex, label}, symbol, {},
+                [=](const ParamSet& p, const std::vector<Value>&) -> std::optional<Value> {
+                    std::vector<Step> scratch;
+                    return build_rotation(p.axis(axis_name), p.angle(angle_name), scratch).to_value();
+                }};
+    q.admissible = [symbol](const ParamSet&, const Value& v) { return rotation_quaternion_guard(v, symbol); };
+    q.misconceptions = [=](const ParamSet& p) { return rotation_quaternion_mistakes(p.axis(axis_name), p.angle(angle_name)); };
+    q.accepted = [=](const ParamSet& p) {
+        const Quaternion right = rotation_quaternion(p.axis(axis_name), p.angle(angle_name));
+        return std::vector<Accepted>{{(-right).to_value(), "Correct: −" + symbol + " describes the same rotation as " + symbol + "."}};
+    };
+    return q;
+}
+
+/// rotation.point in steps: q, q⁻¹ (from q), q r (from q), r′ = (q r) q⁻¹ (from q r and q⁻¹),
+/// each by the same functions as the worked solution.
+StepChain point_chain() {
+    ChainStep q = q_step("axis", "angle", "q", "q", "q", "the unit quaternion \\(q\\) of the rotation");
+    ChainStep inv{{"qinv", Kind::quaternion, "q^{-1}", "its inverse \\(q^{-1}\\)"}, "q⁻¹", {"q"},
+                  [](const ParamSet&, const std::vector<Value>& in) -> std::optional<Value> {
+                      std::vector<Step> scratch;
+                      return unit_inverse(quaternion_of(in[0]), scratch).to_value();
+                  }};
+    inv.admissible = [](const ParamSet&, const Value& v) { return rotation_quaternion_guard(v, "q⁻¹"); };
+    inv.misconceptions = [](const ParamSet& p) {
+        const Quaternion right = rotation_quaternion(p.axis("axis"), p.angle("angle"));
+        return std::vector<Misconception>{
+            {Feedback::incorrect, right.to_value(), "That is q itself: its inverse has the signs of i, j and k changed."}};
+    };
+    inv.accepted = [](const ParamSet& p) {
+        const Quaternion right = rotation_quaternion(p.axis("axis"), p.angle("angle")).inverse();
+        return std::vector<Accepted>{{(-right).to_value(), "Correct for −q, which describes the same rotation as q."}};
+    };
+    ChainStep qr{{"qr", Kind::quaternion, "q\\,r", "the product \\(q\\,r\\)"}, "q r", {"q"},
+                 [](const ParamSet& p, const std::vector<Value>& in) -> std::optional<Value> {
+                     std::vector<Step> scratch;
+                     return times_point(quaternion_of(in[0]), p.point("point"), "r", scratch).to_value();
+                 }};
+    // |q r| = |q| |r| = |r|: a product of another length was made with no unit quaternion
+    qr.admissible = [](const ParamSet& p, const Value& v) -> std::optional<Inadmissible> {
+        const Vec3 r = p.point("point");
+        const Quaternion given = quaternion_of(v);
+        if (nearly_zero(given.squaredNorm() - dot(r, r))) return std::nullopt;
+        return Inadmissible{std::nullopt, "|q r| is not |r|, so q r was not made with a unit quaternion"};
+    };
+    qr.misconceptions = [](const ParamSet& p) {
+        const Quaternion q = rotation_quaternion(p.axis("axis"), p.angle("angle"));
+        const Vec3 v = p.point("point");
+        const Quaternion r = Quaternion::pure(v[0], v[1], v[2]);
+        std::vector<Misconception> out;
+        if (r * q != q * r) out.push_back({Feedback::order_reversed, (r * q).to_value(), "That is r q: the exercise asks for q r (quaternion products don't commute)."});
+        return out;
+    };
+    qr.accepted = [](const ParamSet& p) {
+        const Vec3 v = p.point("point");
+        const Quaternion right = rotation_quaternion(p.axis("axis"), p.angle("angle")) * Quaternion::pure(v[0], v[1], v[2]);
+        return std::vector<Accepted>{{(-right).to_value(), "Correct for −q, which describes the same rotation as q."}};
+    };
+    ChainStep image{{"point", Kind::point, "r'", "the rotated point \\(r' = (q\\,r)\\,q^{-1}\\)"}, "r′", {"qr", "qinv"},
+                    [](const ParamSet&, const std::vector<Value>& in) -> std::optional<Value> {
+                        std::vector<Step> scratch;
+                        const Quaternion out = times_inverse(quaternion_of(in[0]), quaternion_of(in[1]), "r", scratch);
+                        // a rotated point is pure: a real part left means q r and q⁻¹ do not belong together
+                        if (!nearly_zero(out.w())) return std::nullopt;
+                        return point_value({out.x(), out.y(), out.z()});
+                    }};
+    image.misconceptions = [](const ParamSet& p) { return point_mistakes(p.axis("axis"), p.angle("angle"), p.point("point")); };
+    return {{q, inv, qr, image}};
+}
+
 Family* rotation_point() {
-    return new FunctionFamily(
+    return (new FunctionFamily(
         "rotation.point", "the rotated point, via q r q⁻¹",
         {{"point", ParamType::point, "the point (x, y, z)", ""}, kAxis, kAngle}, {{"", Kind::point}},
         {[](Rng& r) { return Params{{"point", draw_point(r)}, {"axis", draw_axis(r)}, {"angle", draw_rotation_angle(r)}}; },
@@ -182,11 +267,37 @@ Family* rotation_point() {
                            steps, point_value(image));
          },
          [](const ParamSet& p, const std::string&) { return point_mistakes(p.axis("axis"), p.angle("angle"), p.point("point")); },
-         nullptr}, {Figure::turned_points({"point"}, {"P"}), "7cm"});
+         nullptr}, {Figure::turned_points({"point"}, {"P"}), "7cm"}))
+        ->in_steps(point_chain());
+}
+
+/// A vertex rotated by the chain's q: q v q⁻¹ by the worked solution's products.
+ChainStep vertex_step(const std::string& id, const std::string& param) {
+    return {{id, Kind::point, id + "'", "the image \\(" + id + "'\\) of \\(" + id + "\\)"}, id + "′", {"q"},
+            [id, param](const ParamSet& p, const std::vector<Value>& in) -> std::optional<Value> {
+                std::vector<Step> scratch;
+                const Quaternion q = quaternion_of(in[0]);
+                const Quaternion image = times_inverse(times_point(q, p.point(param), id, scratch), unit_inverse(q, scratch), id, scratch);
+                if (!nearly_zero(image.w())) return std::nullopt;
+                return point_value({image.x(), image.y(), image.z()});
+            }};
+}
+
+/// rotation.triangle in steps: q, then A′, B′, C′ from q, then the area from A′, B′, C′.
+StepChain triangle_chain() {
+    ChainStep area{{"area", Kind::scalar, "\\text{area}", "the area of the triangle"}, "area", {"A", "B", "C"},
+                   [](const ParamSet&, const std::vector<Value>& in) -> std::optional<Value> {
+                       const auto vec = [](const Value& v) { return Vec3{v.components[0], v.components[1], v.components[2]}; };
+                       const ex a = triangle_area(vec(in[0]), vec(in[1]), vec(in[2]));
+                       if (nearly_zero(a)) return std::nullopt;  // a degenerate triangle has no area to follow
+                       return Value::scalar(a);
+                   }};
+    return {{q_step("axis", "angle", "q", "q", "q", "the unit quaternion \\(q\\) of the rotation"), vertex_step("A", "a"),
+             vertex_step("B", "b"), vertex_step("C", "c"), area}};
 }
 
 Family* rotation_triangle() {
-    return new FunctionFamily(
+    return (new FunctionFamily(
         "rotation.triangle", "the rotated triangle A'B'C' and its (unchanged) area",
         {{"a", ParamType::point, "vertex A", ""}, {"b", ParamType::point, "vertex B", ""},
          {"c", ParamType::point, "vertex C", ""}, kAxis, kAngle},
@@ -260,11 +371,54 @@ Family* rotation_triangle() {
                  {Feedback::incorrect, Value::scalar(canonical(2 * area)), "The area is half the length of the cross product AB × AC."},
                  {Feedback::modulus_squared, Value::scalar(canonical(area * area)), "That is the square of the area: take the square root of |AB × AC|² before halving."}};
          },
-         nullptr}, {Figure::turned_points({"a", "b", "c"}, {"A", "B", "C"}), "3cm"});
+         nullptr}, {Figure::turned_points({"a", "b", "c"}, {"A", "B", "C"}), "3cm"}))
+        ->in_steps(triangle_chain());
+}
+
+/// rotation.compose's typical mistakes: the order reversed, full angles.
+std::vector<Misconception> compose_mistakes(const ParamSet& p) {
+    const Quaternion q1 = rotation_quaternion(p.axis("axis1"), p.angle("angle1"));
+    const Quaternion q2 = rotation_quaternion(p.axis("axis2"), p.angle("angle2"));
+    std::vector<Misconception> out;
+    const Quaternion right = q2 * q1, wrong = q1 * q2;
+    auto add = [&](Feedback code, const Quaternion& m, const char* msg) {
+        if (m != right && m != -right) {
+            out.push_back({code, m.to_value(), msg});
+            out.push_back({code, (-m).to_value(), msg});
+        }
+    };
+    add(Feedback::order_reversed, wrong, "The first rotation stands on the right: q = q₂ q₁, not q₁ q₂.");
+    // q₁ and q₂ built from the full angles θ₁, θ₂ (in either order)
+    const Quaternion f1 = rotation_quaternion(p.axis("axis1"), 2 * p.angle("angle1"));
+    const Quaternion f2 = rotation_quaternion(p.axis("axis2"), 2 * p.angle("angle2"));
+    const char* full = "Each rotation quaternion uses the half angle: q = cos(θ/2) + sin(θ/2) n̂.";
+    add(Feedback::full_angle, f2 * f1, full);
+    add(Feedback::full_angle, f1 * f2, full);
+    return out;
+}
+
+/// −q₂q₁, the same rotation.
+std::vector<Accepted> compose_accepted(const ParamSet& p) {
+    const Quaternion q = rotation_quaternion(p.axis("axis2"), p.angle("angle2")) *
+                         rotation_quaternion(p.axis("axis1"), p.angle("angle1"));
+    return std::vector<Accepted>{{(-q).to_value(), "Correct: −q describes the same rotation as q."}};
+}
+
+/// rotation.compose in steps: q₁, q₂, then q = q₂ q₁ from them, as the worked solution.
+StepChain compose_chain() {
+    ChainStep q{{"q", Kind::quaternion, "q", "the single quaternion \\(q = q_2\\,q_1\\)"}, "q", {"q1", "q2"},
+                [](const ParamSet&, const std::vector<Value>& in) -> std::optional<Value> {
+                    std::vector<Step> scratch;
+                    return expand_product(sym("q2 q1", "q_2 q_1"), quaternion_of(in[1]), quaternion_of(in[0]), scratch).to_value();
+                }};
+    q.misconceptions = compose_mistakes;
+    q.accepted = compose_accepted;
+    return {{q_step("axis1", "angle1", "q1", "q₁", "q_1", "the unit quaternion \\(q_1\\) of rotation 1"),
+             q_step("axis2", "angle2", "q2", "q₂", "q_2", "the unit quaternion \\(q_2\\) of rotation 2"), q}};
 }
 
 Family* rotation_compose() {
-    return new FunctionFamily(
+    return (new FunctionFamily(
         "rotation.compose", "the one quaternion doing rotation 1 then rotation 2 (q₂q₁)",
         {{"axis1", ParamType::axis, "the first rotation's axis", ""}, {"angle1", ParamType::angle, "the first rotation's angle", ""},
          {"axis2", ParamType::axis, "the second rotation's axis", ""}, {"angle2", ParamType::angle, "the second rotation's angle", ""}},
@@ -285,31 +439,9 @@ Family* rotation_compose() {
                                prose(" (both anticlockwise)."),
                            steps, q.to_value());
          },
-         [](const ParamSet& p, const std::string&) {
-             const Quaternion q1 = rotation_quaternion(p.axis("axis1"), p.angle("angle1"));
-             const Quaternion q2 = rotation_quaternion(p.axis("axis2"), p.angle("angle2"));
-             std::vector<Misconception> out;
-             const Quaternion right = q2 * q1, wrong = q1 * q2;
-             auto add = [&](Feedback code, const Quaternion& m, const char* msg) {
-                 if (m != right && m != -right) {
-                     out.push_back({code, m.to_value(), msg});
-                     out.push_back({code, (-m).to_value(), msg});
-                 }
-             };
-             add(Feedback::order_reversed, wrong, "The first rotation stands on the right: q = q₂ q₁, not q₁ q₂.");
-             // q₁ and q₂ built from the full angles θ₁, θ₂ (in either order)
-             const Quaternion f1 = rotation_quaternion(p.axis("axis1"), 2 * p.angle("angle1"));
-             const Quaternion f2 = rotation_quaternion(p.axis("axis2"), 2 * p.angle("angle2"));
-             const char* full = "Each rotation quaternion uses the half angle: q = cos(θ/2) + sin(θ/2) n̂.";
-             add(Feedback::full_angle, f2 * f1, full);
-             add(Feedback::full_angle, f1 * f2, full);
-             return out;
-         },
-         [](const ParamSet& p, const std::string&) {
-             const Quaternion q = rotation_quaternion(p.axis("axis2"), p.angle("angle2")) *
-                                  rotation_quaternion(p.axis("axis1"), p.angle("angle1"));
-             return std::vector<Accepted>{{(-q).to_value(), "Correct: −q describes the same rotation as q."}};
-         }}, {Figure::rotation_axes({{"axis1", "angle1"}, {"axis2", "angle2"}}), "7cm"});
+         [](const ParamSet& p, const std::string&) { return compose_mistakes(p); },
+         [](const ParamSet& p, const std::string&) { return compose_accepted(p); }}, {Figure::rotation_axes({{"axis1", "angle1"}, {"axis2", "angle2"}}), "7cm"}))
+        ->in_steps(compose_chain());
 }
 
 Value matrix_value(const Quaternion& q) {

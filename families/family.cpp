@@ -1,6 +1,8 @@
 // Family defaults and the registry of every family.
 #include "families/family.h"
 
+#include "families/steps.h"
+
 namespace hamilton {
 
 std::vector<Misconception> Family::misconceptions(const Params&, const std::string&) const { return {}; }
@@ -12,6 +14,7 @@ std::optional<std::string> Family::accepts(const Params&, const std::string&, co
 Kind Family::part_kind(const std::string& part) const {
     for (const auto& p : parts())
         if (p.name == part) return p.kind;
+    if (const ChainStep* step = steps().find(part)) return step->part.kind;
     throw std::out_of_range(std::string(name()) + " has no part \"" + part + "\"");
 }
 
@@ -38,6 +41,11 @@ const Family* find_family(std::string_view name) {
     for (const Family* f : all_families())
         if (f->name() == name) return f;
     return nullptr;
+}
+
+const StepChain& Family::steps() const {
+    static const StepChain none;
+    return none;
 }
 
 const Figure& Family::figure() const {

@@ -16,6 +16,7 @@
 namespace hamilton {
 
 class Rng;
+struct StepChain;
 
 /// What a parameter holds; decides how its text is read and checked.
 enum class ParamType { complex, quaternion, point, axis, angle, scalar, arg_range, matrix };
@@ -87,13 +88,17 @@ public:
     /// k0 … k{n−1} of complex.roots, whose parts() lists every part any n can have).
     virtual std::vector<PartInfo> parts_for(const Params& params) const { (void)params; return parts(); }
 
+    /// Its chain of steps for `ask: steps` (families/steps.h): empty, the default, when it has none.
+    virtual const StepChain& steps() const;
+
     /// What its diagram shows (Figure::Kind::none: no diagram, the default).
     virtual const Figure& figure() const;
     /// Writing room on the problem sheet for a hand calculation, as a TeX length (per part
     /// for an exercise with parts); default 3.5cm.
     virtual std::string_view answer_space() const { return "3.5cm"; }
 
-    /// The kind of a part's answer; throws std::out_of_range for an unknown part.
+    /// The kind of a part's answer (a part of parts() or of the chain of steps); throws
+    /// std::out_of_range for an unknown part.
     Kind part_kind(const std::string& part) const;
 };
 

@@ -186,12 +186,23 @@ Solution FunctionFamily::solve(const Params& params) const {
 std::vector<Misconception> FunctionFamily::misconceptions(const Params& params, const std::string& part) const {
     // For particular numbers a mistake can give the right answer (i² taken as +1 when
     // bd = 0); the grader consults misconceptions only after the answer was not accepted.
+    // A part of the chain of steps has its own; a part that is also a plain part (the
+    // triangle's A) keeps the family's unless the chain names others.
+    if (const ChainStep* step = chain_.find(part); step && (step->misconceptions || step_only_part(*this, part))) {
+        if (!step->misconceptions) return {};
+        const CanonicalMemo memo;
+        return step->misconceptions(ParamSet(*this, params));
+    }
     if (!fns_.misconceptions) return {};
     const CanonicalMemo memo;
     return fns_.misconceptions(ParamSet(*this, params), part);
 }
 
 std::vector<Accepted> FunctionFamily::also_accepted(const Params& params, const std::string& part) const {
+    if (const ChainStep* step = chain_.find(part); step && (step->accepted || step_only_part(*this, part))) {
+        if (!step->accepted) return {};
+        return step->accepted(ParamSet(*this, params));
+    }
     if (!fns_.accepted) return {};
     return fns_.accepted(ParamSet(*this, params), part);
 }

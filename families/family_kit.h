@@ -7,6 +7,7 @@
 #include "algebra/rotation.h"
 #include "families/family.h"
 #include "families/random.h"
+#include "families/steps.h"
 
 #include <ginac/ex.h>
 
@@ -120,10 +121,17 @@ public:
     std::vector<Accepted> also_accepted(const Params& params, const std::string& part) const override;
     std::optional<std::string> accepts(const Params& params, const std::string& part, const Value& answer) const override;
     std::vector<PartInfo> parts_for(const Params& params) const override;
+    const StepChain& steps() const override { return chain_; }
+    /// Declares the family's chain of steps (families/steps.h); returns this family.
+    FunctionFamily* in_steps(StepChain chain) {
+        chain_ = std::move(chain);
+        return this;
+    }
 
 private:
     FamilyFns fns_;
     Presentation shown_;
+    StepChain chain_;
 };
 
 }  // namespace hamilton

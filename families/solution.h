@@ -38,6 +38,8 @@ struct PartAnswer {
     Value value;
     std::string symbol_latex = {};  ///< from the family's PartInfo (solve fills it in)
     std::string label_latex = {};
+    /// Asked in steps (families/steps.h): the earlier parts this one is computed from.
+    std::vector<std::string> depends = {};
 };
 
 struct Solution {
@@ -46,6 +48,7 @@ struct Solution {
     Formula statement;               ///< prose with inline math: "Find \(pq\) where …"
     std::vector<Step> steps;
     std::vector<PartAnswer> answers;
+    bool in_steps = false;           ///< asked as the family's chain of steps (`ask: steps`)
 
     /// The answer of a part ("" for the only one); throws std::out_of_range.
     const Value& answer(const std::string& part = "") const;
