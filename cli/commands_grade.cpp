@@ -4,6 +4,7 @@
 #include "cli/family_args.h"
 #include "common/number_format.h"
 #include "families/family.h"
+#include "families/steps.h"
 #include "grader/check.h"
 #include "grader/compare.h"
 #include "grader/grade.h"
@@ -69,9 +70,10 @@ int run_check(const CheckOptions& o, const CLI::App& cmd) {
     const bool single = parts.size() == 1 && parts[0].name.empty();
     std::vector<std::string> part_names;
     for (const auto& p : parts) part_names.push_back(p.name);
-    if (single && cmd.count("--part"))
+    const bool step_part = cmd.count("--part") && family.steps().find(o.part);  // asked in steps (ask: steps)
+    if (single && cmd.count("--part") && !step_part)
         throw UsageError(std::string(family.name()) + " has no parts; leave out --part");
-    if (!single) {
+    if (!single && !step_part) {
         if (!cmd.count("--part"))
             throw UsageError(std::string(family.name()) + " has parts " + join(part_names, ", ") +
                              ": choose one with --part");

@@ -32,6 +32,10 @@ struct GradingOptions {
     double points = 1;
     bool partial_components = false;   ///< `partial: components`
     AnswerForm form = AnswerForm::evaluated;
+    /// Exercises in steps (`follow-through: true`): a wrong part right for the student's own
+    /// earlier answers scores `follow_through_credit` (in [0, 1]) of its points.
+    bool follow_through = false;
+    double follow_through_credit = 1;
 };
 
 }  // namespace hamilton

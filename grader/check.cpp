@@ -4,6 +4,7 @@
 #include "algebra/exact.h"
 #include "algebra/format.h"
 #include "algebra/reader.h"
+#include "families/steps.h"
 
 #include <fmt/format.h>
 #include <ginac/ginac.h>
@@ -194,6 +195,19 @@ std::optional<std::string> PreparedQuestion::accepted_by_rule(const Value& answe
     }
 }
 
+std::optional<std::pair<std::string, std::string>> PreparedQuestion::inadmissible(const Value& answer) const {
+    if (!family_ || !family_->steps().find(part_)) return std::nullopt;
+    try {
+        const std::optional<Operand> as_part = adapt(Operand::of(answer), expected_.kind);
+        if (!as_part) return std::nullopt;
+        const std::optional<Inadmissible> why = step_inadmissible(*family_, params_, part_, as_part->value());
+        if (!why || !why->code) return std::nullopt;
+        return std::make_pair(std::string(feedback_name(*why->code)), why->message);
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
+
 namespace {
 
 std::mutex cache_mutex;
@@ -219,7 +233,8 @@ std::shared_ptr<const PreparedQuestion> prepare_question(const Family& family, c
     const std::string key = cache_key(family.name(), params, part);
     if (auto q = cached(key)) return q;
     // one solve serves every part of an exercise (a triangle's A, B, C and area)
-    const std::string exercise_key = cache_key(family.name(), params, "");
+    const bool in_steps = step_only_part(family, part);
+    const std::string exercise_key = cache_key(family.name(), params, in_steps ? "\x1c" : "");
     std::shared_ptr<const Solution> solved;
     {
         std::lock_guard<std::mutex> lock(cache_mutex);
@@ -227,7 +242,7 @@ std::shared_ptr<const PreparedQuestion> prepare_question(const Family& family, c
         if (it != solution_cache.end()) solved = it->second;
     }
     if (!solved) {
-        solved = std::make_shared<const Solution>(family.solve(params));
+        solved = std::make_shared<const Solution>(in_steps ? solve_in_steps(family, params) : family.solve(params));
         std::lock_guard<std::mutex> lock(cache_mutex);
         if (solution_cache.size() >= kCacheLimit) solution_cache.clear();
         solution_cache.emplace(exercise_key, solved);
@@ -407,6 +422,7 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
                            fmt::format("{} of {} components are right; check the {}.", equal, n, join_names(wrong)),
                            share));
     if (main.undecided) return finish(make(feedback::undecided, kUndecidedMessage));
+    if (auto why = q.inadmissible(reading.value)) return finish(make(why->first.c_str(), why->second));
     return finish(make(feedback::incorrect, "This is not the expected answer."));
 }
 

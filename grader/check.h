@@ -42,6 +42,12 @@ public:
     /// The family's message if the answer is right by a rule (Family::accepts).
     std::optional<std::string> accepted_by_rule(const Value& answer) const;
     const std::string& part() const { return part_; }
+    /// The family (null for a bare value) and the parameters it was solved with.
+    const Family* family() const { return family_; }
+    const Params& params() const { return params_; }
+    /// For a part of a chain of steps (families/steps.h): the feedback code and message a
+    /// wrong answer gets when its value is not admissible for the part (not-unit), if any.
+    std::optional<std::pair<std::string, std::string>> inadmissible(const Value& answer) const;
 
 private:
     void load() const;
@@ -57,7 +63,8 @@ private:
 };
 
 /// Solves (family, params, part) and prepares it, through a process-wide cache (a class
-/// grades the same question hundreds of times). Throws ParamError for bad parameters and
+/// grades the same question hundreds of times). A part of the family's chain of steps that
+/// is not one of its plain parts (rotation.point's q) is solved in steps (solve_in_steps). Throws ParamError for bad parameters and
 /// std::out_of_range for an unknown part.
 std::shared_ptr<const PreparedQuestion> prepare_question(const Family& family, const Params& params,
                                                         const std::string& part);

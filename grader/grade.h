@@ -32,6 +32,8 @@ public:
 /// One gradable question of a variant: an exercise id, or "id.part" for a part.
 struct KeyQuestion {
     std::string id;
+    std::string exercise;  ///< the exercise id ("q4")
+    std::string part;      ///< the part ("A"), empty for a single-answer exercise
     std::shared_ptr<const PreparedQuestion> prepared;
     GradingOptions options;   ///< options.points is this question's maximum
 };

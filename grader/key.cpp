@@ -74,6 +74,16 @@ GradingOptions read_grading(const ordered_json& q, const std::string& file, cons
         else if (!(p.is_string() && p.get<std::string>() == "none") && !(p.is_boolean() && !p.get<bool>()))
             key_fail(file, path + ".grading.partial", "expected \"components\"");
     }
+    if (g.contains("follow-through") && !g["follow-through"].is_null()) {
+        if (!g["follow-through"].is_boolean()) key_fail(file, path + ".grading.follow-through", "expected true or false");
+        o.follow_through = g["follow-through"].get<bool>();
+    }
+    if (g.contains("follow-through-credit") && !g["follow-through-credit"].is_null()) {
+        const auto& c = g["follow-through-credit"];
+        if (!c.is_number() || !(c.get<double>() >= 0 && c.get<double>() <= 1))
+            key_fail(file, path + ".grading.follow-through-credit", "expected a number from 0 to 1");
+        o.follow_through_credit = c.get<double>();
+    }
     if (g.contains("form") && !g["form"].is_null()) {
         const auto& f = g["form"];
         try {
@@ -198,6 +208,8 @@ AnswerKey parse_key(const ordered_json& key, const std::string& file) {
             for (const auto& [part, answer] : parts) {
                 KeyQuestion kq;
                 kq.id = part.empty() ? id : id + "." + part;
+                kq.exercise = id;
+                kq.part = part;
                 kq.options = options;
                 if (has_parts) {
                     kq.options.points = options.points / static_cast<double>(parts.size());
