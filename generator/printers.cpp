@@ -40,7 +40,10 @@ void add_answers_json(const Solution& s, nlohmann::ordered_json& into) {
         return;
     }
     nlohmann::ordered_json parts = nlohmann::ordered_json::object();
-    for (const auto& a : s.answers) parts[a.part] = value_json(a.value);
+    for (const auto& a : s.answers) {
+        parts[a.part] = value_json(a.value);
+        if (s.in_steps) parts[a.part]["depends"] = a.depends;
+    }
     into["parts"] = parts;
 }
 

@@ -9,6 +9,7 @@
 #include "generator/latex_printer.h"
 #include "generator/printers.h"
 #include "families/random.h"
+#include "families/steps.h"
 
 #include <kainjow/mustache.hpp>
 #include <nlohmann/json.hpp>
@@ -62,6 +63,11 @@ bool is_fixed(const ExerciseSpec& ex, const std::string& name) {
     return false;
 }
 
+/// The exercise's solution: the family's, or its chain of steps with `ask: steps`.
+Solution solve_exercise(const ExerciseSpec& ex, const Params& params) {
+    return ex.steps ? solve_in_steps(*ex.family, params) : ex.family->solve(params);
+}
+
 std::string context(const ExerciseSpec& ex, int variant) {
     return "exercise " + ex.id + " (variant " + std::to_string(variant) + ")";
 }
@@ -90,7 +96,7 @@ Sheet build_sheet(SheetSpec spec, std::vector<Student> roster) {
                     e.spec_index = i;
                     e.params = ex.params;
                     try {
-                        e.solution = ex.family->solve(ex.params);
+                        e.solution = solve_exercise(ex, ex.params);
                     } catch (const ParamError& err) {
                         throw SpecError(sp.file, ex.line_of_param(err.param()),
                                         ex.field(is_fixed(ex, err.param()) ? "params." + err.param() : "params"),
@@ -118,7 +124,7 @@ Sheet build_sheet(SheetSpec spec, std::vector<Student> roster) {
                 e.spec_index = i;
                 e.params = std::move(params);
                 try {
-                    e.solution = ex.family->solve(e.params);
+                    e.solution = solve_exercise(ex, e.params);
                 } catch (const ParamError& err) {
                     last_error = err.what();
                     last_param = err.param();
@@ -178,7 +184,12 @@ nlohmann::ordered_json key_json(const Sheet& sheet) {
             if (ex.grading.tolerance) grading["tolerance"] = *ex.grading.tolerance;
             if (ex.grading.partial_components) grading["partial"] = "components";
             if (ex.grading.form != AnswerForm::evaluated) grading["form"] = answer_form_name(ex.grading.form);
+            if (ex.grading.follow_through) {
+                grading["follow-through"] = true;
+                grading["follow-through-credit"] = number_json(ex.grading.follow_through_credit);
+            }
             q["grading"] = grading;
+            if (ex.steps) q["ask"] = "steps";
             add_answers_json(e.solution, q);
             questions.push_back(std::move(q));
         }
@@ -271,7 +282,8 @@ data exercise_data(const Sheet& sheet, const Exercise& e, std::size_t number, bo
     d.set("family", std::string(ex.family->name()));
     d.set("statement", render_statement_latex(e.solution));
     d.set("points", points_text(ex.grading.points));
-    d.set("space", std::string(ex.family->answer_space()));
+    // a step is one line of working, not the whole exercise's
+    d.set("space", e.solution.in_steps ? std::string("3cm") : std::string(ex.family->answer_space()));
     const std::string grading = grading_note(ex.grading);
     d.set("grading_note", grading);
     d.set("has_grading_note", !grading.empty());

@@ -2,6 +2,7 @@
 #include "generator/spec.h"
 
 #include "families/family.h"
+#include "families/steps.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -301,6 +302,14 @@ ServeSpec read_serve(const Reader& r, const YAML::Node& node, int line) {
     return s;
 }
 
+/// "rotation.point, rotation.compose, …": the families that can be asked in steps.
+std::string families_in_steps() {
+    std::string out;
+    for (const Family* f : all_families())
+        if (!f->steps().empty()) out += (out.empty() ? "" : ", ") + std::string(f->name());
+    return out;
+}
+
 ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, std::set<std::string>& ids,
                            std::map<std::string, int>& id_lines) {
     ExerciseSpec ex;
@@ -312,9 +321,10 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
     YAML::Node id_node, family_node, params_node, grading_node;
     bool have_id = false, have_family = false;
     int id_line = ex.line, family_line = ex.line;
-    int tolerance_line = 0;
+    int tolerance_line = 0, ask_line = 0, follow_line = 0, credit_line = 0;
     for (const auto& [name, v] : r.entries(node, field,
-                                           {"id", "family", "params", "grading", "points", "partial", "diagram"},
+                                           {"id", "family", "params", "grading", "points", "partial", "diagram", "ask",
+                                            "follow-through", "follow-through-credit"},
                                            "exercise field")) {
         const int line = r.value_line(name, v);
         if (name == "id") id_node = v, id_line = line, have_id = true;
@@ -332,6 +342,21 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
             else r.fail(line, field + ".partial", "\"" + p + "\" is not a partial-credit rule; expected components or none");
         } else if (name == "diagram") {
             ex.diagram = r.boolean(v, field + ".diagram");
+        } else if (name == "ask") {
+            const std::string a = r.scalar(v, field + ".ask", "steps or answer");
+            if (a == "steps") ex.steps = true;
+            else if (a == "answer") ex.steps = false;
+            else r.fail(line, field + ".ask", "\"" + a + "\" is not a way to ask; expected steps or answer");
+            ask_line = line;
+        } else if (name == "follow-through") {
+            ex.grading.follow_through = r.boolean(v, field + ".follow-through");
+            follow_line = line;
+        } else if (name == "follow-through-credit") {
+            const double c = r.number(v, field + ".follow-through-credit");
+            if (!(c >= 0 && c <= 1))
+                r.fail(line, field + ".follow-through-credit", "must be between 0 and 1 (the share of the part's points)");
+            ex.grading.follow_through_credit = c;
+            credit_line = line;
         }
     }
 
@@ -357,6 +382,13 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
         reason += near.empty() ? " (hamilton families lists them)" : " (did you mean " + near + "?)";
         r.fail(family_line, field + ".family", reason);
     }
+
+    if (ex.steps && ex.family->steps().empty())
+        r.fail(ask_line, field + ".ask", family + " has no chain of steps; ask: steps is for " + families_in_steps());
+    if (ex.grading.follow_through && !ex.steps)
+        r.fail(follow_line, field + ".follow-through", "follow-through needs ask: steps (the parts it follows)");
+    if (credit_line && !ex.grading.follow_through)
+        r.fail(credit_line, field + ".follow-through-credit", "a follow-through credit needs follow-through: true");
 
     if (grading_node.IsDefined() && !grading_node.IsNull())
         read_grading(r, grading_node, ex, field + ".grading", tolerance_line);
@@ -387,7 +419,7 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
 void check_fixed(const Reader& r, const ExerciseSpec& ex) {
     if (!ex.fully_fixed()) return;
     try {
-        (void)ex.family->solve(ex.params);
+        (void)(ex.steps ? solve_in_steps(*ex.family, ex.params) : ex.family->solve(ex.params));
     } catch (const ParamError& e) {
         const bool known = std::any_of(ex.params.begin(), ex.params.end(), [&](const auto& kv) { return kv.first == e.param(); });
         r.fail(ex.line_of_param(e.param()), ex.field(known ? "params." + e.param() : "params"), e.what());

@@ -44,6 +44,7 @@ struct ExerciseSpec {
     std::vector<int> param_lines;  ///< 1-based line of each fixed parameter, parallel to params
     GradingOptions grading;
     bool diagram = false;  ///< also draw the diagram on the problem sheet
+    bool steps = false;    ///< `ask: steps`: the family's chain of steps as parts (families/steps.h)
     int line = 0;          ///< 1-based line of the exercise in the spec (for messages)
     int params_line = 0;   ///< line of `params:` (or of the exercise when absent)
     int index = 0;         ///< 0-based position in `exercises`
