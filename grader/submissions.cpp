@@ -2,6 +2,7 @@
 #include "grader/grade.h"
 
 #include "grader/cells.h"
+#include "grader/follow_through.h"
 #include "grader/report_rows.h"
 
 #include "algebra/reader.h"
@@ -117,6 +118,12 @@ public:
         for (std::size_t si = 0; si < students_.size(); ++si) {
             Student& s = students_[si];
             const KeyVariant& kv = key_.variants[s.variant_index];
+            follow_through_answers(kv, s.held);
+            for (auto& [q, a] : s.held) {
+                s.total += a.score;
+                s.correct += a.verdict->correct ? 1 : 0;
+                sink_.answer(si, q, std::move(a));
+            }
             for (std::size_t q = 0; q < kv.questions.size(); ++q) {
                 if (s.lines[q]) continue;
                 GradedAnswer a;
@@ -142,6 +149,7 @@ private:
         std::vector<std::uint32_t> lines;  ///< per question: the line of the counted answer, 0 if none
         double total = 0;
         std::size_t correct = 0;
+        std::vector<std::pair<std::size_t, GradedAnswer>> held;  ///< follow-through answers, graded last
     };
     static constexpr std::size_t kMemoPerQuestion = 4096;  ///< distinct answers remembered per question
 
@@ -251,6 +259,10 @@ private:
         a.score = verdict->score * a.max;
         a.line = line;
         a.verdict = std::move(verdict);
+        if (kq.options.follow_through) {  // graded at the end, with the student's other parts
+            st.held.emplace_back(qi, std::move(a));
+            return;
+        }
         st.total += a.score;
         st.correct += a.verdict->correct ? 1 : 0;
         sink_.answer(sit->second, qi, std::move(a));

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hamilton::test {
@@ -60,11 +61,13 @@ struct BankRow {
     std::string family, params, part, mode, answer, code;
 };
 
-/// The rows of tests/grader/bank.tsv: family, params, part, mode, typed answer, expected code.
-inline std::vector<BankRow> read_bank() {
-    std::ifstream in(source_path("tests/grader/bank.tsv"));
-    REQUIRE_MESSAGE(in.good(), "cannot open tests/grader/bank.tsv");
-    std::vector<BankRow> rows;
+/// The data lines of a tab-separated file under tests/ (blank lines and '#' comments skipped),
+/// each with its 1-based line number; fails the test unless every line has `columns` cells.
+inline std::vector<std::pair<std::size_t, std::vector<std::string>>> read_tsv(const std::string& relative,
+                                                                            std::size_t columns) {
+    std::ifstream in(source_path(relative));
+    REQUIRE_MESSAGE(in.good(), "cannot open " << relative);
+    std::vector<std::pair<std::size_t, std::vector<std::string>>> rows;
     std::string line;
     std::size_t n = 0;
     while (std::getline(in, line)) {
@@ -78,9 +81,16 @@ inline std::vector<BankRow> read_bank() {
             if (tab == std::string::npos) break;
             start = tab + 1;
         }
-        REQUIRE_MESSAGE(cells.size() == 6, "bank.tsv line " << n << ": expected 6 cells");
-        rows.push_back({n, cells[0], cells[1], cells[2], cells[3], cells[4], cells[5]});
+        REQUIRE_MESSAGE(cells.size() == columns, relative << " line " << n << ": expected " << columns << " cells");
+        rows.emplace_back(n, std::move(cells));
     }
+    return rows;
+}
+
+/// The rows of tests/grader/bank.tsv: family, params, part, mode, typed answer, expected code.
+inline std::vector<BankRow> read_bank() {
+    std::vector<BankRow> rows;
+    for (const auto& [n, c] : read_tsv("tests/grader/bank.tsv", 6)) rows.push_back({n, c[0], c[1], c[2], c[3], c[4], c[5]});
     return rows;
 }
 
