@@ -10,9 +10,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+
+#include <unistd.h>
 
 using namespace hamilton;
 using namespace hamilton::test;
@@ -255,6 +259,20 @@ TEST_CASE("grade: a key with ask: steps and follow-through, graded from the CSV 
                            "bob,1,q1.qinv,1\n"
                            "bob,1,q1.qr,i\n"
                            "bob,1,q1.point,\"(1,0,0)\"\n");
+    // the streamed report (grade --out) holds the same answers back and writes them at the end
+    const std::string path = (std::filesystem::temp_directory_path() / ("hamilton-steps-" + std::to_string(::getpid()) + ".csv")).string();
+    {
+        std::ofstream f(path);
+        f << csv.str();
+    }
+    std::ostringstream streamed;
+    const StreamSummary summary = grade_submissions_to_csv(k, path, streamed);
+    std::filesystem::remove(path);
+    CHECK(summary.students == 2);
+    CHECK(streamed.str().find("ann,1,q1.point,\"(-1,0,0)\",0.5,1,false,follow-through,") != std::string::npos);
+    CHECK(streamed.str().find("ann,1,TOTAL,,1.5,4,0,,") != std::string::npos);
+    CHECK(streamed.str().find("bob,1,TOTAL,,0,4,0,,") != std::string::npos);
+
     const GradeReport report = grade_submissions(k, csv, "subs.csv");
     REQUIRE(report.students.size() == 2);
     const StudentReport& ann = report.students[0];
