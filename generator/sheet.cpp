@@ -261,10 +261,10 @@ data header_data(const Sheet& sheet, const Variant& v) {
 /// (exact answers): "" for exact and auto grading.
 std::string grading_note(const GradingOptions& g) {
     if (g.mode != GradingMode::numeric) return "";
-    if (!g.tolerance) return "decimal answers within 0.001 (0.1% of a value larger than 1) are accepted";
-    std::ostringstream os;
-    os << *g.tolerance;
-    return "decimal answers within " + os.str() + " are accepted";
+    if (!g.tolerance) return "decimal answers within 0.001 of each component (0.1% of one larger than 1) are accepted";
+    // enough places to show the tolerance's first two significant digits: 0.00001, not 1e-05
+    const int places = std::clamp(static_cast<int>(std::ceil(-std::log10(*g.tolerance))) + 1, 0, 12);
+    return "decimal answers within " + format_decimal(*g.tolerance, places) + " of each component are accepted";
 }
 
 /// The marks of each part when the exercise's marks share out into whole marks, else none.

@@ -353,7 +353,11 @@ TEST_CASE("sheet: a part exercise shows its marks per part when they share out w
 TEST_CASE("sheet: an exercise graded numerically says so under its statement; exact ones say nothing") {
     const Sheet s = build_sheet(parse_spec(kSpec, "t.yaml"));
     const std::string sheet = render_problem_sheet(s, s.variants[0], templates());
-    CHECK(sheet.find("(decimal answers within 0.001 are accepted.)") != std::string::npos);
+    CHECK(sheet.find("(decimal answers within 0.001 of each component are accepted.)") != std::string::npos);
+    // a small tolerance is written out, not in exponent form (regression: "1e-05")
+    const std::string tiny = std::string(kSpec).replace(std::string(kSpec).find("tolerance: 0.001"), 16, "tolerance: 0.00001");
+    const Sheet t = build_sheet(parse_spec(tiny, "t.yaml"));
+    CHECK(render_problem_sheet(t, t.variants[0], templates()).find("within 0.00001 of each component") != std::string::npos);
     int notes = 0;
     for (std::size_t at = sheet.find("are accepted.)"); at != std::string::npos; at = sheet.find("are accepted.)", at + 1)) ++notes;
     CHECK(notes == 1);  // only q3 is numeric
