@@ -1,9 +1,12 @@
-// Storage in one SQLite file: WAL journal, synchronous=FULL, one connection behind a mutex.
+// Storage in one SQLite file: WAL journal, synchronous=FULL, one connection behind a mutex;
+// answers arriving together are written in one transaction (group commit).
 #include "server/storage.h"
 
 #include <sqlite3.h>
 
+#include <condition_variable>
 #include <ctime>
+#include <exception>
 #include <mutex>
 
 namespace hamilton::server {
@@ -208,26 +211,37 @@ public:
         return r;
     }
 
+    /// Group commit: an answer joins the queue; whichever caller finds no batch being
+    /// written takes the whole queue and writes it in one transaction (one fsync), while
+    /// answers arriving meanwhile queue up for the next one. Every caller returns only once
+    /// the transaction holding its attempt has committed, so the durability promise is that
+    /// of one transaction per answer; with the fsync taking milliseconds, the many answers
+    /// graded during it share the next one.
     std::optional<AttemptRecord> add_attempt(AttemptRecord a, std::optional<int> max_attempts,
                                              const std::function<double(int)>& award) override {
-        std::lock_guard<std::mutex> lock(mu_);
-        Transaction t(*this);
-        Statement count(db_, "SELECT count(*) FROM attempts WHERE student = ? AND question = ?", file_);
-        count.bind(1, a.student).bind(2, a.question).step();
-        const std::int64_t made = count.integer(0);
-        if (max_attempts && made >= *max_attempts) return std::nullopt;  // the transaction rolls back
-        a.number = static_cast<int>(made + 1);
-        a.awarded = award(a.number);
-        Statement s(db_,
-                    "INSERT INTO attempts (student, question, number, answer, parsed, parsed_latex, correct, score, "
-                    "awarded, feedback, message, time_ms) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                    file_);
-        s.bind(1, a.student).bind(2, a.question).bind(3, static_cast<std::int64_t>(a.number)).bind(4, a.answer);
-        s.bind(5, a.parsed).bind(6, a.parsed_latex).bind(7, static_cast<std::int64_t>(a.correct ? 1 : 0));
-        s.bind(8, a.score).bind(9, a.awarded).bind(10, a.feedback).bind(11, a.message).bind(12, a.time_ms).step();
-        a.id = sqlite3_last_insert_rowid(db_);
-        t.commit();  // with synchronous=FULL the WAL is fsynced here, before the reply
-        return a;
+        PendingAttempt mine;
+        mine.attempt = std::move(a);
+        mine.max_attempts = max_attempts;
+        mine.award = &award;
+        std::unique_lock<std::mutex> lock(queue_mu_);
+        queue_.push_back(&mine);
+        while (!mine.done) {
+            if (writing_) {
+                queue_cv_.wait(lock);
+                continue;
+            }
+            writing_ = true;
+            std::vector<PendingAttempt*> batch;
+            batch.swap(queue_);
+            lock.unlock();
+            write_batch(batch);
+            lock.lock();
+            for (PendingAttempt* p : batch) p->done = true;
+            writing_ = false;
+            queue_cv_.notify_all();
+        }
+        if (mine.error) std::rethrow_exception(mine.error);
+        return std::move(mine.result);
     }
 
     std::vector<AttemptRecord> attempts(const std::string& student) override {
@@ -262,6 +276,67 @@ public:
     }
 
 private:
+    /// One answer waiting for its group commit; filled in by the caller that writes the batch.
+    struct PendingAttempt {
+        AttemptRecord attempt;
+        std::optional<int> max_attempts;
+        const std::function<double(int)>* award = nullptr;
+        std::optional<AttemptRecord> result;  ///< nullopt: no attempt was left
+        std::exception_ptr error;
+        bool done = false;
+    };
+
+    /// Writes a batch in one transaction. Each attempt has its own savepoint, so one that
+    /// fails (its error goes to its caller) takes no other with it; a failed COMMIT fails
+    /// them all, and none is reported stored.
+    void write_batch(const std::vector<PendingAttempt*>& batch) {
+        std::lock_guard<std::mutex> lock(mu_);
+        try {
+            Transaction t(*this);
+            Statement count(db_, "SELECT count(*) FROM attempts WHERE student = ? AND question = ?", file_);
+            Statement insert(db_,
+                             "INSERT INTO attempts (student, question, number, answer, parsed, parsed_latex, correct, "
+                             "score, awarded, feedback, message, time_ms) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                             file_);
+            for (PendingAttempt* p : batch) {
+                try {
+                    exec("SAVEPOINT attempt");
+                    p->result = insert_attempt(count, insert, p->attempt, p->max_attempts, *p->award);
+                    exec("RELEASE attempt");
+                } catch (...) {
+                    p->result.reset();
+                    p->error = std::current_exception();
+                    sqlite3_exec(db_, "ROLLBACK TO attempt; RELEASE attempt", nullptr, nullptr, nullptr);
+                }
+            }
+            t.commit();  // with synchronous=FULL the WAL is fsynced here, before any reply
+        } catch (...) {
+            for (PendingAttempt* p : batch) {
+                p->result.reset();
+                p->error = std::current_exception();
+            }
+        }
+    }
+
+    /// Numbers and inserts one attempt inside the open transaction (the count sees the
+    /// batch's earlier inserts); nullopt when no attempt is left.
+    std::optional<AttemptRecord> insert_attempt(Statement& count, Statement& insert, AttemptRecord a,
+                                                std::optional<int> max_attempts, const std::function<double(int)>& award) {
+        count.reset();
+        count.bind(1, a.student).bind(2, a.question).step();
+        const std::int64_t made = count.integer(0);
+        if (max_attempts && made >= *max_attempts) return std::nullopt;
+        a.number = static_cast<int>(made + 1);
+        a.awarded = award(a.number);
+        insert.reset();
+        insert.bind(1, a.student).bind(2, a.question).bind(3, static_cast<std::int64_t>(a.number)).bind(4, a.answer);
+        insert.bind(5, a.parsed).bind(6, a.parsed_latex).bind(7, static_cast<std::int64_t>(a.correct ? 1 : 0));
+        insert.bind(8, a.score).bind(9, a.awarded).bind(10, a.feedback).bind(11, a.message).bind(12, a.time_ms);
+        insert.step();
+        a.id = sqlite3_last_insert_rowid(db_);
+        return a;
+    }
+
     /// BEGIN IMMEDIATE … COMMIT; rolled back when left without commit().
     class Transaction {
     public:
@@ -295,7 +370,12 @@ private:
 
     std::string file_;
     sqlite3* db_ = nullptr;
-    std::mutex mu_;
+    std::mutex mu_;  ///< the one connection
+
+    std::mutex queue_mu_;  ///< the answers waiting for a group commit
+    std::condition_variable queue_cv_;
+    std::vector<PendingAttempt*> queue_;
+    bool writing_ = false;  ///< a caller is writing a batch
 };
 
 }  // namespace
