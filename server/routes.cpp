@@ -17,6 +17,8 @@
 #include <mutex>
 #include <stdexcept>
 
+#include <sys/socket.h>
+
 namespace hamilton::server {
 
 using nlohmann::ordered_json;
@@ -102,6 +104,7 @@ struct Server::Impl {
     RateLimiter anonymous_limit;
     httplib::Server http;
     int port = 0;
+    int listen_socket = -1;
 
     Impl(const Course& c, Storage& s, ServerOptions o)
         : course(c),
@@ -127,7 +130,15 @@ struct Server::Impl {
         http.set_read_timeout(options.read_timeout_seconds, 0);
         http.set_write_timeout(options.write_timeout_seconds, 0);
         http.set_keep_alive_timeout(options.keep_alive_seconds);
-        http.set_keep_alive_max_count(1000);
+        http.set_keep_alive_max_count(options.keep_alive_requests);
+        // cpp-httplib listens with a backlog of 5: 300 browsers connecting at once would see
+        // dropped SYNs and retry after a second. Keep the socket, listen() again in bind().
+        http.set_socket_options([this](int sock) {
+            // the library's own option (a restart binds while old connections linger in FIN_WAIT)
+            int yes = 1;
+            ::setsockopt(sock, SOL_SOCKET, SO_REUSEPORT, &yes, sizeof yes);
+            listen_socket = sock;
+        });
         http.set_payload_max_length(options.max_body);
         http.set_post_routing_handler([](const httplib::Request&, httplib::Response& res) {
             res.set_header("Content-Security-Policy", kContentSecurityPolicy);
@@ -475,6 +486,9 @@ int Server::bind() {
     if (i.port <= 0)
         throw std::runtime_error("cannot listen on " + i.options.host + ":" + std::to_string(i.options.port) +
                                  " (in use, or not an address of this machine)");
+    // a second listen() on a listening socket only changes its backlog
+    if (i.listen_socket >= 0 && ::listen(i.listen_socket, i.options.listen_backlog) != 0)
+        throw std::runtime_error("cannot listen on " + i.options.host + ":" + std::to_string(i.port));
     return i.port;
 }
 

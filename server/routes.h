@@ -15,11 +15,18 @@ namespace hamilton::server {
 struct ServerOptions {
     std::string host = "127.0.0.1";
     int port = 8080;                    ///< 0: any free port (tests)
-    std::size_t threads = 32;           ///< connections served at once; more wait
+    /// Connections served at once (cpp-httplib holds a worker for each open keep-alive
+    /// connection); more wait. A class of 300 browsers keeps 300 connections open.
+    std::size_t threads = 512;
+    int listen_backlog = 1024;          ///< connections waiting to be accepted (cpp-httplib's own is 5)
     std::size_t max_body = 16 * 1024;   ///< larger bodies get 413
     int read_timeout_seconds = 5;       ///< a slow or half-open client is dropped after this
     int write_timeout_seconds = 5;
-    int keep_alive_seconds = 5;
+    /// An idle keep-alive connection frees its worker after this. cpp-httplib 0.11 waits for
+    /// the next request by polling every 10 ms (and sleeping 1 ms), so each idle connection
+    /// costs CPU: 300 of them about half a core (docs/PERFORMANCE.md). Short, then.
+    int keep_alive_seconds = 2;
+    std::size_t keep_alive_requests = 1000;  ///< … or after this many requests
     double session_rate = 20;           ///< requests per second per session, on average
     double session_burst = 60;          ///< … and at once
     double anonymous_rate = 50;         ///< requests without a valid session, all together
