@@ -7,10 +7,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/serve_course.sh"
 binary=${1:-build/hamilton}; students=${2:-300}; answers=${3:-20}; runs=${4:-3}
-port=${PORT:-18431}
-work=$(mktemp -d /tmp/hamilton-serve-bench.XXXXXX)
-trap 'kill -9 ${SERVER_PID:-} 2>/dev/null || true; rm -rf "$work"' EXIT
-echo "$binary; load: $(cut -d' ' -f1-3 /proc/loadavg)"
+bench_start bench "$binary" 18431
 for run in $(seq "$runs"); do
     make_course "$work/$run" "$students"
     start_server "$binary" "$work/$run" "$port"

@@ -45,3 +45,14 @@ stop_server() {
 cpu_seconds() {
     awk -v hz="$(getconf CLK_TCK)" '{ printf "%.2f", ($14 + $15) / hz }' "/proc/$1/stat"
 }
+
+# the common start of each script: a scratch folder (removed on exit, with the server
+# killed if still running) in $work, the port in $port ($PORT, else the script's own), and
+# the machine's load printed
+bench_start() {
+    local name=$1 binary=$2
+    port=${PORT:-$3}
+    work=$(mktemp -d "/tmp/hamilton-serve-$name.XXXXXX")
+    trap 'kill -9 ${SERVER_PID:-} 2>/dev/null || true; rm -rf "$work"' EXIT
+    echo "$binary; load: $(cut -d' ' -f1-3 /proc/loadavg)"
+}

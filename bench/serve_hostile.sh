@@ -5,10 +5,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/serve_course.sh"
 binary=${1:-build/hamilton}; students=${2:-300}
-port=${PORT:-18433}
-work=$(mktemp -d /tmp/hamilton-serve-hostile.XXXXXX)
-trap 'kill -9 ${SERVER_PID:-} 2>/dev/null || true; rm -rf "$work"' EXIT
-echo "$binary; load: $(cut -d' ' -f1-3 /proc/loadavg)"
+bench_start hostile "$binary" 18433
 make_course "$work" "$students"
 start_server "$binary" "$work" "$port"
 status=0

@@ -9,10 +9,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/serve_course.sh"
 binary=${1:-build/hamilton}; students=${2:-300}; answers=${3:-20}; kill_after=${4:-3000}
-port=${PORT:-18432}
-work=$(mktemp -d /tmp/hamilton-serve-kill9.XXXXXX)
-trap 'kill -9 ${SERVER_PID:-} 2>/dev/null || true; rm -rf "$work"' EXIT
-echo "$binary; load: $(cut -d' ' -f1-3 /proc/loadavg)"
+bench_start kill9 "$binary" 18432
 make_course "$work" "$students"
 start_server "$binary" "$work" "$port"
 node "$here/serve_load.js" "$work/links.csv" "$answers" --acks "$work/acks.tsv" --kill-pid "$SERVER_PID" --kill-after "$kill_after" || echo "serve_load.js: exit $?"
