@@ -33,15 +33,22 @@ const N = Number(nArg || 20);
 const rows = fs.readFileSync(linksFile, "utf8").trim().split(/\r?\n/).slice(1).map((l) => l.split(","));
 const C = Number(cArg || rows.length);
 
+// Requests in flight. A request on a keep-alive socket that dies under it can be left with
+// no event and no timer, and node then exits (status 0) with the run unfinished: each
+// request has its own timer (30 s), and after the SIGKILL those still open are ended.
+const inflight = new Set();
+
 function request(agent, url, { method = "GET", headers = {}, body } = {}) {
   return new Promise((resolve, reject) => {
     const req = http.request(url, { method, headers, agent }, (res) => {
       let data = "";
       res.on("data", (d) => { data += d; });
-      res.on("end", () => resolve({ status: res.statusCode, headers: res.headers, body: data }));
+      res.on("end", () => { done(); resolve({ status: res.statusCode, headers: res.headers, body: data }); });
     });
-    req.setTimeout(30000, () => req.destroy(new Error("timeout")));
-    req.on("error", reject);
+    const timer = setTimeout(() => req.destroy(new Error("timeout")), 30000);
+    const done = () => { clearTimeout(timer); inflight.delete(req); };
+    inflight.add(req);
+    req.on("error", (e) => { done(); reject(e); });
     if (body) req.write(body);
     req.end();
   });
@@ -93,6 +100,8 @@ async function main() {
       if (killPid && !killed && acks.length >= killAfter) {
         killed = true;
         process.kill(Number(killPid), "SIGKILL");
+        // replies already on their way arrive within this; nothing after can be acknowledged
+        setTimeout(() => { for (const r of inflight) r.destroy(new Error("server killed")); }, 3000);
       }
     }
   }
