@@ -273,7 +273,8 @@ std::string row_text(const std::vector<Token>& toks, std::size_t from, std::size
 }
 
 /// Where a maths line may break, and how many brackets are open there. A line breaks
-/// before a relation or a sum sign (not a leading sign) at the top level; inside a
+/// before a relation or a sum sign (not a leading sign), or between the two \left…\right
+/// brackets of a product (…)(…), at the top level; inside a
 /// \left…\right bracket only when that bracket alone is wider than a row; never inside
 /// plain parentheses, a group, a fraction or a matrix (those are single tokens or
 /// brackets that cannot be reopened).
@@ -304,7 +305,10 @@ BreakPoints break_points(const std::vector<Token>& toks, double row_room) {
         }
         bp.open[k] = static_cast<int>(sealed.size());
         const bool sign = toks[k].kind == TokKind::binop || toks[k].kind == TokKind::rel;
-        bp.allowed[k] = k > 0 && sign && is_operand(toks[k - 1]) && sealed_around == 0;
+        // a product of two brackets, (…)(…), may break between them like a sum
+        const bool between_factors = k > 0 && toks[k].kind == TokKind::left && toks[k].sized &&
+                                     toks[k - 1].kind == TokKind::right && toks[k - 1].sized;
+        bp.allowed[k] = k > 0 && (sign ? is_operand(toks[k - 1]) : between_factors) && sealed_around == 0;
         if (toks[k].kind == TokKind::left) {
             double w = 0;
             for (std::size_t j = k; j < std::min(close[k] + 1, n); ++j) w += toks[j].width;

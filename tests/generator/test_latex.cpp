@@ -176,3 +176,17 @@ TEST_CASE("latex: the answer box sets its fractions at display size (regression:
     const std::string a = render_answer_latex(solve("quaternion.inverse", {{"q", "2-3i+j+4k"}}));
     CHECK(a.find("\\textbf{Answer:} \\(\\displaystyle \\frac{1}{15}") != std::string::npos);
 }
+
+TEST_CASE("latex: a product of two long brackets breaks between its factors (regression: a 92pt overfull q2 q1 line)") {
+    MathLine line;
+    line.lhs = Formula::same("q_2 q_1");
+    const std::string factor = "\\left(\\frac{\\sqrt{6} - \\sqrt{2}}{4} - \\frac{3\\sqrt{2} + \\sqrt{6}}{12} i + \\frac{3\\sqrt{2} + "
+                               "\\sqrt{6}}{12} j + \\frac{3\\sqrt{2} + \\sqrt{6}}{12} k\\right)";
+    line.rhs = Formula::same(factor + factor);
+    const LatexLayout layout;
+    const auto rows = align_rows(line, 3, layout);
+    REQUIRE(rows.size() == 2);
+    CHECK(rows[0].find("\\right)") == rows[0].rfind("\\right)"));  // one whole factor a row
+    CHECK(rows[1].find("\\left(") != std::string::npos);
+    CHECK(count(rows[1], "\\left(") == count(rows[1], "\\right)"));
+}
