@@ -152,14 +152,9 @@ int write_summary(const GradeReport& report, const AnswerKey& key, const std::st
     const fs::path d(dir);
     write_file_atomically(d / "summary.csv", [&](std::ostream& out) { write_summary_csv(summary, out); });
     write_file_atomically(d / "summary.tex", summary_latex(summary, key.title));
-    if (find_latexmk().empty()) {
-        std::cerr << "hamilton grade: " << (d / "summary.pdf").string()
-                  << " not built: latexmk is not on PATH (Debian: apt install latexmk texlive-pictures)\n";
-        return 1;
-    }
-    const PdfReport pdf = build_pdfs(d, {"summary.tex"}, 1);
-    for (const PdfFailure& f : pdf.failures) {
-        std::cerr << "hamilton grade: " << (d / "summary.pdf").string() << ": " << f.error << "\n";
+    // no references to resolve: one pdflatex pass, not latexmk's two
+    if (const std::string error = build_pdf_single_pass(d, "summary.tex"); !error.empty()) {
+        std::cerr << "hamilton grade: " << (d / "summary.pdf").string() << " not built: " << error << "\n";
         return 1;
     }
     return 0;

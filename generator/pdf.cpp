@@ -26,18 +26,25 @@ namespace hamilton {
 
 namespace fs = std::filesystem;
 
-std::string find_latexmk() {
+namespace {
+
+/// The executable `name` on PATH, or "".
+std::string find_on_path(const std::string& name) {
     const char* path = std::getenv("PATH");
     if (!path) return "";
     std::stringstream ss(path);
     std::string d;
     while (std::getline(ss, d, ':')) {
         if (d.empty()) continue;
-        const fs::path p = fs::path(d) / "latexmk";
+        const fs::path p = fs::path(d) / name;
         if (::access(p.c_str(), X_OK) == 0) return p.string();
     }
     return "";
 }
+
+}  // namespace
+
+std::string find_latexmk() { return find_on_path("latexmk"); }
 
 namespace {
 
@@ -213,6 +220,22 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
         for (const std::string& w : overfull[k]) report.warnings.push_back({tex_files[k], w});
     }
     return report;
+}
+
+std::string build_pdf_single_pass(const fs::path& dir, const std::string& tex) {
+    const std::string pdflatex = find_on_path("pdflatex");
+    if (pdflatex.empty()) return "pdflatex is not on PATH (Debian: apt install texlive-latex-base)";
+    const int rc = run(pdflatex, {"-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", tex}, dir);
+    const fs::path pdf = dir / (stem(tex) + ".pdf");
+    std::error_code ec;
+    std::string error;
+    if (rc != 0 || !fs::exists(pdf, ec)) {
+        error = first_error(dir / (stem(tex) + ".log"));
+        if (error.empty()) error = rc == -2 ? "pdflatex took too long and was stopped" : "pdflatex failed without a LaTeX error in the log";
+        fs::remove(pdf, ec);  // never a PDF that does not match its .tex
+    }
+    for (const char* ext : {".aux", ".log"}) fs::remove(dir / (stem(tex) + ext), ec);
+    return error;
 }
 
 }  // namespace hamilton

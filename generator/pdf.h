@@ -34,6 +34,11 @@ std::vector<std::string> overfull_lines(const std::string& log, const std::strin
 /// The latexmk on PATH, or "" when there is none.
 std::string find_latexmk();
 
+/// One pdflatex pass over `tex` in `dir`, for a document that needs no second one (no
+/// references: the class summary), about half latexmk's time. Returns "" on success, else
+/// the first LaTeX error (the PDF removed); .aux and .log are removed either way.
+std::string build_pdf_single_pass(const std::filesystem::path& dir, const std::string& tex);
+
 /// Compiles each .tex file in `dir` (plain names) with
 /// `latexmk -pdf -interaction=nonstopmode -halt-on-error -no-shell-escape`, up to `jobs`
 /// at a time (0: the number of cores). A failure does not stop the others. Progress goes
