@@ -2,7 +2,7 @@
 #include "common/roster.h"
 
 #include "common/csv_table.h"
-#include "common/utf8.h"
+#include "common/text.h"
 
 #include <fstream>
 #include <sstream>
@@ -13,12 +13,6 @@ namespace hamilton {
 namespace {
 
 constexpr std::size_t kMaxIdLength = 64;
-
-std::string trim(const std::string& s) {
-    const auto b = s.find_first_not_of(" \t");
-    if (b == std::string::npos) return "";
-    return s.substr(b, s.find_last_not_of(" \t") - b + 1);
-}
 
 }  // namespace
 

@@ -462,6 +462,14 @@ Family* complex_polar() {
         ->in_steps({{modulus_part(), argument_part(polar_range)}});
 }
 
+/// z as r and θ in one step, with the quadrant said (De Moivre's powers and roots start here).
+Step polar_form_step(const C& z, const ex& r, const Argument& arg) {
+    return make_step(prose("The polar form of ") + inline_math(sym("z")),
+                     {line(sym("r"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))), cont(show(r)),
+                      line(sym("theta", "\\theta"), show(arg.theta))},
+                     Value::polar(r, arg.theta), placement_sentence(arg.placement, z));
+}
+
 /// n read as a whole number from −12 to 12 (De Moivre's powers stay short).
 long power_exponent(const ParamSet& p) {
     const ex n = p.scalar("n");
@@ -549,10 +557,7 @@ Family* complex_power() {
              const std::string ns = std::to_string(n);
              const Formula zn = sym("z^" + ns, "z^{" + ns + "}");
              std::vector<Step> steps;
-             steps.push_back(make_step(prose("The polar form of ") + inline_math(sym("z")),
-                                       {line(sym("r"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))),
-                                        cont(show(r)), line(sym("theta", "\\theta"), show(arg.theta))},
-                                       Value::polar(r, arg.theta), placement_sentence(arg.placement, z)));
+             steps.push_back(polar_form_step(z, r, arg));
              const C power = de_moivre_steps(r, arg.theta, n, steps);
              return single_answer(prose("Use De Moivre's theorem to find ") +
                                       inline_math(zn) + prose(", where ") +
@@ -634,10 +639,7 @@ Family* complex_roots() {
              const Roots roots(z, n);
              const std::string ns = std::to_string(n);
              std::vector<Step> steps;
-             steps.push_back(make_step(prose("The polar form of ") + inline_math(sym("z")),
-                                       {line(sym("r"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))),
-                                        cont(show(roots.r)), line(sym("theta", "\\theta"), show(roots.arg.theta))},
-                                       Value::polar(roots.r, roots.arg.theta), placement_sentence(roots.arg.placement, z)));
+             steps.push_back(polar_form_step(z, roots.r, roots.arg));
              steps.push_back(make_step(prose("Every root has modulus ") + inline_math("r^(1/n)", "r^{1/n}"),
                                        {line(sym("r^(1/" + ns + ")", "r^{1/" + ns + "}"), show(roots.root_r))},
                                        Value::scalar(roots.root_r),

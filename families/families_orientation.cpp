@@ -20,22 +20,6 @@ namespace {
 /// drawn here, and 0 is decided exactly first.
 bool negative(const ex& e) { return !canonical(e).is_zero() && approx(e) < 0; }
 
-const Accepted kNegatedRotation{{}, "Correct: −q describes the same rotation as q."};
-
-std::vector<Accepted> negation_accepted(const Quaternion& q) {
-    Accepted a = kNegatedRotation;
-    a.value = (-q).to_value();
-    return {a};
-}
-
-/// Each mistake and its negative (the same rotation), unless it is the right rotation.
-void add_rotation_mistake(std::vector<Misconception>& out, const Quaternion& right, Feedback code,
-                          const Quaternion& wrong, const std::string& message) {
-    if (wrong == right || wrong == -right) return;
-    out.push_back({code, wrong.to_value(), message});
-    out.push_back({code, (-wrong).to_value(), message});
-}
-
 /// " + v" or " - v", v bracketed when it is negative or a sum ("- (-1)"): the sign typed shows.
 Formula signed_term(int sign, const ex& v) {
     const ex c = canonical(v);
@@ -46,17 +30,6 @@ Formula signed_term(int sign, const ex& v) {
 Formula divisor(const ex& v) {
     const ex c = canonical(v);
     return is_a<numeric>(c) && ex_to<numeric>(c).is_integer() && !negative(c) ? show(c) : paren(show(c));
-}
-
-/// An angle in degrees, for steps about angles a teacher gave in degrees: 90°, −45°.
-Formula degrees(const ex& radians) {
-    const Formula d = show(canonical(radians * 180 / Pi));
-    return {d.text + "\u00b0", d.latex + "^\\circ"};
-}
-
-bool given_in_degrees(const ParamSet& p, const std::string& name) {
-    const std::string& t = p.text(name);
-    return t.find("deg") != std::string::npos || t.find("\u00b0") != std::string::npos;
 }
 
 /// The unit quaternion about a coordinate axis (0 = x, 1 = y, 2 = z): cos(θ/2) + sin(θ/2) e.
@@ -503,8 +476,8 @@ Family* rotation_gimbal() {
          [](const ParamSet& p) {
              const ex yaw = p.angle("yaw"), roll = p.angle("roll");
              const ex phi = locked_yaw(p);
-             const bool deg = given_in_degrees(p, "yaw") || given_in_degrees(p, "roll");
-             auto angle = [&](const ex& a) { return deg ? degrees(a) : show(a); };
+             const bool deg = p.in_degrees("yaw") || p.in_degrees("roll");
+             auto angle = [&](const ex& a) { return deg ? degrees_formula(a) : show(a); };
              std::vector<Step> steps;
              const Quaternion qy = about_axis(1, Pi / 2);
              steps.push_back(make_step(prose("At pitch ") + inline_math("90°", "90^\\circ") + prose(", the pitch quaternion is ") +

@@ -169,8 +169,7 @@ Family* rotation_quaternion_family() {
          },
          [](const ParamSet& p, const std::string&) { return rotation_quaternion_mistakes(p.axis("axis"), p.angle("angle")); },
          [](const ParamSet& p, const std::string&) {
-             const Quaternion q = rotation_quaternion(p.axis("axis"), p.angle("angle"));
-             return std::vector<Accepted>{{(-q).to_value(), "Correct: −q describes the same rotation as q."}};
+             return negation_accepted(rotation_quaternion(p.axis("axis"), p.angle("angle")));
          }}, {Figure::rotation_axes({{"axis", "angle"}}), "7cm"});
 }
 
@@ -381,12 +380,7 @@ std::vector<Misconception> compose_mistakes(const ParamSet& p) {
     const Quaternion q2 = rotation_quaternion(p.axis("axis2"), p.angle("angle2"));
     std::vector<Misconception> out;
     const Quaternion right = q2 * q1, wrong = q1 * q2;
-    auto add = [&](Feedback code, const Quaternion& m, const char* msg) {
-        if (m != right && m != -right) {
-            out.push_back({code, m.to_value(), msg});
-            out.push_back({code, (-m).to_value(), msg});
-        }
-    };
+    auto add = [&](Feedback code, const Quaternion& m, const char* msg) { add_rotation_mistake(out, right, code, m, msg); };
     add(Feedback::order_reversed, wrong, "The first rotation stands on the right: q = q₂ q₁, not q₁ q₂.");
     // q₁ and q₂ built from the full angles θ₁, θ₂ (in either order)
     const Quaternion f1 = rotation_quaternion(p.axis("axis1"), 2 * p.angle("angle1"));
@@ -401,7 +395,7 @@ std::vector<Misconception> compose_mistakes(const ParamSet& p) {
 std::vector<Accepted> compose_accepted(const ParamSet& p) {
     const Quaternion q = rotation_quaternion(p.axis("axis2"), p.angle("angle2")) *
                          rotation_quaternion(p.axis("axis1"), p.angle("angle1"));
-    return std::vector<Accepted>{{(-q).to_value(), "Correct: −q describes the same rotation as q."}};
+    return negation_accepted(q);
 }
 
 /// rotation.compose in steps: q₁, q₂, then q = q₂ q₁ from them, as the worked solution.

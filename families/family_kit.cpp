@@ -72,6 +72,17 @@ Step make_step(Formula title, std::vector<MathLine> lines, std::optional<Value> 
     return s;
 }
 
+std::vector<Accepted> negation_accepted(const Quaternion& q) {
+    return {{(-q).to_value(), "Correct: −q describes the same rotation as q."}};
+}
+
+void add_rotation_mistake(std::vector<Misconception>& out, const Quaternion& right, Feedback code,
+                          const Quaternion& wrong, const std::string& message) {
+    if (wrong == right || wrong == -right) return;
+    out.push_back({code, wrong.to_value(), message});
+    out.push_back({code, (-wrong).to_value(), message});
+}
+
 std::string draw_complex(Rng& rng, long m) {
     // both parts nonzero: a real or purely imaginary number makes a dull exercise
     return show_complex(rng.nonzero(m), rng.nonzero(m)).text;

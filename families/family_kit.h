@@ -86,6 +86,12 @@ std::string draw_rotation_angle(Rng& rng);
 /// The angle text of an exact angle (radians): "120deg".
 std::string angle_text(const GiNaC::ex& radians);
 
+/// −q accepted for the rotation quaternion q: the same rotation.
+std::vector<Accepted> negation_accepted(const Quaternion& q);
+/// A rotation's mistake and its negative (the same rotation), unless it is the right rotation.
+void add_rotation_mistake(std::vector<Misconception>& out, const Quaternion& right, Feedback code,
+                          const Quaternion& wrong, const std::string& message);
+
 /// Value of a quaternion, a complex number and a point.
 Value complex_value(const GiNaC::ex& re, const GiNaC::ex& im);
 Value point_value(const Vec3& v);

@@ -145,11 +145,17 @@ ex ParamSet::angle(const std::string& name) const {
     return r.value.components[0];
 }
 
+bool ParamSet::in_degrees(const std::string& name) const {
+    const std::string& t = text(name);
+    return t.find("deg") != std::string::npos || t.find("\u00b0") != std::string::npos;
+}
+
 Formula ParamSet::angle_as_given(const std::string& name) const {
     const ex radians = angle(name);
-    const std::string& t = text(name);
-    const bool degrees = t.find("deg") != std::string::npos || t.find("\u00b0") != std::string::npos;
-    if (!degrees) return show(radians);
+    return in_degrees(name) ? degrees_formula(radians) : show(radians);
+}
+
+Formula degrees_formula(const ex& radians) {
     const ex degrees_value = canonical(radians * 180 / GiNaC::Pi);
     // 22.5°, as typed, rather than 45/2°
     if (GiNaC::is_a<GiNaC::numeric>(degrees_value) && !GiNaC::ex_to<GiNaC::numeric>(degrees_value).is_integer()) {

@@ -31,6 +31,8 @@ public:
     GiNaC::ex angle(const std::string& name) const;  ///< radians, a rational multiple of π
     /// The angle in the unit the teacher gave it: 72° for "72deg" or "72°", 2π/5 for "2pi/5".
     Formula angle_as_given(const std::string& name) const;
+    /// True if the teacher wrote the angle in degrees ("72deg", "72°").
+    bool in_degrees(const std::string& name) const;
     GiNaC::ex scalar(const std::string& name) const;
     /// A 3×3 matrix [[a, b, c], [d, e, f], [g, h, i]] of exact reals, row by row.
     std::array<GiNaC::ex, 9> matrix(const std::string& name) const;
@@ -41,5 +43,8 @@ public:
 private:
     Params params_;
 };
+
+/// An exact angle (radians) written in degrees: 90°, −45°, 22.5°.
+Formula degrees_formula(const GiNaC::ex& radians);
 
 }  // namespace hamilton

@@ -2,7 +2,7 @@
 // UTF-8 and CSV cells (internal to grader/; scores are common/number_format.h's).
 #pragma once
 
-#include "common/utf8.h"
+#include "common/text.h"
 
 #include <cstddef>
 #include <string>
@@ -10,8 +10,6 @@
 
 namespace hamilton {
 
-/// s without leading and trailing spaces and tabs.
-std::string trim(std::string_view s);
 /// s in ASCII lower case (question ids match case-insensitively).
 std::string lower(std::string s);
 /// s in double quotes for a message, cut after `max` bytes with "…".

@@ -1,7 +1,7 @@
 // Grading a class: the answer key (key.json), the submissions CSV streamed row by row, the report.
 #pragma once
 
-#include "common/utf8.h"
+#include "common/text.h"
 
 #include "common/atomic_file.h"
 #include "common/error.h"

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <ostream>
 
 namespace hamilton {
@@ -78,8 +79,8 @@ void write_report_csv(const GradeReport& report, std::ostream& out) {
     // each problem row goes with the first student of that id (a row naming no known student last)
     std::map<std::string, std::vector<const Problem*>> by_student;
     std::vector<const Problem*> unplaced;
-    std::map<std::string, bool> known;
-    for (const StudentReport& s : report.students) known.emplace(s.student, true);
+    std::set<std::string> known;
+    for (const StudentReport& s : report.students) known.insert(s.student);
     for (const Problem& p : report.problems) {
         if (known.count(p.student)) by_student[p.student].push_back(&p);
         else unplaced.push_back(&p);

@@ -1,5 +1,5 @@
 // Strict UTF-8 validation.
-#include "common/utf8.h"
+#include "common/text.h"
 
 #include <cstdint>
 
@@ -30,6 +30,13 @@ bool valid_utf8(std::string_view s) {
         p += n + 1;
     }
     return true;
+}
+
+std::string trim(std::string_view s) {
+    std::size_t b = 0, e = s.size();
+    while (b < e && (s[b] == ' ' || s[b] == '\t')) ++b;
+    while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t')) --e;
+    return std::string(s.substr(b, e - b));
 }
 
 }  // namespace hamilton

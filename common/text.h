@@ -1,0 +1,15 @@
+// Text from outside (CSV cells, answers): UTF-8 checked strictly, edge blanks trimmed.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace hamilton {
+
+/// True if s is valid UTF-8 (no overlong forms, no surrogates, nothing above U+10FFFF).
+bool valid_utf8(std::string_view s);
+
+/// s without leading and trailing spaces and tabs (a CSV cell as typed around its value).
+std::string trim(std::string_view s);
+
+}  // namespace hamilton
