@@ -68,6 +68,8 @@ void add_solve_commands(CLI::App& app, int& exit_code) {
             for (const auto& p : f->params())
                 std::cout << "    " << p.name << " (" << param_type_name(p.type) << "): " << p.description
                           << (p.default_text.empty() ? "" : " [default " + p.default_text + "]") << "\n";
+            if (const DrawRules rules = f->draw_rules(); !rules.empty())
+                std::cout << "    draw: " << rules.describe() << "\n";
             if (f->parts().size() > 1) {
                 std::cout << "    parts:";
                 for (const auto& part : f->parts()) std::cout << " " << part.name << " (" << kind_name(part.kind) << ")";

@@ -20,6 +20,20 @@ using C = std::pair<ex, ex>;
 const ParamInfo kZ{"z", ParamType::complex, "a complex number x + yi", ""};
 const ParamInfo kW{"w", ParamType::complex, "a complex number u + vi", ""};
 
+/// Drawn complex numbers lie off both axes: 4, −3 or 4i are trivial next to 3 − 2i.
+const DrawRules kOffTheAxes = [] {
+    DrawRules rules;
+    rules.on_axis = false;
+    return rules;
+}();
+/// The roots of 8 or of −16i are as much work as those of 2 + 2√3 i: complex.roots draws
+/// on the axes on purpose, and says so.
+const DrawRules kRootsOnTheAxes = [] {
+    DrawRules rules;
+    rules.on_axis = true;
+    return rules;
+}();
+
 Formula z_is(const std::string& name, const C& z) {
     return inline_math(sym(name) + sym(" = ") + show_complex(z.first, z.second));
 }
@@ -42,7 +56,7 @@ std::pair<std::vector<Step>, C> multiply_steps(const Formula& lhs, const C& z, c
 }
 
 Family* complex_add() {
-    return new FunctionFamily(
+    return (new FunctionFamily(
         "complex.add", "z + w", {kZ, kW}, {{"", Kind::complex}},
         {[](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; },
          [](const ParamSet& p) {
@@ -59,11 +73,12 @@ Family* complex_add() {
                                            complex_value(re, im))},
                                 complex_value(re, im));
          },
-         nullptr, nullptr}, {Figure::binary("z + w").with(&Figure::parallelogram)});
+         nullptr, nullptr}, {Figure::binary("z + w").with(&Figure::parallelogram)}))
+        ->drawn_with(kOffTheAxes);
 }
 
 Family* complex_sub() {
-    return new FunctionFamily(
+    return (new FunctionFamily(
         "complex.sub", "z − w", {kZ, kW}, {{"", Kind::complex}},
         {[](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; },
          [](const ParamSet& p) {
@@ -86,11 +101,12 @@ Family* complex_sub() {
                  {Feedback::order_reversed, complex_value(w.first - z.first, w.second - z.second),
                   "This is w − z; the exercise asks for z − w."}};
          },
-         nullptr}, {Figure::binary("z - w").with(&Figure::difference)});
+         nullptr}, {Figure::binary("z - w").with(&Figure::difference)}))
+        ->drawn_with(kOffTheAxes);
 }
 
 Family* complex_mul() {
-    return new FunctionFamily(
+    return (new FunctionFamily(
         "complex.mul", "z w", {kZ, kW}, {{"", Kind::complex}},
         {[](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; },
          [](const ParamSet& p) {
@@ -107,7 +123,8 @@ Family* complex_mul() {
                  {Feedback::sign_error, complex_value(z.first * w.first + z.second * w.second, z.first * w.second + z.second * w.first),
                   "The real part has the wrong sign of bd: remember i² = −1."}};
          },
-         nullptr}, {Figure::binary("zw")});
+         nullptr}, {Figure::binary("zw")}))
+        ->drawn_with(kOffTheAxes);
 }
 
 /// z/w through the conjugate of w: the steps and the quotient.
@@ -139,7 +156,7 @@ std::pair<std::vector<Step>, C> divide_steps(const Formula& lhs, const std::stri
 }
 
 Family* complex_div() {
-    return new FunctionFamily(
+    return (new FunctionFamily(
         "complex.div", "z / w", {kZ, kW}, {{"", Kind::complex}},
         {[](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; },
          [](const ParamSet& p) {
@@ -161,11 +178,12 @@ Family* complex_div() {
              }
              return out;
          },
-         nullptr}, {Figure::binary("z/w")});
+         nullptr}, {Figure::binary("z/w")}))
+        ->drawn_with(kOffTheAxes);
 }
 
 Family* complex_reciprocal() {
-    return new FunctionFamily(
+    return (new FunctionFamily(
         "complex.reciprocal", "1/z", {kZ}, {{"", Kind::complex}},
         {[](Rng& r) { return Params{{"z", draw_complex(r)}}; },
          [](const ParamSet& p) {
@@ -201,11 +219,12 @@ Family* complex_reciprocal() {
                                 "That is z/|z|²: the reciprocal divides the conjugate z̄ (the imaginary part negated) by |z|²."});
              return out;
          },
-         nullptr}, {Figure::unary("1/z").with(&Figure::unit_circle)});
+         nullptr}, {Figure::unary("1/z").with(&Figure::unit_circle)}))
+        ->drawn_with(kOffTheAxes);
 }
 
 Family* complex_conjugate() {
-    return new FunctionFamily(
+    return (new FunctionFamily(
         "complex.conjugate", "the conjugate z̄", {kZ}, {{"", Kind::complex}},
         {[](Rng& r) { return Params{{"z", draw_complex(r)}}; },
          [](const ParamSet& p) {
@@ -225,11 +244,12 @@ Family* complex_conjugate() {
                                 "The conjugate keeps the real part and changes the sign of the imaginary part."});
              return out;
          },
-         nullptr}, {Figure::unary("\\bar z").with(&Figure::mirror)});
+         nullptr}, {Figure::unary("\\bar z").with(&Figure::mirror)}))
+        ->drawn_with(kOffTheAxes);
 }
 
 Family* complex_modulus() {
-    return new FunctionFamily(
+    return (new FunctionFamily(
         "complex.modulus", "|z|", {kZ}, {{"", Kind::scalar}},
         {[](Rng& r) { return Params{{"z", draw_complex(r)}}; },
          [](const ParamSet& p) {
@@ -251,7 +271,8 @@ Family* complex_modulus() {
                  out.push_back({Feedback::modulus_squared, Value::scalar(n2), "That is |z|²; take its square root."});
              return out;
          },
-         nullptr}, {Figure::length("|z|")});
+         nullptr}, {Figure::length("|z|")}))
+        ->drawn_with(kOffTheAxes);
 }
 
 Formula placement_sentence(Placement pl, const C& z) {
@@ -459,7 +480,8 @@ Family* complex_polar() {
              return out;
          },
          nullptr}, {Figure::length("r").with(&Figure::argument)}))
-        ->in_steps({{modulus_part(), argument_part(polar_range)}});
+        ->in_steps({{modulus_part(), argument_part(polar_range)}})
+        ->drawn_with(kOffTheAxes);
 }
 
 /// z as r and θ in one step, with the quadrant said (De Moivre's powers and roots start here).
@@ -567,7 +589,8 @@ Family* complex_power() {
          [](const ParamSet& p, const std::string&) { return power_mistakes(p); },
          nullptr}, {Figure::powers(), "4.5cm"}))
         ->in_steps({{modulus_part(), argument_part([](const ParamSet&) { return ArgRange::zero_to_two_pi; }),
-                     power_part()}});
+                     power_part()}})
+        ->drawn_with(kOffTheAxes);
 }
 
 /// n for the roots: a whole number from 2 to 12.
@@ -610,7 +633,7 @@ struct Roots {
 };
 
 Family* complex_roots() {
-    return new FunctionFamily(
+    return (new FunctionFamily(
         "complex.roots", "the n n-th roots of z: modulus r^(1/n), arguments (θ + 2πk)/n",
         {kZ, {"n", ParamType::scalar, "how many roots, a whole number from 2 to 12", ""}}, root_parts(kMostRoots),
         {[](Rng& r) {
@@ -690,11 +713,12 @@ Family* complex_roots() {
          },
          nullptr, nullptr,
          [](const ParamSet& p) { return root_parts(root_count(p)); }},
-        {Figure::roots(), "5cm"});
+        {Figure::roots(), "5cm"}))
+        ->drawn_with(kRootsOnTheAxes);
 }
 
 Family* complex_rotate() {
-    return new FunctionFamily(
+    return (new FunctionFamily(
         "complex.rotate", "z turned anticlockwise about 0 by the angle",
         {kZ, {"angle", ParamType::angle, "the angle, anticlockwise (120deg, 2pi/3)", ""}}, {{"", Kind::complex}},
         {[](Rng& r) { return Params{{"z", draw_complex(r, 4)}, {"angle", draw_angle(r)}}; },
@@ -723,7 +747,8 @@ Family* complex_rotate() {
                             "That turns z clockwise: use cos θ + i sin θ, not cos θ − i sin θ."});
              return out;
          },
-         nullptr}, {Figure::turn("z'")});
+         nullptr}, {Figure::turn("z'")}))
+        ->drawn_with(kOffTheAxes);
 }
 
 }  // namespace

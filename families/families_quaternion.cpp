@@ -235,9 +235,15 @@ Family* quaternion_normalise() {
 /// The |q|² a drawn inverse divides by: of one size in every variant (not 4 in one and 54 in
 /// the next), and never 1, where the inverse is just the conjugate.
 constexpr NormBand kInverseNorm{10, 60};
+/// … so no inverse has a denominator over 60 (the draw's own band, stated as a rule).
+const DrawRules kInverseDraws = [] {
+    DrawRules rules;
+    rules.max_denominator = kInverseNorm.hi;
+    return rules;
+}();
 
 Family* quaternion_inverse() {
-    return new FunctionFamily(
+    return (new FunctionFamily(
         "quaternion.inverse", "q⁻¹ = q̄ / |q|²", {kQ}, {{"", Kind::quaternion}},
         {[](Rng& r) { return Params{{"q", draw_quaternion(r, 5, kInverseNorm)}}; },
          [](const ParamSet& ps) {
@@ -279,7 +285,8 @@ Family* quaternion_inverse() {
                             "That is q/|q|²: the inverse divides the conjugate q̄ (the i, j and k parts negated) by |q|²."});
              return out;
          },
-         nullptr}, {Figure{}, "6cm"});
+         nullptr}, {Figure{}, "6cm"}))
+        ->drawn_with(kInverseDraws);
 }
 
 Family* quaternion_sandwich() {

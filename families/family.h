@@ -4,6 +4,7 @@
 #include "algebra/value.h"
 #include "common/error.h"
 #include "families/feedback.h"
+#include "families/draw_rules.h"
 #include "families/figure.h"
 #include "families/solution.h"
 
@@ -90,6 +91,9 @@ public:
 
     /// Its chain of steps for `ask: steps` (families/steps.h): empty, the default, when it has none.
     virtual const StepChain& steps() const;
+    /// What its draws keep to, as a sheet's `draw:` block would say it (families/draw_rules.h);
+    /// a sheet may narrow them per exercise. Default: no rules.
+    virtual DrawRules draw_rules() const { return {}; }
 
     /// What its diagram shows (Figure::Kind::none: no diagram, the default).
     virtual const Figure& figure() const;

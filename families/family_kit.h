@@ -142,10 +142,17 @@ public:
         chain_ = std::move(chain);
         return this;
     }
+    DrawRules draw_rules() const override { return rules_; }
+    /// Declares what the family's draws keep to (the `draw:` defaults); returns this family.
+    FunctionFamily* drawn_with(DrawRules rules) {
+        rules_ = rules;
+        return this;
+    }
 
 private:
     FamilyFns fns_;
     Presentation shown_;
+    DrawRules rules_;
     StepChain chain_;
 };
 

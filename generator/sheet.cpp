@@ -63,6 +63,14 @@ bool is_fixed(const ExerciseSpec& ex, const std::string& name) {
     return false;
 }
 
+/// The parameters of `params` the sheet did not fix.
+Params drawn_only(const ExerciseSpec& ex, const Params& params) {
+    Params out;
+    for (const auto& kv : params)
+        if (!is_fixed(ex, kv.first)) out.push_back(kv);
+    return out;
+}
+
 /// The exercise's solution: the family's, or its chain of steps with `ask: steps`.
 Solution solve_exercise(const ExerciseSpec& ex, const Params& params) {
     return ex.steps ? solve_in_steps(*ex.family, params) : ex.family->solve(params);
@@ -111,7 +119,8 @@ Sheet build_sheet(SheetSpec spec, std::vector<Student> roster) {
             }
 
             std::optional<Exercise> chosen, duplicate;
-            std::string last_error, last_param;
+            std::string last_error, last_param, last_broken_rule;
+            const DrawRules rules = ex.draw_rules();
             for (int attempt = 0; attempt < kMaxDrawAttempts && !chosen; ++attempt) {
                 Rng rng(personal ? derive_seed(student_seed(sp.seed, variant.student->id), 1, ex.id, attempt)
                                  : derive_seed(sp.seed, v, ex.id, attempt));
@@ -132,10 +141,18 @@ Sheet build_sheet(SheetSpec spec, std::vector<Student> roster) {
                 } catch (const std::exception& err) {
                     throw std::runtime_error(context(ex, v) + ": " + err.what());
                 }
+                if (auto broken = broken_draw_rule(rules, *ex.family, drawn_only(ex, e.params), e.solution)) {
+                    last_broken_rule = std::move(*broken);
+                    continue;
+                }
                 if (repeat) duplicate = std::move(e);
                 else chosen = std::move(e);
             }
             if (!chosen) chosen = std::move(duplicate);  // the family has fewer exercises than variants
+            if (!chosen && !last_broken_rule.empty())
+                throw SpecError(sp.file, ex.draw_line ? ex.draw_line : ex.line, ex.field(ex.draw_line ? "draw" : ""),
+                                "no draw of " + std::to_string(kMaxDrawAttempts) + " meets the draw rules " +
+                                    rules.describe() + " (the last: " + last_broken_rule + "); loosen them");
             if (!chosen) {
                 const bool on_fixed = is_fixed(ex, last_param);
                 throw SpecError(sp.file, on_fixed ? ex.line_of_param(last_param) : ex.line,

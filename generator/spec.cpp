@@ -39,6 +39,8 @@ SpecError::SpecError(std::string file, int line, std::string field, std::string 
       field_(std::move(field)),
       reason_(std::move(reason)) {}
 
+DrawRules ExerciseSpec::draw_rules() const { return family->draw_rules().overridden_by(draw); }
+
 bool ExerciseSpec::fully_fixed() const {
     for (const auto& p : family->params()) {
         if (!p.default_text.empty()) continue;
@@ -302,6 +304,41 @@ ServeSpec read_serve(const Reader& r, const YAML::Node& node, int line) {
     return s;
 }
 
+/// A `draw:` block: {on_axis: false, zero_components: false, max_denominator: 30, max_answer_length: 60}.
+DrawRules read_draw_rules(const Reader& r, const YAML::Node& node, const std::string& field) {
+    if (!node.IsMap()) r.fail(node, field, "expected a mapping such as {on_axis: false, max_denominator: 30}");
+    DrawRules rules;
+    const auto bound = [&](const YAML::Node& v, const std::string& sub) {
+        const std::uint64_t n = r.unsigned_integer(v, sub);
+        if (n < 1 || n > static_cast<std::uint64_t>(kMaxDrawBound))
+            r.fail(v, sub, "must be a whole number from 1 to " + std::to_string(kMaxDrawBound));
+        return static_cast<long>(n);
+    };
+    for (const auto& [name, v] : r.entries(node, field, {"on_axis", "zero_components", "max_denominator", "max_answer_length"},
+                                           "draw rule")) {
+        const std::string sub = field + "." + name;
+        if (name == "on_axis") rules.on_axis = r.boolean(v, sub);
+        else if (name == "zero_components") rules.zero_components = r.boolean(v, sub);
+        else if (name == "max_denominator") rules.max_denominator = bound(v, sub);
+        else rules.max_answer_length = bound(v, sub);
+    }
+    return rules;
+}
+
+/// A rule that could never reject anything is a mistake in the spec, not a silent no-op.
+void check_draw_rules(const Reader& r, const ExerciseSpec& ex) {
+    const auto has_param = [&](std::initializer_list<ParamType> types) {
+        for (const ParamInfo& p : ex.family->params())
+            if (std::find(types.begin(), types.end(), p.type) != types.end()) return true;
+        return false;
+    };
+    const std::string family(ex.family->name());
+    if (ex.draw.on_axis && !has_param({ParamType::complex}))
+        r.fail(ex.draw_line, ex.field("draw.on_axis"), family + " draws no complex number");
+    if (ex.draw.zero_components && !has_param({ParamType::complex, ParamType::quaternion, ParamType::point}))
+        r.fail(ex.draw_line, ex.field("draw.zero_components"), family + " draws no complex number, quaternion or point");
+}
+
 /// "rotation.point, rotation.compose, …": the families that can be asked in steps.
 std::string families_in_steps() {
     std::string out;
@@ -324,7 +361,7 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
     int tolerance_line = 0, ask_line = 0, follow_line = 0, credit_line = 0;
     for (const auto& [name, v] : r.entries(node, field,
                                            {"id", "family", "params", "grading", "points", "partial", "diagram", "ask",
-                                            "follow-through", "follow-through-credit"},
+                                            "follow-through", "follow-through-credit", "draw"},
                                            "exercise field")) {
         const int line = r.value_line(name, v);
         if (name == "id") id_node = v, id_line = line, have_id = true;
@@ -340,6 +377,9 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
             if (p == "components") ex.grading.partial_components = true;
             else if (p == "none" || p == "false" || p == "no") ex.grading.partial_components = false;
             else r.fail(line, field + ".partial", "\"" + p + "\" is not a partial-credit rule; expected components or none");
+        } else if (name == "draw") {
+            ex.draw = read_draw_rules(r, v, field + ".draw");
+            ex.draw_line = line;
         } else if (name == "diagram") {
             ex.diagram = r.boolean(v, field + ".diagram");
         } else if (name == "ask") {
@@ -383,6 +423,7 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
         r.fail(family_line, field + ".family", reason);
     }
 
+    if (ex.draw_line) check_draw_rules(r, ex);
     if (ex.steps && ex.family->steps().empty())
         r.fail(ask_line, field + ".ask", family + " has no chain of steps; ask: steps is for " + families_in_steps());
     if (ex.grading.follow_through && !ex.steps)
@@ -418,6 +459,8 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
 /// Solves a fully fixed exercise once, so a bad value is reported here with its line.
 void check_fixed(const Reader& r, const ExerciseSpec& ex) {
     if (!ex.fully_fixed()) return;
+    if (ex.draw_line)
+        r.fail(ex.draw_line, ex.field("draw"), "every parameter is fixed, so nothing is drawn; leave draw: out");
     try {
         (void)(ex.steps ? solve_in_steps(*ex.family, ex.params) : ex.family->solve(ex.params));
     } catch (const ParamError& e) {

@@ -3,6 +3,7 @@
 
 #include "common/error.h"
 
+#include "families/draw_rules.h"
 #include "families/grading_options.h"
 #include "families/solution.h"
 
@@ -45,12 +46,16 @@ struct ExerciseSpec {
     GradingOptions grading;
     bool diagram = false;  ///< also draw the diagram on the problem sheet
     bool steps = false;    ///< `ask: steps`: the family's chain of steps as parts (families/steps.h)
+    DrawRules draw;        ///< the `draw:` block alone; draw_rules() puts it over the family's defaults
+    int draw_line = 0;     ///< line of `draw:` (0: none)
     int line = 0;          ///< 1-based line of the exercise in the spec (for messages)
     int params_line = 0;   ///< line of `params:` (or of the exercise when absent)
     int index = 0;         ///< 0-based position in `exercises`
 
     /// True when every required parameter is fixed: the exercise is the same in all variants.
     bool fully_fixed() const;
+    /// What this exercise's draws keep to: the family's defaults with the `draw:` block over them.
+    DrawRules draw_rules() const;
     /// "exercises[2]" / "exercises[2].params.angle": the field path used in messages.
     std::string field(const std::string& sub = "") const;
     /// The line of a fixed parameter, else of `params:`, else of the exercise.
