@@ -252,7 +252,18 @@ Family* rotation_point() {
     return (new FunctionFamily(
         "rotation.point", "the rotated point, via q r q⁻¹",
         {{"point", ParamType::point, "the point (x, y, z)", ""}, kAxis, kAngle}, {{"", Kind::point}},
-        {[](Rng& r) { return Params{{"point", draw_point(r)}, {"axis", draw_axis(r)}, {"angle", draw_rotation_angle(r)}}; },
+        {[](Rng& r) {
+             Vec3 point = draw_point_vector(r);
+             const Vec3 axis = draw_axis_vector(r);
+             // a point on the axis does not move: r′ = r is no exercise
+             const auto on_axis = [&] {
+                 const Vec3 n = cross(point, axis);
+                 return n[0].is_zero() && n[1].is_zero() && n[2].is_zero();
+             };
+             while (on_axis()) point = draw_point_vector(r);
+             return Params{{"point", show_point(point).text}, {"axis", show_point(axis).text},
+                           {"angle", draw_rotation_angle(r)}};
+         },
          [](const ParamSet& p) {
              const Vec3 point = p.point("point");
              std::vector<Step> steps;

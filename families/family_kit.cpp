@@ -102,12 +102,14 @@ std::string draw_quaternion(Rng& rng, long m, NormBand band) {
     }
 }
 
-std::string draw_point(Rng& rng, long m) {
+std::string draw_point(Rng& rng, long m) { return show_point(draw_point_vector(rng, m)).text; }
+
+Vec3 draw_point_vector(Rng& rng, long m) {
     for (;;) {
         const Vec3 v{rng.uniform(-m, m), rng.uniform(-m, m), rng.uniform(-m, m)};
         int nonzero = 0;
         for (const auto& x : v) nonzero += !x.is_zero();
-        if (nonzero >= 2) return show_point(v).text;
+        if (nonzero >= 2) return v;
     }
 }
 

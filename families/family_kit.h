@@ -74,6 +74,8 @@ struct NormBand {
 /// Nonzero quaternion with integer components in [-m, m], at least two nonzero, |q|² in the band.
 std::string draw_quaternion(Rng& rng, long m = 5, NormBand band = {});
 std::string draw_point(Rng& rng, long m = 4);
+/// The same draw as a vector.
+Vec3 draw_point_vector(Rng& rng, long m = 4);
 /// An axis whose normalisation stays exact: a coordinate axis, (1,1,1), (1,2,2), (2,3,6)…
 /// with random signs and order.
 std::string draw_axis(Rng& rng);

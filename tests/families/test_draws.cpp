@@ -58,3 +58,21 @@ TEST_CASE("draws: a drawn quaternion.inverse divides by |q|^2 from 10 to 60 (reg
         CHECK(norm2 <= 60);
     }
 }
+
+TEST_CASE("draws: a drawn rotation.point never lies on its axis (regression: 1 in 200 did, and r' = r)") {
+    const unsigned long seed = hamilton::test::test_seed();
+    const Family* f = find_family("rotation.point");
+    REQUIRE(f);
+    for (int n = 0; n < kSeeds; ++n) {
+        Rng rng(derive_seed(seed, n, f->name()));
+        const Params p = f->draw(rng);
+        CAPTURE(p[0].second);
+        CAPTURE(p[1].second);
+        const Value r = read_answer(p[0].second).value, a = read_answer(p[1].second).value;
+        // r × a by components: zero only when the point is on the axis
+        const GiNaC::ex cx = r.components[1] * a.components[2] - r.components[2] * a.components[1];
+        const GiNaC::ex cy = r.components[2] * a.components[0] - r.components[0] * a.components[2];
+        const GiNaC::ex cz = r.components[0] * a.components[1] - r.components[1] * a.components[0];
+        CHECK_FALSE((same(cx, 0) && same(cy, 0) && same(cz, 0)));
+    }
+}
