@@ -93,6 +93,10 @@ Term split_term(const ex& e) {
         else
             t.up.push_back(f);
     }
+    // GiNaC orders factors by hash; a lecturer writes the roots first and the functions
+    // last, the same way in every term: ⁷√2 cos(2π/7), never cos(2π/7) ⁷√2 beside it
+    const auto rank = [](const ex& f) { return is_a<function>(f) ? 2 : is_a<power>(f) && is_a<numeric>(f.op(0)) ? 0 : 1; };
+    std::stable_sort(t.up.begin(), t.up.end(), [&](const ex& a, const ex& b) { return rank(a) < rank(b); });
     return t;
 }
 
@@ -104,7 +108,10 @@ std::string print_factor(const ex& f, Style s) {
         if (x.is_equal(numeric(1, 2))) return tx ? "sqrt(" + print(b, s) + ")" : "\\sqrt{" + print(b, s) + "}";
         if (is_a<numeric>(x) && ex_to<numeric>(x).is_rational() && ex_to<numeric>(x).numer() == 1) {
             const std::string k = str(ex_to<numeric>(x).denom());
-            return tx ? "(" + print(b, s) + ")^(1/" + k + ")" : "\\sqrt[" + k + "]{" + print(b, s) + "}";
+            // 2^(1/7) as a lecturer types it; brackets only where the base needs them, (1/2)^(1/7)
+            const bool bare = (is_a<numeric>(b) && ex_to<numeric>(b).is_pos_integer()) || is_a<symbol>(b);
+            const std::string base = bare ? print(b, s) : "(" + print(b, s) + ")";
+            return tx ? base + "^(1/" + k + ")" : "\\sqrt[" + k + "]{" + print(b, s) + "}";
         }
         const bool simple_base = is_a<numeric>(b) || is_a<symbol>(b) || is_a<constant>(b);
         const std::string base = simple_base ? print(b, s) : (tx ? "(" + print(b, s) + ")" : "\\left(" + print(b, s) + "\\right)");
@@ -260,8 +267,10 @@ Formula show_linear(const std::vector<std::pair<ex, Formula>>& terms, bool full)
         }
         // a sum keeps its own signs inside its brackets, + (2 - 2*sqrt(3))i, unless all of
         // them are minus: then the term is subtracted, - (1 + sqrt(3))i
+        // the sign as written, not the value's: 2^(1/7) cos(4π/7) is added, though negative
+        // (negating it would print a second minus: "--cos(4π/7)")
         const bool negative =
-            !c.is_zero() && (is_a<add>(c) ? all_negative(sort_terms(c)) : quick_value(c) < 0);
+            !c.is_zero() && (is_a<add>(c) ? all_negative(sort_terms(c)) : split_term(c).coeff.is_negative());
         const ex m = negative ? canonical(-c) : c;
         Formula mag;
         const Formula printed = print_both(m);

@@ -411,6 +411,14 @@ TEST_CASE("families: a coefficient whose numerator is all minus signs is subtrac
     CHECK(text(ex_of("(-1-sqrt(3))/4")) == "-(1 + sqrt(3))/4");
 }
 
+TEST_CASE("families: a negative-valued term is added as written, roots before functions (regression: --cos(4pi/7)*(2)^(1/7))") {
+    const Solution s = find_family("complex.roots")->solve({{"z", "2"}, {"n", "7"}});
+    CHECK(show(s.answer("k2")).text == "2^(1/7)*cos(4*pi/7) + (2^(1/7)*sin(4*pi/7))i");
+    CHECK(show(s.answer("k1")).text == "2^(1/7)*cos(2*pi/7) + (2^(1/7)*sin(2*pi/7))i");
+    CHECK(show(s.answer("k5")).latex == "\\sqrt[7]{2} \\cos\\left(\\frac{4\\pi}{7}\\right) - \\sqrt[7]{2} \\sin\\left(\\frac{4\\pi}{7}\\right)i");
+    CHECK(text(ex_of("3^(1/5)")) == "3^(1/5)");
+}
+
 TEST_CASE("families: a step title sets its maths as maths (regression: bold titles with text-mode maths, hyphens for minus)") {
     // outside \( … \) a title's LaTeX is words: no relation, power, root, Greek letter or minus
     // left as text, in drawn solutions of every family
