@@ -5,4 +5,4 @@ target_include_directories(hamilton_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hamilton_server PRIVATE HAMILTON_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
 target_link_libraries(hamilton_server
   PUBLIC hamilton::grader hamilton::generator hamilton::common nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::HTTPLIB SQLite::SQLite3 PkgConfig::SODIUM fmt::fmt Threads::Threads)
+  PRIVATE Boost::headers SQLite::SQLite3 PkgConfig::SODIUM fmt::fmt Threads::Threads)

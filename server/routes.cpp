@@ -1,23 +1,23 @@
-// The routes of `hamilton serve` on cpp-httplib: log-in links, the JSON API, the pages, the static files.
+// The routes of `hamilton serve`: log-in links, the JSON API, the pages, the static files (carried by server/http_transport.h).
 #include "server/routes.h"
 
 #include "common/number_format.h"
 #include "grader/check.h"
 #include "grader/grade.h"
+#include "server/http_transport.h"
 #include "server/rate_limit.h"
 #include "server/sessions.h"
 
-#include <httplib.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <functional>
 #include <mutex>
+#include <regex>
 #include <stdexcept>
-
-#include <sys/socket.h>
 
 namespace hamilton::server {
 
@@ -51,12 +51,12 @@ struct HttpError {
 
 std::string dump(const ordered_json& j) { return j.dump(-1, ' ', false, ordered_json::error_handler_t::replace); }
 
-void send_json(httplib::Response& res, const ordered_json& j, int status = 200) {
+void send_json(HttpResponse& res, const ordered_json& j, int status = 200) {
     res.status = status;
     res.set_content(dump(j), kJson);
 }
 
-void send_error(httplib::Response& res, int status, const std::string& message) {
+void send_error(HttpResponse& res, int status, const std::string& message) {
     send_json(res, ordered_json{{"error", message}}, status);
 }
 
@@ -81,7 +81,7 @@ ordered_json number(double x) {
 ordered_json left_json(std::optional<int> left) { return left ? ordered_json(*left) : ordered_json(nullptr); }
 
 /// {"question", "answer"} of a POST body; 400 for anything else.
-std::pair<std::string, std::string> question_and_answer(const httplib::Request& req) {
+std::pair<std::string, std::string> question_and_answer(const HttpRequest& req) {
     const ordered_json j = ordered_json::parse(req.body, nullptr, false);
     if (j.is_discarded()) throw HttpError{400, "the body is not JSON (or not UTF-8)"};
     if (!j.is_object()) throw HttpError{400, "the body must be a JSON object {\"question\", \"answer\"}"};
@@ -102,9 +102,15 @@ struct Server::Impl {
     Assets assets;
     RateLimiter session_limit;
     RateLimiter anonymous_limit;
-    httplib::Server http;
+    using Handler = std::function<void(const HttpRequest&, HttpResponse&)>;
+    struct Route {
+        std::string method;
+        std::regex path;
+        Handler handler;
+    };
+    std::vector<Route> table;
+    HttpTransport http;
     int port = 0;
-    int listen_socket = -1;
 
     Impl(const Course& c, Storage& s, ServerOptions o)
         : course(c),
@@ -114,41 +120,60 @@ struct Server::Impl {
           assets(options.asset_dir.empty() ? default_asset_dir() : options.asset_dir,
                  options.katex_dir.empty() ? default_katex_dir() : options.katex_dir),
           session_limit(options.session_rate, options.session_burst),
-          anonymous_limit(options.anonymous_rate, options.anonymous_burst) {
-        configure();
+          anonymous_limit(options.anonymous_rate, options.anonymous_burst),
+          http(limits(options), [this](HttpRequest& req, HttpResponse& res) { handle(req, res); },
+               [](int status, HttpResponse& res) {
+                   res.status = status;
+                   finish(res);
+               }) {
         routes();
     }
 
     // ------------------------------------------------------------------ set-up
 
-    void configure() {
-        const std::size_t threads = options.threads;
-        http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
-        // without it a small response waits for the peer's delayed ACK: 280 requests/s instead of thousands
-        http.set_tcp_nodelay(true);
-        // a half-open or slow client must not hold a worker for long
-        http.set_read_timeout(options.read_timeout_seconds, 0);
-        http.set_write_timeout(options.write_timeout_seconds, 0);
-        http.set_keep_alive_timeout(options.keep_alive_seconds);
-        http.set_keep_alive_max_count(options.keep_alive_requests);
-        // cpp-httplib listens with a backlog of 5: 300 browsers connecting at once would see
-        // dropped SYNs and retry after a second. Keep the socket, listen() again in bind().
-        http.set_socket_options([this](int sock) {
-            // the library's own option (a restart binds while old connections linger in FIN_WAIT)
-            int yes = 1;
-            ::setsockopt(sock, SOL_SOCKET, SO_REUSEPORT, &yes, sizeof yes);
-            listen_socket = sock;
-        });
-        http.set_payload_max_length(options.max_body);
-        http.set_post_routing_handler([](const httplib::Request&, httplib::Response& res) {
-            res.set_header("Content-Security-Policy", kContentSecurityPolicy);
-            res.set_header("X-Content-Type-Options", "nosniff");
-            res.set_header("Referrer-Policy", "no-referrer");
-            res.set_header("X-Frame-Options", "DENY");
-            if (!res.has_header("Cache-Control")) res.set_header("Cache-Control", "no-store");
-        });
-        http.set_error_handler([](const httplib::Request&, httplib::Response& res) {
-            if (!res.body.empty()) return;  // a route's own {"error": …}
+    static TransportLimits limits(const ServerOptions& o) {
+        TransportLimits l;
+        l.max_body = o.max_body;
+        l.read_timeout_seconds = o.read_timeout_seconds;
+        l.header_deadline_seconds = o.header_deadline_seconds;
+        l.write_timeout_seconds = o.write_timeout_seconds;
+        l.keep_alive_seconds = o.keep_alive_seconds;
+        l.keep_alive_requests = o.keep_alive_requests;
+        l.max_connections = o.max_connections;
+        l.listen_backlog = o.listen_backlog;
+        l.io_threads = o.io_threads;
+        l.handler_threads = o.threads;
+        return l;
+    }
+
+    /// One request, on a handler thread: its route (404 if none), an exception as 500.
+    void handle(HttpRequest& req, HttpResponse& res) {
+        const std::string method = req.method == "HEAD" ? "GET" : req.method;
+        try {
+            bool routed = false;
+            for (const Route& r : table) {
+                std::smatch m;
+                if (r.method != method || !std::regex_match(req.path, m, r.path)) continue;
+                req.matches.assign(m.begin(), m.end());
+                r.handler(req, res);
+                routed = true;
+                break;
+            }
+            if (!routed) res.status = 404;
+        } catch (const std::exception& e) {
+            res = HttpResponse{};
+            send_error(res, 500, std::string("internal error: ") + e.what());
+        } catch (...) {
+            res = HttpResponse{};
+            send_error(res, 500, "internal error");
+        }
+        finish(res);
+    }
+
+    /// What every reply gets, the routes' and the transport's refusals alike: an error
+    /// without a body of its own gets {"error": …}; the security headers.
+    static void finish(HttpResponse& res) {
+        if (res.status >= 400 && res.body.empty()) {
             std::string why = "HTTP " + std::to_string(res.status);
             switch (res.status) {
                 case 400: why = "bad request"; break;
@@ -157,35 +182,32 @@ struct Server::Impl {
                 case 413: why = "the body is larger than 16 KiB"; break;
                 case 414: why = "the address is too long"; break;
                 case 431: why = "the headers are too large"; break;
+                case 500: why = "internal error"; break;
+                case 503: why = "too many connections; try again in a moment"; break;
             }
             send_error(res, res.status, why);
-        });
-        http.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
-            std::string why = "internal error";
-            try {
-                std::rethrow_exception(ep);
-            } catch (const std::exception& e) {
-                why = std::string("internal error: ") + e.what();
-            } catch (...) {
-            }
-            send_error(res, 500, why);
-        });
+        }
+        res.set_header("Content-Security-Policy", kContentSecurityPolicy);
+        res.set_header("X-Content-Type-Options", "nosniff");
+        res.set_header("Referrer-Policy", "no-referrer");
+        res.set_header("X-Frame-Options", "DENY");
+        if (!res.has_header("Cache-Control")) res.set_header("Cache-Control", "no-store");
     }
 
-    /// Runs a handler, turning an HttpError into its JSON reply.
+    /// Adds a route whose handler's HttpError becomes its JSON reply.
     template <class F>
-    httplib::Server::Handler guarded(F f) {
-        return [this, f](const httplib::Request& req, httplib::Response& res) {
-            try {
-                (this->*f)(req, res);
-            } catch (const HttpError& e) {
-                send_error(res, e.status, e.message);
-            }
-        };
+    void route(const char* method, const char* path, F f) {
+        table.push_back({method, std::regex(path), [this, f](const HttpRequest& req, HttpResponse& res) {
+                             try {
+                                 (this->*f)(req, res);
+                             } catch (const HttpError& e) {
+                                 send_error(res, e.status, e.message);
+                             }
+                         }});
     }
 
     /// The request's session, counted against its rate limit; 401 without one, 429 over the limit.
-    Session session(const httplib::Request& req) {
+    Session session(const HttpRequest& req) {
         std::optional<Session> s = sessions.find(req.get_header_value("Cookie"));
         if (!s) {
             if (!anonymous_limit.allow("")) throw HttpError{429, "too many requests; wait a moment"};
@@ -195,7 +217,7 @@ struct Server::Impl {
         return *s;
     }
 
-    Session post_session(const httplib::Request& req) {
+    Session post_session(const HttpRequest& req) {
         Session s = session(req);
         if (!Sessions::csrf_ok(s, req.get_header_value("X-CSRF-Token"))) throw HttpError{403, "missing or wrong X-CSRF-Token"};
         return s;
@@ -205,7 +227,7 @@ struct Server::Impl {
 
     /// The student a request is about: a student's own self; for the teacher ?student=ID
     /// (required when `need` is true). A student naming another student gets 403.
-    const StudentRecord* subject(const httplib::Request& req, const Session& s, bool need) {
+    const StudentRecord* subject(const HttpRequest& req, const Session& s, bool need) {
         if (!teacher(s)) {
             if (req.has_param("student") && req.get_param_value("student") != s.who.student)
                 throw HttpError{403, "a student sees only their own work"};
@@ -227,22 +249,24 @@ struct Server::Impl {
     // ------------------------------------------------------------------ routes
 
     void routes() {
-        http.Get(R"(/s/([^/]+))", guarded(&Impl::login_student));
-        http.Get(R"(/t/([^/]+))", guarded(&Impl::login_teacher));
-        http.Get("/", guarded(&Impl::home));
-        http.Get("/teacher/attempts", guarded(&Impl::teacher_attempts));
-        http.Get("/api/me", guarded(&Impl::me));
-        http.Get("/api/exercises", guarded(&Impl::exercises));
-        http.Post("/api/preview", guarded(&Impl::preview));
-        http.Post("/api/answer", guarded(&Impl::answer));
-        http.Get(R"(/api/solution/([^/]+))", guarded(&Impl::solution));
-        http.Get("/api/attempts", guarded(&Impl::attempts));
-        http.Get("/api/gradebook.csv", guarded(&Impl::gradebook));
-        http.Get(R"(/static/(.+))", guarded(&Impl::static_file));
-        http.Get("/favicon.ico", [](const httplib::Request&, httplib::Response& res) { res.status = 204; });
+        route("GET", R"(/s/([^/]+))", &Impl::login_student);
+        route("GET", R"(/t/([^/]+))", &Impl::login_teacher);
+        route("GET", "/", &Impl::home);
+        route("GET", "/teacher/attempts", &Impl::teacher_attempts);
+        route("GET", "/api/me", &Impl::me);
+        route("GET", "/api/exercises", &Impl::exercises);
+        route("POST", "/api/preview", &Impl::preview);
+        route("POST", "/api/answer", &Impl::answer);
+        route("GET", R"(/api/solution/([^/]+))", &Impl::solution);
+        route("GET", "/api/attempts", &Impl::attempts);
+        route("GET", "/api/gradebook.csv", &Impl::gradebook);
+        route("GET", R"(/static/(.+))", &Impl::static_file);
+        route("GET", "/favicon.ico", &Impl::favicon);
     }
 
-    void login(const httplib::Request& req, httplib::Response& res, Principal::Role role) {
+    void favicon(const HttpRequest&, HttpResponse& res) { res.status = 204; }
+
+    void login(const HttpRequest& req, HttpResponse& res, Principal::Role role) {
         const std::string token = req.matches[1];
         std::optional<std::string> id = sessions.login(token, role);
         if (!id) {
@@ -252,10 +276,10 @@ struct Server::Impl {
         res.set_header("Set-Cookie", sessions.cookie(*id));
         res.set_redirect("/", 303);
     }
-    void login_student(const httplib::Request& req, httplib::Response& res) { login(req, res, Principal::Role::student); }
-    void login_teacher(const httplib::Request& req, httplib::Response& res) { login(req, res, Principal::Role::teacher); }
+    void login_student(const HttpRequest& req, HttpResponse& res) { login(req, res, Principal::Role::student); }
+    void login_teacher(const HttpRequest& req, HttpResponse& res) { login(req, res, Principal::Role::teacher); }
 
-    void home(const httplib::Request& req, httplib::Response& res) {
+    void home(const HttpRequest& req, HttpResponse& res) {
         std::optional<Session> s = sessions.find(req.get_header_value("Cookie"));
         if (!s) {
             res.status = 401;
@@ -271,14 +295,14 @@ struct Server::Impl {
         res.set_content(student_page(course, *me, db.attempts(me->id)), kHtml);
     }
 
-    void teacher_attempts(const httplib::Request& req, httplib::Response& res) {
+    void teacher_attempts(const HttpRequest& req, HttpResponse& res) {
         const Session s = session(req);
         if (!teacher(s)) throw HttpError{403, "for the teacher only"};
         const StudentRecord* who = subject(req, s, true);
         res.set_content(attempts_page(course, *who, db.attempts(who->id)), kHtml);
     }
 
-    void me(const httplib::Request& req, httplib::Response& res) {
+    void me(const HttpRequest& req, HttpResponse& res) {
         const Session s = session(req);
         ordered_json j;
         j["role"] = teacher(s) ? "teacher" : "student";
@@ -289,7 +313,7 @@ struct Server::Impl {
         send_json(res, j);
     }
 
-    void exercises(const httplib::Request& req, httplib::Response& res) {
+    void exercises(const HttpRequest& req, HttpResponse& res) {
         const Session s = session(req);
         const StudentRecord* who = subject(req, s, true);
         const auto states = question_states(db.attempts(who->id));
@@ -328,7 +352,7 @@ struct Server::Impl {
         return *q;
     }
 
-    void preview(const httplib::Request& req, httplib::Response& res) {
+    void preview(const HttpRequest& req, HttpResponse& res) {
         const Session s = post_session(req);
         const auto [qid, typed] = question_and_answer(req);
         if (!teacher(s)) question_of(*course.student(s.who.student), qid);
@@ -341,7 +365,7 @@ struct Server::Impl {
                                     {"message", e.message}});
     }
 
-    void answer(const httplib::Request& req, httplib::Response& res) {
+    void answer(const HttpRequest& req, HttpResponse& res) {
         const Session s = post_session(req);
         if (teacher(s)) throw HttpError{403, "only students answer"};
         const auto [qid, typed] = question_and_answer(req);
@@ -396,7 +420,7 @@ struct Server::Impl {
         return true;
     }
 
-    void solution(const httplib::Request& req, httplib::Response& res) {
+    void solution(const HttpRequest& req, HttpResponse& res) {
         const Session s = session(req);
         const StudentRecord* who = subject(req, s, true);
         std::string id = req.matches[1];
@@ -419,7 +443,7 @@ struct Server::Impl {
         send_json(res, e->solution);
     }
 
-    void attempts(const httplib::Request& req, httplib::Response& res) {
+    void attempts(const HttpRequest& req, HttpResponse& res) {
         const Session s = session(req);
         const StudentRecord* who = subject(req, s, false);
         ordered_json list = ordered_json::array();
@@ -438,7 +462,7 @@ struct Server::Impl {
         send_json(res, ordered_json{{"attempts", std::move(list)}});
     }
 
-    void gradebook(const httplib::Request& req, httplib::Response& res) {
+    void gradebook(const HttpRequest& req, HttpResponse& res) {
         const Session s = session(req);
         if (!teacher(s)) throw HttpError{403, "the gradebook is for the teacher only"};
         std::map<std::string, std::vector<AttemptRecord>> by_student;
@@ -466,7 +490,7 @@ struct Server::Impl {
         res.set_content(csv, "text/csv; charset=utf-8");
     }
 
-    void static_file(const httplib::Request& req, httplib::Response& res) {
+    void static_file(const HttpRequest& req, HttpResponse& res) {
         const Assets::File* f = assets.find(req.matches[1]);
         if (!f) throw HttpError{404, "no such file"};
         res.set_header("Cache-Control", "public, max-age=3600");
@@ -481,18 +505,14 @@ Server::~Server() = default;
 
 int Server::bind() {
     Impl& i = *impl_;
-    if (i.options.port == 0) i.port = i.http.bind_to_any_port(i.options.host);
-    else i.port = i.http.bind_to_port(i.options.host, i.options.port) ? i.options.port : -1;
-    if (i.port <= 0)
-        throw std::runtime_error("cannot listen on " + i.options.host + ":" + std::to_string(i.options.port) +
-                                 " (in use, or not an address of this machine)");
-    // a second listen() on a listening socket only changes its backlog
-    if (i.listen_socket >= 0 && ::listen(i.listen_socket, i.options.listen_backlog) != 0)
-        throw std::runtime_error("cannot listen on " + i.options.host + ":" + std::to_string(i.port));
+    i.port = i.http.bind(i.options.host, i.options.port);
     return i.port;
 }
 
-bool Server::run() { return impl_->http.listen_after_bind(); }
+bool Server::run() {
+    impl_->http.run();
+    return true;
+}
 
 void Server::stop() { impl_->http.stop(); }
 

@@ -15,17 +15,20 @@ namespace hamilton::server {
 struct ServerOptions {
     std::string host = "127.0.0.1";
     int port = 8080;                    ///< 0: any free port (tests)
-    /// Connections served at once (cpp-httplib holds a worker for each open keep-alive
-    /// connection); more wait. A class of 300 browsers keeps 300 connections open.
-    std::size_t threads = 512;
-    int listen_backlog = 1024;          ///< connections waiting to be accepted (cpp-httplib's own is 5)
+    /// Threads running the routes. Reading and grading an answer waits for the GiNaC lock,
+    /// storing it for the group commit's fsync: the answers waiting together make one
+    /// batch, so this bounds a batch. The sockets are the transport's (io_threads).
+    std::size_t threads = 32;
+    int io_threads = 2;                 ///< threads on the sockets (epoll); idle connections cost none
+    std::size_t max_connections = 4096; ///< open at once; one more gets 503 and is closed
+    int listen_backlog = 1024;          ///< connections waiting to be accepted
     std::size_t max_body = 16 * 1024;   ///< larger bodies get 413
-    int read_timeout_seconds = 5;       ///< a slow or half-open client is dropped after this
+    int read_timeout_seconds = 5;       ///< a new connection silent this long, or a body that stops, is dropped
+    int header_deadline_seconds = 5;    ///< the whole request head within this of its first byte (a dribbler is dropped)
     int write_timeout_seconds = 5;
-    /// An idle keep-alive connection frees its worker after this. cpp-httplib 0.11 waits for
-    /// the next request by polling every 10 ms (and sleeping 1 ms), so each idle connection
-    /// costs CPU: 300 of them about half a core (docs/PERFORMANCE.md). Short, then.
-    int keep_alive_seconds = 2;
+    /// An idle keep-alive connection closes after this. It costs a socket and a few KiB,
+    /// no thread and no CPU, so a browser between two answers keeps its connection.
+    int keep_alive_seconds = 30;
     std::size_t keep_alive_requests = 1000;  ///< … or after this many requests
     double session_rate = 20;           ///< requests per second per session, on average
     double session_burst = 60;          ///< … and at once
