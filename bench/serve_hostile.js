@@ -113,14 +113,14 @@ async function main() {
   }
   const t0 = Date.now();
   // slow clients, all at once beside the rest: half send the start of a request and then
-  // nothing (the server's 5 s read timeout must drop them), half dribble a header byte a
-  // second (each read succeeds, so a per-read timeout never fires: they hold a worker until
-  // they give up after 30 s; docs/SERVE.md)
+  // nothing, half dribble a header byte a second (each read succeeds, so only a deadline on
+  // the whole header drops them); the server's 5 s header deadline must close both kinds
+  // long before the client gives up at 30 s (docs/SERVE.md)
   const slow = Array.from({ length: slowCount }, (_, i) => {
     const dribble = i % 2 === 1;
     const kind = dribble ? "slow client, a header byte a second" : "slow client, silent after the request line";
     return raw(Buffer.from(`POST /api/answer HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: `, "latin1"), { slow: dribble ? "dribble" : "silent" })
-      .then((r) => { note(kind, dribble ? ["timeout", "closed", 400, 408] : ["closed", 400, 408], r); return [kind, r.ms]; });
+      .then((r) => { note(kind, ["closed", 400, 408], r); return [kind, r.ms]; });
   });
   // a normal request 10 s in, while the dribbling clients hang on
   const during = new Promise((r) => setTimeout(r, 10000)).then(() =>
