@@ -20,7 +20,6 @@
 #include <boost/beast/http/string_body.hpp>
 #include <boost/beast/http/write.hpp>
 
-#include <array>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -121,7 +120,6 @@ private:
     http::response<http::string_body> reply_;
     std::size_t served_ = 0;
     bool busy_ = false;  ///< a request is with the handler, or its reply is being written
-    std::array<char, 16 * 1024> drain_;
     std::size_t drained_ = 0;
 
     static std::chrono::seconds seconds(int n) { return std::chrono::seconds(n); }
@@ -251,8 +249,10 @@ private:
         drain();
     }
 
+    /// Reads into the request buffer's free space and never commits it: the bytes are dropped.
     void drain() {
-        stream_.async_read_some(net::buffer(drain_), [self = shared_from_this()](beast::error_code ec, std::size_t n) {
+        buffer_.consume(buffer_.size());
+        stream_.async_read_some(buffer_.prepare(4096), [self = shared_from_this()](beast::error_code ec, std::size_t n) {
             self->drained_ += n;
             if (ec || self->drained_ > kLingerBytes) return self->close();
             self->drain();

@@ -50,7 +50,7 @@ public:
     /// Binds the listening socket; returns the port (useful with port 0). Throws
     /// std::runtime_error when the address cannot be bound.
     int bind();
-    /// Serves until stop(). Returns false if the server could not run.
+    /// Serves until stop(); returns once the requests in hand are answered (true). bind() first.
     bool run();
     void stop();
 
