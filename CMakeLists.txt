@@ -38,10 +38,8 @@ find_package(pugixml REQUIRED)
 find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
 find_path(LIBCSV_INCLUDE_DIR csv.h REQUIRED)
 find_library(LIBCSV_LIBRARY csv REQUIRED)
-# hamilton serve: Boost.Beast and Asio (header-only), SQLite, libsodium; the server tests'
-# HTTP client is cpp-httplib's (compiled library)
+# hamilton serve: Boost.Beast and Asio (header-only), SQLite, libsodium
 find_package(Boost 1.74 REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)

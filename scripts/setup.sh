@@ -17,7 +17,6 @@ packages=(
   poppler-utils                      # pdftoppm, to look at the sheets
   libxml2-utils                      # xmllint: the Moodle export test checks well-formedness strictly
   libboost-dev                       # hamilton serve: the HTTP server (Boost.Beast and Asio, header-only)
-  libcpp-httplib-dev                 # the server tests' HTTP client
   libsqlite3-dev                     # hamilton serve: the course database
   libsodium-dev                      # hamilton serve: random tokens, hashes, constant-time comparison
   libjs-katex                        # hamilton serve: maths in the browser, served from /usr/share/javascript/katex

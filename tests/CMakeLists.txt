@@ -22,7 +22,7 @@ hamilton_room_tests(generator hamilton::generator)
 hamilton_room_tests(families hamilton::families hamilton::generator)  # the JSON printer renders the solutions checked there
 hamilton_room_tests(grader hamilton::grader hamilton::generator)
 hamilton_room_tests(cli hamilton::grader)
-hamilton_room_tests(server hamilton::server PkgConfig::HTTPLIB Threads::Threads)
+hamilton_room_tests(server hamilton::server Threads::Threads)
 
 # hamilton serve in a real browser: Debian's chromium driven by puppeteer-core from npm
 # (tests/browser, `npm ci` by scripts/setup.sh). Missing node, chromium or the modules

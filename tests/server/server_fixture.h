@@ -9,8 +9,9 @@
 #include "server/routes.h"
 #include "server/storage.h"
 
+#include "http_client.h"
+
 #include <doctest/doctest.h>
-#include <httplib.h>
 #include <nlohmann/json.hpp>
 
 #include <memory>
@@ -40,7 +41,7 @@ inline const char* kServeRoster = "student,name\r\ns1,Ada Lovelace\r\ns2,Bob <b>
 
 /// A browser without JavaScript: keeps the session cookie, sends the CSRF token on POSTs.
 struct Browser {
-    httplib::Client http;
+    Client http;
     std::string cookie;
     std::string csrf;
 
@@ -49,16 +50,16 @@ struct Browser {
         http.set_connection_timeout(5, 0);
     }
 
-    httplib::Headers headers(bool with_csrf = true, const std::string& csrf_override = "\x01") const {
-        httplib::Headers h;
+    Headers headers(bool with_csrf = true, const std::string& csrf_override = "\x01") const {
+        Headers h;
         if (!cookie.empty()) h.emplace("Cookie", cookie);
         if (with_csrf) h.emplace("X-CSRF-Token", csrf_override == "\x01" ? csrf : csrf_override);
         return h;
     }
 
     /// Opens a login path (/s/TOKEN, /t/TOKEN); keeps the cookie; returns the response.
-    httplib::Result open(const std::string& path) {
-        httplib::Result r = http.Get(path.c_str(), headers(false));
+    Result open(const std::string& path) {
+        Result r = http.Get(path.c_str(), headers(false));
         if (r && r->has_header("Set-Cookie")) {
             const std::string set = r->get_header_value("Set-Cookie");
             cookie = set.substr(0, set.find(';'));
@@ -68,27 +69,27 @@ struct Browser {
 
     /// Logs in and reads the CSRF token from /api/me.
     void login(const std::string& path) {
-        httplib::Result r = open(path);
+        Result r = open(path);
         REQUIRE(r);
         REQUIRE(r->status == 303);
-        httplib::Result me = get("/api/me");
+        Result me = get("/api/me");
         REQUIRE(me);
         REQUIRE(me->status == 200);
         csrf = nlohmann::json::parse(me->body).at("csrf").get<std::string>();
     }
 
-    httplib::Result get(const std::string& path) { return http.Get(path.c_str(), headers(false)); }
+    Result get(const std::string& path) { return http.Get(path.c_str(), headers(false)); }
 
-    httplib::Result post(const std::string& path, const std::string& body) {
+    Result post(const std::string& path, const std::string& body) {
         return http.Post(path.c_str(), headers(), body, "application/json");
     }
 
-    httplib::Result answer(const std::string& question, const std::string& typed) {
+    Result answer(const std::string& question, const std::string& typed) {
         return post("/api/answer", nlohmann::json{{"question", question}, {"answer", typed}}.dump());
     }
 };
 
-inline nlohmann::json json_of(const httplib::Result& r) {
+inline nlohmann::json json_of(const Result& r) {
     REQUIRE(r);
     return nlohmann::json::parse(r->body);
 }

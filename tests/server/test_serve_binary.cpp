@@ -2,6 +2,7 @@
 #include "server_fixture.h"
 
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <netinet/in.h>
 #include <signal.h>
 #include <spawn.h>
@@ -65,7 +66,7 @@ struct ServeProcess {
 
     /// Waits (at most 60 s: the first start solves every variant) until it answers, or it exits.
     bool ready() {
-        httplib::Client c("127.0.0.1", port);
+        hamilton::test::Client c("127.0.0.1", port);
         c.set_connection_timeout(0, 200000);
         for (int i = 0; i < 600; ++i) {
             if (auto r = c.Get("/api/me")) return r->status == 401;
