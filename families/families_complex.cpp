@@ -344,9 +344,8 @@ bool same_angle(const ex& a, const ex& b) {
 /// The chain's modulus r = |z| (complex.polar and complex.power): as the worked solution's step.
 ChainStep modulus_part() {
     ChainStep r{{"r", Kind::scalar, "r", "the modulus \\(r = |z|\\)"}, "r", {},
-                [](const ParamSet& p, const std::vector<Value>&) -> std::optional<Value> {
-                    std::vector<Step> scratch;
-                    return Value::scalar(modulus_step(p.nonzero_complex("z"), scratch));
+                [](const ParamSet& p, const std::vector<Value>&, std::vector<Step>& steps) -> std::optional<Value> {
+                    return Value::scalar(modulus_step(p.nonzero_complex("z"), steps));
                 }};
     // r > 0; r = 1 would make rⁿ free, so it is admissible only where it is right
     r.admissible = [](const ParamSet& p, const Value& v) -> std::optional<Inadmissible> {
@@ -372,9 +371,8 @@ ChainStep modulus_part() {
 /// The chain's argument θ in the asked range: the reference angle and the quadrant, as the worked solution.
 ChainStep argument_part(std::function<ArgRange(const ParamSet&)> range_of) {
     ChainStep theta{{"theta", Kind::scalar, "\\theta", "the argument \\(\\theta\\)"}, "θ", {},
-                    [range_of](const ParamSet& p, const std::vector<Value>&) -> std::optional<Value> {
-                        std::vector<Step> scratch;
-                        return Value::scalar(argument_steps(p.nonzero_complex("z"), range_of(p), scratch).theta);
+                    [range_of](const ParamSet& p, const std::vector<Value>&, std::vector<Step>& steps) -> std::optional<Value> {
+                        return Value::scalar(argument_steps(p.nonzero_complex("z"), range_of(p), steps).theta);
                     }};
     // an angle on an axis makes the power need no De Moivre: admissible only where it is right
     theta.admissible = [range_of](const ParamSet& p, const Value& v) -> std::optional<Inadmissible> {
@@ -525,9 +523,8 @@ std::vector<Misconception> power_mistakes(const ParamSet& p) {
 /// complex.power's last step: zⁿ from r and θ by De Moivre, as in the worked solution.
 ChainStep power_part() {
     ChainStep power{{"power", Kind::complex, "z^n", "the power \\(z^n = x + yi\\)"}, "zⁿ", {"r", "theta"},
-                    [](const ParamSet& p, const std::vector<Value>& in) -> std::optional<Value> {
-                        std::vector<Step> scratch;
-                        const C z = de_moivre_steps(in[0].components[0], in[1].components[0], power_exponent(p), scratch);
+                    [](const ParamSet& p, const std::vector<Value>& in, std::vector<Step>& steps) -> std::optional<Value> {
+                        const C z = de_moivre_steps(in[0].components[0], in[1].components[0], power_exponent(p), steps);
                         return complex_value(z.first, z.second);
                     }};
     power.misconceptions = power_mistakes;

@@ -179,9 +179,10 @@ Quaternion quaternion_of(const Value& v) { return {v.components[0], v.components
 ChainStep q_step(const std::string& axis_name, const std::string& angle_name, const std::string& id,
                  const std::string& symbol, const std::string& symbol_latex, const std::string& label) {
     ChainStep q{{id, Kind::quaternion, symbol_latex, label}, symbol, {},
-                [=](const ParamSet& p, const std::vector<Value>&) -> std::optional<Value> {
-                    std::vector<Step> scratch;
-                    return build_rotation(p.axis(axis_name), p.angle(angle_name), scratch).to_value();
+                [=](const ParamSet& p, const std::vector<Value>&, std::vector<Step>& steps) -> std::optional<Value> {
+                    // named as the worked solution names it: q, or q₁ of rotation 1
+                    const std::string suffix = id == "q" ? "" : " " + id.substr(1);
+                    return build_rotation(p.axis(axis_name), p.angle(angle_name), steps, id, suffix).to_value();
                 }};
     q.admissible = [symbol](const ParamSet&, const Value& v) { return rotation_quaternion_guard(v, symbol); };
     q.misconceptions = [=](const ParamSet& p) { return rotation_quaternion_mistakes(p.axis(axis_name), p.angle(angle_name)); };
@@ -197,9 +198,8 @@ ChainStep q_step(const std::string& axis_name, const std::string& angle_name, co
 StepChain point_chain() {
     ChainStep q = q_step("axis", "angle", "q", "q", "q", "the unit quaternion \\(q\\) of the rotation");
     ChainStep inv{{"qinv", Kind::quaternion, "q^{-1}", "its inverse \\(q^{-1}\\)"}, "q⁻¹", {"q"},
-                  [](const ParamSet&, const std::vector<Value>& in) -> std::optional<Value> {
-                      std::vector<Step> scratch;
-                      return unit_inverse(quaternion_of(in[0]), scratch).to_value();
+                  [](const ParamSet&, const std::vector<Value>& in, std::vector<Step>& steps) -> std::optional<Value> {
+                      return unit_inverse(quaternion_of(in[0]), steps).to_value();
                   }};
     inv.admissible = [](const ParamSet&, const Value& v) { return rotation_quaternion_guard(v, "q⁻¹"); };
     inv.misconceptions = [](const ParamSet& p) {
@@ -212,9 +212,8 @@ StepChain point_chain() {
         return std::vector<Accepted>{{(-right).to_value(), "Correct for −q, which describes the same rotation as q."}};
     };
     ChainStep qr{{"qr", Kind::quaternion, "q\\,r", "the product \\(q\\,r\\)"}, "q r", {"q"},
-                 [](const ParamSet& p, const std::vector<Value>& in) -> std::optional<Value> {
-                     std::vector<Step> scratch;
-                     return times_point(quaternion_of(in[0]), p.point("point"), "r", scratch).to_value();
+                 [](const ParamSet& p, const std::vector<Value>& in, std::vector<Step>& steps) -> std::optional<Value> {
+                     return times_point(quaternion_of(in[0]), p.point("point"), "r", steps).to_value();
                  }};
     // |q r| = |q| |r| = |r|: a product of another length was made with no unit quaternion
     qr.admissible = [](const ParamSet& p, const Value& v) -> std::optional<Inadmissible> {
@@ -237,9 +236,8 @@ StepChain point_chain() {
         return std::vector<Accepted>{{(-right).to_value(), "Correct for −q, which describes the same rotation as q."}};
     };
     ChainStep image{{"point", Kind::point, "r'", "the rotated point \\(r' = (q\\,r)\\,q^{-1}\\)"}, "r′", {"qr", "qinv"},
-                    [](const ParamSet&, const std::vector<Value>& in) -> std::optional<Value> {
-                        std::vector<Step> scratch;
-                        const Quaternion out = times_inverse(quaternion_of(in[0]), quaternion_of(in[1]), "r", scratch);
+                    [](const ParamSet&, const std::vector<Value>& in, std::vector<Step>& steps) -> std::optional<Value> {
+                        const Quaternion out = times_inverse(quaternion_of(in[0]), quaternion_of(in[1]), "r", steps);
                         // a rotated point is pure: a real part left means q r and q⁻¹ do not belong together
                         if (!nearly_zero(out.w())) return std::nullopt;
                         return point_value({out.x(), out.y(), out.z()});
@@ -273,21 +271,42 @@ Family* rotation_point() {
 /// A vertex rotated by the chain's q: q v q⁻¹ by the worked solution's products.
 ChainStep vertex_step(const std::string& id, const std::string& param) {
     return {{id, Kind::point, id + "'", "the image \\(" + id + "'\\) of \\(" + id + "\\)"}, id + "′", {"q"},
-            [id, param](const ParamSet& p, const std::vector<Value>& in) -> std::optional<Value> {
-                std::vector<Step> scratch;
+            [id, param](const ParamSet& p, const std::vector<Value>& in, std::vector<Step>& steps) -> std::optional<Value> {
                 const Quaternion q = quaternion_of(in[0]);
-                const Quaternion image = times_inverse(times_point(q, p.point(param), id, scratch), unit_inverse(q, scratch), id, scratch);
+                const Quaternion inv = unit_inverse(q, steps);  // in the worked solution's order
+                const Quaternion qv = times_point(q, p.point(param), id, steps);
+                const Quaternion image = times_inverse(qv, inv, id, steps);
                 if (!nearly_zero(image.w())) return std::nullopt;
                 return point_value({image.x(), image.y(), image.z()});
             }};
 }
 
+/// The area of the triangle XYZ from the cross product, as one step; `prime` names the
+/// vertices ("" for A, B, C; "'" for the rotated A', B', C').
+ex area_steps(const Vec3& x, const Vec3& y, const Vec3& z, const std::string& prime, std::vector<Step>& steps) {
+    const Vec3 xy{canonical(y[0] - x[0]), canonical(y[1] - x[1]), canonical(y[2] - x[2])};
+    const Vec3 xz{canonical(z[0] - x[0]), canonical(z[1] - x[1]), canonical(z[2] - x[2])};
+    const Vec3 n = cross(xy, xz);
+    const ex area = triangle_area(x, y, z);
+    const std::string A = "A" + prime, B = "B" + prime, C = "C" + prime;
+    steps.push_back(make_step(
+        prose("The area of ") + inline_math(A + B + C, A + B + C) + prose(" from the cross product"),
+        {line(sym(A + B, segment_latex(A, B)), show_point(xy)), line(sym(A + C, segment_latex(A, C)), show_point(xz)),
+         line(sym(A + B + " x " + A + C, segment_latex(A, B) + "\\times" + segment_latex(A, C)), show_point(n)),
+         line(sym("area", "\\text{area}"), sym("|" + A + B + " x " + A + C + "|/2",
+                                              "\\tfrac{1}{2}\\left|" + segment_latex(A, B) + "\\times" +
+                                                  segment_latex(A, C) + "\\right|")),
+         cont(show(area))},
+        Value::scalar(area)));
+    return area;
+}
+
 /// rotation.triangle in steps: q, then A′, B′, C′ from q, then the area from A′, B′, C′.
 StepChain triangle_chain() {
     ChainStep area{{"area", Kind::scalar, "\\text{area}", "the area of the triangle"}, "area", {"A", "B", "C"},
-                   [](const ParamSet&, const std::vector<Value>& in) -> std::optional<Value> {
+                   [](const ParamSet&, const std::vector<Value>& in, std::vector<Step>& steps) -> std::optional<Value> {
                        const auto vec = [](const Value& v) { return Vec3{v.components[0], v.components[1], v.components[2]}; };
-                       const ex a = triangle_area(vec(in[0]), vec(in[1]), vec(in[2]));
+                       const ex a = area_steps(vec(in[0]), vec(in[1]), vec(in[2]), "'", steps);
                        if (nearly_zero(a)) return std::nullopt;  // a degenerate triangle has no area to follow
                        return Value::scalar(a);
                    }};
@@ -327,24 +346,7 @@ Family* rotation_triangle() {
              const Vec3 a2 = rotate_steps(q, inv, a, "A", steps, axis, angle);
              const Vec3 b2 = rotate_steps(q, inv, b, "B", steps, axis, angle);
              const Vec3 c2 = rotate_steps(q, inv, c, "C", steps, axis, angle);
-             auto area_step = [&](const Vec3& x, const Vec3& y, const Vec3& z, const std::string& prime) {
-                 const Vec3 xy{canonical(y[0] - x[0]), canonical(y[1] - x[1]), canonical(y[2] - x[2])};
-                 const Vec3 xz{canonical(z[0] - x[0]), canonical(z[1] - x[1]), canonical(z[2] - x[2])};
-                 const Vec3 n = cross(xy, xz);
-                 const ex area = triangle_area(x, y, z);
-                 const std::string A = "A" + prime, B = "B" + prime, C = "C" + prime;
-                 steps.push_back(make_step(
-                     prose("The area of ") + inline_math(A + B + C, A + B + C) + prose(" from the cross product"),
-                     {line(sym(A + B, segment_latex(A, B)), show_point(xy)), line(sym(A + C, segment_latex(A, C)), show_point(xz)),
-                      line(sym(A + B + " x " + A + C, segment_latex(A, B) + "\\times" + segment_latex(A, C)), show_point(n)),
-                      line(sym("area", "\\text{area}"), sym("|" + A + B + " x " + A + C + "|/2",
-                                                           "\\tfrac{1}{2}\\left|" + segment_latex(A, B) + "\\times" +
-                                                               segment_latex(A, C) + "\\right|")),
-                      cont(show(area))},
-                     Value::scalar(area)));
-                 return area;
-             };
-             const ex before = area_step(a, b, c, ""), after = area_step(a2, b2, c2, "'");
+             const ex before = area_steps(a, b, c, "", steps), after = area_steps(a2, b2, c2, "'", steps);
              Step same = make_step("The rotation keeps the area",
                                    {line(sym("area(ABC)", "\\text{area}(ABC)"), show(before)),
                                     line(sym("area(A'B'C')", "\\text{area}(A'B'C')"), show(after))},
@@ -398,12 +400,17 @@ std::vector<Accepted> compose_accepted(const ParamSet& p) {
     return negation_accepted(q);
 }
 
+/// The title of the product q₂ q₁, in the worked solution and its chain alike.
+Formula compose_title() {
+    return prose("Rotation 1 acts first, so it stands on the right: ") + inline_math("q = q₂ q₁", "q = q_2 q_1");
+}
+
 /// rotation.compose in steps: q₁, q₂, then q = q₂ q₁ from them, as the worked solution.
 StepChain compose_chain() {
     ChainStep q{{"q", Kind::quaternion, "q", "the single quaternion \\(q = q_2\\,q_1\\)"}, "q", {"q1", "q2"},
-                [](const ParamSet&, const std::vector<Value>& in) -> std::optional<Value> {
-                    std::vector<Step> scratch;
-                    return expand_product(sym("q2 q1", "q_2 q_1"), quaternion_of(in[1]), quaternion_of(in[0]), scratch).to_value();
+                [](const ParamSet&, const std::vector<Value>& in, std::vector<Step>& steps) -> std::optional<Value> {
+                    return expand_product(sym("q2 q1", "q_2 q_1"), quaternion_of(in[1]), quaternion_of(in[0]), steps, compose_title())
+                        .to_value();
                 }};
     q.misconceptions = compose_mistakes;
     q.accepted = compose_accepted;
@@ -425,9 +432,7 @@ Family* rotation_compose() {
              std::vector<Step> steps;
              const Quaternion q1 = build_rotation(p.axis("axis1"), p.angle("angle1"), steps, "q1", " 1");
              const Quaternion q2 = build_rotation(p.axis("axis2"), p.angle("angle2"), steps, "q2", " 2");
-             const Quaternion q = expand_product(sym("q2 q1", "q_2 q_1"), q2, q1, steps,
-                                                 prose("Rotation 1 acts first, so it stands on the right: ") +
-                                                     inline_math("q = q₂ q₁", "q = q_2 q_1"));
+             const Quaternion q = expand_product(sym("q2 q1", "q_2 q_1"), q2, q1, steps, compose_title());
              return single_answer(prose("Find the single unit quaternion for the rotation through ") + inline_math(p.angle_as_given("angle1")) +
                                prose(" about ") + inline_math(show_point(p.axis("axis1"))) + prose(" followed by the rotation through ") +
                                inline_math(p.angle_as_given("angle2")) + prose(" about ") + inline_math(show_point(p.axis("axis2"))) +

@@ -55,6 +55,12 @@ struct Solution {
     bool has_parts() const { return !(answers.size() == 1 && answers[0].part.empty()); }
 };
 
+/// A step's display lines as the body of an align* environment: `lhs &= rhs \\ …`.
+std::string display_latex(const Step& step);
+/// A step's display lines in plain text, the relations aligned under each other
+/// ("|q|^2 = …", "      = …"); "\ne" is written "!=".
+std::vector<std::string> display_text(const Step& step);
+
 /// Prose for a statement or note: escaped for LaTeX, kept as is for text.
 Formula prose(const std::string& s);
 /// Inline math inside prose: \( … \) in LaTeX.

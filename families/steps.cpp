@@ -48,7 +48,8 @@ Solution solve_in_steps(const Family& family, const Params& params) {
     for (const ChainStep& step : chain.steps) {
         std::vector<Value> inputs;
         for (const std::string& d : step.depends) inputs.push_back(known.at(d));
-        const std::optional<Value> v = step.value(ps, inputs);
+        std::vector<Step> scratch;  // the worked solution is the family's own, whole
+        const std::optional<Value> v = step.value(ps, inputs, scratch);
         if (!v) throw std::logic_error(std::string(family.name()) + ": step " + step.part.name + " has no value");
         known[step.part.name] = *v;
         PartAnswer a{step.part.name, *v};
@@ -71,14 +72,21 @@ bool step_only_part(const Family& family, const std::string& part) {
 
 std::optional<Value> step_value(const Family& family, const Params& params, const std::string& part,
                                 const std::vector<Value>& inputs) {
+    return step_work(family, params, part, inputs).value;
+}
+
+StepWork step_work(const Family& family, const Params& params, const std::string& part, const std::vector<Value>& inputs) {
     const ChainStep& step = step_of(family, part);
-    if (inputs.size() != step.depends.size()) throw std::invalid_argument("step_value(): one value per dependency");
+    if (inputs.size() != step.depends.size()) throw std::invalid_argument("step_work(): one value per dependency");
     const CanonicalMemo memo;
+    StepWork w;
     try {
-        return step.value(ParamSet(family, params), inputs);
+        w.value = step.value(ParamSet(family, params), inputs, w.steps);
     } catch (const std::domain_error&) {
-        return std::nullopt;  // an earlier value that cannot be used (a zero quaternion to invert)
+        w.value = std::nullopt;  // an earlier value that cannot be used (a zero quaternion to invert)
     }
+    if (!w.value) w.steps.clear();
+    return w;
 }
 
 std::optional<Inadmissible> step_inadmissible(const Family& family, const Params& params, const std::string& part,

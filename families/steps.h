@@ -29,9 +29,10 @@ struct ChainStep {
     std::string symbol;                ///< how a message names it: "q⁻¹", "q r", "r′"
     std::vector<std::string> depends;  ///< the earlier parts its value is computed from, in order
     /// The part's value from the parameters and the values of `depends` (in that order, each
-    /// of its part's kind), by the family's own solve steps; nullopt when these values give
-    /// no value of the part's kind (q r q⁻¹ with a nonzero real part, a degenerate triangle).
-    std::function<std::optional<Value>(const ParamSet&, const std::vector<Value>&)> value;
+    /// of its part's kind), by the family's own solve steps, which it appends to `steps` (the
+    /// working of this part alone); nullopt when these values give no value of the part's kind
+    /// (q r q⁻¹ with a nonzero real part, a degenerate triangle).
+    std::function<std::optional<Value>(const ParamSet&, const std::vector<Value>&, std::vector<Step>& steps)> value;
     /// Optional: why a value (of the part's kind) is not admissible; nullopt if it is.
     std::function<std::optional<Inadmissible>(const ParamSet&, const Value&)> admissible = nullptr;
     /// Optional: the answers typical mistakes give for this part, and other right answers.
@@ -62,6 +63,15 @@ bool step_only_part(const Family& family, const std::string& part);
 /// chain; nullopt when there is none (see ChainStep::value). Throws ParamError.
 std::optional<Value> step_value(const Family& family, const Params& params, const std::string& part,
                                 const std::vector<Value>& inputs);
+
+/// One part worked out from given values of its `depends`: the value (nullopt as for
+/// step_value) and the family's own steps that compute it, as the worked solution writes them.
+struct StepWork {
+    std::optional<Value> value;
+    std::vector<Step> steps;  ///< empty when there is no value
+};
+/// The same computation as step_value, keeping its steps. Throws ParamError.
+StepWork step_work(const Family& family, const Params& params, const std::string& part, const std::vector<Value>& inputs);
 
 /// Why `value` is not admissible for `part`; nullopt when it is (or the part has no guard).
 std::optional<Inadmissible> step_inadmissible(const Family& family, const Params& params, const std::string& part,

@@ -7,23 +7,6 @@
 
 namespace hamilton {
 
-namespace {
-
-std::string text_relation(const std::string& rel) { return rel == "\\ne" ? "!=" : rel; }
-
-/// The lines of a step as the body of an align* environment.
-std::string align_body(const Step& step) {
-    std::string out;
-    for (std::size_t i = 0; i < step.lines.size(); ++i) {
-        const MathLine& l = step.lines[i];
-        if (i) out += " \\\\ ";
-        out += l.lhs.latex + " &" + l.relation + " " + l.rhs.latex;
-    }
-    return out;
-}
-
-}  // namespace
-
 nlohmann::ordered_json value_json(const Value& v) {
     nlohmann::ordered_json j;
     j["kind"] = std::string(kind_name(v.kind));
@@ -60,7 +43,7 @@ nlohmann::ordered_json render_json(const Solution& s) {
         nlohmann::ordered_json st;
         st["title"] = step.title.text;
         if (!step.note.text.empty()) st["note"] = step.note.text;
-        st["latex"] = align_body(step);
+        st["latex"] = display_latex(step);
         if (step.result) st["result"] = value_json(*step.result);
         steps.push_back(st);
     }
@@ -78,11 +61,7 @@ std::string render_text(const Solution& s) {
     for (const Step& step : s.steps) {
         out << "\n" << ++n << ". " << step.title.text << "\n";
         if (!step.note.text.empty()) out << "   " << step.note.text << "\n";
-        std::size_t width = 0;
-        for (const MathLine& l : step.lines) width = std::max(width, l.lhs.text.size());
-        for (const MathLine& l : step.lines)
-            out << "   " << l.lhs.text << std::string(width - l.lhs.text.size(), ' ') << " "
-                << text_relation(l.relation) << " " << l.rhs.text << "\n";
+        for (const std::string& l : display_text(step)) out << "   " << l << "\n";
     }
     out << "\n";
     for (const auto& a : s.answers)

@@ -9,6 +9,7 @@
 #include <ginac/ginac.h>
 
 #include <map>
+#include <set>
 
 using namespace hamilton;
 using namespace GiNaC;
@@ -144,4 +145,45 @@ TEST_CASE("guards: q must be a unit quaternion other than ±1; r > 0; no axis an
 TEST_CASE("steps: a family without a chain cannot be solved in steps") {
     CHECK_THROWS_AS(solve_in_steps(family("complex.add"), {{"z", "1+i"}, {"w", "2"}}), std::logic_error);
     CHECK(family("complex.add").steps().empty());
+}
+
+TEST_CASE("step_work: each part is worked by the worked solution's own steps, ending in its value") {
+    for (const char* name : {"rotation.point", "rotation.compose", "complex.polar", "complex.power", "rotation.triangle"}) {
+        const Family& f = family(name);
+        Rng rng(4242);
+        const Params params = f.draw(rng);
+        const std::string family_name = name;
+        CAPTURE(family_name);
+        const Solution s = solve_in_steps(f, params);
+        std::set<std::string> titles;
+        for (const Step& st : s.steps) titles.insert(st.title.text);
+        std::map<std::string, Value> known;
+        for (const PartAnswer& a : s.answers) known[a.part] = a.value;
+        for (const ChainStep& c : f.steps().steps) {
+            CAPTURE(c.part.name);
+            std::vector<Value> in;
+            for (const std::string& d : c.depends) in.push_back(known.at(d));
+            const StepWork w = step_work(f, params, c.part.name, in);
+            REQUIRE(w.value);
+            CHECK(equal_values(*w.value, known.at(c.part.name)));
+            REQUIRE(!w.steps.empty());
+            // the worked solution's own functions: its titles, none made up for the chain
+            // (complex.power's r and θ are complex.polar's steps; its solution writes one polar step)
+            if (!(family_name == "complex.power" && c.depends.empty()))
+                for (const Step& st : w.steps) CHECK_MESSAGE(titles.count(st.title.text), "not a step of the solution: " << st.title.text);
+            // the last step with a result shows the part's value
+            std::optional<Value> last;
+            for (const Step& st : w.steps)
+                if (st.result) last = st.result;
+            REQUIRE(last);
+            if (last->kind == w.value->kind) CHECK(equal_values(*last, *w.value));
+        }
+    }
+    // a degenerate triangle: no value, and no steps pretending to one
+    const Family& t = family("rotation.triangle");
+    const Params tp{{"a", "(1,0,0)"}, {"b", "(0,1,0)"}, {"c", "(0,0,1)"}, {"axis", "(0,0,1)"}, {"angle", "90deg"}};
+    const Value p = Value{Kind::point, {0, 1, 0}};
+    const StepWork none = step_work(t, tp, "area", {p, p, p});
+    CHECK(!none.value);
+    CHECK(none.steps.empty());
 }
