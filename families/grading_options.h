@@ -36,6 +36,9 @@ struct GradingOptions {
     /// earlier answers scores `follow_through_credit` (in [0, 1]) of its points.
     bool follow_through = false;
     double follow_through_credit = 1;
+    /// `follow-through: normalise`: an earlier rotation quaternion that is not unit (q, q⁻¹,
+    /// q₁, q₂; its own part still `not-unit`) is followed through as q/|q|.
+    bool follow_through_normalise = false;
 };
 
 }  // namespace hamilton

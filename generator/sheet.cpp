@@ -187,6 +187,7 @@ nlohmann::ordered_json key_json(const Sheet& sheet) {
             if (ex.grading.follow_through) {
                 grading["follow-through"] = true;
                 grading["follow-through-credit"] = number_json(ex.grading.follow_through_credit);
+                if (ex.grading.follow_through_normalise) grading["follow-through-normalise"] = true;
             }
             q["grading"] = grading;
             if (ex.steps) q["ask"] = "steps";

@@ -349,7 +349,12 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
             else r.fail(line, field + ".ask", "\"" + a + "\" is not a way to ask; expected steps or answer");
             ask_line = line;
         } else if (name == "follow-through") {
-            ex.grading.follow_through = r.boolean(v, field + ".follow-through");
+            // true, false, or normalise: follow through from q/|q| for a q that is not unit
+            const std::string f = r.scalar(v, field + ".follow-through", "true, false or normalise");
+            static const std::set<std::string> words{"true", "yes", "on", "false", "no", "off", "True", "False", "Yes", "No"};
+            if (f == "normalise") ex.grading.follow_through = ex.grading.follow_through_normalise = true;
+            else if (words.count(f)) ex.grading.follow_through = r.boolean(v, field + ".follow-through");
+            else r.fail(line, field + ".follow-through", "\"" + f + "\" is not a follow-through rule; expected true, false or normalise");
             follow_line = line;
         } else if (name == "follow-through-credit") {
             const double c = r.number(v, field + ".follow-through-credit");

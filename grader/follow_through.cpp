@@ -1,6 +1,7 @@
 // Follow-through: admissibility back along the chain, the recomputed value, the verdict.
 #include "grader/follow_through.h"
 
+#include "algebra/exact.h"
 #include "algebra/format.h"
 #include "algebra/reader.h"
 #include "common/number_format.h"
@@ -8,6 +9,7 @@
 #include "grader/equivalence.h"
 
 #include <fmt/format.h>
+#include <ginac/ginac.h>
 
 #include <functional>
 #include <memory>
@@ -25,39 +27,109 @@ std::optional<Value> as_kind(const StepAnswers& answers, const std::string& part
     return o->value();
 }
 
+/// q/|q|, exactly; nullopt for q = 0.
+std::optional<Value> normalised(const Value& q) {
+    GiNaC::ex n2 = 0;
+    for (const GiNaC::ex& c : q.components) n2 += c * c;
+    n2 = canonical(n2);
+    if (n2.is_zero()) return std::nullopt;
+    const GiNaC::ex n = GiNaC::sqrt(n2);
+    Value out{q.kind, {}};
+    for (const GiNaC::ex& c : q.components) out.components.push_back(canonical(c / n));
+    return out;
+}
+
+/// How a message names an earlier value: "q = k", or "q/|q| = k" when normalised.
+std::string named(const EarlierValue& e) {
+    const std::string v = show(e.value).text;
+    return e.normalised ? e.symbol + " normalised, " + e.symbol + "/|" + e.symbol + "| = " + v : e.symbol + " = " + v;
+}
+
 }  // namespace
+
+void add_step_answer(StepAnswers& answers, const std::string& part, std::string_view typed) {
+    try {
+        answers[part] = read_answer(typed).value;
+    } catch (const std::exception&) {
+        // blank or unreadable: nothing to follow from
+    }
+}
+
+StepBasis step_basis(const KeyQuestion& question, const GradingOptions& options, const StepAnswers& answers) {
+    const Family* family = question.prepared ? question.prepared->family() : nullptr;
+    const ChainStep* step = family ? family->steps().find(question.part) : nullptr;
+    if (!step) return {{}, "this part is not a step of a chain"};
+    if (step->depends.empty()) return {{}, "nothing earlier to follow"};
+    const StepChain& chain = family->steps();
+    const Params& params = question.prepared->params();
+    struct Resolved {
+        std::optional<EarlierValue> value;
+        std::string why;
+    };
+    std::map<std::string, Resolved> memo;
+    std::function<Resolved(const std::string&)> resolve = [&](const std::string& part) -> Resolved {
+        if (auto it = memo.find(part); it != memo.end()) return it->second;
+        memo[part] = {std::nullopt, "the chain of steps has a cycle"};  // the chain is ordered; only a guard
+        const ChainStep* s = chain.find(part);
+        Resolved r;
+        if (!s) {
+            r.why = "no step " + part;
+            return memo[part] = r;
+        }
+        const std::optional<Value> v = as_kind(answers, part, s->part.kind);
+        if (!v) {
+            r.why = answers.count(part) ? "your " + s->symbol + " is not of the kind asked" : "you gave no " + s->symbol + " to follow";
+            return memo[part] = r;
+        }
+        EarlierValue e{part, s->symbol, *v};
+        std::optional<Inadmissible> bad = step_inadmissible(*family, params, part, *v);
+        if (bad && bad->code == Feedback::not_unit && options.follow_through_normalise) {
+            if (std::optional<Value> n = normalised(*v)) {
+                e.value = *n;
+                e.normalised = true;
+                bad = step_inadmissible(*family, params, part, *n);
+            }
+        }
+        if (bad) {
+            const std::string reason = bad->code == Feedback::not_unit ? "it is not a unit quaternion" : bad->message;
+            r.why = "your " + s->symbol + " = " + show(*v).text + " cannot be followed: " + reason;
+            return memo[part] = r;
+        }
+        for (const std::string& d : s->depends) {
+            Resolved before = resolve(d);
+            if (!before.value) return memo[part] = before;
+        }
+        r.value = std::move(e);
+        return memo[part] = r;
+    };
+    StepBasis basis;
+    try {
+        for (const std::string& d : step->depends) {
+            Resolved r = resolve(d);
+            if (!r.value) return {{}, r.why};
+            basis.inputs.push_back(std::move(*r.value));
+        }
+    } catch (const std::exception&) {
+        return {{}, "your earlier answers cannot be used"};  // a value the chain's guards cannot take
+    }
+    return basis;
+}
 
 std::optional<Verdict> follow_through(const KeyQuestion& question, const GradingOptions& options,
                                       const StepAnswers& answers, std::string_view typed, const Verdict& current) {
     if (!options.follow_through || current.correct || current.score >= options.follow_through_credit) return std::nullopt;
     const Family* family = question.prepared ? question.prepared->family() : nullptr;
     if (!family) return std::nullopt;
-    const StepChain& chain = family->steps();
-    const ChainStep* step = chain.find(question.part);
-    if (!step || step->depends.empty()) return std::nullopt;
-    const Params& params = question.prepared->params();
     try {
-        // an earlier answer is usable when it is admissible for its step and so is every
-        // answer it was built on: q = 1 cannot be laundered through a consistent q⁻¹
-        std::map<std::string, bool> usable;
-        std::function<bool(const std::string&)> admissible = [&](const std::string& part) {
-            if (auto it = usable.find(part); it != usable.end()) return it->second;
-            usable[part] = false;  // the chain is ordered; this only guards against a cycle
-            const ChainStep* s = chain.find(part);
-            std::optional<Value> v = s ? as_kind(answers, part, s->part.kind) : std::nullopt;
-            bool ok = v && !step_inadmissible(*family, params, part, *v);
-            for (const std::string& d : s ? s->depends : std::vector<std::string>{}) ok = ok && admissible(d);
-            return usable[part] = ok;
-        };
+        const StepBasis basis = step_basis(question, options, answers);
+        if (!basis.why.empty()) return std::nullopt;
         std::vector<Value> inputs;
-        std::string named;
-        for (const std::string& d : step->depends) {
-            if (!admissible(d)) return std::nullopt;
-            const ChainStep* s = chain.find(d);
-            inputs.push_back(*as_kind(answers, d, s->part.kind));
-            named += (named.empty() ? "" : ", ") + s->symbol + " = " + show(inputs.back()).text;
+        std::string names;
+        for (const EarlierValue& e : basis.inputs) {
+            inputs.push_back(e.value);
+            names += (names.empty() ? "" : ", ") + named(e);
         }
-        const std::optional<Value> theirs = step_value(*family, params, question.part, inputs);
+        const std::optional<Value> theirs = step_value(*family, question.prepared->params(), question.part, inputs);
         if (!theirs) return std::nullopt;
         GradingOptions again = options;
         again.partial_components = false;
@@ -67,7 +139,7 @@ std::optional<Verdict> follow_through(const KeyQuestion& question, const Grading
         out.correct = false;
         out.score = options.follow_through_credit;
         out.feedback = {feedback::follow_through};
-        out.message = fmt::format("Not the key's answer, but right for your {}: follow-through ({}).", named,
+        out.message = fmt::format("Not the key's answer, but right for your {}: follow-through ({}).", names,
                                   options.follow_through_credit == 1
                                       ? std::string("full marks")
                                       : format_decimal(options.follow_through_credit * 100) + "% of the marks");
@@ -81,11 +153,7 @@ void follow_through_answers(const KeyVariant& variant, std::vector<std::pair<std
     std::map<std::string, StepAnswers> read;  // exercise → part → value
     for (const auto& [qi, a] : answers) {
         const KeyQuestion& kq = variant.questions.at(qi);
-        try {
-            read[kq.exercise][kq.part] = read_answer(a.answer).value;
-        } catch (const std::exception&) {
-            // unreadable: the part is simply not there to follow from
-        }
+        add_step_answer(read[kq.exercise], kq.part, a.answer);
     }
     for (auto& [qi, a] : answers) {
         const KeyQuestion& kq = variant.questions.at(qi);

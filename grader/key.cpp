@@ -78,6 +78,11 @@ GradingOptions read_grading(const ordered_json& q, const std::string& file, cons
         if (!g["follow-through"].is_boolean()) key_fail(file, path + ".grading.follow-through", "expected true or false");
         o.follow_through = g["follow-through"].get<bool>();
     }
+    if (g.contains("follow-through-normalise") && !g["follow-through-normalise"].is_null()) {
+        if (!g["follow-through-normalise"].is_boolean())
+            key_fail(file, path + ".grading.follow-through-normalise", "expected true or false");
+        o.follow_through_normalise = g["follow-through-normalise"].get<bool>();
+    }
     if (g.contains("follow-through-credit") && !g["follow-through-credit"].is_null()) {
         const auto& c = g["follow-through-credit"];
         if (!c.is_number() || !(c.get<double>() >= 0 && c.get<double>() <= 1))

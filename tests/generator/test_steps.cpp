@@ -112,3 +112,28 @@ TEST_CASE("moodle: an exercise in steps is one Cloze field group per part") {
     CHECK(html.find("(a) \\(q =\\)") != std::string::npos);
     CHECK(html.find("(d) \\(r' =\\)") != std::string::npos);
 }
+
+TEST_CASE("spec: follow-through: normalise is follow-through from q/|q|, written in the key; another word is refused") {
+    std::string text = kPoint;
+    text.replace(text.find("follow-through: true"), std::string("follow-through: true").size(), "follow-through: normalise");
+    const SheetSpec s = parse_spec(kHead + text, "spec.yaml");
+    CHECK(s.exercises.at(0).grading.follow_through);
+    CHECK(s.exercises.at(0).grading.follow_through_normalise);
+    CHECK(s.exercises.at(0).grading.follow_through_credit == 0.5);
+    const nlohmann::ordered_json key = key_json(build_sheet(s));
+    const auto& g = key["variants"][0]["questions"][0]["grading"];
+    CHECK(g["follow-through"] == true);
+    CHECK(g["follow-through-normalise"] == true);
+    // plain true writes no normalise (keys made before it read the same)
+    CHECK(!key_json(build_sheet(parse_spec(kHead + kPoint, "spec.yaml")))["variants"][0]["questions"][0]["grading"].contains(
+        "follow-through-normalise"));
+    CHECK(!parse_spec(kHead + kPoint, "spec.yaml").exercises.at(0).grading.follow_through_normalise);
+
+    const SpecError word = steps_spec_error("  - id: q1\n    family: rotation.point\n    ask: steps\n    follow-through: always\n");
+    CHECK(word.line() == 7);
+    CHECK(word.field() == "exercises[0].follow-through");
+    CHECK(word.reason().find("expected true, false or normalise") != std::string::npos);
+    const SpecError alone = steps_spec_error("  - id: q1\n    family: rotation.point\n    follow-through: normalise\n");
+    CHECK(alone.field() == "exercises[0].follow-through");
+    CHECK(alone.reason().find("needs ask: steps") != std::string::npos);
+}
