@@ -173,7 +173,7 @@ int run_grade(const GradeOptions& o) {
         write_file_atomically(o.gradebook, [&](std::ostream& out) { write_gradebook_csv(report, out); });
     int status = 0;
     if (!o.summary.empty()) status = write_summary(report, key, o.summary);
-    if (o.json) std::cout << report_json(report).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
+    if (o.json) std::cout << report_json(report, &key).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
     else if (o.out.empty()) write_report_csv(report, std::cout);
     std::cout.flush();
     const auto& problems = report.problems;

@@ -145,9 +145,11 @@ void write_report_csv(const GradeReport& report, std::ostream& out);
 void write_report_file(const GradeReport& report, const std::string& path);
 
 /// {"students": [{"student", "name", "variant", "total", "max", "answers": [{"question",
-/// "answer", "parsed", "score", "max", "correct", "status", "feedback", "message"}]}],
-/// "problems": [{"line", "reason", "student", "question", "answer"}]}.
-nlohmann::ordered_json report_json(const GradeReport& report);
+/// "answer", "parsed", "score", "max", "correct", "status", "feedback", "message"}],
+/// "working": [working_json …]}], "problems": [{"line", "reason", "student", "question", "answer"}]}.
+/// With the key, a student whose variant has follow-through exercises also gets "working":
+/// their working corrected (grader/working.h), one entry per such exercise.
+nlohmann::ordered_json report_json(const GradeReport& report, const AnswerKey* key = nullptr);
 
 /// The gradebook: student,name,total,max,<question ids…>, one row per student in report
 /// order, in the shape Moodle's CSV grade import reads (docs/MOODLE.md).

@@ -4,6 +4,7 @@
 
 #include "common/number_format.h"
 #include "grader/cells.h"
+#include "grader/working.h"
 
 #include <nlohmann/json.hpp>
 
@@ -101,8 +102,10 @@ void write_report_file(const GradeReport& report, const std::string& path) {
     write_file_atomically(path, [&](std::ostream& out) { write_report_csv(report, out); });
 }
 
-ordered_json report_json(const GradeReport& report) {
+ordered_json report_json(const GradeReport& report, const AnswerKey* key) {
     ordered_json students = ordered_json::array();
+    // a class types the same chains: one working per variant and set of typed answers
+    std::map<std::string, ordered_json> workings;
     for (const StudentReport& s : report.students) {
         ordered_json answers = ordered_json::array();
         for (const GradedAnswer& a : s.answers) {
@@ -118,12 +121,31 @@ ordered_json report_json(const GradeReport& report) {
             if (a.status == RowStatus::override_mark) j["comment"] = a.comment;
             answers.push_back(std::move(j));
         }
-        students.push_back({{"student", s.student},
-                            {"name", s.name},
-                            {"variant", s.variant},
-                            {"total", score_json(s.total)},
-                            {"max", score_json(s.max)},
-                            {"answers", std::move(answers)}});
+        ordered_json st = {{"student", s.student},
+                           {"name", s.name},
+                           {"variant", s.variant},
+                           {"total", score_json(s.total)},
+                           {"max", score_json(s.max)},
+                           {"answers", std::move(answers)}};
+        if (const KeyVariant* kv = key ? key->find(s.variant) : nullptr) {
+            std::string memo = std::to_string(s.variant);
+            bool steps = false;
+            for (std::size_t i = 0; i < kv->questions.size() && i < s.answers.size(); ++i)
+                if (kv->questions[i].options.follow_through) {
+                    steps = true;
+                    memo += '\x1e' + s.answers[i].answer;
+                }
+            if (steps) {
+                auto it = workings.find(memo);
+                if (it == workings.end()) {
+                    ordered_json list = ordered_json::array();
+                    for (const Working& w : corrected_workings(*kv, s.answers)) list.push_back(working_json(w));
+                    it = workings.emplace(memo, std::move(list)).first;
+                }
+                st["working"] = it->second;
+            }
+        }
+        students.push_back(std::move(st));
     }
     ordered_json problems = ordered_json::array();
     for (const Problem& p : report.problems) {
