@@ -6,6 +6,7 @@
 #include "grader/grade.h"
 #include "server/rate_limit.h"
 #include "server/sessions.h"
+#include "server/steps.h"
 
 #include <httplib.h>
 #include <nlohmann/json.hpp>
@@ -349,10 +350,19 @@ struct Server::Impl {
         const CourseQuestion& q = question_of(who, qid);
         if (course.rules().mode == ServeSpec::Mode::assignment && past_deadline())
             throw HttpError{403, "the deadline has passed"};
+        // a part of a follow-through exercise is graded with the student's earlier answers as
+        // they stand now; the lock keeps them so until this attempt is stored (server/steps.h)
+        std::unique_lock<std::mutex> in_steps;
+        std::vector<AttemptRecord> earlier;
+        if (q.key->options.follow_through) {
+            in_steps = std::unique_lock<std::mutex>(steps_lock(who.id));
+            earlier = db.attempts(who.id);
+        }
         Verdict v;
         {
             std::lock_guard<std::mutex> lock(algebra_mutex());
             v = check_answer(*q.key->prepared, q.key->options, typed);
+            if (q.key->options.follow_through) v = graded_in_steps(course.key_variant(who), *q.key, earlier, typed, std::move(v));
         }
         AttemptRecord a;
         a.student = who.id;
@@ -416,7 +426,14 @@ struct Server::Impl {
                                      ? "the worked solution is shown after the deadline"
                                      : "the worked solution is shown once every part is right or out of attempts"};
         }
-        send_json(res, e->solution);
+        ordered_json j = e->solution;
+        // an exercise with follow-through: the student's working, corrected (server/steps.h)
+        if (follows_through(course.key_variant(*who), e->id)) {
+            const std::vector<AttemptRecord> made = db.attempts(who->id);
+            std::lock_guard<std::mutex> lock(algebra_mutex());
+            if (std::optional<ordered_json> w = served_working(course.key_variant(*who), e->id, made)) j["working"] = std::move(*w);
+        }
+        send_json(res, j);
     }
 
     void attempts(const httplib::Request& req, httplib::Response& res) {

@@ -139,6 +139,72 @@
     });
   }
 
+  var markText = {
+    "right": "right", "follow-through": "right by follow-through", "wrong": "wrong",
+    "review": "flagged for your teacher to review"
+  };
+
+  /// The steps of one part of the corrected working as a list, as showSolution lists the worked solution's.
+  function stepList(steps) {
+    var list = document.createElement("ol");
+    steps.forEach(function (step) {
+      var li = document.createElement("li");
+      var h = document.createElement("strong");
+      h.textContent = step.title;
+      li.appendChild(h);
+      if (step.note_latex) { var n = document.createElement("p"); prose(n, step.note_latex); li.appendChild(n); }
+      if (step.latex) {
+        var d = document.createElement("div");
+        d.className = "display";
+        math(d, "\\begin{aligned}" + step.latex + "\\end{aligned}", true);
+        li.appendChild(d);
+      }
+      list.appendChild(li);
+    });
+    return list;
+  }
+
+  /// "Your working, corrected" (an exercise with follow-through): for each part the value
+  /// given, the value it should be from the earlier answers, and the mark.
+  function showWorking(box, working) {
+    var section = document.createElement("section");
+    section.className = "working";
+    var h = document.createElement("h4");
+    h.textContent = "Your working, corrected";
+    section.appendChild(h);
+    var list = document.createElement("ul");
+    working.parts.forEach(function (part) {
+      var li = document.createElement("li");
+      li.dataset.mark = part.mark;
+      li.dataset.part = part.part;
+      var sym = document.createElement("span");
+      math(sym, part.symbol_latex, false);
+      li.appendChild(sym);
+      li.appendChild(document.createTextNode(": you gave "));
+      if (part.given) { var g = document.createElement("span"); math(g, part.given.latex, false); li.appendChild(g); }
+      else li.appendChild(document.createTextNode("no answer that could be read"));
+      li.appendChild(document.createTextNode(part.from === "yours" ? "; from your earlier answers it is " : "; it is "));
+      var e = document.createElement("span");
+      math(e, part.expected.latex, false);
+      li.appendChild(e);
+      var strong = document.createElement("strong");
+      strong.textContent = " \u2014 " + (markText[part.mark] || part.mark);
+      li.appendChild(strong);
+      if (part.note) { var n = document.createElement("p"); n.textContent = "(" + part.note + ")"; li.appendChild(n); }
+      if (part.steps.length) {
+        var details = document.createElement("details");
+        var summary = document.createElement("summary");
+        summary.textContent = "Working";
+        details.appendChild(summary);
+        details.appendChild(stepList(part.steps));
+        li.appendChild(details);
+      }
+      list.appendChild(li);
+    });
+    section.appendChild(list);
+    box.appendChild(section);
+  }
+
   function showSolution(button) {
     var box = button.nextElementSibling;
     api("GET", "/api/solution/" + encodeURIComponent(button.dataset.exercise)).then(function (res) {
@@ -169,6 +235,7 @@
       ans.className = "answer display";
       math(ans, res.body.answer_latex, true);
       box.appendChild(ans);
+      if (res.body.working) showWorking(box, res.body.working);
     });
   }
 

@@ -38,6 +38,11 @@ exercises:
   - id: q2
     family: rotation.point
     params: {point: "(1,2,3)", axis: "(1,1,1)", angle: "120deg"}
+  - id: q3
+    family: rotation.point
+    params: {point: "(1,0,0)", axis: "(0,0,1)", angle: "90deg"}
+    ask: steps
+    follow-through: true
 serve: {mode: assignment, attempts: 3, penalty: 0.1, solutions: after-attempt}
 `;
 
@@ -147,6 +152,28 @@ async function main() {
     await page.focus("section[data-exercise=q1] .show-solution");
     await page.keyboard.press("Enter");
     await page.waitForSelector("section[data-exercise=q1] .solution ol li .katex", { timeout: 5000 });
+
+    // an exercise in steps: q by the full angle (k), the later parts right for it, each until
+    // out of attempts (a follow-through part is not settled while attempts are left); then the
+    // worked solution shows "your working, corrected" under it
+    const marks = await page.evaluate(async () => {
+      const me = await (await fetch("/api/me")).json();
+      const post = (question, answer) => fetch("/api/answer", { method: "POST", headers: { "Content-Type": "application/json",
+        "X-CSRF-Token": me.csrf }, body: JSON.stringify({ question, answer }) }).then((r) => r.json());
+      const out = [];
+      for (let i = 0; i < 3; i++) out.push((await post("q3.q", "k")).feedback[0]);
+      for (const [q, a] of [["q3.qinv", "-k"], ["q3.qr", "j"], ["q3.point", "(-1,0,0)"]])
+        for (let i = 0; i < 3; i++) out.push((await post(q, a)).feedback[0]);
+      return out;
+    });
+    assert.deepEqual(marks, ["full-angle", "full-angle", "full-angle"].concat(Array(9).fill("follow-through")));
+    await page.focus("section[data-exercise=q3] .show-solution");
+    await page.keyboard.press("Enter");
+    await page.waitForSelector("section[data-exercise=q3] .solution .working li[data-mark=follow-through] .katex", { timeout: 5000 });
+    assert.match(await page.$eval("section[data-exercise=q3] .solution .working", (e) => e.textContent),
+      /^Your working, corrected.*: you gave .*right by follow-through/);
+    assert.deepEqual(await page.$$eval("section[data-exercise=q3] .working > ul > li", (l) => l.map((e) => e.dataset.mark)),
+      ["wrong", "follow-through", "follow-through", "follow-through"]);
 
     // reload: the answers and verdicts are still there (from the database)
     await page.reload({ waitUntil: "networkidle0" });

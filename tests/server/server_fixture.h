@@ -93,8 +93,8 @@ inline nlohmann::json json_of(const httplib::Result& r) {
     return nlohmann::json::parse(r->body);
 }
 
-/// The course served in this process on an ephemeral port, from kServeSpec (or a given
-/// spec) and kServeRoster, with the login tokens of the first start.
+/// The course served in this process on an ephemeral port, from kServeSpec and kServeRoster
+/// (or a given spec and roster), with the login tokens of the first start.
 struct ServedCourse {
     std::filesystem::path dir;
     std::unique_ptr<server::Storage> db;
@@ -104,11 +104,12 @@ struct ServedCourse {
     std::thread thread;
     int port = 0;
 
-    explicit ServedCourse(const std::string& name, server::ServerOptions options = {}, const std::string& spec = kServeSpec) {
+    explicit ServedCourse(const std::string& name, server::ServerOptions options = {}, const std::string& spec = kServeSpec,
+                          const std::string& roster = kServeRoster) {
         dir = scratch("server", name);
         db = server::open_sqlite_storage((dir / "course.db").string());
         const SheetSpec s = parse_spec(spec, "spec.yaml");
-        course = server::Course::open(s, parse_roster(kServeRoster, "roster.csv"), *db, "course.db", links);
+        course = server::Course::open(s, parse_roster(roster, "roster.csv"), *db, "course.db", links);
         REQUIRE(links);
         options.port = 0;
         app = std::make_unique<server::Server>(*course, *db, options);
