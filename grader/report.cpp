@@ -104,8 +104,7 @@ void write_report_file(const GradeReport& report, const std::string& path) {
 
 ordered_json report_json(const GradeReport& report, const AnswerKey* key) {
     ordered_json students = ordered_json::array();
-    // a class types the same chains: one working per variant and set of typed answers
-    std::map<std::string, ordered_json> workings;
+    std::map<std::string, ordered_json> workings;  // each exercise's working, once per set of typed answers
     for (const StudentReport& s : report.students) {
         ordered_json answers = ordered_json::array();
         for (const GradedAnswer& a : s.answers) {
@@ -128,22 +127,8 @@ ordered_json report_json(const GradeReport& report, const AnswerKey* key) {
                            {"max", score_json(s.max)},
                            {"answers", std::move(answers)}};
         if (const KeyVariant* kv = key ? key->find(s.variant) : nullptr) {
-            std::string memo = std::to_string(s.variant);
-            bool steps = false;
-            for (std::size_t i = 0; i < kv->questions.size() && i < s.answers.size(); ++i)
-                if (kv->questions[i].options.follow_through) {
-                    steps = true;
-                    memo += '\x1e' + s.answers[i].answer;
-                }
-            if (steps) {
-                auto it = workings.find(memo);
-                if (it == workings.end()) {
-                    ordered_json list = ordered_json::array();
-                    for (const Working& w : corrected_workings(*kv, s.answers)) list.push_back(working_json(w));
-                    it = workings.emplace(memo, std::move(list)).first;
-                }
-                st["working"] = it->second;
-            }
+            ordered_json working = workings_json(*kv, s.answers, workings);
+            if (!working.empty()) st["working"] = std::move(working);
         }
         students.push_back(std::move(st));
     }

@@ -105,25 +105,50 @@ Working corrected_working(const std::string& exercise, const std::vector<GradedP
     return w;
 }
 
-std::vector<Working> corrected_workings(const KeyVariant& variant, const std::vector<GradedAnswer>& answers) {
-    std::vector<Working> out;
-    std::map<std::string, std::vector<std::size_t>> by_exercise;  // exercise → question indices
-    std::vector<std::string> order;
-    for (std::size_t i = 0; i < variant.questions.size() && i < answers.size(); ++i) {
+namespace {
+
+/// The follow-through exercises of a variant in the key's order, each with its question indices.
+std::vector<std::pair<std::string, std::vector<std::size_t>>> steps_exercises(const KeyVariant& variant, std::size_t answered) {
+    std::vector<std::pair<std::string, std::vector<std::size_t>>> out;
+    for (std::size_t i = 0; i < variant.questions.size() && i < answered; ++i) {
         const KeyQuestion& kq = variant.questions[i];
         if (!kq.options.follow_through || kq.part.empty()) continue;
-        if (!by_exercise.count(kq.exercise)) order.push_back(kq.exercise);
-        by_exercise[kq.exercise].push_back(i);
+        if (out.empty() || out.back().first != kq.exercise) out.push_back({kq.exercise, {}});
+        out.back().second.push_back(i);
     }
-    for (const std::string& ex : order) {
-        StepAnswers read;
-        for (std::size_t i : by_exercise[ex]) add_step_answer(read, variant.questions[i].part, answers[i].answer);
-        std::vector<GradedPart> parts;
-        for (std::size_t i : by_exercise[ex]) {
-            const GradedAnswer& a = answers[i];
-            parts.push_back({&variant.questions[i], a.answer, a.verdict ? *a.verdict : Verdict{}, read});
-        }
-        out.push_back(corrected_working(ex, parts));
+    return out;
+}
+
+Working working_of(const KeyVariant& variant, const std::vector<GradedAnswer>& answers, const std::string& exercise,
+                   const std::vector<std::size_t>& questions) {
+    StepAnswers read;
+    for (std::size_t i : questions) add_step_answer(read, variant.questions[i].part, answers[i].answer);
+    std::vector<GradedPart> parts;
+    for (std::size_t i : questions) {
+        const GradedAnswer& a = answers[i];
+        parts.push_back({&variant.questions[i], a.answer, a.verdict ? *a.verdict : Verdict{}, read});
+    }
+    return corrected_working(exercise, parts);
+}
+
+}  // namespace
+
+std::vector<Working> corrected_workings(const KeyVariant& variant, const std::vector<GradedAnswer>& answers) {
+    std::vector<Working> out;
+    for (const auto& [exercise, questions] : steps_exercises(variant, answers.size()))
+        out.push_back(working_of(variant, answers, exercise, questions));
+    return out;
+}
+
+ordered_json workings_json(const KeyVariant& variant, const std::vector<GradedAnswer>& answers,
+                           std::map<std::string, ordered_json>& memo) {
+    ordered_json out = ordered_json::array();
+    for (const auto& [exercise, questions] : steps_exercises(variant, answers.size())) {
+        std::string id = std::to_string(variant.variant) + '\x1f' + exercise;
+        for (std::size_t i : questions) id += '\x1e' + answers[i].answer;
+        auto it = memo.find(id);
+        if (it == memo.end()) it = memo.emplace(std::move(id), working_json(working_of(variant, answers, exercise, questions))).first;
+        out.push_back(it->second);
     }
     return out;
 }

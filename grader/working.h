@@ -10,6 +10,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -60,6 +61,12 @@ Working corrected_working(const std::string& exercise, const std::vector<GradedP
 /// The working of each follow-through exercise of a student's variant, from their graded
 /// answers in the key's order (the report's `answers`), as `grade` grades them.
 std::vector<Working> corrected_workings(const KeyVariant& variant, const std::vector<GradedAnswer>& answers);
+
+/// "working" of the report: working_json of each corrected_workings entry, each exercise's
+/// made once per variant and answers typed to its parts (`memo`, kept across students: a class
+/// types the same chains, and a working depends on nothing else).
+nlohmann::ordered_json workings_json(const KeyVariant& variant, const std::vector<GradedAnswer>& answers,
+                                     std::map<std::string, nlohmann::ordered_json>& memo);
 
 /// {"exercise", "parts": [{"question", "part", "symbol", "symbol_latex", "answer", "given": {"text", "latex"} | null,
 ///  "expected": {"text", "latex"}, "from": "yours" | "key", "used": [{"part", "symbol", "text", "latex", "normalised"}],
