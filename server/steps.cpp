@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <array>
 #include <functional>
+#include <map>
 
 namespace hamilton::server {
 
 namespace {
 
-constexpr std::size_t kStepsLocks = 64;  ///< students answering at the same moment rarely share one
+constexpr std::size_t kStepsLocks = 64;      ///< students answering at the same moment rarely share one
+constexpr std::size_t kWorkingMemo = 20000;  ///< workings remembered (a class × its exercises in steps)
 
 /// The stored verdict of an attempt, as check_answer gave it (follow-through applied).
 Verdict verdict_of(const AttemptRecord& a) {
@@ -66,6 +68,22 @@ Verdict graded_in_steps(const KeyVariant& variant, const KeyQuestion& question, 
 
 std::optional<nlohmann::ordered_json> served_working(const KeyVariant& variant, const std::string& exercise,
                                                      const std::vector<AttemptRecord>& attempts) {
+    // a working changes only with a new attempt at the exercise: remembered by the student,
+    // the exercise and its latest attempt (attempts are never changed or removed)
+    std::int64_t latest = 0;
+    std::string student;
+    for (const AttemptRecord& a : attempts)
+        if (a.question.compare(0, exercise.size() + 1, exercise + ".") == 0 && a.id > latest) {
+            latest = a.id;
+            student = a.student;
+        }
+    const std::string memo_key = student + '\x1f' + std::to_string(variant.variant) + '\x1f' + exercise + '\x1f' + std::to_string(latest);
+    static std::mutex memo_mutex;
+    static std::map<std::string, nlohmann::ordered_json> memo;
+    {
+        std::lock_guard<std::mutex> lock(memo_mutex);
+        if (auto it = memo.find(memo_key); it != memo.end()) return it->second;
+    }
     std::vector<GradedPart> parts;
     for (const KeyQuestion& kq : variant.questions) {
         if (kq.exercise != exercise || kq.part.empty() || !kq.options.follow_through) continue;
@@ -86,7 +104,11 @@ std::optional<nlohmann::ordered_json> served_working(const KeyVariant& variant, 
         parts.push_back(std::move(p));
     }
     if (parts.empty()) return std::nullopt;
-    return working_json(corrected_working(exercise, parts));
+    nlohmann::ordered_json w = working_json(corrected_working(exercise, parts));
+    std::lock_guard<std::mutex> lock(memo_mutex);
+    if (memo.size() >= kWorkingMemo) memo.clear();
+    memo.emplace(memo_key, w);
+    return w;
 }
 
 }  // namespace hamilton::server

@@ -97,6 +97,12 @@ TEST_CASE("serve: follow-through from the stored earlier answers, as they stand 
     CHECK(parts[3].at("expected").at("text") == "(-1, 0, 0)");
     CHECK(!parts[3].at("steps").empty());
     CHECK(sol.at("steps").size() > 0);  // the worked solution itself is unchanged beside it
+    // a new attempt shows in the working at once (it is remembered only until then)
+    CHECK(json_of(b.answer("p1.qinv", "sqrt(2)/2 - sqrt(2)/2 k")).at("correct") == true);
+    const json again = json_of(t.get("/api/solution/p1?student=s1"));
+    CHECK(again.at("working").at("parts").at(1).at("mark") == "right");
+    CHECK(again.at("working").at("parts").at(1).at("answer") == "sqrt(2)/2 - sqrt(2)/2 k");
+    CHECK(again.at("working").at("parts").at(2) == parts[2]);
 }
 
 TEST_CASE("serve: an exercise without follow-through has no working; hostile answers to a step get a verdict") {
