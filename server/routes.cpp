@@ -103,6 +103,7 @@ struct Server::Impl {
     Assets assets;
     RateLimiter session_limit;
     RateLimiter anonymous_limit;
+    WorkingCache workings;  ///< the corrected workings of exercises in steps (server/steps.h)
     httplib::Server http;
     int port = 0;
     int listen_socket = -1;
@@ -431,7 +432,7 @@ struct Server::Impl {
         if (follows_through(course.key_variant(*who), e->id)) {
             const std::vector<AttemptRecord> made = db.attempts(who->id);
             std::lock_guard<std::mutex> lock(algebra_mutex());
-            if (std::optional<ordered_json> w = served_working(course.key_variant(*who), e->id, made)) j["working"] = std::move(*w);
+            if (std::optional<ordered_json> w = workings.working(course.key_variant(*who), e->id, made)) j["working"] = std::move(*w);
         }
         send_json(res, j);
     }

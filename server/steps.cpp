@@ -68,22 +68,6 @@ Verdict graded_in_steps(const KeyVariant& variant, const KeyQuestion& question, 
 
 std::optional<nlohmann::ordered_json> served_working(const KeyVariant& variant, const std::string& exercise,
                                                      const std::vector<AttemptRecord>& attempts) {
-    // a working changes only with a new attempt at the exercise: remembered by the student,
-    // the exercise and its latest attempt (attempts are never changed or removed)
-    std::int64_t latest = 0;
-    std::string student;
-    for (const AttemptRecord& a : attempts)
-        if (a.question.compare(0, exercise.size() + 1, exercise + ".") == 0 && a.id > latest) {
-            latest = a.id;
-            student = a.student;
-        }
-    const std::string memo_key = student + '\x1f' + std::to_string(variant.variant) + '\x1f' + exercise + '\x1f' + std::to_string(latest);
-    static std::mutex memo_mutex;
-    static std::map<std::string, nlohmann::ordered_json> memo;
-    {
-        std::lock_guard<std::mutex> lock(memo_mutex);
-        if (auto it = memo.find(memo_key); it != memo.end()) return it->second;
-    }
     std::vector<GradedPart> parts;
     for (const KeyQuestion& kq : variant.questions) {
         if (kq.exercise != exercise || kq.part.empty() || !kq.options.follow_through) continue;
@@ -104,10 +88,30 @@ std::optional<nlohmann::ordered_json> served_working(const KeyVariant& variant, 
         parts.push_back(std::move(p));
     }
     if (parts.empty()) return std::nullopt;
-    nlohmann::ordered_json w = working_json(corrected_working(exercise, parts));
-    std::lock_guard<std::mutex> lock(memo_mutex);
-    if (memo.size() >= kWorkingMemo) memo.clear();
-    memo.emplace(memo_key, w);
+    return working_json(corrected_working(exercise, parts));
+}
+
+std::optional<nlohmann::ordered_json> WorkingCache::working(const KeyVariant& variant, const std::string& exercise,
+                                                            const std::vector<AttemptRecord>& attempts) {
+    // a working changes only with a new attempt at the exercise (attempts are never changed or
+    // removed): remembered by the student, the exercise and its latest attempt
+    std::int64_t latest = 0;
+    std::string student;
+    for (const AttemptRecord& a : attempts)
+        if (a.question.compare(0, exercise.size() + 1, exercise + ".") == 0 && a.id > latest) {
+            latest = a.id;
+            student = a.student;
+        }
+    const std::string key = student + '\x1f' + std::to_string(variant.variant) + '\x1f' + exercise + '\x1f' + std::to_string(latest);
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (auto it = memo_.find(key); it != memo_.end()) return it->second;
+    }
+    std::optional<nlohmann::ordered_json> w = served_working(variant, exercise, attempts);
+    if (!w) return w;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (memo_.size() >= kWorkingMemo) memo_.clear();
+    memo_.emplace(key, *w);
     return w;
 }
 

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -44,10 +45,23 @@ Verdict graded_in_steps(const KeyVariant& variant, const KeyQuestion& question, 
 /// The working corrected (grader/working.h, working_json) of a follow-through exercise from
 /// the student's attempts: for each part the attempt that counts (the most points; the latest
 /// of equals), with the earlier answers as they stood when it was made. nullopt for an
-/// exercise without follow-through. Remembered until the student's next attempt at the
-/// exercise (a class opening its solutions at once does not queue on the GiNaC lock).
-/// Needs the GiNaC lock.
+/// exercise without follow-through. Needs the GiNaC lock.
 std::optional<nlohmann::ordered_json> served_working(const KeyVariant& variant, const std::string& exercise,
                                                      const std::vector<AttemptRecord>& attempts);
+
+/// The served workings of one course, each remembered until the student's next attempt at
+/// its exercise (a class opening its solutions at once does not queue on the GiNaC lock).
+/// Safe to call from several threads.
+class WorkingCache {
+public:
+    /// served_working(variant, exercise, attempts) of one student's attempts, remembered.
+    /// Needs the GiNaC lock.
+    std::optional<nlohmann::ordered_json> working(const KeyVariant& variant, const std::string& exercise,
+                                                  const std::vector<AttemptRecord>& attempts);
+
+private:
+    std::mutex mutex_;
+    std::map<std::string, nlohmann::ordered_json> memo_;
+};
 
 }  // namespace hamilton::server
