@@ -132,7 +132,11 @@ std::string student_page(const Course& course, const StudentRecord& s, const std
             if (state.last) out << " data-correct=\"" << (state.last->correct ? "true" : "false") << "\"";
             out << ">";
             if (state.last)
-                out << "<p><strong>" << (state.last->correct ? "Correct" : "Not correct") << "</strong> — "
+                out << "<p><strong>"
+                    << (state.last->correct                                      ? "Correct"
+                        : state.last->feedback.rfind("follow-through", 0) == 0 ? "Right by follow-through"
+                                                                                : "Not correct")
+                    << "</strong> — "
                     << html_escape(state.last->message) << "</p>";
             out << "</div>\n<p class=\"attempts\">" << attempts_text(rules, state.made) << " · score "
                 << format_decimal(state.best) << " of " << format_decimal(p.points) << "</p>\n</form>\n";

@@ -122,7 +122,8 @@
         var p = document.createElement("p");
         if (res.status === 200) {
           var strong = document.createElement("strong");
-          strong.textContent = res.body.correct ? "Correct" : "Not correct";
+          strong.textContent = res.body.correct ? "Correct"
+            : res.body.feedback[0] === "follow-through" ? "Right by follow-through" : "Not correct";
           p.appendChild(strong);
           p.appendChild(document.createTextNode(" \u2014 " + res.body.message));
           verdict.dataset.correct = res.body.correct ? "true" : "false";

@@ -76,6 +76,10 @@ TEST_CASE("serve: follow-through from the stored earlier answers, as they stand 
     CHECK(point.at("feedback") == json::array({"follow-through"}));
     CHECK(point.at("message").get<std::string>().find("your q r = j, q⁻¹ = -k") != std::string::npos);
 
+    // the page after a reload names it so, not "Not correct"
+    const std::string page = b.get("/")->body;
+    CHECK(page.find("<strong>Right by follow-through</strong> — Not the key&#39;s answer, but right for your q r = j") != std::string::npos);
+
     // the student's solution is not open yet (q⁻¹ has attempts left); the teacher sees the working
     CHECK(b.get("/api/solution/p1")->status == 403);
     Browser t(c.port);
