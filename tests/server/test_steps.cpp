@@ -141,3 +141,35 @@ TEST_CASE("serve: an exercise without follow-through has no working; hostile ans
     CHECK(sol2->status == 200);
     CHECK(json_of(sol2).at("working").at("parts").size() == 4);
 }
+
+TEST_CASE("serve: answers to two steps at once are each graded with the attempts stored before them") {
+    std::string spec = kPointSpec;
+    spec.replace(spec.find("attempts: 3"), std::string("attempts: 3").size(), "attempts: unlimited");
+    ServedCourse c("steps-race", {}, spec);
+    Browser a(c.port), b(c.port);
+    a.login(c.student_path(0));
+    b.login(c.student_path(0));  // the same student in a second session
+    constexpr int kRounds = 24;
+    for (int round = 0; round < kRounds; ++round) {
+        // q alternates between k (for which q r = k i = j) and i (for which it is i i = −1)
+        std::thread qa([&] { REQUIRE(a.answer("p1.q", round % 2 ? "i" : "k")->status == 200); });
+        std::thread qb([&] { REQUIRE(b.answer("p1.qr", "j")->status == 200); });
+        qa.join();
+        qb.join();
+    }
+    // replay in the order stored: each q r attempt is follow-through exactly when the q
+    // stored just before it is k
+    const json attempts = json_of(a.get("/api/attempts"));
+    std::string standing;
+    int followed = 0, checked = 0;
+    for (const json& at : attempts.at("attempts")) {
+        if (at.at("question") == "p1.q") standing = at.at("answer").get<std::string>();
+        if (at.at("question") != "p1.qr") continue;
+        ++checked;
+        const bool follows = at.at("feedback").at(0) == "follow-through";
+        CHECK_MESSAGE(follows == (standing == "k"), "q r attempt " << at.at("attempt") << " after q = " << standing);
+        followed += follows ? 1 : 0;
+    }
+    CHECK(checked == kRounds);
+    CHECK(followed > 0);
+}
