@@ -13,6 +13,7 @@
 #include <ginac/ginac.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -97,12 +98,20 @@ struct StepsRow {
     std::size_t line;
     std::string family, params;
     double credit;
+    bool normalise;  ///< the credit column says "normalise" too: follow-through: normalise
     std::string answers, expected, note;
+
+    GradingOptions options() const {
+        GradingOptions o = follow(credit);
+        o.follow_through_normalise = normalise;
+        return o;
+    }
 };
 
 std::vector<StepsRow> read_steps_bank() {
     std::vector<StepsRow> rows;
-    for (const auto& [n, c] : read_tsv("tests/grader/steps_bank.tsv", 6)) rows.push_back({n, c[0], c[1], std::stod(c[2]), c[3], c[4], c[5]});
+    for (const auto& [n, c] : read_tsv("tests/grader/steps_bank.tsv", 6))
+        rows.push_back({n, c[0], c[1], std::stod(c[2]), c[2].find("normalise") != std::string::npos, c[3], c[4], c[5]});
     return rows;
 }
 
@@ -116,7 +125,7 @@ TEST_CASE("steps bank: every multi-part case gets its hand-checked codes and sco
         const Family* f = find_family(r.family);
         REQUIRE_MESSAGE(f, "steps_bank.tsv:" << r.line << ": no family " << r.family);
         families.insert(r.family);
-        const KeyVariant kv = steps_variant(*f, params_of(r.params), follow(r.credit));
+        const KeyVariant kv = steps_variant(*f, params_of(r.params), r.options());
         const auto graded = grade_in_steps(kv, cells_of(r.answers));
         const auto expected = cells_of(r.expected);
         REQUIRE(expected.size() == graded.size());
@@ -136,13 +145,14 @@ TEST_CASE("steps bank: every multi-part case gets its hand-checked codes and sco
         CHECK_MESSAGE(families.count(fam), "no steps case for " << fam);
     for (const char* c : {"follow-through", "not-unit", "correct", "incorrect", "missing", "full-angle"})
         CHECK_MESSAGE(codes.count(c), "no steps case with " << c);
+    CHECK(std::count_if(rows.begin(), rows.end(), [](const StepsRow& r) { return r.normalise; }) >= 8);
 }
 
 TEST_CASE("follow-through never raises a score above the points, never touches a right answer, only lifts") {
     for (const StepsRow& r : read_steps_bank()) {
         const Family* f = find_family(r.family);
         REQUIRE(f);
-        const KeyVariant kv = steps_variant(*f, params_of(r.params), follow(r.credit));
+        const KeyVariant kv = steps_variant(*f, params_of(r.params), r.options());
         const auto typed = cells_of(r.answers);
         const auto graded = grade_in_steps(kv, typed);
         for (const auto& [qi, a] : graded) {
