@@ -4,6 +4,7 @@
 
 #include "common/number_format.h"
 #include "grader/cells.h"
+#include "grader/working.h"
 
 #include <nlohmann/json.hpp>
 
@@ -101,8 +102,9 @@ void write_report_file(const GradeReport& report, const std::string& path) {
     write_file_atomically(path, [&](std::ostream& out) { write_report_csv(report, out); });
 }
 
-ordered_json report_json(const GradeReport& report) {
+ordered_json report_json(const GradeReport& report, const AnswerKey* key) {
     ordered_json students = ordered_json::array();
+    std::map<std::string, ordered_json> workings;  // each exercise's working, once per set of typed answers
     for (const StudentReport& s : report.students) {
         ordered_json answers = ordered_json::array();
         for (const GradedAnswer& a : s.answers) {
@@ -118,12 +120,17 @@ ordered_json report_json(const GradeReport& report) {
             if (a.status == RowStatus::override_mark) j["comment"] = a.comment;
             answers.push_back(std::move(j));
         }
-        students.push_back({{"student", s.student},
-                            {"name", s.name},
-                            {"variant", s.variant},
-                            {"total", score_json(s.total)},
-                            {"max", score_json(s.max)},
-                            {"answers", std::move(answers)}});
+        ordered_json st = {{"student", s.student},
+                           {"name", s.name},
+                           {"variant", s.variant},
+                           {"total", score_json(s.total)},
+                           {"max", score_json(s.max)},
+                           {"answers", std::move(answers)}};
+        if (const KeyVariant* kv = key ? key->find(s.variant) : nullptr) {
+            ordered_json working = workings_json(*kv, s.answers, workings);
+            if (!working.empty()) st["working"] = std::move(working);
+        }
+        students.push_back(std::move(st));
     }
     ordered_json problems = ordered_json::array();
     for (const Problem& p : report.problems) {
