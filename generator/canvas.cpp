@@ -5,7 +5,6 @@
 #include "generator/latex_printer.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <limits>
 
 namespace hamilton {
@@ -16,13 +15,6 @@ constexpr double kPi = 3.14159265358979323846;
 /// Labels keep this far from each other, so that two never touch (cm); from a tick number
 /// farther, so that "w" beside "−6" does not read as "w−6".
 constexpr double kLabelMargin = 0.05, kFrameLabelMargin = 0.12;
-
-std::string num(double v) {
-    if (std::fabs(v) < 0.0005) v = 0;
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3f", v);
-    return buf;
-}
 
 // The size of a label set in \small: the printer's digit widths, and a taller box for a
 // fraction or a root.
@@ -180,30 +172,24 @@ std::vector<Box> Canvas::placed_boxes() const {
     return out;
 }
 
-Picture Canvas::finish(const std::string& caption) const {
-    Picture pic;
-    std::string& out = pic.tikz;
-    out = "\\begin{tikzpicture}[line cap=round, line join=round, >=stealth]\n";
-    for (const auto& c : under_) out += "  " + c + "\n";
-    for (const auto& c : cmds_) out += "  " + c + "\n";
+Drawing Canvas::finish(const std::string& caption) const {
+    Drawing d;
+    d.shapes = under_;
+    d.shapes.insert(d.shapes.end(), cmds_.begin(), cmds_.end());
     const std::vector<Label> labels = merged_labels();
     const std::vector<Placement> placed = place();
     for (std::size_t k = 0; k < placed.size(); ++k) {
-        const Placement& p = placed[k];
-        out += "  \\node[anchor=" + num(p.anchor) + ", inner sep=1pt, font=\\small] at (" + num(p.at.x) + "," +
-               num(p.at.y) + ") {\\(" + labels[k].math + "\\)};\n";
-        pic.layout.labels.push_back(p.box);
+        d.labels.push_back({placed[k].at, placed[k].anchor, placed[k].box, labels[k].math});
+        d.layout.labels.push_back(placed[k].box);
     }
-    if (!caption.empty())
-        out += "  \\node[below=2pt, font=\\small] at (current bounding box.south) {" + caption + "};\n";
-    out += "\\end{tikzpicture}\n";
-    pic.layout.frame_labels = fixed_;
-    pic.layout.dots = dots_;
-    pic.layout.ink = ink();
-    pic.layout.frame = frame_;
-    pic.layout.faces = faces_;
-    pic.layout.unit = unit_;
-    return pic;
+    d.caption = caption;
+    d.layout.frame_labels = fixed_;
+    d.layout.dots = dots_;
+    d.layout.ink = ink();
+    d.layout.frame = frame_;
+    d.layout.faces = faces_;
+    d.layout.unit = unit_;
+    return d;
 }
 
 }  // namespace hamilton

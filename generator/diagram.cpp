@@ -1,6 +1,7 @@
-// TikZ diagrams: Argand diagrams for the complex families, 3-D pictures for rotations.
-// Coordinates are computed here (cm) from approx() of the exact data; the Canvas places the
-// labels, the View chooses where a 3-D picture is seen from.
+// Diagrams: Argand diagrams for the complex families, 3-D pictures for rotations, laid out
+// once as a Drawing. Coordinates are computed here (cm) from approx() of the exact data; the
+// Canvas places the labels, the View chooses where a 3-D picture is seen from; the TikZ and
+// SVG printers print the same Drawing.
 #include "generator/diagram.h"
 
 #include "algebra/exact.h"
@@ -10,6 +11,8 @@
 #include "families/family.h"
 #include "families/param_set.h"
 #include "generator/canvas.h"
+#include "generator/svg_printer.h"
+#include "generator/tikz_printer.h"
 #include "generator/view.h"
 
 #include <ginac/ginac.h>
@@ -17,7 +20,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <optional>
 
@@ -26,15 +28,6 @@ namespace hamilton {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-/// A coordinate with three decimals; never "-0.000".
-std::string num(double v) {
-    if (std::fabs(v) < 0.0005) v = 0;
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3f", v);
-    return buf;
-}
-std::string pt(P2 p) { return "(" + num(p.x) + "," + num(p.y) + ")"; }
 
 /// Points along a curve for its label to slide on: the middle first, then out to a third
 /// either side, each with the direction (degrees) the label prefers there.
@@ -89,28 +82,28 @@ public:
     double unit() const { return unit_; }
     Canvas& canvas() { return c_; }
 
-    void arrow(C2 z, const std::string& label, const std::string& style = "thick") {
+    void arrow(C2 z, const std::string& label, Pen pen = Pen::thick_arrow) {
         const P2 p = at(z);
-        c_.draw("\\draw[->, " + style + "] (0,0) -- " + pt(p) + ";");
-        c_.draw("\\fill " + pt(p) + " circle[radius=1.6pt];");
+        c_.draw(Vector{pen, p});
+        c_.draw(Dot{p, 1.6, false});
         c_.obstacle({0, 0}, p);
         c_.dot(p);
         if (!label.empty()) c_.label(p, label, std::atan2(z.im, z.re) * 180 / kPi);
     }
     void dashed(C2 a, C2 b) {
-        c_.draw("\\draw[dashed] " + pt(at(a)) + " -- " + pt(at(b)) + ";");
+        c_.draw(Line{Pen::dashed, {at(a), at(b)}});
         c_.obstacle(at(a), at(b));
     }
     /// A closed polygon through the points, dashed.
     void dashed_polygon(const std::vector<C2>& zs) {
-        std::string path = "\\draw[dashed] ";
-        for (const C2& w : zs) path += pt(at(w)) + " -- ";
-        c_.draw(path + "cycle;");
+        std::vector<P2> ps;
+        for (const C2& w : zs) ps.push_back(at(w));
+        c_.draw(Line{Pen::dashed, ps, true});
         for (std::size_t k = 0; k < zs.size(); ++k) c_.obstacle(at(zs[k]), at(zs[(k + 1) % zs.size()]));
     }
     /// A dotted circle about 0 of radius r (data units).
     void circle(double r) {
-        c_.draw("\\draw[densely dotted] (0,0) circle[radius=" + num(r * unit_) + "];");
+        c_.draw(Circle{Pen::dotted, r * unit_});
         std::vector<P2> ps;
         for (int k = 0; k <= 72; ++k) ps.push_back({r * unit_ * std::cos(k * kPi / 36), r * unit_ * std::sin(k * kPi / 36)});
         c_.polyline_obstacle(ps);
@@ -123,16 +116,14 @@ public:
     }
     /// An arc about 0 from angle a to angle b (radians) at radius r (cm), with a label that
     /// stays by the arc.
-    void arc(double a, double b, double r, const std::string& label, const std::string& style = "->") {
+    void arc(double a, double b, double r, const std::string& label, Pen pen = Pen::arrow) {
         std::vector<P2> ps;
         const int n = std::max(8, static_cast<int>(std::fabs(b - a) * 12));
         for (int k = 0; k <= n; ++k) {
             const double t = a + (b - a) * k / n;
             ps.push_back({r * std::cos(t), r * std::sin(t)});
         }
-        std::string path = "\\draw[" + style + "] " + pt(ps.front());
-        path += " arc[start angle=" + num(a * 180 / kPi) + ", end angle=" + num(b * 180 / kPi) + ", radius=" + num(r) + "];";
-        c_.draw(path);
+        c_.draw(Arc{pen, r, a, b});
         c_.polyline_obstacle(ps);
         if (!label.empty()) {
             auto angle = [&](double t) { return a + (b - a) * t; };
@@ -145,7 +136,7 @@ public:
     /// The picture with its axes: long enough to hold every line, point and label drawn, so
     /// that no arc runs past an axis's end or through its name. Each time the labels placed
     /// along the axes need more room, the axes grow and the labels are placed again.
-    Picture finish(const std::string& caption = "") const {
+    Drawing finish(const std::string& caption = "") const {
         Box frame = frame_;
         if (const auto ink = c_.ink()) frame = frame.joined(ink->grown(kFrameMargin));
         frame = frame.joined({-kMinStub, -kMinStub, kMinStub, kMinStub});
@@ -172,8 +163,8 @@ private:
     void axes(Canvas& c, const Box& f) const {
         c.set_frame(f);
         c.set_unit(unit_);
-        c.underlay("\\draw[->] " + pt({f.x0, 0}) + " -- " + pt({f.x1, 0}) + " node[right, font=\\small] {Re};");
-        c.underlay("\\draw[->] " + pt({0, f.y0}) + " -- " + pt({0, f.y1}) + " node[above, font=\\small] {Im};");
+        c.underlay(Line{Pen::arrow, {{f.x0, 0}, {f.x1, 0}}, false, "Re", Side::right});
+        c.underlay(Line{Pen::arrow, {{0, f.y0}, {0, f.y1}}, false, "Im", Side::above});
         c.obstacle({f.x0, 0}, {f.x1, 0}, true);
         c.obstacle({0, f.y0}, {0, f.y1}, true);
         c.fixed_label({f.x1, -0.2, f.x1 + 0.6, 0.2});
@@ -194,13 +185,13 @@ private:
                 const std::string txt = std::to_string(static_cast<long>(k * step_));
                 const double w = width(txt);
                 if (axis == 0) {
-                    c.underlay("\\draw " + pt({v, -tick}) + " -- " + pt({v, tick}) + ";");
+                    c.underlay(Line{Pen::plain, {{v, -tick}, {v, tick}}});
                     if (c.fixed_label({v - w / 2, -tick - height, v + w / 2, -tick}))
-                        c.underlay("\\node[below, font=\\scriptsize, inner sep=1.5pt] at " + pt({v, -tick}) + " {$" + txt + "$};");
+                        c.underlay(FrameText{{v, -tick}, Side::below, txt});
                 } else {
-                    c.underlay("\\draw " + pt({-tick, v}) + " -- " + pt({tick, v}) + ";");
+                    c.underlay(Line{Pen::plain, {{-tick, v}, {tick, v}}});
                     if (c.fixed_label({-tick - w, v - height / 2, -tick, v + height / 2}))
-                        c.underlay("\\node[left, font=\\scriptsize, inner sep=1.5pt] at " + pt({-tick, v}) + " {$" + txt + "$};");
+                        c.underlay(FrameText{{-tick, v}, Side::left, txt});
                 }
             }
         }
@@ -208,11 +199,11 @@ private:
         const double w0 = width("0");
         const struct {
             Box box;
-            const char* where;
-        } corners[] = {{{-w0, -height, 0, 0}, "below left"}, {{0, -height, w0, 0}, "below right"}, {{-w0, 0, 0, height}, "above left"}};
+            Side where;
+        } corners[] = {{{-w0, -height, 0, 0}, Side::below_left}, {{0, -height, w0, 0}, Side::below_right}, {{-w0, 0, 0, height}, Side::above_left}};
         for (const auto& corner : corners)
             if (c.fixed_label(corner.box)) {
-                c.underlay(std::string("\\node[") + corner.where + ", font=\\scriptsize, inner sep=1.5pt] at (0,0) {$0$};");
+                c.underlay(FrameText{{0, 0}, corner.where, "0"});
                 break;
             }
     }
@@ -234,7 +225,7 @@ std::string complex_latex(const std::pair<GiNaC::ex, GiNaC::ex>& z) {
 double arg(C2 z) { return std::atan2(z.im, z.re); }
 double modulus(C2 z) { return std::hypot(z.re, z.im); }
 
-Picture complex_diagram(const Figure& fig, const ParamSet& ps, const Solution& s, bool answer) {
+Drawing complex_diagram(const Figure& fig, const ParamSet& ps, const Solution& s, bool answer) {
     const auto zx = ps.complex("z");
     const C2 z = cnum(zx);
     const std::string zl = "z = " + complex_latex(zx);
@@ -250,7 +241,7 @@ Picture complex_diagram(const Figure& fig, const ParamSet& ps, const Solution& s
         if (answer) {
             if (fig.parallelogram) a.dashed(z, r), a.dashed(w, r);
             if (fig.difference) a.dashed(w, z);
-            a.arrow(r, fig.result, "very thick");
+            a.arrow(r, fig.result, Pen::bold_arrow);
         }
         std::string caption = "\\(" + zl + "\\), \\(w = " + complex_latex(wx) + "\\)";
         return a.finish(caption);
@@ -265,7 +256,7 @@ Picture complex_diagram(const Figure& fig, const ParamSet& ps, const Solution& s
         a.arrow(z, "z");
         if (answer) {
             if (fig.mirror) a.dashed(z, r);
-            a.arrow(r, fig.result, "very thick");
+            a.arrow(r, fig.result, Pen::bold_arrow);
         }
         return a.finish("\\(" + zl + "\\)" + (fig.unit_circle ? ", dotted: \\(|z| = 1\\)" : ""));
     }
@@ -297,8 +288,8 @@ Picture complex_diagram(const Figure& fig, const ParamSet& ps, const Solution& s
         const double rz = modulus(z) * a.unit();
         a.arc(arg(z), arg(z) + t, std::min(0.7, 0.4 * rz), angle_latex(angle));
         if (answer) {
-            a.arc(arg(z), arg(z) + t, rz, "", "densely dotted");
-            a.arrow(r, "z'", "very thick");
+            a.arc(arg(z), arg(z) + t, rz, "", Pen::dotted);
+            a.arrow(r, "z'", Pen::bold_arrow);
         }
         return a.finish("\\(" + zl + "\\) turned by \\(" + angle_latex(angle) + "\\)");
     }
@@ -312,11 +303,11 @@ Picture complex_diagram(const Figure& fig, const ParamSet& ps, const Solution& s
         std::vector<C2> fit{{rho, rho}, {-rho, -rho}};
         if (show_z) fit.push_back(z);
         Argand a(fit);
-        if (show_z) a.arrow(z, "z", "thin");
+        if (show_z) a.arrow(z, "z", Pen::thin_arrow);
         if (!answer) return a.finish("\\(" + zl + "\\)");
         a.circle(rho);
         if (roots.size() > 2) a.dashed_polygon(roots);
-        for (std::size_t k = 0; k < roots.size(); ++k) a.arrow(roots[k], "w_{" + std::to_string(k) + "}", "very thick");
+        for (std::size_t k = 0; k < roots.size(); ++k) a.arrow(roots[k], "w_{" + std::to_string(k) + "}", Pen::bold_arrow);
         const auto& w0 = s.answers[0].value.components;
         const GiNaC::ex radius = exact_sqrt(canonical(w0[0] * w0[0] + w0[1] * w0[1]));
         return a.finish("\\(" + zl + "\\): the " + std::to_string(roots.size()) + " roots on \\(|w| = " + latex(radius) + "\\)");
@@ -334,7 +325,7 @@ Picture complex_diagram(const Figure& fig, const ParamSet& ps, const Solution& s
         a.arrow(z, "z");
         if (answer && n > 1) {
             for (std::size_t k = 1; k < powers.size(); ++k) a.dashed(powers[k - 1], powers[k]);
-            a.arrow(powers.back(), "z^{" + std::to_string(n) + "}", "very thick");
+            a.arrow(powers.back(), "z^{" + std::to_string(n) + "}", Pen::bold_arrow);
         }
         return a.finish("\\(" + zl + "\\), \\(n = " + std::to_string(n) + "\\)");
     }
@@ -366,23 +357,20 @@ public:
     double extent() const { return M_; }
     Canvas& canvas() { return c_; }
 
-    void segment(V3 a, V3 b, const std::string& style) {
-        c_.draw("\\draw[" + style + "] " + pt(at(a)) + " -- " + pt(at(b)) + ";");
+    void segment(V3 a, V3 b, Pen pen) {
+        c_.draw(Line{pen, {at(a), at(b)}});
         c_.obstacle(at(a), at(b));
     }
     void point(V3 p, const std::string& label, bool filled = true) {
         const P2 q = at(p);
-        c_.draw(std::string(filled ? "\\fill " : "\\filldraw[fill=white] ") + pt(q) + " circle[radius=1.7pt];");
+        c_.draw(Dot{q, 1.7, !filled});
         c_.dot(q);
         if (!label.empty()) c_.label(q, label, prefer_away(q));
     }
-    void polygon(const std::vector<V3>& ps, const std::string& style) {
-        std::string path = "\\draw[" + style + "] ";
-        for (const V3& p : ps) path += pt(at(p)) + " -- ";
-        path += "cycle;";
-        c_.draw(path);
+    void polygon(const std::vector<V3>& ps, Pen pen) {
         std::vector<P2> drawn;
         for (const V3& p : ps) drawn.push_back(at(p));
+        c_.draw(Line{pen, drawn, true});
         for (std::size_t k = 0; k < ps.size(); ++k) c_.obstacle(drawn[k], drawn[(k + 1) % ps.size()]);
         c_.face(drawn);
     }
@@ -390,7 +378,7 @@ public:
     void rotation_axis(V3 n, const std::string& name) {
         const double L = 1.35 * M_;
         const V3 a = -L * n, b = L * n;
-        c_.draw("\\draw[->, very thick, dash pattern=on 5pt off 2pt] " + pt(at(a)) + " -- " + pt(at(b)) + ";");
+        c_.draw(Line{Pen::long_dashed_arrow, {at(a), at(b)}});
         c_.obstacle(at(a), at(b));
         c_.label(at(b), name, std::atan2(at(b).y, at(b).x) * 180 / kPi);
     }
@@ -401,14 +389,12 @@ public:
         std::vector<P2> ps;
         const int steps = std::max(12, static_cast<int>(std::fabs(t) * 16));
         for (int k = 0; k <= steps; ++k) ps.push_back(at(turn(p, n, t * k / steps)));
-        std::string cmd = "\\draw[->, densely dotted, thick] ";
-        for (std::size_t k = 0; k < ps.size(); ++k) cmd += (k ? " -- " : "") + pt(ps[k]);
-        c_.draw(cmd + ";");
+        c_.draw(Line{Pen::dotted_arrow, ps});
         c_.polyline_obstacle(ps);
         if (spokes) {
-            segment(c, p, "densely dashed, thin");
-            segment(c, turn(p, n, t), "densely dashed, thin");
-            c_.draw("\\fill " + pt(at(c)) + " circle[radius=1pt];");
+            segment(c, p, Pen::thin_dashed);
+            segment(c, turn(p, n, t), Pen::thin_dashed);
+            c_.draw(Dot{at(c), 1, false});
             c_.dot(at(c));
         }
         if (!label.empty()) {
@@ -422,7 +408,7 @@ public:
                            label, 0.06);
         }
     }
-    Picture finish(const std::string& caption) const { return c_.finish(caption); }
+    Drawing finish(const std::string& caption) const { return c_.finish(caption); }
 
 private:
     Canvas c_;
@@ -439,7 +425,7 @@ private:
             V3 e{};
             (k == 0 ? e.x : k == 1 ? e.y : e.z) = 1;
             const P2 a = at(-Ln * e), b = at(L * e);
-            c_.draw("\\draw[->, gray] " + pt(a) + " -- " + pt(b) + ";");
+            c_.draw(Line{Pen::gray_arrow, {a, b}});
             c_.obstacle(a, b);
             c_.label(b, names[k], std::atan2(b.y, b.x) * 180 / kPi, 0.05);
         }
@@ -485,7 +471,7 @@ std::string degrees_latex(double radians) {
 /// The frame turned by each orientation. One frame: x', y', z' with the rotation's axis and
 /// the path of one axis tip through θ. Several (slerp): the turned x-axis of each, labelled,
 /// and the path its tip takes from the first to the last.
-Picture frames_diagram(const Figure& fig, const ParamSet& ps, bool answer) {
+Drawing frames_diagram(const Figure& fig, const ParamSet& ps, bool answer) {
     std::vector<Orientation> all = fig.orientations(ps);
     std::vector<Orientation> shown;
     for (const auto& o : all)
@@ -510,7 +496,7 @@ Picture frames_diagram(const Figure& fig, const ParamSet& ps, bool answer) {
         const char* names[3] = {"x'", "y'", "z'"};
         for (int i = 0; i < 3; ++i) {
             const V3 tip = turn_by(q, e[i]);
-            sp.segment({0, 0, 0}, tip, "->, very thick");
+            sp.segment({0, 0, 0}, tip, Pen::bold_arrow);
             sp.point(tip, names[i], false);
         }
         return sp.finish("The frame turned by \\(q\\): axes \\(x', y', z'\\)");
@@ -533,13 +519,11 @@ Picture frames_diagram(const Figure& fig, const ParamSet& ps, bool answer) {
     for (int i = 1; i < 3; ++i)
         if (drawn_length(tip_path(e[i])) > drawn_length(tip_path(e[best])) + 1e-6) best = i;
     const std::vector<P2> tip = tip_path(e[best]);
-    std::string path = "\\draw[->, densely dotted, thick] ";
-    for (std::size_t k = 0; k < tip.size(); ++k) path += (k ? " -- " : "") + pt(tip[k]);
-    sp.canvas().draw(path + ";");
+    sp.canvas().draw(Line{Pen::dotted_arrow, tip});
     sp.canvas().polyline_obstacle(tip);
     for (const auto& o : shown) {
         const V3 end = turn_by(q4(o.q), e[best]);
-        sp.segment({0, 0, 0}, end, "->, very thick");
+        sp.segment({0, 0, 0}, end, Pen::bold_arrow);
         sp.point(end, o.label, true);
     }
     const char* axis_names[3] = {"x", "y", "z"};
@@ -549,7 +533,7 @@ Picture frames_diagram(const Figure& fig, const ParamSet& ps, bool answer) {
 /// The unit normal of the triangle a, b, c (0 for a degenerate one).
 V3 face_normal(const std::vector<V3>& t) { return unit3(cross3(t[1] - t[0], t[2] - t[0])); }
 
-Picture rotation_diagram(const Figure& fig, const ParamSet& ps, const Solution& s, bool answer) {
+Drawing rotation_diagram(const Figure& fig, const ParamSet& ps, const Solution& s, bool answer) {
     if (fig.kind == Figure::Kind::space_points) {
         const Vec3 axis_x = ps.axis("axis");
         const GiNaC::ex angle = ps.angle("angle");
@@ -576,8 +560,8 @@ Picture rotation_diagram(const Figure& fig, const ParamSet& ps, const Solution& 
         Space sp(fit, orig.size() == 3 ? View::choose(faces, {n}) : View::choose({}, {n}, {n}));
         sp.rotation_axis(n, "\\vec n");
         if (orig.size() == 3) {
-            sp.polygon(orig, "thick, fill=black!12");
-            if (answer) sp.polygon(image, "thick, dashed, fill=black!30, fill opacity=0.6");
+            sp.polygon(orig, Pen::face);
+            if (answer) sp.polygon(image, Pen::shaded_face);
         }
         // the path of the first vertex (or the point), with the angle
         sp.path(orig[0], n, t, angle_latex(angle), orig.size() == 1);
@@ -619,8 +603,8 @@ Picture rotation_diagram(const Figure& fig, const ParamSet& ps, const Solution& 
     return {};
 }
 
-/// The picture of the solution's family, or none (Picture{} with empty TikZ).
-Picture draw(const Solution& s, DiagramMode mode) {
+/// The picture of the solution's family, or none (an empty Drawing).
+Drawing draw(const Solution& s, DiagramMode mode) {
     const Family* f = find_family(s.family);
     if (!f || !has_diagram(*f)) return {};
     try {
@@ -641,7 +625,11 @@ Picture draw(const Solution& s, DiagramMode mode) {
 
 bool has_diagram(const Family& family) { return family.figure().kind != Figure::Kind::none; }
 
-std::string diagram_latex(const Solution& s, DiagramMode mode) { return draw(s, mode).tikz; }
+Drawing diagram_drawing(const Solution& s, DiagramMode mode) { return draw(s, mode); }
+
+std::string diagram_latex(const Solution& s, DiagramMode mode) { return tikz_picture(draw(s, mode)); }
+
+std::string diagram_svg(const Solution& s, DiagramMode mode) { return svg_picture(draw(s, mode)); }
 
 PictureLayout diagram_layout(const Solution& s, DiagramMode mode) { return draw(s, mode).layout; }
 

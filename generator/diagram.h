@@ -1,8 +1,9 @@
-// TikZ diagrams drawn from an exercise's exact data: Argand diagrams and 3-D rotation pictures.
+// Diagrams drawn from an exercise's exact data (Argand diagrams, 3-D rotation pictures): one
+// layout, printed as TikZ for the sheets and as SVG for the web page.
 #pragma once
 
 #include "families/solution.h"
-#include "generator/canvas.h"
+#include "generator/drawing.h"
 
 #include <string>
 #include <string_view>
@@ -18,13 +19,19 @@ class Family;
 /// True if the family declares a diagram (families/figure.h).
 bool has_diagram(const Family& family);
 
-/// A self-contained `tikzpicture` (needs \usepackage{tikz}) for the solution, drawn from the
-/// family's declared Figure, or "" when the family has none or its data cannot be read.
-/// Coordinates come from approx() of the exact values; no label overlaps another or covers
-/// a point while there is room; black and white only.
+/// The laid-out picture of the solution, drawn from the family's declared Figure, or an
+/// empty Drawing when the family has none or its data cannot be read. Coordinates come
+/// from approx() of the exact values; no label overlaps another or covers a point while
+/// there is room; black and white only.
+Drawing diagram_drawing(const Solution& s, DiagramMode mode);
+
+/// diagram_drawing as a self-contained `tikzpicture` (needs \usepackage{tikz}), or "".
 std::string diagram_latex(const Solution& s, DiagramMode mode);
 
-/// Where diagram_latex puts the labels, points and faces of the same picture (empty when it
+/// diagram_drawing as a standalone SVG element (generator/svg_printer.h), or "".
+std::string diagram_svg(const Solution& s, DiagramMode mode);
+
+/// Where the drawing puts the labels, points and faces of the same picture (empty when it
 /// draws none), for checking its layout.
 PictureLayout diagram_layout(const Solution& s, DiagramMode mode);
 

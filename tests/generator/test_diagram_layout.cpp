@@ -3,6 +3,7 @@
 #include "algebra/exact_zero.h"
 #include "families/family.h"
 #include "families/random.h"
+#include "generator/canvas.h"
 #include "generator/diagram.h"
 
 #include "tests/test_support.h"
