@@ -2,12 +2,15 @@
 #include "server/course.h"
 
 #include "families/family.h"
+#include "generator/diagram.h"
 #include "generator/printers.h"
+#include "generator/svg_printer.h"
 #include "generator/sheet.h"
 #include "server/secrets.h"
 
 #include <algorithm>
 #include <ctime>
+#include <set>
 
 namespace hamilton::server {
 
@@ -131,12 +134,32 @@ std::unique_ptr<Course> Course::open(const SheetSpec& spec, const std::vector<St
                 ce.parts.push_back(std::move(p));
             }
             ce.solution = solution_json(e.solution);
+            if (const Family* f = find_family(e.solution.family); f && has_diagram(*f))
+                ce.worked = std::make_shared<const Solution>(e.solution);
             cv.exercises.push_back(std::move(ce));
         }
         c.variants_.push_back(std::move(cv));
         c.questions_.push_back(std::move(questions));
     }
     return owned;
+}
+
+const SolutionDiagram& Course::diagram(const CourseExercise& e, std::mutex& algebra) const {
+    static const SolutionDiagram none;
+    if (!e.worked) return none;
+    {
+        std::lock_guard<std::mutex> lock(diagrams_mu_);
+        if (auto it = diagrams_.find(&e); it != diagrams_.end()) return *it->second;
+    }
+    auto drawn = std::make_unique<SolutionDiagram>();
+    {
+        std::lock_guard<std::mutex> lock(algebra);
+        const Drawing d = diagram_drawing(*e.worked, DiagramMode::solution);
+        drawn->svg = svg_picture(d);
+        drawn->caption_latex = d.caption;
+    }
+    std::lock_guard<std::mutex> lock(diagrams_mu_);
+    return *diagrams_.emplace(&e, std::move(drawn)).first->second;  // another thread's, if it drew it first
 }
 
 const StudentRecord* Course::student(const std::string& id) const {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "common/roster.h"
+#include "families/solution.h"
 #include "generator/spec.h"
 #include "grader/grade.h"
 #include "server/storage.h"
@@ -11,6 +12,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +46,17 @@ struct CourseExercise {
     };
     std::vector<Part> parts;
     nlohmann::ordered_json solution;  ///< {"steps": [{"title", "note", "latex"}], "answer_latex"}
+    /// The worked solution itself, kept for drawing its diagram on demand (Course::diagram);
+    /// null when its family has no figure. Holds GiNaC values: read under the algebra lock.
+    std::shared_ptr<const Solution> worked;
+};
+
+/// The solution sheet's diagram of an exercise for the page: an `<svg>` element
+/// (generator/svg_printer.h) and its caption (prose with \( … \) maths, as the sheet sets
+/// it); both empty when there is none.
+struct SolutionDiagram {
+    std::string svg;
+    std::string caption_latex;
 };
 
 struct CourseVariant {
@@ -87,6 +100,10 @@ public:
     const std::vector<std::string>& question_ids() const { return question_ids_; }
     /// The key's grading of a question (its points, mode, form).
     const KeyVariant& key_variant(const StudentRecord& s) const;
+    /// The exercise's solution diagram, drawn the first time it is asked for and kept (the
+    /// layout takes ~20 ms, too long to draw every student's at start). Drawing uses GiNaC:
+    /// `algebra` is the lock that serialises it, held only while drawing. Thread-safe.
+    const SolutionDiagram& diagram(const CourseExercise& e, std::mutex& algebra) const;
 
 private:
     Course() = default;
@@ -100,6 +117,8 @@ private:
     std::vector<CourseVariant> variants_;                              ///< by variant number − 1
     std::vector<std::map<std::string, CourseQuestion>> questions_;     ///< by variant number − 1
     std::vector<std::string> question_ids_;
+    mutable std::mutex diagrams_mu_;
+    mutable std::map<const CourseExercise*, std::unique_ptr<SolutionDiagram>> diagrams_;
 };
 
 /// Points awarded for an attempt: score × points × (1 − penalty·(number − 1)), never below 0.

@@ -416,7 +416,11 @@ struct Server::Impl {
                                      ? "the worked solution is shown after the deadline"
                                      : "the worked solution is shown once every part is right or out of attempts"};
         }
-        send_json(res, e->solution);
+        // the solution sheet's diagram, drawn from the same layout as its TikZ (docs/SERVE.md)
+        ordered_json body = e->solution;
+        const SolutionDiagram& d = course.diagram(*e, algebra_mutex());
+        if (!d.svg.empty()) body["diagram_svg"] = d.svg, body["diagram_caption_latex"] = d.caption_latex;
+        send_json(res, body);
     }
 
     void attempts(const httplib::Request& req, httplib::Response& res) {

@@ -139,6 +139,24 @@
     });
   }
 
+  /// The solution's picture: SVG the server drew (no student text in it), parsed as XML
+  /// and imported as nodes, never set as markup; its caption typeset like the statements.
+  function diagram(box, svgText, captionLatex) {
+    var doc = new DOMParser().parseFromString(svgText, "image/svg+xml");
+    var svg = doc.documentElement;
+    if (!svg || svg.namespaceURI !== "http://www.w3.org/2000/svg" || svg.localName !== "svg" ||
+        doc.getElementsByTagName("parsererror").length) return;
+    var fig = document.createElement("figure");
+    fig.className = "diagram";
+    fig.appendChild(document.importNode(svg, true));
+    if (captionLatex) {
+      var cap = document.createElement("figcaption");
+      prose(cap, captionLatex);
+      fig.appendChild(cap);
+    }
+    box.appendChild(fig);
+  }
+
   function showSolution(button) {
     var box = button.nextElementSibling;
     api("GET", "/api/solution/" + encodeURIComponent(button.dataset.exercise)).then(function (res) {
@@ -149,6 +167,7 @@
         box.appendChild(p);
         return;
       }
+      if (res.body.diagram_svg) diagram(box, res.body.diagram_svg, res.body.diagram_caption_latex);
       var list = document.createElement("ol");
       res.body.steps.forEach(function (step) {
         var li = document.createElement("li");
