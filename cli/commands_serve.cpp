@@ -1,4 +1,5 @@
-// `hamilton serve`: opens the course database, writes the links at the first start, serves until a signal.
+// `hamilton serve`: opens the course database, writes the links at the first start (and
+// late students' at a later one), serves until a signal.
 #include "cli/commands_serve.h"
 
 #include "cli/family_args.h"
@@ -15,9 +16,12 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <pthread.h>
+#include <set>
+#include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <thread>
@@ -55,9 +59,20 @@ std::pair<std::string, int> parse_listen(const std::string& s) {
     return {host, port};
 }
 
-/// LINKS.csv: student,name,url, one secret login link each; written whole, readable by its owner only.
+/// LINKS.csv: student,name,url, one secret login link each; written whole, readable by its
+/// owner only. Late students' links are appended to the file there is (a new one with its
+/// header if it is gone).
 void write_links(const std::string& path, const std::string& base, const server::FreshLinks& links) {
     std::string csv = "student,name,url\r\n";
+    if (links.late && fs::exists(path)) {
+        std::ifstream in(path, std::ios::binary);
+        std::ostringstream old;
+        old << in.rdbuf();
+        if (!in.bad() && !old.str().empty()) {
+            csv = old.str();
+            if (csv.back() != '\n') csv += "\r\n";
+        }
+    }
     for (const auto& [student, token] : links.students)
         csv += csv_cell(student.id) + "," + csv_cell(student.name) + "," + csv_cell(base + "/s/" + token) + "\r\n";
     const mode_t old = ::umask(077);
@@ -80,6 +95,15 @@ void check_writable(const std::string& path) {
     fs::remove(probe);
 }
 
+/// True if the roster names a student the course in the database does not have yet.
+bool has_new_student(server::Storage& db, const std::vector<Student>& roster) {
+    std::set<std::string> known;
+    for (const server::StudentRecord& s : db.students()) known.insert(s.id);
+    for (const Student& s : roster)
+        if (!known.count(s.id)) return true;
+    return false;
+}
+
 int run_serve(const ServeOptions& o) {
     if (o.spec.empty() || o.roster.empty() || o.db.empty())
         throw UsageError("usage: hamilton serve SPEC.yaml --roster R.csv --db COURSE.db [--listen 127.0.0.1:8080] [--links LINKS.csv]");
@@ -95,9 +119,18 @@ int run_serve(const ServeOptions& o) {
     const bool fresh_db = !fs::exists(o.db);
     if (fresh_db) check_writable(links_path);
     std::unique_ptr<server::Storage> db = server::open_sqlite_storage(o.db);
+    if (!fresh_db && has_new_student(*db, roster)) check_writable(links_path);
     std::optional<server::FreshLinks> fresh;
     const std::unique_ptr<server::Course> course = server::Course::open(spec, roster, *db, o.db, fresh);
-    if (fresh) {
+    if (fresh && fresh->late) {
+        write_links(links_path, base, *fresh);
+        std::string ids;
+        for (const auto& [student, token] : fresh->students) ids += (ids.empty() ? "" : ", ") + student.id;
+        const bool one = fresh->students.size() == 1;
+        std::cerr << "hamilton serve: " << fresh->students.size() << " late student" << (one ? "" : "s") << " added to " << o.db
+                  << " (" << ids << "); " << (one ? "the login link" : "their login links") << " appended to " << links_path
+                  << "\n";
+    } else if (fresh) {
         write_links(links_path, base, *fresh);
         std::cerr << "hamilton serve: course created in " << o.db << "; " << fresh->students.size()
                   << " login links in " << links_path << " (send each student their own)\n"
@@ -141,7 +174,7 @@ void add_serve_commands(CLI::App& app, int& exit_code) {
     cmd->add_option("--roster", o->roster, "the class: CSV with header student,name[,email]");
     cmd->add_option("--db", o->db, "the course database (SQLite); created at the first start");
     cmd->add_option("--listen", o->listen, "HOST:PORT on loopback (default 127.0.0.1:8080)");
-    cmd->add_option("--links", o->links, "where the first start writes student,name,url (default COURSE-links.csv)");
+    cmd->add_option("--links", o->links, "where the first start writes student,name,url, and later ones append late students (default COURSE-links.csv)");
     cmd->add_option("--url", o->url, "the address students reach, for the links (default http://HOST:PORT)");
     cmd->callback([o, &exit_code] { exit_code = run_serve(*o); });
 }

@@ -39,6 +39,40 @@ std::string key_difference(const ordered_json& stored, const ordered_json& now) 
     return "the key differs";
 }
 
+/// The students to build the sheet for at a later start: those the course has, in its
+/// order, then the roster's new ones (`late`), in the roster's order. A student of the
+/// course missing from the roster, or named otherwise there, is a CourseError.
+std::vector<Student> course_order(const std::vector<StudentRecord>& known, const std::vector<Student>& roster,
+                                  const std::string& db_file, std::vector<Student>& late) {
+    std::map<std::string, const Student*> by_id;
+    for (const Student& s : roster) by_id[s.id] = &s;
+    std::vector<Student> order;
+    std::set<std::string> kept;
+    for (const StudentRecord& k : known) {
+        auto it = by_id.find(k.id);
+        if (it == by_id.end())
+            throw CourseError(db_file + ": the course has student " + k.id + ", who is not in the roster; a student cannot be "
+                              "removed from a running course (serve it with the roster it was made from, or start a new --db)");
+        if (it->second->name != k.name)
+            throw CourseError(db_file + ": student " + k.id + " is \"" + k.name + "\" in the course and \"" + it->second->name +
+                              "\" in the roster; serve it with the roster it was made from, or start a new --db");
+        order.push_back(*it->second);
+        kept.insert(k.id);
+    }
+    late.clear();
+    for (const Student& s : roster)
+        if (!kept.count(s.id)) late.push_back(s);
+    order.insert(order.end(), late.begin(), late.end());
+    return order;
+}
+
+/// The key as it was before the late students: its first n variants and students.
+ordered_json known_part(ordered_json key, std::size_t n) {
+    for (const char* list : {"variants", "students"})
+        if (key.contains(list) && key[list].size() > n) key[list].erase(key[list].begin() + static_cast<std::ptrdiff_t>(n), key[list].end());
+    return key;
+}
+
 std::string answer_latex(const Solution& s) {
     std::string out;
     for (const PartAnswer& a : s.answers) {
@@ -72,7 +106,17 @@ std::unique_ptr<Course> Course::open(const SheetSpec& spec, const std::vector<St
                     std::optional<FreshLinks>& fresh) {
     fresh.reset();
     if (roster.empty()) throw CourseError(db_file + ": the roster lists no student");
-    const Sheet sheet = build_sheet(spec, roster);
+    const std::optional<CourseRecord> stored = db.course();
+    std::vector<StudentRecord> known;
+    std::vector<Student> order = roster;
+    std::vector<Student> late;
+    if (stored) {
+        known = db.students();
+        order = course_order(known, roster, db_file, late);
+    }
+    // a personal variant depends on the seed and its student alone (families/random.h), so
+    // the students the course has keep theirs, in their places, whoever is added after them
+    const Sheet sheet = build_sheet(spec, order);
     const ordered_json key = key_json(sheet);
     const std::string key_text = key.dump();
 
@@ -80,14 +124,28 @@ std::unique_ptr<Course> Course::open(const SheetSpec& spec, const std::vector<St
     Course& c = *owned;
     c.rules_ = spec.serve;
     c.title_ = spec.title;
-    if (std::optional<CourseRecord> stored = db.course()) {
-        if (stored->key_json != key_text) {
-            const std::string why = key_difference(ordered_json::parse(stored->key_json, nullptr, false), key);
+    if (stored) {
+        const ordered_json before = known_part(key, known.size());
+        if (stored->key_json != before.dump()) {
+            const std::string why = key_difference(ordered_json::parse(stored->key_json, nullptr, false), before);
             throw CourseError(db_file + ": the course in it was made from another spec or roster (" + why +
                               "); serve it with the spec and roster it was made from, or start a new --db");
         }
         c.teacher_token_ = stored->teacher_token;
-        c.students_ = db.students();
+        c.students_ = std::move(known);
+        if (!late.empty()) {
+            FreshLinks links;
+            links.late = true;
+            std::vector<StudentRecord> added;
+            for (std::size_t k = 0; k < late.size(); ++k) {
+                const std::string token = random_token();
+                links.students.emplace_back(late[k], token);
+                added.push_back({late[k].id, late[k].name, static_cast<int>(c.students_.size() + k + 1), token_hash(token)});
+            }
+            db.add_students(key_text, added);
+            c.students_.insert(c.students_.end(), added.begin(), added.end());
+            fresh = std::move(links);
+        }
     } else {
         FreshLinks links;
         links.teacher = random_token();

@@ -65,10 +65,13 @@ struct CourseVariant {
     std::map<std::string, std::size_t> question_exercise;  ///< question id → index into exercises
 };
 
-/// Fresh login tokens, known only at the first start (the database keeps their hashes).
+/// Fresh login tokens, known only at the start that made them (the database keeps their
+/// hashes): at the first start the teacher's and every student's; at a later start whose
+/// roster has new students, theirs alone (`late`; no teacher token).
 struct FreshLinks {
     std::string teacher;
     std::vector<std::pair<Student, std::string>> students;  ///< (student, token), roster order
+    bool late = false;
 };
 
 /// The course being served. Immutable after open: safe to read from every thread.
@@ -78,8 +81,12 @@ public:
     Course& operator=(const Course&) = delete;
 
     /// Builds the sheet (build_sheet(spec, roster)) and its key. A fresh database gets the
-    /// course, the students and new login tokens, returned in `fresh`; a database that has
-    /// a course must hold exactly this key (else CourseError), and `fresh` stays empty.
+    /// course, the students and new login tokens, returned in `fresh`. A database that has
+    /// a course must hold exactly this key for the students it has (else CourseError): the
+    /// roster may add students, never remove or rename one (CourseError), and its order
+    /// does not matter. New students are added after the others in one transaction, with
+    /// the key that lists them too, and their tokens returned in `fresh` (`late`); with
+    /// none, `fresh` stays empty.
     /// The serve rules (mode, attempts, penalty, solutions, deadline) are the spec's, at
     /// every start. Throws SpecError (from the sheet), CourseError, StorageError.
     static std::unique_ptr<Course> open(const SheetSpec& spec, const std::vector<Student>& roster, Storage& db,

@@ -177,6 +177,27 @@ public:
         t.commit();
     }
 
+    void add_students(const std::string& key_json, const std::vector<StudentRecord>& students) override {
+        std::lock_guard<std::mutex> lock(mu_);
+        Transaction t(*this);
+        Statement key(db_, "UPDATE course SET key_json = ? WHERE id = 1", file_);
+        key.bind(1, key_json).step();
+        if (sqlite3_changes(db_) != 1) throw StorageError(file_ + ": no course to add students to");
+        std::int64_t position = 0;
+        {
+            Statement last(db_, "SELECT coalesce(max(position), 0) FROM students", file_);
+            last.step();
+            position = last.integer(0);
+        }
+        Statement st(db_, "INSERT INTO students (position, id, name, variant, token) VALUES (?, ?, ?, ?, ?)", file_);
+        for (const StudentRecord& r : students) {
+            st.reset();
+            st.bind(1, ++position).bind(2, r.id).bind(3, r.name).bind(4, static_cast<std::int64_t>(r.variant)).bind_blob(5, r.token);
+            st.step();
+        }
+        t.commit();
+    }
+
     std::vector<StudentRecord> students() override {
         std::lock_guard<std::mutex> lock(mu_);
         Statement s(db_, "SELECT id, name, variant, token FROM students ORDER BY position", file_);

@@ -76,7 +76,11 @@ public:
     /// Creates the course and its students at once (all or nothing). Throws StorageError if
     /// a course exists.
     virtual void create_course(const CourseRecord& course, const std::vector<StudentRecord>& students) = 0;
-    /// The students in roster order.
+    /// Adds late students after those the course has, in order, and replaces the course's
+    /// key with `key_json` (which lists them too), at once (all or nothing). Throws
+    /// StorageError if there is no course, or an id or token is taken.
+    virtual void add_students(const std::string& key_json, const std::vector<StudentRecord>& students) = 0;
+    /// The students in roster order (late ones last, in the order they were added).
     virtual std::vector<StudentRecord> students() = 0;
 
     /// Sessions: looked up by the hash of their id; expired ones are not found.

@@ -224,3 +224,61 @@ TEST_CASE("serve binary: every answer acknowledged before a kill -9 is in the da
     for (int i = 0; i < acked; ++i) CHECK(attempts.at(static_cast<std::size_t>(i)).at("answer") == std::to_string(i) + "+13i+8j+13k");
     CHECK(attempts.size() <= static_cast<std::size_t>(acked) + 1);  // at most the one in flight
 }
+
+TEST_CASE("serve binary: a later start with late students adds them, appends their links and says how many") {
+    const auto dir = course_dir("late");
+    const int port = free_port();
+    {
+        ServeProcess p(dir, port);
+        REQUIRE(p.ready());
+        Browser b(port);
+        b.login(path_of(read_links(dir / "links.csv").at("s2")));
+        REQUIRE(b.answer("q1", "2+13i+8j+13k")->status == 200);
+        ::kill(p.pid, SIGTERM);
+        CHECK(p.wait() == 0);
+    }
+    const std::string links_before = hamilton::test::slurp(dir / "links.csv");
+    hamilton::test::spit(dir / "roster.csv", std::string("student,name\r\ns4,Dee\r\n") + (hamilton::test::kServeRoster + 14) + "s5,Eve\r\n");
+    std::string s4;
+    {
+        ServeProcess p(dir, port);
+        REQUIRE(p.ready());
+        const std::string err = p.stderr_text();
+        CHECK(err.find("hamilton serve: 2 late students added to " + (dir / "course.db").string() + " (s4, s5); their login links appended to " +
+                       (dir / "links.csv").string() + "\n") != std::string::npos);
+        CHECK(err.find("/t/") == std::string::npos);
+        // the links of the first start unchanged, the late ones after them
+        const std::string links = hamilton::test::slurp(dir / "links.csv");
+        CHECK(links.rfind(links_before, 0) == 0);
+        const auto all = read_links(dir / "links.csv");
+        REQUIRE(all.size() == 5);
+        s4 = all.at("s4");
+        Browser late(port);
+        late.login(path_of(s4));
+        CHECK(json_of(late.get("/api/me")).at("student") == "s4");
+        CHECK(json_of(late.get("/api/exercises")).at("exercises").size() == 3);
+        REQUIRE(late.answer("q1", "2+13i+8j+13k")->status == 200);
+        // an earlier student's link and attempts are as they were
+        Browser early(port);
+        early.login(path_of(all.at("s2")));
+        CHECK(json_of(early.get("/api/attempts")).at("attempts").size() == 1);
+        ::kill(p.pid, SIGTERM);
+        CHECK(p.wait() == 0);
+    }
+    // the same roster again: no one added, the links file untouched
+    const std::string links_now = hamilton::test::slurp(dir / "links.csv");
+    {
+        ServeProcess p(dir, port);
+        REQUIRE(p.ready());
+        CHECK(p.stderr_text().find("late student") == std::string::npos);
+        CHECK(hamilton::test::slurp(dir / "links.csv") == links_now);
+    }
+    // a roster without s2: one line, exit 2, nothing changed
+    hamilton::test::spit(dir / "roster.csv", "student,name\r\ns1,Ada Lovelace\r\ns3,Cy\r\ns4,Dee\r\ns5,Eve\r\ns6,Fay\r\n");
+    ServeProcess q(dir, port);
+    CHECK(q.wait() == 2);
+    const std::string err = q.stderr_text();
+    CHECK(err.find("student s2, who is not in the roster") != std::string::npos);
+    CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+    CHECK(hamilton::test::slurp(dir / "links.csv") == links_now);
+}

@@ -121,3 +121,32 @@ TEST_CASE("storage: an attempt that cannot be stored fails alone; the others in 
     CHECK(stored == 8 * 15);
     CHECK(db->attempts("").size() == static_cast<std::size_t>(8 * 15));
 }
+
+TEST_CASE("storage: late students are added after the others with the new key, all or nothing") {
+    const auto file = hamilton::test::scratch("storage", "late") / "c.db";
+    {
+        auto db = fresh_db(file, 2);
+        db->add_students("{\"late\":1}", {{"t1", "Late One", 3, std::string(32, 'a')}, {"t2", "Late Two", 4, std::string(32, 'b')}});
+        // an id the course has: refused, and nothing of it written (neither t3 nor the key)
+        CHECK_THROWS_AS(db->add_students("{\"late\":2}", {{"t3", "T3", 5, std::string(32, 'c')}, {"s0", "Again", 6, std::string(32, 'd')}}),
+                        hamilton::server::StorageError);
+    }
+    auto db = hamilton::server::open_sqlite_storage(file.string());
+    const std::vector<StudentRecord> all = db->students();
+    REQUIRE(all.size() == 4);
+    CHECK(all[0].id == "s0");
+    CHECK(all[1].id == "s1");
+    CHECK(all[2].id == "t1");
+    CHECK(all[2].name == "Late One");
+    CHECK(all[2].variant == 3);
+    CHECK(all[2].token == std::string(32, 'a'));
+    CHECK(all[3].id == "t2");
+    CHECK(db->course()->key_json == "{\"late\":1}");
+    CHECK(db->course()->teacher_token == std::string(32, '\xff'));
+}
+
+TEST_CASE("storage: late students need a course") {
+    auto db = hamilton::server::open_sqlite_storage((hamilton::test::scratch("storage", "late-none") / "c.db").string());
+    CHECK_THROWS_AS(db->add_students("{}", {{"t1", "T", 1, std::string(32, 'a')}}), hamilton::server::StorageError);
+    CHECK(db->students().empty());
+}
