@@ -23,11 +23,14 @@ packages=(
   chromium nodejs npm                # the browser test (tests/browser): Debian's chromium driven from node
 )
 
-# the browser test's node modules (puppeteer-core, pinned in package-lock.json; it downloads no browser)
+# the browser test's node modules (playwright-core, pinned in package-lock.json; it downloads no
+# browser: the test drives Debian's /usr/bin/chromium). Reinstalled when the pinned version changes.
 browser_modules() {
-  local dir
+  local dir want have
   dir="$(dirname "$0")/../tests/browser"
-  if [ ! -d "$dir/node_modules/puppeteer-core" ]; then
+  want="$(sed -n 's/.*"playwright-core": "\([0-9.]*\)".*/\1/p' "$dir/package.json")"
+  have="$(sed -n 's/^  "version": "\([0-9.]*\)".*/\1/p' "$dir/node_modules/playwright-core/package.json" 2>/dev/null)"
+  if [ "$have" != "$want" ]; then
     echo "setup: npm ci in tests/browser"
     (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
   fi

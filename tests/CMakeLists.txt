@@ -24,7 +24,7 @@ hamilton_room_tests(grader hamilton::grader hamilton::generator)
 hamilton_room_tests(cli hamilton::grader)
 hamilton_room_tests(server hamilton::server PkgConfig::HTTPLIB Threads::Threads)
 
-# hamilton serve in a real browser: Debian's chromium driven by puppeteer-core from npm
+# hamilton serve in a real browser: Debian's chromium driven by playwright-core from npm
 # (tests/browser, `npm ci` by scripts/setup.sh). Missing node, chromium or the modules
 # is a failure, never a skip.
 find_program(NODE_EXECUTABLE node)

@@ -1,7 +1,8 @@
-// hamilton serve in a real browser: Debian's chromium, driven by puppeteer-core (no browser download).
+// hamilton serve in a real browser: Debian's chromium, driven by playwright-core (no browser download).
 // Log in from the link, type (keyboard only), see the preview, submit, see the verdict, reload:
-// everything still there; hostile answers shown as text; no CSP violation; no sideways scrolling
-// at 200% zoom. Fails (never skips) when chromium is missing. Writes a screenshot.
+// everything still there; hostile answers shown as text; the worked solution with its SVG
+// diagram once the exercise is settled; no CSP violation; no sideways scrolling on a phone
+// (390×844) or at 200% zoom. Fails (never skips) when chromium is missing. Writes screenshots.
 "use strict";
 
 const assert = require("node:assert/strict");
@@ -22,11 +23,11 @@ function fail(message) {
 
 if (!binary || !fs.existsSync(binary)) fail("HAMILTON_BINARY is not set to the hamilton binary");
 if (!fs.existsSync(chromium)) fail(chromium + " is missing: install Debian's chromium (scripts/setup.sh)");
-let puppeteer;
+let playwright;
 try {
-  puppeteer = require("puppeteer-core");
+  playwright = require("playwright-core");
 } catch (e) {
-  fail("puppeteer-core is missing: run `npm ci` in tests/browser (scripts/setup.sh does)");
+  fail("playwright-core is missing: run `npm ci` in tests/browser (scripts/setup.sh does)");
 }
 
 const spec = `title: Browser test
@@ -79,30 +80,48 @@ async function main() {
     await waitReady(port, child);
     const link = fs.readFileSync(path.join(dir, "links.csv"), "utf8").trim().split(/\r?\n/)[1].split(",").pop();
 
-    browser = await puppeteer.launch({
+    browser = await playwright.chromium.launch({
       executablePath: chromium,
       headless: true,
       args: ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"],
     });
-    const page = await browser.newPage();
-    // 200% zoom of a 1280-pixel-wide window: 640 CSS pixels at device scale 2
-    await page.setViewport({ width: 640, height: 900, deviceScaleFactor: 2 });
     const problems = [];
-    // every console error counts (a CSP violation is one), except a failed fetch that is checked below
-    page.on("console", (m) => {
-      if (m.type() === "error" && !m.text().startsWith("Failed to load resource")) problems.push(m.text() + " @ " + m.location().url);
-    });
     const failures = [];
-    page.on("response", (r) => { if (r.status() >= 400) failures.push(r.status() + " " + new URL(r.url()).pathname); });
-    page.on("pageerror", (e) => problems.push(String(e)));
-    page.on("dialog", async (d) => { problems.push("a dialog opened: " + d.message()); await d.dismiss(); });
+    /// A logged-in page in a fresh context (its own cookies) of the given size.
+    async function open(contextOptions) {
+      const context = await browser.newContext(contextOptions);
+      const page = await context.newPage();
+      // every console error counts (a CSP violation is one), except a failed fetch that is checked below
+      page.on("console", (m) => {
+        if (m.type() === "error" && !m.text().startsWith("Failed to load resource")) problems.push(m.text() + " @ " + m.location().url);
+      });
+      page.on("response", (r) => { if (r.status() >= 400) failures.push(r.status() + " " + new URL(r.url()).pathname); });
+      page.on("pageerror", (e) => problems.push(String(e)));
+      page.on("dialog", async (d) => { problems.push("a dialog opened: " + d.message()); await d.dismiss(); });
+      await page.goto(link, { waitUntil: "networkidle" });
+      assert.equal(new URL(page.url()).pathname, "/", "the login link redirects to /");
+      await page.waitForSelector("body[data-ready=true]", { timeout: 10000 });
+      return page;
+    }
+    async function selectAll(page) {
+      await page.keyboard.press("Control+a");
+    }
+    async function noSidewaysScroll(page, what) {
+      const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+      assert.ok(overflow <= 0, "the page scrolls sideways by " + overflow + " px " + what);
+    }
+    async function shot(page, name, element) {
+      const file = path.join(shots, name);
+      if (element) await page.locator(element).screenshot({ path: file });
+      else await page.screenshot({ path: file, fullPage: true });
+      console.log("browser test: screenshot " + file);
+    }
 
-    await page.goto(link, { waitUntil: "networkidle0" });
-    assert.equal(new URL(page.url()).pathname, "/", "the login link redirects to /");
-    await page.waitForSelector("body[data-ready=true]", { timeout: 10000 });
+    // --- a desktop window, keyboard only
+    const page = await open({ viewport: { width: 1280, height: 900 } });
     assert.ok(await page.$(".statement .katex .katex-mathml math"), "statements are typeset with MathML for screen readers");
 
-    // keyboard only: Tab from the top of the page lands in the first answer box
+    // Tab from the top of the page lands in the first answer box
     await page.keyboard.press("Tab");  // the skip link
     let focused = await page.evaluate(() => document.activeElement.className);
     assert.equal(focused, "skip", "the first Tab reaches the skip link");
@@ -110,66 +129,109 @@ async function main() {
     focused = await page.evaluate(() => document.activeElement.id);
     assert.equal(focused, "a-q1", "the next Tab reaches the first answer box");
     await page.keyboard.type("(2+3i+k)*(4+2i+3j) - 2k");
-    await page.waitForFunction(() => document.querySelector("#p-q1").textContent.startsWith("Interpreted as"), { timeout: 5000 });
+    await page.waitForFunction(() => document.querySelector("#p-q1").textContent.startsWith("Interpreted as"), null, { timeout: 5000 });
     assert.equal(await page.$eval("#p-q1", (e) => e.getAttribute("aria-live")), "polite");
     assert.ok(await page.$("#p-q1 .katex"), "the preview is typeset");
-    // select all and type the wrong answer: the preview follows
-    await page.keyboard.down("Control");
-    await page.keyboard.press("a");
-    await page.keyboard.up("Control");
+    // select all and type the wrong answer: the preview follows; Enter submits
+    await selectAll(page);
     await page.keyboard.type("2+11i+16j-5k");
-    await page.waitForFunction(() => /11/.test(document.querySelector("#p-q1").textContent), { timeout: 5000 });
+    await page.waitForFunction(() => /11/.test(document.querySelector("#p-q1").textContent), null, { timeout: 5000 });
     await page.keyboard.press("Enter");
-    await page.waitForFunction(() => document.querySelector("#v-q1").textContent.includes("Not correct"), { timeout: 5000 });
+    await page.waitForFunction(() => document.querySelector("#v-q1").textContent.includes("Not correct"), null, { timeout: 5000 });
     assert.match(await page.$eval("#v-q1", (e) => e.textContent), /order|reverse|not the expected/i);
     assert.match(await page.$eval("form[data-question=q1] .attempts", (e) => e.textContent), /Attempts left: 2/);
 
     // an unreadable answer: the preview says where reading stopped
     await page.focus("#a-q2");
     await page.keyboard.type("(3, 1,");
-    await page.waitForFunction(() => /column/.test(document.querySelector("#p-q2").textContent), { timeout: 5000 });
+    await page.waitForFunction(() => /column/.test(document.querySelector("#p-q2").textContent), null, { timeout: 5000 });
     // a hostile answer is shown as text, never run
-    await page.keyboard.down("Control");
-    await page.keyboard.press("a");
-    await page.keyboard.up("Control");
+    await selectAll(page);
     await page.keyboard.type("</textarea><script>alert(1)</script><img src=x onerror=alert(2)>");
     await page.keyboard.press("Enter");
-    await page.waitForFunction(() => document.querySelector("#v-q2").textContent.length > 0, { timeout: 5000 });
+    await page.waitForFunction(() => document.querySelector("#v-q2").textContent.length > 0, null, { timeout: 5000 });
+    // q2 is not settled (attempts left, no right answer): its solution is refused
+    await page.focus("section[data-exercise=q2] .show-solution");
+    await page.keyboard.press("Enter");
+    await page.waitForFunction(() => /shown once every part/.test(document.querySelector("section[data-exercise=q2] .solution").textContent),
+      null, { timeout: 5000 });
 
-    // the right answer, then the worked solution, opened from the keyboard
+    // the right answers, then the worked solutions, opened from the keyboard
     await page.focus("#a-q1");
-    await page.keyboard.down("Control");
-    await page.keyboard.press("a");
-    await page.keyboard.up("Control");
+    await selectAll(page);
     await page.keyboard.type("2 + 13i + 8j + 13k");
     await page.keyboard.press("Enter");
-    await page.waitForFunction(() => document.querySelector("#v-q1").textContent.startsWith("Correct"), { timeout: 5000 });
+    await page.waitForFunction(() => document.querySelector("#v-q1").textContent.startsWith("Correct"), null, { timeout: 5000 });
     await page.focus("section[data-exercise=q1] .show-solution");
     await page.keyboard.press("Enter");
     await page.waitForSelector("section[data-exercise=q1] .solution ol li .katex", { timeout: 5000 });
+    assert.equal(await page.$$eval("section[data-exercise=q1] .solution svg", (l) => l.length), 0, "a product has no diagram");
+    await page.focus("#a-q2");
+    await selectAll(page);
+    await page.keyboard.type("(3, 1, 2)");
+    await page.keyboard.press("Enter");
+    await page.waitForFunction(() => document.querySelector("#v-q2").textContent.startsWith("Correct"), null, { timeout: 5000 });
+    await page.focus("section[data-exercise=q2] .show-solution");
+    await page.keyboard.press("Enter");
+    const svg = "section[data-exercise=q2] .solution figure.diagram svg";
+    await page.waitForSelector(svg, { timeout: 5000 });
+    const figure = await page.$eval(svg, (e) => ({
+      role: e.getAttribute("role"),
+      label: e.getAttribute("aria-label"),
+      title: e.querySelector("title") && e.querySelector("title").textContent,
+      texts: Array.from(e.querySelectorAll("text")).map((t) => t.textContent),
+      width: e.getBoundingClientRect().width,
+      caption: e.parentNode.querySelector("figcaption").textContent,
+      captionTypeset: !!e.parentNode.querySelector("figcaption .katex"),
+      // KaTeX draws the arrow of \vec as its own svg: the diagram's CSS must leave it be
+      arrow: Array.from(e.parentNode.querySelectorAll("figcaption .katex-html svg")).map((s) => s.getBoundingClientRect().height),
+    }));
+    assert.equal(figure.role, "img");
+    assert.match(figure.label, /^Diagram: Rotation by 120° about n⃗ = \(1, 1, 1\)/);
+    assert.equal(figure.title, figure.label);
+    // the labels as drawn (TeX's raised prime and degree ∘); the name above says "120°"
+    for (const l of ["P", "P\u2032", "x", "y", "z", "120\u2218"]) assert.ok(figure.texts.includes(l), "the diagram labels " + l + ": " + figure.texts);
+    assert.ok(figure.width > 150, "the diagram is drawn " + figure.width + " px wide");
+    assert.match(figure.caption, /^Rotation by /);
+    assert.ok(figure.captionTypeset, "the caption's maths is typeset");
+    assert.ok(figure.arrow.length === 1 && figure.arrow[0] > 3 && figure.arrow[0] < 20,
+      "the caption's \\vec n has its arrow (heights " + figure.arrow + ")");
+    await page.waitForSelector("section[data-exercise=q2] .solution ol li .katex");
+    await shot(page, "browser-desktop.png");
+    await shot(page, "browser-solution-diagram.png", "section[data-exercise=q2]");
 
     // reload: the answers and verdicts are still there (from the database)
-    await page.reload({ waitUntil: "networkidle0" });
+    await page.reload({ waitUntil: "networkidle" });
     await page.waitForSelector("body[data-ready=true]");
     assert.equal(await page.$eval("#a-q1", (e) => e.value), "2 + 13i + 8j + 13k");
     assert.match(await page.$eval("#v-q1", (e) => e.textContent), /^Correct/);
-    assert.equal(await page.$eval("#a-q2", (e) => e.value), "</textarea><script>alert(1)</script><img src=x onerror=alert(2)>");
+    assert.equal(await page.$eval("#a-q2", (e) => e.value), "(3, 1, 2)");
+    assert.match(await page.$eval("#v-q2", (e) => e.textContent), /^Correct/);
     assert.equal(await page.$$eval("main img, main script", (l) => l.length), 0, "no element from an answer");
+    await noSidewaysScroll(page, "on the desktop");
 
-    // readable at 200%: nothing wider than the window
-    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
-    assert.ok(overflow <= 0, "the page scrolls sideways by " + overflow + " px at 200% zoom");
-    await page.focus("section[data-exercise=q2] .show-solution");
-    await page.keyboard.press("Enter");
-    await new Promise((r) => setTimeout(r, 300));
-    const shot = path.join(shots, "browser-student.png");
-    await page.screenshot({ path: shot, fullPage: true });
-    console.log("browser test: screenshot " + shot);
+    // --- a phone, and 200% zoom of a 1280-pixel window (640 CSS pixels at device scale 2),
+    // each with the solution and its diagram open
+    for (const [name, options] of [
+      ["phone", { viewport: { width: 390, height: 844 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true }],
+      ["zoom200", { viewport: { width: 640, height: 900 }, deviceScaleFactor: 2 }],
+    ]) {
+      const p = await open(options);
+      await noSidewaysScroll(p, "(" + name + ")");
+      await p.focus("section[data-exercise=q2] .show-solution");
+      await p.keyboard.press("Enter");
+      await p.waitForSelector(svg, { timeout: 5000 });
+      await p.waitForSelector("section[data-exercise=q2] .solution ol li .katex");
+      await noSidewaysScroll(p, "(" + name + ", with the solution open)");
+      const w = await p.$eval(svg, (e) => e.getBoundingClientRect().right);
+      assert.ok(w <= options.viewport.width, "the diagram ends at " + w + " px, past the window (" + name + ")");
+      await shot(p, "browser-" + name + ".png");
+      await shot(p, "browser-" + name + "-diagram.png", "section[data-exercise=q2] figure.diagram");
+    }
 
     assert.deepEqual(problems, [], "console errors, CSP violations or dialogs");
     // the one refusal expected: q2's solution, with attempts left and no right answer yet
     assert.deepEqual(failures, ["403 /api/solution/q2"]);
-    assert.match(await page.$eval("section[data-exercise=q2] .solution", (e) => e.textContent), /shown once every part/);
     console.log("browser test: passed");
   } finally {
     if (browser) await browser.close();
