@@ -192,8 +192,14 @@ std::unique_ptr<Course> Course::open(const SheetSpec& spec, const std::vector<St
                 ce.parts.push_back(std::move(p));
             }
             ce.solution = solution_json(e.solution);
-            if (const Family* f = find_family(e.solution.family); f && has_diagram(*f))
-                ce.worked = std::make_shared<const Solution>(e.solution);
+            if (const Family* f = find_family(e.solution.family); f && has_diagram(*f)) {
+                // what its diagram is drawn from; not the steps, most of a solution's size
+                auto drawn_from = std::make_shared<Solution>();
+                drawn_from->family = e.solution.family;
+                drawn_from->params = e.solution.params;
+                drawn_from->answers = e.solution.answers;
+                ce.worked = std::move(drawn_from);
+            }
             cv.exercises.push_back(std::move(ce));
         }
         c.variants_.push_back(std::move(cv));

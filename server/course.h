@@ -46,8 +46,9 @@ struct CourseExercise {
     };
     std::vector<Part> parts;
     nlohmann::ordered_json solution;  ///< {"steps": [{"title", "note", "latex"}], "answer_latex"}
-    /// The worked solution itself, kept for drawing its diagram on demand (Course::diagram);
-    /// null when its family has no figure. Holds GiNaC values: read under the algebra lock.
+    /// What the solution's diagram is drawn from (its family, parameters and answers; no
+    /// steps), kept for drawing it on demand (Course::diagram); null when its family has no
+    /// figure. Holds GiNaC values: read under the algebra lock.
     std::shared_ptr<const Solution> worked;
 };
 
@@ -107,8 +108,8 @@ public:
     const std::vector<std::string>& question_ids() const { return question_ids_; }
     /// The key's grading of a question (its points, mode, form).
     const KeyVariant& key_variant(const StudentRecord& s) const;
-    /// The exercise's solution diagram, drawn the first time it is asked for and kept (the
-    /// layout takes ~20 ms, too long to draw every student's at start). Drawing uses GiNaC:
+    /// The exercise's solution diagram, drawn the first time it is asked for and kept (about
+    /// a millisecond each: every student's at start would add seconds). Drawing uses GiNaC:
     /// `algebra` is the lock that serialises it, held only while drawing. Thread-safe.
     const SolutionDiagram& diagram(const CourseExercise& e, std::mutex& algebra) const;
 

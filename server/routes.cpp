@@ -419,7 +419,10 @@ struct Server::Impl {
         // the solution sheet's diagram, drawn from the same layout as its TikZ (docs/SERVE.md)
         ordered_json body = e->solution;
         const SolutionDiagram& d = course.diagram(*e, algebra_mutex());
-        if (!d.svg.empty()) body["diagram_svg"] = d.svg, body["diagram_caption_latex"] = d.caption_latex;
+        if (!d.svg.empty()) {
+            body["diagram_svg"] = d.svg;
+            body["diagram_caption_latex"] = d.caption_latex;
+        }
         send_json(res, body);
     }
 
