@@ -2,6 +2,7 @@
 #pragma once
 
 #include "common/roster.h"
+#include "families/solution.h"
 #include "generator/spec.h"
 #include "grader/grade.h"
 #include "server/storage.h"
@@ -11,6 +12,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +46,18 @@ struct CourseExercise {
     };
     std::vector<Part> parts;
     nlohmann::ordered_json solution;  ///< {"steps": [{"title", "note", "latex"}], "answer_latex"}
+    /// What the solution's diagram is drawn from (its family, parameters and answers; no
+    /// steps), kept for drawing it on demand (Course::diagram); null when its family has no
+    /// figure. Holds GiNaC values: read under the algebra lock.
+    std::shared_ptr<const Solution> worked;
+};
+
+/// The solution sheet's diagram of an exercise for the page: an `<svg>` element
+/// (generator/svg_printer.h) and its caption (prose with \( … \) maths, as the sheet sets
+/// it); both empty when there is none.
+struct SolutionDiagram {
+    std::string svg;
+    std::string caption_latex;
 };
 
 struct CourseVariant {
@@ -52,10 +66,13 @@ struct CourseVariant {
     std::map<std::string, std::size_t> question_exercise;  ///< question id → index into exercises
 };
 
-/// Fresh login tokens, known only at the first start (the database keeps their hashes).
+/// Fresh login tokens, known only at the start that made them (the database keeps their
+/// hashes): at the first start the teacher's and every student's; at a later start whose
+/// roster has new students, theirs alone (`late`; no teacher token).
 struct FreshLinks {
     std::string teacher;
     std::vector<std::pair<Student, std::string>> students;  ///< (student, token), roster order
+    bool late = false;
 };
 
 /// The course being served. Immutable after open: safe to read from every thread.
@@ -65,8 +82,12 @@ public:
     Course& operator=(const Course&) = delete;
 
     /// Builds the sheet (build_sheet(spec, roster)) and its key. A fresh database gets the
-    /// course, the students and new login tokens, returned in `fresh`; a database that has
-    /// a course must hold exactly this key (else CourseError), and `fresh` stays empty.
+    /// course, the students and new login tokens, returned in `fresh`. A database that has
+    /// a course must hold exactly this key for the students it has (else CourseError): the
+    /// roster may add students, never remove or rename one (CourseError), and its order
+    /// does not matter. New students are added after the others in one transaction, with
+    /// the key that lists them too, and their tokens returned in `fresh` (`late`); with
+    /// none, `fresh` stays empty.
     /// The serve rules (mode, attempts, penalty, solutions, deadline) are the spec's, at
     /// every start. Throws SpecError (from the sheet), CourseError, StorageError.
     static std::unique_ptr<Course> open(const SheetSpec& spec, const std::vector<Student>& roster, Storage& db,
@@ -87,6 +108,10 @@ public:
     const std::vector<std::string>& question_ids() const { return question_ids_; }
     /// The key's grading of a question (its points, mode, form).
     const KeyVariant& key_variant(const StudentRecord& s) const;
+    /// The exercise's solution diagram, drawn the first time it is asked for and kept (about
+    /// a millisecond each: every student's at start would add seconds). Drawing uses GiNaC:
+    /// `algebra` is the lock that serialises it, held only while drawing. Thread-safe.
+    const SolutionDiagram& diagram(const CourseExercise& e, std::mutex& algebra) const;
 
 private:
     Course() = default;
@@ -100,6 +125,8 @@ private:
     std::vector<CourseVariant> variants_;                              ///< by variant number − 1
     std::vector<std::map<std::string, CourseQuestion>> questions_;     ///< by variant number − 1
     std::vector<std::string> question_ids_;
+    mutable std::mutex diagrams_mu_;
+    mutable std::map<const CourseExercise*, std::unique_ptr<SolutionDiagram>> diagrams_;
 };
 
 /// Points awarded for an attempt: score × points × (1 − penalty·(number − 1)), never below 0.

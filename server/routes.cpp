@@ -451,14 +451,20 @@ struct Server::Impl {
                                      ? "the worked solution is shown after the deadline"
                                      : "the worked solution is shown once every part is right or out of attempts"};
         }
-        ordered_json j = e->solution;
+        // the solution sheet's diagram, drawn from the same layout as its TikZ (docs/SERVE.md)
+        ordered_json body = e->solution;
+        const SolutionDiagram& d = course.diagram(*e, algebra_mutex());
+        if (!d.svg.empty()) {
+            body["diagram_svg"] = d.svg;
+            body["diagram_caption_latex"] = d.caption_latex;
+        }
         // an exercise with follow-through: the student's working, corrected (server/steps.h)
         if (follows_through(course.key_variant(*who), e->id)) {
             const std::vector<AttemptRecord> made = db.attempts(who->id);
             std::lock_guard<std::mutex> lock(algebra_mutex());
-            if (std::optional<ordered_json> w = workings.working(course.key_variant(*who), e->id, made)) j["working"] = std::move(*w);
+            if (std::optional<ordered_json> w = workings.working(course.key_variant(*who), e->id, made)) body["working"] = std::move(*w);
         }
-        send_json(res, j);
+        send_json(res, body);
     }
 
     void attempts(const HttpRequest& req, HttpResponse& res) {

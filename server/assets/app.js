@@ -145,7 +145,7 @@
     "review": "flagged for your teacher to review"
   };
 
-  /// The steps of one part of the corrected working as a list, as showSolution lists the worked solution's.
+  /// Steps as a numbered list: the worked solution's, and each part's in the corrected working.
   function stepList(steps) {
     var list = document.createElement("ol");
     steps.forEach(function (step) {
@@ -206,6 +206,24 @@
     box.appendChild(section);
   }
 
+  /// The solution's picture: SVG the server drew (no student text in it), parsed as XML
+  /// and imported as nodes, never set as markup; its caption typeset like the statements.
+  function diagram(box, svgText, captionLatex) {
+    var doc = new DOMParser().parseFromString(svgText, "image/svg+xml");
+    var svg = doc.documentElement;
+    if (!svg || svg.namespaceURI !== "http://www.w3.org/2000/svg" || svg.localName !== "svg" ||
+        doc.getElementsByTagName("parsererror").length) return;
+    var fig = document.createElement("figure");
+    fig.className = "diagram";
+    fig.appendChild(document.importNode(svg, true));
+    if (captionLatex) {
+      var cap = document.createElement("figcaption");
+      prose(cap, captionLatex);
+      fig.appendChild(cap);
+    }
+    box.appendChild(fig);
+  }
+
   function showSolution(button) {
     var box = button.nextElementSibling;
     api("GET", "/api/solution/" + encodeURIComponent(button.dataset.exercise)).then(function (res) {
@@ -216,22 +234,8 @@
         box.appendChild(p);
         return;
       }
-      var list = document.createElement("ol");
-      res.body.steps.forEach(function (step) {
-        var li = document.createElement("li");
-        var h = document.createElement("strong");
-        h.textContent = step.title;
-        li.appendChild(h);
-        if (step.note_latex) { var n = document.createElement("p"); prose(n, step.note_latex); li.appendChild(n); }
-        if (step.latex) {
-          var d = document.createElement("div");
-          d.className = "display";
-          math(d, "\\begin{aligned}" + step.latex + "\\end{aligned}", true);
-          li.appendChild(d);
-        }
-        list.appendChild(li);
-      });
-      box.appendChild(list);
+      if (res.body.diagram_svg) diagram(box, res.body.diagram_svg, res.body.diagram_caption_latex);
+      box.appendChild(stepList(res.body.steps));
       var ans = document.createElement("div");
       ans.className = "answer display";
       math(ans, res.body.answer_latex, true);
