@@ -129,13 +129,14 @@ std::string student_page(const Course& course, const StudentRecord& s, const std
                                                               : "")
                 << "</p>\n"
                 << "<div class=\"verdict\" id=\"" << vd << "\" role=\"status\" aria-live=\"polite\"";
-            if (state.last) out << " data-correct=\"" << (state.last->correct ? "true" : "false") << "\"";
+            // follow-through earns credit: shown as right, in the colour of "Correct"
+            const bool followed = state.last && !state.last->correct && state.last->feedback.rfind("follow-through", 0) == 0;
+            if (state.last)
+                out << " data-correct=\"" << (state.last->correct ? "true" : followed ? "credit" : "false") << "\"";
             out << ">";
             if (state.last)
                 out << "<p><strong>"
-                    << (state.last->correct                                      ? "Correct"
-                        : state.last->feedback.rfind("follow-through", 0) == 0 ? "Right by follow-through"
-                                                                                : "Not correct")
+                    << (state.last->correct ? "Correct" : followed ? "Right by follow-through" : "Not correct")
                     << "</strong> — "
                     << html_escape(state.last->message) << "</p>";
             out << "</div>\n<p class=\"attempts\">" << attempts_text(rules, state.made) << " · score "

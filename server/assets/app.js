@@ -122,11 +122,11 @@
         var p = document.createElement("p");
         if (res.status === 200) {
           var strong = document.createElement("strong");
-          strong.textContent = res.body.correct ? "Correct"
-            : res.body.feedback[0] === "follow-through" ? "Right by follow-through" : "Not correct";
+          var followed = !res.body.correct && res.body.feedback[0] === "follow-through";
+          strong.textContent = res.body.correct ? "Correct" : followed ? "Right by follow-through" : "Not correct";
           p.appendChild(strong);
           p.appendChild(document.createTextNode(" \u2014 " + res.body.message));
-          verdict.dataset.correct = res.body.correct ? "true" : "false";
+          verdict.dataset.correct = res.body.correct ? "true" : followed ? "credit" : "false";
           attempts.textContent = attemptsText(res.body.attempts_left) + " \u00b7 score " +
             (Math.round(res.body.score * 10000) / 10000) + " (this attempt, before any penalty)";
           if (res.body.parsed_latex) setPreview(line, { status: 200, body: { readable: true, parsed_latex: res.body.parsed_latex } });

@@ -234,6 +234,12 @@ async function main() {
     assert.match(await page.$eval("#v-q1", (e) => e.textContent), /^Correct/);
     assert.equal(await page.$eval("#a-q2", (e) => e.value), "(3, 1, 2)");
     assert.match(await page.$eval("#v-q2", (e) => e.textContent), /^Correct/);
+    // follow-through is credit: labelled so, in the colour of "Correct", not of "Not correct"
+    const shown = await page.$eval("#v-q3-qr", (e) => ({ text: e.textContent, state: e.dataset.correct,
+      colour: getComputedStyle(e.querySelector("strong")).color }));
+    assert.match(shown.text, /^Right by follow-through/);
+    assert.equal(shown.state, "credit");
+    assert.equal(shown.colour, await page.$eval("#v-q1 strong", (e) => getComputedStyle(e).color));
     assert.equal(await page.$$eval("main img, main script", (l) => l.length), 0, "no element from an answer");
     await noSidewaysScroll(page, "on the desktop");
 
