@@ -1,4 +1,4 @@
-// Text from outside (CSV cells, answers): UTF-8 checked strictly, edge blanks trimmed.
+// Text from outside (CSV cells, answers): UTF-8 checked strictly, edge blanks trimmed, markup escaped.
 #pragma once
 
 #include <string>
@@ -11,5 +11,9 @@ bool valid_utf8(std::string_view s);
 
 /// s without leading and trailing spaces and tabs (a CSV cell as typed around its value).
 std::string trim(std::string_view s);
+
+/// s safe as HTML or XML text and attribute values: & < > " ' as entities, control
+/// characters but tab and newline dropped, invalid UTF-8 as U+FFFD.
+std::string markup_escape(std::string_view s);
 
 }  // namespace hamilton

@@ -2,6 +2,7 @@
 // attributes, stealth arrow tips drawn as paths, labels centred in the boxes the Canvas placed.
 #include "generator/svg_printer.h"
 
+#include "common/text.h"
 #include "generator/unicode_math.h"
 
 #include <algorithm>
@@ -30,21 +31,6 @@ std::string num(double v) {
 }
 std::string xy(P2 p) { return num(p.x) + "," + num(-p.y); }
 
-std::string xml(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&#39;"; break;
-        default:
-            if (static_cast<unsigned char>(c) >= 0x20 || c == '\n') out += c;
-        }
-    }
-    return out;
-}
 
 /// What a pen looks like on screen: TikZ's line widths (thin 0.2pt, default 0.4pt, thick
 /// 0.8pt, very thick 1.2pt) and dash patterns, in cm.
@@ -147,7 +133,7 @@ std::string text(P2 c, const std::vector<TextRun>& runs, double size, const char
         if (r.script != TextRun::Script::none)
             attributes += " font-size=\"" + num(0.7 * size) + "\" baseline-shift=\"" +
                           num(r.script == TextRun::Script::super ? 0.38 * size : -0.2 * size) + "\"";
-        out += attributes.empty() ? xml(r.text) : "<tspan" + attributes + ">" + xml(r.text) + "</tspan>";
+        out += attributes.empty() ? markup_escape(r.text) : "<tspan" + attributes + ">" + markup_escape(r.text) + "</tspan>";
     }
     return out + "</text>";
 }
@@ -269,10 +255,10 @@ std::string svg_picture(const Drawing& d) {
     const double w = b.x1 - b.x0, h = b.y1 - b.y0;
     std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" + num(b.x0) + " " + num(-b.y1) + " " + num(w) +
                       " " + num(h) + "\" width=\"" + num(w * kSvgPixelsPerCm) + "\" height=\"" + num(h * kSvgPixelsPerCm) +
-                      "\" role=\"img\" aria-label=\"" + xml(description) +
+                      "\" role=\"img\" aria-label=\"" + markup_escape(description) +
                       "\" font-family=\"KaTeX_Main, 'Latin Modern Roman', 'DejaVu Serif', serif\" "
                       "stroke-linecap=\"round\" stroke-linejoin=\"round\">\n<title>" +
-                      xml(description) + "</title>\n";
+                      markup_escape(description) + "</title>\n";
     out += p.body;
     out += "<g fill=\"#000\">\n" + labels + "</g>\n</svg>\n";
     return out;

@@ -2,6 +2,7 @@
 #include "server/page.h"
 
 #include "common/number_format.h"
+#include "common/text.h"
 #include "grader/grade.h"
 
 #include <algorithm>
@@ -14,38 +15,7 @@ namespace hamilton::server {
 
 namespace fs = std::filesystem;
 
-std::string html_escape(std::string_view s) {
-    std::string out;
-    out.reserve(s.size() + 16);
-    std::size_t i = 0;
-    while (i < s.size()) {
-        const unsigned char c = static_cast<unsigned char>(s[i]);
-        if (c < 0x80) {
-            switch (c) {
-                case '&': out += "&amp;"; break;
-                case '<': out += "&lt;"; break;
-                case '>': out += "&gt;"; break;
-                case '"': out += "&quot;"; break;
-                case '\'': out += "&#39;"; break;
-                default:
-                    if (c >= 0x20 && c != 0x7f) out += static_cast<char>(c);
-                    else if (c == '\n' || c == '\t') out += static_cast<char>(c);
-            }
-            ++i;
-            continue;
-        }
-        // one whole UTF-8 sequence, or U+FFFD
-        const std::size_t len = (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
-        if (len != 0 && i + len <= s.size() && valid_utf8(s.substr(i, len))) {
-            out.append(s.substr(i, len));
-            i += len;
-        } else {
-            out += "\xEF\xBF\xBD";
-            ++i;
-        }
-    }
-    return out;
-}
+std::string html_escape(std::string_view s) { return markup_escape(s); }
 
 std::map<std::string, QuestionState> question_states(const std::vector<AttemptRecord>& attempts) {
     std::map<std::string, QuestionState> out;
