@@ -30,6 +30,7 @@ struct GenerateOptions {
     std::string templates;
     std::string roster;
     bool pdf = false;
+    bool combined = false;
 };
 
 /// Sheets of an earlier run with more variants, which this run does not replace.
@@ -48,8 +49,8 @@ std::vector<std::string> stale_files(const fs::path& dir, const std::set<std::st
 
 int generate(const GenerateOptions& o) {
     SheetSpec spec = read_spec(o.spec, SpecOverrides{o.seed, o.variants});
-    if (o.pdf && find_latexmk().empty())
-        throw Error("--pdf needs latexmk, which is not on PATH (Debian: apt install latexmk texlive-latex-extra); "
+    if (o.pdf && find_pdflatex().empty())
+        throw Error("--pdf needs pdflatex, which is not on PATH (Debian: apt install texlive-latex-extra); "
                     "nothing was written",
                     Error::Status::failure);
     const bool own_templates = !o.templates.empty();
@@ -84,8 +85,30 @@ int generate(const GenerateOptions& o) {
     int status = 0;
     std::string pdf_summary;
     if (o.pdf) {
-        const PdfReport report = build_pdfs(staging.path(), tex);
+        // the .aux files of the last run are the first guesses of this one (docs/SHEETS.md)
+        const PdfReport report = build_pdfs(staging.path(), tex, PdfOptions{0, staging.target() / kBuildFolder});
         for (const std::string& p : report.built) names.push_back(p);
+        bool combined_built = false;
+        if (o.combined) {
+            std::vector<std::string> sheets;
+            std::vector<int> pages;
+            for (const PdfBuilt& b : report.details)
+                if (b.pdf.rfind("sheet-", 0) == 0) {
+                    sheets.push_back(b.pdf);
+                    pages.push_back(b.pages);
+                }
+            if (sheets.size() != static_cast<std::size_t>(sheet.spec.variants)) {
+                std::cerr << "hamilton generate: sheets.pdf not built: not every problem sheet was\n";
+                status = 1;
+            } else if (const std::string error = build_combined_pdf(staging.path(), sheets, pages, "sheets.pdf");
+                       !error.empty()) {
+                std::cerr << "hamilton generate: " << (fs::path(o.out) / "sheets.pdf").string() << ": " << error << "\n";
+                status = 1;
+            } else {
+                names.push_back("sheets.pdf");
+                combined_built = true;
+            }
+        }
         for (const PdfFailure& f : report.failures) {
             const std::string log = f.file.substr(0, f.file.size() - 4) + ".log";
             std::error_code ec;
@@ -97,15 +120,17 @@ int generate(const GenerateOptions& o) {
         }
         for (const PdfWarning& w : report.warnings)
             std::cerr << "hamilton generate: warning: " << (fs::path(o.out) / w.file).string() << ": " << w.message << "\n";
-        pdf_summary = "; built " + std::to_string(report.built.size()) + " of " + std::to_string(tex.size()) + " PDFs";
+        const std::size_t built = report.built.size() + (combined_built ? 1 : 0);
+        pdf_summary = "; built " + std::to_string(built) + " of " + std::to_string(tex.size() + (o.combined ? 1 : 0)) + " PDFs";
     }
     const std::vector<std::string> stale = stale_files(staging.target(), {names.begin(), names.end()});
     staging.commit(names);
+    if (o.pdf) staging.commit_folder(kBuildFolder);
 
     const int v = sheet.spec.variants;
     if (!sheet.roster.empty()) std::cout << "one personal variant for each of " << v << " students; ";
     std::cout << "wrote " << v << (v == 1 ? " problem sheet, " : " problem sheets, ") << v
-              << (v == 1 ? " solutions sheet" : " solutions sheets") << " and key.json (" << sheet.spec.exercises.size()
+              << (v == 1 ? " solutions sheet" : " solutions sheets") << ", answers.tex and key.json (" << sheet.spec.exercises.size()
               << (sheet.spec.exercises.size() == 1 ? " exercise" : " exercises") << ", seed " << sheet.spec.seed << ") to "
               << o.out << pdf_summary << "\n";
     if (!stale.empty())
@@ -125,7 +150,8 @@ void add_generate_commands(CLI::App& app, int& exit_code) {
     gen->add_option("--out", opt->out, "the output directory (default: out)");
     gen->add_option("--roster", opt->roster, "a class list CSV (student,name[,email]): one personal variant per student, drawn from the seed and the student's id");
     gen->add_option("--templates", opt->templates, "a directory with sheet.tex and solutions.tex to use instead of the built-in templates");
-    gen->add_flag("--pdf", opt->pdf, "also compile every .tex with latexmk (pdflatex, no shell escape)");
+    auto* pdf = gen->add_flag("--pdf", opt->pdf, "also compile every .tex with pdflatex (no shell escape), and answers.pdf: every variant's answers");
+    gen->add_flag("--combined", opt->combined, "with --pdf, also sheets.pdf: every problem sheet in one PDF, for printing")->needs(pdf);
     gen->callback([opt, &exit_code] { exit_code = generate(*opt); });
 }
 

@@ -22,6 +22,10 @@ struct Token {
 
 double matrix_width(const std::string& body);
 
+/// How wide \frac is against its wider argument: 1 in display style (the steps), 0.7 in
+/// text style (inline maths, where its arguments are set in script size).
+thread_local double frac_scale = 1.0;
+
 /// A tokenizer for the LaTeX math the house-style printers produce; estimates widths
 /// in digit units (0.5em). Unknown commands count as one letter: a rough guide is enough.
 class MathLexer {
@@ -135,7 +139,7 @@ private:
             } else if (name == "frac" || name == "dfrac" || name == "tfrac") {
                 const double a = argument_width();
                 const double b = argument_width();
-                t.width = std::max(a, b) * (name == "tfrac" ? 0.7 : 1.0) + 0.4;
+                t.width = std::max(a, b) * (name == "tfrac" ? 0.7 : name == "dfrac" ? 1.0 : frac_scale) + 0.4;
             } else if (name == "sqrt") {
                 double idx = 0;
                 if (i_ < s_.size() && s_[i_] == '[') {
@@ -337,6 +341,26 @@ double latex_width(const std::string& math) {
     double w = 0;
     for (const Token& t : MathLexer(math).tokens()) w += t.width;
     return w;
+}
+
+double widest_unbreakable_width(const std::string& math) {
+    // inline maths breaks only after a relation or a sum sign at its top level, never
+    // inside a bracket: every bracket sealed (an infinite row), the widest run between breaks
+    struct TextStyle {
+        TextStyle() { frac_scale = 0.7; }
+        ~TextStyle() { frac_scale = 1.0; }
+    } text_style;
+    const std::vector<Token> toks = MathLexer(math).tokens();
+    const BreakPoints bp = break_points(toks, 1e300);
+    double widest = 0, run = 0;
+    for (std::size_t k = 0; k < toks.size(); ++k) {
+        if (bp.allowed[k] && toks[k].kind != TokKind::left) {
+            widest = std::max(widest, run);
+            run = 0;
+        }
+        run += toks[k].width;
+    }
+    return std::max(widest, run);
 }
 
 std::vector<std::string> align_rows(const MathLine& line, double lhs_units, const LatexLayout& layout) {

@@ -51,4 +51,9 @@ std::string prose_formula_latex(const Formula& f);
 /// Estimated width of a LaTeX math string in digit widths (exposed for tests).
 double latex_width(const std::string& math);
 
+/// Estimated width, in digit widths, of the widest piece of `math` set as inline maths
+/// (fractions in text style) that it cannot break (TeX breaks a formula in a paragraph only after a top-level relation or
+/// sum sign): the narrowest column that holds it without running into the next.
+double widest_unbreakable_width(const std::string& math);
+
 }  // namespace hamilton

@@ -1,4 +1,4 @@
-// latexmk runs in parallel worker threads; each run is a spawned process in the output directory.
+// pdflatex in parallel worker threads; each run a spawned process in the build folder, the preamble precompiled once.
 #include "generator/pdf.h"
 
 #include <fcntl.h>
@@ -8,14 +8,18 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <chrono>
+#include <condition_variable>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -44,14 +48,112 @@ std::string find_on_path(const std::string& name) {
 
 }  // namespace
 
-std::string find_latexmk() { return find_on_path("latexmk"); }
+std::string find_pdflatex() { return find_on_path("pdflatex"); }
 
 namespace {
 
 constexpr int kTimeoutSeconds = 600;
+/// Pages held before they are shipped (kOnePassTex): about 10,000 words of TeX's memory
+/// each (5,000,000 in TeX Live), so a long document stays far from its end.
+constexpr int kHeldPages = 150;
+constexpr const char* kOnePassFile = "hamilton-onepass.tex";
+/// Loaded before each document's preamble (in its format, or on the command line): the
+/// pages are held as boxes until the end of the document, when its last page is known, and
+/// only then get their heads and feet and are shipped, so that "Page 3 of \pageref{LastPage}"
+/// is right in the first pass. \pageref{LastPage} in the body (typeset before the end) still
+/// needs the .aux of a pass before: then the label is left as read, and LaTeX's own check
+/// asks for a rerun when it changed. Past kHeldPages pages (TeX's memory) the pages go out
+/// as they come, as without it.
+constexpr const char* kOnePassTex = R"TEX(\makeatletter
+\newcount\hamilton@held \newcount\hamilton@k
+\newif\ifhamilton@replaying \newif\ifhamilton@bodyref
+\def\hamilton@LastPage{LastPage}
+\expandafter\let\expandafter\hamilton@kernelpageref\csname pageref \endcsname
+\def\hamilton@noteref#1{%
+  \ifhamilton@replaying\else
+    \edef\hamilton@ref{#1}\ifx\hamilton@ref\hamilton@LastPage\global\hamilton@bodyreftrue\fi
+  \fi}
+\def\hamilton@hold{%
+  \global\advance\hamilton@held\@ne
+  \ifcsname hamilton@page\the\hamilton@held\endcsname\else
+    {\let\wlog\@gobble\expandafter\newbox\csname hamilton@page\the\hamilton@held\endcsname}\fi
+  \global\expandafter\setbox\csname hamilton@page\the\hamilton@held\endcsname\box\@outputbox
+  \expandafter\xdef\csname hamilton@state\the\hamilton@held\endcsname{%
+    \global\c@page=\the\c@page\relax
+    \if@specialpage\global\noexpand\@specialpagetrue
+      \gdef\noexpand\@specialstyle{\@specialstyle}\else\global\noexpand\@specialpagefalse\fi
+    \def\noexpand\hamilton@topmark{\unexpanded\expandafter{\topmark}}%
+    \def\noexpand\hamilton@firstmark{\unexpanded\expandafter{\firstmark}}%
+    \def\noexpand\hamilton@botmark{\unexpanded\expandafter{\botmark}}}%
+  \xdef\hamilton@lastthepage{\thepage}%
+  \global\@specialpagefalse
+  \global\@colht\textheight
+  \stepcounter{page}%
+  \let\firstmark\botmark
+  \ifnum\hamilton@held=@HELD@\relax \hamilton@ship \global\let\@outputpage\hamilton@outputpage \fi}
+\def\hamilton@ship{%
+  \begingroup
+  \global\hamilton@replayingtrue
+  \edef\hamilton@after{\the\c@page}%
+  \hamilton@k\z@
+  \loop\ifnum\hamilton@k<\hamilton@held
+    \advance\hamilton@k\@ne
+    \begingroup
+      \csname hamilton@state\the\hamilton@k\endcsname
+      \let\topmark\hamilton@topmark \let\firstmark\hamilton@firstmark \let\botmark\hamilton@botmark
+      \setbox\@outputbox\box\csname hamilton@page\the\hamilton@k\endcsname
+      \hamilton@outputpage
+    \endgroup
+  \repeat
+  \global\hamilton@held\z@
+  \global\c@page\hamilton@after\relax
+  \global\hamilton@replayingfalse
+  \endgroup}
+\def\hamilton@begin{%
+  \expandafter\ifx\csname pageref \endcsname\hamilton@kernelpageref
+    \let\hamilton@outputpage\@outputpage
+    \let\@outputpage\hamilton@hold
+    \expandafter\def\csname pageref \endcsname##1{\hamilton@noteref{##1}\hamilton@kernelpageref{##1}}%
+  \fi}
+\def\hamilton@end{%
+  \ifx\@outputpage\hamilton@hold
+    \let\hamilton@found\@empty
+    \ifcsname r@LastPage\endcsname\expandafter\ifx\csname r@LastPage\endcsname\relax\else
+      \edef\hamilton@found{\expandafter\@secondoftwo\r@LastPage}\fi\fi
+    \ifcsname r@LastPage\endcsname\expandafter\let\expandafter\hamilton@read\csname r@LastPage\endcsname
+    \else\let\hamilton@read\relax\fi
+    \ifdefined\hamilton@lastthepage\ifx\hamilton@found\hamilton@lastthepage\else
+      \expandafter\gdef\expandafter\r@LastPage\expandafter{\expandafter{\expandafter}\expandafter{\hamilton@lastthepage}}%
+    \fi\fi
+    \hamilton@ship
+    \global\let\@outputpage\hamilton@outputpage
+    \ifhamilton@bodyref\global\expandafter\let\csname r@LastPage\endcsname\hamilton@read\fi
+  \fi}
+\AddToHook{begindocument/end}{\hamilton@begin}
+\AddToHook{enddocument/afterlastpage}{\hamilton@end}
+\makeatother
+)TEX";
 
-/// Runs argv in `dir` with stdin/stdout/stderr on /dev/null; the exit status, or -1.
+/// latexmk's own limit is 5; a document that still asks after 4 passes never settles.
+constexpr int kMaxPasses = 4;
+
+/// The environment of a TeX run: ours, with the log's lines left unwrapped (TeX breaks
+/// them at 79 characters by default, which would cut warnings in two).
+std::vector<std::string> tex_environment() {
+    std::vector<std::string> env;
+    for (char** e = environ; *e; ++e)
+        if (std::strncmp(*e, "max_print_line=", 15) != 0) env.emplace_back(*e);
+    env.emplace_back("max_print_line=100000");
+    return env;
+}
+
+/// Runs argv in `dir` with stdin/stdout/stderr on /dev/null; the exit status, -1 when it
+/// could not run, -2 when stopped after kTimeoutSeconds.
 int run(const std::string& exe, const std::vector<std::string>& args, const fs::path& dir) {
+    static const std::vector<std::string> env_strings = tex_environment();
+    std::vector<char*> envp;
+    for (const std::string& e : env_strings) envp.push_back(const_cast<char*>(e.c_str()));
+    envp.push_back(nullptr);
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
@@ -64,16 +166,16 @@ int run(const std::string& exe, const std::vector<std::string>& args, const fs::
     argv.push_back(nullptr);
     posix_spawnattr_t attr;
     posix_spawnattr_init(&attr);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);  // its own group, so a timeout ends pdflatex too
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);  // its own group, so a timeout ends all of it
     posix_spawnattr_setpgroup(&attr, 0);
     pid_t pid = 0;
-    const int rc = posix_spawn(&pid, exe.c_str(), &fa, &attr, argv.data(), environ);
+    const int rc = posix_spawn(&pid, exe.c_str(), &fa, &attr, argv.data(), envp.data());
     posix_spawn_file_actions_destroy(&fa);
     posix_spawnattr_destroy(&attr);
     if (rc != 0) return -1;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kTimeoutSeconds);
     int status = 0;
-    for (;;) {
+    for (auto wait = std::chrono::milliseconds(2);; wait = std::min(wait * 2, std::chrono::milliseconds(20))) {
         const pid_t r = ::waitpid(pid, &status, WNOHANG);
         if (r == pid) break;
         if (r < 0) return -1;
@@ -82,13 +184,26 @@ int run(const std::string& exe, const std::vector<std::string>& args, const fs::
             ::waitpid(pid, &status, 0);
             return -2;
         }
-        std::this_thread::sleep_for(std::chrono::milliseconds(40));
+        std::this_thread::sleep_for(wait);
     }
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string first_error(const fs::path& log) {
-    std::ifstream in(log);
+std::string file_text(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+    std::ofstream out(p, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write " + p.string());
+}
+
+std::string first_error(const std::string& log) {
+    std::istringstream in(log);
     std::string line, error;
     while (std::getline(in, line)) {
         if (error.empty()) {
@@ -102,13 +217,6 @@ std::string first_error(const fs::path& log) {
         }
     }
     return error;
-}
-
-std::string file_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
 }
 
 /// The number of the exercise whose text holds line `line` of the .tex ("" before the first).
@@ -134,79 +242,310 @@ std::string stem(const std::string& tex) {
     return dot == std::string::npos ? tex : tex.substr(0, dot);
 }
 
+/// The first line number after `word` in `text` ("lines 120--125" → 120), or 0.
+long number_after(const std::string& text, const std::string& word) {
+    const std::size_t at = text.rfind(word);
+    if (at == std::string::npos) return 0;
+    const std::size_t digits = text.find_first_of("0123456789", at + word.size());
+    if (digits == std::string::npos || digits > at + word.size() + 2) return 0;
+    return std::strtol(text.c_str() + digits, nullptr, 10);
+}
+
+/// "exercise 3: " for line `line` of the .tex, or "".
+std::string exercise_prefix(const std::string& tex, long line) {
+    const std::string exercise = line > 0 ? exercise_at(tex, line) : "";
+    return exercise.empty() ? "" : "exercise " + exercise + ": ";
+}
+
+bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+
+/// A warning's first line: "LaTeX Warning: …", "LaTeX Font Warning: …", "Package x Warning: …",
+/// "Class x Warning: …", "pdfTeX warning …".
+bool is_warning_line(const std::string& l) {
+    if (starts_with(l, "LaTeX Warning:") || starts_with(l, "LaTeX Font Warning:") || starts_with(l, "pdfTeX warning"))
+        return true;
+    if (starts_with(l, "Package ") || starts_with(l, "Class ")) {
+        const std::size_t w = l.find(" Warning: ");
+        return w != std::string::npos && l.find(' ', l.find(' ') + 1) == w;  // "Package name Warning: "
+    }
+    return false;
+}
+
 }  // namespace
 
-std::vector<std::string> overfull_lines(const std::string& log, const std::string& tex) {
+std::vector<std::string> log_warnings(const std::string& log, const std::string& tex) {
     // pdflatex writes "Overfull \hbox (81.2pt too wide) in paragraph at lines 120--125"
-    // or "... detected at line 130" (an alignment row)
-    static const std::string overfull = "Overfull \\hbox (";
+    // or "... detected at line 130" (an alignment row), "Overfull \vbox (3.0pt too high) has
+    // occurred while \output is active", and warnings that go on over lines beginning
+    // "(package)" and end with "on input line 42."
     std::vector<std::string> out;
-    std::istringstream in(log);
-    std::string l;
-    while (std::getline(in, l)) {
-        if (l.rfind(overfull, 0) != 0) continue;
-        const double pt = std::strtod(l.c_str() + overfull.size(), nullptr);
-        if (pt <= kOverfullReportPt) continue;
-        long line = 0;
-        const std::size_t at = l.find("line");
-        if (at != std::string::npos) {
-            const std::size_t digits = l.find_first_of("0123456789", at);
-            if (digits != std::string::npos) line = std::strtol(l.c_str() + digits, nullptr, 10);
+    std::vector<std::string> lines;
+    {
+        std::istringstream in(log);
+        for (std::string l; std::getline(in, l);) lines.push_back(l);
+    }
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+        const std::string& l = lines[k];
+        for (const char* box : {"Overfull \\hbox (", "Overfull \\vbox ("}) {
+            if (!starts_with(l, box)) continue;
+            const std::size_t n = std::strlen(box);
+            const double pt = std::strtod(l.c_str() + n, nullptr);
+            if (pt <= kOverfullReportPt) continue;
+            const long line = std::max(number_after(l, "lines"), number_after(l, "line"));
+            const bool h = box[10] == 'h';
+            std::ostringstream msg;
+            msg << exercise_prefix(tex, line) << (h ? "a line " : "a page ") << l.substr(n, l.find("pt") - n)
+                << (h ? "pt too wide" : "pt too high");
+            if (line > 0) msg << " (line " << line << ")";
+            out.push_back(msg.str());
         }
-        std::ostringstream msg;
-        const std::string exercise = line > 0 ? exercise_at(tex, line) : "";
-        if (!exercise.empty()) msg << "exercise " << exercise << ": ";
-        msg << "a line " << l.substr(overfull.size(), l.find("pt") - overfull.size()) << "pt too wide";
-        if (line > 0) msg << " (line " << line << ")";
-        out.push_back(msg.str());
+        if (!is_warning_line(l)) continue;
+        std::string msg = l;
+        // the continuation lines: "(hyperref)                Rerun …"
+        while (k + 1 < lines.size() && starts_with(lines[k + 1], "(") && lines[k + 1].find(")  ") != std::string::npos) {
+            const std::string& c = lines[++k];
+            msg += " " + c.substr(c.find_first_not_of(' ', c.find(')') + 1));
+        }
+        long line = number_after(msg, "input line");
+        if (line > 0) {
+            // "…undefined on input line 42." → "…undefined (line 42)"
+            const std::size_t on = msg.rfind(" on input line");
+            msg = msg.substr(0, on) + " (line " + std::to_string(line) + ")";
+        }
+        out.push_back(exercise_prefix(tex, line) + msg);
     }
     return out;
 }
 
-PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_files, unsigned jobs) {
-    const std::string latexmk = find_latexmk();
-    if (latexmk.empty())
-        throw std::runtime_error("--pdf needs latexmk, which is not on PATH (Debian: apt install latexmk texlive-latex-extra)");
-    if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
+std::vector<std::string> overfull_lines(const std::string& log, const std::string& tex) {
+    std::vector<std::string> out;
+    for (std::string& w : log_warnings(log, tex))
+        if (w.find("pt too wide") != std::string::npos && w.find("Warning") == std::string::npos) out.push_back(std::move(w));
+    return out;
+}
+
+bool log_asks_rerun(const std::string& log) {
+    std::istringstream in(log);
+    for (std::string l; std::getline(in, l);) {
+        if (l.find("Rerun") == std::string::npos) continue;
+        if (is_warning_line(l) || starts_with(l, "(")) return true;
+    }
+    return false;
+}
+
+namespace {
+
+/// The text mylatexformat dumps of a .tex file: its lines up to the one holding
+/// `\endofdump` (as `\csname endofdump\endcsname`) or `\begin{document}`, the line where
+/// mylatexformat stops, without comment lines (they do nothing). nullopt when the file
+/// has no such line.
+std::optional<std::string> dumped_preamble(const std::string& tex) {
+    std::string key;
+    std::istringstream in(tex);
+    for (std::string l; std::getline(in, l);) {
+        if (l.find("endofdump") != std::string::npos || l.find("\\begin{document}") != std::string::npos) return key;
+        const std::size_t first = l.find_first_not_of(" \t");
+        if (first != std::string::npos && l[first] == '%') continue;
+        key += l + "\n";
+    }
+    return std::nullopt;
+}
+
+/// "Output written on x.pdf (17 pages, 118686 bytes)." → 17.
+int pages_of(const std::string& log) {
+    const std::size_t at = log.rfind("Output written on ");
+    if (at == std::string::npos) return 0;
+    const std::size_t open = log.find(" (", at);
+    return open == std::string::npos ? 0 : std::atoi(log.c_str() + open + 2);
+}
+
+/// One precompiled preamble and the files that use it.
+struct Group {
+    std::string format;            ///< "preamble-1", the .fmt's name in the build folder ("" for none)
+    std::size_t first = 0;         ///< the file it is made from
+    bool ready = false;            ///< made (or given up: format cleared)
+    bool claimed = false;          ///< a worker is making it
+};
+
+}  // namespace
+
+PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_files, const PdfOptions& opts) {
+    const std::string pdflatex = find_pdflatex();
+    if (pdflatex.empty())
+        throw std::runtime_error("--pdf needs pdflatex, which is not on PATH (Debian: apt install texlive-latex-extra)");
+    const std::string pdftex = find_on_path("pdftex");
+    unsigned jobs = opts.jobs ? opts.jobs : std::max(1u, std::thread::hardware_concurrency());
     jobs = std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(1, tex_files.size())));
+    const fs::path build = dir / kBuildFolder;
+    fs::create_directories(build);
+
+    // files with the same preamble share a format; one alone is not worth making one
+    const std::size_t n = tex_files.size();
+    std::vector<std::string> texts(n);
+    std::vector<int> group_of(n, -1);
+    std::vector<Group> groups;
+    {
+        std::map<std::string, std::vector<std::size_t>> by_preamble;
+        for (std::size_t k = 0; k < n; ++k) {
+            texts[k] = file_text(dir / tex_files[k]);
+            if (const auto p = dumped_preamble(texts[k])) by_preamble[*p].push_back(k);
+        }
+        for (const auto& [preamble, files] : by_preamble) {
+            if (files.size() < 2 || pdftex.empty()) continue;
+            Group g;
+            g.first = files.front();
+            g.format = "preamble-" + std::to_string(groups.size() + 1);
+            for (std::size_t k : files) group_of[k] = static_cast<int>(groups.size());
+            groups.push_back(g);
+        }
+    }
+
+    // the longest first, so that no core is left with one long file at the end
+    std::vector<std::size_t> order(n);
+    for (std::size_t k = 0; k < n; ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return texts[a].size() > texts[b].size(); });
+    {
+        std::string onepass = kOnePassTex;
+        onepass.replace(onepass.find("@HELD@"), 6, std::to_string(kHeldPages));
+        write_text(build / kOnePassFile, onepass);
+    }
 
     const bool tty = ::isatty(2) != 0;
-    std::vector<int> ok(tex_files.size(), 0);
-    std::vector<std::string> errors(tex_files.size());
-    std::vector<std::vector<std::string>> overfull(tex_files.size());
-    std::atomic<std::size_t> next{0};
+    std::vector<int> ok(n, 0), passes(n, 0), pages(n, 0);
+    std::vector<std::string> errors(n);
+    std::vector<std::vector<std::string>> warnings(n);
+    std::vector<bool> taken(n, false);
     std::size_t done = 0;
     std::mutex mu;
+    std::condition_variable changed;
+
+    // What a worker does next, under the lock: a format not made yet, else the longest
+    // file left whose format is ready
+    enum class Kind { none, format, file };
+    auto next_task = [&](std::size_t& which) -> Kind {
+        for (std::size_t g = 0; g < groups.size(); ++g)
+            if (!groups[g].claimed) {
+                groups[g].claimed = true;
+                which = g;
+                return Kind::format;
+            }
+        for (std::size_t k : order) {
+            if (taken[k]) continue;
+            const int g = group_of[k];
+            if (g >= 0 && !groups[static_cast<std::size_t>(g)].ready) continue;
+            which = k;
+            return Kind::file;
+        }
+        return Kind::none;
+    };
+    auto all_taken = [&] {
+        return std::all_of(taken.begin(), taken.end(), [](bool t) { return t; });
+    };
+
+    auto make_format = [&](std::size_t g) {
+        // mylatexformat dumps what is read up to the file's \endofdump: the held pages, then its preamble
+        const std::string source = groups[g].format + "-source.tex";
+        write_text(build / source, std::string("\\input{") + kOnePassFile + "}\\input{../" + tex_files[groups[g].first] + "}\n");
+        const int rc = run(pdftex,
+                           {"-ini", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape",
+                            "-jobname=" + groups[g].format, "&pdflatex", "mylatexformat.ltx", source},
+                           build);
+        std::error_code ec;
+        const bool made = rc == 0 && fs::exists(build / (groups[g].format + ".fmt"), ec);
+        std::lock_guard<std::mutex> lock(mu);
+        if (!made) groups[g].format.clear();  // its files are compiled as they are (and report the error)
+        groups[g].ready = true;
+        changed.notify_all();
+    };
+
+    auto compile = [&](std::size_t k) {
+        const std::string& tex = tex_files[k];
+        const std::string name = stem(tex);
+        const int g = group_of[k];
+        std::string format;
+        if (g >= 0) {
+            std::lock_guard<std::mutex> lock(mu);
+            format = groups[static_cast<std::size_t>(g)].format;
+        }
+        // the .aux of the last run: its references (other than the last page, which the held
+        // pages get right) are the first pass's
+        std::error_code ec;
+        const fs::path aux = build / (name + ".aux");
+        const fs::path earlier = opts.earlier.empty() ? fs::path() : opts.earlier / (name + ".aux");
+        if (!earlier.empty() && fs::exists(earlier, ec)) fs::copy_file(earlier, aux, fs::copy_options::overwrite_existing, ec);
+        else fs::remove(aux, ec);
+
+        std::vector<std::string> args = {"-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape"};
+        if (!format.empty()) {
+            args.push_back("-fmt=" + format);  // it holds the pages already
+            args.push_back("../" + tex);
+        } else {
+            args.push_back("-jobname=" + name);
+            args.push_back(std::string("\\input{") + kOnePassFile + "}\\input{../" + tex + "}");
+        }
+        const fs::path pdf = build / (name + ".pdf");
+        std::string log, error;
+        int rc = 0, pass = 0;
+        bool built = false;
+        while (pass < kMaxPasses) {
+            ++pass;
+            rc = run(pdflatex, args, build);
+            log = file_text(build / (name + ".log"));
+            if (rc != 0 || !fs::exists(pdf, ec)) break;
+            if (!log_asks_rerun(log) || pass == kMaxPasses) {
+                built = true;
+                break;
+            }
+        }
+        if (built) {
+            fs::rename(pdf, dir / (name + ".pdf"), ec);
+            if (ec) {
+                built = false;
+                error = "cannot move " + name + ".pdf out of the build folder: " + ec.message();
+            }
+        } else {
+            error = first_error(log);
+            if (error.empty())
+                error = rc == -2   ? "pdflatex took longer than " + std::to_string(kTimeoutSeconds) + " s and was stopped"
+                        : rc == -1 ? "pdflatex could not be run"
+                                   : "pdflatex failed (exit " + std::to_string(rc) + ") without a LaTeX error in the log";
+            fs::remove(pdf, ec);
+            fs::remove(dir / (name + ".pdf"), ec);  // never leave a PDF that does not match its .tex
+            fs::copy_file(build / (name + ".log"), dir / (name + ".log"), fs::copy_options::overwrite_existing, ec);
+        }
+        std::vector<std::string> found = built ? log_warnings(log, texts[k]) : std::vector<std::string>{};
+
+        std::lock_guard<std::mutex> lock(mu);
+        ok[k] = built;
+        passes[k] = pass;
+        pages[k] = built ? pages_of(log) : 0;
+        errors[k] = error;
+        warnings[k] = std::move(found);
+        ++done;
+        if (tty) {
+            std::cerr << "\r[" << done << "/" << n << "] " << name << ".pdf\x1b[K" << std::flush;
+            if (done == n) std::cerr << "\n";
+        }
+        changed.notify_all();
+    };
 
     auto worker = [&] {
         for (;;) {
-            const std::size_t k = next++;
-            if (k >= tex_files.size()) return;
-            const std::string& tex = tex_files[k];
-            const int rc = run(latexmk, {"-pdf", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape",
-                                         "-silent", tex},
-                               dir);
-            const fs::path pdf = dir / (stem(tex) + ".pdf");
-            std::error_code ec;
-            if (rc == 0 && fs::exists(pdf, ec)) {
-                ok[k] = 1;
-                overfull[k] = overfull_lines(file_text(dir / (stem(tex) + ".log")), file_text(dir / tex));
-                run(latexmk, {"-c", "-silent", tex}, dir);
-            } else {
-                std::string err = first_error(dir / (stem(tex) + ".log"));
-                if (err.empty())
-                    err = rc == -2   ? "latexmk took longer than " + std::to_string(kTimeoutSeconds) + " s and was stopped"
-                          : rc == -1 ? "latexmk could not be run"
-                                     : "latexmk failed (exit " + std::to_string(rc) + ") without a LaTeX error in the log";
-                errors[k] = err;
-                fs::remove(pdf, ec);  // never leave a PDF that does not match its .tex
+            std::size_t which = 0;
+            Kind kind = Kind::none;
+            {
+                std::unique_lock<std::mutex> lock(mu);
+                for (;;) {
+                    if (all_taken() && std::all_of(groups.begin(), groups.end(), [](const Group& g) { return g.claimed; }))
+                        return;
+                    kind = next_task(which);
+                    if (kind != Kind::none) break;
+                    changed.wait(lock);  // the files left wait for a format being made
+                }
+                if (kind == Kind::file) taken[which] = true;
             }
-            std::lock_guard<std::mutex> lock(mu);
-            ++done;
-            if (tty) {
-                std::cerr << "\r[" << done << "/" << tex_files.size() << "] " << stem(tex) << ".pdf\x1b[K" << std::flush;
-                if (done == tex_files.size()) std::cerr << "\n";
-            }
+            if (kind == Kind::format) make_format(which);
+            else compile(which);
         }
     };
     std::vector<std::thread> threads;
@@ -214,27 +553,62 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
     for (auto& t : threads) t.join();
 
     PdfReport report;
-    for (std::size_t k = 0; k < tex_files.size(); ++k) {
-        if (ok[k]) report.built.push_back(stem(tex_files[k]) + ".pdf");
-        else report.failures.push_back({tex_files[k], errors[k]});
-        for (const std::string& w : overfull[k]) report.warnings.push_back({tex_files[k], w});
+    for (const Group& g : groups)
+        if (!g.format.empty()) ++report.formats;
+    for (std::size_t k = 0; k < n; ++k) {
+        if (ok[k]) {
+            report.built.push_back(stem(tex_files[k]) + ".pdf");
+            report.details.push_back({stem(tex_files[k]) + ".pdf", pages[k], passes[k]});
+        } else {
+            report.failures.push_back({tex_files[k], errors[k]});
+        }
+        for (const std::string& w : warnings[k]) report.warnings.push_back({tex_files[k], w});
     }
     return report;
 }
 
-std::string build_pdf_single_pass(const fs::path& dir, const std::string& tex) {
-    const std::string pdflatex = find_on_path("pdflatex");
+namespace {
+
+/// One pdflatex pass in `dir` over `input`, named `job`: "" or the error (PDF removed).
+std::string single_pass(const fs::path& dir, const std::string& input, const std::string& job) {
+    const std::string pdflatex = find_pdflatex();
     if (pdflatex.empty()) return "pdflatex is not on PATH (Debian: apt install texlive-latex-base)";
-    const int rc = run(pdflatex, {"-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", tex}, dir);
-    const fs::path pdf = dir / (stem(tex) + ".pdf");
+    const int rc =
+        run(pdflatex, {"-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", "-jobname=" + job, input}, dir);
+    const fs::path pdf = dir / (job + ".pdf");
     std::error_code ec;
     std::string error;
     if (rc != 0 || !fs::exists(pdf, ec)) {
-        error = first_error(dir / (stem(tex) + ".log"));
+        error = first_error(file_text(dir / (job + ".log")));
         if (error.empty()) error = rc == -2 ? "pdflatex took too long and was stopped" : "pdflatex failed without a LaTeX error in the log";
         fs::remove(pdf, ec);  // never a PDF that does not match its .tex
     }
-    for (const char* ext : {".aux", ".log"}) fs::remove(dir / (stem(tex) + ext), ec);
+    for (const char* ext : {".aux", ".log"}) fs::remove(dir / (job + ext), ec);
+    return error;
+}
+
+}  // namespace
+
+std::string build_pdf_single_pass(const fs::path& dir, const std::string& tex) {
+    return single_pass(dir, tex, stem(tex));
+}
+
+std::string build_combined_pdf(const fs::path& dir, const std::vector<std::string>& pdfs, const std::vector<int>& pages,
+                               const std::string& out) {
+    // pdfpages places each page as it is (no scaling, no frame); `{}` is a blank page
+    std::string tex = "\\documentclass[a4paper]{article}\n\\usepackage{pdfpages}\n\\begin{document}\n";
+    for (std::size_t k = 0; k < pdfs.size(); ++k) {
+        const bool odd = k < pages.size() && pages[k] % 2 == 1;
+        tex += "\\includepdf[pages={-" + std::string(odd ? ",{}" : "") + "}]{" + pdfs[k] + "}\n";
+    }
+    tex += "\\end{document}\n";
+    const fs::path build = dir / kBuildFolder;
+    std::error_code ec;
+    fs::create_directories(build, ec);
+    const std::string wrapper = std::string(kBuildFolder) + "/" + stem(out) + "-wrapper.tex";
+    write_text(dir / wrapper, tex);
+    const std::string error = single_pass(dir, wrapper, stem(out));
+    fs::remove(dir / wrapper, ec);
     return error;
 }
 

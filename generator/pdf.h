@@ -1,4 +1,4 @@
-// Building PDFs of the generated .tex files with latexmk, several at once, shell escape off.
+// Building PDFs of the generated .tex files with pdflatex: a precompiled preamble, only the passes needed, in parallel.
 #pragma once
 
 #include <filesystem>
@@ -9,43 +9,84 @@ namespace hamilton {
 
 struct PdfFailure {
     std::string file;   ///< the .tex file name
-    std::string error;  ///< the first "! …" line of its log (or why latexmk could not run)
+    std::string error;  ///< the first "! …" line of its log (or why pdflatex could not run)
 };
 
-/// A line of a built PDF that runs into the margin.
+/// Something in a built PDF a lecturer would fix before handing it out: a line into the
+/// margin, or a LaTeX warning (an undefined reference, a substituted font, …).
 struct PdfWarning {
     std::string file;     ///< the .tex file name
     std::string message;  ///< "exercise 7: a line 81.2pt too wide (line 1202)"
 };
 
-struct PdfReport {
-    std::vector<std::string> built;  ///< .pdf file names, in the order of the input
-    std::vector<PdfFailure> failures;
-    std::vector<PdfWarning> warnings;  ///< overfull lines wider than kOverfullReportPt, per built file
+struct PdfBuilt {
+    std::string pdf;  ///< the .pdf file name
+    int pages = 0;
+    int passes = 0;  ///< pdflatex runs it took (1 when no reference changed)
 };
 
-/// Lines at most this much too wide are TeX's ordinary slack; wider ones are reported.
-constexpr double kOverfullReportPt = 10;
+struct PdfReport {
+    std::vector<std::string> built;  ///< .pdf file names, in the order of the input
+    std::vector<PdfBuilt> details;   ///< the same files with their pages and passes
+    std::vector<PdfFailure> failures;
+    std::vector<PdfWarning> warnings;  ///< per built file, in the order of its log
+    int formats = 0;                   ///< preambles precompiled
+};
 
-/// The overfull \hbox lines of a pdflatex log wider than kOverfullReportPt, each named by
-/// the exercise of the .tex text it came from (the last "\exerciseheading{N}" above it).
+/// An overfull line at most this much too wide is invisible; a wider one is reported.
+constexpr double kOverfullReportPt = 1;
+
+/// The problems of a final pdflatex log: each Overfull \hbox or \vbox more than
+/// kOverfullReportPt too wide (or high) and each LaTeX, class, package or font warning,
+/// each named by the exercise of the .tex text it came from (the last
+/// "\exerciseheading{N}" above its line) and the line, in the order of the log.
+std::vector<std::string> log_warnings(const std::string& log, const std::string& tex);
+
+/// The same for overfull lines alone.
 std::vector<std::string> overfull_lines(const std::string& log, const std::string& tex);
 
-/// The latexmk on PATH, or "" when there is none.
-std::string find_latexmk();
+/// True when a pdflatex log asks for another pass ("Label(s) may have changed. Rerun …",
+/// "Table widths have changed. Rerun LaTeX.", any package's "Rerun" hint).
+bool log_asks_rerun(const std::string& log);
+
+/// The pdflatex on PATH, or "" when there is none.
+std::string find_pdflatex();
+
+/// The name of the build folder inside the output directory: precompiled preambles, and
+/// the .aux and .log of each file's last pass.
+inline constexpr const char* kBuildFolder = "build";
+
+struct PdfOptions {
+    unsigned jobs = 0;  ///< how many pdflatex at once; 0: the number of cores
+    /// A build folder of an earlier run: the .aux of a file there is its first pass's
+    /// guess at the references, so an unchanged file takes one pass.
+    std::filesystem::path earlier;
+};
+
+/// Compiles each .tex file in `dir` (plain names) with pdflatex (-interaction=nonstopmode
+/// -halt-on-error -no-shell-escape), up to `jobs` at a time, in dir/build, and moves each
+/// PDF into `dir`. Files whose preambles agree up to the line with
+/// `\csname endofdump\endcsname` (or up to \begin{document}; comment lines aside) share
+/// one format made once with mylatexformat, so the preamble (TikZ…) is read once per run.
+/// Pages are held until the end of each document, so that "Page k of \pageref{LastPage}"
+/// in a head or foot is right in the first pass; a file runs again only while its log asks
+/// for a rerun (a reference in the body changed; at most 4 passes), its first pass starting
+/// from the .aux of its last run (opts.earlier). A failure does not stop the others.
+/// Progress goes to stderr as `[12/60] solutions-06.pdf` when stderr is a terminal.
+/// Throws std::runtime_error when pdflatex is not on PATH.
+PdfReport build_pdfs(const std::filesystem::path& dir, const std::vector<std::string>& tex_files,
+                     const PdfOptions& opts = {});
 
 /// One pdflatex pass over `tex` in `dir`, for a document that needs no second one (no
-/// references: the class summary), about half latexmk's time. Returns "" on success, else
-/// the first LaTeX error (the PDF removed); .aux and .log are removed either way.
+/// references: the class summary, the combined sheets). Returns "" on success, else the
+/// first LaTeX error (the PDF removed); .aux and .log are removed either way.
 std::string build_pdf_single_pass(const std::filesystem::path& dir, const std::string& tex);
 
-/// Compiles each .tex file in `dir` (plain names) with
-/// `latexmk -pdf -interaction=nonstopmode -halt-on-error -no-shell-escape`, up to `jobs`
-/// at a time (0: the number of cores). A failure does not stop the others. Progress goes
-/// to stderr: `[12/60] solutions-06.pdf` lines when stderr is a terminal, else nothing (the
-/// caller prints a summary). Overfull lines of each built file are collected in
-/// `warnings`. Auxiliary files are removed afterwards (`latexmk -c`).
-/// Throws std::runtime_error when latexmk is not on PATH.
-PdfReport build_pdfs(const std::filesystem::path& dir, const std::vector<std::string>& tex_files, unsigned jobs = 0);
+/// Writes `out` (a plain name in `dir`): every PDF of `pdfs` (in `dir`) one after the
+/// other, each padded with a blank page to an even count so that, printed on both sides,
+/// each starts on a sheet of its own (pdfpages). `pages` gives each one's page count.
+/// Returns "" on success, else the error.
+std::string build_combined_pdf(const std::filesystem::path& dir, const std::vector<std::string>& pdfs,
+                               const std::vector<int>& pages, const std::string& out);
 
 }  // namespace hamilton

@@ -16,6 +16,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -226,6 +227,9 @@ Templates Templates::load(const fs::path& dir) {
     Templates t;
     t.sheet = read_file(dir / "sheet.tex");
     t.solutions = read_file(dir / "solutions.tex");
+    // a teacher's directory of templates from before the answer table may not have one
+    std::error_code ec;
+    t.answers = read_file(fs::exists(dir / "answers.tex", ec) ? dir / "answers.tex" : default_dir() / "answers.tex");
     return t;
 }
 
@@ -235,9 +239,32 @@ using kainjow::mustache::data;
 using kainjow::mustache::list;
 using kainjow::mustache::mustache;
 
+std::string trim_latex(const std::string& s) {
+    const auto b = s.find_first_not_of(" \n\t");
+    if (b == std::string::npos) return "";
+    return s.substr(b, s.find_last_not_of(" \n\t") - b + 1);
+}
+
 std::string points_text(double p) {
     const std::string n = format_decimal(p);
     return n + (n == "1" ? " mark" : " marks");
+}
+
+/// `text` escaped for LaTeX with a break allowed after every character: a student id of
+/// up to 64 characters, which TeX could not otherwise break, in a narrow column.
+std::string breakable_latex(const std::string& text) {
+    std::string out;
+    for (std::size_t i = 0; i < text.size();) {
+        std::size_t len = 1;
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        if (c >= 0xf0) len = 4;
+        else if (c >= 0xe0) len = 3;
+        else if (c >= 0xc0) len = 2;
+        if (!out.empty()) out += "\\allowbreak{}";
+        out += prose_latex(text.substr(i, len));
+        i += len;
+    }
+    return out;
 }
 
 data header_data(const Sheet& sheet, const Variant& v) {
@@ -250,6 +277,7 @@ data header_data(const Sheet& sheet, const Variant& v) {
     d.set("seed", std::to_string(sheet.spec.seed));
     d.set("has_student", v.student.has_value());
     d.set("student", v.student ? v.student->id : std::string());
+    d.set("student_breakable", v.student ? breakable_latex(v.student->id) : std::string());
     d.set("student_name", v.student ? v.student->name : std::string());
     double total = 0;
     for (const Exercise& e : v.exercises) total += sheet.spec_of(e).grading.points;
@@ -364,6 +392,101 @@ std::string variant_file_name(const std::string& stem, int variant, int variant_
     return stem + "-" + n + ext;
 }
 
+namespace {
+
+// The answer table's page as templates/answers.tex sets it: A4 landscape, 1.5cm margins,
+// 11pt. A digit is 0.5em = 5.5pt = 0.193cm; a column's padding (\tabcolsep) 2 × 6pt.
+constexpr double kAnswerTextWidthCm = 26.7;
+constexpr double kDigitCm = 0.193;
+constexpr double kColumnPaddingCm = 0.42;
+constexpr int kMaxAnswerColumns = 8;
+
+std::string cm(double x) {
+    return format_decimal(std::floor(x * 100) / 100, 2) + "cm";
+}
+
+}  // namespace
+
+std::string render_answer_table(const Sheet& sheet, const Templates& t) {
+    if (sheet.variants.empty()) throw std::logic_error("render_answer_table(): a sheet without variants");
+    // the narrowest column that holds every answer's widest unbreakable piece, and the
+    // label column wide enough for the longest id
+    double need_units = 8;
+    std::size_t longest_id = 0;
+    for (const Variant& v : sheet.variants)
+        for (const Exercise& e : v.exercises) {
+            longest_id = std::max(longest_id, sheet.spec_of(e).id.size());
+            for (const PartAnswer& a : e.solution.answers)
+                need_units = std::max(need_units, widest_unbreakable_width(show(a.value).latex));
+        }
+    const double need = need_units * kDigitCm * 1.05;  // the estimate is a rough one
+    // the exercise column holds "12 polar1", the part column "(d) area"
+    const double label = std::clamp(0.16 * static_cast<double>(longest_id + 4), 1.8, 6.0);
+    bool any_parts = false;
+    for (const Exercise& e : sheet.variants.front().exercises) any_parts = any_parts || e.solution.has_parts();
+    const double part = any_parts ? 1.9 : 0.0;
+    const double room = kAnswerTextWidthCm - label - (any_parts ? part + kColumnPaddingCm : 0) - 0.1;
+    int columns = 1;
+    for (int k = kMaxAnswerColumns; k >= 1; --k)
+        if (room / k - kColumnPaddingCm >= need) {
+            columns = k;
+            break;
+        }
+    columns = std::min(columns, static_cast<int>(sheet.variants.size()));
+    const double width = room / columns - kColumnPaddingCm;
+
+    data d = header_data(sheet, sheet.variants.front());
+    list tables;
+    static const char* letters = "abcdefghijklmnopqrstuvwxyz";
+    for (std::size_t from = 0; from < sheet.variants.size(); from += static_cast<std::size_t>(columns)) {
+        const std::size_t to = std::min(sheet.variants.size(), from + static_cast<std::size_t>(columns));
+        data table;
+        table.set("columns", std::to_string(to - from));
+        table.set("column_width", cm(width));
+        table.set("label_width", cm(label));
+        table.set("has_parts", any_parts);
+        table.set("part_width", cm(part));
+        list heads;
+        for (std::size_t v = from; v < to; ++v) {
+            data h;
+            h.set("number", std::to_string(sheet.variants[v].number));
+            h.set("has_student", sheet.variants[v].student.has_value());
+            h.set("student", sheet.variants[v].student ? breakable_latex(sheet.variants[v].student->id) : std::string());
+            heads.push_back(h);
+        }
+        table.set("variants", heads);
+        list rows;
+        const Variant& first = sheet.variants[from];
+        for (std::size_t i = 0; i < first.exercises.size(); ++i) {
+            const Exercise& e = first.exercises[i];
+            const std::vector<PartAnswer>& parts = e.solution.answers;
+            for (std::size_t k = 0; k < parts.size(); ++k) {
+                data row;
+                row.set("first", k == 0 && i > 0);
+                row.set("exercise", k == 0 ? "\\textbf{" + std::to_string(i + 1) + "}\\enspace{\\footnotesize " +
+                                                 prose_latex(sheet.spec_of(e).id) + "}"
+                                           : std::string());
+                row.set("part", e.solution.has_parts() ? std::string("(") + letters[k % 26] + ")~\\(" +
+                                                             part_symbol_latex(parts[k]) + "\\)"
+                                                       : std::string());
+                list cells;
+                for (std::size_t v = from; v < to; ++v) {
+                    const std::vector<PartAnswer>& answers = sheet.variants[v].exercises.at(i).solution.answers;
+                    data c;
+                    c.set("answer", k < answers.size() ? trim_latex(show(answers[k].value).latex) : std::string());
+                    cells.push_back(c);
+                }
+                row.set("cells", cells);
+                rows.push_back(row);
+            }
+        }
+        table.set("rows", rows);
+        tables.push_back(table);
+    }
+    d.set("tables", tables);
+    return render(t.answers, "answers.tex", d);
+}
+
 std::vector<OutputFile> sheet_files(const Sheet& sheet, const Templates& t) {
     std::vector<OutputFile> files;
     const int count = sheet.spec.variants;
@@ -372,6 +495,7 @@ std::vector<OutputFile> sheet_files(const Sheet& sheet, const Templates& t) {
     for (const Variant& v : sheet.variants)
         files.push_back(
             {variant_file_name("solutions", v.number, count, ".tex"), render_solutions_sheet(sheet, v, t)});
+    files.push_back({"answers.tex", render_answer_table(sheet, t)});
     files.push_back({"key.json", key_json(sheet).dump(1) + "\n"});
     return files;
 }
@@ -430,6 +554,19 @@ void Staging::commit(const std::vector<std::string>& names) {
         fs::rename(tmp_ / n, dir_ / n, ec);
         if (ec) throw std::runtime_error("cannot move " + n + " into " + dir_.string() + ": " + ec.message());
     }
+}
+
+void Staging::commit_folder(const std::string& name) {
+    if (!plain_name(name)) throw std::logic_error("Staging::commit_folder(): not a plain file name: " + name);
+    std::error_code ec;
+    if (!fs::is_directory(tmp_ / name, ec)) return;
+    // the old one moves into the staging directory, which the destructor removes
+    if (fs::exists(dir_ / name, ec)) {
+        fs::rename(dir_ / name, tmp_ / (name + ".old"), ec);
+        if (ec) throw std::runtime_error("cannot replace " + (dir_ / name).string() + ": " + ec.message());
+    }
+    fs::rename(tmp_ / name, dir_ / name, ec);
+    if (ec) throw std::runtime_error("cannot move " + name + " into " + dir_.string() + ": " + ec.message());
 }
 
 }  // namespace hamilton

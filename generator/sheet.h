@@ -57,7 +57,9 @@ nlohmann::ordered_json key_json(const Sheet& sheet);
 struct Templates {
     std::string sheet;
     std::string solutions;
-    /// Reads DIR/sheet.tex and DIR/solutions.tex; throws std::runtime_error naming the file.
+    std::string answers;  ///< the markers' answer table
+    /// Reads DIR/sheet.tex, DIR/solutions.tex and DIR/answers.tex (the built-in one when
+    /// DIR has none); throws std::runtime_error naming the file.
     static Templates load(const std::filesystem::path& dir);
     /// The built-in directory (HAMILTON_TEMPLATE_DIR).
     static std::filesystem::path default_dir();
@@ -68,6 +70,11 @@ struct Templates {
 std::string render_problem_sheet(const Sheet& sheet, const Variant& v, const Templates& t);
 std::string render_solutions_sheet(const Sheet& sheet, const Variant& v, const Templates& t);
 
+/// The markers' answer table of every variant (answers.tex): per exercise and part, each
+/// variant's final answer typeset as in the key, as many variants side by side as the
+/// widest answer allows.
+std::string render_answer_table(const Sheet& sheet, const Templates& t);
+
 /// "sheet-07.tex": two digits, three when there are more than 99 variants, four past 999.
 std::string variant_file_name(const std::string& stem, int variant, int variant_count, const std::string& ext);
 
@@ -76,7 +83,8 @@ struct OutputFile {
     std::string content;
 };
 
-/// Every file of the sheet: sheet-NN.tex and solutions-NN.tex for each variant, then key.json.
+/// Every file of the sheet: sheet-NN.tex and solutions-NN.tex for each variant, then
+/// answers.tex and key.json.
 std::vector<OutputFile> sheet_files(const Sheet& sheet, const Templates& t);
 
 /// A temporary directory next to DIR in which output is written completely before it is
@@ -94,6 +102,8 @@ public:
     void write(const OutputFile& f);
     /// Renames the named staged files into DIR (created if missing), each atomically.
     void commit(const std::vector<std::string>& names);
+    /// Replaces the folder DIR/name (if any) with the staged folder of that name.
+    void commit_folder(const std::string& name);
 
 private:
     std::filesystem::path dir_;

@@ -12,7 +12,7 @@ packages=(
   libcsv-dev                         # RFC 4180 submissions
   libpugixml-dev                     # Moodle XML export
   doctest-dev libbenchmark-dev
-  latexmk texlive-latex-base texlive-latex-recommended texlive-latex-extra
+  latexmk texlive-latex-base texlive-latex-recommended texlive-latex-extra   # extra: mylatexformat (--pdf precompiles the preamble); recommended: pdfpages (--combined)
   texlive-pictures texlive-fonts-recommended
   poppler-utils                      # pdftoppm, to look at the sheets
   libxml2-utils                      # xmllint: the Moodle export test checks well-formedness strictly

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 
 #include <filesystem>
 #include <string>
@@ -151,4 +152,61 @@ TEST_CASE("cli: export moodle writes one Cloze question per exercise and variant
     const Run bad = run("export moodle " + (d / "bad.yaml").string() + " --out " + (d / "q2.xml").string());
     CHECK(bad.status == 2);
     CHECK_FALSE(fs::exists(d / "q2.xml"));
+}
+
+namespace {
+
+/// The page count pdfinfo (poppler-utils, scripts/setup.sh) reads from a PDF; -1 if none.
+int pdf_pages(const fs::path& pdf) {
+    const fs::path out = pdf.string() + ".info";
+    const std::string cmd = "pdfinfo '" + pdf.string() + "' > '" + out.string() + "' 2>/dev/null";
+    if (std::system(cmd.c_str()) != 0) return -1;
+    const std::string info = read(out);
+    const std::size_t at = info.find("Pages:");
+    return at == std::string::npos ? -1 : std::atoi(info.c_str() + at + 6);
+}
+
+}  // namespace
+
+TEST_CASE("cli: generate --pdf --combined writes every PDF, the answer table and the sheets for printing, in one build folder") {
+    const fs::path d = scratch("pdf-combined");
+    write(d / "spec.yaml",
+          "title: Two exercises\nseed: 3\nvariants: 3\nexercises:\n"
+          "  - {id: a, family: complex.mul}\n"
+          "  - {id: t, family: rotation.triangle, points: 4}\n");
+    const Run r = run("generate '" + (d / "spec.yaml").string() + "' --out '" + (d / "out").string() + "' --pdf --combined");
+    REQUIRE_MESSAGE(r.status == 0, r.err);
+    CHECK(r.out.find("built 8 of 8 PDFs") != std::string::npos);  // 3 sheets, 3 solutions, answers, sheets
+    CHECK(r.err.find("warning") == std::string::npos);
+    for (const char* f : {"sheet-01.pdf", "solutions-03.pdf", "answers.tex", "answers.pdf", "sheets.pdf",
+                          "build/preamble-1.fmt", "build/preamble-2.fmt", "build/sheet-01.aux"})
+        CHECK_MESSAGE(fs::exists(d / "out" / f), f);
+    CHECK_FALSE(fs::exists(d / "out" / "sheet-01.log"));  // logs of built files stay in the build folder
+    // each sheet padded to an even count: its students' sheets start on a sheet of paper of their own
+    int expected = 0;
+    for (const char* s : {"sheet-01.pdf", "sheet-02.pdf", "sheet-03.pdf"}) {
+        const int n = pdf_pages(d / "out" / s);
+        REQUIRE(n > 0);
+        expected += n + n % 2;
+    }
+    CHECK(pdf_pages(d / "out" / "sheets.pdf") == expected);
+    CHECK(pdf_pages(d / "out" / "answers.pdf") == 1);
+    const std::string answers = read(d / "out" / "answers.tex");
+    CHECK(answers.find("\\textbf{Variant 3}") != std::string::npos);
+    CHECK(answers.find("(d)~\\(\\text{area}\\)") != std::string::npos);
+
+    // again into the same folder: the build folder is replaced, the PDFs with it
+    const Run again = run("generate '" + (d / "spec.yaml").string() + "' --out '" + (d / "out").string() + "' --pdf");
+    REQUIRE_MESSAGE(again.status == 0, again.err);
+    CHECK(again.out.find("built 7 of 7 PDFs") != std::string::npos);
+    CHECK(fs::exists(d / "out" / "build" / "preamble-1.fmt"));
+}
+
+TEST_CASE("cli: generate --combined without --pdf is a usage error, and nothing is written") {
+    const fs::path d = scratch("combined-alone");
+    write(d / "spec.yaml", "title: T\nseed: 3\nexercises:\n  - {id: a, family: complex.mul}\n");
+    const Run r = run("generate '" + (d / "spec.yaml").string() + "' --out '" + (d / "out").string() + "' --combined");
+    CHECK(r.status == 2);
+    CHECK(r.err.find("--pdf") != std::string::npos);
+    CHECK_FALSE(fs::exists(d / "out"));
 }

@@ -76,14 +76,15 @@ TEST_CASE("sheet: the same spec and seed give byte-identical files") {
     const SheetSpec spec = parse_spec(kSpec, "t.yaml");
     const auto a = sheet_files(build_sheet(spec), templates());
     const auto b = sheet_files(build_sheet(spec), templates());
-    REQUIRE(a.size() == 9);  // 4 sheets, 4 solutions, key
+    REQUIRE(a.size() == 10);  // 4 sheets, 4 solutions, the answer table, key
     for (std::size_t k = 0; k < a.size(); ++k) {
         CHECK(a[k].name == b[k].name);
         CHECK(a[k].content == b[k].content);
     }
     CHECK(a[0].name == "sheet-01.tex");
     CHECK(a[4].name == "solutions-01.tex");
-    CHECK(a[8].name == "key.json");
+    CHECK(a[8].name == "answers.tex");
+    CHECK(a[9].name == "key.json");
     // another seed draws other exercises
     const auto c = sheet_files(build_sheet(parse_spec(kSpec, "t.yaml", SpecOverrides{99, {}})), templates());
     CHECK(c[8].content != a[8].content);
@@ -198,11 +199,11 @@ TEST_CASE("generate: writes the sheets and the key, byte-identical on a second r
     spit(d / "spec.yaml", kSpec);
     const Run r1 = run_hamilton("generate " + (d / "spec.yaml").string() + " --out " + (d / "out1").string());
     REQUIRE_MESSAGE(r1.status == 0, r1.err);
-    CHECK(r1.out.find("wrote 4 problem sheets, 4 solutions sheets and key.json") != std::string::npos);
+    CHECK(r1.out.find("wrote 4 problem sheets, 4 solutions sheets, answers.tex and key.json") != std::string::npos);
     const Run r2 = run_hamilton("generate " + (d / "spec.yaml").string() + " --out " + (d / "out2").string());
     REQUIRE(r2.status == 0);
     const auto a = dir_contents(d / "out1"), b = dir_contents(d / "out2");
-    CHECK(a.size() == 9);
+    CHECK(a.size() == 10);  // 4 sheets, 4 solutions, answers.tex, key.json
     CHECK(a == b);
     // no staging directory is left next to the output
     for (const auto& e : fs::directory_iterator(d)) CHECK(e.path().filename().string().find(".hamilton-") == std::string::npos);
@@ -363,14 +364,3 @@ TEST_CASE("sheet: an exercise graded numerically says so under its statement; ex
     CHECK(notes == 1);  // only q3 is numeric
 }
 
-TEST_CASE("pdf: overfull lines wider than 10pt are reported with their exercise; TeX's small slack is not") {
-    const std::string tex = "\\begin{document}\n\\exerciseheading{1}{1 mark}\nx\n\\exerciseheading{2}{2 marks}\ny\nz\n";
-    const std::string log =
-        "Overfull \\hbox (81.2pt too wide) in paragraph at lines 5--6\n"
-        "Overfull \\hbox (3.1pt too wide) in paragraph at lines 3--3\n"
-        "Overfull \\hbox (12.5pt too wide) detected at line 3\n"
-        "Overfull \\hbox (20.0pt too wide) in paragraph at lines 1--1\n";
-    CHECK(overfull_lines(log, tex) == std::vector<std::string>{"exercise 2: a line 81.2pt too wide (line 5)",
-                                                              "exercise 1: a line 12.5pt too wide (line 3)",
-                                                              "a line 20.0pt too wide (line 1)"});
-}

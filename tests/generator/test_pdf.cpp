@@ -1,0 +1,96 @@
+// PDFs: what a pdflatex log reports (overfull lines, warnings, reruns), and sheets of every
+// family in many variants that build with nothing into the margin and no LaTeX warning.
+#include "families/family.h"
+#include "families/steps.h"
+#include "generator/pdf.h"
+#include "generator/sheet.h"
+#include "generator/spec.h"
+
+#include "tests/binary_runner.h"
+
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace hamilton;
+namespace fs = std::filesystem;
+
+TEST_CASE("pdf: every overfull line over 1pt and every LaTeX warning is named with its exercise and line") {
+    const std::string tex = "\\begin{document}\n\\exerciseheading{1}{1 mark}\nx\n\\exerciseheading{2}{2 marks}\ny\nz\n";
+    const std::string log =
+        "Overfull \\hbox (81.2pt too wide) in paragraph at lines 5--6\n"
+        "Overfull \\hbox (0.9pt too wide) in paragraph at lines 3--3\n"
+        "Overfull \\hbox (1.5pt too wide) detected at line 3\n"
+        "Overfull \\vbox (12.0pt too high) has occurred while \\output is active\n"
+        "LaTeX Warning: Reference `LastPage' on page 1 undefined on input line 5.\n"
+        "LaTeX Font Warning: Font shape `T1/ppl/m/scit' undefined\n"
+        "(Font)              using `T1/ppl/m/sc' instead on input line 3.\n"
+        "Package needspace Warning: something odd.\n"
+        "Underfull \\hbox (badness 10000) in paragraph at lines 3--3\n";
+    CHECK(log_warnings(log, tex) ==
+          std::vector<std::string>{"exercise 2: a line 81.2pt too wide (line 5)",
+                                   "exercise 1: a line 1.5pt too wide (line 3)",
+                                   "a page 12.0pt too high",
+                                   "exercise 2: LaTeX Warning: Reference `LastPage' on page 1 undefined (line 5)",
+                                   "exercise 1: LaTeX Font Warning: Font shape `T1/ppl/m/scit' undefined using `T1/ppl/m/sc' instead (line 3)",
+                                   "Package needspace Warning: something odd."});
+    CHECK(overfull_lines(log, tex) ==
+          std::vector<std::string>{"exercise 2: a line 81.2pt too wide (line 5)", "exercise 1: a line 1.5pt too wide (line 3)"});
+}
+
+TEST_CASE("pdf: a log asks for another pass when a label or a table changed, not otherwise") {
+    CHECK(log_asks_rerun("LaTeX Warning: Label(s) may have changed. Rerun to get cross-references right.\n"));
+    CHECK(log_asks_rerun("Package longtable Warning: Table widths have changed. Rerun LaTeX.\n"));
+    CHECK(log_asks_rerun("Package rerunfilecheck Warning: File `x.out' has changed.\n(rerunfilecheck)                Rerun to get outlines right\n"));
+    CHECK_FALSE(log_asks_rerun("Output written on sheet-01.pdf (17 pages, 118686 bytes).\n"));
+    CHECK_FALSE(log_asks_rerun("[]\\T1/ppl/m/n/10.95 Rerun the experiment\n"));
+}
+
+namespace {
+
+bool on_path(const std::string& tool) {
+    const char* path = std::getenv("PATH");
+    if (!path) return false;
+    std::stringstream ss(path);
+    for (std::string d; std::getline(ss, d, ':');)
+        if (!d.empty() && ::access((fs::path(d) / tool).c_str(), X_OK) == 0) return true;
+    return false;
+}
+
+}  // namespace
+
+TEST_CASE("pdf: sheets, solutions and the answer table of every family, 8 variants, with nothing into the margin and no warning") {
+    // scripts/setup.sh installs TeX Live: a missing pdflatex is a broken set-up, not a skip
+    REQUIRE_MESSAGE(on_path("pdflatex"), "pdflatex is not on PATH: run scripts/setup.sh");
+    // every family drawn with its diagram on the sheet too, and asked in steps where it has a chain
+    std::string text = "title: Every family\ncourse: Quaternions\nseed: 4711\nvariants: 8\nexercises:\n";
+    int k = 0;
+    for (const Family* f : all_families()) {
+        text += "  - {id: e" + std::to_string(k++) + ", family: " + std::string(f->name()) + ", diagram: true}\n";
+        if (!f->steps().empty())
+            text += "  - {id: e" + std::to_string(k++) + ", family: " + std::string(f->name()) + ", ask: steps, points: 4}\n";
+    }
+    const Sheet s = build_sheet(parse_spec(text, "every.yaml"));
+    const fs::path d = hamilton::test::scratch("pdf", "every-family");
+    std::vector<std::string> tex;
+    for (const OutputFile& f : sheet_files(s, Templates::load(fs::path(HAMILTON_SOURCE_DIR) / "templates"))) {
+        hamilton::test::spit(d / f.name, f.content);
+        if (f.name.size() > 4 && f.name.compare(f.name.size() - 4, 4, ".tex") == 0) tex.push_back(f.name);
+    }
+    REQUIRE(tex.size() == 17);  // 8 sheets, 8 solutions, the answer table
+    const PdfReport report = build_pdfs(d, tex);
+    for (const PdfFailure& f : report.failures) FAIL_CHECK((d / f.file).string() << ": " << f.error);
+    for (const PdfWarning& w : report.warnings) FAIL_CHECK((d / w.file).string() << ": " << w.message);
+    CHECK(report.built.size() == 17);
+    CHECK(report.formats == 2);  // one for the sheets, one for the solutions
+    for (const PdfBuilt& b : report.details) {
+        CHECK_MESSAGE(b.pages > 0, b.pdf);
+        CHECK_MESSAGE(b.passes <= 2, b.pdf << " took " << b.passes << " passes");
+    }
+}
