@@ -61,14 +61,16 @@ constexpr const char* kOnePassFile = "hamilton-onepass.tex";
 /// pages are held as boxes until the end of the document, when its last page is known, and
 /// only then get their heads and feet and are shipped, so that "Page 3 of \pageref{LastPage}"
 /// is right in the first pass. \pageref{LastPage} in the body (typeset before the end) still
-/// needs the .aux of a pass before: then the label is left as read, and LaTeX's own check
-/// asks for a rerun when it changed. Past kHeldPages pages (TeX's memory) the pages go out
-/// as they come, as without it.
+/// needs the .aux of a pass before: every reference goes through \@setref, which notes it,
+/// and then the label is left as read, so that LaTeX's own check asks for a rerun when it
+/// changed. Past kHeldPages pages (TeX's memory), or when a package (hyperref) has replaced
+/// the kernel's references, the pages go out as they come, as without it.
 constexpr const char* kOnePassTex = R"TEX(\makeatletter
 \newcount\hamilton@held \newcount\hamilton@k
 \newif\ifhamilton@replaying \newif\ifhamilton@bodyref
 \def\hamilton@LastPage{LastPage}
-\expandafter\let\expandafter\hamilton@kernelpageref\csname pageref \endcsname
+\let\hamilton@kernelpageref\@kernel@pageref
+\let\hamilton@setref\@setref
 \def\hamilton@noteref#1{%
   \ifhamilton@replaying\else
     \edef\hamilton@ref{#1}\ifx\hamilton@ref\hamilton@LastPage\global\hamilton@bodyreftrue\fi
@@ -110,11 +112,11 @@ constexpr const char* kOnePassTex = R"TEX(\makeatletter
   \global\hamilton@replayingfalse
   \endgroup}
 \def\hamilton@begin{%
-  \expandafter\ifx\csname pageref \endcsname\hamilton@kernelpageref
+  \ifx\@kernel@pageref\hamilton@kernelpageref\ifx\@setref\hamilton@setref
     \let\hamilton@outputpage\@outputpage
     \let\@outputpage\hamilton@hold
-    \expandafter\def\csname pageref \endcsname##1{\hamilton@noteref{##1}\hamilton@kernelpageref{##1}}%
-  \fi}
+    \def\@setref##1##2##3{\hamilton@noteref{##3}\hamilton@setref##1##2{##3}}%
+  \fi\fi}
 \def\hamilton@end{%
   \ifx\@outputpage\hamilton@hold
     \let\hamilton@found\@empty

@@ -179,7 +179,7 @@ TEST_CASE("cli: generate --pdf --combined writes every PDF, the answer table and
     CHECK(r.out.find("built 8 of 8 PDFs") != std::string::npos);  // 3 sheets, 3 solutions, answers, sheets
     CHECK(r.err.find("warning") == std::string::npos);
     for (const char* f : {"sheet-01.pdf", "solutions-03.pdf", "answers.tex", "answers.pdf", "sheets.pdf",
-                          "build/preamble-1.fmt", "build/preamble-2.fmt", "build/sheet-01.aux"})
+                          "build/preamble-1.fmt", "build/sheet-01.aux"})
         CHECK_MESSAGE(fs::exists(d / "out" / f), f);
     CHECK_FALSE(fs::exists(d / "out" / "sheet-01.log"));  // logs of built files stay in the build folder
     // each sheet padded to an even count: its students' sheets start on a sheet of paper of their own

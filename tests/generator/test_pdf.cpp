@@ -88,9 +88,34 @@ TEST_CASE("pdf: sheets, solutions and the answer table of every family, 8 varian
     for (const PdfFailure& f : report.failures) FAIL_CHECK((d / f.file).string() << ": " << f.error);
     for (const PdfWarning& w : report.warnings) FAIL_CHECK((d / w.file).string() << ": " << w.message);
     CHECK(report.built.size() == 17);
-    CHECK(report.formats == 2);  // one for the sheets, one for the solutions
+    CHECK(report.formats == 1);  // the sheets and the solutions share their preamble
     for (const PdfBuilt& b : report.details) {
         CHECK_MESSAGE(b.pages > 0, b.pdf);
-        CHECK_MESSAGE(b.passes <= 2, b.pdf << " took " << b.passes << " passes");
+        // "Page k of N" in the foot needs no second pass (the pages are held), nor does longtable
+        CHECK_MESSAGE(b.passes == 1, b.pdf << " took " << b.passes << " passes");
     }
+}
+
+TEST_CASE("pdf: 'Page k of N' in the foot takes one pass; the last page referred to in the body takes a second (regression: it kept ??)") {
+    REQUIRE_MESSAGE(on_path("pdflatex"), "pdflatex is not on PATH: run scripts/setup.sh");
+    const fs::path d = hamilton::test::scratch("pdf", "lastpage");
+    const std::string preamble =
+        "\\documentclass{article}\n\\usepackage{fancyhdr}\n\\usepackage{lastpage}\n\\csname endofdump\\endcsname\n"
+        "\\pagestyle{fancy}\\fancyhf{}\\fancyfoot[C]{Page \\thepage\\ of \\pageref{LastPage}}\n\\begin{document}\n";
+    const std::string pages = "A\\newpage B\\newpage C\n\\end{document}\n";
+    hamilton::test::spit(d / "foot-1.tex", preamble + pages);
+    hamilton::test::spit(d / "foot-2.tex", preamble + pages);
+    hamilton::test::spit(d / "body.tex", preamble + "This has \\pageref{LastPage} pages.\\newpage " + pages);
+    const PdfReport report = build_pdfs(d, {"foot-1.tex", "foot-2.tex", "body.tex"});
+    REQUIRE(report.failures.empty());
+    for (const PdfWarning& w : report.warnings) FAIL_CHECK(w.file << ": " << w.message);
+    REQUIRE(report.details.size() == 3);
+    CHECK(report.formats == 1);  // body.tex's preamble is the same up to the marker
+    CHECK(report.details[0].passes == 1);
+    CHECK(report.details[1].passes == 1);
+    CHECK(report.details[2].passes == 2);
+    CHECK(report.details[0].pages == 3);
+    CHECK(report.details[2].pages == 4);
+    // the second pass read the label the first wrote
+    CHECK(hamilton::test::slurp(d / "build" / "body.aux").find("\\newlabel{LastPage}{{}{4}}") != std::string::npos);
 }
