@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -296,7 +297,8 @@ std::vector<std::string> log_warnings(const std::string& log, const std::string&
             const long line = std::max(number_after(l, "lines"), number_after(l, "line"));
             const bool h = box[10] == 'h';
             std::ostringstream msg;
-            msg << exercise_prefix(tex, line) << (h ? "a line " : "a page ") << l.substr(n, l.find("pt") - n)
+            // TeX writes 2.58301pt; a tenth of a point says enough
+            msg << exercise_prefix(tex, line) << (h ? "a line " : "a page ") << std::fixed << std::setprecision(1) << pt
                 << (h ? "pt too wide" : "pt too high");
             if (line > 0) msg << " (line " << line << ")";
             out.push_back(msg.str());

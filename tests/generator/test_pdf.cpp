@@ -26,7 +26,7 @@ TEST_CASE("pdf: every overfull line over 1pt and every LaTeX warning is named wi
     const std::string log =
         "Overfull \\hbox (81.2pt too wide) in paragraph at lines 5--6\n"
         "Overfull \\hbox (0.9pt too wide) in paragraph at lines 3--3\n"
-        "Overfull \\hbox (1.5pt too wide) detected at line 3\n"
+        "Overfull \\hbox (1.54999pt too wide) detected at line 3\n"
         "Overfull \\vbox (12.0pt too high) has occurred while \\output is active\n"
         "LaTeX Warning: Reference `LastPage' on page 1 undefined on input line 5.\n"
         "LaTeX Font Warning: Font shape `T1/ppl/m/scit' undefined\n"
