@@ -279,14 +279,14 @@ Formula placement_sentence(Placement pl, const C& z) {
     auto x = [&](const char* rel) { return inline_math(sym("x = ") + show(z.first) + sym(rel)); };
     auto y = [&](const char* rel) { return inline_math(sym("y = ") + show(z.second) + sym(rel)); };
     switch (pl) {
-        case Placement::first: return x(" > 0") + prose(" and ") + y(" > 0") + prose(": z lies in the first quadrant, so θ = α.");
-        case Placement::second: return x(" < 0") + prose(" and ") + y(" > 0") + prose(": z lies in the second quadrant, so θ = π − α.");
-        case Placement::third: return x(" < 0") + prose(" and ") + y(" < 0") + prose(": z lies in the third quadrant.");
-        case Placement::fourth: return x(" > 0") + prose(" and ") + y(" < 0") + prose(": z lies in the fourth quadrant.");
-        case Placement::positive_real: return prose("z lies on the positive real axis.");
-        case Placement::negative_real: return prose("z lies on the negative real axis.");
-        case Placement::positive_imaginary: return prose("z lies on the positive imaginary axis.");
-        case Placement::negative_imaginary: return prose("z lies on the negative imaginary axis.");
+        case Placement::first: return x(" > 0") + prose(" and ") + y(" > 0") + prose(": ") + inline_math("z", "z") + prose(" lies in the first quadrant, so ") + inline_math("θ = α", "\\theta = \\alpha") + prose(".");
+        case Placement::second: return x(" < 0") + prose(" and ") + y(" > 0") + prose(": ") + inline_math("z", "z") + prose(" lies in the second quadrant, so ") + inline_math("θ = π − α", "\\theta = \\pi - \\alpha") + prose(".");
+        case Placement::third: return x(" < 0") + prose(" and ") + y(" < 0") + prose(": ") + inline_math("z", "z") + prose(" lies in the third quadrant.");
+        case Placement::fourth: return x(" > 0") + prose(" and ") + y(" < 0") + prose(": ") + inline_math("z", "z") + prose(" lies in the fourth quadrant.");
+        case Placement::positive_real: return inline_math("z", "z") + prose(" lies on the positive real axis.");
+        case Placement::negative_real: return inline_math("z", "z") + prose(" lies on the negative real axis.");
+        case Placement::positive_imaginary: return inline_math("z", "z") + prose(" lies on the positive imaginary axis.");
+        case Placement::negative_imaginary: return inline_math("z", "z") + prose(" lies on the negative imaginary axis.");
         case Placement::origin: break;
     }
     return {};
@@ -663,12 +663,16 @@ Family* complex_roots() {
              steps.push_back(make_step(prose("Every root has modulus ") + inline_math("r^(1/n)", "r^{1/n}"),
                                        {line(sym("r^(1/" + ns + ")", "r^{1/" + ns + "}"), show(roots.root_r))},
                                        Value::scalar(roots.root_r),
-                                       prose("If w = ρ(cos φ + i sin φ) and wⁿ = z, then ρⁿ = r and nφ = θ + 2πk for a whole number k.")));
+                                       prose("If ") + inline_math("w = ρ(cos φ + i sin φ)", "w = \\rho(\\cos\\varphi + i\\sin\\varphi)") + prose(" and ") +
+                                           inline_math("wⁿ = z", "w^n = z") + prose(", then ") + inline_math("ρⁿ = r", "\\rho^n = r") + prose(" and ") +
+                                           inline_math("nφ = θ + 2πk", "n\\varphi = \\theta + 2\\pi k") + prose(" for a whole number ") + inline_math("k", "k") + prose(".")));
              std::vector<MathLine> angle_lines{line(sym("phi_k", "\\phi_k"), sym("(theta + 2 pi k)/" + ns, "\\frac{\\theta + 2\\pi k}{" + ns + "}"))};
              for (long k = 0; k < n; ++k)
                  angle_lines.push_back(line(sym("phi_" + std::to_string(k), "\\phi_{" + std::to_string(k) + "}"), show(roots.angles[static_cast<std::size_t>(k)])));
              steps.push_back(make_step(prose("The arguments, ") + inline_math("k = 0, …, n − 1", "k = 0, \\dots, n - 1"), angle_lines, std::nullopt,
-                                       prose("k = n gives the argument of k = 0 again plus 2π: there are exactly n roots, 2π/n apart.")));
+                                       inline_math("k = n", "k = n") + prose(" gives the argument of ") + inline_math("k = 0", "k = 0") + prose(" again plus ") +
+                                           inline_math("2π", "2\\pi") + prose(": there are exactly ") + inline_math("n", "n") + prose(" roots, ") +
+                                           inline_math("2π/n", "\\tfrac{2\\pi}{n}") + prose(" apart.")));
              std::vector<MathLine> root_lines;
              Solution s;
              for (long k = 0; k < n; ++k) {
@@ -682,12 +686,13 @@ Family* complex_roots() {
                  s.answers.push_back({root_part(k), complex_value(roots.values[i].first, roots.values[i].second)});
              }
              steps.push_back(make_step(prose("The roots in the form ") + inline_math(sym("x + yi")), root_lines, std::nullopt,
-                                       prose("They are the corners of a regular " + ns + "-gon on the circle of radius r^(1/n).")));
+                                       prose("They are the corners of a regular " + ns + "-gon on the circle of radius ") +
+                                           inline_math("r^(1/n)", "r^{1/n}") + prose(".")));
              s.statement = prose("Find the " + ns + " complex numbers ") + inline_math(sym("w")) + prose(" with ") +
                            inline_math(sym("w^" + ns + " = z", "w^{" + ns + "} = z")) + prose(", where ") + z_is("z", z) +
                            prose(": root ") + inline_math(sym("w_k")) + prose(" has argument ") +
                            inline_math(sym("(theta + 2 pi k)/" + ns, "(\\theta + 2\\pi k)/" + ns)) + prose(" with ") +
-                           inline_math(sym("theta", "\\theta")) + prose(" = arg z in ") + inline_math(sym("[0, 2pi)", "[0, 2\\pi)")) +
+                           inline_math(sym("theta = arg z", "\\theta = \\arg z")) + prose(" in ") + inline_math(sym("[0, 2pi)", "[0, 2\\pi)")) +
                            prose(". Write each as ") + inline_math(sym("x + yi")) + prose(".");
              s.steps = std::move(steps);
              return s;

@@ -94,12 +94,15 @@ Family* rotation_axis_angle() {
              std::vector<Step> steps;
              steps.push_back(make_step(inline_math(sym("q")) + prose(" is a unit quaternion, so it describes a rotation"),
                                        {line(sym("|q|^2"), raw_sum(squares_of({q.w(), q.x(), q.y(), q.z()}))), cont(sym("1"))},
-                                       std::nullopt, prose("A rotation through θ about the unit axis n̂ is q = cos(θ/2) + sin(θ/2) n̂.")));
+                                       std::nullopt, prose("A rotation through ") + inline_math("θ", "\\theta") + prose(" about the unit axis ") + inline_math("n̂", "\\hat{n}") +
+                                               prose(" is ") + inline_math("q = cos(θ/2) + sin(θ/2) n̂", "q = \\cos\\tfrac{\\theta}{2} + \\sin\\tfrac{\\theta}{2}\\,\\hat{n}") + prose(".")));
              if (a.used != q)
                  steps.push_back(make_step(inline_math("w < 0", "w < 0") + prose(": use ") + inline_math("−q", "-q") + prose(", the same rotation, so that ") +
                                                inline_math("θ", "\\theta") + prose(" lies in ") + inline_math("[0, π]", "[0, \\pi]"),
                                            {line(sym("-q"), show(a.used))}, a.used.to_value(),
-                                           prose("q and −q rotate every point alike; cos(θ/2) ≥ 0 exactly when θ is in [0, π].")));
+                                           inline_math("q", "q") + prose(" and ") + inline_math("−q", "-q") + prose(" rotate every point alike; ") +
+                                               inline_math("cos(θ/2) ≥ 0", "\\cos\\tfrac{\\theta}{2} \\ge 0") + prose(" exactly when ") +
+                                               inline_math("θ ∈ [0, π]", "\\theta \\in [0, \\pi]") + prose(".")));
              const Formula w = show(a.used.w());
              steps.push_back(make_step(prose("The scalar part is ") + inline_math("cos(θ/2)", "\\cos\\tfrac{\\theta}{2}"),
                                        {line(sym("cos(theta/2)", "\\cos\\tfrac{\\theta}{2}"), w),
@@ -296,9 +299,12 @@ Quaternion matrix_quaternion(const Matrix3& m, std::vector<Step>* steps) {
               best == 0 ? sym("T") : entry_name(diag[best - 1])),
          cont(show(canonical(candidates[best])))},
         std::nullopt,
-        prose(best == 0 ? "T is the largest, so start from w: 4w² = 1 + T is then far from 0, and dividing by w is safe."
-                        : "A diagonal entry is the largest, so start from " + std::string(kComponentNames[b.pivot]) +
-                              ": its square is then far from 0, and dividing by it is safe.")));
+        best == 0 ? inline_math("T", "T") + prose(" is the largest, so start from ") + inline_math("w", "w") + prose(": ") +
+                        inline_math("4w² = 1 + T", "4w^2 = 1 + T") + prose(" is then far from 0, and dividing by ") +
+                        inline_math("w", "w") + prose(" is safe.")
+                  : prose("A diagonal entry is the largest, so start from ") +
+                        inline_math(std::string(kComponentNames[b.pivot]), std::string(kComponentNames[b.pivot])) +
+                        prose(": its square is then far from 0, and dividing by it is safe.")));
     const std::string pn = kComponentNames[b.pivot];
     Formula under_name = sym("1"), under_values = sym("1");
     for (int k = 0; k < 3; ++k) {
@@ -401,7 +407,8 @@ Step axis_quaternions_step(const EulerFactors& f, const ex& yaw, const ex& pitch
     one("y", "theta", "\\theta", "j", pitch, f.pitch, lines);
     one("x", "phi", "\\varphi", "i", roll, f.roll, lines);
     return make_step("The three rotations about the coordinate axes, from the half angles", lines, std::nullopt,
-                     prose("A rotation through α about a coordinate axis e is cos(α/2) + sin(α/2) e."));
+                     prose("A rotation through ") + inline_math("α", "\\alpha") + prose(" about a coordinate axis ") + inline_math("e", "e") +
+                         prose(" is ") + inline_math("cos(α/2) + sin(α/2) e", "\\cos\\tfrac{\\alpha}{2} + \\sin\\tfrac{\\alpha}{2}\\,e") + prose("."));
 }
 
 Formula angle_given(const ParamSet& p, const std::string& name, const std::string& greek_text, const std::string& greek) {
@@ -428,7 +435,8 @@ Family* rotation_euler() {
              return single_answer(prose("Find the unit quaternion of the orientation with yaw ") + angle_given(p, "yaw", "psi", "\\psi") +
                                       prose(", pitch ") + angle_given(p, "pitch", "theta", "\\theta") + prose(" and roll ") +
                                       angle_given(p, "roll", "phi", "\\varphi") +
-                                      prose(" (Z–Y′–X″ Tait–Bryan angles: roll about x first, then pitch about y, then yaw about z, so ") +
+                                      prose(" (") + inline_math("Z–Y′–X″", "Z\\text{--}Y'\\text{--}X''") +
+                                      prose(" Tait–Bryan angles: roll about x first, then pitch about y, then yaw about z, so ") +
                                       inline_math(sym("q = q_z(psi) q_y(theta) q_x(phi)", "q = q_z(\\psi)\\,q_y(\\theta)\\,q_x(\\varphi)")) + prose(")."),
                                   steps, q.to_value());
          },
@@ -499,8 +507,9 @@ Family* rotation_gimbal() {
                            "\\bigl(\\cos(a-b) + \\sin(a-b)\\,k\\bigr)\\,\\tfrac{\\sqrt{2}}{2}(1 + j)")),
                   cont(sym("q_z(psi - phi) q_y(90°)", "q_z(\\psi - \\varphi)\\,q_y(90^\\circ)"))},
                  std::nullopt,
-                 prose("cos a cos b + sin a sin b = cos(a − b) and sin a cos b − cos a sin b = sin(a − b): yaw and roll "
-                       "now turn about the same axis, so one of the three degrees of freedom is lost.")));
+                 inline_math("cos a cos b + sin a sin b = cos(a − b)", "\\cos a\\cos b + \\sin a\\sin b = \\cos(a - b)") + prose(" and ") +
+                     inline_math("sin a cos b − cos a sin b = sin(a − b)", "\\sin a\\cos b - \\cos a\\sin b = \\sin(a - b)") +
+                     prose(": yaw and roll now turn about the same axis, so one of the three degrees of freedom is lost.")));
              const ex diff = canonical(yaw - roll);
              std::vector<MathLine> yaw_lines{line(sym("psi'", "\\psi'"), sym("psi - phi", "\\psi - \\varphi")),
                                              cont(angle(yaw) + sym(" - ") + (negative(roll) ? paren(angle(roll)) : angle(roll))),
@@ -651,7 +660,8 @@ Family* rotation_slerp() {
                                                prose(", the same rotation, for the shorter arc"),
                                            {line(sym("-q2", "-q_2"), show(s.end)), line(sym("q1.(-q2)", "q_1 \\cdot (-q_2)"), show(s.dot))},
                                            s.end.to_value(),
-                                           prose("q₂ and −q₂ are the same orientation; the one nearer q₁ gives the shorter path.")));
+                                           inline_math("q₂", "q_2") + prose(" and ") + inline_math("−q₂", "-q_2") + prose(" are the same orientation; the one nearer ") +
+                                               inline_math("q₁", "q_1") + prose(" gives the shorter path.")));
              const Formula tt = show(s.t);
              if (s.same) {
                  steps.push_back(make_step(inline_math("q₁", "q_1") + prose(" and ") + inline_math("q₂", "q_2") +
@@ -679,7 +689,8 @@ Family* rotation_slerp() {
                      {line(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)"),
                            show(s.a) + sym(" ") + paren(show(q1)) + sym(" + ") + show(s.b) + sym(" ") + paren(show(s.end))),
                       cont(show(s.result))},
-                     s.result.to_value(), prose("The weights put q₁ at t = 0 and q₂ at t = 1, and keep the result a unit quaternion.")));
+                     s.result.to_value(), prose("The weights put ") + inline_math("q₁", "q_1") + prose(" at ") + inline_math("t = 0", "t = 0") + prose(" and ") +
+                         inline_math("q₂", "q_2") + prose(" at ") + inline_math("t = 1", "t = 1") + prose(", and keep the result a unit quaternion.")));
              }
              return single_answer(prose("Find the spherical linear interpolation ") +
                                       inline_math(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)")) + prose(" at ") +

@@ -211,7 +211,7 @@ Family* quaternion_normalise() {
              steps.push_back(make_step(prose("Divide every component by ") + inline_math(sym("|q|")),
                                        {line(sym("q/|q|", "\\frac{q}{|q|}"), show_factored(unit)), cont(show(unit))},
                                        unit.to_value(),
-                                       prose("A unit quaternion has modulus 1: dividing by |q| keeps its direction.")));
+                                       prose("A unit quaternion has modulus 1: dividing by ") + inline_math("|q|", "|q|") + prose(" keeps its direction.")));
              steps.push_back(make_step("Check: the result has modulus 1",
                                        {line(sym("|q/|q||^2", "\\left|\\tfrac{q}{|q|}\\right|^2"), raw_sum(squares_of(
                                             {unit.w(), unit.x(), unit.y(), unit.z()}))),

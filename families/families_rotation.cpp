@@ -67,8 +67,13 @@ void half_angle_reduction(const Vec3& axis, const ex& angle, const Vec3& point, 
     }
     lines.push_back(line(sym(name + "'"), show_point(reduced)));
     steps.push_back(make_step("Simplify with the double-angle formulas", lines, std::nullopt,
-                              prose("With c = cos(θ/2) and s = sin(θ/2): c² + s² = 1, c² − s² = cos θ and 2cs = sin θ, "
-                                    "so every product of the half angles is a cosine or sine of θ itself.")));
+                              prose("With ") + inline_math("c = cos(θ/2)", "c = \\cos\\tfrac{\\theta}{2}") + prose(" and ") +
+                                  inline_math("s = sin(θ/2)", "s = \\sin\\tfrac{\\theta}{2}") + prose(": ") +
+                                  inline_math("c² + s² = 1", "c^2 + s^2 = 1") + prose(", ") +
+                                  inline_math("c² − s² = cos θ", "c^2 - s^2 = \\cos\\theta") + prose(" and ") +
+                                  inline_math("2cs = sin θ", "2cs = \\sin\\theta") +
+                                  prose(", so every product of the half angles is a cosine or sine of ") + inline_math("θ", "\\theta") +
+                                  prose(" itself.")));
 }
 
 /// q r, the point as a pure quaternion multiplied by q: one step.
@@ -364,10 +369,11 @@ Family* rotation_triangle() {
                                    std::nullopt, prose("A rotation preserves lengths and angles, so the two areas agree."));
              steps.push_back(same);
              Solution s;
-             s.statement = prose("Using quaternions, rotate the triangle ABC with vertices ") +
+             s.statement = prose("Using quaternions, rotate the triangle ") + inline_math("ABC", "ABC") + prose(" with vertices ") +
                            inline_math(sym("A") + show_point(a)) + prose(", ") + inline_math(sym("B") + show_point(b)) +
-                           prose(", ") + inline_math(sym("C") + show_point(c)) + rotation_phrase(p) +
-                           prose(". Find the rotated vertices A', B', C' and the area of the triangle, and confirm that the rotation leaves it unchanged.");
+                           prose(", ") + inline_math(sym("C") + show_point(c)) + rotation_phrase(p) + prose(". Find the rotated vertices ") +
+                           inline_math("A', B', C'", "A', B', C'") +
+                           prose(" and the area of the triangle, and confirm that the rotation leaves it unchanged.");
              s.steps = std::move(steps);
              s.answers = {{"A", point_value(a2)}, {"B", point_value(b2)}, {"C", point_value(c2)}, {"area", Value::scalar(before)}};
              return s;
@@ -473,7 +479,8 @@ Family* rotation_matrix_family() {
                  {line(sym("R"), sym("[[1-2(y^2+z^2), 2(xy-wz), 2(xz+wy)], [2(xy+wz), 1-2(x^2+z^2), 2(yz-wx)], [2(xz-wy), 2(yz+wx), 1-2(x^2+y^2)]]",
                                      "\\begin{pmatrix} 1-2(y^2+z^2) & 2(xy-wz) & 2(xz+wy) \\\\ 2(xy+wz) & 1-2(x^2+z^2) & 2(yz-wx) \\\\ 2(xz-wy) & 2(yz+wx) & 1-2(x^2+y^2) \\end{pmatrix}")),
                   cont(show(m))},
-                 m, prose("R r equals q r q⁻¹ for every column vector r.")));
+                 m, inline_math("R r", "R\\,r") + prose(" equals ") + inline_math("q r q⁻¹", "q\\,r\\,q^{-1}") + prose(" for every column vector ") +
+                    inline_math("r", "r") + prose(".")));
              return single_answer(prose("Find the matrix R of the rotation") + rotation_phrase(p) +
                                prose(", acting on column vectors."),
                            steps, m);

@@ -131,7 +131,9 @@ Quaternion build_rotation(const Vec3& axis, const ex& angle, std::vector<Step>& 
     const std::string subscript = index == "1" ? "\u2081" : index == "2" ? "\u2082" : index;
     steps.push_back(make_step(prose("Build ") + inline_math(index.empty() ? qname : "q" + subscript, q_name.latex) +
                                   prose(" from the half angle"),
-                              lines, q.to_value(), prose("A rotation through θ uses cos(θ/2) and sin(θ/2): half the angle.")));
+                              lines, q.to_value(), prose("A rotation through ") + inline_math("θ", "\\theta") + prose(" uses ") +
+                                  inline_math("cos(θ/2)", "\\cos\\tfrac{\\theta}{2}") + prose(" and ") +
+                                  inline_math("sin(θ/2)", "\\sin\\tfrac{\\theta}{2}") + prose(": half the angle.")));
     return q;
 }
 

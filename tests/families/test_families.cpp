@@ -419,26 +419,33 @@ TEST_CASE("families: a negative-valued term is added as written, roots before fu
     CHECK(text(ex_of("3^(1/5)")) == "3^(1/5)");
 }
 
-TEST_CASE("families: a step title sets its maths as maths (regression: bold titles with text-mode maths, hyphens for minus)") {
-    // outside \( … \) a title's LaTeX is words: no relation, power, root, Greek letter or minus
-    // left as text, in drawn solutions of every family
-    static const std::vector<std::string> maths_as_text = {"=", "<", "≥", "²", "⁻", "√", "−", "θ", "α", "Ω", "π", "|", "^", "₁", "₂"};
+TEST_CASE("families: titles, notes and statements set their maths as maths (regression: bold titles with text-mode maths, hyphens for minus; notes with q = cos(θ/2) + sin(θ/2) n̂ in roman)") {
+    // outside \( … \) the LaTeX of prose is words: no relation, power, root, Greek letter or
+    // minus left as text (nor escaped into text with \ensuremath), in drawn solutions of every family
+    static const std::vector<std::string> maths_as_text = {"=", "<", "≥", "²", "⁻", "√", "−", "θ", "α", "Ω", "π", "|", "^", "₁", "₂",
+                                                           "\\ensuremath"};
+    const auto words_of = [](const std::string& latex) {
+        std::string words;
+        for (std::size_t at = 0; at < latex.size();) {
+            const std::size_t open = latex.find("\\(", at);
+            words += latex.substr(at, open == std::string::npos ? std::string::npos : open - at);
+            if (open == std::string::npos) break;
+            const std::size_t close = latex.find("\\)", open);
+            REQUIRE_MESSAGE(close != std::string::npos, latex);
+            at = close + 2;
+        }
+        return words;
+    };
     Rng rng(hamilton::test::test_seed());
     for (const Family* f : all_families()) {
         for (int n = 0; n < 8; ++n) {
             const Solution s = f->solve(f->draw(rng));
-            for (const Step& st : s.steps) {
-                std::string words;
-                for (std::size_t at = 0; at < st.title.latex.size();) {
-                    const std::size_t open = st.title.latex.find("\\(", at);
-                    words += st.title.latex.substr(at, open == std::string::npos ? std::string::npos : open - at);
-                    if (open == std::string::npos) break;
-                    const std::size_t close = st.title.latex.find("\\)", open);
-                    REQUIRE_MESSAGE(close != std::string::npos, st.title.latex);
-                    at = close + 2;
-                }
+            std::vector<const Formula*> prose_parts{&s.statement};
+            for (const Step& st : s.steps) prose_parts.insert(prose_parts.end(), {&st.title, &st.note});
+            for (const Formula* p : prose_parts) {
+                const std::string words = words_of(p->latex);
                 for (const std::string& m : maths_as_text)
-                    CHECK_MESSAGE(words.find(m) == std::string::npos, f->name() << ": \"" << st.title.latex << "\" has " << m << " as text");
+                    CHECK_MESSAGE(words.find(m) == std::string::npos, f->name() << ": \"" << p->latex << "\" has " << m << " as text");
             }
         }
     }
