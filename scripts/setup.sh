@@ -29,7 +29,8 @@ browser_modules() {
   local dir want have
   dir="$(dirname "$0")/../tests/browser"
   want="$(sed -n 's/.*"playwright-core": "\([0-9.]*\)".*/\1/p' "$dir/package.json")"
-  have="$(sed -n 's/^  "version": "\([0-9.]*\)".*/\1/p' "$dir/node_modules/playwright-core/package.json" 2>/dev/null)"
+  # none yet on a fresh clone: sed fails on the missing file, which set -e must not take for an error
+  have="$(sed -n 's/^  "version": "\([0-9.]*\)".*/\1/p' "$dir/node_modules/playwright-core/package.json" 2>/dev/null || true)"
   if [ "$have" != "$want" ]; then
     echo "setup: npm ci in tests/browser"
     (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
