@@ -52,22 +52,9 @@ TEST_CASE("pdf: a log asks for another pass when a label or a table changed, not
     CHECK_FALSE(log_asks_rerun("[]\\T1/ppl/m/n/10.95 Rerun the experiment\n"));
 }
 
-namespace {
-
-bool on_path(const std::string& tool) {
-    const char* path = std::getenv("PATH");
-    if (!path) return false;
-    std::stringstream ss(path);
-    for (std::string d; std::getline(ss, d, ':');)
-        if (!d.empty() && ::access((fs::path(d) / tool).c_str(), X_OK) == 0) return true;
-    return false;
-}
-
-}  // namespace
-
 TEST_CASE("pdf: sheets, solutions and the answer table of every family, 8 variants, with nothing into the margin and no warning") {
     // scripts/setup.sh installs TeX Live: a missing pdflatex is a broken set-up, not a skip
-    REQUIRE_MESSAGE(on_path("pdflatex"), "pdflatex is not on PATH: run scripts/setup.sh");
+    REQUIRE_MESSAGE(!find_pdflatex().empty(), "pdflatex is not on PATH: run scripts/setup.sh");
     // every family drawn with its diagram on the sheet too, and asked in steps where it has a chain
     std::string text = "title: Every family\ncourse: Quaternions\nseed: 4711\nvariants: 8\nexercises:\n";
     int k = 0;
@@ -96,8 +83,8 @@ TEST_CASE("pdf: sheets, solutions and the answer table of every family, 8 varian
     }
 }
 
-TEST_CASE("pdf: 'Page k of N' in the foot takes one pass; the last page referred to in the body takes a second (regression: it kept ??)") {
-    REQUIRE_MESSAGE(on_path("pdflatex"), "pdflatex is not on PATH: run scripts/setup.sh");
+TEST_CASE("pdf: 'Page k of N' in the foot takes one pass; the last page referred to in the body takes a second (regression: it kept the question marks of an unknown reference)") {
+    REQUIRE_MESSAGE(!find_pdflatex().empty(), "pdflatex is not on PATH: run scripts/setup.sh");
     const fs::path d = hamilton::test::scratch("pdf", "lastpage");
     const std::string preamble =
         "\\documentclass{article}\n\\usepackage{fancyhdr}\n\\usepackage{lastpage}\n\\csname endofdump\\endcsname\n"

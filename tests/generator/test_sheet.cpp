@@ -254,22 +254,9 @@ TEST_CASE("generate: a missing spec file is exit 2") {
     CHECK(!fs::exists("/tmp/hamilton-never"));
 }
 
-namespace {
-
-bool on_path(const std::string& tool) {
-    const char* path = std::getenv("PATH");
-    if (!path) return false;
-    std::stringstream ss(path);
-    for (std::string d; std::getline(ss, d, ':');)
-        if (!d.empty() && ::access((fs::path(d) / tool).c_str(), X_OK) == 0) return true;
-    return false;
-}
-
-}  // namespace
-
 TEST_CASE("sheet: generated sheets and solutions compile with pdflatex, without errors or overfull boxes") {
     // scripts/setup.sh installs TeX Live: a missing pdflatex is a broken set-up, not a skip
-    REQUIRE_MESSAGE(on_path("pdflatex"), "pdflatex is not on PATH: run scripts/setup.sh");
+    REQUIRE_MESSAGE(!find_pdflatex().empty(), "pdflatex is not on PATH: run scripts/setup.sh");
     // every family once, drawn, plus the notes' fixed examples with diagrams
     std::string text = "title: Compile test\ncourse: Quaternions\nseed: 11\nvariants: 1\nexercises:\n";
     int k = 0;
