@@ -67,12 +67,6 @@ std::int64_t now_ms() {
     return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
-std::string join_codes(const std::vector<std::string>& codes) {
-    std::string out;
-    for (const auto& c : codes) out += (out.empty() ? "" : ";") + c;
-    return out;
-}
-
 ordered_json number(double x) {
     const double r = std::round(x);
     if (std::fabs(x - r) < 1e-9 && std::fabs(r) < 1e15) return static_cast<long long>(r);
@@ -397,7 +391,7 @@ struct Server::Impl {
         a.parsed_latex = v.parsed_latex;
         a.correct = v.correct;
         a.score = v.score;
-        a.feedback = join_codes(v.feedback);
+        a.feedback = join_feedback(v.feedback);
         a.message = v.message;
         a.time_ms = now_ms();
         // an unreadable answer is an attempt too (the live preview showed the reading before Submit)
@@ -472,14 +466,9 @@ struct Server::Impl {
         const StudentRecord* who = subject(req, s, false);
         ordered_json list = ordered_json::array();
         for (const AttemptRecord& a : db.attempts(who ? who->id : std::string())) {
-            ordered_json feedback = ordered_json::array();
-            for (std::size_t i = 0; i < a.feedback.size();) {
-                const std::size_t end = std::min(a.feedback.find(';', i), a.feedback.size());
-                feedback.push_back(a.feedback.substr(i, end - i));
-                i = end + 1;
-            }
+            const ordered_json feedback = split_feedback(a.feedback);
             list.push_back({{"student", a.student}, {"question", a.question}, {"answer", a.answer}, {"parsed", a.parsed},
-                            {"score", number(a.awarded)}, {"feedback", std::move(feedback)},
+                            {"score", number(a.awarded)}, {"feedback", feedback},
                             {"time", format_utc_time(a.time_ms / 1000)}, {"attempt", a.number}, {"correct", a.correct},
                             {"message", a.message}});
         }

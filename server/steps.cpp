@@ -20,11 +20,7 @@ Verdict verdict_of(const AttemptRecord& a) {
     Verdict v;
     v.correct = a.correct;
     v.score = a.score;
-    for (std::size_t i = 0; i < a.feedback.size();) {
-        const std::size_t end = std::min(a.feedback.find(';', i), a.feedback.size());
-        v.feedback.push_back(a.feedback.substr(i, end - i));
-        i = end + 1;
-    }
+    v.feedback = split_feedback(a.feedback);
     v.message = a.message;
     v.parsed = a.parsed;
     v.parsed_latex = a.parsed_latex;

@@ -3,6 +3,7 @@
 
 #include "common/error.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -57,10 +58,26 @@ struct AttemptRecord {
     bool correct = false;
     double score = 0;    ///< the verdict's score, 0..1
     double awarded = 0;  ///< points: score × points × (1 − penalty·(number − 1)), at least 0
-    std::string feedback;  ///< codes joined by ';'
+    std::string feedback;  ///< codes joined by ';' (join_feedback)
     std::string message;
     std::int64_t time_ms = 0;  ///< milliseconds since the epoch
 };
+
+/// Feedback codes as an attempt stores them, "incorrect;sign-error", and back.
+inline std::string join_feedback(const std::vector<std::string>& codes) {
+    std::string out;
+    for (const auto& c : codes) out += (out.empty() ? "" : ";") + c;
+    return out;
+}
+inline std::vector<std::string> split_feedback(const std::string& joined) {
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < joined.size();) {
+        const std::size_t end = std::min(joined.find(';', i), joined.size());
+        out.push_back(joined.substr(i, end - i));
+        i = end + 1;
+    }
+    return out;
+}
 
 /// The storage a server uses; SQLite today (SqliteStorage), written against this interface
 /// so a PostgreSQL backend can take its place. Every method is safe to call from several
