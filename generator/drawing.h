@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -21,6 +22,15 @@ inline P2 operator+(P2 a, P2 b) { return {a.x + b.x, a.y + b.y}; }
 inline P2 operator-(P2 a, P2 b) { return {a.x - b.x, a.y - b.y}; }
 inline P2 operator*(double s, P2 a) { return {s * a.x, s * a.y}; }
 inline double norm(P2 a) { return std::hypot(a.x, a.y); }
+
+/// A coordinate (cm) as both printers write it: three decimals, never "-0.000", so the
+/// sheet's picture and the page's have the same numbers.
+inline std::string coordinate_text(double v) {
+    if (std::fabs(v) < 0.0005) v = 0;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f", v);
+    return buf;
+}
 
 /// An axis-parallel rectangle on the page (cm), x0 ≤ x1 and y0 ≤ y1.
 struct Box {

@@ -22,14 +22,7 @@ constexpr double kScreenWidth = 1.3, kMinWidthPt = 0.4;
 /// Text sizes (cm): \small for labels, \scriptsize for tick numbers; TikZ's inner sep.
 constexpr double kLabelSize = 0.33, kTickSize = 0.25, kTickSep = 1.5 * kPt, kTipSep = 0.1;
 
-/// A coordinate with three decimals; never "-0.000" (as the TikZ printer writes them).
-std::string num(double v) {
-    if (std::fabs(v) < 0.0005) v = 0;
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3f", v);
-    return buf;
-}
-std::string xy(P2 p) { return num(p.x) + "," + num(-p.y); }
+std::string xy(P2 p) { return coordinate_text(p.x) + "," + coordinate_text(-p.y); }
 
 
 /// What a pen looks like on screen: TikZ's line widths (thin 0.2pt, default 0.4pt, thick
@@ -69,12 +62,12 @@ double drawn_width(const Look& l) { return kScreenWidth * std::max(l.width_pt, k
 /// The stroke attributes of a look (fill none unless it fills).
 std::string stroke_attributes(const Look& l) {
     const double w = drawn_width(l);
-    std::string out = " stroke=\"" + std::string(l.stroke) + "\" stroke-width=\"" + num(w) + "\"";
-    if (l.dotted) out += " stroke-dasharray=\"0 " + num(w + kScreenWidth * kPt) + "\"";
-    else if (l.on_pt > 0) out += " stroke-dasharray=\"" + num(l.on_pt * kPt) + " " + num(l.off_pt * kPt) + "\"";
+    std::string out = " stroke=\"" + std::string(l.stroke) + "\" stroke-width=\"" + coordinate_text(w) + "\"";
+    if (l.dotted) out += " stroke-dasharray=\"0 " + coordinate_text(w + kScreenWidth * kPt) + "\"";
+    else if (l.on_pt > 0) out += " stroke-dasharray=\"" + coordinate_text(l.on_pt * kPt) + " " + coordinate_text(l.off_pt * kPt) + "\"";
     if (l.fill) {
         out += std::string(" fill=\"") + l.fill + "\"";
-        if (l.fill_opacity < 1) out += " fill-opacity=\"" + num(l.fill_opacity) + "\"";
+        if (l.fill_opacity < 1) out += " fill-opacity=\"" + coordinate_text(l.fill_opacity) + "\"";
     }
     return out;
 }
@@ -92,7 +85,7 @@ Tip stealth(P2 tip, P2 u, const Look& l) {
     const P2 a = base + half * n, b = base - half * n;
     Tip t;
     t.path = "<path d=\"M" + xy(tip) + " L" + xy(a) + " L" + xy(notch) + " L" + xy(b) + " Z\" fill=\"" + l.stroke +
-             "\" stroke=\"" + l.stroke + "\" stroke-width=\"" + num(0.5 * kPt) + "\"/>";
+             "\" stroke=\"" + l.stroke + "\" stroke-width=\"" + coordinate_text(0.5 * kPt) + "\"/>";
     t.back = tip - (0.6 * len) * u;
     return t;
 }
@@ -125,14 +118,14 @@ std::string poly(std::vector<P2> ps, bool closed, const Look& l) {
 /// A text centred at c (cm, y up), in runs: italic ones and scripts as tspans (a script at
 /// 0.7 of the size, raised or lowered as TeX sets them, about 0.4 and 0.2 of the size).
 std::string text(P2 c, const std::vector<TextRun>& runs, double size, const char* anchor = "middle") {
-    std::string out = "<text x=\"" + num(c.x) + "\" y=\"" + num(-c.y) + "\" font-size=\"" + num(size) +
+    std::string out = "<text x=\"" + coordinate_text(c.x) + "\" y=\"" + coordinate_text(-c.y) + "\" font-size=\"" + coordinate_text(size) +
                       "\" text-anchor=\"" + anchor + "\" dominant-baseline=\"central\">";
     for (const TextRun& r : runs) {
         std::string attributes;
         if (r.italic) attributes += " font-style=\"italic\"";
         if (r.script != TextRun::Script::none)
-            attributes += " font-size=\"" + num(0.7 * size) + "\" baseline-shift=\"" +
-                          num(r.script == TextRun::Script::super ? 0.38 * size : -0.2 * size) + "\"";
+            attributes += " font-size=\"" + coordinate_text(0.7 * size) + "\" baseline-shift=\"" +
+                          coordinate_text(r.script == TextRun::Script::super ? 0.38 * size : -0.2 * size) + "\"";
         out += attributes.empty() ? markup_escape(r.text) : "<tspan" + attributes + ">" + markup_escape(r.text) + "</tspan>";
     }
     return out + "</text>";
@@ -191,7 +184,7 @@ public:
     void operator()(const Circle& c) {
         const Look lk = look(c.pen);
         include({0, 0}, c.radius);
-        body += "<circle cx=\"0\" cy=\"0\" r=\"" + num(c.radius) + "\"" + stroke_attributes(lk) + " fill=\"none\"/>\n";
+        body += "<circle cx=\"0\" cy=\"0\" r=\"" + coordinate_text(c.radius) + "\"" + stroke_attributes(lk) + " fill=\"none\"/>\n";
     }
     void operator()(const Arc& a) {
         const Look lk = look(a.pen);
@@ -212,14 +205,14 @@ public:
         const P2 s{a.radius * std::cos(a.from), a.radius * std::sin(a.from)}, e{a.radius * std::cos(to), a.radius * std::sin(to)};
         // y flipped: a counter-clockwise arc on paper is sweep-flag 0 in SVG
         const bool large = std::fabs(to - a.from) > kPi;
-        body += "<path d=\"M" + xy(s) + " A" + num(a.radius) + "," + num(a.radius) + " 0 " + (large ? "1" : "0") + " " +
+        body += "<path d=\"M" + xy(s) + " A" + coordinate_text(a.radius) + "," + coordinate_text(a.radius) + " 0 " + (large ? "1" : "0") + " " +
                 (turn > 0 ? "0" : "1") + " " + xy(e) + "\"" + stroke_attributes(lk) + " fill=\"none\"/>" + tip + "\n";
     }
     void operator()(const Dot& d) {
         const double r = d.radius_pt * kPt;
         include(d.at, r);
-        body += "<circle cx=\"" + num(d.at.x) + "\" cy=\"" + num(-d.at.y) + "\" r=\"" + num(r) + "\"" +
-                (d.hollow ? " fill=\"#fff\" stroke=\"#000\" stroke-width=\"" + num(drawn_width(look(Pen::plain))) + "\""
+        body += "<circle cx=\"" + coordinate_text(d.at.x) + "\" cy=\"" + coordinate_text(-d.at.y) + "\" r=\"" + coordinate_text(r) + "\"" +
+                (d.hollow ? " fill=\"#fff\" stroke=\"#000\" stroke-width=\"" + coordinate_text(drawn_width(look(Pen::plain))) + "\""
                           : std::string(" fill=\"#000\" stroke=\"none\"")) +
                 "/>\n";
     }
@@ -253,8 +246,8 @@ std::string svg_picture(const Drawing& d) {
     if (!names.empty()) description += ". Labelled " + names;
     description += ".";
     const double w = b.x1 - b.x0, h = b.y1 - b.y0;
-    std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" + num(b.x0) + " " + num(-b.y1) + " " + num(w) +
-                      " " + num(h) + "\" width=\"" + num(w * kSvgPixelsPerCm) + "\" height=\"" + num(h * kSvgPixelsPerCm) +
+    std::string out = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" + coordinate_text(b.x0) + " " + coordinate_text(-b.y1) + " " + coordinate_text(w) +
+                      " " + coordinate_text(h) + "\" width=\"" + coordinate_text(w * kSvgPixelsPerCm) + "\" height=\"" + coordinate_text(h * kSvgPixelsPerCm) +
                       "\" role=\"img\" aria-label=\"" + markup_escape(description) +
                       "\" font-family=\"KaTeX_Main, 'Latin Modern Roman', 'DejaVu Serif', serif\" "
                       "stroke-linecap=\"round\" stroke-linejoin=\"round\">\n<title>" +

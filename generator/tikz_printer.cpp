@@ -7,14 +7,7 @@ namespace hamilton {
 
 namespace {
 
-/// A coordinate with three decimals; never "-0.000".
-std::string num(double v) {
-    if (std::fabs(v) < 0.0005) v = 0;
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3f", v);
-    return buf;
-}
-std::string pt(P2 p) { return "(" + num(p.x) + "," + num(p.y) + ")"; }
+std::string pt(P2 p) { return "(" + coordinate_text(p.x) + "," + coordinate_text(p.y) + ")"; }
 
 const char* options(Pen pen) {
     switch (pen) {
@@ -69,12 +62,12 @@ struct ShapePrinter {
         return out + ";";
     }
     std::string operator()(const Vector& v) const { return draw(v.pen) + " (0,0) -- " + pt(v.tip) + ";"; }
-    std::string operator()(const Circle& c) const { return draw(c.pen) + " (0,0) circle[radius=" + num(c.radius) + "];"; }
+    std::string operator()(const Circle& c) const { return draw(c.pen) + " (0,0) circle[radius=" + coordinate_text(c.radius) + "];"; }
     std::string operator()(const Arc& a) const {
         constexpr double kPi = 3.14159265358979323846;
         return draw(a.pen) + " " + pt({a.radius * std::cos(a.from), a.radius * std::sin(a.from)}) +
-               " arc[start angle=" + num(a.from * 180 / kPi) + ", end angle=" + num(a.to * 180 / kPi) +
-               ", radius=" + num(a.radius) + "];";
+               " arc[start angle=" + coordinate_text(a.from * 180 / kPi) + ", end angle=" + coordinate_text(a.to * 180 / kPi) +
+               ", radius=" + coordinate_text(a.radius) + "];";
     }
     std::string operator()(const Dot& d) const {
         return std::string(d.hollow ? "\\filldraw[fill=white] " : "\\fill ") + pt(d.at) + " circle[radius=" +
@@ -94,7 +87,7 @@ std::string tikz_picture(const Drawing& d) {
     std::string out = "\\begin{tikzpicture}[line cap=round, line join=round, >=stealth]\n";
     for (const Shape& s : d.shapes) out += "  " + std::visit(ShapePrinter{}, s) + "\n";
     for (const PlacedLabel& l : d.labels)
-        out += "  \\node[anchor=" + num(l.anchor) + ", inner sep=1pt, font=\\small] at " + pt(l.at) + " {\\(" + l.math +
+        out += "  \\node[anchor=" + coordinate_text(l.anchor) + ", inner sep=1pt, font=\\small] at " + pt(l.at) + " {\\(" + l.math +
                "\\)};\n";
     if (!d.caption.empty())
         out += "  \\node[below=2pt, font=\\small] at (current bounding box.south) {" + d.caption + "};\n";
