@@ -590,13 +590,6 @@ void lex(std::string_view text, const ReadLimits& limits, std::vector<Token>& ou
     Lexer(text, limits, out, decimals).run();
 }
 
-std::size_t code_points(std::string_view s) {
-    std::size_t n = 0;
-    for (char c : s)
-        if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++n;
-    return n;
-}
-
 std::string describe(const Token& t, std::string_view text) {
     if (t.kind == Tok::end) return "the end of the answer";
     std::string_view slice = text.substr(t.begin, t.end - t.begin);

@@ -54,7 +54,4 @@ void lex(std::string_view text, const ReadLimits& limits, std::vector<Token>& ou
 /// "the number '12'", "')'", "the end of the answer": a token as an error message names it.
 std::string describe(const Token& t, std::string_view text);
 
-/// The code point length of a UTF-8 range (valid UTF-8 assumed).
-std::size_t code_points(std::string_view s);
-
 }  // namespace hamilton::reading

@@ -72,4 +72,11 @@ std::string markup_escape(std::string_view s) {
     return out;
 }
 
+std::size_t code_points(std::string_view s) {
+    std::size_t n = 0;
+    for (char c : s)
+        if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++n;
+    return n;
+}
+
 }  // namespace hamilton

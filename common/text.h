@@ -9,6 +9,9 @@ namespace hamilton {
 /// True if s is valid UTF-8 (no overlong forms, no surrogates, nothing above U+10FFFF).
 bool valid_utf8(std::string_view s);
 
+/// The number of code points of UTF-8 text ("√2/2" is four), valid UTF-8 assumed.
+std::size_t code_points(std::string_view s);
+
 /// s without leading and trailing spaces and tabs (a CSV cell as typed around its value).
 std::string trim(std::string_view s);
 

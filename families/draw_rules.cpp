@@ -1,6 +1,7 @@
 #include "families/draw_rules.h"
 
 #include "algebra/exact.h"
+#include "common/text.h"
 #include "families/family.h"
 #include "families/param_set.h"
 
@@ -75,11 +76,6 @@ bool is_drawn(const Params& drawn, const std::string& name) {
     return std::any_of(drawn.begin(), drawn.end(), [&](const auto& kv) { return kv.first == name; });
 }
 
-/// Characters, not bytes: "√2/2" is four.
-std::size_t length_in_characters(const std::string& s) {
-    return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xC0) != 0x80; }));
-}
-
 }  // namespace
 
 long largest_denominator(const GiNaC::ex& e) {
@@ -112,7 +108,7 @@ std::optional<std::string> broken_draw_rule(const DrawRules& rules, const Family
                        std::to_string(*rules.max_denominator);
         }
         if (rules.max_answer_length) {
-            const std::size_t n = length_in_characters(show(a.value).text);
+            const std::size_t n = code_points(show(a.value).text);
             if (n > static_cast<std::size_t>(*rules.max_answer_length))
                 return which + " is " + std::to_string(n) + " characters long, more than " +
                        std::to_string(*rules.max_answer_length);

@@ -133,10 +133,7 @@ std::string text(P2 c, const std::vector<TextRun>& runs, double size, const char
 
 /// The width of a text of n characters at a size (cm), roughly: for the picture's bounds.
 double text_width(const std::string& s, double size) {
-    std::size_t chars = 0;
-    for (unsigned char c : s)
-        if ((c & 0xC0) != 0x80) ++chars;
-    return 0.55 * size * static_cast<double>(chars);
+    return 0.55 * size * static_cast<double>(code_points(s));
 }
 
 /// Where a text beside a point goes: its anchor point, its text-anchor and the box it takes.

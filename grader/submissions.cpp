@@ -59,7 +59,7 @@ public:
             const KeyVariant& kv = key.variants[vi];
             student_index_.emplace(ks.id, students_.size());
             students_.push_back({ks.id, vi, std::vector<std::uint32_t>(kv.questions.size(), 0),
-                                 std::vector<bool>(kv.questions.size(), false), 0, 0});
+                                 std::vector<bool>(kv.questions.size(), false), 0, 0, {}});
             sink_.student(students_.size() - 1, ks.id, kv);
         }
     }
@@ -255,7 +255,7 @@ private:
         auto [sit, fresh] = student_index_.try_emplace(std::move(id), students_.size());
         if (fresh) {
             students_.push_back({student, vi, std::vector<std::uint32_t>(kv.questions.size(), 0),
-                                 std::vector<bool>(kv.questions.size(), false), 0, 0});
+                                 std::vector<bool>(kv.questions.size(), false), 0, 0, {}});
             sink_.student(sit->second, student, kv);
         }
         Student& st = students_[sit->second];
