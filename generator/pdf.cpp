@@ -1,6 +1,8 @@
 // pdflatex in parallel worker threads; each run a spawned process in the build folder, the preamble precompiled once.
 #include "generator/pdf.h"
 
+#include "generator/shared_pictures.h"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -371,6 +373,13 @@ struct Group {
     bool claimed = false;          ///< a worker is making it
 };
 
+/// A pictures document being typeset (generator/shared_pictures.h).
+struct PicturesTask {
+    bool claimed = false;
+    bool ready = false;
+    PictureLog log;  ///< log.ok: its PDF is there to be placed
+};
+
 }  // namespace
 
 PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_files, const PdfOptions& opts) {
@@ -404,6 +413,19 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
         }
     }
 
+    // pictures that recur among the files of one template and preamble, typeset once
+    SharedPictures shared;
+    shared.document_of.assign(n, -1);
+    shared.places.resize(n);
+    if (opts.share_pictures) {
+        std::vector<std::string> kinds(n);
+        for (std::size_t k = 0; k < n; ++k) kinds[k] = file_kind(tex_files[k]) + "/" + std::to_string(group_of[k]);
+        shared = find_shared_pictures(texts, kinds);
+        if (!shared.documents.empty()) write_text(build / kSharedPicturesTexFile, shared_pictures_kernel());
+    }
+    std::vector<PicturesTask> pictures(shared.documents.size());
+    auto format_ready = [&](int g) { return g < 0 || groups[static_cast<std::size_t>(g)].ready; };
+
     // the longest first, so that no core is left with one long file at the end
     std::vector<std::size_t> order(n);
     for (std::size_t k = 0; k < n; ++k) order[k] = k;
@@ -423,9 +445,9 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
     std::mutex mu;
     std::condition_variable changed;
 
-    // What a worker does next, under the lock: a format not made yet, else the longest
-    // file left whose format is ready
-    enum class Kind { none, format, file };
+    // What a worker does next, under the lock: a format not made yet, else a pictures
+    // document whose format is ready, else the longest file left whose format and pictures are
+    enum class Kind { none, format, pictures, file };
     auto next_task = [&](std::size_t& which) -> Kind {
         for (std::size_t g = 0; g < groups.size(); ++g)
             if (!groups[g].claimed) {
@@ -433,17 +455,44 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
                 which = g;
                 return Kind::format;
             }
+        for (std::size_t d = 0; d < pictures.size(); ++d)
+            if (!pictures[d].claimed && format_ready(group_of[shared.documents[d].preamble_from])) {
+                pictures[d].claimed = true;
+                which = d;
+                return Kind::pictures;
+            }
         for (std::size_t k : order) {
-            if (taken[k]) continue;
-            const int g = group_of[k];
-            if (g >= 0 && !groups[static_cast<std::size_t>(g)].ready) continue;
+            if (taken[k] || !format_ready(group_of[k])) continue;
+            const int d = shared.document_of[k];
+            if (d >= 0 && !pictures[static_cast<std::size_t>(d)].ready) continue;
             which = k;
             return Kind::file;
         }
         return Kind::none;
     };
-    auto all_taken = [&] {
-        return std::all_of(taken.begin(), taken.end(), [](bool t) { return t; });
+    auto all_claimed = [&] {
+        return std::all_of(taken.begin(), taken.end(), [](bool t) { return t; }) &&
+               std::all_of(groups.begin(), groups.end(), [](const Group& g) { return g.claimed; }) &&
+               std::all_of(pictures.begin(), pictures.end(), [](const PicturesTask& p) { return p.claimed; });
+    };
+    auto format_of = [&](std::size_t file) {
+        const int g = group_of[file];
+        if (g < 0) return std::string();
+        std::lock_guard<std::mutex> lock(mu);
+        return groups[static_cast<std::size_t>(g)].format;
+    };
+    // pdflatex's arguments for `input` (a path from the build folder) named `job`: with its
+    // format, which holds the held pages already, or with them read first
+    auto tex_args = [](const std::string& format, const std::string& job, const std::string& input) {
+        std::vector<std::string> args = {"-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape"};
+        if (!format.empty()) {
+            args.push_back("-fmt=" + format);
+            args.push_back(input);
+        } else {
+            args.push_back("-jobname=" + job);
+            args.push_back(std::string("\\input{") + kOnePassFile + "}\\input{" + input + "}");
+        }
+        return args;
     };
 
     auto make_format = [&](std::size_t g) {
@@ -462,14 +511,33 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
         changed.notify_all();
     };
 
+    auto make_pictures = [&](std::size_t d) {
+        const PictureDocument& doc = shared.documents[d];
+        write_text(build / (doc.name + ".tex"), pictures_document_text(doc, texts[doc.preamble_from]));
+        std::error_code ec;
+        const fs::path pdf = build / (doc.name + ".pdf");
+        fs::remove(pdf, ec);
+        const int rc = run(pdflatex, tex_args(format_of(doc.preamble_from), doc.name, doc.name + ".tex"), build);
+        PictureLog log;
+        if (rc == 0 && fs::exists(pdf, ec)) log = read_picture_log(file_text(build / (doc.name + ".log")), doc.pictures.size());
+        std::lock_guard<std::mutex> lock(mu);
+        pictures[d].log = std::move(log);  // not ok: its files typeset their pictures as they stand
+        pictures[d].ready = true;
+        changed.notify_all();
+    };
+
     auto compile = [&](std::size_t k) {
         const std::string& tex = tex_files[k];
         const std::string name = stem(tex);
-        const int g = group_of[k];
-        std::string format;
-        if (g >= 0) {
-            std::lock_guard<std::mutex> lock(mu);
-            format = groups[static_cast<std::size_t>(g)].format;
+        const std::string format = format_of(k);
+        // with shared pictures, a copy in the build folder that places them (its lines the original's)
+        std::string input = "../" + tex;
+        if (const int d = shared.document_of[k]; d >= 0) {
+            const PictureLog& log = pictures[static_cast<std::size_t>(d)].log;  // ready, so no longer written
+            if (log.ok) {
+                write_text(build / tex, with_shared_pictures(texts[k], shared.places[k], shared.documents[static_cast<std::size_t>(d)].name + ".pdf", log));
+                input = tex;
+            }
         }
         // the .aux of the last run: its references (other than the last page, which the held
         // pages get right) are the first pass's
@@ -479,14 +547,7 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
         if (!earlier.empty() && fs::exists(earlier, ec)) fs::copy_file(earlier, aux, fs::copy_options::overwrite_existing, ec);
         else fs::remove(aux, ec);
 
-        std::vector<std::string> args = {"-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape"};
-        if (!format.empty()) {
-            args.push_back("-fmt=" + format);  // it holds the pages already
-            args.push_back("../" + tex);
-        } else {
-            args.push_back("-jobname=" + name);
-            args.push_back(std::string("\\input{") + kOnePassFile + "}\\input{../" + tex + "}");
-        }
+        const std::vector<std::string> args = tex_args(format, name, input);
         const fs::path pdf = build / (name + ".pdf");
         std::string log, error;
         int rc = 0, pass = 0;
@@ -501,6 +562,7 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
                 break;
             }
         }
+        if (input == tex) fs::remove(build / tex, ec);  // the copy: its lines are the original's, for the log
         if (built) {
             fs::rename(pdf, dir / (name + ".pdf"), ec);
             if (ec) {
@@ -540,16 +602,31 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
             {
                 std::unique_lock<std::mutex> lock(mu);
                 for (;;) {
-                    if (all_taken() && std::all_of(groups.begin(), groups.end(), [](const Group& g) { return g.claimed; }))
-                        return;
+                    if (all_claimed()) return;
                     kind = next_task(which);
                     if (kind != Kind::none) break;
                     changed.wait(lock);  // the files left wait for a format being made
                 }
                 if (kind == Kind::file) taken[which] = true;
             }
-            if (kind == Kind::format) make_format(which);
-            else compile(which);
+            try {
+                if (kind == Kind::format) make_format(which);
+                else if (kind == Kind::pictures) make_pictures(which);
+                else compile(which);
+            } catch (const std::exception& e) {
+                // a file that cannot be written (a full disk): that task fails, the others go on
+                std::lock_guard<std::mutex> lock(mu);
+                if (kind == Kind::format) {
+                    groups[which].format.clear();
+                    groups[which].ready = true;
+                } else if (kind == Kind::pictures) {
+                    pictures[which].ready = true;
+                } else {
+                    errors[which] = e.what();
+                    ++done;
+                }
+                changed.notify_all();
+            }
         }
     };
     std::vector<std::thread> threads;
@@ -559,6 +636,11 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
     PdfReport report;
     for (const Group& g : groups)
         if (!g.format.empty()) ++report.formats;
+    for (std::size_t d = 0; d < pictures.size(); ++d)
+        if (pictures[d].log.ok) report.shared_pictures += shared.documents[d].pictures.size();
+    for (std::size_t k = 0; k < n; ++k)
+        if (const int d = shared.document_of[k]; d >= 0 && pictures[static_cast<std::size_t>(d)].log.ok)
+            report.placed_pictures += shared.places[k].size();
     for (std::size_t k = 0; k < n; ++k) {
         if (ok[k]) {
             report.built.push_back(stem(tex_files[k]) + ".pdf");

@@ -31,6 +31,8 @@ struct PdfReport {
     std::vector<PdfFailure> failures;
     std::vector<PdfWarning> warnings;  ///< per built file, in the order of its log
     int formats = 0;                   ///< preambles precompiled
+    std::size_t shared_pictures = 0;   ///< recurring pictures typeset once (generator/shared_pictures.h)
+    std::size_t placed_pictures = 0;   ///< the places in the files that show one of them
 };
 
 /// An overfull line at most this much too wide is invisible; a wider one is reported.
@@ -61,6 +63,9 @@ struct PdfOptions {
     /// A build folder of an earlier run: the .aux of a file there is its first pass's
     /// guess at the references, so an unchanged file takes one pass.
     std::filesystem::path earlier;
+    /// A picture that recurs among the files of one template is typeset once, in a pictures
+    /// document, and placed as an image (generator/shared_pictures.h).
+    bool share_pictures = true;
 };
 
 /// Compiles each .tex file in `dir` (plain names) with pdflatex (-interaction=nonstopmode
