@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <regex>
 #include <set>
 
@@ -72,10 +73,13 @@ int generate(const GenerateOptions& o) {
         if (o.variants) throw UsageError("--roster gives every student their own variant; leave out --variants");
         roster = read_roster(o.roster);
     }
+    Staging staging{fs::path(o.out)};
+    // the preamble's format is made on another core while the sheet is solved
+    std::optional<EarlyFormat> early;
+    if (o.pdf) early.emplace(staging.path() / kBuildFolder, template_preamble(templates.sheet));
     Sheet sheet = build_sheet(std::move(spec), std::move(roster));
     const std::vector<OutputFile> files = with_templates([&] { return sheet_files(sheet, templates); });
 
-    Staging staging{fs::path(o.out)};
     std::vector<std::string> names, tex;
     for (const OutputFile& f : files) {
         staging.write(f);
@@ -86,7 +90,10 @@ int generate(const GenerateOptions& o) {
     std::string pdf_summary;
     if (o.pdf) {
         // the .aux files of the last run are the first guesses of this one (docs/SHEETS.md)
-        const PdfReport report = build_pdfs(staging.path(), tex, PdfOptions{0, staging.target() / kBuildFolder});
+        PdfOptions pdf_options;
+        pdf_options.earlier = staging.target() / kBuildFolder;
+        pdf_options.early = &*early;
+        const PdfReport report = build_pdfs(staging.path(), tex, pdf_options);
         for (const std::string& p : report.built) names.push_back(p);
         bool combined_built = false;
         if (o.combined) {

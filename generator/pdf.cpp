@@ -380,7 +380,51 @@ struct PicturesTask {
     PictureLog log;  ///< log.ok: its PDF is there to be placed
 };
 
+/// The page-holding macros (kOnePassTex) as a file in `build`.
+void write_onepass(const fs::path& build) {
+    std::string onepass = kOnePassTex;
+    onepass.replace(onepass.find("@HELD@"), 6, std::to_string(kHeldPages));
+    write_text(build / kOnePassFile, onepass);
+}
+
+/// Makes build/`name`.fmt with mylatexformat, which dumps what is read up to the \endofdump
+/// of `source` (a file in build): the held pages, then that preamble. True when it was made.
+bool make_format_file(const std::string& pdftex, const fs::path& build, const std::string& name, const std::string& source) {
+    const std::string wrapper = name + "-source.tex";
+    write_text(build / wrapper, std::string("\\input{") + kOnePassFile + "}\\input{" + source + "}\n");
+    const int rc = run(pdftex,
+                       {"-ini", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", "-jobname=" + name,
+                        "&pdflatex", "mylatexformat.ltx", wrapper},
+                       build);
+    std::error_code ec;
+    return rc == 0 && fs::exists(build / (name + ".fmt"), ec);
+}
+
 }  // namespace
+
+EarlyFormat::EarlyFormat(const fs::path& build, const std::string& preamble) {
+    const std::string pdftex = find_on_path("pdftex");
+    const std::optional<std::string> key = dumped_preamble(preamble);
+    if (pdftex.empty() || !key) return;
+    key_ = *key;
+    thread_ = std::thread([this, build, preamble, pdftex] {
+        try {
+            fs::create_directories(build);
+            write_onepass(build);
+            write_text(build / (std::string(kName) + "-preamble.tex"), preamble);
+            made_ = make_format_file(pdftex, build, kName, std::string(kName) + "-preamble.tex");
+        } catch (const std::exception&) {
+            made_ = false;  // build_pdfs makes its own
+        }
+    });
+}
+
+EarlyFormat::~EarlyFormat() { wait(); }
+
+bool EarlyFormat::wait() {
+    if (thread_.joinable()) thread_.join();
+    return made_;
+}
 
 PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_files, const PdfOptions& opts) {
     const std::string pdflatex = find_pdflatex();
@@ -390,6 +434,7 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
     unsigned jobs = opts.jobs ? opts.jobs : std::max(1u, std::thread::hardware_concurrency());
     jobs = std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(1, tex_files.size())));
     const fs::path build = dir / kBuildFolder;
+    const bool early_made = opts.early && opts.early->wait();  // before the folder's files are written again
     fs::create_directories(build);
 
     // files with the same preamble share a format; one alone is not worth making one
@@ -408,6 +453,10 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
             Group g;
             g.first = files.front();
             g.format = "preamble-" + std::to_string(groups.size() + 1);
+            if (early_made && preamble == opts.early->key()) {
+                g.format = EarlyFormat::kName;
+                g.claimed = g.ready = true;
+            }
             for (std::size_t k : files) group_of[k] = static_cast<int>(groups.size());
             groups.push_back(g);
         }
@@ -430,11 +479,7 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
     std::vector<std::size_t> order(n);
     for (std::size_t k = 0; k < n; ++k) order[k] = k;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return texts[a].size() > texts[b].size(); });
-    {
-        std::string onepass = kOnePassTex;
-        onepass.replace(onepass.find("@HELD@"), 6, std::to_string(kHeldPages));
-        write_text(build / kOnePassFile, onepass);
-    }
+    write_onepass(build);
 
     const bool tty = ::isatty(2) != 0;
     std::vector<int> ok(n, 0), passes(n, 0), pages(n, 0);
@@ -496,15 +541,7 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
     };
 
     auto make_format = [&](std::size_t g) {
-        // mylatexformat dumps what is read up to the file's \endofdump: the held pages, then its preamble
-        const std::string source = groups[g].format + "-source.tex";
-        write_text(build / source, std::string("\\input{") + kOnePassFile + "}\\input{../" + tex_files[groups[g].first] + "}\n");
-        const int rc = run(pdftex,
-                           {"-ini", "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape",
-                            "-jobname=" + groups[g].format, "&pdflatex", "mylatexformat.ltx", source},
-                           build);
-        std::error_code ec;
-        const bool made = rc == 0 && fs::exists(build / (groups[g].format + ".fmt"), ec);
+        const bool made = make_format_file(pdftex, build, groups[g].format, "../" + tex_files[groups[g].first]);
         std::lock_guard<std::mutex> lock(mu);
         if (!made) groups[g].format.clear();  // its files are compiled as they are (and report the error)
         groups[g].ready = true;

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace hamilton {
@@ -58,6 +59,29 @@ std::string find_pdflatex();
 /// the .aux and .log of each file's last pass.
 inline constexpr const char* kBuildFolder = "build";
 
+/// A format made in the background while the sheet is still being solved: from a preamble
+/// known before the files are (template_preamble). build_pdfs takes it for the files whose
+/// preamble turns out to be the same, and makes its own for any other.
+class EarlyFormat {
+public:
+    /// Starts making `build`/preamble-early.fmt of `preamble` (its text up to and with the
+    /// \endofdump line); nothing when it is empty or pdftex is not on PATH.
+    EarlyFormat(const std::filesystem::path& build, const std::string& preamble);
+    ~EarlyFormat();  ///< waits for it
+    EarlyFormat(const EarlyFormat&) = delete;
+    EarlyFormat& operator=(const EarlyFormat&) = delete;
+
+    /// Waits until it is made; true when it was.
+    bool wait();
+    const std::string& key() const { return key_; }  ///< the preamble as files are grouped by it
+    static constexpr const char* kName = "preamble-early";
+
+private:
+    std::string key_;
+    bool made_ = false;
+    std::thread thread_;
+};
+
 struct PdfOptions {
     unsigned jobs = 0;  ///< how many pdflatex at once; 0: the number of cores
     /// A build folder of an earlier run: the .aux of a file there is its first pass's
@@ -66,6 +90,8 @@ struct PdfOptions {
     /// A picture that recurs among the files of one template is typeset once, in a pictures
     /// document, and placed as an image (generator/shared_pictures.h).
     bool share_pictures = true;
+    /// A format started before the files were written, or nullptr.
+    EarlyFormat* early = nullptr;
 };
 
 /// Compiles each .tex file in `dir` (plain names) with pdflatex (-interaction=nonstopmode

@@ -395,6 +395,17 @@ std::string render_variant(const Sheet& sheet, const Variant& v, const std::stri
 
 }  // namespace
 
+std::string template_preamble(const std::string& tmpl_text) {
+    const std::size_t marker = tmpl_text.find("endofdump");
+    if (marker == std::string::npos) return "";
+    const std::size_t end = tmpl_text.find('\n', marker);
+    try {
+        return render(tmpl_text.substr(0, end == std::string::npos ? tmpl_text.size() : end + 1), "", data{});
+    } catch (const std::exception&) {
+        return "";  // a section that the marker cuts in two: the files will tell
+    }
+}
+
 std::string render_problem_sheet(const Sheet& sheet, const Variant& v, const Templates& t) {
     return render_variant(sheet, v, t.sheet, "sheet.tex", false);
 }

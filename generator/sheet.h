@@ -65,6 +65,11 @@ struct Templates {
     static std::filesystem::path default_dir();
 };
 
+/// A template's lines up to the one with `\csname endofdump\endcsname` rendered with no
+/// data: the preamble every file made from it starts with, when those lines hold no tag
+/// but comments ("" when the template has no such line or it does not render alone).
+std::string template_preamble(const std::string& tmpl_text);
+
 /// The problem sheet and the worked-solutions sheet of one variant. Throws
 /// std::runtime_error for a template that does not parse.
 std::string render_problem_sheet(const Sheet& sheet, const Variant& v, const Templates& t);

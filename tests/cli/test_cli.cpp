@@ -179,8 +179,10 @@ TEST_CASE("cli: generate --pdf --combined writes every PDF, the answer table and
     CHECK(r.out.find("built 8 of 8 PDFs") != std::string::npos);  // 3 sheets, 3 solutions, answers, sheets
     CHECK(r.err.find("warning") == std::string::npos);
     for (const char* f : {"sheet-01.pdf", "solutions-03.pdf", "answers.tex", "answers.pdf", "sheets.pdf",
-                          "build/preamble-1.fmt", "build/sheet-01.aux"})
+                          "build/preamble-early.fmt", "build/sheet-01.aux"})
         CHECK_MESSAGE(fs::exists(d / "out" / f), f);
+    // the format made while the sheet was solved is the one its files use: no second one
+    CHECK_FALSE(fs::exists(d / "out" / "build" / "preamble-1.fmt"));
     CHECK_FALSE(fs::exists(d / "out" / "sheet-01.log"));  // logs of built files stay in the build folder
     // each sheet padded to an even count: its students' sheets start on a sheet of paper of their own
     int expected = 0;
@@ -199,7 +201,7 @@ TEST_CASE("cli: generate --pdf --combined writes every PDF, the answer table and
     const Run again = run("generate '" + (d / "spec.yaml").string() + "' --out '" + (d / "out").string() + "' --pdf");
     REQUIRE_MESSAGE(again.status == 0, again.err);
     CHECK(again.out.find("built 7 of 7 PDFs") != std::string::npos);
-    CHECK(fs::exists(d / "out" / "build" / "preamble-1.fmt"));
+    CHECK(fs::exists(d / "out" / "build" / "preamble-early.fmt"));
 }
 
 TEST_CASE("cli: generate --combined without --pdf is a usage error, and nothing is written") {

@@ -106,3 +106,65 @@ TEST_CASE("pdf: 'Page k of N' in the foot takes one pass; the last page referred
     // the second pass read the label the first wrote
     CHECK(hamilton::test::slurp(d / "build" / "body.aux").find("\\newlabel{LastPage}{{}{4}}") != std::string::npos);
 }
+
+TEST_CASE("pdf: a template's preamble is known before the sheet is solved when its lines up to the marker hold no tag but comments") {
+    CHECK(template_preamble("<<! a template comment >>\n% variant <<variant>>\n\\documentclass{article}\n"
+                            "\\csname endofdump\\endcsname\n\\title{<<title>>}\n") ==
+          "% variant \n\\documentclass{article}\n\\csname endofdump\\endcsname\n");
+    CHECK(template_preamble("\\documentclass{article}\n\\begin{document}\n").empty());   // no marker
+    CHECK(template_preamble("<<#a>>\n\\csname endofdump\\endcsname\n<</a>>\n").empty());  // a section cut in two
+}
+
+TEST_CASE("pdf: a format made before the files is taken by the files whose preamble it is, and only by them") {
+    REQUIRE_MESSAGE(!find_pdflatex().empty(), "pdflatex is not on PATH: run scripts/setup.sh");
+    const fs::path d = hamilton::test::scratch("pdf", "early");
+    const std::string preamble = "% made from a template\n\\documentclass{article}\n\\usepackage{amsmath}\n\\csname endofdump\\endcsname\n";
+    const std::string other = "\\documentclass{article}\n\\usepackage{amssymb}\n\\csname endofdump\\endcsname\n";
+    const std::string body = "\\begin{document}\n\\(x^2\\)\n\\end{document}\n";
+    for (const char* f : {"a-1.tex", "a-2.tex"}) hamilton::test::spit(d / f, "% file " + std::string(f) + "\n" + preamble + body);
+    for (const char* f : {"b-1.tex", "b-2.tex"}) hamilton::test::spit(d / f, other + body);
+    EarlyFormat early(d / kBuildFolder, preamble);
+    PdfOptions opts;
+    opts.early = &early;
+    const PdfReport r = build_pdfs(d, {"a-1.tex", "a-2.tex", "b-1.tex", "b-2.tex"}, opts);
+    CHECK(r.failures.empty());
+    CHECK(r.built.size() == 4);
+    CHECK(r.formats == 2);
+    CHECK(fs::exists(d / kBuildFolder / "preamble-early.fmt"));
+    // the a files were compiled with it (their logs name the format), the b files with one of their own
+    CHECK(hamilton::test::slurp(d / kBuildFolder / "a-2.log").find("preamble-early") != std::string::npos);
+    CHECK(hamilton::test::slurp(d / kBuildFolder / "b-1.log").find("preamble-early") == std::string::npos);
+    CHECK(hamilton::test::slurp(d / kBuildFolder / "b-1.log").find("format=preamble-") != std::string::npos);
+}
+
+TEST_CASE("pdf: awkward fixed cases (angles off the table, long coordinates, a far-off z) build with nothing into the margin") {
+    REQUIRE_MESSAGE(!find_pdflatex().empty(), "pdflatex is not on PATH: run scripts/setup.sh");
+    const std::string text = R"YAML(title: Awkward cases
+seed: 99
+variants: 1
+exercises:
+  - {id: a1, family: complex.polar, params: {z: "-7-24i"}, diagram: true}
+  - {id: a2, family: complex.rotate, params: {z: "3-4i", angle: "72deg"}, diagram: true}
+  - {id: a4, family: complex.power, params: {z: "-1+sqrt(3)i", n: "-7"}, diagram: true}
+  - {id: a5, family: complex.roots, params: {z: "-16", n: "5"}, diagram: true}
+  - {id: a6, family: complex.roots, params: {z: "1+i", n: "7"}}
+  - {id: a8, family: quaternion.inverse, params: {q: "7-11i+13j-17k"}}
+  - {id: a9, family: quaternion.sandwich, params: {p: "12-7i+5j-9k", q: "-8+3i-11j+6k"}}
+  - {id: b1, family: rotation.point, params: {point: "(7,-3,11)", axis: "(2,-3,6)", angle: "35deg"}, diagram: true}
+  - {id: b2, family: rotation.triangle, params: {a: "(1,0,0)", b: "(0,1,0)", c: "(0,0,1)", axis: "(1,1,1)", angle: "10deg"}, diagram: true, ask: steps, points: 4}
+  - {id: b3, family: rotation.matrix, params: {axis: "(3,-5,7)", angle: "50deg"}}
+  - {id: b4, family: rotation.compose, params: {axis1: "(1,2,2)", angle1: "20deg", axis2: "(0,3,4)", angle2: "130deg"}}
+  - {id: b6, family: rotation.euler, params: {yaw: "25deg", pitch: "-40deg", roll: "105deg"}}
+)YAML";
+    const Sheet s = build_sheet(parse_spec(text, "awkward.yaml"));
+    const fs::path d = hamilton::test::scratch("pdf", "awkward");
+    std::vector<std::string> tex;
+    for (const OutputFile& f : sheet_files(s, Templates::load(fs::path(HAMILTON_SOURCE_DIR) / "templates"))) {
+        hamilton::test::spit(d / f.name, f.content);
+        if (f.name.size() > 4 && f.name.compare(f.name.size() - 4, 4, ".tex") == 0) tex.push_back(f.name);
+    }
+    const PdfReport report = build_pdfs(d, tex);
+    for (const PdfFailure& f : report.failures) FAIL_CHECK((d / f.file).string() << ": " << f.error);
+    for (const PdfWarning& w : report.warnings) FAIL_CHECK((d / w.file).string() << ": " << w.message);
+    CHECK(report.built.size() == 3);
+}
