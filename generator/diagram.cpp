@@ -298,13 +298,19 @@ Drawing complex_diagram(const Figure& fig, const ParamSet& ps, const Solution& s
         std::vector<C2> roots;
         for (const PartAnswer& a : s.answers) roots.push_back(cval(a.value));
         if (roots.empty()) return {};
+        if (!answer) {
+            // the problem shows z: axes sized to the roots would be empty where z lies off
+            // them, and would give away the roots' modulus
+            Argand a({z});
+            a.arrow(z, "z");
+            return a.finish("\\(" + zl + "\\)");
+        }
         const double rho = modulus(roots[0]);
         const bool show_z = modulus(z) <= 2.5 * rho;
         std::vector<C2> fit{{rho, rho}, {-rho, -rho}};
         if (show_z) fit.push_back(z);
         Argand a(fit);
         if (show_z) a.arrow(z, "z", Pen::thin_arrow);
-        if (!answer) return a.finish("\\(" + zl + "\\)");
         a.circle(rho);
         if (roots.size() > 2) a.dashed_polygon(roots);
         for (std::size_t k = 0; k < roots.size(); ++k) a.arrow(roots[k], "w_{" + std::to_string(k) + "}", Pen::bold_arrow);

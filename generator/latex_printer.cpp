@@ -363,12 +363,45 @@ double widest_unbreakable_width(const std::string& math) {
     return std::max(widest, run);
 }
 
+std::string column_if_wider(const std::string& math, double room) {
+    // a tuple "(a, b, c)": its first bracket closes at its end, with commas at its top level
+    if (math.size() < 2 || math.front() != '(' || math.back() != ')' || latex_width(math) <= room) return math;
+    std::vector<std::string> items;
+    int parens = 0, braces = 0;
+    std::size_t from = 1;
+    for (std::size_t k = 0; k < math.size(); ++k) {
+        const char c = math[k];
+        if (c == '\\') {
+            // \{ and \} bracket like ( and ); \, and other symbols are not structure
+            if (k + 1 < math.size() && math[k + 1] == '{') ++parens;
+            else if (k + 1 < math.size() && math[k + 1] == '}') --parens;
+            ++k;
+            continue;
+        }
+        if (c == '{') ++braces;
+        else if (c == '}') --braces;
+        else if (c == '(') ++parens;
+        else if (c == ')' && --parens == 0 && k + 1 != math.size()) return math;  // "(a)(b)": not one tuple
+        else if (c == ',' && parens == 1 && braces == 0) {
+            items.push_back(trim(math.substr(from, k - from)));
+            from = k + 1;
+        }
+    }
+    if (items.empty() || parens != 0 || braces != 0) return math;
+    items.push_back(trim(math.substr(from, math.size() - 1 - from)));
+    // each entry at display size, as the line it came from, and with room for its fractions
+    std::string out = "\\begin{pmatrix} ";
+    for (std::size_t k = 0; k < items.size(); ++k) out += (k ? " \\\\[12pt] " : "") + std::string("\\displaystyle ") + items[k];
+    return out + " \\end{pmatrix}";
+}
+
 std::vector<std::string> align_rows(const MathLine& line, double lhs_units, const LatexLayout& layout) {
     const std::string rel = line.relation.empty() ? "=" : line.relation;
     const std::string head = trim(line.lhs.latex) + " &" + rel + " ";
-    const std::string rhs = trim(line.rhs.latex);
     const double rel_units = 2.6;
     const double first_room = layout.line_units - lhs_units - rel_units;
+    // a point too wide for its row is written as a column, which no break could shorten
+    const std::string rhs = column_if_wider(trim(line.rhs.latex), first_room);
     if (latex_width(rhs) <= first_room) return {head + rhs};
 
     const std::vector<Token> toks = MathLexer(rhs).tokens();
@@ -450,18 +483,28 @@ std::string part_symbol_latex(const Solution& s, const std::string& part) {
 
 std::string part_label_latex(const PartAnswer& a) { return a.label_latex; }
 
+namespace {
+
+/// An answer's value for the framed line: a point too wide for the line as a column.
+std::string answer_math(const Value& v) {
+    const std::string math = trim(show(v).latex);
+    return widest_unbreakable_width(math) > LatexLayout{}.line_units - 12 ? column_if_wider(math, 0) : math;
+}
+
+}  // namespace
+
 std::string render_answer_latex(const Solution& s) {
     // inline maths, so that a long answer breaks like prose, with fractions at display size
     // as in the steps above it (inline \frac is script size)
     std::string body;
     if (!s.has_parts()) {
-        body = "\\textbf{Answer:} \\(\\displaystyle " + trim(show(s.answers.at(0).value).latex) + "\\)";
+        body = "\\textbf{Answer:} \\(\\displaystyle " + answer_math(s.answers.at(0).value) + "\\)";
     } else {
         body = "\\textbf{Answers:}";
         for (std::size_t k = 0; k < s.answers.size(); ++k) {
             const PartAnswer& a = s.answers[k];
             body += (k == 0 ? " " : "\\\\\n\\phantom{\\textbf{Answers:}} ");
-            body += "\\(\\displaystyle " + part_symbol_latex(a) + " = " + trim(show(a.value).latex) + "\\)";
+            body += "\\(\\displaystyle " + part_symbol_latex(a) + " = " + answer_math(a.value) + "\\)";
         }
     }
     return "\\par\\medskip\\noindent\\fbox{\\parbox{\\dimexpr\\linewidth-2\\fboxsep-2\\fboxrule\\relax}{" + body +

@@ -10,6 +10,10 @@ namespace hamilton {
 
 /// How wide a display line may be, in units of one digit's width (0.5em); lines wider
 /// than this are broken across align rows at + − · (inside \left…\right too).
+/// A tuple "(a, b, c)" wider than `room` units (latex_width) as a column vector
+/// (pmatrix), which a line breaker cannot shorten otherwise; anything else as it is.
+std::string column_if_wider(const std::string& math, double room);
+
 struct LatexLayout {
     double line_units = 70;
 };

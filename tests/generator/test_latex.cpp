@@ -190,3 +190,35 @@ TEST_CASE("latex: a product of two long brackets breaks between its factors (reg
     CHECK(rows[1].find("\\left(") != std::string::npos);
     CHECK(count(rows[1], "\\left(") == count(rows[1], "\\right)"));
 }
+
+TEST_CASE("latex: a point too wide for its line is a column of display-size entries (regression: a 70pt overfull rotated point)") {
+    CHECK(column_if_wider("(1, 2, 3)", 70) == "(1, 2, 3)");
+    CHECK(column_if_wider("(1, 2, 3)", 1) ==
+          "\\begin{pmatrix} \\displaystyle 1 \\\\[12pt] \\displaystyle 2 \\\\[12pt] \\displaystyle 3 \\end{pmatrix}");
+    // commas inside an entry's own brackets or braces are not the tuple's
+    CHECK(column_if_wider("(f(x, y), \\frac{1}{2}, \\{a, b\\})", 1) ==
+          "\\begin{pmatrix} \\displaystyle f(x, y) \\\\[12pt] \\displaystyle \\frac{1}{2} \\\\[12pt] \\displaystyle \\{a, b\\} \\end{pmatrix}");
+    CHECK(column_if_wider("(a + b)(c, d)", 1) == "(a + b)(c, d)");  // two brackets, not one tuple
+    CHECK(column_if_wider("(a + b)", 1) == "(a + b)");              // a bracket without commas
+    CHECK(column_if_wider("x + (a, b)", 1) == "x + (a, b)");
+
+    // the notes' kind of exercise at an angle off the table: each coordinate a long fraction
+    const Solution s = solve("rotation.point", {{"point", "(7,-3,11)"}, {"axis", "(2,-3,6)"}, {"angle", "35deg"}});
+    const std::string steps = render_steps_latex(s);
+    CHECK(steps.find("r' &= \\begin{pmatrix} \\displaystyle \\frac{178 + 165\\cos") != std::string::npos);
+    const std::string answer = render_answer_latex(s);
+    CHECK(answer.find("\\textbf{Answer:} \\(\\displaystyle \\begin{pmatrix}") != std::string::npos);
+    // a short one stays a row
+    const Solution notes = solve("rotation.point", {{"point", "(1,2,3)"}, {"axis", "(1,1,1)"}, {"angle", "120deg"}});
+    CHECK(render_answer_latex(notes).find("\\(\\displaystyle (3, 1, 2)\\)") != std::string::npos);
+}
+
+TEST_CASE("latex: the problem diagram of the roots shows z, at its own scale (regression: empty axes sized to the roots)") {
+    const Solution s = solve("complex.roots", {{"z", "-16"}, {"n", "5"}});
+    const std::string prob = diagram_latex(s, DiagramMode::problem);
+    CHECK(prob.find("{\\(z\\)}") != std::string::npos);
+    CHECK(prob.find("{$-15$}") != std::string::npos);  // a tick beside z = -16
+    CHECK(prob.find("w_{") == std::string::npos);
+    const std::string sol = diagram_latex(s, DiagramMode::solution);
+    CHECK(sol.find("w_{4}") != std::string::npos);
+}
