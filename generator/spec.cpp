@@ -94,10 +94,12 @@ public:
         return s;
     }
 
-    std::uint64_t unsigned_integer(const YAML::Node& n, const std::string& field) const {
+    /// `what` names the range the caller wants, for the message of anything else.
+    std::uint64_t unsigned_integer(const YAML::Node& n, const std::string& field,
+                                   const std::string& what = "a whole number ≥ 0") const {
         const std::string s = scalar(n, field, "a whole number");
         if (s.empty() || s.size() > 20 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
-            fail(n, field, "\"" + s + "\" is not a whole number ≥ 0");
+            fail(n, field, "\"" + s + "\" is not " + what);
         errno = 0;
         char* end = nullptr;
         const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
@@ -309,9 +311,9 @@ DrawRules read_draw_rules(const Reader& r, const YAML::Node& node, const std::st
     if (!node.IsMap()) r.fail(node, field, "expected a mapping such as {on_axis: false, max_denominator: 30}");
     DrawRules rules;
     const auto bound = [&](const YAML::Node& v, const std::string& sub) {
-        const std::uint64_t n = r.unsigned_integer(v, sub);
-        if (n < 1 || n > static_cast<std::uint64_t>(kMaxDrawBound))
-            r.fail(v, sub, "must be a whole number from 1 to " + std::to_string(kMaxDrawBound));
+        const std::string range = "a whole number from 1 to " + std::to_string(kMaxDrawBound);
+        const std::uint64_t n = r.unsigned_integer(v, sub, range);
+        if (n < 1 || n > static_cast<std::uint64_t>(kMaxDrawBound)) r.fail(v, sub, "must be " + range);
         return static_cast<long>(n);
     };
     for (const auto& [name, v] : r.entries(node, field, {"on_axis", "zero_components", "max_denominator", "max_answer_length"},
@@ -620,7 +622,7 @@ std::string format_utc_time(std::int64_t seconds) {
     const unsigned d = doy - (153 * mp + 2) / 5 + 1;
     const unsigned m = mp < 10 ? mp + 3 : mp - 9;
     const std::int64_t y = static_cast<std::int64_t>(yoe) + era * 400 + (m <= 2);
-    char buf[32];
+    char buf[96];  // room for any int64 year, so the format cannot be cut short
     std::snprintf(buf, sizeof buf, "%04lld-%02u-%02uT%02lld:%02lld:%02lldZ", static_cast<long long>(y), m, d,
                   static_cast<long long>(rem / 3600), static_cast<long long>(rem / 60 % 60), static_cast<long long>(rem % 60));
     return buf;

@@ -143,6 +143,11 @@ TEST_CASE("draw rules: mistakes in a draw block are one line naming the field") 
               "exercises[0].draw.max_denominator");
         CHECK(spec_error(kHead + "  - {id: a, family: quaternion.inverse, draw: {max_answer_length: -3}}\n").field() ==
               "exercises[0].draw.max_answer_length");
+        // what is not a number at all is told the same range (it once said "a whole number ≥ 0")
+        CHECK(spec_error(kHead + "  - {id: a, family: quaternion.inverse, draw: {max_denominator: x}}\n").reason() ==
+              "\"x\" is not a whole number from 1 to 1000000");
+        CHECK(spec_error(kHead + "  - {id: a, family: quaternion.inverse, draw: {max_denominator: 0}}\n").reason() ==
+              "must be a whole number from 1 to 1000000");
     }
     SUBCASE("a rule the family cannot break") {
         const SpecError e = spec_error(kHead + "  - {id: a, family: quaternion.product, draw: {on_axis: false}}\n");
