@@ -21,6 +21,26 @@
 using namespace hamilton;
 namespace fs = std::filesystem;
 
+namespace {
+
+/// Writes every file of the sheet with the built-in templates into `dir`; the .tex names.
+std::vector<std::string> write_sheet_files(const Sheet& s, const fs::path& dir) {
+    std::vector<std::string> tex;
+    for (const OutputFile& f : sheet_files(s, Templates::load(fs::path(HAMILTON_SOURCE_DIR) / "templates"))) {
+        hamilton::test::spit(dir / f.name, f.content);
+        if (f.name.size() > 4 && f.name.compare(f.name.size() - 4, 4, ".tex") == 0) tex.push_back(f.name);
+    }
+    return tex;
+}
+
+/// Each file that failed and each warning, as a failed check naming the file.
+void check_no_failure_nor_warning(const PdfReport& report, const fs::path& dir) {
+    for (const PdfFailure& f : report.failures) FAIL_CHECK((dir / f.file).string() << ": " << f.error);
+    for (const PdfWarning& w : report.warnings) FAIL_CHECK((dir / w.file).string() << ": " << w.message);
+}
+
+}  // namespace
+
 TEST_CASE("pdf: every overfull line over 1pt and every LaTeX warning is named with its exercise and line") {
     const std::string tex = "\\begin{document}\n\\exerciseheading{1}{1 mark}\nx\n\\exerciseheading{2}{2 marks}\ny\nz\n";
     const std::string log =
@@ -65,15 +85,10 @@ TEST_CASE("pdf: sheets, solutions and the answer table of every family, 8 varian
     }
     const Sheet s = build_sheet(parse_spec(text, "every.yaml"));
     const fs::path d = hamilton::test::scratch("pdf", "every-family");
-    std::vector<std::string> tex;
-    for (const OutputFile& f : sheet_files(s, Templates::load(fs::path(HAMILTON_SOURCE_DIR) / "templates"))) {
-        hamilton::test::spit(d / f.name, f.content);
-        if (f.name.size() > 4 && f.name.compare(f.name.size() - 4, 4, ".tex") == 0) tex.push_back(f.name);
-    }
+    const std::vector<std::string> tex = write_sheet_files(s, d);
     REQUIRE(tex.size() == 17);  // 8 sheets, 8 solutions, the answer table
     const PdfReport report = build_pdfs(d, tex);
-    for (const PdfFailure& f : report.failures) FAIL_CHECK((d / f.file).string() << ": " << f.error);
-    for (const PdfWarning& w : report.warnings) FAIL_CHECK((d / w.file).string() << ": " << w.message);
+    check_no_failure_nor_warning(report, d);
     CHECK(report.built.size() == 17);
     CHECK(report.formats == 1);  // the sheets and the solutions share their preamble
     for (const PdfBuilt& b : report.details) {
@@ -158,13 +173,8 @@ exercises:
 )YAML";
     const Sheet s = build_sheet(parse_spec(text, "awkward.yaml"));
     const fs::path d = hamilton::test::scratch("pdf", "awkward");
-    std::vector<std::string> tex;
-    for (const OutputFile& f : sheet_files(s, Templates::load(fs::path(HAMILTON_SOURCE_DIR) / "templates"))) {
-        hamilton::test::spit(d / f.name, f.content);
-        if (f.name.size() > 4 && f.name.compare(f.name.size() - 4, 4, ".tex") == 0) tex.push_back(f.name);
-    }
+    const std::vector<std::string> tex = write_sheet_files(s, d);
     const PdfReport report = build_pdfs(d, tex);
-    for (const PdfFailure& f : report.failures) FAIL_CHECK((d / f.file).string() << ": " << f.error);
-    for (const PdfWarning& w : report.warnings) FAIL_CHECK((d / w.file).string() << ": " << w.message);
+    check_no_failure_nor_warning(report, d);
     CHECK(report.built.size() == 3);
 }
