@@ -202,3 +202,14 @@ TEST_CASE("shared pictures: the example's sheets and solutions look the same wit
     CHECK(r.shared_pictures >= 10);
     CHECK(r.placed_pictures >= 2 * r.shared_pictures);
 }
+
+TEST_CASE("shared pictures: files whose format runs up to \\begin{document} (no marker) place them too") {
+    REQUIRE_MESSAGE(!find_pdflatex().empty(), "pdflatex is not on PATH: run scripts/setup.sh");
+    const std::string pre = "\\documentclass{article}\n\\usepackage{tikz}\n\\begin{document}\n";
+    const std::string text = pre + "A picture: " + kLine + "\n\\end{document}\n";
+    const fs::path dir = hamilton::test::scratch("shared-pictures", "no-marker");
+    const PdfReport r = build_both_and_compare(dir, {{"nm-1.tex", text}, {"nm-2.tex", text}}, 100);
+    CHECK(r.formats == 1);
+    CHECK(r.shared_pictures == 1);
+    CHECK(occurrences(hamilton::test::slurp(dir / "shared" / "build" / "nm-2.log"), "pictures-nm.pdf") == 1);
+}
