@@ -2,6 +2,7 @@
 #include "cli/commands_generate.h"
 
 #include "cli/family_args.h"
+#include "common/interrupt.h"
 #include "common/roster.h"
 
 #include "generator/pdf.h"
@@ -49,6 +50,8 @@ std::vector<std::string> stale_files(const fs::path& dir, const std::set<std::st
 }
 
 int generate(const GenerateOptions& o) {
+    // Ctrl-C removes the staging folder and stops pdflatex (before any thread starts)
+    stop_cleanly_on_interrupt();
     SheetSpec spec = read_spec(o.spec, SpecOverrides{o.seed, o.variants});
     if (o.pdf && find_pdflatex().empty())
         throw Error("--pdf needs pdflatex, which is not on PATH (Debian: apt install texlive-latex-extra); "
@@ -74,6 +77,11 @@ int generate(const GenerateOptions& o) {
         roster = read_roster(o.roster);
     }
     Staging staging{fs::path(o.out)};
+    const OnInterrupt remove_staging([&staging] {
+        // a file written meanwhile can make one removal fail; nothing makes the folder again
+        std::error_code ec;
+        for (int k = 0; k < 100 && fs::exists(staging.path(), ec); ++k) fs::remove_all(staging.path(), ec);
+    });
     // the preamble's format is made on another core while the sheet is solved
     std::optional<EarlyFormat> early;
     if (o.pdf) early.emplace(staging.path() / kBuildFolder, template_preamble(templates.sheet));
@@ -131,8 +139,11 @@ int generate(const GenerateOptions& o) {
         pdf_summary = "; built " + std::to_string(built) + " of " + std::to_string(tex.size() + (o.combined ? 1 : 0)) + " PDFs";
     }
     const std::vector<std::string> stale = stale_files(staging.target(), {names.begin(), names.end()});
-    staging.commit(names);
-    if (o.pdf) staging.commit_folder(kBuildFolder);
+    {
+        const InterruptDeferred whole;  // the files and the build folder go into place together
+        staging.commit(names);
+        if (o.pdf) staging.commit_folder(kBuildFolder);
+    }
 
     const int v = sheet.spec.variants;
     if (!sheet.roster.empty()) std::cout << "one personal variant for each of " << v << " students; ";

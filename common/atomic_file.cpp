@@ -16,14 +16,16 @@ namespace hamilton {
 
 namespace fs = std::filesystem;
 
-void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
+void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write, Folders folders) {
     const fs::path target = fs::absolute(path).lexically_normal();
     if (target.filename().empty()) throw std::runtime_error(path.string() + ": not a file name");
     std::error_code ec;
     if (fs::is_directory(target, ec)) throw std::runtime_error(path.string() + " is a directory");
     const fs::path dir = target.parent_path();
-    fs::create_directories(dir, ec);
-    if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+    if (folders == Folders::create) {
+        fs::create_directories(dir, ec);
+        if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+    }
 
     std::string tmpl = (dir / ("." + target.filename().string() + ".hamilton-XXXXXX")).string();
     std::vector<char> buf(tmpl.begin(), tmpl.end());
@@ -64,8 +66,9 @@ void write_file_atomically(const fs::path& path, const std::function<void(std::o
     if (std::rename(tmp.c_str(), target.c_str()) != 0) fail("cannot write " + path.string(), errno);
 }
 
-void write_file_atomically(const fs::path& path, const std::string& content) {
-    write_file_atomically(path, [&](std::ostream& out) { out.write(content.data(), static_cast<std::streamsize>(content.size())); });
+void write_file_atomically(const fs::path& path, const std::string& content, Folders folders) {
+    write_file_atomically(
+        path, [&](std::ostream& out) { out.write(content.data(), static_cast<std::streamsize>(content.size())); }, folders);
 }
 
 }  // namespace hamilton

@@ -13,7 +13,11 @@ namespace hamilton {
 /// less the umask), is flushed to disk (fsync), and the temporary file is renamed over the
 /// target. Throws std::runtime_error with a one-line message naming the path (a directory,
 /// an uncreatable folder, a full disk); no temporary file is left behind either way.
-void write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
-void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+/// With Folders::must_exist a missing folder is that error instead: a staging folder
+/// removed on an interrupt is not made again by a late write.
+enum class Folders { create, must_exist };
+void write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write,
+                           Folders folders = Folders::create);
+void write_file_atomically(const std::filesystem::path& path, const std::string& content, Folders folders = Folders::create);
 
 }  // namespace hamilton

@@ -3,6 +3,8 @@
 
 #include "generator/shared_pictures.h"
 
+#include "common/interrupt.h"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -171,10 +173,22 @@ int run(const std::string& exe, const std::vector<std::string>& args, const fs::
     argv.push_back(nullptr);
     posix_spawnattr_t attr;
     posix_spawnattr_init(&attr);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);  // its own group, so a timeout ends all of it
+    // its own group, so that a timeout or an interrupt ends all of it; no signal blocked,
+    // whatever this process blocks (stop_cleanly_on_interrupt)
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK);
     posix_spawnattr_setpgroup(&attr, 0);
+    sigset_t none;
+    sigemptyset(&none);
+    posix_spawnattr_setsigmask(&attr, &none);
     pid_t pid = 0;
-    const int rc = posix_spawn(&pid, exe.c_str(), &fa, &attr, argv.data(), envp.data());
+    int rc = -1;
+    std::optional<OnInterrupt> stop_child;
+    {
+        // an interrupt waits until the child is started and known, so none is left running
+        const InterruptDeferred starting;
+        if (!interrupted()) rc = posix_spawn(&pid, exe.c_str(), &fa, &attr, argv.data(), envp.data());
+        if (rc == 0) stop_child.emplace([pid] { ::kill(-pid, SIGKILL); });
+    }
     posix_spawn_file_actions_destroy(&fa);
     posix_spawnattr_destroy(&attr);
     if (rc != 0) return -1;
@@ -409,7 +423,7 @@ EarlyFormat::EarlyFormat(const fs::path& build, const std::string& preamble) {
     key_ = *key;
     thread_ = std::thread([this, build, preamble, pdftex] {
         try {
-            fs::create_directories(build);
+            fs::create_directory(build);  // not its parents: a staging folder removed on an interrupt stays removed
             write_onepass(build);
             write_text(build / (std::string(kName) + "-preamble.tex"), preamble);
             made_ = make_format_file(pdftex, build, kName, std::string(kName) + "-preamble.tex");
@@ -435,7 +449,7 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
     jobs = std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(1, tex_files.size())));
     const fs::path build = dir / kBuildFolder;
     const bool early_made = opts.early && opts.early->wait();  // before the folder's files are written again
-    fs::create_directories(build);
+    fs::create_directory(build);  // in `dir`, which must be there
 
     // files with the same preamble share a format; one alone is not worth making one
     const std::size_t n = tex_files.size();
@@ -727,7 +741,7 @@ std::string build_combined_pdf(const fs::path& dir, const std::vector<std::strin
     tex += "\\end{document}\n";
     const fs::path build = dir / kBuildFolder;
     std::error_code ec;
-    fs::create_directories(build, ec);
+    fs::create_directory(build, ec);
     const std::string wrapper = std::string(kBuildFolder) + "/" + stem(out) + "-wrapper.tex";
     write_text(dir / wrapper, tex);
     const std::string error = single_pass(dir, wrapper, stem(out));

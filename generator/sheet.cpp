@@ -571,7 +571,8 @@ Staging::~Staging() {
 
 void Staging::write(const OutputFile& f) {
     if (!plain_name(f.name)) throw std::logic_error("Staging::write(): not a plain file name: " + f.name);
-    write_file_atomically(tmp_ / f.name, f.content);  // on disk before commit() renames it into place
+    // on disk before commit() renames it into place; never in a staging folder made again
+    write_file_atomically(tmp_ / f.name, f.content, Folders::must_exist);
 }
 
 void Staging::commit(const std::vector<std::string>& names) {

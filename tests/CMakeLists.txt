@@ -21,7 +21,7 @@ hamilton_room_tests(algebra hamilton::algebra)
 hamilton_room_tests(generator hamilton::generator)
 hamilton_room_tests(families hamilton::families hamilton::generator)  # the JSON printer renders the solutions checked there
 hamilton_room_tests(grader hamilton::grader hamilton::generator)
-hamilton_room_tests(cli hamilton::grader)
+hamilton_room_tests(cli hamilton::grader hamilton::generator)  # find_pdflatex for the generate tests
 hamilton_room_tests(server hamilton::server Threads::Threads)
 
 # hamilton serve in a real browser: Debian's chromium driven by playwright-core from npm

@@ -4,6 +4,7 @@
 #include "../binary_runner.h"
 #include "../fuzz/harness.h"
 #include "../sanitized_build.h"
+#include "generator/pdf.h"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -410,4 +411,62 @@ TEST_CASE("hostile: TeX in a title or course reaches the .tex escaped, never as 
         // one \end{document}: the course's did not end the document early
         CHECK(t.find("\\end{document}") == t.rfind("\\end{document}"));
     }
+}
+
+namespace {
+
+/// Processes whose working folder lies under `dir` (a pdflatex left running there).
+int processes_working_in(const fs::path& dir) {
+    int n = 0;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator("/proc", ec)) {
+        const std::string pid = e.path().filename().string();
+        if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+        const fs::path cwd = fs::read_symlink(e.path() / "cwd", ec);
+        if (!ec && cwd.string().rfind(dir.string(), 0) == 0) ++n;
+    }
+    return n;
+}
+
+}  // namespace
+
+TEST_CASE("hostile: generate --pdf stopped by SIGINT or SIGTERM at any moment leaves the output as it was, no staging folder and no pdflatex") {
+    REQUIRE_MESSAGE(!find_pdflatex().empty(), "pdflatex is not on PATH: run scripts/setup.sh");
+    const fs::path d = scratch("stop-generate");
+    const std::string spec = (fs::path(HAMILTON_SOURCE_DIR) / "examples" / "sheet.yaml").string();
+    const fs::path out = d / "out";
+    // the output of a finished run, which a stopped one must leave as it is
+    REQUIRE(run({"generate", spec, "--variants", "2", "--out", out.string(), "--pdf"}).status == 0);
+    const std::string key = test::slurp(out / "key.json");
+    auto pdf_time = fs::last_write_time(out / "solutions-02.pdf");
+    int stopped = 0;
+    // while the sheet is solved (and the format made beside it), while pdflatex runs
+    for (int delay_ms : {50, 400, 1500}) {
+        for (int sig : {SIGINT, SIGTERM}) {
+            INFO("signal " << sig << " after " << delay_ms << " ms");
+            const pid_t pid = spawn({"generate", spec, "--variants", "3", "--seed", "77", "--out", out.string(), "--pdf"},
+                                    d / "o", d / "e");
+            std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+            ::kill(pid, sig);
+            const Proc p = finish(pid, d / "o", d / "e", std::chrono::steady_clock::now());
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));  // a child that outlived it would still be there
+            CHECK(processes_working_in(d) == 0);
+            for (const auto& e : fs::directory_iterator(d))
+                CHECK_MESSAGE(e.path().filename().string().rfind(".out.hamilton-", 0) != 0, "left behind: " << e.path());
+            if (p.status == 128 + sig) {
+                ++stopped;
+                CHECK(p.err.find("stopped by") != std::string::npos);
+                CHECK(test::slurp(out / "key.json") == key);  // the output as it was, whole
+                CHECK(fs::last_write_time(out / "solutions-02.pdf") == pdf_time);
+            } else {
+                // it finished first: the new output in place, whole; then the old one back
+                REQUIRE(p.status == 0);
+                CHECK(fs::exists(out / "solutions-03.pdf"));
+                REQUIRE(run({"generate", spec, "--variants", "2", "--out", out.string(), "--pdf"}).status == 0);
+                REQUIRE(test::slurp(out / "key.json") == key);
+                pdf_time = fs::last_write_time(out / "solutions-02.pdf");
+            }
+        }
+    }
+    CHECK(stopped >= 3);  // most signals landed mid-run
 }
