@@ -1,6 +1,8 @@
 // `hamilton export moodle`: spec → variants → one Moodle XML file, written all or nothing.
 #include "cli/commands_export.h"
 
+#include "common/interrupt.h"
+
 #include "generator/moodle.h"
 #include "generator/sheet.h"
 #include "generator/spec.h"
@@ -23,6 +25,7 @@ struct MoodleOptions {
 };
 
 int export_moodle(const MoodleOptions& o) {
+    stop_cleanly_on_interrupt();  // Ctrl-C leaves no temporary file beside the export
     const Sheet sheet = build_sheet(read_spec(o.spec, SpecOverrides{o.seed, o.variants}));
     const std::string xml = moodle_quiz_xml(sheet);
     write_file_atomically(o.out, xml);

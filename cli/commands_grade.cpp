@@ -1,6 +1,8 @@
 // `hamilton check`, `grade` and `compare`: thin wrappers over the grader library.
 #include "cli/commands_grade.h"
 
+#include "common/interrupt.h"
+
 #include "cli/family_args.h"
 #include "common/number_format.h"
 #include "families/family.h"
@@ -161,6 +163,7 @@ int write_summary(const GradeReport& report, const AnswerKey& key, const std::st
 }
 
 int run_grade(const GradeOptions& o) {
+    stop_cleanly_on_interrupt();  // Ctrl-C leaves no temporary file beside the report
     if (o.key.empty() || o.submissions.empty())
         throw UsageError("usage: hamilton grade KEY.json SUBMISSIONS.csv [--out REPORT.csv] [--gradebook G.csv] [--summary DIR] "
                          "[--overrides O.csv] [--json]");

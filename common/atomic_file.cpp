@@ -1,6 +1,8 @@
 // write_file_atomically: temporary file, fsync, rename.
 #include "common/atomic_file.h"
 
+#include "common/interrupt.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -33,6 +35,7 @@ void write_file_atomically(const fs::path& path, const std::function<void(std::o
     const int fd = ::mkstemp(buf.data());
     if (fd < 0) throw std::runtime_error("cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno));
     const std::string tmp(buf.data());
+    const OnInterrupt remove_tmp([tmp] { ::unlink(tmp.c_str()); });  // after a rename, nothing to remove
     const auto fail = [&](const std::string& what, int err) {
         ::unlink(tmp.c_str());
         throw std::runtime_error(what + (err ? std::string(": ") + std::strerror(err) : std::string()));

@@ -273,6 +273,12 @@ TEST_CASE("hostile: grade killed with SIGKILL or SIGINT at any moment leaves the
             if (p.status < 0) ++killed;
             const std::string now = test::slurp(report);
             CHECK((now == old || now == fresh));
+            // SIGINT (not SIGKILL, which nothing can catch) leaves no temporary report beside it
+            if (sig == SIGINT)
+                for (const auto& e : fs::directory_iterator(d))
+                    CHECK_MESSAGE(e.path().filename().string().rfind(".report.csv.hamilton-", 0) != 0, "left behind: " << e.path());
+            for (const auto& e : fs::directory_iterator(d))
+                if (e.path().filename().string().rfind(".report.csv.hamilton-", 0) == 0) fs::remove(e.path());
             // put the old report back for the next round
             if (now != old)
                 REQUIRE(run({"grade", (d / "key.json").string(), (d / "old.csv").string(), "--out", report.string()}).status == 0);
