@@ -242,7 +242,10 @@ TEST_CASE("follow-through off: the same chain keeps its plain verdicts") {
     for (const auto& [qi, a] : graded) CHECK(a.score == 0);
 }
 
-TEST_CASE("grade: a key with ask: steps and follow-through, graded from the CSV in any row order") {
+namespace {
+
+/// Key question q1: the notes' (1,0,0) turned 90° about z, asked in steps, graded by `grading`.
+ordered_json point_in_steps_question(const ordered_json& grading) {
     const Family* f = find_family("rotation.point");
     REQUIRE(f);
     const Params params = params_of("point=(1,0,0);axis=(0,0,1);angle=90deg");
@@ -252,9 +255,16 @@ TEST_CASE("grade: a key with ask: steps and follow-through, graded from the CSV 
     q["params"] = ordered_json::object();
     for (const auto& [n, v] : params) q["params"][n] = v;
     q["points"] = 4;
-    q["grading"] = {{"mode", "auto"}, {"follow-through", true}, {"follow-through-credit", 0.5}};
+    q["grading"] = grading;
     q["ask"] = "steps";
     add_answers_json(solve_in_steps(*f, params), q);
+    return q;
+}
+
+}  // namespace
+
+TEST_CASE("grade: a key with ask: steps and follow-through, graded from the CSV in any row order") {
+    const ordered_json q = point_in_steps_question({{"mode", "auto"}, {"follow-through", true}, {"follow-through-credit", 0.5}});
     CHECK(q["parts"]["point"]["depends"] == ordered_json::array({"qr", "qinv"}));
     ordered_json key = {{"format", "hamilton-key/1"}, {"title", "steps"}, {"variants", ordered_json::array()}};
     key["variants"].push_back({{"variant", 1}, {"questions", ordered_json::array({q})}});
@@ -471,18 +481,8 @@ TEST_CASE("working: a degenerate triangle and the normalised q say where the val
 }
 
 TEST_CASE("grade --json: the report carries each student's working for the follow-through exercises only") {
-    const Family* f = find_family("rotation.point");
-    REQUIRE(f);
-    const Params params = params_of("point=(1,0,0);axis=(0,0,1);angle=90deg");
-    ordered_json q;
-    q["id"] = "q1";
-    q["family"] = "rotation.point";
-    q["params"] = ordered_json::object();
-    for (const auto& [n, v] : params) q["params"][n] = v;
-    q["points"] = 4;
-    q["grading"] = {{"mode", "auto"}, {"follow-through", true}, {"follow-through-credit", 1}, {"follow-through-normalise", true}};
-    q["ask"] = "steps";
-    add_answers_json(solve_in_steps(*f, params), q);
+    const ordered_json q = point_in_steps_question(
+        {{"mode", "auto"}, {"follow-through", true}, {"follow-through-credit", 1}, {"follow-through-normalise", true}});
     ordered_json plain = {{"id", "q2"}, {"family", "quaternion.product"}, {"params", {{"p", "i"}, {"q", "j"}}},
                           {"answer", {{"kind", "quaternion"}, {"components", {"0", "0", "0", "1"}}}}};
     ordered_json key = {{"format", "hamilton-key/1"}, {"title", "steps"}, {"variants", ordered_json::array()}};
