@@ -50,6 +50,7 @@ BLOCK = 2000          # pairs per compare batch; block b of seed S is drawn from
 EXACT_EPS = mpf(10) ** -50
 TIE_EPS = mpf(10) ** -55
 NONLINEAR_BAND = mpf("1e-3")
+NUMERIC_BAND = mpf("1e-12")
 
 # ----------------------------------------------------------------------------------------
 # Syntax trees (tuples): ('n', Fraction) exact rational; ('d', text) decimal literal;
@@ -299,7 +300,8 @@ def fmt_decimal(value, digits_after, style):
         ex = -digits_after + shift
         if abs(ex) > 400:
             return None
-        return mant + random_shift_holder[0].choice(['e', 'E']) + str(ex)
+        r = random_shift_holder[0]
+        return mant + r.choice(['e', 'E']) + ('+' if ex >= 0 and r.random() < 0.2 else '') + str(ex)
     if digits_after == 0:
         return None  # an integer is no decimal; the caller adds a point or an exponent
     s = str(q).rjust(digits_after + 1, '0')
@@ -343,6 +345,9 @@ def ev(node):
         return Val(dec_info(node[1])[0], {node[1]: mpf(1)}, False)
     if t == 'pi':
         return Val(+mp.pi, {}, False)
+    if t == 'dd':
+        d = mp.pi / 180
+        return Val(dec_info(node[1])[0] * d, {node[1]: d}, False)
     if t == 'deg':
         q = node[1]
         return Val(mp.pi * q.numerator / (180 * q.denominator), {}, False)
@@ -404,15 +409,19 @@ def ev(node):
     raise ValueError(t)
 
 
+def exact_rational(node):
+    return rational_of(node) is not None
+
+
 def tree_size(node):
-    if node[0] in ('n', 'd', 'pi', 'deg'):
+    if node[0] in ('n', 'd', 'dd', 'pi', 'deg'):
         return 1
     return 1 + sum(tree_size(c) for c in node[1:] if isinstance(c, tuple))
 
 
 def has_decimal(node):
     t = node[0]
-    if t == 'd':
+    if t in ('d', 'dd'):
         return True
     if t in ('n', 'pi', 'deg'):
         return False
@@ -488,6 +497,8 @@ def _r(node, st):
         return _num_text(node[1], st)
     if t == 'd':
         return node[1], ATOM
+    if t == 'dd':
+        return node[1] + st.degmark, ATOM
     if t == 'pi':
         return st.pi, ATOM
     if t == 'deg':
@@ -827,6 +838,36 @@ def answer_component(e_tree, e_val, rng, strategy):
             return e_tree
         small = ('d', rng.choice(['1e-%d' % k, '1.0e-%d' % k, '1.00000e-%d' % k]))
         return mul(d, small) if rng.random() < 0.5 else mul(small, d)
+    if strategy == 'cancel':
+        # one literal added and taken away: its group's slope is exactly 0 (judged exactly)
+        L = ('d', rng.choice(['1.5', '0.5', '10.0', '1.00e5', '2.7']))
+        off = rng.choice([0, Fraction(1, 1000), -Fraction(1, 10 ** 6)])
+        t = add(sub(add(e_tree, L), L), N(off)) if off else add(sub(e_tree, L), L)
+        return t
+    if strategy == 'scale':
+        # e times a literal near 1 (1.00, 0.999, 1.0001): slope e, linear
+        d = rng.randint(1, 6)
+        k = rng.choice([0, 0, 1, -1, 2])
+        v = Fraction(10 ** d + k, 10 ** d)
+        L = ('d', fmt_decimal(v, d, 'fix'))
+        return mul(e_tree, L) if rng.random() < 0.7 else mul(L, e_tree)
+    if strategy == 'addzero':
+        # a rounded value plus a zero written finer or coarser: the finer half unit binds
+        d = decimal_of(e_val, rng, sig=rng.randint(2, 6))
+        if d is None:
+            return e_tree
+        z = ('d', '0.' + '0' * rng.randint(1, 8))
+        return add(d, z) if rng.random() < 0.5 else add(z, d)
+    if strategy == 'inner':
+        # a literal inside a function: e + c*(f(L) - f(Lq)); a decimal under sqrt
+        L = decimal_of(mpf(rng.choice([2, 3, 0.5, 1.047, 0.785])), rng, sig=rng.randint(2, 5))
+        if L is None or L[0] != 'd':
+            L = ('d', '2.0')
+        lq = dec_parts(L[1])[0]
+        f = rng.choice(['sqrt', 'sqrt', 'cos', 'sin'])
+        off = rng.choice([0, 0, Fraction(1, 10 ** rng.randint(2, 8)), -Fraction(1, 100)])
+        t = add(e_tree, sub(('f', f, L), ('f', f, N(lq))))
+        return add(t, N(off)) if off else t
     if strategy == 'offsmall':
         n = rng.randint(1, 40)
         small = N(Fraction(1, 10 ** n)) if n < 25 else ('^', N(10), Fraction(-n))
@@ -853,7 +894,8 @@ def power10_tree(q):
 
 
 STRATS_AUTO = [('exact', 22), ('round', 30), ('lastdigit', 14), ('hidden0', 6), ('boundary', 12),
-               ('huge', 2), ('scaled', 5), ('offsmall', 4)]
+               ('huge', 2), ('scaled', 5), ('offsmall', 4), ('cancel', 3), ('scale', 4),
+               ('addzero', 3), ('inner', 2)]
 _ws = []
 for _s, _w in STRATS_AUTO:
     _ws += [_s] * _w
@@ -885,12 +927,26 @@ def build_answer(item, rng):
         strat = [s] * n
     else:
         strat = [rng.choice(_ws) for _ in range(n)]
+    tolerance = None
+    if mode == 'numeric' and rng.random() < 0.4:
+        tolerance = rng.choice([Fraction(1, 100), Fraction(1, 1000), Fraction(1, 10 ** 6), Fraction(1, 2)])
     if mode != 'auto' and rng.random() < 0.5:
         strat = [rng.choice(['exact', 'round', 'lastdigit']) for _ in range(n)]
+    if mode == 'numeric' and rng.random() < 0.3:
+        strat = ['numboundary' if rng.random() < 0.5 else 'exact' for _ in range(n)]
     st = Style(rng)
     comps = []
     for k in range(n):
-        c = answer_component(trees[k], vals[k], rng, strat[k])
+        if strat[k] == 'numboundary':
+            T = tolerance if tolerance is not None else \
+                Fraction(1, 1000) * max(Fraction(1), abs(Fraction(mpmath.nstr(vals[k], 40))))
+            if tolerance is None and abs(vals[k]) > 1 and not exact_rational(trees[k]):
+                c = trees[k]        # the default tolerance of an irrational is irrational
+            else:
+                delta = rng.choice([0, Fraction(1, 10 ** 30), -Fraction(1, 10 ** 30), -T / 2, T])
+                c = add(trees[k], mul(N(rng.choice([1, -1])), power10_tree(T + delta)))
+        else:
+            c = answer_component(trees[k], vals[k], rng, strat[k])
         comps.append(c)
     cat.append('+'.join(sorted(set(strat))))
     polar_arg = None
@@ -903,7 +959,8 @@ def build_answer(item, rng):
             re_ = decimal_of(r * mp.cos(th), rng, sig=6) or N(0)
             im_ = decimal_of(r * mp.sin(th), rng, sig=6) or N(0)
             text = complex_text([re_, im_], st, rng)
-            return {'text': text, 'comps': None, 'polar_arg': None, 'cat': 'wrong-kind', 'mode': mode}
+            return {'text': text, 'comps': None, 'polar_arg': None, 'cat': 'wrong-kind', 'mode': mode,
+                    'tolerance': tolerance}
         if rng.random() < 0.15 and mode == 'auto':
             comps[1] = add(comps[1], mul(N(2 * rng.choice([-1, 1, 2])), ('pi',)))
             cat.append('2pi')
@@ -922,6 +979,14 @@ def build_answer(item, rng):
             if rng.random() < 0.2:
                 tht = mul(N(0), ('d', '1.00e3'))
                 cat.append('cis0')
+            elif rng.random() < 0.25 and th != 0:
+                dd = decimal_of(th * 180 / mp.pi, rng, sig=rng.randint(3, 8),
+                                perturb=rng.choice([0, 0, 0, 1, -1]))
+                if dd is not None:
+                    tht = ('dd', dd[1][1]) if dd[0] == 'neg' else ('dd', dd[1])
+                    if dd[0] == 'neg':
+                        tht = neg(tht)
+                    cat.append('degrees')
             comps = [mul(rt, ('f', 'cos', tht)), mul(rt, ('f', 'sin', tht))]
             text = polar_text(rt, tht, st, rng)
             cat = ['polar-for-complex']
@@ -946,7 +1011,8 @@ def build_answer(item, rng):
         text = _paren(text, st) + ' + 0*' + rng.choice(['1.00e5', '1.00e3', '10.0', '1.00e400']) \
             if kind != 'polar' else text
         cat.append('whole0')
-    return {'text': text, 'comps': comps, 'polar_arg': polar_arg, 'cat': ','.join(cat), 'mode': mode}
+    return {'text': text, 'comps': comps, 'polar_arg': polar_arg, 'cat': ','.join(cat), 'mode': mode,
+            'tolerance': tolerance}
 
 
 def misconception(item, rng):
@@ -957,7 +1023,7 @@ def misconception(item, rng):
     if kind in ('quaternion', 'complex'):
         choices += ['conjugate', 'conjugate']
     if kind == 'polar':
-        choices += ['half-angle', 'quadrant', 'minus-angle']
+        choices += ['half-angle', 'quadrant', 'minus-angle', 'negr']
     if kind == 'scalar':
         choices += ['squared']
     if kind == 'matrix':
@@ -983,6 +1049,10 @@ def misconception(item, rng):
         trees[1] = add(trees[1], ('pi',))
     elif m == 'minus-angle':
         trees[1] = neg(trees[1])
+    elif m == 'negr':
+        # -r cis(theta + pi): the same complex number, but not the polar pair (r, theta)
+        trees[0] = neg(trees[0])
+        trees[1] = add(trees[1], ('pi',))
     elif m == 'squared':
         trees[0] = ('^', trees[0], Fraction(2))
     elif m == 'transpose':
@@ -1094,6 +1164,8 @@ def sum_text(terms, st, rng, keep_zero=False):
 
 
 def complex_text(comps, st, rng):
+    if rng.random() < 0.04:
+        return sum_text([(comps[0], ''), (comps[1], 'i'), (N(0), 'j'), (N(0), 'k')], st, rng, keep_zero=True)
     if rng.random() < 0.1:
         return '(%s, %s)' % (render(comps[0], st), render(comps[1], st))
     return sum_text([(comps[0], ''), (comps[1], 'i')], st, rng)
@@ -1183,12 +1255,14 @@ def judge(item, ans, mode):
             verdict = 'right' if exact_equal else 'wrong'
             detail.append((k, verdict, diff, None))
         elif mode == 'numeric':
-            tol = mpf('0.001') * scale
+            T = ans.get('tolerance')
+            tol = mpf('0.001') * scale if T is None else mpf(T.numerator) / T.denominator
             if exact_equal:
                 verdict = 'right'
-            elif diff <= tol * (1 - mpf('1e-9')):
+            elif diff <= tol * (1 - NUMERIC_BAND):
                 verdict = 'right-tol'
-            elif diff <= tol * (1 + mpf('1e-9')):
+            elif diff <= tol * (1 + NUMERIC_BAND):
+                # within 1e-12 of the tolerance: what a double makes of it; not judged
                 verdict = 'ambiguous'
             else:
                 verdict = 'wrong'
@@ -1199,7 +1273,9 @@ def judge(item, ans, mode):
                 verdict = 'right' if exact_equal else 'wrong'
                 detail.append((k, verdict, diff, None))
             else:
-                tol, bind = min((abs(s) * dec_info(g)[1], g) for g, s in groups)
+                # the binding literal: the smallest |s| h; on a tie, the one with the
+                # fewest significant figures
+                tol, _, bind = min((abs(s) * dec_info(g)[1], dec_info(g)[2], g) for g, s in groups)
                 if not exact_equal:
                     minsig = min(minsig, dec_info(bind)[2])
                 if exact_equal:
@@ -1250,6 +1326,9 @@ def pair_lines(seed, block, count):
         pid = '%d:%d:%d' % (seed, block, j)
         line = {'id': pid, 'kind': item['kind'], 'expected': item['text'],
                 'answer': ans['text'], 'mode': ans['mode']}
+        if ans.get('tolerance') is not None:
+            T = ans['tolerance']
+            line['tolerance'] = float(T)   # 0.01, 0.001, 1e-06, 0.5: read as those decimals
         out.append((item, ans, line))
     return out
 
@@ -1330,6 +1409,8 @@ def tally(res, item, ans, line, out):
         res['failures'].append(dict(rec, failure='false-accept', want_equal=False))
     elif eq is True and jv == 'ambiguous':
         res['ambiguous_accept'] += 1
+        if len(res['samples'].setdefault('boundary_accepts', [])) < SAMPLE_MAX:
+            res['samples']['boundary_accepts'].append(rec)
     elif eq is False and jv == 'right' and not jd.get('decimals'):
         res['exact_false_rejects'] += 1
         fam['fr'] += 1
@@ -1440,7 +1521,7 @@ def run_regressions(path, binary):
             if not raw or raw.startswith('#'):
                 continue
             rec = json.loads(raw)
-            lines.append({k: rec[k] for k in ('id', 'kind', 'expected', 'answer', 'mode') if k in rec})
+            lines.append({k: rec[k] for k in ('id', 'kind', 'expected', 'answer', 'mode', 'tolerance') if k in rec})
             want.append(rec)
     stdin = ''.join(json.dumps(l, ensure_ascii=False) + '\n' for l in lines)
     r = run_hamilton(binary, ['compare'], stdin=stdin)
@@ -1457,7 +1538,8 @@ def run_regressions(path, binary):
         return len(lines), len(lines)
     for rec, o in bad:
         sys.stderr.write('REGRESSION %s: %s -> %s\n' % (rec.get('failure'), json.dumps(
-            {k: rec[k] for k in ('id', 'kind', 'expected', 'answer', 'mode')}, ensure_ascii=False),
+            {k: rec[k] for k in ('id', 'kind', 'expected', 'answer', 'mode', 'tolerance') if k in rec},
+            ensure_ascii=False),
             json.dumps(o, ensure_ascii=False)))
     return len(lines), len(bad)
 
@@ -1476,7 +1558,7 @@ def summary_text(res, elapsed, jobs):
         'at least 3 figures or not auto: %d)' % (res['rejected_within_tolerance'],
                                              res['rejected_within_tolerance_few_figures'],
                                              res['rejected_within_tolerance_3_figures']),
-        'undecided %d; errors %d; at the boundary (nonlinear, not judged): accepted %d, rejected %d' % (
+        'undecided %d; errors %d; at the boundary (nonlinear within 1e-3, numeric within 1e-12 of the tolerance; not judged): accepted %d, rejected %d' % (
             res['undecided'], res['errors'], res['ambiguous_accept'], res['ambiguous_reject']),
     ]
     return '\n'.join(lines)
@@ -1545,7 +1627,8 @@ def main():
     if fails and not a.quiet:
         for f in fails[:20]:
             print('FAIL %s: %s' % (f['failure'], json.dumps(
-                {k: f[k] for k in ('id', 'kind', 'expected', 'answer', 'mode') if k in f} if 'check' not in f
+                {k: f[k] for k in ('id', 'kind', 'expected', 'answer', 'mode', 'tolerance') if k in f}
+                if 'check' not in f
                 else {'check': f['check']}, ensure_ascii=False)))
         if len(fails) > 20:
             print('… %d more' % (len(fails) - 20))
