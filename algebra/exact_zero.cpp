@@ -172,8 +172,8 @@ private:
     std::unordered_map<ex, ex, ExHash, ex_is_equal> seen_;
 };
 
-/// e evaluated with `digits` decimal digits.
-numeric evaluate(const ex& e, long digits) {
+/// e evaluated with `digits` decimal digits (Digits restored however it ends).
+ex evalf_at(const ex& e, long digits) {
     const long saved = Digits;
     Digits = digits;
     ex v;
@@ -189,6 +189,11 @@ numeric evaluate(const ex& e, long digits) {
         throw;
     }
     Digits = saved;
+    return v;
+}
+
+numeric evaluate(const ex& e, long digits) {
+    const ex v = evalf_at(e, digits);
     return is_a<numeric>(v) ? ex_to<numeric>(v) : numeric(1);  // not numeric: not zero-testable
 }
 
@@ -351,6 +356,17 @@ Truth decide_zero(const ex& e) {
 }  // namespace
 
 Truth equal_exactly(const ex& a, const ex& b) { return is_zero_exactly(a - b); }
+
+std::optional<numeric> real_value(const ex& e, long digits) {
+    if (is_a<numeric>(e) && ex_to<numeric>(e).is_rational()) return ex_to<numeric>(e);
+    try {
+        const ex v = evalf_at(e, digits);
+        if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) return std::nullopt;
+        return ex_to<numeric>(v);
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
 
 double approx(const ex& e) {
     try {

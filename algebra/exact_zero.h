@@ -2,6 +2,9 @@
 #pragma once
 
 #include <ginac/ex.h>
+#include <ginac/numeric.h>
+
+#include <optional>
 
 namespace hamilton {
 
@@ -21,6 +24,9 @@ Truth is_zero_exactly(const GiNaC::ex& e);
 
 /// a = b decided by is_zero_exactly(a − b).
 Truth equal_exactly(const GiNaC::ex& a, const GiNaC::ex& b);
+
+/// e evaluated with `digits` decimal digits; nullopt where it is not a real number.
+std::optional<GiNaC::numeric> real_value(const GiNaC::ex& e, long digits);
 
 /// A double approximation (for tolerances, diagrams and the fast reject).
 double approx(const GiNaC::ex& e);

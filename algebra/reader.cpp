@@ -20,6 +20,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace hamilton {
@@ -122,6 +123,12 @@ public:
 
     std::uint32_t column = 1;  // the node being evaluated, for errors thrown inside GiNaC
 
+    /// Every literal typed as `text` is read as its value + delta (probe_decimals).
+    void nudge(std::string_view text, const numeric& delta) {
+        nudged_text_ = text;
+        nudge_ = delta;
+    }
+
     Val eval(std::int32_t id) {
         const Node& n = tree_[id];
         switch (n.kind) {
@@ -217,6 +224,8 @@ private:
     const Tree& tree_;
     const ReadLimits& limits_;
     std::size_t work_ = 0;  // term products so far (max_work)
+    std::string_view nudged_text_;
+    numeric nudge_ = 0;
 
     void spend(std::size_t amount, std::uint32_t col) {
         work_ += amount;
@@ -227,6 +236,11 @@ private:
     // A decimal literal, exactly: 1.366 = 1366/1000.
     numeric literal(const Node& n) const {
         const std::string_view digits = s_.substr(n.begin, n.end - n.begin);
+        if (!nudged_text_.empty() && digits == nudged_text_) return exact_literal(digits) + nudge_;
+        return exact_literal(digits);
+    }
+
+    static numeric exact_literal(std::string_view digits) {
         const std::size_t e = digits.find_first_of("eE");  // 5.1e-2: the mantissa times 10^-2
         if (e == std::string_view::npos) return literal_digits(digits);
         return literal_digits(digits.substr(0, e)) * numeric(10).power(ten_exponent(digits));
@@ -884,6 +898,68 @@ Reading read_answer(std::string_view text, const ReadLimits& limits) {
         throw ReadError(column, "found an expression that cannot be evaluated exactly; expected an answer with a finite exact value");
     }
     return out;
+}
+
+namespace {
+
+bool is_decimal_literal(std::string_view t) { return t.find_first_of(".eE") != std::string_view::npos; }
+
+/// Half a unit of the literal's last stated digit, and its significant figures (as the lexer
+/// counts them for DecimalUse).
+std::pair<GiNaC::numeric, int> literal_precision(std::string_view t) {
+    const std::size_t e = t.find_first_of("eE");
+    const std::string_view mantissa = t.substr(0, e);
+    const std::size_t point = mantissa.find('.');
+    const std::size_t places = point == std::string_view::npos ? 0 : mantissa.size() - point - 1;
+    GiNaC::numeric half = GiNaC::numeric(1, 2) / GiNaC::numeric(10).power(static_cast<long>(places));
+    if (e != std::string_view::npos) half *= GiNaC::numeric(10).power(reading::ten_exponent(t));
+    int digits = 0;
+    bool started = false;
+    for (char c : mantissa) {
+        if (c < '0' || c > '9') continue;
+        if (c != '0') started = true;
+        if (started) ++digits;
+    }
+    return {half, std::max(digits, 1)};
+}
+
+}  // namespace
+
+std::vector<DecimalProbe> probe_decimals(std::string_view text, const ReadLimits& limits) {
+    using namespace reading;
+    const CanonicalMemo memo;
+    std::vector<Token> tokens;
+    DecimalUse decimals;
+    Tree tree;
+    lex(text, limits, tokens, decimals);
+    std::vector<DecimalProbe> probes;
+    if (!decimals.any) return probes;
+    parse(text, tokens, limits, tree);
+    for (const Node& n : tree.nodes) {
+        if (n.kind != NodeKind::number) continue;
+        const std::string_view t = text.substr(n.begin, n.end - n.begin);
+        if (!is_decimal_literal(t)) continue;
+        if (std::any_of(probes.begin(), probes.end(), [&](const DecimalProbe& p) { return p.text == t; })) continue;
+        DecimalProbe p;
+        p.text = std::string(t);
+        std::tie(p.half_unit, p.significant) = literal_precision(t);
+        const GiNaC::numeric step = p.half_unit / GiNaC::numeric(10).power(12);
+        for (const GiNaC::numeric& delta : {step, -step}) {
+            try {
+                Evaluator ev(text, tree, limits);
+                ev.nudge(t, delta);
+                Answer answer(tree, ev, text);
+                p.nudged = answer.value();
+                p.delta = delta;
+                p.moved = true;
+                break;
+            } catch (...) {
+                // acos(1.0) moved up leaves the domain: try the other way
+            }
+        }
+        probes.push_back(std::move(p));
+    }
+    return probes;
 }
 
 }  // namespace hamilton

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace hamilton {
 
@@ -42,6 +43,19 @@ struct Reading {
     std::string unsimplified;  ///< why it is not in simplest form (empty: it is)
 };
 
+/// One decimal literal of an answer (every literal of the same text counts as one: they move
+/// together), with the answer read again with that literal moved by `delta`: what the grader's
+/// decimal rule needs to see how much, and which, components the literal produces
+/// (grader/decimal_rule.h). A literal multiplied by an exact 0 moves nothing.
+struct DecimalProbe {
+    std::string text;              ///< the literal as typed: "1.366", "1.00e400"
+    GiNaC::numeric half_unit;      ///< half a unit of its last stated digit: 0.0005, 0.005·10^400
+    int significant = 0;           ///< its significant figures, trailing zeros included
+    GiNaC::numeric delta;          ///< how far it was moved (half_unit / 10^12, or minus that)
+    bool moved = false;            ///< false: the answer could not be read with it moved
+    Value nudged;                  ///< the answer with the literal at its value + delta
+};
+
 /// Reading failed at a column (1-based, in code points); what() is one sentence that
 /// says what was found there and what was expected.
 class ReadError : public Error {
@@ -61,5 +75,10 @@ private:
 /// (a/b = a·b⁻¹); decimals are read as the exact decimal fractions they are.
 /// Throws ReadError; never anything else for any input.
 Reading read_answer(std::string_view text, const ReadLimits& limits = {});
+
+/// The decimal literals of an answer that read_answer reads, each with the answer read again
+/// with it moved (in the order they first occur); empty when it has none. Throws ReadError
+/// only where read_answer would.
+std::vector<DecimalProbe> probe_decimals(std::string_view text, const ReadLimits& limits = {});
 
 }  // namespace hamilton

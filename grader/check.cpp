@@ -105,7 +105,8 @@ Verdict make(const char* code, std::string message, double score = 0) {
 }
 
 bool near_miss(Outcome o) {
-    return o == Outcome::not_principal || o == Outcome::too_imprecise || o == Outcome::decimal_when_exact;
+    return o == Outcome::not_principal || o == Outcome::too_imprecise || o == Outcome::too_coarse ||
+           o == Outcome::decimal_when_exact;
 }
 
 Verdict near_miss_verdict(Outcome o, const PreparedQuestion& q) {
@@ -118,6 +119,10 @@ Verdict near_miss_verdict(Outcome o, const PreparedQuestion& q) {
     case Outcome::too_imprecise:
         return make(feedback::too_imprecise,
                     "This is right as far as your decimals go, but give at least 3 significant figures.");
+    case Outcome::too_coarse:
+        return make(feedback::too_imprecise,
+                    "A decimal here is too coarse to state the answer: half a unit of its last digit is "
+                    "more than the answer itself. Give the value with the digits that matter.");
     default:
         return make(feedback::decimal_when_exact,
                     "This is right numerically, but the exercise asks for an exact answer (fractions, "
@@ -321,6 +326,7 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
         return v;
     };
     const Operand answer = Operand::of(reading.value);
+    const AnswerDecimals decimals = AnswerDecimals::of(typed, reading.decimals);
     EquivalenceOptions eo;
     eo.mode = options.mode;
     eo.tolerance = options.tolerance;
@@ -344,13 +350,13 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
         if (c.by_decimals) message = "Correct to the precision you gave.";
         return make(feedback::correct, std::move(message), 1);
     };
-    const Comparison main = compare(answer, reading.decimals, q.expected(), eo);
+    const Comparison main = compare(answer, decimals, q.expected(), eo);
     if (main.outcome == Outcome::equal) return finish(equal_verdict(main, "Correct."));
 
     std::optional<Outcome> near;
     if (near_miss(main.outcome)) near = main.outcome;
     for (const auto& alt : q.accepted()) {
-        const Comparison c = compare(answer, reading.decimals, alt.value, eo);
+        const Comparison c = compare(answer, decimals, alt.value, eo);
         if (c.outcome == Outcome::equal) return finish(equal_verdict(c, alt.message));
         if (!near && near_miss(c.outcome)) near = c.outcome;
     }
@@ -363,7 +369,7 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
     if (options.mode == GradingMode::numeric) mo.tolerance = options.tolerance;
     mo.require_figures = false;
     for (const auto& m : q.mistakes()) {
-        const Comparison c = compare(answer, reading.decimals, m.value, mo);
+        const Comparison c = compare(answer, decimals, m.value, mo);
         if (c.outcome == Outcome::equal || c.outcome == Outcome::not_principal) {
             Verdict v;
             v.feedback = {m.code};
@@ -375,8 +381,8 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
     // 3 cis 180: an angle typed as a bare number that is right in degrees
     if (reading.value.kind == Kind::polar && GiNaC::is_a<GiNaC::numeric>(reading.value.components[1]) &&
         !reading.value.components[1].is_zero()) {
-        const Value in_degrees = Value::polar(reading.value.components[0], reading.value.components[1] * GiNaC::Pi / 180);
-        const Comparison c = compare(Operand::of(in_degrees), reading.decimals, q.expected(), eo);
+        const auto as_degrees = [](const Value& v) { return Value::polar(v.components[0], v.components[1] * GiNaC::Pi / 180); };
+        const Comparison c = compare(Operand::of(as_degrees(reading.value)), decimals.mapped(as_degrees), q.expected(), eo);
         if (c.outcome == Outcome::equal || c.outcome == Outcome::not_principal)
             return finish(make(feedback::degrees_as_radians,
                                "That angle is right in degrees, but a bare number is read in radians: write " +

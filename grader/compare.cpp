@@ -219,7 +219,9 @@ std::string compare_line(std::string_view line) {
         } catch (const ReadError& e) {
             return error_line(id, read_error("answer", e));
         }
-        const Comparison c = compare(Operand::of(answer.value), answer.decimals, *target, eo);
+        const Comparison c = compare(Operand::of(answer.value),
+                                     AnswerDecimals::of(in["answer"].get_ref<const std::string&>(), answer.decimals),
+                                     *target, eo);
         ordered_json out;
         out["id"] = id;
         if (c.outcome != Outcome::equal && c.undecided) {

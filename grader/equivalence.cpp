@@ -3,6 +3,7 @@
 
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
+#include "grader/decimal_rule.h"
 
 #include <ginac/ginac.h>
 
@@ -110,37 +111,6 @@ ComponentMatch approx_angle_match(double gd, double ed, double allowance) {
     if (angle_distance(gd, ed) <= allowance) return ComponentMatch::equal;
     if (angle_distance(gd, -ed) <= allowance) return ComponentMatch::negated;
     return ComponentMatch::different;
-}
-
-/// What a component's own value says about the decimal it was typed as: a rational with
-/// a terminating expansion has a shortest decimal, whose significant figures and half unit
-/// bound what the student stated (trailing zeros lost can only make the half unit larger).
-struct DecimalShape {
-    int significant = 0;
-    double half_unit = 0;
-};
-
-std::optional<DecimalShape> decimal_shape(const ex& c) {
-    if (!is_a<numeric>(c) || !ex_to<numeric>(c).is_rational()) return std::nullopt;
-    const numeric v = abs(ex_to<numeric>(c));
-    numeric den = v.denom();
-    int twos = 0, fives = 0;
-    while (irem(den, 2).is_zero()) den = iquo(den, 2), ++twos;
-    while (irem(den, 5).is_zero()) den = iquo(den, 5), ++fives;
-    if (den != 1) return std::nullopt;  // 1/3: not a decimal
-    const int places = std::max(twos, fives);
-    if (places > 40) return std::nullopt;
-    numeric n = v * numeric(10).power(places);  // an integer
-    if (n.is_zero()) return std::nullopt;
-    int trailing = 0;
-    if (places == 0)
-        while (irem(n, 10).is_zero()) n = iquo(n, 10), ++trailing;
-    int digits = 0;
-    for (numeric m = n; m > 0; m = iquo(m, 10)) ++digits;
-    DecimalShape d;
-    d.significant = digits;
-    d.half_unit = 0.5 * std::pow(10.0, trailing - places);
-    return d;
 }
 
 bool all_equal(const std::vector<ComponentMatch>& m) {
@@ -261,7 +231,57 @@ double numeric_tolerance(double expected_component, const EquivalenceOptions& op
     return 0.001 * std::max(1.0, std::isnan(expected_component) ? 1.0 : std::fabs(expected_component));
 }
 
-Comparison compare(const Operand& answer, const DecimalUse& decimals, const Operand& expected,
+AnswerDecimals AnswerDecimals::of(std::string_view typed, const DecimalUse& use) {
+    AnswerDecimals out;
+    if (!use.any) return out;
+    try {
+        for (const DecimalProbe& p : probe_decimals(typed)) {
+            Literal l{p.half_unit, p.significant, p.delta, std::nullopt};
+            if (p.moved) l.moved = Operand::of(p.nudged);
+            out.literals.push_back(std::move(l));
+        }
+    } catch (const std::exception&) {
+        out.literals.clear();
+    }
+    if (out.literals.empty()) out.literals.push_back(Literal{numeric(0), 0, numeric(1), std::nullopt});
+    return out;
+}
+
+namespace {
+
+/// How each literal moves component i of the answer g, taken as the expected kind.
+std::vector<LiteralShift> shifts_of(const Operand& g, std::size_t i, const std::vector<std::optional<Operand>>& moved,
+                                    const AnswerDecimals& decimals) {
+    std::vector<LiteralShift> out;
+    for (std::size_t l = 0; l < decimals.literals.size(); ++l) {
+        const AnswerDecimals::Literal& lit = decimals.literals[l];
+        LiteralShift s;
+        s.half_unit = lit.half_unit;
+        s.significant = lit.significant;
+        s.delta = lit.delta;
+        if (moved[l] && moved[l]->exact.size() == g.exact.size()) {
+            s.known = true;
+            s.shift = safe_canonical(moved[l]->exact[i] - g.exact[i]);
+        }
+        out.push_back(std::move(s));
+    }
+    return out;
+}
+
+/// Component i by the decimal rule: equal or negated within its tolerance, else different;
+/// `unknown` set where the bound could not be decided. `tolerance` is what the rule gave.
+ComponentMatch decimal_match(const ex& g, const ex& e, const ComponentTolerance& tolerance, bool angle,
+                             bool& unknown) {
+    const Truth t = within(g, e, tolerance.width, angle);
+    if (t == Truth::yes) return ComponentMatch::equal;
+    if (t == Truth::unknown) unknown = true;
+    if (!e.is_zero() && within(g, -e, tolerance.width, angle) == Truth::yes) return ComponentMatch::negated;
+    return ComponentMatch::different;
+}
+
+}  // namespace
+
+Comparison compare(const Operand& answer, const AnswerDecimals& decimals, const Operand& expected,
                    const EquivalenceOptions& options) {
     Comparison c;
     const std::optional<Operand> adapted = adapt(answer, expected.kind);
@@ -287,6 +307,7 @@ Comparison compare(const Operand& answer, const DecimalUse& decimals, const Oper
     const bool polar = expected.kind == Kind::polar;
     c.components.resize(n);
     bool any_unknown = false, proven_different = false;
+    std::vector<bool> unknown_at(n, false);  // neither proven equal nor different
     for (std::size_t i = 0; i < n; ++i) {
         bool u = false;
         c.components[i] = (polar && i == 1)
@@ -294,7 +315,8 @@ Comparison compare(const Operand& answer, const DecimalUse& decimals, const Oper
                               : exact_match(g.exact[i], g.approx[i], expected.exact[i], expected.approx[i], u);
         c.unproven = c.unproven || u;
         if (c.components[i] == ComponentMatch::equal) continue;
-        if (u && c.components[i] == ComponentMatch::different) any_unknown = true;
+        unknown_at[i] = u && c.components[i] == ComponentMatch::different;
+        if (unknown_at[i]) any_unknown = true;
         else proven_different = true;
     }
     // undecided: nothing proven different, something not proven equal
@@ -307,25 +329,61 @@ Comparison compare(const Operand& answer, const DecimalUse& decimals, const Oper
         return c;
     }
 
-    const bool numeric = options.mode == GradingMode::numeric;
-    if (decimals.any || numeric) {
-        const double half = decimals.any ? decimals.half_unit.to_double() : 0.0;
+    if (options.mode == GradingMode::numeric) {
+        // an absolute tolerance per component, decimals or not (doubles: NaN and ∞ never match)
         std::vector<ComponentMatch> m = c.components;
-        bool imprecise = false;  // an approximate component typed with fewer than 3 significant figures
+        for (std::size_t i = 0; i < n; ++i) {
+            if (m[i] == ComponentMatch::equal) continue;
+            const double allowance = numeric_tolerance(expected.approx[i], options);
+            m[i] = (polar && i == 1) ? approx_angle_match(g.approx[i], expected.approx[i], allowance)
+                                     : approx_match(g.approx[i], expected.approx[i], allowance);
+        }
+        c.components = m;
+        if (all_equal(m)) {
+            c.unproven = false;
+            c.undecided = false;
+            c.outcome = principal_ok() ? Outcome::equal : Outcome::not_principal;
+            c.by_decimals = true;
+            return c;
+        }
+        if (polar && c.components[0] == ComponentMatch::equal) {
+            const double sd = expected.approx[1] + M_PI;
+            if (c.components[1] == ComponentMatch::negated ||
+                approx_angle_match(g.approx[1], sd, numeric_tolerance(expected.approx[1], options)) == ComponentMatch::equal)
+                c.argument_quadrant = true;
+        }
+        c.outcome = Outcome::different;
+        return c;
+    }
+
+    // exact and auto: the decimal rule, component by component
+    std::vector<ComponentTolerance> tolerance(n);
+    std::vector<bool> has_tolerance(n, false);
+    bool imprecise = false, coarse = false;
+    if (decimals.any()) {
+        std::vector<std::optional<Operand>> moved;
+        for (const auto& l : decimals.literals)
+            moved.push_back(l.moved ? adapt(*l.moved, expected.kind) : std::nullopt);
+        std::vector<ComponentMatch> m = c.components;
+        bool unknown = false, different = false;
         for (std::size_t i = 0; i < n; ++i) {
             if (m[i] == ComponentMatch::equal) continue;  // exact: its decimals are no approximation
-            const double ed = expected.approx[i];
-            const double slack = 1e-12 * std::max(1.0, std::isnan(ed) ? 1.0 : std::fabs(ed));
-            double allowance = numeric_tolerance(ed, options);  // per component, as Moodle's Cloze fields
-            if (!numeric) {
-                double h = half;
-                const auto shape = decimal_shape(g.exact[i]);
-                if (shape) h = std::min(h, shape->half_unit);
-                if (shape ? shape->significant < 3 : decimals.min_significant < 3) imprecise = true;
-                allowance = h * (1 + 1e-9) + slack;
+            const auto t = component_tolerance(shifts_of(g, i, moved, decimals));
+            if (!t) {  // no literal produces it: judged exactly, as above
+                (unknown_at[i] ? unknown : different) = true;
+                continue;
             }
-            m[i] = (polar && i == 1) ? approx_angle_match(g.approx[i], ed, allowance)
-                                     : approx_match(g.approx[i], ed, allowance);
+            tolerance[i] = *t;
+            has_tolerance[i] = true;
+            bool u = false;
+            m[i] = decimal_match(g.exact[i], expected.exact[i], *t, polar && i == 1, u);
+            if (m[i] == ComponentMatch::equal) {
+                if (t->significant < 3) imprecise = true;
+                continue;
+            }
+            if (u) unknown = true;
+            else if (options.require_figures && too_coarse(expected.exact[i], t->width) == Truth::yes) coarse = true;
+            else different = true;
         }
         c.components = m;
         if (all_equal(m)) {
@@ -335,7 +393,7 @@ Comparison compare(const Operand& answer, const DecimalUse& decimals, const Oper
                 c.outcome = Outcome::not_principal;
             } else if (options.mode == GradingMode::exact) {
                 c.outcome = Outcome::decimal_when_exact;
-            } else if (!numeric && options.require_figures && decimals.any && decimals.min_significant < 3 && imprecise) {
+            } else if (options.require_figures && imprecise) {
                 c.outcome = Outcome::too_imprecise;
             } else {
                 c.outcome = Outcome::equal;
@@ -343,6 +401,12 @@ Comparison compare(const Operand& answer, const DecimalUse& decimals, const Oper
             }
             return c;
         }
+        if (coarse && !different && !unknown && options.mode == GradingMode::automatic) {
+            c.outcome = Outcome::too_coarse;
+            return c;
+        }
+        c.undecided = unknown && !different;
+        c.unproven = c.unproven || unknown;
     }
 
     if (polar && c.components[0] == ComponentMatch::equal) {
@@ -353,11 +417,7 @@ Comparison compare(const Operand& answer, const DecimalUse& decimals, const Oper
             const double sd = expected.approx[1] + M_PI;
             if (maybe_congruent(g.approx[1], sd) && angles_congruent(g.exact[1], shifted) == Truth::yes)
                 c.argument_quadrant = true;
-            else if ((decimals.any || numeric) &&
-                     approx_angle_match(g.approx[1], sd,
-                                        numeric ? numeric_tolerance(expected.approx[1], options)
-                                                : decimals.half_unit.to_double() * (1 + 1e-9) + 1e-12) ==
-                         ComponentMatch::equal)
+            else if (has_tolerance[1] && within(g.exact[1], shifted, tolerance[1].width, true) == Truth::yes)
                 c.argument_quadrant = true;
         }
     }
@@ -365,8 +425,9 @@ Comparison compare(const Operand& answer, const DecimalUse& decimals, const Oper
     return c;
 }
 
-Comparison compare(const Reading& answer, const Value& expected, const EquivalenceOptions& options) {
-    return compare(Operand::of(answer.value), answer.decimals, Operand::of(expected), options);
+Comparison compare(std::string_view typed, const Reading& answer, const Value& expected,
+                   const EquivalenceOptions& options) {
+    return compare(Operand::of(answer.value), AnswerDecimals::of(typed, answer.decimals), Operand::of(expected), options);
 }
 
 }  // namespace hamilton

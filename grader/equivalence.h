@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -31,6 +32,33 @@ struct Operand {
     Value value() const { return {kind, exact}; }
 };
 
+/// An answer's decimal literals, prepared for compare(): each literal's precision and the
+/// answer read with that literal moved (probe_decimals), so that the decimal rule
+/// (grader/decimal_rule.h) sees which components each literal produces and by how much.
+/// Empty: the answer has no decimals and is judged exactly.
+struct AnswerDecimals {
+    struct Literal {
+        GiNaC::numeric half_unit;
+        int significant = 0;
+        GiNaC::numeric delta;
+        std::optional<Operand> moved;  ///< nullopt: it could not be moved, so it bounds nothing
+    };
+    std::vector<Literal> literals;
+
+    bool any() const { return !literals.empty(); }
+    /// The probes of the answer's text; a text whose literals cannot be probed at all gets one
+    /// literal of unknown influence (nothing is then accepted by tolerance).
+    static AnswerDecimals of(std::string_view typed, const DecimalUse& use);
+    /// The same literals for the answer as transformed by f (3 cis 180 read in degrees).
+    template <class F>
+    AnswerDecimals mapped(F&& f) const {
+        AnswerDecimals out = *this;
+        for (Literal& l : out.literals)
+            if (l.moved) l.moved = Operand::of(f(l.moved->value()));
+        return out;
+    }
+};
+
 /// How one component of an answer relates to the expected one (after adaptation).
 /// For the argument of a polar form `negated` means θ ≡ −θₑ (mod 2π).
 enum class ComponentMatch : std::uint8_t { equal, negated, different };
@@ -39,6 +67,7 @@ enum class Outcome : std::uint8_t {
     equal,               ///< proven equal, or (decimals) accepted by the mode's rule
     not_principal,       ///< polar: right modulo 2π, but θ outside the asked range
     too_imprecise,       ///< auto: right at the stated precision, fewer than 3 significant figures
+    too_coarse,          ///< auto: a literal whose last digit is worth more than the key (1.00e400 for ½)
     decimal_when_exact,  ///< exact: decimals that are right at their stated precision
     wrong_kind,          ///< the answer cannot be read as a value of the expected kind
     different,
@@ -76,17 +105,21 @@ Truth angles_congruent(const GiNaC::ex& a, const GiNaC::ex& b);
 /// (cos θ, sin θ) exactly, splitting θ = qπ + rest so that π − atan 2 works too.
 std::pair<GiNaC::ex, GiNaC::ex> exact_cos_sin(const GiNaC::ex& theta);
 
-/// Compares an answer (as read, with its decimal use) with an expected value:
+/// Compares an answer (as read, with its decimal literals) with an expected value:
 ///  * exact equality component by component (equal_exactly; Truth::unknown is never equal);
 ///  * polar: r equal, θ ≡ θₑ (mod 2π), then θ in the principal range when one is asked;
 ///  * an answer with decimals that is not exactly equal: `auto` accepts it when every
-///    component lies within the half unit of the last stated digit and every decimal has
-///    at least 3 significant figures (`too_imprecise` otherwise); `numeric` accepts it
-///    within the tolerance; `exact` says `decimal_when_exact`. In `numeric` mode the
-///    tolerance applies to any answer, decimals or not.
-Comparison compare(const Operand& answer, const DecimalUse& decimals, const Operand& expected,
+///    component lies within the tolerance the decimal rule gives it (decimal_rule.h: the
+///    literals that produce it, each by its own last digit; none: exactly), and
+///    `too_imprecise` when a literal that sets a tolerance has fewer than 3 significant
+///    figures or is too coarse to state the key's size; `exact` says `decimal_when_exact`
+///    where `auto` would accept. `numeric` accepts any answer, decimals or not, within its
+///    absolute tolerance per component.
+Comparison compare(const Operand& answer, const AnswerDecimals& decimals, const Operand& expected,
                    const EquivalenceOptions& options);
-Comparison compare(const Reading& answer, const Value& expected, const EquivalenceOptions& options);
+/// The same for an answer read from `typed`.
+Comparison compare(std::string_view typed, const Reading& answer, const Value& expected,
+                   const EquivalenceOptions& options);
 
 /// The tolerance numeric mode allows one component: the option's, else 0.001·max(1, |c|) of
 /// the expected component c. Per component, as Moodle's Cloze fields check it, so `grade` and

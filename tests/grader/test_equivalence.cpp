@@ -19,7 +19,7 @@ Comparison cmp(const std::string& typed, const Value& expected, GradingMode mode
     o.mode = mode;
     o.tolerance = tolerance;
     o.principal = range;
-    return compare(read_answer(typed), expected, o);
+    return compare(typed, read_answer(typed), expected, o);
 }
 
 Value quat(ex w, ex x, ex y, ex z) { return {Kind::quaternion, {w, x, y, z}}; }
@@ -113,7 +113,7 @@ TEST_CASE("equivalence: an unproven equality is never accepted") {
     for (GradingMode m : {GradingMode::exact, GradingMode::automatic}) {
         EquivalenceOptions o;
         o.mode = m;
-        const Comparison c = compare(answer, DecimalUse{}, expected, o);
+        const Comparison c = compare(answer, AnswerDecimals{}, expected, o);
         CHECK(c.outcome != Outcome::equal);
         CHECK(c.unproven);
     }

@@ -95,7 +95,7 @@ std::optional<std::pair<bool, std::string>> slow_verdict(const std::string& expe
     }
     EquivalenceOptions eo;
     eo.mode = mode;
-    const Comparison c = compare(Operand::of(a.value), a.decimals, *target, eo);
+    const Comparison c = compare(Operand::of(a.value), AnswerDecimals::of(answer, a.decimals), *target, eo);
     return std::make_pair(c.outcome == Outcome::equal, a.plain);
 }
 
