@@ -35,3 +35,10 @@ else()
 endif()
 set_tests_properties(browser PROPERTIES TIMEOUT 300
   ENVIRONMENT "HAMILTON_BINARY=$<TARGET_FILE:hamilton>;HAMILTON_SCREENSHOT_DIR=${PROJECT_BINARY_DIR}")
+
+# The verdict fuzzer (issue 22): 100,000 generated (exercise, answer) pairs through
+# `hamilton compare`, judged by bench/verdict_fuzz.py's own mpmath judge, plus the stored
+# regressions (tests/verdict/regressions.jsonl). Missing python3-mpmath is a failure.
+add_test(NAME verdict_fuzz COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/verdict/run.sh)
+set_tests_properties(verdict_fuzz PROPERTIES TIMEOUT 900
+  ENVIRONMENT "HAMILTON_BINARY=$<TARGET_FILE:hamilton>")
