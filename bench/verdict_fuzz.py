@@ -3,7 +3,7 @@
 
 Generates (exercise, answer) pairs for every family and judges each answer with a second
 route that shares no code with the grader: the key's component texts are parsed and
-evaluated here with mpmath at 70 digits, every answer is built here as a small syntax tree
+evaluated here with mpmath at 90 digits, every answer is built here as a small syntax tree
 that is both rendered (in one of many notations) and evaluated (with forward-mode
 derivatives with respect to each decimal literal), and the decimal rule of the third edition
 is re-derived from the literal texts:
@@ -44,11 +44,11 @@ except ImportError:  # the suite must fail, never skip
     sys.stderr.write("verdict_fuzz: python3-mpmath is not installed (scripts/setup.sh installs it)\n")
     sys.exit(2)
 
-mp.dps = 70
+mp.dps = 90
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BLOCK = 2000          # pairs per compare batch; block b of seed S is drawn from Random("S:b")
 EXACT_EPS = mpf(10) ** -50
-TIE_EPS = mpf(10) ** -55
+TIE_EPS = mpf(10) ** -75
 NONLINEAR_BAND = mpf("1e-3")
 NUMERIC_BAND = mpf("1e-12")
 
@@ -812,10 +812,11 @@ def answer_component(e_tree, e_val, rng, strategy):
         # off = sign * (tol + delta): exactly at the tolerance, just inside, just outside
         t = add(t, N(sign * tol))
         d = rng.randrange(7)
+        eps = rng.choice([30, 30, 45, 62])   # beyond a 60-digit evaluation: the exact check decides
         if d == 1:
-            t = add(t, mul(N(sign), ('^', N(10), Fraction(-30))))
+            t = add(t, mul(N(sign), ('^', N(10), Fraction(-eps))))
         elif d == 2:
-            t = sub(t, mul(N(sign), ('^', N(10), Fraction(-30))))
+            t = sub(t, mul(N(sign), ('^', N(10), Fraction(-eps))))
         elif d == 3:
             t = add(t, mul(N(sign * tol), ('^', N(10), Fraction(-7))))
         elif d == 4:
@@ -964,6 +965,13 @@ def build_answer(item, rng):
         if rng.random() < 0.15 and mode == 'auto':
             comps[1] = add(comps[1], mul(N(2 * rng.choice([-1, 1, 2])), ('pi',)))
             cat.append('2pi')
+        elif rng.random() < 0.12:
+            # the argument as a decimal in degrees (60.0°, 120.05°): slope pi/180 per unit
+            dd = decimal_of(vals[1] * 180 / mp.pi, rng, sig=rng.randint(2, 8),
+                            perturb=rng.choice([0, 0, 0, 1, -1]))
+            if dd is not None:
+                comps[1] = neg(('dd', dd[1][1])) if dd[0] == 'neg' else ('dd', dd[1])
+                cat.append('degrees')
         text = polar_text(comps[0], comps[1], st, rng)
     elif kind == 'complex' and rng.random() < 0.12 and not item.get('nopolar'):
         # the complex key answered in polar form, with decimals (or exactly when the
@@ -1013,6 +1021,24 @@ def build_answer(item, rng):
         cat.append('whole0')
     return {'text': text, 'comps': comps, 'polar_arg': polar_arg, 'cat': ','.join(cat), 'mode': mode,
             'tolerance': tolerance}
+
+
+def expected_text(item, rng):
+    st = Style(rng)
+    comps = [rewrite_sqrt(t, rng) for t in item['trees']]
+    kind = item['kind']
+    if kind == 'polar':
+        return polar_text(comps[0], comps[1], st, rng)
+    if kind == 'complex':
+        return complex_text(comps, st, rng)
+    if kind == 'scalar':
+        return render(comps[0], st)
+    if kind == 'quaternion':
+        return quaternion_text(comps, st, rng)
+    if kind == 'point':
+        return point_text(comps, st, rng)
+    rows = [', '.join(render(comps[3 * r + c], st) for c in range(3)) for r in range(3)]
+    return '[' + ', '.join('[' + r + ']' for r in rows) + ']'
 
 
 def misconception(item, rng):
@@ -1233,6 +1259,7 @@ def judge(item, ans, mode):
     worst = 'right'
     detail = []
     minsig = 99
+    tie = False
     for k, (ct, e) in enumerate(zip(comps, evals)):
         try:
             a = ev(ct)
@@ -1289,6 +1316,8 @@ def judge(item, ans, mode):
                         verdict = 'wrong'
                 else:
                     verdict = 'right-tol' if diff <= tol + TIE_EPS * scale else 'wrong'
+                    if abs(diff - tol) <= TIE_EPS * scale:
+                        tie = True
                 detail.append((k, verdict, diff, tol))
         order = {'right': 0, 'right-tol': 1, 'ambiguous': 2, 'wrong': 3}
         if order[verdict] > order[worst]:
@@ -1296,7 +1325,7 @@ def judge(item, ans, mode):
     any_dec = any(has_decimal(c) for c in comps)
     return worst, {'components': [(k, v, mpmath.nstr(d, 8), None if t is None else mpmath.nstr(t, 8))
                                   for k, v, d, t in detail], 'decimals': any_dec,
-                   'binding_sig': minsig if minsig < 99 else None}
+                   'binding_sig': minsig if minsig < 99 else None, 'tie': tie}
 
 
 # ---------------------------------------------------------------- driver
@@ -1324,7 +1353,11 @@ def pair_lines(seed, block, count):
         if ans is None:
             continue
         pid = '%d:%d:%d' % (seed, block, j)
-        line = {'id': pid, 'kind': item['kind'], 'expected': item['text'],
+        expected = item['text']
+        if rng.random() < 0.15 and sum(tree_size(t) for t in item['trees']) < 60:
+            # the key itself in another notation (compare reads both sides)
+            expected = expected_text(item, rng)
+        line = {'id': pid, 'kind': item['kind'], 'expected': expected,
                 'answer': ans['text'], 'mode': ans['mode']}
         if ans.get('tolerance') is not None:
             T = ans['tolerance']
@@ -1403,6 +1436,11 @@ def tally(res, item, ans, line, out):
         if len(s) < SAMPLE_MAX:
             s.append(rec)
         return
+    if jd.get('tie') and jv == 'right-tol' and eq is not None and mode == 'auto' \
+            and (jd.get('binding_sig') is None or jd['binding_sig'] >= 3):
+        res['exact_ties'] = res.get('exact_ties', 0) + 1
+        if eq:
+            res['exact_ties_accepted'] = res.get('exact_ties_accepted', 0) + 1
     if eq is True and jv == 'wrong':
         res['false_accepts'] += 1
         fam['fa'] += 1
@@ -1421,6 +1459,8 @@ def tally(res, item, ans, line, out):
             and jd['binding_sig'] < 3
         k = 'rejected_within_tolerance_few_figures' if few else 'rejected_within_tolerance_3_figures'
         res[k] = res.get(k, 0) + 1
+        if jd.get('tie'):
+            res['rejected_at_exact_tie'] = res.get('rejected_at_exact_tie', 0) + 1
         sk = 'rejected_within_tolerance' if not few else 'rejected_within_tolerance_few_figures'
         if len(res['samples'].setdefault(sk, [])) < SAMPLE_MAX:
             res['samples'][sk].append(rec)
@@ -1526,16 +1566,27 @@ def run_regressions(path, binary):
     stdin = ''.join(json.dumps(l, ensure_ascii=False) + '\n' for l in lines)
     r = run_hamilton(binary, ['compare'], stdin=stdin)
     outs = [json.loads(o) for o in r.stdout.splitlines()]
-    bad = []
+    bad, info = [], []
     for rec, o in zip(want, outs):
         eq = o.get('equal')
+        # informational cases (a right-by-tolerance answer rejected, an undecided one) are
+        # reported, never failed: only false accepts and exact false rejects fail
+        sink = info if rec.get('informational') else bad
+        if eq is None and 'error' not in o and rec.get('informational'):
+            info.append((rec, o))
         if rec['want_equal'] is False and eq is True:
-            bad.append((rec, o))
+            sink.append((rec, o))
         if rec['want_equal'] is True and eq is False:
+            sink.append((rec, o))
+        if 'error' in o and not rec.get('informational'):
             bad.append((rec, o))
     if len(outs) != len(lines):
         sys.stderr.write('verdict_fuzz: compare answered %d of %d regression lines\n' % (len(outs), len(lines)))
         return len(lines), len(lines)
+    for rec, o in info:
+        print('informational %s (not a failure): %s -> %s' % (rec.get('failure'), json.dumps(
+            {k: rec[k] for k in ('id', 'kind', 'expected', 'answer', 'mode', 'tolerance') if k in rec},
+            ensure_ascii=False), json.dumps(o, ensure_ascii=False)))
     for rec, o in bad:
         sys.stderr.write('REGRESSION %s: %s -> %s\n' % (rec.get('failure'), json.dumps(
             {k: rec[k] for k in ('id', 'kind', 'expected', 'answer', 'mode', 'tolerance') if k in rec},
@@ -1558,6 +1609,8 @@ def summary_text(res, elapsed, jobs):
         'at least 3 figures or not auto: %d)' % (res['rejected_within_tolerance'],
                                              res['rejected_within_tolerance_few_figures'],
                                              res['rejected_within_tolerance_3_figures']),
+        'answers exactly at a tolerance (|c - e| = tol, right by <=; auto, 3 figures or more): %d, accepted %d' % (
+            res.get('exact_ties', 0), res.get('exact_ties_accepted', 0)),
         'undecided %d; errors %d; at the boundary (nonlinear within 1e-3, numeric within 1e-12 of the tolerance; not judged): accepted %d, rejected %d' % (
             res['undecided'], res['errors'], res['ambiguous_accept'], res['ambiguous_reject']),
     ]
