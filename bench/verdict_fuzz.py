@@ -1328,6 +1328,62 @@ def judge(item, ans, mode):
                    'binding_sig': minsig if minsig < 99 else None, 'tie': tie}
 
 
+# ---------------------------------------------------------------- the judge's own test
+
+def D(t):
+    return ('d', t)
+
+
+SELFTEST = [
+    # (kind, key components, answer component trees, polar argument index, mode, verdict)
+    ('scalar', ['1/2'], [D('1.00e400')], None, 'auto', 'wrong'),
+    ('scalar', ['1/2'], [D('5.00e399')], None, 'auto', 'wrong'),
+    ('scalar', ['1/2'], [D('1e-300')], None, 'auto', 'wrong'),
+    ('scalar', ['1/2'], [neg(neg(D('0.5')))], None, 'exact', 'right'),
+    ('scalar', ['-1/2'], [neg(D('0.5'))], None, 'exact', 'right'),
+    ('scalar', ['1/8'], [D('0.12')], None, 'auto', 'right-tol'),          # a tie: <=
+    ('scalar', ['1/8'], [sub(D('0.12'), ('^', N(10), Fraction(-30)))], None, 'auto', 'wrong'),
+    ('scalar', ['sqrt(2)'], [add(('f', 'sqrt', N(2)), mul(N(0), D('1.00e5')))], None, 'auto', 'right'),
+    ('scalar', ['3/2'], [add(('f', 'sqrt', N(2)), mul(N(0), D('1.00e5')))], None, 'auto', 'wrong'),
+    ('scalar', ['sqrt(2)'], [add(add(('f', 'sqrt', N(2)), N(Fraction(1, 1000))), mul(N(0), D('1.00e5')))],
+     None, 'auto', 'wrong'),
+    ('scalar', ['sqrt(74)'], [add(add(('f', 'sqrt', N(74)), D('0.0400')), mul(N(0), D('10.0')))],
+     None, 'auto', 'wrong'),
+    ('scalar', ['sqrt(2)'], [D('1.414')], None, 'auto', 'right-tol'),
+    ('scalar', ['sqrt(2)'], [D('1.415')], None, 'auto', 'wrong'),
+    ('scalar', ['sqrt(2)'], [add(D('1.41'), D('0.000'))], None, 'auto', 'wrong'),  # the finer zero binds
+    ('scalar', ['sqrt(2)'], [add(sub(add(('f', 'sqrt', N(2)), D('1.5')), D('1.5')), N(Fraction(1, 1000)))],
+     None, 'auto', 'wrong'),                                                     # slope 1 - 1 = 0
+    ('scalar', ['22'], [mul(D('220.000e199'), D('1.00000e-200'))], None, 'auto', 'right'),
+    ('scalar', ['22'], [add(mul(D('220.000e199'), D('1.00000e-200')), N(Fraction(1, 10 ** 4)))],
+     None, 'auto', 'wrong'),                                                     # min: 5e-5
+    ('polar', ['13', '0'], [N(13), mul(N(0), D('1.00e3'))], 1, 'auto', 'right'),
+    ('polar', ['13', '1/1000'], [N(13), mul(N(0), D('1.00e3'))], 1, 'auto', 'wrong'),
+    ('polar', ['4', 'pi/3'], [N(4), add(D('1.047'), mul(N(2), ('pi',)))], 1, 'auto', 'right-tol'),
+    ('complex', ['1/2', 'sqrt(3)/2'], [mul(D('1.00'), ('f', 'cos', D('1.047'))),
+                                       mul(D('1.00'), ('f', 'sin', D('1.047')))], None, 'auto', 'right-tol'),
+    ('point', ['1', '2', '3'], [D('1.00'), D('2.00'), D('3.01')], None, 'numeric', 'wrong'),
+    ('point', ['1', '2', '3'], [D('1.00'), D('2.00'), D('3.002')], None, 'numeric', 'right-tol'),
+    ('scalar', ['sqrt(2)'], [add(('f', 'sqrt', D('0.5000')), N(Fraction(1, 10 ** 6)))], None, 'auto', 'wrong'),
+    ('scalar', ['sqrt(2)/2'], [add(('f', 'sqrt', D('0.5000')), N(Fraction(1, 10 ** 6)))], None, 'auto', 'right-tol'),
+]
+
+
+def selftest():
+    bad = 0
+    for kind, keys, comps, parg, mode, want in SELFTEST:
+        trees = [KeyParser(c).parse() for c in keys]
+        item = {'trees': trees, 'vals': [ev(t).v for t in trees], 'kind': kind}
+        got, detail = judge(item, {'comps': comps, 'polar_arg': parg, 'tolerance': None}, mode)
+        if got != want:
+            bad += 1
+            sys.stderr.write('judge self-test: %s %s %s: got %s, want %s (%s)\n'
+                             % (kind, keys, render(comps[-1], Style(random.Random(0), latex=False)),
+                                got, want, detail))
+    print('judge self-test: %d cases, %d wrong' % (len(SELFTEST), bad))
+    return bad
+
+
 # ---------------------------------------------------------------- driver
 
 STATE = {}
@@ -1630,10 +1686,13 @@ def main():
     ap.add_argument('--regressions', help='a regressions.jsonl to replay instead of fuzzing')
     ap.add_argument('--aggregate', help='sum the summary.json files of a campaign folder')
     ap.add_argument('--quiet', action='store_true')
+    ap.add_argument('--selftest', action='store_true', help="test the judge alone on known cases")
     a = ap.parse_args()
 
     if a.aggregate:
         return aggregate(a.aggregate)
+    if a.selftest:
+        return 1 if selftest() else 0
     binary = find_binary(a.binary)
     if a.regressions:
         n, bad = run_regressions(a.regressions, binary)

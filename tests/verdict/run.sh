@@ -1,5 +1,5 @@
 #!/bin/sh
-# ctest entry point `verdict_fuzz` (issue 22, item 2): the stored regressions, then
+# ctest entry point `verdict_fuzz` (issue 22, item 2): the judge's self-test, the stored regressions, then
 # 100,000 fuzzed (exercise, answer) pairs through `hamilton compare` and a sample through
 # `hamilton check`, each judged by bench/verdict_fuzz.py's own mpmath judge. Fails on any
 # false accept or false reject of an exactly equal answer; fails (never skips) when
@@ -21,6 +21,7 @@ out="$(mktemp -d "${TMPDIR:-/tmp}/verdict-fuzz.XXXXXX")"
 trap 'rm -rf "$out"' EXIT INT TERM
 
 status=0
+"$py" "$root/bench/verdict_fuzz.py" --selftest || status=1
 "$py" "$root/bench/verdict_fuzz.py" --binary "$bin" --regressions "$here/regressions.jsonl" || status=1
 "$py" "$root/bench/verdict_fuzz.py" --binary "$bin" --pairs "$pairs" --seed "$seed" --jobs "$jobs" \
     --check 60 --out "$out" || status=1
