@@ -944,8 +944,10 @@ def build_answer(item, rng):
             if tolerance is None and abs(vals[k]) > 1 and not exact_rational(trees[k]):
                 c = trees[k]        # the default tolerance of an irrational is irrational
             else:
-                delta = rng.choice([0, Fraction(1, 10 ** 30), -Fraction(1, 10 ** 30), -T / 2, T])
-                c = add(trees[k], mul(N(rng.choice([1, -1])), power10_tree(T + delta)))
+                dk = rng.randrange(5)
+                off = N(T) if dk == 0 else add(N(T), ('^', N(10), Fraction(-30))) if dk == 1 else \
+                    sub(N(T), ('^', N(10), Fraction(-30))) if dk == 2 else N(T / 2) if dk == 3 else N(2 * T)
+                c = add(trees[k], mul(N(rng.choice([1, -1])), off))
         else:
             c = answer_component(trees[k], vals[k], rng, strat[k])
         comps.append(c)
