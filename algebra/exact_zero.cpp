@@ -1,5 +1,6 @@
 // Zero testing that is sound: structure first, then numbers backed by a separation bound.
 #include "algebra/exact_zero.h"
+#include "algebra/turns.h"
 
 #include "algebra/arg_relations.h"
 #include "algebra/exact.h"
@@ -320,7 +321,11 @@ Truth decide_zero(const ex& e) {
     if (!c.has(Pi) && !c.has(atan(wild())) && !c.has(acos(wild())) && !c.has(asin(wild()))) return radical_is_zero(c);
     Transcendentals t;
     const ex masked = expand(t(c));
-    if (t.other() || t.undecomposed()) return numeric_only(c);
+    if (t.other() || t.undecomposed()) {
+        // acos and asin of numbers off the Gaussian rationals: through e^{iθ}, where it applies
+        const Truth turns = zero_by_turns(c);
+        return turns != Truth::unknown ? turns : numeric_only(c);
+    }
     // collect the monomials in π and the θ_p, each with its algebraic coefficient
     std::map<ex, ex, ex_is_less> monomials;
     for (const ex& term : terms_of(masked)) {

@@ -3,6 +3,7 @@
 
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
+#include "algebra/turns.h"
 #include "grader/decimal_rule.h"
 
 #include <ginac/ginac.h>
@@ -176,6 +177,7 @@ Truth angles_congruent(const ex& a, const ex& b) {
         return Truth::unknown;
     }
     if (auto q = rational_multiple_of_pi(d)) return (*q / 2).is_integer() ? Truth::yes : Truth::no;
+    if (const Truth turns = is_whole_turns(d); turns != Truth::unknown) return turns;
     const auto [ca, sa] = exact_cos_sin(a);
     const auto [cb, sb] = exact_cos_sin(b);
     const Truth c = equal_exactly(ca, cb);

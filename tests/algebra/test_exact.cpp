@@ -111,8 +111,9 @@ TEST_CASE("exact: the zero test decides cyclotomic identities and relations betw
     CHECK(equal_exactly(acos(ex(numeric(3, 5))), atan(ex(numeric(4, 3)))) == Truth::yes);
     CHECK(equal_exactly(atan(ex(2)), atan(ex(3))) == Truth::no);
     CHECK(equal_exactly(atan(ex(numeric(1, 2))) + atan(ex(numeric(1, 3))), Pi / 4 + numeric(1, 1000000000)) == Truth::no);
-    // atan of an irrational: no theorem here decides it; a clear difference is still a no
-    CHECK(equal_exactly(atan(sqrt(ex(2))) + atan(sqrt(ex(2)) / 2), Pi / 2) == Truth::unknown);
+    // atan of an irrational: e^{iθ} decides it (algebra/turns.h); a clear difference is still a no
+    CHECK(equal_exactly(atan(sqrt(ex(2))) + atan(sqrt(ex(2)) / 2), Pi / 2) == Truth::yes);
+    CHECK(equal_exactly(atan(sqrt(ex(2))) + atan(sqrt(ex(2)) / 2) + 1, Pi / 2 + 1) == Truth::yes);
     CHECK(equal_exactly(atan(sqrt(ex(2))), Pi / 2) == Truth::no);
 }
 
