@@ -25,8 +25,10 @@
 
 namespace hamilton {
 
-ReadError::ReadError(std::size_t column, const std::string& message)
-    : Error("at column " + std::to_string(column) + ": " + message, Status::usage), column_(column) {}
+ReadError::ReadError(std::size_t column, const std::string& message, bool resource_bound)
+    : Error("at column " + std::to_string(column) + ": " + message, Status::usage),
+      column_(column),
+      resource_bound_(resource_bound) {}
 
 namespace reading {
 namespace {
@@ -201,7 +203,12 @@ public:
     [[noreturn]] static void fail(std::size_t column, const std::string& message) {
         throw ReadError(column, message);
     }
-    [[noreturn]] static void fail_too_large(std::size_t column) { fail(column, kTooLarge); }
+    [[noreturn]] static void fail_too_large(std::size_t column) { fail_bound(column, kTooLarge); }
+    /// A bound on the evaluator's work, met by an answer that reads fine: the grader cannot
+    /// decide it, which is no fault of the student's (ReadError::resource_bound).
+    [[noreturn]] static void fail_bound(std::size_t column, const std::string& message) {
+        throw ReadError(column, message, true);
+    }
 
     // 1 / 0 / -1 for an exact real expression.
     int sign_of(const ex& e, std::uint32_t col) const {
@@ -230,7 +237,7 @@ private:
     void spend(std::size_t amount, std::uint32_t col) {
         work_ += amount;
         if (work_ > ReaderBounds::max_work)
-            fail(col, "found products that grow too large to evaluate exactly; expected a simpler answer");
+            fail_bound(col, "found products that grow too large to evaluate exactly; expected a simpler answer");
     }
 
     // A decimal literal, exactly: 1.366 = 1366/1000.
@@ -280,7 +287,7 @@ private:
                 fail(col, "found a value that could not be kept exact; expected exact numbers");
             const std::size_t bits = std::size_t(v.numer().int_length()) + std::size_t(v.denom().int_length());
             if (bits > limits_.max_number_bits)
-                fail(col, "found a number of more than " + std::to_string(limits_.max_number_bits) +
+                fail_bound(col, "found a number of more than " + std::to_string(limits_.max_number_bits) +
                               " bits while evaluating; expected smaller numbers");
             return;
         }
@@ -292,7 +299,7 @@ private:
             for (std::size_t i = 0; i < e.nops(); ++i)
                 if (is_root(e.op(i))) ++roots;
             if (roots > ReaderBounds::max_root_factors)
-                fail(col, "found a product of more than " + std::to_string(ReaderBounds::max_root_factors) +
+                fail_bound(col, "found a product of more than " + std::to_string(ReaderBounds::max_root_factors) +
                               " roots in one term; expected a simpler answer");
         }
         for (std::size_t i = 0; i < e.nops(); ++i) scan(e.op(i), nodes, col);
@@ -886,9 +893,9 @@ Reading read_answer(std::string_view text, const ReadLimits& limits) {
     } catch (const ReadError&) {
         throw;
     } catch (const CanonicalTooLarge&) {
-        throw ReadError(column, kTooLarge);
+        throw ReadError(column, kTooLarge, true);
     } catch (const std::bad_alloc&) {
-        throw ReadError(column, "found an answer too large to read; expected a shorter answer");
+        throw ReadError(column, "found an answer too large to read; expected a shorter answer", true);
     } catch (const std::exception& e) {
         std::string what = e.what();
         if (what.size() > 120) what = what.substr(0, 120);

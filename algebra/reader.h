@@ -60,11 +60,15 @@ struct DecimalProbe {
 /// says what was found there and what was expected.
 class ReadError : public Error {
 public:
-    ReadError(std::size_t column, const std::string& message);
+    ReadError(std::size_t column, const std::string& message, bool resource_bound = false);
     std::size_t column() const { return column_; }
+    /// The answer reads fine, but evaluating it exactly met a bound on work or size: the
+    /// grader cannot decide it (`undecided`, for review), rather than `unreadable`.
+    bool resource_bound() const { return resource_bound_; }
 
 private:
     std::size_t column_;
+    bool resource_bound_ = false;
 };
 
 /// Reads one answer in any notation of CONTRACT.md. The kind comes from the form:

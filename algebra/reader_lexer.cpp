@@ -9,6 +9,8 @@
 #include <ginac/operators.h>
 
 #include <cstring>
+#include <optional>
+#include <utility>
 
 namespace hamilton::reading {
 namespace {
@@ -298,13 +300,34 @@ private:
         case 0x221C: push(Tok::root_sign, p, next, column, 4); return next;
         case 0x03C0: push(Tok::pi, p, next, column); return next;
         case 0x00B0: case 0x02DA: case 0x00BA: push(Tok::degree, p, next, column); return next;
+        case 0x2220: push(Tok::angle_sign, p, next, column); return next;
         case 0x2032: push(Tok::minute, p, next, column); return next;
         case 0x2033: push(Tok::second, p, next, column); return next;
         default: break;
         }
         if (superscript_digit(c) >= 0 || c == 0x207A || c == 0x207B) return superscript(p, column);
+        if (const auto f = vulgar_fraction(c)) {
+            push(Tok::vulgar, p, next, column, f->first);
+            out_.back().value = f->second;
+            return next;
+        }
         fail(column, "found the character '" + std::string(s_.substr(p, std::size_t(len))) +
                          "' (" + hex_code(c) + "); expected a number, an operator, a bracket, i, j, k or a function");
+    }
+
+    /// ½ ⅓ ⅔ ¼ ¾ ⅕ … ⅞: the numerator and denominator of a vulgar fraction character.
+    static std::optional<std::pair<std::uint8_t, std::int32_t>> vulgar_fraction(char32_t c) {
+        switch (c) {
+        case 0x00BD: return std::make_pair(1, 2);
+        case 0x00BC: return std::make_pair(1, 4);
+        case 0x00BE: return std::make_pair(3, 4);
+        default: break;
+        }
+        // U+2153 … U+215E: ⅓ ⅔ ⅕ ⅖ ⅗ ⅘ ⅙ ⅚ ⅛ ⅜ ⅝ ⅞
+        static constexpr std::uint8_t num[] = {1, 2, 1, 2, 3, 4, 1, 5, 1, 3, 5, 7};
+        static constexpr std::int32_t den[] = {3, 3, 5, 5, 5, 5, 6, 6, 8, 8, 8, 8};
+        if (c >= 0x2153 && c <= 0x215E) return std::make_pair(num[c - 0x2153], den[c - 0x2153]);
+        return std::nullopt;
     }
 
     std::size_t number(std::size_t p) {

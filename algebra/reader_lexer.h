@@ -28,6 +28,8 @@ enum class Tok : std::uint8_t {
     second,       ///< ″, ''
     radian,       ///< rad, radians (read and ignored: angles are radians anyway)
     superscript,  ///< ², ³, ⁻¹ …: the integer in value
+    vulgar,       ///< ½, ⅔, ⅞ …: aux = the numerator, value = the denominator
+    angle_sign,   ///< ∠: r∠θ is the polar form r cis θ
 };
 
 enum class Fn : std::uint8_t { cos, sin, tan, atan, cis, exp, acos, asin };

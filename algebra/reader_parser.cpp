@@ -36,6 +36,7 @@ bool starts_factor(Tok k) {
     switch (k) {
     case Tok::number: case Tok::unit: case Tok::pi: case Tok::euler: case Tok::open:
     case Tok::function: case Tok::sqrt_sign: case Tok::root_sign: case Tok::frac:
+    case Tok::vulgar: case Tok::angle_sign:
         return true;
     default:
         return false;
@@ -159,8 +160,13 @@ private:
     // number: "2 3" and "(1+i)2" are errors, "2i", "2(1+i)", "(1+i)(1-i)" are products.
     std::int32_t term(bool argument) {
         std::int32_t left = signed_factor();
+        std::int32_t last = left;  // the latest factor
         for (;;) {
             const Token& t = peek();
+            // sin 36° (i+j): a bare argument ends at its degree sign
+            if (argument && ends_in_degrees(last)) break;
+            if (t.kind == Tok::vulgar && previous() && previous()->kind == Tok::number)
+                fail(t, "found " + describe(t, s_) + " right after a number; expected a sum or a single fraction, as in 3 + 1/2 or 7/2");
             if (t.kind == Tok::times || t.kind == Tok::divide) {
                 if (argument && t.kind == Tok::times &&
                     (peek(1).kind == Tok::unit || peek(1).kind == Tok::function))
@@ -168,6 +174,7 @@ private:
                 take();
                 const std::int32_t right = signed_factor();
                 left = make(t.kind == Tok::times ? NodeKind::mul : NodeKind::div, t.column, left, right);
+                last = right;
             } else if (starts_factor(t.kind)) {
                 if (argument && (t.kind == Tok::unit || t.kind == Tok::function)) break;
                 // i 90°, e^(i45°): an angle in degrees may follow the unit i
@@ -178,11 +185,18 @@ private:
                 const std::uint32_t column = t.column;
                 const std::int32_t right = factor();
                 left = make(NodeKind::mul, column, left, right, 1);
+                last = right;
             } else {
                 break;
             }
         }
         return left;
+    }
+
+    /// Is node id an angle in degrees (36°, −36°, 22°30′)?
+    bool ends_in_degrees(std::int32_t id) const {
+        while (tree_[id].kind == NodeKind::neg) id = tree_[id].a;
+        return tree_[id].kind == NodeKind::angle;
     }
 
     // signed = { "+" | "-" } factor ;
@@ -273,6 +287,22 @@ private:
         case Tok::function: return function();
         case Tok::sqrt_sign: case Tok::root_sign: return root();
         case Tok::frac: return fraction();
+        case Tok::vulgar: {
+            take();
+            const std::int32_t num = make(NodeKind::integer, t.column), den = make(NodeKind::integer, t.column);
+            node(num).value = t.aux;
+            node(den).value = t.value;
+            return make(NodeKind::div, t.column, num, den);
+        }
+        case Tok::angle_sign: {
+            // r∠θ = r cis θ: the angle is one signed factor (5∠−53.13°, 2∠(π/4))
+            take();
+            DepthGuard guard(*this, t);
+            const std::int32_t theta = signed_factor();
+            const std::int32_t call = make(NodeKind::func, t.column, theta, -1, std::uint8_t(Fn::cis));
+            node(call).units |= kHasI;
+            return call;
+        }
         default: operand_expected();
         }
     }

@@ -20,6 +20,10 @@ namespace {
 
 constexpr std::size_t kCacheLimit = 20000;
 
+constexpr const char* kTooLargeToDecideMessage =
+    "This answer is too large to evaluate exactly, so it could not be decided automatically; it is "
+    "flagged for your teacher to review.";
+
 constexpr const char* kUndecidedMessage =
     "This answer could not be decided automatically, right or wrong; it is flagged for your teacher to review.";
 
@@ -316,6 +320,7 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
     try {
         reading = read_answer(typed);
     } catch (const ReadError& e) {
+        if (e.resource_bound()) return make(feedback::undecided, kTooLargeToDecideMessage);
         return make(feedback::unreadable, unreadable_message(e.column(), e.what()));
     } catch (const std::exception& e) {
         return make(feedback::unreadable, unreadable_message(1, e.what()));

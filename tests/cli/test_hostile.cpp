@@ -169,7 +169,8 @@ TEST_CASE("hostile: every hostile answer is graded in-process within 100 ms, as 
         CHECK(!v.correct);
         CHECK(!v.message.empty());
         const std::string code = v.feedback[0];
-        CHECK((code == "unreadable" || code == "incorrect" || code == "wrong-kind"));
+        // a bound on work met by input that reads is `undecided`, for the teacher (issue 22)
+        CHECK((code == "unreadable" || code == "incorrect" || code == "wrong-kind" || code == "undecided"));
     }
 }
 
@@ -204,7 +205,7 @@ TEST_CASE("hostile: check --json on the real binary: a verdict, exit 0, bounded 
         CHECK(j["score"] == 0);
         CHECK(!j["message"].get<std::string>().empty());
         const std::string code = j["feedback"][0];
-        CHECK((code == "unreadable" || code == "incorrect" || code == "wrong-kind"));
+        CHECK((code == "unreadable" || code == "incorrect" || code == "wrong-kind" || code == "undecided"));
         // under the sanitizers the start-up alone takes about a second and varies by more
         // than the bound: time and memory are checked in ordinary builds only (the
         // in-process test above checks the time under the sanitizers too)
