@@ -362,6 +362,8 @@ Truth decide_zero(const ex& e) {
 
 Truth equal_exactly(const ex& a, const ex& b) { return is_zero_exactly(a - b); }
 
+bool is_algebraic_number(const ex& e) { return is_radical_expression(e); }
+
 std::optional<numeric> real_value(const ex& e, long digits) {
     if (is_a<numeric>(e) && ex_to<numeric>(e).is_rational()) return ex_to<numeric>(e);
     try {

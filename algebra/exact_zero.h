@@ -25,6 +25,10 @@ Truth is_zero_exactly(const GiNaC::ex& e);
 /// a = b decided by is_zero_exactly(a − b).
 Truth equal_exactly(const GiNaC::ex& a, const GiNaC::ex& b);
 
+/// e is built from rationals, cos and sin of rational multiples of π, +, × and rational
+/// powers only: an algebraic number.
+bool is_algebraic_number(const GiNaC::ex& e);
+
 /// e evaluated with `digits` decimal digits; nullopt where it is not a real number.
 std::optional<GiNaC::numeric> real_value(const GiNaC::ex& e, long digits);
 

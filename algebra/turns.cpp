@@ -100,10 +100,37 @@ Truth is_one(const Complex& z) {
     return re == Truth::yes && im == Truth::yes ? Truth::yes : Truth::unknown;
 }
 
+/// θ = qπ + α with α algebraic: no whole number of turns unless α = 0 and q is even, since
+/// π is transcendental (7π/4 + 10^-28 is not 7π/4 modulo 2π).
+Truth turns_of_pi_and_algebraic(const ex& theta) {
+    ex c;
+    try {
+        c = canonical(theta);
+    } catch (const std::exception&) {
+        return Truth::unknown;
+    }
+    numeric q = 0;
+    ex rest = 0;
+    for (const ex& term : terms_of(c)) {
+        if (term.is_equal(Pi)) q += 1;
+        else if (is_a<mul>(term) && term.nops() == 2 && term.op(0).is_equal(Pi) && is_a<numeric>(term.op(1)))
+            q += ex_to<numeric>(term.op(1));
+        else if (is_a<mul>(term) && term.nops() == 2 && term.op(1).is_equal(Pi) && is_a<numeric>(term.op(0)))
+            q += ex_to<numeric>(term.op(0));
+        else rest += term;
+    }
+    if (!q.is_rational() || !is_algebraic_number(rest)) return Truth::unknown;
+    const Truth zero = is_zero_exactly(rest);
+    if (zero == Truth::no) return Truth::no;
+    if (zero == Truth::yes) return (q / 2).is_integer() ? Truth::yes : Truth::no;
+    return Truth::unknown;
+}
+
 }  // namespace
 
 Truth is_whole_turns(const ex& theta) {
     try {
+        if (const Truth t = turns_of_pi_and_algebraic(theta); t != Truth::unknown) return t;
         const auto t = angle_terms(theta);
         if (!t || t->atoms.empty()) return Truth::unknown;
         const auto z = rotation_of(*t);

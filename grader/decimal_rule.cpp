@@ -17,7 +17,7 @@ namespace {
 // value is placed against its bound unless it lies on it, which is then proven exactly.
 constexpr long kDigits = 60;
 // An angle of 10^1000 rad reduced modulo 2π needs its integer part's digits as well.
-constexpr long kMaxDigits = 1500;
+constexpr long kMaxDigits = 2000;
 
 /// How many decimal digits the integer part of x ≥ 1 has, about.
 long decimal_exponent(const numeric& x) {
@@ -61,30 +61,49 @@ std::optional<ComponentTolerance> component_tolerance(const std::vector<LiteralS
     return best;
 }
 
-Truth within(const ex& a, const ex& b, const ex& width, bool angle) {
-    const auto a0 = real_value(a, 20), b0 = real_value(b, 20), w0 = real_value(width, 20);
-    if (!a0 || !b0 || !w0) return Truth::unknown;
-    // the size of the numbers met: the error of each evaluation is relative to it
-    const numeric scale = largest({*a0, *b0, *w0, numeric(angle ? 7 : 0)});
-    const long digits = kDigits + (angle ? decimal_exponent(scale) : 0);
-    if (digits > kMaxDigits) return Truth::unknown;
+namespace {
+
+/// within() at one precision: nullopt when a − b lies within that precision's error of ±width.
+std::optional<Truth> within_at(const ex& a, const ex& b, const ex& width, bool angle, long digits) {
     const auto av = real_value(a, digits), bv = real_value(b, digits), wv = real_value(width, digits);
     if (!av || !bv || !wv) return Truth::unknown;
+    // the size of the numbers met, at full precision (a 20-digit float here would round
+    // every comparison below to 20 digits): each evaluation's error is relative to it
+    const numeric scale = largest({*av, *bv, *wv, numeric(angle ? 7 : 0)});
     numeric d = *av - *bv;
-    ex exact_d = a - b;
     if (angle) {
         const auto two_pi = real_value(2 * Pi, digits);
         if (!two_pi) return Truth::unknown;
-        const numeric k = nearest_integer(d / *two_pi);
-        d = d - k * *two_pi;
-        exact_d = exact_d - 2 * Pi * k;
+        d = d - nearest_integer(d / *two_pi) * *two_pi;
     }
     // the evaluation's error, generously: each value carries `digits` significant digits
     const numeric margin = scale * numeric(10).power(-(digits - 20));
     if (abs(d) < *wv - margin) return Truth::yes;
     if (abs(d) > *wv + margin) return Truth::no;
+    return std::nullopt;
+}
+
+}  // namespace
+
+Truth within(const ex& a, const ex& b, const ex& width, bool angle) {
+    const auto a0 = real_value(a, 20), b0 = real_value(b, 20), w0 = real_value(width, 20);
+    if (!a0 || !b0 || !w0) return Truth::unknown;
+    // an angle's whole turns need their own digits too
+    const long turns = angle ? decimal_exponent(largest({*a0, *b0, *w0})) : 0;
+    for (long digits : {kDigits, 4 * kDigits, 16 * kDigits}) {
+        if (digits + turns > kMaxDigits) break;
+        if (const auto t = within_at(a, b, width, angle, digits + turns)) return *t;
+    }
+    // on the bound, or too close to it to tell: on it exactly is within (half a unit away
+    // still rounds to the literal)
+    ex exact_d = a - b;
+    if (angle) {
+        const auto d = real_value(exact_d, kDigits + turns), two_pi = real_value(2 * Pi, kDigits + turns);
+        if (!d || !two_pi) return Truth::unknown;
+        exact_d = exact_d - 2 * Pi * nearest_integer(*d / *two_pi);
+    }
     if (is_zero_exactly(exact_d - width) == Truth::yes || is_zero_exactly(exact_d + width) == Truth::yes)
-        return Truth::yes;  // on the bound: half a unit away still rounds to the literal
+        return Truth::yes;
     return Truth::unknown;
 }
 

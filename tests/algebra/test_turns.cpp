@@ -37,7 +37,11 @@ TEST_CASE("turns: near misses are proven different, never equal") {
 TEST_CASE("turns: congruence modulo 2π") {
     CHECK(is_whole_turns(atan(ex(numeric(4, 3))) - 2 * atan(ex(numeric(1, 2))) + 4 * Pi) == Truth::yes);
     CHECK(is_whole_turns(atan(ex(numeric(4, 3))) - 2 * atan(ex(numeric(1, 2))) + Pi) == Truth::no);
-    CHECK(is_whole_turns(Pi / 2) == Truth::unknown);  // no atom: rational multiples of π are decided elsewhere
+    CHECK(is_whole_turns(Pi / 2) == Truth::no);
+    CHECK(is_whole_turns(4 * Pi) == Truth::yes);
+    // π is transcendental: qπ + α with α algebraic and nonzero is never a whole number of turns
+    CHECK(is_whole_turns(7 * Pi / 4 + pow(ex(10), -28)) == Truth::no);
+    CHECK(is_whole_turns(2 * Pi + sqrt(ex(2)) - sqrt(ex(2))) == Truth::yes);
     CHECK(is_whole_turns(atan(ex(2)) + 1) == Truth::unknown);  // a rational constant: e^{i} is transcendental
     CHECK(is_whole_turns(atan(ex(2)) / 2) == Truth::unknown);  // not an integer multiple
 }

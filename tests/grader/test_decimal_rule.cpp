@@ -125,6 +125,17 @@ TEST_CASE("decimal rule: the bound itself is decided exactly, inclusive") {
           Truth::no);
 }
 
+TEST_CASE("decimal rule: a value just past the bound is rejected, at any precision it takes (verdict fuzzer finds)") {
+    // 92.5 moves the value by 2 per unit: ±0.1; 10^-45 and 10^-62 beyond it are still beyond it
+    const Value key = Value::scalar(2 * Pi / 9);
+    CHECK(outcome("2*pi/9 + 2*(92.5 - 185/2) - 1/10 - 10^(-45)", key) == Outcome::different);
+    CHECK(outcome("2*pi/9 + 2*(92.5 - 185/2) - 1/10 - 10^(-62)", key) == Outcome::different);
+    CHECK(outcome("2*pi/9 + 2*(92.5 - 185/2) - 1/10 + 10^(-62)", key) == Outcome::equal);  // just inside
+    CHECK(outcome("1/3 + (92.5 - 185/2) - 1/20 - 10^(-45)", Value::scalar(numeric(1, 3))) == Outcome::different);
+    CHECK(within(2 * Pi / 9 - numeric(1, 20) - GiNaC::pow(ex(10), -45), 2 * Pi / 9, numeric(1, 20), false) == Truth::no);
+    CHECK(within(2 * Pi / 9 - numeric(1, 20) + GiNaC::pow(ex(10), -45), 2 * Pi / 9, numeric(1, 20), false) == Truth::yes);
+}
+
 TEST_CASE("decimal rule: too_coarse only where the literal's width reaches a nonzero key") {
     CHECK(too_coarse(numeric(1, 2), numeric(5, 1) * numeric(10).power(397)) == Truth::yes);
     CHECK(too_coarse(numeric(1, 2), numeric(1, 20)) == Truth::no);
