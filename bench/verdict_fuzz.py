@@ -1564,7 +1564,10 @@ def spot_check(items, seed, count, binary):
         args = ['check', fam] + ['%s=%s' % kv for kv in item['params'].items()]
         if item['part']:
             args += ['--part', item['part']]
-        args += ['--mode', ans['mode'], '--answer=' + ans['text'], '--json']
+        args += ['--mode', ans['mode']]
+        if ans.get('tolerance') is not None:
+            args += ['--tolerance', repr(float(ans['tolerance']))]
+        args += ['--answer=' + ans['text'], '--json']
         r = run_hamilton(binary, args)
         if r.returncode != 0:
             stats['skipped'] += 1
