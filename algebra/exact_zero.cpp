@@ -1,5 +1,6 @@
 // Zero testing that is sound: structure first, then numbers backed by a separation bound.
 #include "algebra/exact_zero.h"
+#include "algebra/trig_rational.h"
 #include "algebra/turns.h"
 
 #include "algebra/arg_relations.h"
@@ -202,6 +203,8 @@ Truth radical_is_zero(const ex& c) {
     if (c.is_zero()) return Truth::yes;
     if (in_prime_radical_field(c)) return Truth::no;
     if (!is_radical_expression(c)) {
+        // cos 1, sin(1/2): polynomial identities among them are decided through e^{ig}
+        if (const Truth t = zero_by_exponentials(c); t != Truth::unknown) return t;
         // other atoms (atan, cos of a non-table angle): a clear nonzero value is still a no
         const numeric quick = evaluate(c, 40);
         if (!quick.is_real() || abs(quick) > numeric(1, 1000000000000000L)) return Truth::no;

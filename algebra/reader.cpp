@@ -909,6 +909,9 @@ Reading read_answer(std::string_view text, const ReadLimits& limits) {
 
 namespace {
 
+// A 3×3 matrix or a triangle in decimals has 9 distinct literals; hostile input may have hundreds.
+constexpr std::size_t kMaxProbedDecimals = 16;
+
 bool is_decimal_literal(std::string_view t) { return t.find_first_of(".eE") != std::string_view::npos; }
 
 /// Half a unit of the literal's last stated digit, and its significant figures (as the lexer
@@ -948,6 +951,14 @@ std::vector<DecimalProbe> probe_decimals(std::string_view text, const ReadLimits
         if (!is_decimal_literal(t)) continue;
         if (std::any_of(probes.begin(), probes.end(), [&](const DecimalProbe& p) { return p.text == t; })) continue;
         DecimalProbe p;
+        if (probes.size() >= kMaxProbedDecimals) {
+            // each probe reads the answer again: past the bound one unmoved literal stands for
+            // the rest, so that no component is accepted by tolerance (judged exactly)
+            p.text = std::string(t);
+            std::tie(p.half_unit, p.significant) = literal_precision(t);
+            probes.push_back(std::move(p));
+            break;
+        }
         p.text = std::string(t);
         std::tie(p.half_unit, p.significant) = literal_precision(t);
         const GiNaC::numeric step = p.half_unit / GiNaC::numeric(10).power(12);

@@ -81,8 +81,9 @@ private:
 Reading read_answer(std::string_view text, const ReadLimits& limits = {});
 
 /// The decimal literals of an answer that read_answer reads, each with the answer read again
-/// with it moved (in the order they first occur); empty when it has none. Throws ReadError
-/// only where read_answer would.
+/// with it moved (in the order they first occur); empty when it has none. Past 16 distinct
+/// literals one more, unmoved, stands for the rest. Throws ReadError only where read_answer
+/// would.
 std::vector<DecimalProbe> probe_decimals(std::string_view text, const ReadLimits& limits = {});
 
 }  // namespace hamilton

@@ -118,7 +118,7 @@ TEST_CASE("compare: the shared benchmark corpus is judged right, and nothing wro
 }
 
 TEST_CASE("compare: what cannot be decided is null with undecided, never false (issue 11)") {
-    json r = run(R"J({"id": 1, "kind": "scalar", "expected": "1", "answer": "cos(1)^2 + sin(1)^2"})J");
+    json r = run(R"J({"id": 1, "kind": "scalar", "expected": "1", "answer": "cos(sqrt(2))^2 + sin(sqrt(2))^2"})J");
     CHECK(r["equal"].is_null());
     CHECK(r["undecided"] == true);
     r = run(R"J({"id": 2, "kind": "scalar", "expected": "1", "answer": "cos(pi/18)^2 + sin(pi/18)^2"})J");

@@ -107,8 +107,8 @@ TEST_CASE("equivalence: radicals in any form, nested radicals and exact trig are
 }
 
 TEST_CASE("equivalence: an unproven equality is never accepted") {
-    // cos²(1) + sin²(1) = 1, but no sound route proves it: the answer must not be accepted
-    const Operand answer = Operand::of(Value::scalar(pow(cos(ex(1)), 2) + pow(sin(ex(1)), 2)));
+    // cos²(√2) + sin²(√2) = 1, but no sound route here proves it: the answer must not be accepted
+    const Operand answer = Operand::of(Value::scalar(pow(cos(sqrt(ex(2))), 2) + pow(sin(sqrt(ex(2))), 2)));
     const Operand expected = Operand::of(Value::scalar(1));
     for (GradingMode m : {GradingMode::exact, GradingMode::automatic}) {
         EquivalenceOptions o;
