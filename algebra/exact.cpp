@@ -4,6 +4,7 @@
 #include "algebra/angle_sums.h"
 #include "algebra/trig_products.h"
 
+#include <cln/integer.h>
 #include <ginac/ginac.h>
 
 #include <map>
@@ -607,6 +608,61 @@ CanonicalMemo::~CanonicalMemo() {
 }
 
 ex exact_sqrt(const ex& e) { return canon(pow(canon(e), numeric(1, 2))); }
+
+namespace {
+
+cln::cl_I integer_of(const numeric& n) { return cln::the<cln::cl_I>(n.to_cl_N()); }
+
+/// Whole m-th powers taken out of the positive integer n (trial division by small primes):
+/// returns the part outside; n keeps what stays under the root.
+numeric take_out_powers(numeric& n, long m) {
+    numeric outside = 1;
+    for (long p = 2; p <= 1000; ++p) {
+        const numeric pm = numeric(p).power(m);
+        if (pm > n) break;
+        while (irem(n, pm).is_zero()) {
+            n = iquo(n, pm);
+            outside *= p;
+        }
+    }
+    return outside;
+}
+
+}  // namespace
+
+ex exact_root(const ex& e, long n) {
+    const ex x = canon(e);
+    if (n == 1) return x;
+    numeric q;
+    long m = n;
+    if (is_a<numeric>(x) && ex_to<numeric>(x).is_rational()) {
+        q = ex_to<numeric>(x);
+    } else {
+        // √R to the 1/n is R to the 1/(2n)
+        const ex square = canon(x * x);
+        if (!is_a<numeric>(square) || !ex_to<numeric>(square).is_rational() || x.evalf() < 0)
+            return canon(pow(x, numeric(1, n)));
+        q = ex_to<numeric>(square);
+        m = 2 * n;
+    }
+    if (!q.is_positive() || m > 1000) return canon(pow(x, numeric(1, n)));
+    // the largest d | m with numerator and denominator perfect d-th powers: 16^(1/8) = 2^(1/2)
+    for (long d = m; d >= 2; --d) {
+        if (m % d != 0) continue;
+        cln::cl_I a, b;
+        if (cln::rootp(integer_of(q.numer()), static_cast<unsigned int>(d), &a) &&
+            cln::rootp(integer_of(q.denom()), static_cast<unsigned int>(d), &b)) {
+            q = numeric(cln::cl_N(a)) / numeric(cln::cl_N(b));
+            m /= d;
+            break;
+        }
+    }
+    if (m == 1) return q;
+    if (m == 2) return exact_sqrt(q);
+    numeric num = q.numer(), den = q.denom();
+    const numeric outside = take_out_powers(num, m) / take_out_powers(den, m);
+    return canon(outside * pow(ex(num / den), numeric(1, m)));
+}
 
 bool is_exact_real(const ex& e) {
     if (is_a<numeric>(e)) return ex_to<numeric>(e).is_rational();

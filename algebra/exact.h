@@ -73,6 +73,11 @@ bool has_more_nodes_than(const GiNaC::ex& e, std::size_t limit);
 /// √e in canonical form (√18 → 3√2).
 GiNaC::ex exact_sqrt(const GiNaC::ex& e);
 
+/// e^(1/n) for e > 0 in lowest terms, as a lecturer writes it: 16^(1/8) = √2, 8^(1/6) = √2,
+/// 27^(1/6) = √3, 16^(1/3) = 2·2^(1/3), (2√2)^(1/3) = √2. A radicand other than a positive
+/// rational or the square root of one is left as canonical(e^(1/n)).
+GiNaC::ex exact_root(const GiNaC::ex& e, long n);
+
 /// cos(qπ) and sin(qπ) for rational q, exactly in radicals, or nullopt if q's
 /// denominator is not covered. Covered: every multiple of π/12 and π/10 from the
 /// table (cos 15° = (√6+√2)/4, as a student writes it), and their halves, quarters, …

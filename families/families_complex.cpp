@@ -620,7 +620,7 @@ struct Roots {
     std::vector<C> values;
     Roots(const C& z, long n)
         : r(exact_sqrt(canonical(z.first * z.first + z.second * z.second))),
-          root_r(canonical(pow(r, numeric(1, n)))),
+          root_r(exact_root(r, n)),
           arg(principal_argument(z.first, z.second, ArgRange::zero_to_two_pi)) {
         for (long k = 0; k < n; ++k) {
             angles.push_back(canonical((arg.theta + 2 * Pi * k) / n));

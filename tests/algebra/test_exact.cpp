@@ -137,3 +137,19 @@ TEST_CASE("exact: Baker's theorem is used only with algebraic coefficients (soun
     CHECK(equal_exactly(cos(ex(1)) * Pi + atan(ex(2)), cos(ex(1)) * Pi) == Truth::no);  // clearly apart
     CHECK(equal_exactly(cos(ex(1)) * (atan(ex(2)) + atan(ex(numeric(1, 2)))), cos(ex(1)) * Pi / 2) != Truth::no);
 }
+
+TEST_CASE("exact: n-th roots in lowest terms (issue 22: 16^(1/8) is √2)") {
+    CHECK(exact_root(16, 8).is_equal(sqrt(ex(2))));
+    CHECK(exact_root(8, 6).is_equal(sqrt(ex(2))));
+    CHECK(exact_root(27, 6).is_equal(sqrt(ex(3))));
+    CHECK(exact_root(64, 6) == 2);
+    CHECK(exact_root(numeric(1, 16), 8).is_equal(canonical(sqrt(ex(2)) / 2)));
+    CHECK(exact_root(2 * sqrt(ex(2)), 3).is_equal(sqrt(ex(2))));  // (2√2)^(1/3) = (8)^(1/6)
+    CHECK(exact_root(16, 3).is_equal(canonical(2 * pow(ex(2), numeric(1, 3)))));
+    CHECK(exact_root(18, 2).is_equal(canonical(3 * sqrt(ex(2)))));
+    CHECK(exact_root(5, 3).is_equal(pow(ex(5), numeric(1, 3))));
+    // an independent check: the root to the n is the radicand again
+    for (long n = 2; n <= 12; ++n)
+        for (long x : {2L, 12L, 16L, 48L, 1000L, 4096L})
+            CHECK(canonical(pow(exact_root(x, n), n) - x).is_zero());
+}

@@ -454,3 +454,23 @@ TEST_CASE("families: titles, notes and statements set their maths as maths (regr
     CHECK(p.steps[0].title.text == "The modulus r = √(x² + y²)");
     CHECK(p.steps[0].title.latex == "The modulus \\(r = \\sqrt{x^2 + y^2}\\)");
 }
+
+TEST_CASE("complex.roots: the roots' modulus is reduced (16^(1/8) = √2), each root to the n is z") {
+    const Solution s = solve("complex.roots", {{"z", "16"}, {"n", "8"}});
+    CHECK(same_value(s.answer("k1"), Value::complex(1, 1)));  // (1 + i)^8 = 16
+    CHECK(same_value(s.answer("k0"), Value::complex(sqrt(ex(2)), 0)));
+    const Solution six = solve("complex.roots", {{"z", "8"}, {"n", "6"}});
+    CHECK(same_value(six.answer("k0"), Value::complex(sqrt(ex(2)), 0)));
+    for (const char* part : {"k0", "k1", "k2", "k3", "k4", "k5"}) {
+        // w⁶ = 8 by repeated complex multiplication, independent of De Moivre
+        const Value w = six.answer(part);
+        ex re = 1, im = 0;
+        for (int k = 0; k < 6; ++k) {
+            const ex r2 = canonical(re * w.components[0] - im * w.components[1]);
+            im = canonical(re * w.components[1] + im * w.components[0]);
+            re = r2;
+        }
+        CHECK(canonical(re - 8).is_zero());
+        CHECK(canonical(im).is_zero());
+    }
+}
