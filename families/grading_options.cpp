@@ -43,4 +43,6 @@ AnswerForm answer_form_from_name(const std::string& name) {
     throw std::invalid_argument("answer form must be evaluated, any or simplest, not \"" + name + "\"");
 }
 
+double half_unit_of_places(int places) { return 0.5 * std::pow(10.0, -places); }
+
 }  // namespace hamilton

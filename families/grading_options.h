@@ -26,6 +26,11 @@ AnswerForm answer_form_from_name(const std::string& name);
 /// or an empty string when p is fine.
 std::string points_problem(double p);
 
+/// Half a unit of the last of `places` decimal places (0.0005 for 3): the tolerance the
+/// decimal rule (grader/decimal_rule.h) gives a component typed as a decimal with that many
+/// places, and so the one the Moodle export marks `auto` and `exact` fields with.
+double half_unit_of_places(int places);
+
 struct GradingOptions {
     GradingMode mode = GradingMode::automatic;
     std::optional<double> tolerance;   ///< numeric mode: absolute; default 0.001·max(1,|value|)

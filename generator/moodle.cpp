@@ -288,7 +288,11 @@ std::vector<MoodleField> moodle_fields(const Sheet& sheet, const Exercise& e) {
             f.value = approx(a.value.components[k]);
             if (!std::isfinite(f.value))
                 throw std::runtime_error(sheet.spec_of(e).id + ": a component of the answer has no finite value");
-            f.tolerance = g.mode == GradingMode::numeric && g.tolerance ? *g.tolerance : moodle_default_tolerance(f.value);
+            // numeric: its absolute tolerance; auto and exact: the decimal rule's bound for a
+            // decimal typed to the places the question asks for
+            f.tolerance = g.mode != GradingMode::numeric ? half_unit_of_places(decimal_places_for(g))
+                          : g.tolerance                 ? *g.tolerance
+                                                        : moodle_default_tolerance(f.value);
             out.push_back(f);
         }
     }

@@ -187,9 +187,11 @@ TEST_CASE("moodle: the example sheet, 3 variants, parsed back") {
             CHECK(subs[k].weight == 1);
             // 10 significant digits: equal to the exact value well inside any tolerance
             CHECK(std::fabs(subs[k].value - expected[k]) <= 1e-9 * std::max(1.0, std::fabs(expected[k])));
-            const double tol = ex.grading.mode == GradingMode::numeric && ex.grading.tolerance
-                                   ? *ex.grading.tolerance
-                                   : 0.001 * std::max(1.0, std::fabs(expected[k]));
+            // auto and exact: half a unit of the third decimal place the question asks for, as
+            // `check` bounds such a decimal; numeric: its own tolerance
+            const double tol = ex.grading.mode != GradingMode::numeric ? 0.0005
+                               : ex.grading.tolerance                 ? *ex.grading.tolerance
+                                                                      : 0.001 * std::max(1.0, std::fabs(expected[k]));
             CHECK(subs[k].tolerance == doctest::Approx(tol).epsilon(1e-8));
             ++fields_checked;
         }
@@ -243,7 +245,7 @@ TEST_CASE("moodle: category paths escape slashes as Moodle does") {
     CHECK(moodle_category(sheet, sheet.spec.exercises[0]) == "$course$/Sheet 1//2/q1");
     CHECK(moodle_question_name(sheet, sheet.variants[0].exercises[0], 1) == "q1 (complex.add), variant 1");
     const std::string html = moodle_question_html(sheet, sheet.variants[0].exercises[0]);
-    CHECK(html.find("{1:NUMERICAL:=3:0.003} \\(+\\) {1:NUMERICAL:=0:0.001}\\(\\,i\\)") != std::string::npos);
+    CHECK(html.find("{1:NUMERICAL:=3:0.0005} \\(+\\) {1:NUMERICAL:=0:0.0005}\\(\\,i\\)") != std::string::npos);
 }
 
 TEST_CASE("moodle: the quiz file is written whole or not at all") {
