@@ -275,11 +275,14 @@ _dec_cache = {}
 
 
 def dec_info(text):
-    r = _dec_cache.get(text)
+    key = (text, mp.prec)
+    r = _dec_cache.get(key)
     if r is None:
         v, h, s = dec_parts(text)
         r = (mpf(v.numerator) / v.denominator, mpf(h.numerator) / h.denominator, s, h)
-        _dec_cache[text] = r
+        if len(_dec_cache) > 200000:
+            _dec_cache.clear()
+        _dec_cache[key] = r
     return r
 
 
@@ -939,8 +942,9 @@ def build_answer(item, rng):
     comps = []
     for k in range(n):
         if strat[k] == 'numboundary':
+            q = rational_of(trees[k])
             T = tolerance if tolerance is not None else \
-                Fraction(1, 1000) * max(Fraction(1), abs(Fraction(mpmath.nstr(vals[k], 40))))
+                Fraction(1, 1000) * max(Fraction(1), abs(q if q is not None else Fraction(0)))
             if tolerance is None and abs(vals[k]) > 1 and not exact_rational(trees[k]):
                 c = trees[k]        # the default tolerance of an irrational is irrational
             else:
@@ -1251,6 +1255,40 @@ def polar_text(r, th, st, rng):
 
 # ---------------------------------------------------------------- the judge
 
+ORDER = {'right': 0, 'right-tol': 1, 'ambiguous': 2, 'wrong': 3}
+
+
+def judge_component(a, e, diff, mode, ans, precise=False):
+    """(verdict, diff, tol, binding sig figs, tie) of one Cartesian component, at the
+    current precision (450 digits when called for tiny values)."""
+    diff = abs(diff)
+    scale = max(mpf(1), abs(e))
+    eq_eps = mpf(10) ** (-(mp.dps - 20)) * max(abs(e), abs(a.v), mpf(10) ** -(mp.dps - 20))
+    exact_equal = diff <= eq_eps
+    if mode == 'exact':
+        return ('right' if exact_equal else 'wrong'), diff, None, 99, False
+    if mode == 'numeric':
+        T = ans.get('tolerance')
+        tol = mpf('0.001') * scale if T is None else mpf(T.numerator) / T.denominator
+        v = 'right' if exact_equal else 'right-tol' if diff <= tol * (1 - NUMERIC_BAND) else \
+            'ambiguous' if diff <= tol * (1 + NUMERIC_BAND) else 'wrong'
+        return v, diff, tol, 99, False
+    groups = [(g, s) for g, s in a.g.items() if s != 0]
+    if not groups:
+        return ('right' if exact_equal else 'wrong'), diff, None, 99, False
+    tol, sig, bind = min((abs(s) * dec_info(g)[1], dec_info(g)[2], g) for g, s in groups)
+    tie_eps = mpf(10) ** (-(mp.dps - 15)) * max(tol, eq_eps)
+    if a.nl:
+        v = 'right-tol' if diff <= tol * (1 - NONLINEAR_BAND) else \
+            'ambiguous' if diff <= tol * (1 + NONLINEAR_BAND) else 'wrong'
+    else:
+        v = 'right-tol' if diff <= tol + tie_eps else 'wrong'
+    if v == 'right-tol' and exact_equal:
+        v = 'right'
+    tie = not a.nl and abs(diff - tol) <= tie_eps
+    return v, diff, tol, (sig if v != 'right' else 99), tie
+
+
 def judge(item, ans, mode):
     """'right', 'right-tol', 'wrong', 'ambiguous'; and a detail dict. Independent of
     hamilton: mpmath values of the key and of the answer's own trees."""
@@ -1262,12 +1300,40 @@ def judge(item, ans, mode):
     detail = []
     minsig = 99
     tie = False
+    order = ORDER
     for k, (ct, e) in enumerate(zip(comps, evals)):
         try:
             a = ev(ct)
         except ZeroDivisionError:
             return 'wrong', {'why': 'zero division'}
         diff = a.v - e
+        if has_decimal(ct) and ans['polar_arg'] != k:
+            # a tolerance or an error below 60 digits of the values (1e-300 for 0, a tiny
+            # literal beside sqrt(2)): judged again at 450 digits
+            scale0 = max(mpf(1), abs(e))
+            groups0 = [abs(s) * dec_info(g)[1] for g, s in a.g.items() if s != 0]
+            if abs(diff) < mpf(10) ** -60 * scale0 or (groups0 and min(groups0) < mpf(10) ** -60 * scale0):
+                # twice, at 450 and 520 digits: what shrinks with the precision is a zero
+                # (sin 180° = 0 as a slope or an error), what stays is a value
+                with mp.workdps(450):
+                    a1 = ev(ct)
+                    d1 = a1.v - ev(item['trees'][k]).v
+                with mp.workdps(520):
+                    a2 = ev(ct)
+                    e2 = ev(item['trees'][k]).v
+                    d2 = a2.v - e2
+
+                    def noise(x1, x2):
+                        return x2 == 0 or abs(x2) <= mpf(10) ** -40 * abs(x1)
+                    g = {t: (mpf(0) if noise(a1.g.get(t, 0), x) else x) for t, x in a2.g.items()}
+                    diff = mpf(0) if noise(d1, d2) else d2
+                    hp = judge_component(Val(a2.v, g, a2.nl), e2, diff, mode, ans, precise=True)
+                detail.append((k,) + hp[:3])
+                minsig = min(minsig, hp[3])
+                tie = tie or hp[4]
+                if order[hp[0]] > order[worst]:
+                    worst = hp[0]
+                continue
         if ans['polar_arg'] == k and abs(a.v) > mpf(10) ** 50:
             # an argument too large to reduce modulo 2 pi at this precision: not judged
             if worst != 'wrong':
@@ -1307,7 +1373,7 @@ def judge(item, ans, mode):
                 tol, _, bind = min((abs(s) * dec_info(g)[1], dec_info(g)[2], g) for g, s in groups)
                 if not exact_equal:
                     minsig = min(minsig, dec_info(bind)[2])
-                if exact_equal:
+                if exact_equal and diff <= tol:
                     verdict = 'right'
                 elif a.nl:
                     if diff <= tol * (1 - NONLINEAR_BAND):
@@ -1321,7 +1387,6 @@ def judge(item, ans, mode):
                     if abs(diff - tol) <= TIE_EPS * scale:
                         tie = True
                 detail.append((k, verdict, diff, tol))
-        order = {'right': 0, 'right-tol': 1, 'ambiguous': 2, 'wrong': 3}
         if order[verdict] > order[worst]:
             worst = verdict
     any_dec = any(has_decimal(c) for c in comps)
@@ -1368,6 +1433,16 @@ SELFTEST = [
     ('point', ['1', '2', '3'], [D('1.00'), D('2.00'), D('3.002')], None, 'numeric', 'right-tol'),
     ('scalar', ['sqrt(2)'], [add(('f', 'sqrt', D('0.5000')), N(Fraction(1, 10 ** 6)))], None, 'auto', 'wrong'),
     ('scalar', ['sqrt(2)/2'], [add(('f', 'sqrt', D('0.5000')), N(Fraction(1, 10 ** 6)))], None, 'auto', 'right-tol'),
+    # below 60 digits: judged again at 450
+    ('complex', ['0', '8^(1/5)'], [D('1e-300'), D('1.5157')], None, 'auto', 'wrong'),
+    ('scalar', ['sqrt(2)'], [add(('f', 'sqrt', N(2)), mul(D('0.5'), D('1e-300')))], None, 'auto', 'wrong'),
+    ('scalar', ['sqrt(2)'], [add(('f', 'sqrt', N(2)), mul(N(0), D('1e-300')))], None, 'auto', 'right'),
+    ('scalar', ['0'], [D('0.0e-300')], None, 'exact', 'right'),
+    ('scalar', ['0'], [D('1e-300')], None, 'exact', 'wrong'),
+    ('scalar', ['0'], [D('1e-300')], None, 'auto', 'wrong'),
+    ('scalar', ['0'], [D('0e-300')], None, 'auto', 'right'),
+    ('complex', ['-2', '0'], [mul(D('2.0000000'), ('f', 'cos', ('dd', '180.00'))),
+                              mul(D('2.0000000'), ('f', 'sin', ('dd', '180.00')))], None, 'auto', 'right'),
 ]
 
 
