@@ -108,7 +108,7 @@ std::optional<std::string> broken_draw_rule(const DrawRules& rules, const Family
                        std::to_string(*rules.max_denominator);
         }
         if (rules.max_answer_length) {
-            const std::size_t n = code_points(show(a.value).text);
+            const std::size_t n = code_points(show_answer(a).text);
             if (n > static_cast<std::size_t>(*rules.max_answer_length))
                 return which + " is " + std::to_string(n) + " characters long, more than " +
                        std::to_string(*rules.max_answer_length);

@@ -474,7 +474,7 @@ Quaternion locked_quaternion(const ParamSet& p) {
 Family* rotation_gimbal() {
     return new FunctionFamily(
         "rotation.gimbal", "gimbal lock: at pitch 90° only yaw − roll survives",
-        {kYaw, kRoll}, {{"", Kind::scalar}},
+        {kYaw, kRoll}, {{"", Kind::scalar, "", "", /*degrees=*/true}},  // asked in (−180°, 180°]
         {[](Rng& r) {
              for (;;) {
                  const std::string yaw = draw_angle(r), roll = draw_angle(r);
@@ -547,10 +547,7 @@ Family* rotation_gimbal() {
                  "At pitch +90° the roll subtracts from the yaw: the angle left is ψ − φ, not ψ + φ.");
              add(Feedback::argument_not_principal, canonical(yaw - roll),
                  "The angle is right, but it is asked in (−180°, 180°]: add or subtract 360°.");
-             if (!phi.is_zero())
-                 add(Feedback::degrees_as_radians, canonical(phi * 180 / Pi),
-                     "That is the angle in degrees read as radians: write it with ° or in radians with π.");
-             return out;
+             return out;  // a bare number is read in degrees here: the grader names radians typed bare
          },
          nullptr},
         {Figure::frames([](const ParamSet& p) { return std::vector<Orientation>{{locked_quaternion(p), ""}}; }), "5cm"});

@@ -36,6 +36,9 @@ struct PartInfo {
     /// statement ("the image A' of A"). Empty: the name itself, \text{name} and name.
     std::string symbol_latex = {};
     std::string label_latex = {};
+    /// An angle asked in degrees: PartAnswer::degrees of every solution (shown in degrees,
+    /// `"unit": "deg"` in the key, a bare number typed for it read in degrees).
+    bool degrees = false;
 };
 
 /// An answer a typical mistake produces, with the contract's feedback code and a

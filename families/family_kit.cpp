@@ -187,14 +187,14 @@ Solution FunctionFamily::solve(const Params& params) const {
         s.params = ps.all();
         drop_repeated_lines(s.steps);
         // the parts as the family declares them to be written (defaults: the name)
-        for (PartAnswer& a : s.answers) {
-            if (a.part.empty()) continue;
-            for (const PartInfo& p : parts())
-                if (p.name == a.part) {
-                    a.symbol_latex = p.symbol_latex.empty() ? "\\text{" + latex_escape(p.name) + "}" : p.symbol_latex;
-                    a.label_latex = p.label_latex.empty() ? latex_escape(p.name) : p.label_latex;
-                }
-        }
+        for (PartAnswer& a : s.answers)
+            for (const PartInfo& p : parts()) {
+                if (p.name != a.part) continue;
+                a.degrees = p.degrees;
+                if (a.part.empty()) continue;
+                a.symbol_latex = p.symbol_latex.empty() ? "\\text{" + latex_escape(p.name) + "}" : p.symbol_latex;
+                a.label_latex = p.label_latex.empty() ? latex_escape(p.name) : p.label_latex;
+            }
         return s;
     } catch (const std::domain_error& e) {
         // a degenerate value (division by zero, zero axis) names no single parameter

@@ -31,6 +31,7 @@ namespace hamilton {
     X(not_simplest, "not-simplest")                   \
     X(undecided, "undecided")                         \
     X(degrees_as_radians, "degrees-as-radians")       \
+    X(radians_as_degrees, "radians-as-degrees")       \
     X(follow_through, "follow-through")               \
     X(not_unit, "not-unit")                           \
     X(long_arc, "long-arc")                           \

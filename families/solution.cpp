@@ -1,15 +1,24 @@
 // Solution helpers: answer lookup, prose and inline math.
 #include "families/solution.h"
 
+#include "families/param_set.h"
+
 #include <algorithm>
 #include <stdexcept>
 
 namespace hamilton {
 
-const Value& Solution::answer(const std::string& part) const {
+const Value& Solution::answer(const std::string& part) const { return part_answer(part).value; }
+
+const PartAnswer& Solution::part_answer(const std::string& part) const {
     for (const auto& a : answers)
-        if (a.part == part) return a.value;
+        if (a.part == part) return a;
     throw std::out_of_range("Solution::answer(): no part \"" + part + "\" in " + family);
+}
+
+Formula show_answer(const PartAnswer& a) {
+    if (a.degrees && a.value.kind == Kind::scalar) return degrees_formula(a.value.components.at(0));
+    return show(a.value);
 }
 
 std::string display_latex(const Step& step) {

@@ -40,7 +40,14 @@ struct PartAnswer {
     std::string label_latex = {};
     /// Asked in steps (families/steps.h): the earlier parts this one is computed from.
     std::vector<std::string> depends = {};
+    /// An angle asked in degrees (CONTRACT.md, "Angles asked in degrees"): shown in degrees
+    /// everywhere (show_answer), marked `"unit": "deg"` in the key, and a bare number typed
+    /// for it is read in degrees. The value stays in radians.
+    bool degrees = false;
 };
+
+/// How an answer is shown: its value, or for an angle asked in degrees the angle in degrees (170°).
+Formula show_answer(const PartAnswer& a);
 
 struct Solution {
     std::string family;
@@ -52,6 +59,8 @@ struct Solution {
 
     /// The answer of a part ("" for the only one); throws std::out_of_range.
     const Value& answer(const std::string& part = "") const;
+    /// The part itself (its unit and depends too); throws std::out_of_range as answer() does.
+    const PartAnswer& part_answer(const std::string& part = "") const;
     bool has_parts() const { return !(answers.size() == 1 && answers[0].part.empty()); }
 };
 

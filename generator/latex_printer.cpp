@@ -486,8 +486,8 @@ std::string part_label_latex(const PartAnswer& a) { return a.label_latex; }
 namespace {
 
 /// An answer's value for the framed line: a point too wide for the line as a column.
-std::string answer_math(const Value& v) {
-    const std::string math = trim(show(v).latex);
+std::string answer_math(const PartAnswer& a) {
+    const std::string math = trim(show_answer(a).latex);
     return widest_unbreakable_width(math) > LatexLayout{}.line_units - 12 ? column_if_wider(math, 0) : math;
 }
 
@@ -498,13 +498,13 @@ std::string render_answer_latex(const Solution& s) {
     // as in the steps above it (inline \frac is script size)
     std::string body;
     if (!s.has_parts()) {
-        body = "\\textbf{Answer:} \\(\\displaystyle " + answer_math(s.answers.at(0).value) + "\\)";
+        body = "\\textbf{Answer:} \\(\\displaystyle " + answer_math(s.answers.at(0)) + "\\)";
     } else {
         body = "\\textbf{Answers:}";
         for (std::size_t k = 0; k < s.answers.size(); ++k) {
             const PartAnswer& a = s.answers[k];
             body += (k == 0 ? " " : "\\\\\n\\phantom{\\textbf{Answers:}} ");
-            body += "\\(\\displaystyle " + part_symbol_latex(a) + " = " + answer_math(a.value) + "\\)";
+            body += "\\(\\displaystyle " + part_symbol_latex(a) + " = " + answer_math(a) + "\\)";
         }
     }
     return "\\par\\medskip\\noindent\\fbox{\\parbox{\\dimexpr\\linewidth-2\\fboxsep-2\\fboxrule\\relax}{" + body +

@@ -7,6 +7,7 @@
 #include "families/family.h"
 #include "generator/latex_printer.h"
 
+#include <ginac/ginac.h>
 #include <pugixml.hpp>
 
 #include <fcntl.h>
@@ -285,7 +286,8 @@ std::vector<MoodleField> moodle_fields(const Sheet& sheet, const Exercise& e) {
             f.part = a.part;
             f.component = k;
             f.label = k < labels.size() ? labels[k] : std::to_string(k + 1);
-            f.value = approx(a.value.components[k]);
+            // an angle asked in degrees is typed in degrees in Moodle too
+            f.value = approx(a.degrees ? a.value.components[k] * 180 / GiNaC::Pi : a.value.components[k]);
             if (!std::isfinite(f.value))
                 throw std::runtime_error(sheet.spec_of(e).id + ": a component of the answer has no finite value");
             // numeric: its absolute tolerance; auto and exact: the decimal rule's bound for a
@@ -368,11 +370,11 @@ std::string moodle_feedback_html(const Sheet& sheet, const Exercise& e) {
         out += "\\end{aligned}\\]</p>\n";
     }
     if (!s.has_parts()) {
-        out += "<p><strong>Answer:</strong> \\(" + tex_html(trim(show(s.answers.at(0).value).latex)) + "\\)</p>\n";
+        out += "<p><strong>Answer:</strong> \\(" + tex_html(trim(show_answer(s.answers.at(0)).latex)) + "\\)</p>\n";
     } else {
         out += "<p><strong>Answers:</strong></p>\n<ul>\n";
         for (const PartAnswer& a : s.answers)
-            out += "<li>\\(" + tex_html(part_symbol_latex(a)) + " = " + tex_html(trim(show(a.value).latex)) +
+            out += "<li>\\(" + tex_html(part_symbol_latex(a)) + " = " + tex_html(trim(show_answer(a).latex)) +
                    "\\)</li>\n";
         out += "</ul>\n";
     }

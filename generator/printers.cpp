@@ -17,14 +17,31 @@ nlohmann::ordered_json value_json(const Value& v) {
     return j;
 }
 
+namespace {
+
+/// value_json, with an angle asked in degrees written in degrees and marked "unit": "deg"
+/// (its components stay the machine form, in radians).
+nlohmann::ordered_json answer_json(const PartAnswer& a) {
+    nlohmann::ordered_json j = value_json(a.value);
+    if (a.degrees) {
+        const Formula f = show_answer(a);
+        j["text"] = f.text;
+        j["latex"] = f.latex;
+        j["unit"] = "deg";
+    }
+    return j;
+}
+
+}  // namespace
+
 void add_answers_json(const Solution& s, nlohmann::ordered_json& into) {
     if (!s.has_parts()) {
-        into["answer"] = value_json(s.answers.at(0).value);
+        into["answer"] = answer_json(s.answers.at(0));
         return;
     }
     nlohmann::ordered_json parts = nlohmann::ordered_json::object();
     for (const auto& a : s.answers) {
-        parts[a.part] = value_json(a.value);
+        parts[a.part] = answer_json(a);
         if (s.in_steps) parts[a.part]["depends"] = a.depends;
     }
     into["parts"] = parts;
@@ -65,7 +82,7 @@ std::string render_text(const Solution& s) {
     }
     out << "\n";
     for (const auto& a : s.answers)
-        out << "Answer" << (a.part.empty() ? "" : " " + a.part) << ": " << show(a.value).text << "\n";
+        out << "Answer" << (a.part.empty() ? "" : " " + a.part) << ": " << show_answer(a).text << "\n";
     return out.str();
 }
 

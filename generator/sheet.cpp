@@ -446,7 +446,7 @@ std::string render_answer_table(const Sheet& sheet, const Templates& t) {
         for (const Exercise& e : v.exercises) {
             longest_id = std::max(longest_id, sheet.spec_of(e).id.size());
             for (const PartAnswer& a : e.solution.answers)
-                need_units = std::max(need_units, widest_unbreakable_width(show(a.value).latex));
+                need_units = std::max(need_units, widest_unbreakable_width(show_answer(a).latex));
         }
     const double need = need_units * kDigitCm * 1.05;  // the estimate is a rough one
     // the exercise column holds "12 polar1", the part column "(d) area"
@@ -502,7 +502,7 @@ std::string render_answer_table(const Sheet& sheet, const Templates& t) {
                 for (std::size_t v = from; v < to; ++v) {
                     const std::vector<PartAnswer>& answers = sheet.variants[v].exercises.at(i).solution.answers;
                     data c;
-                    c.set("answer", k < answers.size() ? trim_latex(show(answers[k].value).latex) : std::string());
+                    c.set("answer", k < answers.size() ? trim_latex(show_answer(answers[k]).latex) : std::string());
                     cells.push_back(c);
                 }
                 row.set("cells", cells);

@@ -4,6 +4,7 @@
 #include "algebra/exact.h"
 #include "algebra/format.h"
 #include "algebra/reader.h"
+#include "families/param_set.h"
 #include "families/steps.h"
 
 #include <fmt/format.h>
@@ -165,6 +166,9 @@ std::string unreadable_message(std::size_t column, const std::string& what) {
 PreparedQuestion::PreparedQuestion(const Family* family, Params params, std::string part, const Value& expected)
     : family_(family), params_(std::move(params)), part_(std::move(part)), expected_(Operand::of(expected)) {
     if (expected.kind == Kind::polar) principal_ = principal_range(params_);
+    if (family_)
+        for (const PartInfo& p : family_->parts())
+            if (p.name == part_ && p.degrees) degrees_ = true;
 }
 
 void PreparedQuestion::load() const {
@@ -325,13 +329,24 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
     } catch (const std::exception& e) {
         return make(feedback::unreadable, unreadable_message(1, e.what()));
     }
+    // an angle asked in degrees: a bare number (170, 170.0) is read in degrees
+    const bool bare_degrees = q.degrees() && reading.value.kind == Kind::scalar &&
+                              GiNaC::is_a<GiNaC::numeric>(reading.value.components[0]);
+    const Value as_typed = reading.value;
+    const auto to_radians = [](const Value& v) { return Value::scalar(v.components[0] * GiNaC::Pi / 180); };
+    if (bare_degrees) {
+        reading.value = to_radians(reading.value);
+        reading.plain += "°";
+        reading.latex += "^\\circ";
+    }
     const auto finish = [&](Verdict v) {
         v.parsed = reading.plain;
         v.parsed_latex = reading.latex;
         return v;
     };
     const Operand answer = Operand::of(reading.value);
-    const AnswerDecimals decimals = AnswerDecimals::of(typed, reading.decimals);
+    const AnswerDecimals typed_decimals = AnswerDecimals::of(typed, reading.decimals);
+    const AnswerDecimals decimals = bare_degrees ? typed_decimals.mapped(to_radians) : typed_decimals;
     EquivalenceOptions eo;
     eo.mode = options.mode;
     eo.tolerance = options.tolerance;
@@ -383,6 +398,14 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
         }
     }
 
+    // 2.967 for 170°: the angle in radians, typed bare where a bare number is read in degrees
+    if (bare_degrees) {
+        const Comparison c = compare(Operand::of(as_typed), typed_decimals, q.expected(), eo);
+        if (c.outcome == Outcome::equal || c.outcome == Outcome::not_principal)
+            return finish(make(feedback::radians_as_degrees,
+                               "That angle is right in radians, but a bare number is read in degrees here: write it "
+                               "in degrees (" + degrees_formula(q.expected().exact[0]).text + ") or with π."));
+    }
     // 3 cis 180: an angle typed as a bare number that is right in degrees
     if (reading.value.kind == Kind::polar && GiNaC::is_a<GiNaC::numeric>(reading.value.components[1]) &&
         !reading.value.components[1].is_zero()) {

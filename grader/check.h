@@ -42,6 +42,8 @@ public:
     /// The family's message if the answer is right by a rule (Family::accepts).
     std::optional<std::string> accepted_by_rule(const Value& answer) const;
     const std::string& part() const { return part_; }
+    /// An angle asked in degrees (PartInfo::degrees): a bare number typed for it is read in degrees.
+    bool degrees() const { return degrees_; }
     /// The family (null for a bare value) and the parameters it was solved with.
     const Family* family() const { return family_; }
     const Params& params() const { return params_; }
@@ -57,6 +59,7 @@ private:
     std::string part_;
     Operand expected_;
     std::optional<ArgRange> principal_;
+    bool degrees_ = false;
     mutable std::once_flag loaded_;
     mutable std::vector<Alternative> accepted_;
     mutable std::vector<Mistake> mistakes_;

@@ -78,7 +78,7 @@ std::string answer_latex(const Solution& s) {
     for (const PartAnswer& a : s.answers) {
         if (!out.empty()) out += ",\\quad ";
         if (!a.symbol_latex.empty()) out += a.symbol_latex + " = ";
-        out += show(a.value).latex;
+        out += show_answer(a).latex;
     }
     return out;
 }

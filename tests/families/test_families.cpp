@@ -474,3 +474,19 @@ TEST_CASE("complex.roots: the roots' modulus is reduced (16^(1/8) = √2), each 
         CHECK(canonical(im).is_zero());
     }
 }
+
+TEST_CASE("rotation.gimbal: the angle is asked in degrees, so the key shows it in degrees with unit deg") {
+    const Solution s = solve("rotation.gimbal", {{"yaw", "10deg"}, {"roll", "200deg"}});
+    const PartAnswer& a = s.part_answer("");
+    CHECK(a.degrees);
+    CHECK(same(a.value.components.at(0), 17 * Pi / 18));  // 10° − 200° = −190° ≡ 170°, in radians
+    CHECK(show_answer(a).text == "170°");
+    CHECK(show_answer(a).latex == "170^\\circ");
+    const nlohmann::ordered_json j = render_json(s);
+    CHECK(j["answer"]["unit"] == "deg");
+    CHECK(j["answer"]["text"] == "170°");
+    CHECK(j["answer"]["components"][0] == "17*pi/18");
+    // other families' angles stay in radians, with no unit
+    const Solution axis = solve("rotation.axis_angle", {{"q", "1/2+1/2i+1/2j+1/2k"}});
+    CHECK_FALSE(axis.part_answer("angle").degrees);
+}

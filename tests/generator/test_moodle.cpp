@@ -63,10 +63,12 @@ std::vector<SubAnswer> sub_answers(const std::string& html) {
 std::vector<double> key_values(const nlohmann::ordered_json& q) {
     std::vector<double> out;
     auto add = [&](const nlohmann::ordered_json& answer) {
+        // an angle asked in degrees is typed in degrees in Moodle; its components are radians
+        const bool degrees = answer.value("unit", "") == "deg";
         for (const auto& c : answer.at("components")) {
             const Reading r = read_answer(c.get<std::string>());
             REQUIRE(r.value.components.size() == 1);
-            out.push_back(approx(r.value.components[0]));
+            out.push_back(approx(r.value.components[0]) * (degrees ? 180 / M_PI : 1.0));
         }
     };
     if (q.contains("parts"))

@@ -50,7 +50,8 @@ TEST_CASE("bank: every typed answer gets its verdict, and no wrong answer is acc
     for (const char* c : {"correct", "unreadable", "missing", "wrong-kind", "order-reversed", "conjugate-not-inverse",
                           "modulus-squared", "full-angle", "wrong-direction", "axis-not-normalised", "argument-quadrant",
                           "argument-not-principal", "sign-error", "decimal-when-exact", "too-imprecise", "partly-correct",
-                          "incorrect", "not-evaluated", "not-simplest", "undecided", "degrees-as-radians"})
+                          "incorrect", "not-evaluated", "not-simplest", "undecided", "degrees-as-radians",
+                          "radians-as-degrees"})
         CHECK_MESSAGE(codes.count(c), "no bank case for the code " << c);
     for (const std::string& c : codes) CHECK_MESSAGE(feedback_from_name(c), "bank code " << c << " is no contract code");
 }
