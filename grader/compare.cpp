@@ -217,7 +217,14 @@ std::string compare_line(std::string_view line) {
         try {
             answer = read_answer(in["answer"].get<std::string>());
         } catch (const ReadError& e) {
-            return error_line(id, read_error("answer", e));
+            if (!e.resource_bound()) return error_line(id, read_error("answer", e));
+            // it reads, but is too large to evaluate exactly: not decided, as in check
+            ordered_json out;
+            out["id"] = id;
+            out["equal"] = nullptr;
+            out["undecided"] = true;
+            out["parsed"] = "";
+            return dump(out);
         }
         const Comparison c = compare(Operand::of(answer.value),
                                      AnswerDecimals::of(in["answer"].get_ref<const std::string&>(), answer.decimals),

@@ -65,4 +65,8 @@ TEST_CASE("reachable: a well-formed answer too large to evaluate is undecided, f
     CHECK(first_code(v) == "undecided");
     // a typing slip is still unreadable, with the column
     CHECK(first_code(grade("complex.modulus", "z=7+5i", "sqrt(74) + + ")) == "unreadable");
+    // compare says the same: not decided, rather than an error line
+    const json out = compared("scalar", "sqrt(74)", text);
+    CHECK(out["equal"].is_null());
+    CHECK(out["undecided"] == true);
 }
