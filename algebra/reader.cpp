@@ -951,16 +951,14 @@ std::vector<DecimalProbe> probe_decimals(std::string_view text, const ReadLimits
         if (!is_decimal_literal(t)) continue;
         if (std::any_of(probes.begin(), probes.end(), [&](const DecimalProbe& p) { return p.text == t; })) continue;
         DecimalProbe p;
+        p.text = std::string(t);
+        std::tie(p.half_unit, p.significant) = literal_precision(t);
         if (probes.size() >= kMaxProbedDecimals) {
             // each probe reads the answer again: past the bound one unmoved literal stands for
             // the rest, so that no component is accepted by tolerance (judged exactly)
-            p.text = std::string(t);
-            std::tie(p.half_unit, p.significant) = literal_precision(t);
             probes.push_back(std::move(p));
             break;
         }
-        p.text = std::string(t);
-        std::tie(p.half_unit, p.significant) = literal_precision(t);
         const GiNaC::numeric step = p.half_unit / GiNaC::numeric(10).power(12);
         for (const GiNaC::numeric& delta : {step, -step}) {
             try {
