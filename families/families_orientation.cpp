@@ -1,6 +1,7 @@
 // The orientation families of the notes' last chapter: reading axis and angle back off a
 // quaternion, a rotation matrix back to its quaternion, Euler angles to a quaternion, gimbal
 // lock, and the spherical linear interpolation between two orientations.
+#include "algebra/cyclotomic.h"
 #include "algebra/angle.h"
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
@@ -596,7 +597,10 @@ Slerp slerp_of(const Quaternion& q1, const Quaternion& q2, const ex& t, bool lon
     const ex sin_omega = exact_sin(s.omega);
     s.a = canonical(exact_sin(canonical((1 - t) * s.omega)) / sin_omega);
     s.b = canonical(exact_sin(canonical(t * s.omega)) / sin_omega);
-    s.result = q1.scaled(s.a) + s.end.scaled(s.b);
+    // the weights' sin Ω in a denominator, and sums of products of trig, reduced where shorter
+    const Quaternion sum = q1.scaled(s.a) + s.end.scaled(s.b);
+    s.result = Quaternion(reduce_cyclotomic(sum.w()), reduce_cyclotomic(sum.x()), reduce_cyclotomic(sum.y()),
+                          reduce_cyclotomic(sum.z()));
     return s;
 }
 

@@ -490,3 +490,40 @@ TEST_CASE("rotation.gimbal: the angle is asked in degrees, so the key shows it i
     const Solution axis = solve("rotation.axis_angle", {{"q", "1/2+1/2i+1/2j+1/2k"}});
     CHECK_FALSE(axis.part_answer("angle").degrees);
 }
+
+namespace {
+/// A cos or sin under a negative power anywhere in e.
+bool has_trig_denominator(const ex& e) {
+    if (is_a<power>(e) && is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_negative() &&
+        (e.op(0).has(cos(wild())) || e.op(0).has(sin(wild()))))
+        return true;
+    for (std::size_t i = 0; i < e.nops(); ++i)
+        if (has_trig_denominator(e.op(i))) return true;
+    return false;
+}
+}  // namespace
+
+TEST_CASE("rotation.slerp: keys with no trig in a denominator and the sums combined (issue 22)") {
+    // about one axis slerp turns the angle linearly: q(t) = cos(φ/2) + sin(φ/2) n, φ = (1−t)θ₁ + tθ₂
+    // (θ₂ taken on the shorter arc), an independent route to the same quaternion
+    const struct {
+        const char* angle1;
+        const char* angle2;
+        const char* t;
+        ex half;  // φ/2
+    } cases[] = {
+        {"20deg", "340deg", "1/2", ex(0)},               // 20° → −20°: the identity
+        {"20deg", "100deg", "1/2", Pi / 6},              // 60°
+        {"20deg", "140deg", "1/4", 5 * Pi / 36},         // 50°
+        {"40deg", "80deg", "1/3", 4 * Pi / 27},          // 53⅓°
+    };
+    for (const auto& c : cases) {
+        const Solution s = solve("rotation.slerp", {{"axis1", "(0,0,1)"}, {"angle1", c.angle1}, {"axis2", "(0,0,1)"},
+                                                    {"angle2", c.angle2}, {"t", c.t}});
+        const Value v = s.answer();
+        CAPTURE(c.angle2);
+        CHECK(canonical(v.components[0] - exact_cos(c.half)).is_zero());
+        CHECK(canonical(v.components[3] - exact_sin(c.half)).is_zero());
+        for (const ex& comp : v.components) CHECK_FALSE(has_trig_denominator(comp));
+    }
+}

@@ -1,0 +1,170 @@
+// The cyclotomic reduction: u = e^{iπ/M}, cos(kπ/M) = (u^k + u^−k)/2, a rational function
+// of u reduced modulo Φ₂ₘ(u), and the real part read back as a sum of cosines.
+#include "algebra/cyclotomic.h"
+
+#include "algebra/exact.h"
+#include "algebra/exact_zero.h"
+#include "algebra/format.h"
+#include "algebra/trig_products.h"
+
+#include <ginac/ginac.h>
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace hamilton {
+
+using namespace GiNaC;
+
+namespace {
+
+// Q(e^{iπ/M}) for 2M up to this: slerp's angles have denominators of 24 at most, and the
+// square roots √2, √3, √5 bring in π/4, π/6, π/5
+constexpr long kMaxOrder = 240;
+
+/// √n for a square-free n whose primes are among 2, 3 and 5: in the same field as the
+/// cosines, √2 = 2 cos(π/4), √3 = 2 cos(π/6), √5 = 4 cos(π/5) − 1.
+bool is_small_root(const ex& e) {
+    if (!is_a<power>(e) || !e.op(1).is_equal(numeric(1, 2)) || !is_a<numeric>(e.op(0))) return false;
+    const numeric n = ex_to<numeric>(e.op(0));
+    if (!n.is_pos_integer() || n > 30) return false;
+    long rest = n.to_long();
+    for (long p : {2L, 3L, 5L})
+        if (rest % p == 0) rest /= p;
+    return rest == 1;
+}
+
+/// The atoms cos(qπ), sin(qπ) and the small square roots of e; false when e has anything else
+/// but rationals.
+bool collect(const ex& e, std::vector<ex>& atoms, numeric& common) {
+    bool sine = false;
+    numeric q;
+    long n = 0;
+    if (is_small_root(e)) {
+        for (const ex& a : atoms)
+            if (a.is_equal(e)) return true;
+        atoms.push_back(e);
+        const numeric v = ex_to<numeric>(e.op(0));
+        for (long p : {2L, 3L, 5L})
+            if (irem(v, p).is_zero()) common = lcm(common, numeric(p == 2 ? 4 : p == 3 ? 6 : 5));
+        return true;
+    }
+    if (is_a<function>(e)) {
+        if (!trig_power(e, sine, q, n) || n != 1) return false;
+        for (const ex& a : atoms)
+            if (a.is_equal(e)) return true;
+        atoms.push_back(e);
+        common = lcm(common, q.denom());
+        return true;
+    }
+    if (is_a<numeric>(e)) return ex_to<numeric>(e).is_rational();
+    if (is_a<power>(e)) return is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_integer() && collect(e.op(0), atoms, common);
+    if (is_a<add>(e) || is_a<mul>(e)) {
+        for (std::size_t i = 0; i < e.nops(); ++i)
+            if (!collect(e.op(i), atoms, common)) return false;
+        return true;
+    }
+    return false;
+}
+
+/// Φₙ(u), the n-th cyclotomic polynomial: uⁿ − 1 divided by Φ_d for the proper divisors d of n.
+ex cyclotomic_polynomial(long n, const symbol& u) {
+    ex p = pow(u, n) - 1;
+    for (long d = 1; d < n; ++d)
+        if (n % d == 0) p = quo(p, cyclotomic_polynomial(d, u), u);
+    return expand(p);
+}
+
+/// a⁻¹ modulo m over ℚ[u] (m irreducible, a not a multiple of it), by the extended Euclid.
+ex inverse_mod(const ex& a, const ex& m, const symbol& u) {
+    ex r0 = m, r1 = rem(a, m, u), s0 = 0, s1 = 1;
+    while (!r1.is_zero()) {
+        const ex q = quo(r0, r1, u);
+        const ex r2 = expand(r0 - q * r1), s2 = expand(s0 - q * s1);
+        r0 = r1;
+        r1 = r2;
+        s0 = s1;
+        s1 = s2;
+    }
+    // r0 is a nonzero constant: the gcd
+    if (r0.degree(u) != 0) throw std::domain_error("not invertible");
+    return expand(s0 / r0);
+}
+
+}  // namespace
+
+ex reduce_cyclotomic(const ex& e) {
+    try {
+        std::vector<ex> atoms;
+        numeric common = 1;
+        if (!collect(e, atoms, common) || atoms.empty()) return e;
+        const long m = 2 * common.to_long();  // sin(qπ) = cos((q − 1/2)π) needs the halves
+        if (2 * m > kMaxOrder) return e;
+        const symbol u("u");
+        exmap to_u;
+        // cos(qπ) = (u^k + u^−k)/2 with k = qM, sin(qπ) = cos((q − ½)π)
+        const auto cosine_in_u = [&](bool sine, const numeric& q) {
+            const numeric k = (sine ? q - numeric(1, 2) : q) * m;  // an integer
+            return (pow(u, k) + pow(u, -k)) / 2;
+        };
+        for (const ex& a : atoms) {
+            bool sine = false;
+            numeric q;
+            long n = 0;
+            if (is_small_root(a)) {
+                // √6 = (2 cos(π/4))(2 cos(π/6)), and so on
+                ex v = 1;
+                const numeric r = ex_to<numeric>(a.op(0));
+                if (irem(r, 2).is_zero()) v *= 2 * cosine_in_u(false, numeric(1, 4));
+                if (irem(r, 3).is_zero()) v *= 2 * cosine_in_u(false, numeric(1, 6));
+                if (irem(r, 5).is_zero()) v *= 4 * cosine_in_u(false, numeric(1, 5)) - 1;
+                to_u[a] = v;
+                continue;
+            }
+            trig_power(a, sine, q, n);
+            to_u[a] = cosine_in_u(sine, q);
+        }
+        const ex fraction = normal(e.subs(to_u));
+        const ex nd = fraction.numer_denom();
+        const ex phi = cyclotomic_polynomial(2 * m, u);
+        const ex reduced = rem(expand(nd.op(0) * inverse_mod(expand(nd.op(1)), phi, u)), phi, u);
+        ex sum = 0;
+        for (int j = 0; j <= reduced.degree(u); ++j) {
+            const ex c = reduced.coeff(u, j);
+            if (!c.is_zero()) sum += c * trig_of_pi(false, numeric(j, m));
+        }
+        std::vector<ex> candidates{canonical(sum)};
+        // a rational multiple of one cosine or sine (cos 25° rather than a sum of three cosines):
+        // cos(jπ/M) is (u^j + u^(2M−j))/2 reduced, and sin(jπ/M) = cos((j − M/2)π/M)
+        if (is_a<add>(candidates[0])) {
+            std::vector<ex> powers{1};  // u^j modulo Φ, j = 0 … 2M − 1
+            for (long j = 1; j < 2 * m; ++j) powers.push_back(rem(expand(powers.back() * u), phi, u));
+            for (long j = 0; j <= m; ++j) {
+                const ex cosine = expand((powers[j] + powers[(2 * m - j) % (2 * m)]) / 2);
+                const int d = cosine.degree(u);
+                const ex lead = cosine.coeff(u, d);
+                if (lead.is_zero() || reduced.degree(u) != d) continue;
+                const ex c = reduced.coeff(u, d) / lead;
+                if (!expand(reduced - c * cosine).is_zero()) continue;
+                candidates.push_back(canonical(c * trig_of_pi(false, numeric(j, m))));
+                const long k = m / 2 - j;  // cos(jπ/M) = sin((M/2 − j)π/M)
+                candidates.push_back(canonical(c * trig_of_pi(true, numeric(k, m))));
+            }
+        }
+        ex best = e;
+        std::size_t best_size = show(e).text.size();
+        for (const ex& r : candidates) {
+            const std::size_t size = show(r).text.size();
+            if (size < best_size && is_zero_exactly(r - e) == Truth::yes) {
+                best = r;
+                best_size = size;
+            }
+        }
+        return best;
+    } catch (const std::exception&) {
+        return e;
+    }
+}
+
+}  // namespace hamilton

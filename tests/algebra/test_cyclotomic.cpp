@@ -1,0 +1,31 @@
+// The cyclotomic reduction of sums and quotients of cos(qπ), sin(qπ) (algebra/cyclotomic.h).
+#include <doctest/doctest.h>
+
+#include "algebra/cyclotomic.h"
+#include "algebra/exact.h"
+
+#include <ginac/ginac.h>
+
+using namespace hamilton;
+using namespace GiNaC;
+
+TEST_CASE("cyclotomic: quotients of sines lose their denominator, sums combine") {
+    // (1 + sin(8π/9)/sin(π/9))/2 = 1, as slerp from 20° to 340° at t = 1/2 wrote it
+    CHECK(reduce_cyclotomic((1 + sin(8 * Pi / 9) / sin(Pi / 9)) / 2) == 1);
+    // sin(2x)/sin x = 2 cos x
+    CHECK(reduce_cyclotomic(sin(2 * Pi / 9) / sin(Pi / 9)).is_equal(canonical(2 * cos(Pi / 9))));
+    // cos 25° + cos 35° − cos 95° = 2 cos 25° (cos 35° − cos 95° = 2 sin 65° sin 30°)
+    const ex three = cos(5 * Pi / 36) + cos(7 * Pi / 36) - cos(19 * Pi / 36);
+    CHECK(reduce_cyclotomic(three).is_equal(canonical(2 * cos(5 * Pi / 36))));
+    // with table surds: √3/sin(π/9)·… reduces inside the field of π/36
+    const ex withroot = (sqrt(ex(3)) / sin(Pi / 9) + 4 * sin(Pi / 18) - 2 * cos(5 * Pi / 18) / sin(Pi / 9)) / 4;
+    CHECK(reduce_cyclotomic(withroot) == numeric(1, 2));
+}
+
+TEST_CASE("cyclotomic: what it cannot reduce, or would lengthen, is kept") {
+    const ex nested = sqrt(2 - sqrt(ex(2))) / sin(Pi / 9);  // a nested radical: not taken
+    CHECK(reduce_cyclotomic(nested).is_equal(nested));
+    CHECK(reduce_cyclotomic(cos(Pi / 9)).is_equal(cos(Pi / 9)));
+    CHECK(reduce_cyclotomic(ex(numeric(3, 7))) == numeric(3, 7));
+    CHECK(reduce_cyclotomic(cos(ex(1)) + 1).is_equal(cos(ex(1)) + 1));  // cos 1 is no root of unity's
+}
