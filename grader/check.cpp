@@ -336,8 +336,10 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
     const auto to_radians = [](const Value& v) { return Value::scalar(v.components[0] * GiNaC::Pi / 180); };
     if (bare_degrees) {
         reading.value = to_radians(reading.value);
-        reading.plain += "°";
-        reading.latex += "^\\circ";
+        // shown back as read: 170°, (340/2)°
+        const bool single = reading.plain.find_first_not_of("-0123456789.") == std::string::npos;
+        reading.plain = single ? reading.plain + "°" : "(" + reading.plain + ")°";
+        reading.latex = single ? reading.latex + "^\\circ" : "\\left(" + reading.latex + "\\right)^\\circ";
     }
     const auto finish = [&](Verdict v) {
         v.parsed = reading.plain;
@@ -362,7 +364,7 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
         if (options.form != AnswerForm::any && !reading.unsimplified.empty()) {
             Verdict v = make(feedback::not_simplest,
                              "Right, but not in simplest form (" + reading.unsimplified + "); simplest is " +
-                                 show(q.expected().value()).text + ".",
+                                 (q.degrees() ? degrees_formula(q.expected().exact[0]) : show(q.expected().value())).text + ".",
                              options.form == AnswerForm::simplest ? 0 : 1);
             v.correct = options.form != AnswerForm::simplest;
             return v;

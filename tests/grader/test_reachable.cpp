@@ -70,3 +70,21 @@ TEST_CASE("reachable: a well-formed answer too large to evaluate is undecided, f
     CHECK(out["equal"].is_null());
     CHECK(out["undecided"] == true);
 }
+
+TEST_CASE("reachable: an angle asked in degrees reads a bare number in degrees, and says so") {
+    const std::string params = "yaw=10deg;roll=200deg";  // ψ' = −190° ≡ 170°
+    const Verdict right = grade("rotation.gimbal", params, "170");
+    CHECK(right.correct);
+    CHECK(right.parsed == "170°");
+    const Verdict radians = grade("rotation.gimbal", params, "2.967");
+    CHECK_FALSE(radians.correct);
+    CHECK(first_code(radians) == "radians-as-degrees");
+    CHECK(radians.message.find("170°") != std::string::npos);
+    const Verdict unreduced = grade("rotation.gimbal", params, "340/2");
+    CHECK(first_code(unreduced) == "not-simplest");
+    CHECK(unreduced.parsed == "(340/2)°");
+    CHECK(unreduced.message.find("simplest is 170°") != std::string::npos);
+    CHECK(grade("rotation.gimbal", params, "17pi/18").correct);
+    CHECK(grade("rotation.gimbal", params, "170°").correct);
+    CHECK_FALSE(grade("rotation.gimbal", params, "171").correct);
+}
