@@ -23,16 +23,29 @@ namespace {
 // square roots √2, √3, √5 bring in π/4, π/6, π/5
 constexpr long kMaxOrder = 240;
 
-/// √n for a square-free n whose primes are among 2, 3 and 5: in the same field as the
-/// cosines, √2 = 2 cos(π/4), √3 = 2 cos(π/6), √5 = 4 cos(π/5) − 1.
-bool is_small_root(const ex& e) {
-    if (!is_a<power>(e) || !e.op(1).is_equal(numeric(1, 2)) || !is_a<numeric>(e.op(0))) return false;
+/// √p as a cosine of the same field: √p = scale·cos(angle·π) + shift.
+struct RootAsCosine {
+    long prime;
+    numeric angle;
+    long scale, shift;
+};
+// √2 = 2 cos(π/4), √3 = 2 cos(π/6), √5 = 4 cos(π/5) − 1
+const RootAsCosine kRootsAsCosines[] = {{2, numeric(1, 4), 2, 0}, {3, numeric(1, 6), 2, 0}, {5, numeric(1, 5), 4, -1}};
+
+/// The primes of √n when n is square-free and they are among those of kRootsAsCosines.
+std::optional<std::vector<RootAsCosine>> small_root(const ex& e) {
+    if (!is_a<power>(e) || !e.op(1).is_equal(numeric(1, 2)) || !is_a<numeric>(e.op(0))) return std::nullopt;
     const numeric n = ex_to<numeric>(e.op(0));
-    if (!n.is_pos_integer() || n > 30) return false;
+    if (!n.is_pos_integer() || n > 30) return std::nullopt;
     long rest = n.to_long();
-    for (long p : {2L, 3L, 5L})
-        if (rest % p == 0) rest /= p;
-    return rest == 1;
+    std::vector<RootAsCosine> primes;
+    for (const RootAsCosine& r : kRootsAsCosines)
+        if (rest % r.prime == 0) {
+            rest /= r.prime;
+            primes.push_back(r);
+        }
+    if (rest != 1) return std::nullopt;
+    return primes;
 }
 
 /// The atoms cos(qπ), sin(qπ) and the small square roots of e; false when e has anything else
@@ -41,13 +54,11 @@ bool collect(const ex& e, std::vector<ex>& atoms, numeric& common) {
     bool sine = false;
     numeric q;
     long n = 0;
-    if (is_small_root(e)) {
+    if (const auto primes = small_root(e)) {
         for (const ex& a : atoms)
             if (a.is_equal(e)) return true;
         atoms.push_back(e);
-        const numeric v = ex_to<numeric>(e.op(0));
-        for (long p : {2L, 3L, 5L})
-            if (irem(v, p).is_zero()) common = lcm(common, numeric(p == 2 ? 4 : p == 3 ? 6 : 5));
+        for (const RootAsCosine& r : *primes) common = lcm(common, r.angle.denom());
         return true;
     }
     if (is_a<function>(e)) {
@@ -112,13 +123,10 @@ ex reduce_cyclotomic(const ex& e) {
             bool sine = false;
             numeric q;
             long n = 0;
-            if (is_small_root(a)) {
+            if (const auto primes = small_root(a)) {
                 // √6 = (2 cos(π/4))(2 cos(π/6)), and so on
                 ex v = 1;
-                const numeric r = ex_to<numeric>(a.op(0));
-                if (irem(r, 2).is_zero()) v *= 2 * cosine_in_u(false, numeric(1, 4));
-                if (irem(r, 3).is_zero()) v *= 2 * cosine_in_u(false, numeric(1, 6));
-                if (irem(r, 5).is_zero()) v *= 4 * cosine_in_u(false, numeric(1, 5)) - 1;
+                for (const RootAsCosine& r : *primes) v *= r.scale * cosine_in_u(false, r.angle) + r.shift;
                 to_u[a] = v;
                 continue;
             }

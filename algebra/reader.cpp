@@ -914,25 +914,6 @@ constexpr std::size_t kMaxProbedDecimals = 16;
 
 bool is_decimal_literal(std::string_view t) { return t.find_first_of(".eE") != std::string_view::npos; }
 
-/// Half a unit of the literal's last stated digit, and its significant figures (as the lexer
-/// counts them for DecimalUse).
-std::pair<GiNaC::numeric, int> literal_precision(std::string_view t) {
-    const std::size_t e = t.find_first_of("eE");
-    const std::string_view mantissa = t.substr(0, e);
-    const std::size_t point = mantissa.find('.');
-    const std::size_t places = point == std::string_view::npos ? 0 : mantissa.size() - point - 1;
-    GiNaC::numeric half = GiNaC::numeric(1, 2) / GiNaC::numeric(10).power(static_cast<long>(places));
-    if (e != std::string_view::npos) half *= GiNaC::numeric(10).power(reading::ten_exponent(t));
-    int digits = 0;
-    bool started = false;
-    for (char c : mantissa) {
-        if (c < '0' || c > '9') continue;
-        if (c != '0') started = true;
-        if (started) ++digits;
-    }
-    return {half, std::max(digits, 1)};
-}
-
 }  // namespace
 
 std::vector<DecimalProbe> probe_decimals(std::string_view text, const ReadLimits& limits) {

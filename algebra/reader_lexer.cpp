@@ -332,13 +332,10 @@ private:
 
     std::size_t number(std::size_t p) {
         const std::size_t begin = p, column = col_;
-        std::size_t digits = 0, int_digits = 0, frac_digits = 0;
-        std::size_t first_nonzero = std::string_view::npos;  // index among digits
-        auto take = [&](bool fraction) {
+        std::size_t digits = 0;
+        auto take = [&] {
             while (p < s_.size() && is_digit(s_[p])) {
-                if (s_[p] != '0' && first_nonzero == std::string_view::npos) first_nonzero = digits;
                 ++digits;
-                if (fraction) ++frac_digits; else ++int_digits;
                 if (digits > std::size_t(limits_.max_digits))
                     fail(column, "found a number with more than " + std::to_string(limits_.max_digits) +
                                      " digits; expected at most " + std::to_string(limits_.max_digits) +
@@ -346,14 +343,14 @@ private:
                 ++p;
             }
         };
-        take(false);
+        take();
         bool decimal = false;
         if (p < s_.size() && s_[p] == '.') {
             if (p + 1 >= s_.size() || !is_digit(s_[p + 1]))
                 fail(col_ + (p - begin), "found a decimal point with no digit after it; expected a digit, as in 2.0");
             decimal = true;
             ++p;
-            take(true);
+            take();
             if (p < s_.size() && s_[p] == '.')
                 fail(col_ + (p - begin), "found a second decimal point in one number; expected one at most");
         }
@@ -381,17 +378,10 @@ private:
         push(Tok::number, begin, p, column);
         if (decimal) {
             dec_.any = true;
-            int sig = first_nonzero == std::string_view::npos ? 1 : int(digits - first_nonzero);
-            if (sig < 1) sig = 1;
+            const auto [half, sig] = literal_precision(s_.substr(begin, p - begin));
             if (sig < dec_.min_significant) dec_.min_significant = sig;
-            GiNaC::numeric ten_pow = 1;
-            const GiNaC::numeric ten(10), two(2);
-            for (std::size_t n = 0; n < frac_digits; ++n) ten_pow = ten_pow * ten;
-            GiNaC::numeric half = GiNaC::numeric(1) / (two * ten_pow);
-            half *= ten.power(exponent);
             if (half > dec_.half_unit) dec_.half_unit = half;
         }
-        (void)int_digits;
         return p;
     }
 
@@ -618,6 +608,23 @@ std::string describe(const Token& t, std::string_view text) {
     std::string_view slice = text.substr(t.begin, t.end - t.begin);
     if (t.kind == Tok::number) return "the number '" + std::string(slice) + "'";
     return "'" + std::string(slice) + "'";
+}
+
+std::pair<GiNaC::numeric, int> literal_precision(std::string_view literal) {
+    const std::size_t e = literal.find_first_of("eE");
+    const std::string_view mantissa = literal.substr(0, e);
+    const std::size_t point = mantissa.find('.');
+    const std::size_t places = point == std::string_view::npos ? 0 : mantissa.size() - point - 1;
+    GiNaC::numeric half = GiNaC::numeric(1, 2) / GiNaC::numeric(10).power(static_cast<long>(places));
+    if (e != std::string_view::npos) half *= GiNaC::numeric(10).power(ten_exponent(literal));
+    int digits = 0;  // from the first nonzero digit on, trailing zeros included
+    bool started = false;
+    for (char c : mantissa) {
+        if (c < '0' || c > '9') continue;
+        if (c != '0') started = true;
+        if (started) ++digits;
+    }
+    return {half, std::max(digits, 1)};
 }
 
 const char* fn_name(Fn f) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace hamilton::reading {
@@ -36,6 +37,9 @@ enum class Fn : std::uint8_t { cos, sin, tan, atan, cis, exp, acos, asin };
 
 /// The exponent of ten of a number literal's text ("5.1e-2" → -2), 0 if it has none.
 long ten_exponent(std::string_view literal);
+/// A decimal literal's half unit of its last stated digit (1.366 → 0.0005, 1.00e400 →
+/// 0.005·10^400) and its significant figures (leading zeros don't count, trailing ones do).
+std::pair<GiNaC::numeric, int> literal_precision(std::string_view literal);
 /// The plain name of a function ("atan"), for messages and the echo.
 const char* fn_name(Fn f);
 enum class Bracket : std::uint8_t { paren, square, brace };

@@ -86,10 +86,13 @@ std::optional<Truth> within_at(const ex& a, const ex& b, const ex& width, bool a
 }  // namespace
 
 Truth within(const ex& a, const ex& b, const ex& width, bool angle) {
-    const auto a0 = real_value(a, 20), b0 = real_value(b, 20), w0 = real_value(width, 20);
-    if (!a0 || !b0 || !w0) return Truth::unknown;
-    // an angle's whole turns need their own digits too
-    const long turns = angle ? decimal_exponent(largest({*a0, *b0, *w0})) : 0;
+    // an angle's whole turns need their own digits too: its size, at a coarse precision
+    long turns = 0;
+    if (angle) {
+        const auto a0 = real_value(a, 20), b0 = real_value(b, 20), w0 = real_value(width, 20);
+        if (!a0 || !b0 || !w0) return Truth::unknown;
+        turns = decimal_exponent(largest({*a0, *b0, *w0}));
+    }
     for (long digits : {kDigits, 4 * kDigits, 16 * kDigits}) {
         if (digits + turns > kMaxDigits) break;
         if (const auto t = within_at(a, b, width, angle, digits + turns)) return *t;
