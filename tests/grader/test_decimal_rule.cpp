@@ -136,6 +136,19 @@ TEST_CASE("decimal rule: a value just past the bound is rejected, at any precisi
     CHECK(within(2 * Pi / 9 - numeric(1, 20) + GiNaC::pow(ex(10), -45), 2 * Pi / 9, numeric(1, 20), false) == Truth::yes);
 }
 
+TEST_CASE("decimal rule: the last read's attempts (a coarse literal scaled down, a zero of one figure at 10^400)") {
+    const Value root2 = Value::scalar(s2);
+    // 1.00e5 moves the value by 10^-4 per unit (±0.05), but 1.4142 binds: right
+    CHECK(outcome("1.4142 + 0.0001*(1.00e5 - 100000)", root2) == Outcome::equal);
+    // 1.415 built from three literals: the finest, 1.00e2 scaled to ±2.5·10^-5, binds: wrong
+    CHECK(outcome("1.41 + 10^(-3)*1.00e2*0.05", root2) == Outcome::different);
+    // 1/1000 lies within ±0.005·10^400 of 0, but 0.00e400 states one figure: too-imprecise
+    CHECK(outcome("0.00e400", Value::scalar(numeric(1, 1000))) == Outcome::too_imprecise);
+    CHECK(outcome("0.00e400", Value::scalar(0)) == Outcome::equal);
+    CHECK(outcome("2.00∠60.0°", Value::polar(2, Pi / 3)) == Outcome::equal);
+    CHECK(outcome("2.00∠60.1°", Value::polar(2, Pi / 3)) == Outcome::different);
+}
+
 TEST_CASE("decimal rule: too_coarse only where the literal's width reaches a nonzero key") {
     CHECK(too_coarse(numeric(1, 2), numeric(5, 1) * numeric(10).power(397)) == Truth::yes);
     CHECK(too_coarse(numeric(1, 2), numeric(1, 20)) == Truth::no);
