@@ -7,6 +7,7 @@
 #include <cln/integer.h>
 #include <ginac/ginac.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -375,6 +376,23 @@ ex merge_roots_in_term(const ex& term, bool& changed) {
     return mul(keep) * merged;
 }
 
+/// True if some term of the sum has a nested radical factor (the cheap gate for the above).
+bool has_nested_root_factor(const ex& e) {
+    for (const ex& t : terms_of(e))
+        for (const ex& f : factors_of(t))
+            if (is_nested_root(f)) return true;
+    return false;
+}
+
+/// The most terms among the radicands of the nested square roots in e's terms.
+std::size_t nested_radicand_terms(const ex& e) {
+    std::size_t most = 0;
+    for (const ex& t : terms_of(e))
+        for (const ex& f : factors_of(t))
+            if (is_nested_root(f)) most = std::max(most, term_count(f.op(0)));
+    return most;
+}
+
 /// A sum whose terms c·√N share one nested radical √N, written as ±√(C²N) for the sum C
 /// of their coefficients when that is smaller: (1+√5)/16·√(10−2√5) = √(10+2√5)/8, which
 /// is sin 72°/2, as half-angle products at 72° give it.
@@ -411,9 +429,7 @@ ex absorb_coefficients(const ex& sum, bool& changed) {
     for (const auto& [root, group] : groups) {
         const ex coefficient = expand(group.first);
         const ex as_is = expand(coefficient * root);
-        // a lone term is left for the sum it will join: absorbing it now would hide its
-        // radical from the terms it shares it with
-        if (group.second < 2 || coefficient.is_zero() || is_a<numeric>(coefficient) || !clearly_positive(root.op(0))) {
+        if (coefficient.is_zero() || is_a<numeric>(coefficient) || !clearly_positive(root.op(0))) {
             out += as_is;
             continue;
         }
@@ -429,7 +445,11 @@ ex absorb_coefficients(const ex& sum, bool& changed) {
             continue;
         }
         const ex absorbed = canon(pow(inside, numeric(1, 2)));
-        if (node_count(absorbed, 1000) < node_count(as_is, 1000)) {
+        // a radicand no longer than the one it replaces: sin 72°/2 for (1+√5)/16·√(10−2√5),
+        // 2√(5−√5) for √2·√(10−2√5); a longer one hides the table values a lecturer multiplies
+        // ((3√2+√6)√(2+√2)/16 stays, not √(12+6√3+6√2+3√6)/8)
+        const bool no_longer = !has_nested_root_factor(absorbed) || nested_radicand_terms(absorbed) <= term_count(root.op(0));
+        if (no_longer && node_count(absorbed, 1000) < node_count(as_is, 1000)) {
             out += ex_to<numeric>(v).is_negative() ? -absorbed : absorbed;
             any = true;
         } else {
@@ -448,14 +468,6 @@ ex merge_nested_roots(const ex& e) {
     exvector terms;
     for (const ex& t : terms_of(e)) terms.push_back(merge_roots_in_term(t, changed));
     return changed ? ex(expand(add(terms))) : e;
-}
-
-/// True if some term of the sum has a nested radical factor (the cheap gate for the above).
-bool has_nested_root_factor(const ex& e) {
-    for (const ex& t : terms_of(e))
-        for (const ex& f : factors_of(t))
-            if (is_nested_root(f)) return true;
-    return false;
 }
 
 /// What every rebuilt sum or product goes through: trig products as sums, nested radicals merged.

@@ -90,12 +90,19 @@ Term split_term(const ex& e) {
             t.radicand *= ex_to<numeric>(f.op(0));
         else if (is_a<power>(f) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_negative())
             t.down.push_back(pow(f.op(0), -f.op(1)));
-        else
+        else if (is_a<add>(f) && quick_value(f) < 0) {
+            // a bracket reads with its larger terms positive: -(3√2 − √6), not +(√6 − 3√2)
+            t.coeff = -t.coeff;
+            t.up.push_back(expand(-f));
+        } else
             t.up.push_back(f);
     }
     // GiNaC orders factors by hash; a lecturer writes the roots first and the functions
     // last, the same way in every term: ⁷√2 cos(2π/7), never cos(2π/7) ⁷√2 beside it
-    const auto rank = [](const ex& f) { return is_a<function>(f) ? 2 : is_a<power>(f) && is_a<numeric>(f.op(0)) ? 0 : 1; };
+    // (and a bracketed sum of coefficients before the radicals it multiplies)
+    const auto rank = [](const ex& f) {
+        return is_a<function>(f) ? 3 : is_a<power>(f) && is_a<numeric>(f.op(0)) ? 0 : is_a<add>(f) ? 1 : 2;
+    };
     std::stable_sort(t.up.begin(), t.up.end(), [&](const ex& a, const ex& b) { return rank(a) < rank(b); });
     return t;
 }
@@ -171,6 +178,64 @@ struct SortedSum {
     numeric den = 1;
 };
 
+bool is_nested_root(const ex& f) { return is_a<power>(f) && f.op(1).is_equal(numeric(1, 2)) && is_a<add>(f.op(0)); }
+
+/// The terms of a sum that share their nested radicals, their coefficients (rationals and √p)
+/// summed in one bracket: ((3√2 + √6)√(2+√2) + (√6 − √2)√(2−√2))/16, the table values a
+/// lecturer multiplies, where the expanded sum has four terms. Every term of every answer is
+/// written this one way; display_form() has taken coefficients under a root only where the
+/// radicand stays as short.
+ex group_shared_radicals(const ex& e) {
+    std::vector<std::pair<ex, ex>> groups;  // radical part → sum of coefficients, in first-seen order
+    std::vector<int> counts;
+    exvector others;
+    for (const ex& t : e) {
+        ex part = 1, coefficient = 1;
+        bool nested = false;
+        for (const ex& f : factors_of(t)) {
+            if ((is_a<numeric>(f) && ex_to<numeric>(f).is_rational()) || is_prime_radical(f)) {
+                coefficient *= f;
+            } else {
+                part *= f;
+                nested = nested || is_nested_root(f);
+            }
+        }
+        if (!nested) {
+            others.push_back(t);
+            continue;
+        }
+        const auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first.is_equal(part); });
+        if (it == groups.end()) {
+            groups.emplace_back(part, coefficient);
+            counts.push_back(1);
+        } else {
+            it->second += coefficient;
+            ++counts[static_cast<std::size_t>(it - groups.begin())];
+        }
+    }
+    if (std::none_of(counts.begin(), counts.end(), [](int c) { return c > 1; })) return e;
+    ex out = add(others);
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+        const ex coefficient = expand(groups[g].second);
+        if (counts[g] < 2 || !is_a<add>(coefficient)) {
+            out += coefficient * groups[g].first;
+            continue;
+        }
+        // the bracket's content outside it, with its sign when every term is negative
+        numeric num = 0, den = 1;
+        bool all_negative = true;
+        for (const ex& t : coefficient) {
+            const numeric c = split_term(t).coeff;
+            num = gcd(num, c.numer());
+            den = lcm(den, c.denom());
+            all_negative = all_negative && c.is_negative();
+        }
+        const numeric content = (all_negative ? -num : num) / den;
+        out += content * (expand(coefficient / content) * groups[g].first);
+    }
+    return out;
+}
+
 SortedSum sort_terms(const ex& e) {
     std::vector<std::pair<Term, double>> terms;
     numeric den = 1;
@@ -219,7 +284,8 @@ std::string render_sum(const SortedSum& sum, Style s) {
 
 std::string print_sum(const ex& e, Style s) { return render_sum(sort_terms(e), s); }
 
-std::string print(const ex& e, Style s) {
+std::string print(const ex& sum, Style s) {
+    const ex e = is_a<add>(sum) ? group_shared_radicals(sum) : sum;
     if (is_a<numeric>(e)) {
         const numeric& n = ex_to<numeric>(e);
         if (n.is_rational()) return print_rational(n, s);
@@ -233,7 +299,8 @@ std::string print(const ex& e, Style s) {
 }
 
 /// Both styles at once: a sum is split and ordered once, not once per style.
-Formula print_both(const ex& e) {
+Formula print_both(const ex& sum) {
+    const ex e = is_a<add>(sum) ? group_shared_radicals(sum) : sum;
     if (is_a<add>(e)) {
         const SortedSum sum = sort_terms(e);
         return {render_sum(sum, Style::text), render_sum(sum, Style::latex)};
@@ -269,8 +336,9 @@ Formula show_linear(const std::vector<std::pair<ex, Formula>>& terms, bool full)
         // them are minus: then the term is subtracted, - (1 + sqrt(3))i
         // the sign as written, not the value's: 2^(1/7) cos(4π/7) is added, though negative
         // (negating it would print a second minus: "--cos(4π/7)")
-        const bool negative =
-            !c.is_zero() && (is_a<add>(c) ? all_negative(sort_terms(c)) : split_term(c).coeff.is_negative());
+        const ex written = is_a<add>(c) ? group_shared_radicals(c) : c;
+        const bool negative = !c.is_zero() && (is_a<add>(written) ? all_negative(sort_terms(written))
+                                                                  : split_term(written).coeff.is_negative());
         const ex m = negative ? canonical(-c) : c;
         Formula mag;
         const Formula printed = print_both(m);
