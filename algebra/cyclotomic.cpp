@@ -9,6 +9,8 @@
 
 #include <ginac/ginac.h>
 
+#include <cstdlib>
+#include <map>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -19,9 +21,10 @@ using namespace GiNaC;
 
 namespace {
 
-// Q(e^{iπ/M}) for 2M up to this: slerp's angles have denominators of 24 at most, and the
-// square roots √2, √3, √5 bring in π/4, π/6, π/5
-constexpr long kMaxOrder = 240;
+// Q(e^{iπ/M}) for 2M up to this: slerp's angles have denominators of 36 at most (half of 10°
+// steps), the square roots √2, √3, √5 bring in π/4, π/6, π/5 and the nested ones π/8, π/10,
+// π/24 (cos 5° beside sin 22.5° is the field of π/72)
+constexpr long kMaxOrder = 288;
 
 /// √p as a cosine of the same field: √p = scale·cos(angle·π) + shift.
 struct RootAsCosine {
@@ -48,8 +51,76 @@ std::optional<std::vector<RootAsCosine>> small_root(const ex& e) {
     return primes;
 }
 
-/// The atoms cos(qπ), sin(qπ) and the small square roots of e; false when e has anything else
-/// but rationals.
+/// A nested square root that is a table cosine: √N = cos(angle·π)/coefficient.
+struct NestedAsCosine {
+    numeric angle, coefficient;
+};
+
+/// The nested radicals of the exact table (cos π/8 = √(2+√2)/2, sin 18°… cos 7.5°) by radicand:
+/// what slerp's weights multiply when a quaternion's half angle is 22.5° or 36°.
+const std::map<ex, NestedAsCosine, ex_is_less>& nested_cosines() {
+    static const std::map<ex, NestedAsCosine, ex_is_less> table = [] {
+        std::map<ex, NestedAsCosine, ex_is_less> t;
+        for (long m : {8L, 10L, 16L, 20L, 24L})
+            for (long j = 1; 2 * j < m; ++j) {
+                const auto c = exact_cos_pi(numeric(j, m));
+                if (!c) continue;
+                // c·√N with a rational c: the half-angle formula's form
+                numeric coefficient = 1;
+                ex root;
+                int roots = 0;
+                for (const ex& f : factors_of(*c)) {
+                    if (is_a<numeric>(f) && ex_to<numeric>(f).is_rational()) {
+                        coefficient *= ex_to<numeric>(f);
+                    } else if (is_a<power>(f) && f.op(1).is_equal(numeric(1, 2)) && is_a<add>(f.op(0))) {
+                        root = f;
+                        ++roots;
+                    } else {
+                        roots = 2;  // anything else: not of that form
+                    }
+                }
+                if (roots == 1) t.emplace(root.op(0), NestedAsCosine{numeric(j, m), coefficient});
+            }
+        return t;
+    }();
+    return table;
+}
+
+/// The table cosine a nested square root is, if it is one.
+std::optional<NestedAsCosine> nested_root(const ex& e) {
+    if (!is_a<power>(e) || !e.op(1).is_equal(numeric(1, 2)) || !is_a<add>(e.op(0))) return std::nullopt;
+    const auto& table = nested_cosines();
+    const auto it = table.find(e.op(0));
+    if (it == table.end()) return std::nullopt;
+    return it->second;
+}
+
+/// k for N^(k/2) with k odd and other than 1 and N a sum (√N below a fraction bar is N^(−1/2)).
+std::optional<numeric> odd_power_of_nested_root(const ex& e) {
+    if (!is_a<power>(e) || !is_a<add>(e.op(0)) || !is_a<numeric>(e.op(1))) return std::nullopt;
+    const numeric x = ex_to<numeric>(e.op(1));
+    if (!x.is_rational() || x.denom() != 2 || x == numeric(1, 2)) return std::nullopt;
+    return x.numer();
+}
+
+/// e with its atoms replaced from the outside in (GiNaC's subs() replaces √2 inside
+/// √(2−√2) first, and the nested root is then no longer found).
+ex substitute(const ex& e, const exmap& atoms) {
+    if (const auto it = atoms.find(e); it != atoms.end()) return it->second;
+    if (const auto k = odd_power_of_nested_root(e)) {
+        if (const auto it = atoms.find(sqrt(e.op(0))); it != atoms.end()) return pow(it->second, *k);
+    }
+    if (e.nops() == 0) return e;
+    exvector ops;
+    for (std::size_t i = 0; i < e.nops(); ++i) ops.push_back(substitute(e.op(i), atoms));
+    if (is_a<add>(e)) return add(ops);
+    if (is_a<mul>(e)) return mul(ops);
+    if (is_a<power>(e)) return pow(ops[0], ops[1]);
+    return e;  // collect() let through no other kind with operands
+}
+
+/// The atoms cos(qπ), sin(qπ), the small square roots and the table's nested ones of e; false
+/// when e has anything else but rationals.
 bool collect(const ex& e, std::vector<ex>& atoms, numeric& common) {
     bool sine = false;
     numeric q;
@@ -61,6 +132,13 @@ bool collect(const ex& e, std::vector<ex>& atoms, numeric& common) {
         for (const RootAsCosine& r : *primes) common = lcm(common, r.angle.denom());
         return true;
     }
+    if (const auto nested = nested_root(e)) {
+        for (const ex& a : atoms)
+            if (a.is_equal(e)) return true;
+        atoms.push_back(e);
+        common = lcm(common, nested->angle.denom());
+        return true;
+    }
     if (is_a<function>(e)) {
         if (!trig_power(e, sine, q, n) || n != 1) return false;
         for (const ex& a : atoms)
@@ -70,6 +148,7 @@ bool collect(const ex& e, std::vector<ex>& atoms, numeric& common) {
         return true;
     }
     if (is_a<numeric>(e)) return ex_to<numeric>(e).is_rational();
+    if (const auto k = odd_power_of_nested_root(e)) return collect(sqrt(e.op(0)), atoms, common);
     if (is_a<power>(e)) return is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_integer() && collect(e.op(0), atoms, common);
     if (is_a<add>(e) || is_a<mul>(e)) {
         for (std::size_t i = 0; i < e.nops(); ++i)
@@ -130,10 +209,14 @@ ex reduce_cyclotomic(const ex& e) {
                 to_u[a] = v;
                 continue;
             }
+            if (const auto nested = nested_root(a)) {
+                to_u[a] = cosine_in_u(false, nested->angle) / nested->coefficient;
+                continue;
+            }
             trig_power(a, sine, q, n);
             to_u[a] = cosine_in_u(sine, q);
         }
-        const ex fraction = normal(e.subs(to_u));
+        const ex fraction = normal(substitute(e, to_u));
         const ex nd = fraction.numer_denom();
         const ex phi = cyclotomic_polynomial(2 * m, u);
         const ex reduced = rem(expand(nd.op(0) * inverse_mod(expand(nd.op(1)), phi, u)), phi, u);
@@ -142,10 +225,11 @@ ex reduce_cyclotomic(const ex& e) {
             const ex c = reduced.coeff(u, j);
             if (!c.is_zero()) sum += c * trig_of_pi(false, numeric(j, m));
         }
-        std::vector<ex> candidates{canonical(sum)};
+        // each with the angle it names, for ties: sin(11π/72) rather than cos(25π/72)
+        std::vector<std::pair<ex, long>> candidates{{canonical(sum), 0}};
         // a rational multiple of one cosine or sine (cos 25° rather than a sum of three cosines):
         // cos(jπ/M) is (u^j + u^(2M−j))/2 reduced, and sin(jπ/M) = cos((j − M/2)π/M)
-        if (is_a<add>(candidates[0])) {
+        if (is_a<add>(candidates[0].first)) {
             std::vector<ex> powers{1};  // u^j modulo Φ, j = 0 … 2M − 1
             for (long j = 1; j < 2 * m; ++j) powers.push_back(rem(expand(powers.back() * u), phi, u));
             for (long j = 0; j <= m; ++j) {
@@ -155,18 +239,21 @@ ex reduce_cyclotomic(const ex& e) {
                 if (lead.is_zero() || reduced.degree(u) != d) continue;
                 const ex c = reduced.coeff(u, d) / lead;
                 if (!expand(reduced - c * cosine).is_zero()) continue;
-                candidates.push_back(canonical(c * trig_of_pi(false, numeric(j, m))));
+                candidates.emplace_back(canonical(c * trig_of_pi(false, numeric(j, m))), j);
                 const long k = m / 2 - j;  // cos(jπ/M) = sin((M/2 − j)π/M)
-                candidates.push_back(canonical(c * trig_of_pi(true, numeric(k, m))));
+                candidates.emplace_back(canonical(c * trig_of_pi(true, numeric(k, m))), std::labs(k));
             }
         }
         ex best = e;
-        std::size_t best_size = show(e).text.size();
-        for (const ex& r : candidates) {
-            const std::size_t size = show(r).text.size();
-            if (size < best_size && is_zero_exactly(r - e) == Truth::yes) {
+        std::pair<std::size_t, long> best_rank{show(e).text.size(), 0};
+        bool reduced_any = false;
+        for (const auto& [r, angle] : candidates) {
+            const std::pair<std::size_t, long> rank{show(r).text.size(), angle};
+            const bool better = reduced_any ? rank < best_rank : rank.first < best_rank.first;
+            if (better && is_zero_exactly(r - e) == Truth::yes) {
                 best = r;
-                best_size = size;
+                best_rank = rank;
+                reduced_any = true;
             }
         }
         return best;

@@ -23,9 +23,19 @@ TEST_CASE("cyclotomic: quotients of sines lose their denominator, sums combine")
 }
 
 TEST_CASE("cyclotomic: what it cannot reduce, or would lengthen, is kept") {
-    const ex nested = sqrt(2 - sqrt(ex(2))) / sin(Pi / 9);  // a nested radical: not taken
+    const ex nested = sqrt(3 + sqrt(ex(2))) / sin(Pi / 9);  // no table cosine: not taken
     CHECK(reduce_cyclotomic(nested).is_equal(nested));
     CHECK(reduce_cyclotomic(cos(Pi / 9)).is_equal(cos(Pi / 9)));
     CHECK(reduce_cyclotomic(ex(numeric(3, 7))) == numeric(3, 7));
     CHECK(reduce_cyclotomic(cos(ex(1)) + 1).is_equal(cos(ex(1)) + 1));  // cos 1 is no root of unity's
+}
+
+TEST_CASE("cyclotomic: the table's nested radicals are cosines of the field") {
+    const ex s2 = sqrt(ex(2)), s5 = sqrt(ex(5));
+    // slerp from 10° to 100° about x at t = 1/2: the half angle 27.5°, so cos(11π/72)
+    const ex w = canonical((s2 * sqrt(2 - s2) * cos(Pi / 36) + s2 * sqrt(2 - s2) * cos(5 * Pi / 18)) / 2);
+    CHECK(reduce_cyclotomic(w).is_equal(canonical(cos(11 * Pi / 72))));
+    // from 36° to 108°: the half angle 36°, cos 36° = (1 + √5)/4, with √(10 − 2√5) once below
+    const ex q = canonical((s5 + (s5 - 1) * sqrt(10 + 2 * s5) / sqrt(10 - 2 * s5) - 1) / 4);
+    CHECK(reduce_cyclotomic(q).is_equal(canonical((1 + s5) / 4)));
 }
