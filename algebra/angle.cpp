@@ -104,8 +104,9 @@ std::optional<ex> table_acos(const ex& c) {
     const double x = approx(c);
     if (!(std::fabs(x) <= 1 + 1e-12)) return std::nullopt;
     const double turns = std::acos(std::clamp(x, -1.0, 1.0)) / M_PI;
-    // denominators to 24: the table's radicals, and cos(π/9)-style values written with cos
-    for (long den = 1; den <= 24; ++den) {
+    // denominators to 72: the table's radicals, and cos(π/9)-style values written with cos, down
+    // to the half angles of whole multiples of 5° (cos(π/72) for a rotation by 5°)
+    for (long den = 1; den <= 72; ++den) {
         const double num = std::round(turns * static_cast<double>(den));
         if (std::fabs(turns * static_cast<double>(den) - num) > 1e-9) continue;
         const numeric q(static_cast<long>(num), den);

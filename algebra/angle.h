@@ -40,7 +40,7 @@ bool in_range(const GiNaC::ex& theta, ArgRange range);
 
 /// The angle θ in [0, π] with cos θ = c, when θ is a rational multiple of π whose cosine the
 /// exact table knows (acos(−1/2) = 2π/3, acos((√6+√2)/4) = π/12) or that is written as a
-/// cosine (acos(cos(π/9)) = π/9), denominators up to 24; nullopt otherwise, also for |c| > 1. Reading a rotation angle back off a quaternion (θ = 2 acos w) and the slerp
+/// cosine (acos(cos(π/9)) = π/9), denominators up to 72; nullopt otherwise, also for |c| > 1. Reading a rotation angle back off a quaternion (θ = 2 acos w) and the slerp
 /// angle (cos Ω = q₁·q₂) need this rather than GiNaC's acos, which leaves most of them unevaluated.
 std::optional<GiNaC::ex> table_acos(const GiNaC::ex& c);
 

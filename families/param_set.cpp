@@ -84,14 +84,20 @@ const std::string& ParamSet::text(const std::string& name) const {
     throw ParamError(name, "no parameter \"" + name + "\"");
 }
 
+namespace {
+/// r(cos θ + i sin θ) as x + yi.
+std::pair<ex, ex> cartesian(const Value& polar) {
+    return {canonical(polar.components[0] * exact_cos(polar.components[1])),
+            canonical(polar.components[0] * exact_sin(polar.components[1]))};
+}
+}  // namespace
+
 std::pair<ex, ex> ParamSet::complex(const std::string& name) const {
     const Reading r = read_exact_param(name, text(name), "a complex number");
     const Value& v = r.value;
     if (v.kind == Kind::scalar && all_real(v)) return {v.components[0], 0};
     if (v.kind == Kind::complex && all_real(v)) return {v.components[0], v.components[1]};
-    if (v.kind == Kind::polar && all_real(v))
-        return {canonical(v.components[0] * exact_cos(v.components[1])),
-                canonical(v.components[0] * exact_sin(v.components[1]))};
+    if (v.kind == Kind::polar && all_real(v)) return cartesian(v);
     throw ParamError(name, "cannot read \"" + text(name) + "\" as a complex number x + yi");
 }
 
@@ -108,6 +114,11 @@ Quaternion ParamSet::quaternion(const std::string& name) const {
     switch (v.kind) {
         case Kind::scalar: return {v.components[0], 0, 0, 0};
         case Kind::complex: return {v.components[0], v.components[1], 0, 0};
+        // cos θ + i sin θ reads as a polar form: a quaternion in the plane of 1 and i
+        case Kind::polar: {
+            const auto [x, y] = cartesian(v);
+            return {x, y, 0, 0};
+        }
         case Kind::quaternion: return {v.components[0], v.components[1], v.components[2], v.components[3]};
         default: throw ParamError(name, "cannot read \"" + text(name) + "\" as a quaternion w + xi + yj + zk");
     }
