@@ -227,21 +227,36 @@ ex reduce_cyclotomic(const ex& e) {
         }
         // each with the angle it names, for ties: sin(11π/72) rather than cos(25π/72)
         std::vector<std::pair<ex, long>> candidates{{canonical(sum), 0}};
-        // a rational multiple of one cosine or sine (cos 25° rather than a sum of three cosines):
-        // cos(jπ/M) is (u^j + u^(2M−j))/2 reduced, and sin(jπ/M) = cos((j − M/2)π/M)
+        // a rational multiple of one cosine or sine (cos 25° rather than a sum of three cosines),
+        // or of √p times one (√6 cos 10° for √6 (sin 40° + sin 20°)/3): cos(jπ/M) is
+        // (u^j + u^(2M−j))/2 reduced, and sin(jπ/M) = cos((j − M/2)π/M)
         if (is_a<add>(candidates[0].first)) {
             std::vector<ex> powers{1};  // u^j modulo Φ, j = 0 … 2M − 1
             for (long j = 1; j < 2 * m; ++j) powers.push_back(rem(expand(powers.back() * u), phi, u));
-            for (long j = 0; j <= m; ++j) {
-                const ex cosine = expand((powers[j] + powers[(2 * m - j) % (2 * m)]) / 2);
-                const int d = cosine.degree(u);
-                const ex lead = cosine.coeff(u, d);
-                if (lead.is_zero() || reduced.degree(u) != d) continue;
-                const ex c = reduced.coeff(u, d) / lead;
-                if (!expand(reduced - c * cosine).is_zero()) continue;
-                candidates.emplace_back(canonical(c * trig_of_pi(false, numeric(j, m))), j);
-                const long k = m / 2 - j;  // cos(jπ/M) = sin((M/2 − j)π/M)
-                candidates.emplace_back(canonical(c * trig_of_pi(true, numeric(k, m))), std::labs(k));
+            for (long p : {1L, 2L, 3L, 5L, 6L, 10L, 15L, 30L}) {
+                ex root_in_u = 1;  // √p in the field, if the field has it
+                bool in_field = true;
+                for (const RootAsCosine& r : kRootsAsCosines) {
+                    if (p % r.prime != 0) continue;
+                    in_field = in_field && (r.angle * m).is_integer();
+                    root_in_u *= r.scale * cosine_in_u(false, r.angle) + r.shift;
+                }
+                if (!in_field) continue;
+                const ex nd_root = normal(root_in_u).numer_denom();
+                const ex scaled = p == 1 ? reduced
+                                         : rem(expand(reduced * nd_root.op(1) * inverse_mod(expand(nd_root.op(0)), phi, u)), phi, u);
+                const ex factor = sqrt(ex(p));
+                for (long j = 0; j <= m; ++j) {
+                    const ex cosine = expand((powers[j] + powers[(2 * m - j) % (2 * m)]) / 2);
+                    const int d = cosine.degree(u);
+                    const ex lead = cosine.coeff(u, d);
+                    if (lead.is_zero() || scaled.degree(u) != d) continue;
+                    const ex c = scaled.coeff(u, d) / lead;
+                    if (!expand(scaled - c * cosine).is_zero()) continue;
+                    candidates.emplace_back(canonical(c * factor * trig_of_pi(false, numeric(j, m))), j);
+                    const long k = m / 2 - j;  // cos(jπ/M) = sin((M/2 − j)π/M)
+                    candidates.emplace_back(canonical(c * factor * trig_of_pi(true, numeric(k, m))), std::labs(k));
+                }
             }
         }
         ex best = e;

@@ -611,9 +611,34 @@ ex slerp_t(const ParamSet& p) {
     return t;
 }
 
+/// For rotations about one axis n̂ (or its opposite) by rational multiples of π, the slerp in
+/// closed form: q₁ = cos α + n̂ sin α and the end e = cos β + n̂ sin β lie on one great circle, so
+/// slerp = cos γ + n̂ sin γ with γ = (1 − t)α + tβ, β taken within π of α (the arc of Ω). The
+/// weighted sum gives the same value as quotients of sines of nested radicals (30° to 45° at
+/// t = ½ is cos(5π/48) + sin(5π/48)i); nullopt for axes that are not parallel.
+std::optional<Quaternion> slerp_about_one_axis(const Vec3& axis1, const ex& angle1, const Vec3& axis2, const ex& angle2,
+                                               const Slerp& s) {
+    if (s.same) return std::nullopt;
+    const Vec3 n = normalise(axis1), m = normalise(axis2);
+    int direction = 0;
+    if (canonical(n[0] - m[0]).is_zero() && canonical(n[1] - m[1]).is_zero() && canonical(n[2] - m[2]).is_zero()) direction = 1;
+    else if (canonical(n[0] + m[0]).is_zero() && canonical(n[1] + m[1]).is_zero() && canonical(n[2] + m[2]).is_zero()) direction = -1;
+    const auto a = rational_multiple_of_pi(canonical(angle1 / 2)), b = rational_multiple_of_pi(canonical(direction * angle2 / 2));
+    if (direction == 0 || !a || !b) return std::nullopt;
+    numeric beta = s.flipped ? *b + 1 : *b;  // −q₂ is the rotation by 2π more: β + π
+    while (beta - *a > 1) beta -= 2;
+    while (*a - beta > 1) beta += 2;
+    const ex gamma = canonical((1 - s.t) * *a * Pi + s.t * beta * Pi);
+    const ex c = exact_cos(gamma), sn = exact_sin(gamma);
+    return Quaternion(c, canonical(sn * n[0]), canonical(sn * n[1]), canonical(sn * n[2]));
+}
+
 Slerp slerp_params(const ParamSet& p, bool long_arc = false) {
-    return slerp_of(rotation_quaternion(p.axis("axis1"), p.angle("angle1")), rotation_quaternion(p.axis("axis2"), p.angle("angle2")),
-                    slerp_t(p), long_arc);
+    Slerp s = slerp_of(rotation_quaternion(p.axis("axis1"), p.angle("angle1")), rotation_quaternion(p.axis("axis2"), p.angle("angle2")),
+                       slerp_t(p), long_arc);
+    if (const auto one_axis = slerp_about_one_axis(p.axis("axis1"), p.angle("angle1"), p.axis("axis2"), p.angle("angle2"), s))
+        s.result = *one_axis;
+    return s;
 }
 
 Formula omega_sym() { return sym("Omega", "\\Omega"); }
