@@ -180,7 +180,7 @@ struct SortedSum {
 
 bool is_nested_root(const ex& f) { return is_a<power>(f) && f.op(1).is_equal(numeric(1, 2)) && is_a<add>(f.op(0)); }
 
-/// The terms of a sum that share their nested radicals, their coefficients (rationals and √p)
+/// The terms of a sum that share their nested radicals or functions, their coefficients (rationals and √p)
 /// summed in one bracket: ((3√2 + √6)√(2+√2) + (√6 − √2)√(2−√2))/16, the table values a
 /// lecturer multiplies, where the expanded sum has four terms. Every term of every answer is
 /// written this one way; display_form() has taken coefficients under a root only where the
@@ -191,16 +191,16 @@ ex group_shared_radicals(const ex& e) {
     exvector others;
     for (const ex& t : e) {
         ex part = 1, coefficient = 1;
-        bool nested = false;
+        bool atoms = false;  // a nested radical or a function among the factors
         for (const ex& f : factors_of(t)) {
             if ((is_a<numeric>(f) && ex_to<numeric>(f).is_rational()) || is_prime_radical(f)) {
                 coefficient *= f;
             } else {
                 part *= f;
-                nested = nested || is_nested_root(f);
+                atoms = atoms || is_nested_root(f) || is_a<function>(f);
             }
         }
-        if (!nested) {
+        if (!atoms) {
             others.push_back(t);
             continue;
         }

@@ -604,6 +604,16 @@ Slerp slerp_of(const Quaternion& q1, const Quaternion& q2, const ex& t, bool lon
     return s;
 }
 
+/// True if some factor of e is a power with a negative exponent of anything but a number: a
+/// trig function or a nested radical left below a fraction bar.
+bool irrational_denominator(const ex& e) {
+    if (is_a<power>(e) && !is_a<numeric>(e.op(0)) && is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_negative())
+        return true;
+    for (std::size_t i = 0; i < e.nops(); ++i)
+        if (irrational_denominator(e.op(i))) return true;
+    return false;
+}
+
 ex slerp_t(const ParamSet& p) {
     const ex t = p.scalar("t");
     if (!is_a<numeric>(t) || !ex_to<numeric>(t).is_rational() || ex_to<numeric>(t) < 0 || ex_to<numeric>(t) > 1)
@@ -638,6 +648,12 @@ Slerp slerp_params(const ParamSet& p, bool long_arc = false) {
                        slerp_t(p), long_arc);
     if (const auto one_axis = slerp_about_one_axis(p.axis("axis1"), p.angle("angle1"), p.axis("axis2"), p.angle("angle2"), s))
         s.result = *one_axis;
+    for (const ex& c : s.result.components())
+        if (irrational_denominator(c))
+            throw ParamError("angle2", "slerp's weights sin((1-t)Omega)/sin(Omega) and sin(t Omega)/sin(Omega) at Omega = " +
+                                           show(s.omega).text +
+                                           " do not reduce to a key without trig below a fraction bar: choose rotations whose "
+                                           "quaternions meet at an angle such as 30deg, 45deg or 60deg");
     return s;
 }
 
