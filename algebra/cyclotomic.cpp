@@ -182,44 +182,78 @@ ex inverse_mod(const ex& a, const ex& m, const symbol& u) {
     return expand(s0 / r0);
 }
 
+/// cos(qπ) = (u^k + u^−k)/2 with k = qM (an integer for the atoms of the field).
+ex cosine_in_u(const symbol& u, long m, const numeric& q) {
+    const numeric k = q * m;
+    return (pow(u, k) + pow(u, -k)) / 2;
+}
+
+/// e as an element of ℚ(u), u = e^{iπ/M}: the polynomial `reduced` of degree below φ(2M)
+/// that e is modulo Φ₂ₘ(u). The map from the atoms to u is exact, so e = 0 exactly when
+/// reduced = 0.
+struct FieldForm {
+    symbol u;
+    long m = 0;
+    ex phi, reduced;
+};
+
+/// nullopt when e has anything but the atoms collect() takes, or none of them, or its field
+/// is past kMaxOrder; throws when a divisor is 0 in the field (then e is undefined).
+std::optional<FieldForm> to_field(const ex& e) {
+    std::vector<ex> atoms;
+    numeric common = 1;
+    if (!collect(e, atoms, common) || atoms.empty()) return std::nullopt;
+    FieldForm f;
+    f.m = 2 * common.to_long();  // sin(qπ) = cos((q − 1/2)π) needs the halves
+    if (2 * f.m > kMaxOrder) return std::nullopt;
+    const symbol& u = f.u;
+    const long m = f.m;
+    exmap to_u;
+    for (const ex& a : atoms) {
+        bool sine = false;
+        numeric q;
+        long n = 0;
+        if (const auto primes = small_root(a)) {
+            // √6 = (2 cos(π/4))(2 cos(π/6)), and so on
+            ex v = 1;
+            for (const RootAsCosine& r : *primes) v *= r.scale * cosine_in_u(u, m, r.angle) + r.shift;
+            to_u[a] = v;
+            continue;
+        }
+        if (const auto nested = nested_root(a)) {
+            to_u[a] = cosine_in_u(u, m, nested->angle) / nested->coefficient;
+            continue;
+        }
+        trig_power(a, sine, q, n);
+        to_u[a] = cosine_in_u(u, m, sine ? q - numeric(1, 2) : q);
+    }
+    const ex fraction = normal(substitute(e, to_u));
+    const ex nd = fraction.numer_denom();
+    f.phi = cyclotomic_polynomial(2 * m, u);
+    f.reduced = rem(expand(nd.op(0) * inverse_mod(expand(nd.op(1)), f.phi, u)), f.phi, u);
+    return f;
+}
+
 }  // namespace
+
+Truth zero_in_cyclotomic_field(const ex& e) {
+    try {
+        const auto f = to_field(e);
+        if (!f) return Truth::unknown;
+        return f->reduced.is_zero() ? Truth::yes : Truth::no;
+    } catch (const std::exception&) {
+        return Truth::unknown;
+    }
+}
 
 ex reduce_cyclotomic(const ex& e) {
     try {
-        std::vector<ex> atoms;
-        numeric common = 1;
-        if (!collect(e, atoms, common) || atoms.empty()) return e;
-        const long m = 2 * common.to_long();  // sin(qπ) = cos((q − 1/2)π) needs the halves
-        if (2 * m > kMaxOrder) return e;
-        const symbol u("u");
-        exmap to_u;
-        // cos(qπ) = (u^k + u^−k)/2 with k = qM, sin(qπ) = cos((q − ½)π)
-        const auto cosine_in_u = [&](bool sine, const numeric& q) {
-            const numeric k = (sine ? q - numeric(1, 2) : q) * m;  // an integer
-            return (pow(u, k) + pow(u, -k)) / 2;
-        };
-        for (const ex& a : atoms) {
-            bool sine = false;
-            numeric q;
-            long n = 0;
-            if (const auto primes = small_root(a)) {
-                // √6 = (2 cos(π/4))(2 cos(π/6)), and so on
-                ex v = 1;
-                for (const RootAsCosine& r : *primes) v *= r.scale * cosine_in_u(false, r.angle) + r.shift;
-                to_u[a] = v;
-                continue;
-            }
-            if (const auto nested = nested_root(a)) {
-                to_u[a] = cosine_in_u(false, nested->angle) / nested->coefficient;
-                continue;
-            }
-            trig_power(a, sine, q, n);
-            to_u[a] = cosine_in_u(sine, q);
-        }
-        const ex fraction = normal(substitute(e, to_u));
-        const ex nd = fraction.numer_denom();
-        const ex phi = cyclotomic_polynomial(2 * m, u);
-        const ex reduced = rem(expand(nd.op(0) * inverse_mod(expand(nd.op(1)), phi, u)), phi, u);
+        const auto field = to_field(e);
+        if (!field) return e;
+        const symbol& u = field->u;
+        const long m = field->m;
+        const ex& phi = field->phi;
+        const ex& reduced = field->reduced;
         ex sum = 0;
         for (int j = 0; j <= reduced.degree(u); ++j) {
             const ex c = reduced.coeff(u, j);
@@ -239,7 +273,7 @@ ex reduce_cyclotomic(const ex& e) {
                 for (const RootAsCosine& r : kRootsAsCosines) {
                     if (p % r.prime != 0) continue;
                     in_field = in_field && (r.angle * m).is_integer();
-                    root_in_u *= r.scale * cosine_in_u(false, r.angle) + r.shift;
+                    root_in_u *= r.scale * cosine_in_u(u, m, r.angle) + r.shift;
                 }
                 if (!in_field) continue;
                 const ex nd_root = normal(root_in_u).numer_denom();

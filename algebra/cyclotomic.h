@@ -3,6 +3,8 @@
 // sin((1−t)Ω)/sin Ω times the quaternions' components, where the whole is often 1 or cos 80°).
 #pragma once
 
+#include "algebra/exact_zero.h"
+
 #include <ginac/ex.h>
 
 namespace hamilton {
@@ -12,5 +14,12 @@ namespace hamilton {
 /// rational coefficients of cos(qπ) and sin(qπ) and that form is proven equal and shorter as
 /// printed; e itself otherwise (also for anything else in e, such as a square root).
 GiNaC::ex reduce_cyclotomic(const GiNaC::ex& e);
+
+/// e = 0 decided in the cyclotomic field e lives in, for e a rational function with rational
+/// coefficients of cos(qπ), sin(qπ), √2, √3, √5 (and their products) and the table's nested
+/// radicals (√(2+√2), √(10−2√5), …): those are exact elements of ℚ(e^{iπ/M}), where a number
+/// is 0 exactly when its reduction modulo the cyclotomic polynomial is. Unknown for anything
+/// else in e, for a field of order past 288, or for a divisor that is 0.
+Truth zero_in_cyclotomic_field(const GiNaC::ex& e);
 
 }  // namespace hamilton

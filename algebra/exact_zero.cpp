@@ -1,5 +1,7 @@
 // Zero testing that is sound: structure first, then numbers backed by a separation bound.
 #include "algebra/exact_zero.h"
+
+#include "algebra/cyclotomic.h"
 #include "algebra/trig_rational.h"
 #include "algebra/turns.h"
 
@@ -221,11 +223,13 @@ Truth radical_is_zero(const ex& c) {
     const numeric quick = evaluate(c, 30 + static_cast<long>(std::max(0.0, b.log_u) * 0.30103));
     if (!quick.is_real()) return Truth::no;
     if (abs(quick) > numeric(1, 1000000000000000L)) return Truth::no;
-    if (degree_log2 > 20) return Truth::unknown;
+    // past the root bound's reach (many radicals beside a cosine of no closed form, a value
+    // within 10⁻¹⁵ of 0): the cyclotomic field decides it when e lives in one
+    if (degree_log2 > 20) return zero_in_cyclotomic_field(c);
     const double degree = std::exp2(degree_log2);
     // E ≠ 0 ⇒ |E| ≥ 2^-(bits)
     const double bits = (degree - 1) * b.log_u + b.log_l + 2;
-    if (bits > kMaxBoundBits) return Truth::unknown;
+    if (bits > kMaxBoundBits) return zero_in_cyclotomic_field(c);
     // evaluation error is relative to the terms' size, at most 2^log_u: add those digits
     const long digits = static_cast<long>((bits + std::max(0.0, b.log_u)) * 0.30103) + 20;
     const numeric precise = evaluate(c, digits);

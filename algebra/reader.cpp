@@ -394,9 +394,15 @@ private:
         return false;
     }
 
+    static bool is_rational_scalar(const Val& v) {
+        return is_real(v) && is_a<numeric>(v.w()) && ex_to<numeric>(v.w()).is_rational();
+    }
+
     Val multiply(const Val& a, const Val& b, std::uint32_t col) {
         column = col;
         std::size_t products = 0;
+        // scaling by a rational (21·√6, 0.999999·(…)) multiplies coefficients and expands nothing
+        if (is_rational_scalar(a) || is_rational_scalar(b)) return checked(is_real(a) ? scaled(b, a.w()) : scaled(a, b.w()), col);
         for (const ex& x : a.components()) {
             if (x.is_zero()) continue;
             for (const ex& y : b.components())

@@ -22,7 +22,8 @@ struct ReaderBounds {
     /// Digits of an exponent of ten, checked first so that the exponent cannot overflow a long.
     static constexpr std::size_t max_ten_exponent_digits = 4;
     /// Term × term products over all multiplications and inverses: (1+√2+√3+√5+√7)^64 would
-    /// take tens of milliseconds, a rotation written out as q·r·q⁻¹ uses under 200.
+    /// take tens of milliseconds, a rotation written out as q·r·q⁻¹ uses under 200. Scaling by
+    /// a rational (21·√6, 0.999999·(…)) expands nothing and costs nothing.
     static constexpr std::size_t max_work = 400;
     /// What one product costs of max_work when nested radicals, cube roots or functions take
     /// part (GiNaC and canonical() pass over them again); the fast reader never meets them.

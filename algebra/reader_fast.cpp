@@ -216,6 +216,9 @@ private:
     }
 
     Val multiply(const Val& a, const Val& b) {
+        // scaling by a rational is free, as in read_answer
+        if (is_real(a) && a[0].is_rational()) return scaled(b, a[0]);
+        if (is_real(b) && b[0].is_rational()) return scaled(a, b[0]);
         std::size_t products = 0;
         for (const Num& x : a) {
             if (x.is_zero()) continue;

@@ -39,3 +39,24 @@ TEST_CASE("cyclotomic: the table's nested radicals are cosines of the field") {
     const ex q = canonical((s5 + (s5 - 1) * sqrt(10 + 2 * s5) / sqrt(10 - 2 * s5) - 1) / 4);
     CHECK(reduce_cyclotomic(q).is_equal(canonical((1 + s5) / 4)));
 }
+
+TEST_CASE("cyclotomic: zero decided in the field, by identities worked by hand") {
+    const ex s2 = sqrt(ex(2)), s5 = sqrt(ex(5));
+    // cos 20° + cos 100° + cos 140° = 0 (the real parts of the three cube roots of e^{iπ/3}… sum to 0)
+    const ex three = cos(Pi / 9) + cos(5 * Pi / 9) + cos(7 * Pi / 9);
+    CHECK(zero_in_cyclotomic_field(three) == Truth::yes);
+    // and 10⁻⁴⁰ beside it is not 0, though no double can tell
+    CHECK(zero_in_cyclotomic_field(three + pow(ex(10), -40)) == Truth::no);
+    // √(2+√2)·√(2−√2) = √2; 2cos 22.5° = √(2+√2); sin 36° = √(10−2√5)/4
+    CHECK(zero_in_cyclotomic_field(sqrt(2 + s2) * sqrt(2 - s2) - s2) == Truth::yes);
+    CHECK(zero_in_cyclotomic_field(2 * cos(Pi / 8) - sqrt(2 + s2)) == Truth::yes);
+    CHECK(zero_in_cyclotomic_field(4 * sin(Pi / 5) - sqrt(10 - 2 * s5)) == Truth::yes);
+    CHECK(zero_in_cyclotomic_field(4 * sin(Pi / 5) - sqrt(10 + 2 * s5)) == Truth::no);
+    // a quotient: sin(2x)/sin x − 2cos x = 0 at x = π/9
+    CHECK(zero_in_cyclotomic_field(sin(2 * Pi / 9) / sin(Pi / 9) - 2 * cos(Pi / 9)) == Truth::yes);
+    // outside the fields it knows: √7, cos 1
+    CHECK(zero_in_cyclotomic_field(sqrt(ex(7)) - 2) == Truth::unknown);
+    CHECK(zero_in_cyclotomic_field(cos(ex(1))) == Truth::unknown);
+    // a divisor that is 0 in the field: undefined, so not decided
+    CHECK(zero_in_cyclotomic_field(1 / (2 * cos(Pi / 8) - sqrt(2 + s2))) == Truth::unknown);
+}

@@ -501,6 +501,23 @@ TEST_CASE("reader: the fixed bounds of ReaderBounds hold at their edges, and the
     const std::string exp = std::to_string(ReaderBounds::max_exp_argument);
     CHECK_NOTHROW(read_answer("e^" + exp));
     names("e^" + std::to_string(ReaderBounds::max_exp_argument + 1), "beyond ±" + exp);
+
+    // products of sums spend the work bound (a bound, not the student's fault: resource_bound)
+    const std::string sum = "(1+sqrt(2)+sqrt(3)+sqrt(5))";
+    std::string product = sum;
+    for (int n = 0; n < 20; ++n) product += "*" + sum;
+    names(product, "products that grow too large");
+    try {
+        read_answer(product);
+    } catch (const ReadError& e) {
+        CHECK(e.resource_bound());
+    }
+    // scaling by a rational expands nothing and spends nothing: 60 decimal factors on a sum of
+    // four cosines (8 × 4 a product if it were counted) read, and exactly
+    std::string scaled = "(cos(pi/9) + sin(pi/9) + cos(2*pi/9) + sin(2*pi/9))";
+    for (int n = 0; n < 60; ++n) scaled = "0.5*" + scaled + "*2";
+    const ex v = read_answer(scaled).value.components[0];
+    CHECK(same(v, cos(Pi / 9) + sin(Pi / 9) + cos(2 * Pi / 9) + sin(2 * Pi / 9)));
 }
 
 TEST_CASE("reader: random input throws nothing but ReadError") {
