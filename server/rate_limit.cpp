@@ -2,6 +2,7 @@
 #include "server/rate_limit.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hamilton::server {
 
@@ -23,6 +24,11 @@ bool RateLimiter::allow(const std::string& key) {
     if (b.tokens < 1) return false;
     b.tokens -= 1;
     return true;
+}
+
+int RateLimiter::retry_after_seconds() const {
+    // a refused bucket holds under one token, and one comes back every 1/per_second seconds
+    return std::max(1, static_cast<int>(std::ceil(1 / per_second_)));
 }
 
 void RateLimiter::forget_full(Clock::time_point now) {

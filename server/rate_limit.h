@@ -18,6 +18,8 @@ public:
 
     /// True if the key may make one more request now (and counts it); false: answer 429.
     bool allow(const std::string& key);
+    /// Whole seconds after which a refused key has a token again (the 429's Retry-After).
+    int retry_after_seconds() const;
 
 private:
     using Clock = std::chrono::steady_clock;

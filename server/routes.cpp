@@ -48,7 +48,13 @@ constexpr const char* kContentSecurityPolicy =
 struct HttpError {
     int status;
     std::string message;
+    int retry_after = 0;  ///< seconds, for a 429's Retry-After header
 };
+
+/// A request over its rate limit: 429, with when to try again.
+HttpError too_many_requests(const RateLimiter& limit) {
+    return HttpError{429, "too many requests; wait a moment", limit.retry_after_seconds()};
+}
 
 std::string dump(const ordered_json& j) { return j.dump(-1, ' ', false, ordered_json::error_handler_t::replace); }
 
@@ -198,6 +204,7 @@ struct Server::Impl {
                                  (this->*f)(req, res);
                              } catch (const HttpError& e) {
                                  send_error(res, e.status, e.message);
+                                 if (e.retry_after > 0) res.set_header("Retry-After", std::to_string(e.retry_after));
                              }
                          }});
     }
@@ -206,10 +213,10 @@ struct Server::Impl {
     Session session(const HttpRequest& req) {
         std::optional<Session> s = sessions.find(req.get_header_value("Cookie"));
         if (!s) {
-            if (!anonymous_limit.allow("")) throw HttpError{429, "too many requests; wait a moment"};
+            if (!anonymous_limit.allow("")) throw too_many_requests(anonymous_limit);
             throw HttpError{401, "not logged in; open your personal link"};
         }
-        if (!session_limit.allow(s->limit_key)) throw HttpError{429, "too many requests; wait a moment"};
+        if (!session_limit.allow(s->limit_key)) throw too_many_requests(session_limit);
         return *s;
     }
 
@@ -266,7 +273,7 @@ struct Server::Impl {
         const std::string token = req.matches[1];
         std::optional<std::string> id = sessions.login(token, role);
         if (!id) {
-            if (!anonymous_limit.allow("")) throw HttpError{429, "too many requests; wait a moment"};
+            if (!anonymous_limit.allow("")) throw too_many_requests(anonymous_limit);
             throw HttpError{404, "this link is not valid"};
         }
         res.set_header("Set-Cookie", sessions.cookie(*id));
@@ -282,7 +289,7 @@ struct Server::Impl {
             res.set_content(message_page(course.title(), "Open the personal link you were sent to log in."), kHtml);
             return;
         }
-        if (!session_limit.allow(s->limit_key)) throw HttpError{429, "too many requests; wait a moment"};
+        if (!session_limit.allow(s->limit_key)) throw too_many_requests(session_limit);
         if (teacher(*s)) {
             res.set_content(teacher_page(course, db.attempts("")), kHtml);
             return;

@@ -4,7 +4,13 @@
 
 #include <sqlite3.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <condition_variable>
+#include <cstring>
 #include <ctime>
 #include <exception>
 #include <mutex>
@@ -116,9 +122,23 @@ private:
     const std::string& file_;
 };
 
+/// The course database holds names, answers and grades: readable by its owner only. SQLite
+/// creates the -wal and -shm files with the database file's mode, so creating the file 0600
+/// (and taking an older one back to 0600) covers all three.
+void keep_private(const std::string& path) {
+    if (path.empty() || path == ":memory:") return;
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+    if (fd < 0) throw StorageError(path + ": cannot open the database: " + std::strerror(errno));
+    const int changed = ::fchmod(fd, 0600);
+    const int saved = errno;
+    ::close(fd);
+    if (changed != 0) throw StorageError(path + ": cannot make the database private (chmod 600): " + std::strerror(saved));
+}
+
 class SqliteStorage final : public Storage {
 public:
     explicit SqliteStorage(const std::string& path) : file_(path) {
+        keep_private(path);
         if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
                             nullptr) != SQLITE_OK) {
             const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";

@@ -281,7 +281,12 @@ TEST_CASE("serve: a session over its rate limit gets 429, and others are not slo
     CHECK(limited == 30 - ok);
     CHECK(a.get("/api/me")->status == 429);
     CHECK(json_of(a.get("/api/me")).at("error").is_string());
+    // when to come back: one token a second here, so 1
+    const auto refused = a.get("/api/me");
+    REQUIRE(refused->status == 429);
+    CHECK(refused->get_header_value("Retry-After") == "1");
     CHECK(other.get("/api/me")->status == 200);
+    CHECK_FALSE(other.get("/api/me")->has_header("Retry-After"));
 }
 
 TEST_CASE("serve: /api/preview reads as check reads, says nothing about right or wrong, stores nothing") {

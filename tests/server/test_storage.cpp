@@ -150,3 +150,24 @@ TEST_CASE("storage: late students need a course") {
     CHECK_THROWS_AS(db->add_students("{}", {{"t1", "T", 1, std::string(32, 'a')}}), hamilton::server::StorageError);
     CHECK(db->students().empty());
 }
+
+TEST_CASE("storage: the course database and its WAL files are readable by their owner only") {
+    namespace fs = std::filesystem;
+    const fs::path dir = hamilton::test::scratch("server", "storage-private");
+    const fs::path file = dir / "course.db";
+    const fs::perms owner = fs::perms::owner_read | fs::perms::owner_write;
+    {
+        auto db = fresh_db(file, 2);
+        REQUIRE(db->add_attempt(attempt("s0", "q1", "1+i"), std::nullopt, [](int) { return 1.0; }));
+        for (const char* suffix : {"", "-wal", "-shm"}) {
+            const fs::path f = dir / (std::string("course.db") + suffix);
+            INFO(f.string());
+            REQUIRE(fs::exists(f));
+            CHECK((fs::status(f).permissions() & fs::perms::all) == owner);
+        }
+    }
+    // a database an older version left world-readable is taken back to 0600 when opened
+    fs::permissions(file, owner | fs::perms::group_read | fs::perms::others_read);
+    { auto reopened = hamilton::server::open_sqlite_storage(file.string()); }
+    CHECK((fs::status(file).permissions() & fs::perms::all) == owner);
+}
