@@ -6,6 +6,7 @@
 #include "grader/grade.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -41,6 +42,21 @@ std::string head(const std::string& title) {
            "<script defer src=\"/static/app.js\"></script>\n"
            "</head>\n";
 }
+
+/// The words of a sentence, lower case, without punctuation: "Correct." and "Correct" match.
+std::string words_of(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+        const unsigned char u = static_cast<unsigned char>(c);
+        if (std::isalnum(u)) out += static_cast<char>(std::tolower(u));
+        else if (!out.empty() && out.back() != ' ') out += ' ';
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
+}
+
+/// True if a verdict's message only repeats its heading ("Correct — Correct.").
+bool same_words(const std::string& message, const std::string& heading) { return words_of(message) == words_of(heading); }
 
 std::string points_text(double p) { return format_decimal(p) + (p == 1 ? " point" : " points"); }
 
@@ -104,11 +120,12 @@ std::string student_page(const Course& course, const StudentRecord& s, const std
             if (state.last)
                 out << " data-correct=\"" << (state.last->correct ? "true" : followed ? "credit" : "false") << "\"";
             out << ">";
-            if (state.last)
-                out << "<p><strong>"
-                    << (state.last->correct ? "Correct" : followed ? "Right by follow-through" : "Not correct")
-                    << "</strong> — "
-                    << html_escape(state.last->message) << "</p>";
+            if (state.last) {
+                const std::string heading = state.last->correct ? "Correct" : followed ? "Right by follow-through" : "Not correct";
+                out << "<p><strong>" << heading << "</strong>";
+                if (!same_words(state.last->message, heading)) out << " — " << html_escape(state.last->message);
+                out << "</p>";
+            }
             out << "</div>\n<p class=\"attempts\">" << attempts_text(rules, state.made) << " · score "
                 << format_decimal(state.best) << " of " << format_decimal(p.points) << "</p>\n</form>\n";
         }

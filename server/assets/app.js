@@ -92,6 +92,14 @@
     }
   }
 
+  function decimal(x) { return String(Math.round(x * 10000) / 10000); }
+
+  /// True if two sentences have the same words, case and punctuation aside.
+  function sameWords(a, b) {
+    var words = function (s) { return String(s || "").toLowerCase().replace(/[^a-z0-9]+/g, " ").trim(); };
+    return words(a) === words(b);
+  }
+
   function attemptsText(left) { return left === null ? "Attempts: unlimited" : "Attempts left: " + left; }
 
   function setupPart(form) {
@@ -125,17 +133,22 @@
           var followed = !res.body.correct && res.body.feedback[0] === "follow-through";
           strong.textContent = res.body.correct ? "Correct" : followed ? "Right by follow-through" : "Not correct";
           p.appendChild(strong);
-          p.appendChild(document.createTextNode(" \u2014 " + res.body.message));
+          // the message, unless it only repeats the heading ("Correct — Correct.")
+          if (!sameWords(res.body.message, strong.textContent))
+            p.appendChild(document.createTextNode(" \u2014 " + res.body.message));
           verdict.dataset.correct = res.body.correct ? "true" : followed ? "credit" : "false";
+          // as the page says it after a reload: the best so far out of the question's points
           attempts.textContent = attemptsText(res.body.attempts_left) + " \u00b7 score " +
-            (Math.round(res.body.score * 10000) / 10000) + " (this attempt, before any penalty)";
+            decimal(res.body.best) + " of " + decimal(res.body.points);
           if (res.body.parsed_latex) setPreview(line, { status: 200, body: { readable: true, parsed_latex: res.body.parsed_latex } });
-          if (res.body.attempts_left === 0) { input.disabled = true; button.disabled = true; return; }
         } else {
           p.textContent = res.body.error || ("HTTP " + res.status);
         }
         verdict.appendChild(p);
-        button.disabled = false;
+        // the last attempt's verdict is shown like any other; then the part is closed
+        var closed = res.status === 200 && res.body.attempts_left === 0;
+        input.disabled = closed;
+        button.disabled = closed;
       });
     });
   }

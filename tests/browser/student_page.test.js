@@ -227,11 +227,26 @@ async function main() {
     assert.deepEqual(await page.$$eval("section[data-exercise=q3] .working > ul > li", (l) => l.map((e) => e.dataset.mark)),
       ["wrong", "follow-through", "follow-through", "follow-through"]);
 
+    // q1's last attempt: its verdict is shown like any other, then the part closes; the score
+    // line says what the page says after a reload, and "Correct" is not said twice
+    await page.focus("#a-q1");
+    await page.keyboard.press("Enter");
+    await page.waitForFunction(() => /Attempts left: 0/.test(document.querySelector("form[data-question=q1] .attempts").textContent),
+      null, { timeout: 5000 });
+    const last = await page.$eval("#v-q1", (e) => e.textContent);
+    assert.match(last, /^Correct/, "the last attempt's verdict is shown");
+    assert.doesNotMatch(last, /Correct\W+Correct/i);
+    assert.ok(await page.$eval("#a-q1", (e) => e.disabled), "no attempt left: the answer box is closed");
+    const liveScore = await page.$eval("form[data-question=q1] .attempts", (e) => e.textContent);
+    assert.match(liveScore, /score [0-9.]+ of [0-9.]+$/);
+
     // reload: the answers and verdicts are still there (from the database)
     await page.reload({ waitUntil: "networkidle" });
     await page.waitForSelector("body[data-ready=true]");
     assert.equal(await page.$eval("#a-q1", (e) => e.value), "2 + 13i + 8j + 13k");
     assert.match(await page.$eval("#v-q1", (e) => e.textContent), /^Correct/);
+    assert.doesNotMatch(await page.$eval("#v-q1", (e) => e.textContent), /Correct\W+Correct/i);
+    assert.equal(await page.$eval("form[data-question=q1] .attempts", (e) => e.textContent), liveScore);
     assert.equal(await page.$eval("#a-q2", (e) => e.value), "(3, 1, 2)");
     assert.match(await page.$eval("#v-q2", (e) => e.textContent), /^Correct/);
     // follow-through is credit: labelled so, in the colour of "Correct", not of "Not correct"

@@ -126,12 +126,19 @@ TEST_CASE("serve: /api/answer gives check --json plus attempts_left, counts atte
     REQUIRE(run.status == 0);
     json check = json::parse(run.out);
     json served = wrong;
-    served.erase("attempts_left");
+    for (const char* added : {"attempts_left", "awarded", "best", "points"}) served.erase(added);
     CHECK(served == check);
+    // and the points as the page states them: this attempt's, the best so far, out of the question's
+    CHECK(wrong.at("awarded") == 0);
+    CHECK(wrong.at("best") == 0);
+    CHECK(wrong.at("points") == 1);
 
     const json right = json_of(b.answer("q1", "2 + 13i + 8j + 13k"));
     CHECK(right.at("correct") == true);
     CHECK(right.at("attempts_left") == 0);
+    CHECK(right.at("score") == 1);       // the verdict's score, as check gives it
+    CHECK(right.at("awarded") == 0.75);  // right at the second attempt: a quarter off
+    CHECK(right.at("best") == 0.75);
     auto third = b.answer("q1", "2+13i+8j+13k");
     REQUIRE(third);
     CHECK(third->status == 403);
