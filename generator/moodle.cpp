@@ -287,7 +287,11 @@ std::vector<MoodleField> moodle_fields(const Sheet& sheet, const Exercise& e) {
             f.component = k;
             f.label = k < labels.size() ? labels[k] : std::to_string(k + 1);
             // an angle asked in degrees is typed in degrees in Moodle too
-            f.value = approx(a.degrees ? a.value.components[k] * 180 / GiNaC::Pi : a.value.components[k]);
+            const GiNaC::ex c = a.degrees ? a.value.components[k] * 180 / GiNaC::Pi : a.value.components[k];
+            f.value = approx(c);
+            // a component that is 0 but not written so (sums of cosines that cancel) is 0, not
+            // the double's leftover 1.08e-19
+            if (std::fabs(f.value) < 1e-9 && is_zero_exactly(c) == Truth::yes) f.value = 0;
             if (!std::isfinite(f.value))
                 throw std::runtime_error(sheet.spec_of(e).id + ": a component of the answer has no finite value");
             // numeric: its absolute tolerance; auto and exact: the decimal rule's bound for a

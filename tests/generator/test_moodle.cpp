@@ -10,6 +10,7 @@
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
+#include <ginac/ginac.h>
 #include <pugixml.hpp>
 
 #include <unistd.h>
@@ -248,6 +249,22 @@ TEST_CASE("moodle: category paths escape slashes as Moodle does") {
     CHECK(moodle_question_name(sheet, sheet.variants[0].exercises[0], 1) == "q1 (complex.add), variant 1");
     const std::string html = moodle_question_html(sheet, sheet.variants[0].exercises[0]);
     CHECK(html.find("{1:NUMERICAL:=3:0.0005} \\(+\\) {1:NUMERICAL:=0:0.0005}\\(\\,i\\)") != std::string::npos);
+}
+
+TEST_CASE("moodle: a component that is 0, though not written as 0, is written 0") {
+    SheetSpec spec = parse_spec(
+        "title: Zero\nseed: 1\nexercises:\n  - id: q1\n    family: complex.add\n    params: {z: \"1+i\", w: \"2-i\"}\n",
+        "t.yaml");
+    const Sheet sheet = build_sheet(spec);
+    Exercise e = sheet.variants[0].exercises[0];
+    // cos 20° + cos 100° + cos 140° = 0, which evalf makes 5.4e-20 (2^-64)
+    const GiNaC::ex zero = GiNaC::cos(GiNaC::Pi / 9) + GiNaC::cos(5 * GiNaC::Pi / 9) + GiNaC::cos(7 * GiNaC::Pi / 9);
+    REQUIRE_FALSE(zero.is_zero());
+    e.solution.answers.at(0).value.components.at(1) = zero;
+    const std::vector<MoodleField> fields = moodle_fields(sheet, e);
+    CHECK(fields.at(1).value == 0);
+    CHECK(moodle_decimal(fields.at(1).value) == "0");
+    CHECK(fields.at(0).value == 3);
 }
 
 TEST_CASE("moodle: the quiz file is written whole or not at all") {
