@@ -6,6 +6,7 @@
 #include "common/atomic_file.h"
 #include "common/roster.h"
 #include "generator/spec.h"
+#include "grader/cells.h"
 #include "grader/grade.h"
 #include "server/course.h"
 #include "server/routes.h"

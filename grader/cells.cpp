@@ -23,9 +23,7 @@ std::string quote_text(std::string_view s, std::size_t max) {
     return out + "\"";
 }
 
-std::string csv_cell(const std::string& s) {
-    std::string v = s;
-    if (!v.empty() && std::strchr("=+-@\t\r", v[0])) v.insert(v.begin(), '\'');
+std::string csv_id_cell(const std::string& v) {
     const bool quote = v.find_first_of(",\"\r\n") != std::string::npos || (!v.empty() && (v.front() == ' ' || v.back() == ' '));
     if (!quote) return v;
     std::string out = "\"";
@@ -34,6 +32,11 @@ std::string csv_cell(const std::string& s) {
         out += c;
     }
     return out + "\"";
+}
+
+std::string csv_cell(const std::string& s) {
+    if (!s.empty() && std::strchr("=+-@\t\r", s[0])) return csv_id_cell('\'' + s);
+    return csv_id_cell(s);
 }
 
 }  // namespace hamilton

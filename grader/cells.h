@@ -15,7 +15,11 @@ std::string lower(std::string s);
 /// s in double quotes for a message, cut after `max` bytes with "…".
 std::string quote_text(std::string_view s, std::size_t max = 40);
 /// One RFC 4180 cell: quoted when needed, and a leading = + - @ tab or CR neutralised with
-/// an apostrophe so a spreadsheet never runs it as a formula.
+/// an apostrophe so a spreadsheet never runs it as a formula. For what people wrote: names,
+/// answers, messages.
 std::string csv_cell(const std::string& s);
+/// One RFC 4180 cell, quoted when needed and otherwise as it is: for identifiers (student and
+/// question ids), which an LMS matches character for character, so `-s1` must stay `-s1`.
+std::string csv_id_cell(const std::string& s);
 
 }  // namespace hamilton

@@ -163,8 +163,6 @@ nlohmann::ordered_json score_json(double x);
 /// whole), "feedback", "message", "parsed", "parsed_latex"}. `check --json` and `serve` print it.
 nlohmann::ordered_json check_json(const Verdict& v);
 
-/// One CSV cell, formula-neutralised and quoted when needed.
-std::string csv_cell(const std::string& s);
 
 
 }  // namespace hamilton

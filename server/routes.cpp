@@ -2,6 +2,7 @@
 #include "server/routes.h"
 
 #include "common/number_format.h"
+#include "grader/cells.h"
 #include "grader/check.h"
 #include "grader/grade.h"
 #include "server/http_transport.h"
@@ -495,8 +496,9 @@ struct Server::Impl {
         if (!teacher(s)) throw HttpError{403, "the gradebook is for the teacher only"};
         std::map<std::string, std::vector<AttemptRecord>> by_student;
         for (AttemptRecord& a : db.attempts("")) by_student[a.student].push_back(std::move(a));
+        // the file an LMS imports and maps by id: ids as they are (csv_id_cell), names neutralised
         std::string csv = "student,name,total,max";
-        for (const std::string& q : course.question_ids()) csv += "," + csv_cell(q);
+        for (const std::string& q : course.question_ids()) csv += "," + csv_id_cell(q);
         csv += "\r\n";
         for (const StudentRecord& st : course.students()) {
             const auto states = question_states(by_student[st.id]);
@@ -507,7 +509,7 @@ struct Server::Impl {
                 auto it = states.find(q.id);
                 if (it != states.end()) total += it->second.best;
             }
-            csv += csv_cell(st.id) + "," + csv_cell(st.name) + "," + format_decimal(total) + "," + format_decimal(max);
+            csv += csv_id_cell(st.id) + "," + csv_cell(st.name) + "," + format_decimal(total) + "," + format_decimal(max);
             for (const std::string& q : course.question_ids()) {
                 auto it = states.find(q);
                 csv += "," + format_decimal(it == states.end() ? 0 : it->second.best);

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "generator/printers.h"
+#include "grader/cells.h"
 #include "grader/grade.h"
 #include "grader/summary.h"
 #include "grader_support.h"
@@ -154,6 +155,27 @@ TEST_CASE("class: the gradebook has one row per student in roster order, in Mood
                        "ann,Ann A,2,3,2,0\r\n"
                        "bo,Bo B,0,3,0,0\r\n"
                        "cy,Cy C,1,3,0,1\r\n");
+}
+
+TEST_CASE("class: the gradebook keeps ids as they are, for the LMS to map, and neutralises names") {
+    GradeReport r;
+    StudentReport s;
+    s.student = "-s1";  // an id an LMS holds: '-s1 would match nobody
+    s.name = "=HYPERLINK(\"x\")";
+    s.total = 1;
+    s.max = 2;
+    GradedAnswer a;
+    a.question = "+q1";
+    a.score = 1;
+    a.max = 2;
+    s.answers.push_back(a);
+    r.students.push_back(s);
+    std::ostringstream out;
+    write_gradebook_csv(r, out);
+    CHECK(out.str() == "student,name,total,max,+q1\r\n"
+                       "-s1,\"'=HYPERLINK(\"\"x\"\")\",1,2,1\r\n");
+    CHECK(csv_id_cell("@id") == "@id");
+    CHECK(csv_id_cell("a,b") == "\"a,b\"");
 }
 
 TEST_CASE("class: the summary counts answers, scores and feedback per question, and the wrong answers typed most") {

@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include "generator/printers.h"
+#include "grader/cells.h"
 #include "grader/grade.h"
 #include "grader_support.h"
 
