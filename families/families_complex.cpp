@@ -15,6 +15,20 @@ using namespace GiNaC;
 
 namespace {
 
+/// What the n roots are the corners of, as a sentence names it: "the ends of a diameter",
+/// "an equilateral triangle", "a square", "a regular pentagon" … "a regular 12-gon".
+std::string polygon_of(long n) {
+    switch (n) {
+        case 2: return "the two ends of a diameter";
+        case 3: return "the corners of an equilateral triangle";
+        case 4: return "the corners of a square";
+        case 5: return "the corners of a regular pentagon";
+        case 6: return "the corners of a regular hexagon";
+        case 8: return "the corners of a regular octagon";
+        default: return "the corners of a regular " + std::to_string(n) + "-gon";
+    }
+}
+
 using C = std::pair<ex, ex>;
 
 const ParamInfo kZ{"z", ParamType::complex, "a complex number x + yi", ""};
@@ -666,9 +680,9 @@ Family* complex_roots() {
                                        prose("If ") + inline_math("w = ρ(cos φ + i sin φ)", "w = \\rho(\\cos\\varphi + i\\sin\\varphi)") + prose(" and ") +
                                            inline_math("wⁿ = z", "w^n = z") + prose(", then ") + inline_math("ρⁿ = r", "\\rho^n = r") + prose(" and ") +
                                            inline_math("nφ = θ + 2πk", "n\\varphi = \\theta + 2\\pi k") + prose(" for a whole number ") + inline_math("k", "k") + prose(".")));
-             std::vector<MathLine> angle_lines{line(sym("phi_k", "\\phi_k"), sym("(theta + 2 pi k)/" + ns, "\\frac{\\theta + 2\\pi k}{" + ns + "}"))};
+             std::vector<MathLine> angle_lines{line(sym("phi_k", "\\varphi_k"), sym("(theta + 2 pi k)/" + ns, "\\frac{\\theta + 2\\pi k}{" + ns + "}"))};
              for (long k = 0; k < n; ++k)
-                 angle_lines.push_back(line(sym("phi_" + std::to_string(k), "\\phi_{" + std::to_string(k) + "}"), show(roots.angles[static_cast<std::size_t>(k)])));
+                 angle_lines.push_back(line(sym("phi_" + std::to_string(k), "\\varphi_{" + std::to_string(k) + "}"), show(roots.angles[static_cast<std::size_t>(k)])));
              steps.push_back(make_step(prose("The arguments, ") + inline_math("k = 0, …, n − 1", "k = 0, \\dots, n - 1"), angle_lines, std::nullopt,
                                        inline_math("k = n", "k = n") + prose(" gives the argument of ") + inline_math("k = 0", "k = 0") + prose(" again plus ") +
                                            inline_math("2π", "2\\pi") + prose(": there are exactly ") + inline_math("n", "n") + prose(" roots, ") +
@@ -686,9 +700,9 @@ Family* complex_roots() {
                  s.answers.push_back({root_part(k), complex_value(roots.values[i].first, roots.values[i].second)});
              }
              steps.push_back(make_step(prose("The roots in the form ") + inline_math(sym("x + yi")), root_lines, std::nullopt,
-                                       prose("They are the corners of a regular " + ns + "-gon on the circle of radius ") +
+                                       prose("They are " + polygon_of(n) + " on the circle of radius ") +
                                            inline_math("r^(1/n)", "r^{1/n}") + prose(".")));
-             s.statement = prose("Find the " + ns + " complex numbers ") + inline_math(sym("w")) + prose(" with ") +
+             s.statement = prose("Find the " + count_word(n) + " complex numbers ") + inline_math(sym("w")) + prose(" with ") +
                            inline_math(sym("w^" + ns + " = z", "w^{" + ns + "} = z")) + prose(", where ") + z_is("z", z) +
                            prose(": root ") + inline_math(sym("w_k")) + prose(" has argument ") +
                            inline_math(sym("(theta + 2 pi k)/" + ns, "(\\theta + 2\\pi k)/" + ns)) + prose(" with ") +
@@ -736,8 +750,8 @@ Family* complex_rotate() {
                                        complex_value(c, s), prose("Multiplying by a complex number of modulus 1 turns z about 0 by its argument.")));
              auto [mul, zu] = multiply_steps(sym("z u"), z, {c, s});
              for (auto& st : mul) steps.push_back(std::move(st));
-             return single_answer(prose("Turn ") + z_is("z", z) + prose(" anticlockwise about 0 through ") +
-                                    inline_math(p.angle_as_given("angle")) + prose(" by multiplying it by a complex number of modulus 1."),
+             return single_answer(prose("Turn ") + z_is("z", z) + prose(" about 0") + turn_phrase(p, "angle") +
+                                    prose(" by multiplying it by a complex number of modulus 1."),
                                 steps, complex_value(zu.first, zu.second));
          },
          [](const ParamSet& p, const std::string&) {

@@ -106,8 +106,7 @@ Vec3 rotate_by(const Vec3& axis, const ex& angle, const Vec3& point) {
 }
 
 Formula rotation_phrase(const ParamSet& p) {
-    return prose(" through ") + inline_math(p.angle_as_given("angle")) + prose(" anticlockwise about the axis ") +
-           inline_math(vec_sym("v") + sym(" = ") + show_point(p.axis("axis")));
+    return turn_phrase(p, "angle") + prose(" about the axis ") + inline_math(vec_sym("v") + sym(" = ") + show_point(p.axis("axis")));
 }
 
 /// The misconceptions of a rotated point: double angle, clockwise, raw axis.

@@ -178,6 +178,20 @@ void drop_repeated_lines(std::vector<Step>& steps) {
 
 }  // namespace
 
+Formula turn_phrase(const ParamSet& p, const std::string& angle) {
+    const ex theta = p.angle(angle);
+    const bool clockwise = !canonical(theta).is_zero() && approx(theta) < 0;
+    const ex size = clockwise ? canonical(-theta) : theta;
+    const Formula shown = p.in_degrees(angle) ? degrees_formula(size) : show(size);
+    return prose(" through ") + inline_math(shown) + prose(clockwise ? " clockwise" : " anticlockwise");
+}
+
+std::string count_word(long n) {
+    static const char* const words[] = {"zero", "one", "two", "three", "four", "five", "six",
+                                        "seven", "eight", "nine", "ten", "eleven", "twelve"};
+    return n >= 0 && n <= 12 ? words[n] : std::to_string(n);
+}
+
 Solution FunctionFamily::solve(const Params& params) const {
     const CanonicalMemo memo;  // the steps show each value more than once
     const ParamSet ps(*this, params);

@@ -88,6 +88,14 @@ std::string draw_rotation_angle(Rng& rng);
 /// The angle text of an exact angle (radians): "120deg".
 std::string angle_text(const GiNaC::ex& radians);
 
+class ParamSet;
+/// " through θ anticlockwise" with θ as the parameter was given (degrees or radians), and for a
+/// negative angle " through |θ| clockwise": never "through −90° anticlockwise".
+Formula turn_phrase(const ParamSet& p, const std::string& angle);
+
+/// "two", "three" … "twelve" for a count a sentence states; digits beyond.
+std::string count_word(long n);
+
 /// −q accepted for the rotation quaternion q: the same rotation.
 std::vector<Accepted> negation_accepted(const Quaternion& q);
 /// A rotation's mistake and its negative (the same rotation), unless it is the right rotation.

@@ -292,6 +292,10 @@ data header_data(const Sheet& sheet, const Variant& v) {
     d.set("has_course", !sheet.spec.course.empty());
     d.set("variant", std::to_string(v.number));
     d.set("variants", std::to_string(sheet.spec.variants));
+    // "all 2 variants" reads badly: the phrase for the number
+    const long n = sheet.spec.variants;
+    d.set("all_variants", n == 1 ? std::string("the one variant") : n == 2 ? std::string("both variants")
+                                                                         : "all " + std::to_string(n) + " variants");
     d.set("seed", std::to_string(sheet.spec.seed));
     d.set("has_student", v.student.has_value());
     d.set("student", v.student ? v.student->id : std::string());

@@ -465,6 +465,12 @@ TEST_CASE("hostile: generate --pdf stopped by SIGINT or SIGTERM at any moment le
                 CHECK(p.err.find("stopped by") != std::string::npos);
                 CHECK(test::slurp(out / "key.json") == key);  // the output as it was, whole
                 CHECK(fs::last_write_time(out / "solutions-02.pdf") == pdf_time);
+            } else if (p.status == -sig) {
+                // on a loaded machine the signal can land before the handler is installed, while
+                // the binary is still loading: it dies of it, having written nothing
+                CHECK(delay_ms == 50);
+                CHECK(test::slurp(out / "key.json") == key);
+                CHECK(fs::last_write_time(out / "solutions-02.pdf") == pdf_time);
             } else {
                 // it finished first: the new output in place, whole; then the old one back
                 REQUIRE(p.status == 0);
