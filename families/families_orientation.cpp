@@ -569,8 +569,15 @@ struct Slerp {
     bool flipped = false, same = false;
 };
 
-/// The interpolation with the shorter arc, or (long) the longer one, q₂ as given.
-Slerp slerp_of(const Quaternion& q1, const Quaternion& q2, const ex& t, bool long_arc = false) {
+/// Each component reduced in the cyclotomic field of its angles (algebra/cyclotomic.h).
+Quaternion reduced(const Quaternion& q) {
+    return Quaternion(reduce_cyclotomic(q.w()), reduce_cyclotomic(q.x()), reduce_cyclotomic(q.y()), reduce_cyclotomic(q.z()));
+}
+
+/// The interpolation with the shorter arc, or (long) the longer one, q₂ as given. `reduce`:
+/// the result reduced in its cyclotomic field (else the weighted sum as it comes, for a caller
+/// with a closed form).
+Slerp slerp_of(const Quaternion& q1, const Quaternion& q2, const ex& t, bool long_arc = false, bool reduce = true) {
     Slerp s;
     s.q1 = q1;
     s.q2 = q2;
@@ -599,8 +606,7 @@ Slerp slerp_of(const Quaternion& q1, const Quaternion& q2, const ex& t, bool lon
     s.b = canonical(exact_sin(canonical(t * s.omega)) / sin_omega);
     // the weights' sin Ω in a denominator, and sums of products of trig, reduced where shorter
     const Quaternion sum = q1.scaled(s.a) + s.end.scaled(s.b);
-    s.result = Quaternion(reduce_cyclotomic(sum.w()), reduce_cyclotomic(sum.x()), reduce_cyclotomic(sum.y()),
-                          reduce_cyclotomic(sum.z()));
+    s.result = reduce ? reduced(sum) : sum;
     return s;
 }
 
@@ -644,10 +650,12 @@ std::optional<Quaternion> slerp_about_one_axis(const Vec3& axis1, const ex& angl
 }
 
 Slerp slerp_params(const ParamSet& p, bool long_arc = false) {
+    // the weighted sum reduced only when no closed form is at hand: the reduction in a field
+    // of order 288 (5° steps) is the costly part of a solve
     Slerp s = slerp_of(rotation_quaternion(p.axis("axis1"), p.angle("angle1")), rotation_quaternion(p.axis("axis2"), p.angle("angle2")),
-                       slerp_t(p), long_arc);
-    if (const auto one_axis = slerp_about_one_axis(p.axis("axis1"), p.angle("angle1"), p.axis("axis2"), p.angle("angle2"), s))
-        s.result = *one_axis;
+                       slerp_t(p), long_arc, false);
+    const auto one_axis = slerp_about_one_axis(p.axis("axis1"), p.angle("angle1"), p.axis("axis2"), p.angle("angle2"), s);
+    s.result = one_axis ? *one_axis : reduced(s.result);
     for (const ex& c : s.result.components())
         if (irrational_denominator(c))
             throw ParamError("angle2", "slerp's weights sin((1-t)Omega)/sin(Omega) and sin(t Omega)/sin(Omega) at Omega = " +
