@@ -271,11 +271,33 @@ async function main() {
       await p.waitForSelector(svg, { timeout: 5000 });
       await p.waitForSelector("section[data-exercise=q2] .solution ol li .katex");
       await noSidewaysScroll(p, "(" + name + ", with the solution open)");
+      // an equation wider than the window scrolls in its own box, and the box shows it does
+      const wide = await p.$$eval("section[data-exercise=q2] .solution .display", (l) =>
+        l.filter((e) => e.scrollWidth > e.clientWidth + 1).map((e) => getComputedStyle(e).backgroundImage));
+      if (name === "phone") assert.ok(wide.length >= 1, "on a phone some line of the working is wider than the window");
+      for (const b of wide) assert.match(b, /radial-gradient/, "a box that scrolls sideways shows a shadow at its edge");
+      if (wide.length) {
+        await p.$$eval("section[data-exercise=q2] .solution .display", (l) => {
+          l.find((e) => e.scrollWidth > e.clientWidth + 1).id = "wide-display";
+        });
+        await shot(p, "browser-" + name + "-wide-line.png", "#wide-display");
+      }
       const w = await p.$eval(svg, (e) => e.getBoundingClientRect().right);
       assert.ok(w <= options.viewport.width, "the diagram ends at " + w + " px, past the window (" + name + ")");
       await shot(p, "browser-" + name + ".png");
       await shot(p, "browser-" + name + "-diagram.png", "section[data-exercise=q2] figure.diagram");
     }
+
+    // the teacher's class table uses the window's width, not the students' reading column
+    const teacherUrl = (stderr.match(/http:\/\/127\.0\.0\.1:\d+\/t\/[A-Za-z0-9_-]+/) || [])[0];
+    assert.ok(teacherUrl, "serve printed the teacher's link");
+    const tctx = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+    const tpage = await tctx.newPage();
+    await tpage.goto(teacherUrl, { waitUntil: "networkidle" });
+    await tpage.waitForSelector("table.class", { timeout: 5000 });
+    const tableBox = await tpage.$eval("table.class", (t) => t.parentNode.clientWidth);
+    assert.ok(tableBox > 1100, "the class table has " + tableBox + " px of a 1280 px window");
+    await shot(tpage, "browser-teacher.png");
 
     assert.deepEqual(problems, [], "console errors, CSP violations or dialogs");
     // the one refusal expected: q2's solution, with attempts left and no right answer yet
