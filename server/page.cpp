@@ -176,8 +176,11 @@ std::string attempts_page(const Course& course, const StudentRecord& s, const st
            "<th scope=\"col\">Read as</th><th scope=\"col\">Feedback</th><th scope=\"col\">Points</th></tr></thead>\n<tbody>\n";
     for (const AttemptRecord& a : attempts) {
         out << "<tr><td>" << html_escape(format_utc_time(a.time_ms / 1000)) << "</td><td>" << html_escape(a.question)
-            << "</td><td>" << a.number << "</td><td><code>" << html_escape(a.answer) << "</code></td><td><code>"
-            << html_escape(a.parsed) << "</code></td><td>" << html_escape(a.feedback) << "</td><td>"
+            << "</td><td>" << a.number << "</td><td><code>" << html_escape(a.answer) << "</code></td><td>"
+            // how it was read, typeset as the student saw it; the message a student got, its code below
+            << (a.parsed_latex.empty() ? std::string("—") : "<span class=\"tex-math\">" + html_escape(a.parsed_latex) + "</span>")
+            << "</td><td>" << html_escape(a.message)
+            << (a.feedback.empty() ? std::string() : " <span class=\"qid\">(" + html_escape(a.feedback) + ")</span>") << "</td><td>"
             << format_decimal(a.awarded) << "</td></tr>\n";
     }
     out << "</tbody>\n</table></div>\n</main>\n</body>\n</html>\n";

@@ -298,6 +298,11 @@ async function main() {
     const tableBox = await tpage.$eval("table.class", (t) => t.parentNode.clientWidth);
     assert.ok(tableBox > 1100, "the class table has " + tableBox + " px of a 1280 px window");
     await shot(tpage, "browser-teacher.png");
+    // a student's attempts: the reading typeset, the message the student got
+    await tpage.goto(new URL("/teacher/attempts?student=s1", teacherUrl).href, { waitUntil: "networkidle" });
+    await tpage.waitForSelector("main table td .katex", { timeout: 5000 });
+    assert.match(await tpage.$eval("main table tbody", (e) => e.textContent), /Not the expected|order|reverse|not/i);
+    await shot(tpage, "browser-teacher-attempts.png");
 
     assert.deepEqual(problems, [], "console errors, CSP violations or dialogs");
     // the one refusal expected: q2's solution, with attempts left and no right answer yet

@@ -339,6 +339,21 @@ TEST_CASE("serve: answers like <script> and </textarea> come back escaped on the
     CHECK(json_of(b.get("/api/attempts")).at("attempts").at(0).at("answer") == evil);
 }
 
+TEST_CASE("serve: the teacher's attempts page says what the student was told and shows the reading typeset") {
+    ServedCourse c("attempts-page");
+    Browser b(c.port), t(c.port);
+    b.login(c.student_path(0));
+    const json wrong = json_of(b.answer("q1", "2+11i+16j-5k"));
+    t.login(c.teacher_path());
+    const std::string page = t.get("/teacher/attempts?student=s1")->body;
+    // the message itself, its code beside it in brackets, not the code alone
+    CHECK(page.find(hamilton::server::html_escape(wrong.at("message").get<std::string>())) != std::string::npos);
+    CHECK(page.find("(" + wrong.at("feedback").at(0).get<std::string>() + ")") != std::string::npos);
+    // the reading as the student saw it: LaTeX for the page's KaTeX to typeset
+    CHECK(page.find("<span class=\"tex-math\">" + hamilton::server::html_escape(wrong.at("parsed_latex").get<std::string>()) +
+                    "</span>") != std::string::npos);
+}
+
 TEST_CASE("serve: html_escape escapes markup and quotes and replaces invalid UTF-8") {
     using hamilton::server::html_escape;
     CHECK(html_escape("<a href=\"x\">'&'</a>") == "&lt;a href=&quot;x&quot;&gt;&#39;&amp;&#39;&lt;/a&gt;");
