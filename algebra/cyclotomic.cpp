@@ -9,6 +9,7 @@
 
 #include <ginac/ginac.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <map>
 #include <optional>
@@ -72,7 +73,7 @@ const std::map<ex, NestedAsCosine, ex_is_less>& nested_cosines() {
                 for (const ex& f : factors_of(*c)) {
                     if (is_a<numeric>(f) && ex_to<numeric>(f).is_rational()) {
                         coefficient *= ex_to<numeric>(f);
-                    } else if (is_a<power>(f) && f.op(1).is_equal(numeric(1, 2)) && is_a<add>(f.op(0))) {
+                    } else if (is_nested_root(f)) {
                         root = f;
                         ++roots;
                     } else {
@@ -88,7 +89,7 @@ const std::map<ex, NestedAsCosine, ex_is_less>& nested_cosines() {
 
 /// The table cosine a nested square root is, if it is one.
 std::optional<NestedAsCosine> nested_root(const ex& e) {
-    if (!is_a<power>(e) || !e.op(1).is_equal(numeric(1, 2)) || !is_a<add>(e.op(0))) return std::nullopt;
+    if (!is_nested_root(e)) return std::nullopt;
     const auto& table = nested_cosines();
     const auto it = table.find(e.op(0));
     if (it == table.end()) return std::nullopt;
@@ -119,6 +120,15 @@ ex substitute(const ex& e, const exmap& atoms) {
     return e;  // collect() let through no other kind with operands
 }
 
+/// e among the atoms once, its angles' denominator taken into the common one.
+bool add_atom(const ex& e, const numeric& denominator, std::vector<ex>& atoms, numeric& common) {
+    for (const ex& a : atoms)
+        if (a.is_equal(e)) return true;
+    atoms.push_back(e);
+    common = lcm(common, denominator);
+    return true;
+}
+
 /// The atoms cos(qπ), sin(qπ), the small square roots and the table's nested ones of e; false
 /// when e has anything else but rationals.
 bool collect(const ex& e, std::vector<ex>& atoms, numeric& common) {
@@ -126,26 +136,14 @@ bool collect(const ex& e, std::vector<ex>& atoms, numeric& common) {
     numeric q;
     long n = 0;
     if (const auto primes = small_root(e)) {
-        for (const ex& a : atoms)
-            if (a.is_equal(e)) return true;
-        atoms.push_back(e);
-        for (const RootAsCosine& r : *primes) common = lcm(common, r.angle.denom());
-        return true;
+        numeric denominator = 1;
+        for (const RootAsCosine& r : *primes) denominator = lcm(denominator, r.angle.denom());
+        return add_atom(e, denominator, atoms, common);
     }
-    if (const auto nested = nested_root(e)) {
-        for (const ex& a : atoms)
-            if (a.is_equal(e)) return true;
-        atoms.push_back(e);
-        common = lcm(common, nested->angle.denom());
-        return true;
-    }
+    if (const auto nested = nested_root(e)) return add_atom(e, nested->angle.denom(), atoms, common);
     if (is_a<function>(e)) {
         if (!trig_power(e, sine, q, n) || n != 1) return false;
-        for (const ex& a : atoms)
-            if (a.is_equal(e)) return true;
-        atoms.push_back(e);
-        common = lcm(common, q.denom());
-        return true;
+        return add_atom(e, q.denom(), atoms, common);
     }
     if (is_a<numeric>(e)) return ex_to<numeric>(e).is_rational();
     if (const auto k = odd_power_of_nested_root(e)) return collect(sqrt(e.op(0)), atoms, common);
@@ -188,6 +186,13 @@ ex cosine_in_u(const symbol& u, long m, const numeric& q) {
     return (pow(u, k) + pow(u, -k)) / 2;
 }
 
+/// √p for the product p of `primes`, in u: √6 = (2 cos(π/4))(2 cos(π/6)), and so on.
+ex root_in_u(const std::vector<RootAsCosine>& primes, const symbol& u, long m) {
+    ex v = 1;
+    for (const RootAsCosine& r : primes) v *= r.scale * cosine_in_u(u, m, r.angle) + r.shift;
+    return v;
+}
+
 /// e as an element of ℚ(u), u = e^{iπ/M}: the polynomial `reduced` of degree below φ(2M)
 /// that e is modulo Φ₂ₘ(u). The map from the atoms to u is exact, so e = 0 exactly when
 /// reduced = 0.
@@ -214,10 +219,7 @@ std::optional<FieldForm> to_field(const ex& e) {
         numeric q;
         long n = 0;
         if (const auto primes = small_root(a)) {
-            // √6 = (2 cos(π/4))(2 cos(π/6)), and so on
-            ex v = 1;
-            for (const RootAsCosine& r : *primes) v *= r.scale * cosine_in_u(u, m, r.angle) + r.shift;
-            to_u[a] = v;
+            to_u[a] = root_in_u(*primes, u, m);
             continue;
         }
         if (const auto nested = nested_root(a)) {
@@ -268,18 +270,15 @@ ex reduce_cyclotomic(const ex& e) {
             std::vector<ex> powers{1};  // u^j modulo Φ, j = 0 … 2M − 1
             for (long j = 1; j < 2 * m; ++j) powers.push_back(rem(expand(powers.back() * u), phi, u));
             for (long p : {1L, 2L, 3L, 5L, 6L, 10L, 15L, 30L}) {
-                ex root_in_u = 1;  // √p in the field, if the field has it
-                bool in_field = true;
-                for (const RootAsCosine& r : kRootsAsCosines) {
-                    if (p % r.prime != 0) continue;
-                    in_field = in_field && (r.angle * m).is_integer();
-                    root_in_u *= r.scale * cosine_in_u(u, m, r.angle) + r.shift;
-                }
-                if (!in_field) continue;
-                const ex nd_root = normal(root_in_u).numer_denom();
+                const ex factor = sqrt(ex(p));
+                std::vector<RootAsCosine> primes;
+                if (p > 1) primes = *small_root(factor);
+                // √p in the field, if the field has it
+                if (!std::all_of(primes.begin(), primes.end(), [&](const RootAsCosine& r) { return (r.angle * m).is_integer(); }))
+                    continue;
+                const ex nd_root = normal(root_in_u(primes, u, m)).numer_denom();
                 const ex scaled = p == 1 ? reduced
                                          : rem(expand(reduced * nd_root.op(1) * inverse_mod(expand(nd_root.op(0)), phi, u)), phi, u);
-                const ex factor = sqrt(ex(p));
                 for (long j = 0; j <= m; ++j) {
                     const ex cosine = expand((powers[j] + powers[(2 * m - j) % (2 * m)]) / 2);
                     const int d = cosine.degree(u);

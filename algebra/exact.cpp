@@ -317,11 +317,6 @@ ex canon(const ex& e) {
     return out;
 }
 
-/// True if f is √B for a radicand B that is a sum (a nested radical).
-bool is_nested_root(const ex& f) {
-    return is_a<power>(f) && f.op(1).is_equal(numeric(1, 2)) && is_a<add>(f.op(0));
-}
-
 /// True if x is a real number clearly above 0 (radicands that may be multiplied under one root).
 bool clearly_positive(const ex& x) {
     if (!is_exact_real(x)) return false;
@@ -576,6 +571,8 @@ ex exact_sin(const ex& e) {
 }
 
 ex canonical(const ex& e) { return canon(e); }
+
+bool is_nested_root(const ex& f) { return is_a<power>(f) && f.op(1).is_equal(numeric(1, 2)) && is_a<add>(f.op(0)); }
 
 exvector terms_of(const ex& e) { return is_a<add>(e) ? exvector(e.begin(), e.end()) : exvector{e}; }
 

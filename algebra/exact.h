@@ -25,6 +25,9 @@ GiNaC::ex canonical(const GiNaC::ex& e);
 /// share, so sums of such forms would stop cancelling structurally.
 GiNaC::ex display_form(const GiNaC::ex& e);
 
+/// True if f is √B for a radicand B that is a sum: a nested radical (√(2+√2)).
+bool is_nested_root(const GiNaC::ex& f);
+
 /// The terms of a sum, or e alone when it is no sum; the factors of a product, or e alone.
 GiNaC::exvector terms_of(const GiNaC::ex& e);
 GiNaC::exvector factors_of(const GiNaC::ex& e);

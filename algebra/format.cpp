@@ -178,8 +178,6 @@ struct SortedSum {
     numeric den = 1;
 };
 
-bool is_nested_root(const ex& f) { return is_a<power>(f) && f.op(1).is_equal(numeric(1, 2)) && is_a<add>(f.op(0)); }
-
 /// The terms of a sum that share their nested radicals or functions, their coefficients (rationals and √p)
 /// summed in one bracket: ((3√2 + √6)√(2+√2) + (√6 − √2)√(2−√2))/16, the table values a
 /// lecturer multiplies, where the expanded sum has four terms. Every term of every answer is
@@ -284,8 +282,8 @@ std::string render_sum(const SortedSum& sum, Style s) {
 
 std::string print_sum(const ex& e, Style s) { return render_sum(sort_terms(e), s); }
 
-std::string print(const ex& sum, Style s) {
-    const ex e = is_a<add>(sum) ? group_shared_radicals(sum) : sum;
+std::string print(const ex& value, Style s) {
+    const ex e = is_a<add>(value) ? group_shared_radicals(value) : value;
     if (is_a<numeric>(e)) {
         const numeric& n = ex_to<numeric>(e);
         if (n.is_rational()) return print_rational(n, s);
@@ -299,8 +297,8 @@ std::string print(const ex& sum, Style s) {
 }
 
 /// Both styles at once: a sum is split and ordered once, not once per style.
-Formula print_both(const ex& sum) {
-    const ex e = is_a<add>(sum) ? group_shared_radicals(sum) : sum;
+Formula print_both(const ex& value) {
+    const ex e = is_a<add>(value) ? group_shared_radicals(value) : value;
     if (is_a<add>(e)) {
         const SortedSum sum = sort_terms(e);
         return {render_sum(sum, Style::text), render_sum(sum, Style::latex)};

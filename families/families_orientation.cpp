@@ -19,7 +19,6 @@ namespace {
 
 /// Exact reals of the exercises: the sign from a double is safe for the short closed forms
 /// drawn here, and 0 is decided exactly first.
-bool negative(const ex& e) { return !canonical(e).is_zero() && approx(e) < 0; }
 
 /// " + v" or " - v", v bracketed when it is negative or a sum ("- (-1)"): the sign typed shows.
 Formula signed_term(int sign, const ex& v) {
@@ -634,7 +633,6 @@ ex slerp_t(const ParamSet& p) {
 /// t = ½ is cos(5π/48) + sin(5π/48)i); nullopt for axes that are not parallel.
 std::optional<Quaternion> slerp_about_one_axis(const Vec3& axis1, const ex& angle1, const Vec3& axis2, const ex& angle2,
                                                const Slerp& s) {
-    if (s.same) return std::nullopt;
     const Vec3 n = normalise(axis1), m = normalise(axis2);
     int direction = 0;
     if (canonical(n[0] - m[0]).is_zero() && canonical(n[1] - m[1]).is_zero() && canonical(n[2] - m[2]).is_zero()) direction = 1;
@@ -654,8 +652,10 @@ Slerp slerp_params(const ParamSet& p, bool long_arc = false) {
     // of order 288 (5° steps) is the costly part of a solve
     Slerp s = slerp_of(rotation_quaternion(p.axis("axis1"), p.angle("angle1")), rotation_quaternion(p.axis("axis2"), p.angle("angle2")),
                        slerp_t(p), long_arc, false);
-    const auto one_axis = slerp_about_one_axis(p.axis("axis1"), p.angle("angle1"), p.axis("axis2"), p.angle("angle2"), s);
-    s.result = one_axis ? *one_axis : reduced(s.result);
+    if (!s.same) {  // the same orientation: q1 as it is, nothing interpolated
+        const auto one_axis = slerp_about_one_axis(p.axis("axis1"), p.angle("angle1"), p.axis("axis2"), p.angle("angle2"), s);
+        s.result = one_axis ? *one_axis : reduced(s.result);
+    }
     for (const ex& c : s.result.components())
         if (irrational_denominator(c))
             throw ParamError("angle2", "slerp's weights sin((1-t)Omega)/sin(Omega) and sin(t Omega)/sin(Omega) at Omega = " +

@@ -178,9 +178,11 @@ void drop_repeated_lines(std::vector<Step>& steps) {
 
 }  // namespace
 
+bool negative(const ex& e) { return !canonical(e).is_zero() && approx(e) < 0; }
+
 Formula turn_phrase(const ParamSet& p, const std::string& angle) {
     const ex theta = p.angle(angle);
-    const bool clockwise = !canonical(theta).is_zero() && approx(theta) < 0;
+    const bool clockwise = negative(theta);
     const ex size = clockwise ? canonical(-theta) : theta;
     const Formula shown = p.in_degrees(angle) ? degrees_formula(size) : show(size);
     return prose(" through ") + inline_math(shown) + prose(clockwise ? " clockwise" : " anticlockwise");

@@ -88,6 +88,9 @@ std::string draw_rotation_angle(Rng& rng);
 /// The angle text of an exact angle (radians): "120deg".
 std::string angle_text(const GiNaC::ex& radians);
 
+/// True if e is a real number below 0: proven nonzero first, then its sign read from a double.
+bool negative(const GiNaC::ex& e);
+
 class ParamSet;
 /// " through θ anticlockwise" with θ as the parameter was given (degrees or radians), and for a
 /// negative angle " through |θ| clockwise": never "through −90° anticlockwise".

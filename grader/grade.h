@@ -163,6 +163,4 @@ nlohmann::ordered_json score_json(double x);
 /// whole), "feedback", "message", "parsed", "parsed_latex"}. `check --json` and `serve` print it.
 nlohmann::ordered_json check_json(const Verdict& v);
 
-
-
 }  // namespace hamilton

@@ -413,11 +413,9 @@ struct Server::Impl {
         j["attempts_left"] = left_json(attempts_left(rules, stored->number));
         // what the page shows after a reload, so the live line says the same: the points this
         // attempt earned (any penalty taken), the best so far, out of the question's points
-        double best = 0;
-        for (const AttemptRecord& earlier_attempt : db.attempts(who.id))
-            if (earlier_attempt.question == q.id) best = std::max(best, earlier_attempt.awarded);
+        const auto states = question_states(db.attempts(who.id));  // this attempt among them
         j["awarded"] = number(stored->awarded);
-        j["best"] = number(best);
+        j["best"] = number(states.at(q.id).best);
         j["points"] = number(points);
         send_json(res, j);
     }
