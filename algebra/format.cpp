@@ -103,7 +103,18 @@ Term split_term(const ex& e) {
     const auto rank = [](const ex& f) {
         return is_a<function>(f) ? 3 : is_a<power>(f) && is_a<numeric>(f.op(0)) ? 0 : is_a<add>(f) ? 1 : 2;
     };
-    std::stable_sort(t.up.begin(), t.up.end(), [&](const ex& a, const ex& b) { return rank(a) < rank(b); });
+    // within a rank by the printed text: GiNaC's own order hashes type addresses, so it changes
+    // from one run to the next, and √(2−√2)·√(10+2√5) came out either way round
+    if (t.up.size() > 1) {
+        std::vector<std::pair<int, std::string>> keys;
+        for (const ex& f : t.up) keys.emplace_back(rank(f), print(f, Style::text));
+        std::vector<std::size_t> order(t.up.size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+        exvector sorted;
+        for (std::size_t i : order) sorted.push_back(t.up[i]);
+        t.up = std::move(sorted);
+    }
     return t;
 }
 

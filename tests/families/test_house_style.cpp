@@ -197,6 +197,11 @@ TEST_CASE("house style: half angles of the table are printed one way in every te
     // cos 15° cos 22.5° cos 30° + sin 15° sin 22.5° sin 30°, by the double route
     const ex w = cos(Pi / 12) * cos(Pi / 8) * cos(Pi / 6) + sin(Pi / 12) * sin(Pi / 8) * sin(Pi / 6);
     CHECK(abs(ex_to<numeric>((s.answers.at(0).value.components.at(0) - w).evalf())) < numeric(1, 1000000000));
+    // two nested radicals in one term, in the order of their text whatever GiNaC's hash order
+    // (it hashes type addresses, which change from run to run)
+    const Solution e2 = euler->solve({{"yaw", "36deg"}, {"pitch", "45deg"}, {"roll", "72deg"}});
+    CHECK(show(e2.answers.at(0).value.components.at(0)).text ==
+          "((1 + sqrt(5))*sqrt(10 + 2*sqrt(5))*sqrt(2 + sqrt(2)) + (sqrt(5) - 1)*sqrt(10 - 2*sqrt(5))*sqrt(2 - sqrt(2)))/32");
     // 72° about (1,1,0): sin 36°/√2 = √2·√(10−2√5)/8, written with one root
     const Family* rq = find_family("rotation.quaternion");
     REQUIRE(rq);
