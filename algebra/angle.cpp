@@ -3,6 +3,7 @@
 
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
+#include "common/error.h"
 
 #include <ginac/ginac.h>
 
@@ -21,7 +22,7 @@ ArgRange arg_range_from_text(const std::string& text) {
         if (c != ' ') t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (t == "[0,2pi)" || t == "[0,2*pi)" || t == "[0,2π)") return ArgRange::zero_to_two_pi;
     if (t == "(-pi,pi]" || t == "(−pi,pi]" || t == "(-π,π]") return ArgRange::minus_pi_to_pi;
-    throw std::invalid_argument("argument range must be [0,2pi) or (-pi,pi], not \"" + text + "\"");
+    throw LookupError("argument range must be [0,2pi) or (-pi,pi], not \"" + text + "\"");
 }
 
 std::string arg_range_text(ArgRange r) {
@@ -65,7 +66,7 @@ Argument principal_argument(const ex& x_in, const ex& y_in, ArgRange range) {
     const ex x = canonical(x_in), y = canonical(y_in);
     const int sx = sign_of(x), sy = sign_of(y);
     const bool full = range == ArgRange::zero_to_two_pi;
-    if (sx == 0 && sy == 0) throw std::domain_error("principal_argument(): 0 has no argument");
+    if (sx == 0 && sy == 0) throw DomainError("principal_argument(): 0 has no argument");
     if (sy == 0)
         return sx > 0 ? Argument{0, 0, Placement::positive_real}
                       : Argument{Pi, 0, Placement::negative_real};

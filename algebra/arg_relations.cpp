@@ -3,6 +3,7 @@
 
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
+#include "common/error.h"
 
 #include <ginac/ginac.h>
 
@@ -29,7 +30,7 @@ Gaussian prime_over(std::int64_t p) {
         for (std::int64_t c = a - 1; c <= a + 1; ++c)
             if (c > b && c * c == a2) return {c, b};
     }
-    throw std::logic_error("prime_over(): not a sum of two squares");
+    throw InternalError("prime_over(): not a sum of two squares");
 }
 
 /// z / d if d divides z in ℤ[i].

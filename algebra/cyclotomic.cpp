@@ -6,6 +6,7 @@
 #include "algebra/exact_zero.h"
 #include "algebra/format.h"
 #include "algebra/trig_products.h"
+#include "common/error.h"
 
 #include <ginac/ginac.h>
 
@@ -176,7 +177,7 @@ ex inverse_mod(const ex& a, const ex& m, const symbol& u) {
         s1 = s2;
     }
     // r0 is a nonzero constant: the gcd
-    if (r0.degree(u) != 0) throw std::domain_error("not invertible");
+    if (r0.degree(u) != 0) throw DomainError("not invertible");
     return expand(s0 / r0);
 }
 

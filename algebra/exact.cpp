@@ -142,7 +142,7 @@ constexpr std::size_t kMaxRationalisedNodes = 400;
 /// multiplying with conjugates, one prime radical at a time.
 ex reciprocal(const ex& b) {
     if (is_a<numeric>(b)) {
-        if (b.is_zero()) throw std::domain_error("canonical(): division by zero");
+        if (b.is_zero()) throw DomainError("canonical(): division by zero");
         return ex(ex_to<numeric>(b).inverse());
     }
     // a divisor this large only comes from hostile input (functions and nested radicals
@@ -159,7 +159,7 @@ ex reciprocal(const ex& b) {
         numerator = expand(numerator * conj);
         denominator = expand(denominator * conj);
     }
-    if (denominator.is_zero()) throw std::domain_error("canonical(): division by zero");
+    if (denominator.is_zero()) throw DomainError("canonical(): division by zero");
     if (is_a<numeric>(denominator)) return expand(numerator * ex_to<numeric>(denominator).inverse());
     return expand(numerator * pow(denominator, -1));
 }
@@ -491,7 +491,7 @@ ex rebuild(const ex& e) {
         const ex a = canon(e.op(0));
         if (rational_multiple_of_pi(a)) {
             const ex c = exact_cos(a);
-            if (c.is_zero()) throw std::domain_error("tan(): undefined at an odd multiple of pi/2");
+            if (c.is_zero()) throw DomainError("tan(): undefined at an odd multiple of pi/2");
             return canon(exact_sin(a) * pow(c, -1));
         }
         return tan(a);

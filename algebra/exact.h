@@ -1,6 +1,8 @@
 // Exact arithmetic helpers: the canonical form of radicals, exact trig of rational multiples of π.
 #pragma once
 
+#include "common/error.h"
+
 #include <ginac/ex.h>
 #include <ginac/numeric.h>
 
@@ -46,9 +48,9 @@ bool is_flat_canonical(const GiNaC::ex& e);
 /// Thrown by canonical() instead of expanding a product of more than 20,000 terms (sums
 /// multiplied out, a divisor rationalised by conjugates): only hostile input gets there,
 /// and the expansion would take seconds and gigabytes.
-class CanonicalTooLarge : public std::length_error {
+class CanonicalTooLarge : public Error {
 public:
-    using std::length_error::length_error;
+    explicit CanonicalTooLarge(const std::string& message) : Error(message, Status::usage, 422) {}
 };
 
 /// While one is alive, canonical() remembers its results for expressions it had to rebuild

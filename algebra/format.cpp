@@ -4,6 +4,7 @@
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
 #include "algebra/quaternion.h"
+#include "common/error.h"
 
 #include <ginac/ginac.h>
 
@@ -432,7 +433,7 @@ Formula show(const Value& v) {
             return out + Formula("]", " \\end{pmatrix}");
         }
     }
-    throw std::logic_error("show(Value): unknown kind");
+    throw InternalError("show(Value): unknown kind");
 }
 
 std::vector<std::string> component_texts(const Value& v) {

@@ -3,6 +3,7 @@
 
 #include "algebra/exact.h"
 #include "algebra/value.h"
+#include "common/error.h"
 
 #include <ginac/ginac.h>
 
@@ -43,12 +44,12 @@ bool Quaternion::is_zero() const {
 }
 
 Quaternion Quaternion::inverse() const {
-    if (is_zero()) throw std::domain_error("Quaternion::inverse(): zero quaternion");
+    if (is_zero()) throw DomainError("Quaternion::inverse(): zero quaternion");
     return conjugate().scaled(1 / squaredNorm());
 }
 
 Quaternion Quaternion::normalized() const {
-    if (is_zero()) throw std::domain_error("Quaternion::normalized(): zero quaternion");
+    if (is_zero()) throw DomainError("Quaternion::normalized(): zero quaternion");
     return scaled(1 / norm());
 }
 

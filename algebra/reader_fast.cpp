@@ -21,7 +21,10 @@ namespace {
 using namespace reading;
 
 /// Thrown to decline: read_answer must read this answer.
-struct Decline {};
+/// The fast reader's way of saying "not mine": read_answer reads the input instead.
+struct Decline : Error {
+    Decline() : Error("the fast reader declines", Status::failure) {}
+};
 
 [[noreturn]] void decline() { throw Decline{}; }
 

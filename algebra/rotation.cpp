@@ -2,6 +2,7 @@
 #include "algebra/rotation.h"
 
 #include "algebra/exact.h"
+#include "common/error.h"
 
 #include <ginac/ginac.h>
 
@@ -22,7 +23,7 @@ Vec3 cross(const Vec3& a, const Vec3& b) {
 
 Vec3 normalise(const Vec3& n) {
     const ex len = length(n);
-    if (len.is_zero()) throw std::domain_error("normalise(): zero axis");
+    if (len.is_zero()) throw DomainError("normalise(): zero axis");
     return {canonical(n[0] / len), canonical(n[1] / len), canonical(n[2] / len)};
 }
 

@@ -13,18 +13,19 @@
 #pragma once
 
 #include "algebra/reader_bounds.h"
+#include "common/error.h"
 
 #include <array>
 #include <cstdint>
-#include <exception>
 #include <string>
 
 namespace hamilton {
 
 /// Thrown when a Surd operation cannot be carried out exactly in machine integers.
-class SurdOverflow : public std::exception {
+/// Callers catch it and go the exact way instead; it never reaches a user.
+class SurdOverflow : public Error {
 public:
-    const char* what() const noexcept override { return "surd arithmetic out of range"; }
+    SurdOverflow() : Error("surd arithmetic out of range", Status::failure) {}
 };
 
 /// A rational number num/den in lowest terms, den > 0, |num| and den at most INT64_MAX.

@@ -1,6 +1,8 @@
 // Value: kinds and constructors.
 #include "algebra/value.h"
 
+#include "common/error.h"
+
 #include <stdexcept>
 
 namespace hamilton {
@@ -27,7 +29,7 @@ std::string_view kind_name(Kind kind) {
 Kind kind_from_name(std::string_view name) {
     for (const auto& k : kKinds)
         if (k.name == name) return k.kind;
-    throw std::invalid_argument("kind_from_name(): unknown kind \"" + std::string(name) + "\"");
+    throw LookupError("kind_from_name(): unknown kind \"" + std::string(name) + "\"");
 }
 
 std::size_t component_count(Kind kind) {
@@ -43,7 +45,7 @@ Value Value::point(const GiNaC::ex& x, const GiNaC::ex& y, const GiNaC::ex& z) {
     return {Kind::point, {x, y, z}};
 }
 Value Value::matrix(std::vector<GiNaC::ex> row_major) {
-    if (row_major.size() != 9) throw std::invalid_argument("Value::matrix(): need 9 entries");
+    if (row_major.size() != 9) throw InternalError("Value::matrix(): need 9 entries");
     return {Kind::matrix, std::move(row_major)};
 }
 

@@ -63,10 +63,9 @@ int generate(const GenerateOptions& o) {
     const auto with_templates = [own_templates](auto&& work) {
         try {
             return work();
-        } catch (const Error&) {
-            throw;
-        } catch (const std::exception& e) {
-            throw Error(e.what(), own_templates ? Error::Status::usage : Error::Status::failure);
+        } catch (const TemplateError& e) {
+            if (own_templates) throw;
+            throw Error(e.what(), Error::Status::failure);
         }
     };
     const Templates templates = with_templates(

@@ -130,7 +130,7 @@ int run_check(const CheckOptions& o, const CLI::App& cmd) {
         question = prepare_question(family, params, single ? std::string() : part_name);
     } catch (const ParamError& e) {
         throw UsageError(std::string(family.name()) + ": " + e.param() + ": " + e.what());
-    } catch (const std::out_of_range& e) {
+    } catch (const LookupError& e) {
         throw UsageError(e.what());
     }
     const Verdict v = check_answer(*question, options, o.answer);

@@ -1,6 +1,7 @@
 // write_file_atomically: temporary file, fsync, rename.
 #include "common/atomic_file.h"
 
+#include "common/error.h"
 #include "common/interrupt.h"
 
 #include <fcntl.h>
@@ -20,25 +21,25 @@ namespace fs = std::filesystem;
 
 void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write, Folders folders) {
     const fs::path target = fs::absolute(path).lexically_normal();
-    if (target.filename().empty()) throw std::runtime_error(path.string() + ": not a file name");
+    if (target.filename().empty()) throw SystemError(path.string() + ": not a file name");
     std::error_code ec;
-    if (fs::is_directory(target, ec)) throw std::runtime_error(path.string() + " is a directory");
+    if (fs::is_directory(target, ec)) throw SystemError(path.string() + " is a directory");
     const fs::path dir = target.parent_path();
     if (folders == Folders::create) {
         fs::create_directories(dir, ec);
-        if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+        if (ec) throw SystemError("cannot create " + dir.string() + ": " + ec.message());
     }
 
     std::string tmpl = (dir / ("." + target.filename().string() + ".hamilton-XXXXXX")).string();
     std::vector<char> buf(tmpl.begin(), tmpl.end());
     buf.push_back('\0');
     const int fd = ::mkstemp(buf.data());
-    if (fd < 0) throw std::runtime_error("cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno));
+    if (fd < 0) throw SystemError("cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno));
     const std::string tmp(buf.data());
     const OnInterrupt remove_tmp([tmp] { ::unlink(tmp.c_str()); });  // after a rename, nothing to remove
     const auto fail = [&](const std::string& what, int err) {
         ::unlink(tmp.c_str());
-        throw std::runtime_error(what + (err ? std::string(": ") + std::strerror(err) : std::string()));
+        throw SystemError(what + (err ? std::string(": ") + std::strerror(err) : std::string()));
     };
     // mkstemp makes 0600; an output is an ordinary file (0666 less the umask)
     const mode_t mask = ::umask(0);
@@ -53,7 +54,7 @@ void write_file_atomically(const fs::path& path, const std::function<void(std::o
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         write(out);
         out.flush();
-        if (!out) throw std::runtime_error("cannot write " + path.string() + " (disk full?)");
+        if (!out) throw SystemError("cannot write " + path.string() + " (disk full?)");
     } catch (...) {
         ::unlink(tmp.c_str());  // whatever stopped the writer, no temporary file stays behind
         throw;

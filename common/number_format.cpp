@@ -1,6 +1,8 @@
 // format_decimal (number_format.h): fmt's fixed notation, trimmed.
 #include "common/number_format.h"
 
+#include "common/error.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -9,8 +11,8 @@
 namespace hamilton {
 
 std::string format_decimal(double x, int places) {
-    if (!std::isfinite(x)) throw std::invalid_argument("format_decimal(): not a finite number");
-    if (places < 0) throw std::invalid_argument("format_decimal(): a negative number of places");
+    if (!std::isfinite(x)) throw InternalError("format_decimal(): not a finite number");
+    if (places < 0) throw InternalError("format_decimal(): a negative number of places");
     std::string s = fmt::format("{:.{}f}", x, places);  // fmt ignores the locale without 'L'
     if (s.find('.') != std::string::npos) {
         while (s.back() == '0') s.pop_back();

@@ -146,7 +146,7 @@ std::pair<std::vector<Step>, C> divide_steps(const Formula& lhs, const std::stri
                                              const std::string& wname, const C& w) {
     const ex c = w.first, d = w.second;
     const ex n2 = canonical(c * c + d * d);
-    if (n2.is_zero()) throw std::domain_error(wname + " must not be 0: division by zero");
+    if (n2.is_zero()) throw DomainError(wname + " must not be 0: division by zero");
     auto [num_steps, num] = multiply_steps(sym(zname + " conj(" + wname + ")", zname + "\\bar{" + wname + "}"), z, {c, -d});
     std::vector<Step> steps;
     steps.push_back(make_step("Multiply numerator and denominator by the conjugate of the denominator",
@@ -310,7 +310,7 @@ Formula placement_sentence(Placement pl, const C& z) {
 ArgRange polar_range(const ParamSet& p) {
     try {
         return arg_range_from_text(p.text("argument"));
-    } catch (const std::invalid_argument& e) {
+    } catch (const LookupError& e) {
         throw ParamError("argument", e.what());
     }
 }

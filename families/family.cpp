@@ -1,6 +1,7 @@
 // Family defaults and the registry of every family.
 #include "families/family.h"
 
+#include "common/error.h"
 #include "families/steps.h"
 
 namespace hamilton {
@@ -15,7 +16,7 @@ Kind Family::part_kind(const std::string& part) const {
     for (const auto& p : parts())
         if (p.name == part) return p.kind;
     if (const ChainStep* step = steps().find(part)) return step->part.kind;
-    throw std::out_of_range(std::string(name()) + " has no part \"" + part + "\"");
+    throw LookupError(std::string(name()) + " has no part \"" + part + "\"");
 }
 
 // Defined with the families (families_*.cpp), in the contract's order.

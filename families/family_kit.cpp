@@ -3,6 +3,7 @@
 
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
+#include "common/error.h"
 
 #include <ginac/ginac.h>
 
@@ -138,7 +139,7 @@ std::string draw_rotation_angle(Rng& rng) {
 
 std::string angle_text(const ex& radians) {
     auto q = rational_multiple_of_pi(radians);
-    if (!q) throw std::invalid_argument("angle_text(): not a rational multiple of pi");
+    if (!q) throw InternalError("angle_text(): not a rational multiple of pi");
     const numeric deg = *q * 180;
     std::ostringstream os;
     os << deg << "deg";
@@ -212,8 +213,11 @@ Solution FunctionFamily::solve(const Params& params) const {
                 a.label_latex = p.label_latex.empty() ? latex_escape(p.name) : p.label_latex;
             }
         return s;
-    } catch (const std::domain_error& e) {
+    } catch (const DomainError& e) {
         // a degenerate value (division by zero, zero axis) names no single parameter
+        throw ParamError(ps.all().empty() ? "" : ps.all().front().first, e.what());
+    } catch (const std::domain_error& e) {
+        // GiNaC's pole_error (a function evaluated at a pole): the same
         throw ParamError(ps.all().empty() ? "" : ps.all().front().first, e.what());
     }
 }

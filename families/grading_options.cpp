@@ -1,6 +1,8 @@
 // Grading mode names as the spec and the key write them.
 #include "families/grading_options.h"
 
+#include "common/error.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -19,7 +21,7 @@ GradingMode grading_mode_from_name(const std::string& name) {
     if (name == "auto") return GradingMode::automatic;
     if (name == "exact") return GradingMode::exact;
     if (name == "numeric") return GradingMode::numeric;
-    throw std::invalid_argument("grading mode must be auto, exact or numeric, not \"" + name + "\"");
+    throw LookupError("grading mode must be auto, exact or numeric, not \"" + name + "\"");
 }
 
 std::string points_problem(double p) {
@@ -40,7 +42,7 @@ AnswerForm answer_form_from_name(const std::string& name) {
     if (name == "evaluated") return AnswerForm::evaluated;
     if (name == "any") return AnswerForm::any;
     if (name == "simplest") return AnswerForm::simplest;
-    throw std::invalid_argument("answer form must be evaluated, any or simplest, not \"" + name + "\"");
+    throw LookupError("answer form must be evaluated, any or simplest, not \"" + name + "\"");
 }
 
 double half_unit_of_places(int places) { return 0.5 * std::pow(10.0, -places); }

@@ -1,6 +1,7 @@
 // Solution helpers: answer lookup, prose and inline math.
 #include "families/solution.h"
 
+#include "common/error.h"
 #include "families/param_set.h"
 
 #include <algorithm>
@@ -13,7 +14,7 @@ const Value& Solution::answer(const std::string& part) const { return part_answe
 const PartAnswer& Solution::part_answer(const std::string& part) const {
     for (const auto& a : answers)
         if (a.part == part) return a;
-    throw std::out_of_range("Solution::answer(): no part \"" + part + "\" in " + family);
+    throw LookupError("Solution::answer(): no part \"" + part + "\" in " + family);
 }
 
 Formula show_answer(const PartAnswer& a) {

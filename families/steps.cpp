@@ -4,6 +4,7 @@
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
 #include "algebra/format.h"
+#include "common/error.h"
 #include "families/param_set.h"
 
 #include <ginac/ginac.h>
@@ -26,13 +27,13 @@ namespace {
 
 const StepChain& chain_of(const Family& family) {
     const StepChain& chain = family.steps();
-    if (chain.empty()) throw std::logic_error(std::string(family.name()) + " cannot be asked in steps");
+    if (chain.empty()) throw LookupError(std::string(family.name()) + " cannot be asked in steps");
     return chain;
 }
 
 const ChainStep& step_of(const Family& family, const std::string& part) {
     const ChainStep* step = chain_of(family).find(part);
-    if (!step) throw std::out_of_range(std::string(family.name()) + " has no step \"" + part + "\"");
+    if (!step) throw LookupError(std::string(family.name()) + " has no step \"" + part + "\"");
     return *step;
 }
 
@@ -50,7 +51,7 @@ Solution solve_in_steps(const Family& family, const Params& params) {
         for (const std::string& d : step.depends) inputs.push_back(known.at(d));
         std::vector<Step> scratch;  // the worked solution is the family's own, whole
         const std::optional<Value> v = step.value(ps, inputs, scratch);
-        if (!v) throw std::logic_error(std::string(family.name()) + ": step " + step.part.name + " has no value");
+        if (!v) throw InternalError(std::string(family.name()) + ": step " + step.part.name + " has no value");
         known[step.part.name] = *v;
         PartAnswer a{step.part.name, *v};
         a.symbol_latex = step.part.symbol_latex.empty() ? "\\text{" + latex_escape(step.part.name) + "}" : step.part.symbol_latex;
@@ -77,13 +78,15 @@ std::optional<Value> step_value(const Family& family, const Params& params, cons
 
 StepWork step_work(const Family& family, const Params& params, const std::string& part, const std::vector<Value>& inputs) {
     const ChainStep& step = step_of(family, part);
-    if (inputs.size() != step.depends.size()) throw std::invalid_argument("step_work(): one value per dependency");
+    if (inputs.size() != step.depends.size()) throw InternalError("step_work(): one value per dependency");
     const CanonicalMemo memo;
     StepWork w;
     try {
         w.value = step.value(ParamSet(family, params), inputs, w.steps);
-    } catch (const std::domain_error&) {
+    } catch (const DomainError&) {
         w.value = std::nullopt;  // an earlier value that cannot be used (a zero quaternion to invert)
+    } catch (const std::domain_error&) {
+        w.value = std::nullopt;  // GiNaC's pole_error: the same, met inside a function
     }
     if (!w.value) w.steps.clear();
     return w;

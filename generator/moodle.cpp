@@ -3,6 +3,7 @@
 
 #include "algebra/angle.h"
 #include "algebra/exact_zero.h"
+#include "common/error.h"
 #include "common/number_format.h"
 #include "families/family.h"
 #include "generator/latex_printer.h"
@@ -260,7 +261,7 @@ void add_html(pugi::xml_node parent, const char* element, const std::string& htm
 double moodle_default_tolerance(double value) { return 0.001 * std::max(1.0, std::fabs(value)); }
 
 std::string moodle_decimal(double x, int significant) {
-    if (!std::isfinite(x)) throw std::runtime_error("cannot write a value that is not a finite number");
+    if (!std::isfinite(x)) throw InternalError("moodle_decimal(): cannot write a value that is not a finite number");
     if (x == 0) return "0";
     significant = std::clamp(significant, 1, 17);
     const int exponent = static_cast<int>(std::floor(std::log10(std::fabs(x))));
@@ -293,7 +294,7 @@ std::vector<MoodleField> moodle_fields(const Sheet& sheet, const Exercise& e) {
             // the double's leftover 1.08e-19
             if (std::fabs(f.value) < 1e-9 && is_zero_exactly(c) == Truth::yes) f.value = 0;
             if (!std::isfinite(f.value))
-                throw std::runtime_error(sheet.spec_of(e).id + ": a component of the answer has no finite value");
+                throw Error(sheet.spec_of(e).id + ": a component of the answer has no finite value", Error::Status::failure);
             // numeric: its absolute tolerance; auto and exact: the decimal rule's bound for a
             // decimal typed to the places the question asks for
             f.tolerance = g.mode != GradingMode::numeric ? half_unit_of_places(decimal_places_for(g))

@@ -1,6 +1,7 @@
 // pdflatex in parallel worker threads; each run a spawned process in the build folder, the preamble precompiled once.
 #include "generator/pdf.h"
 
+#include "common/error.h"
 #include "generator/shared_pictures.h"
 
 #include "common/interrupt.h"
@@ -218,7 +219,7 @@ std::string file_text(const fs::path& p) {
 void write_text(const fs::path& p, const std::string& text) {
     std::ofstream out(p, std::ios::binary | std::ios::trunc);
     out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + p.string());
+    if (!out.flush()) throw SystemError("cannot write " + p.string());
 }
 
 std::string first_error(const std::string& log) {
@@ -443,7 +444,7 @@ bool EarlyFormat::wait() {
 PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_files, const PdfOptions& opts) {
     const std::string pdflatex = find_pdflatex();
     if (pdflatex.empty())
-        throw std::runtime_error("--pdf needs pdflatex, which is not on PATH (Debian: apt install texlive-latex-extra)");
+        throw SystemError("--pdf needs pdflatex, which is not on PATH (Debian: apt install texlive-latex-extra)");
     const std::string pdftex = find_on_path("pdftex");
     unsigned jobs = opts.jobs ? opts.jobs : std::max(1u, std::thread::hardware_concurrency());
     jobs = std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(1, tex_files.size())));

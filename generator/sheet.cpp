@@ -81,6 +81,13 @@ std::string context(const ExerciseSpec& ex, int variant) {
     return "exercise " + ex.id + " (variant " + std::to_string(variant) + ")";
 }
 
+/// `cause` said again with the exercise it is about; one of ours keeps its statuses, anything
+/// else (an exception of a library) is a failure of the tool.
+Error with_context(const std::string& where, const std::exception& cause) {
+    if (const auto* e = dynamic_cast<const Error*>(&cause)) return Error(where + ": " + e->what(), e->status(), e->http_status());
+    return Error(where + ": " + cause.what(), Error::Status::failure);
+}
+
 }  // namespace
 
 Sheet build_sheet(SheetSpec spec, std::vector<Student> roster) {
@@ -111,7 +118,7 @@ Sheet build_sheet(SheetSpec spec, std::vector<Student> roster) {
                                         ex.field(is_fixed(ex, err.param()) ? "params." + err.param() : "params"),
                                         err.what());
                     } catch (const std::exception& err) {
-                        throw std::runtime_error(context(ex, v) + ": " + err.what());
+                        throw with_context(context(ex, v), err);
                     }
                     fixed_cache[i] = std::move(e);
                 }
@@ -140,7 +147,7 @@ Sheet build_sheet(SheetSpec spec, std::vector<Student> roster) {
                     last_param = err.param();
                     continue;
                 } catch (const std::exception& err) {
-                    throw std::runtime_error(context(ex, v) + ": " + err.what());
+                    throw with_context(context(ex, v), err);
                 }
                 if (auto broken = broken_draw_rule(rules, *ex.family, drawn_only(ex, e.params), e.solution)) {
                     last_broken_rule = std::move(*broken);
@@ -233,7 +240,7 @@ namespace {
 
 std::string read_file(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
-    if (!in) throw std::runtime_error(p.string() + ": cannot open the template: " + std::strerror(errno));
+    if (!in) throw TemplateError(p.string() + ": cannot open the template: " + std::strerror(errno));
     std::ostringstream ss;
     ss << in.rdbuf();
     return ss.str();
@@ -377,10 +384,10 @@ std::string render(const std::string& tmpl_text, const std::string& name, const 
     // set its own delimiters by starting with a {{=… …=}} tag.
     const std::string text = tmpl_text.rfind("{{=", 0) == 0 ? tmpl_text : "{{=<< >>=}}" + tmpl_text;
     mustache m(text);
-    if (!m.is_valid()) throw std::runtime_error("template " + name + ": " + m.error_message());
+    if (!m.is_valid()) throw TemplateError("template " + name + ": " + m.error_message());
     m.set_custom_escape([](const std::string& s) { return prose_latex(s); });
     std::string out = m.render(d);
-    if (!m.is_valid()) throw std::runtime_error("template " + name + ": " + m.error_message());
+    if (!m.is_valid()) throw TemplateError("template " + name + ": " + m.error_message());
     // a template comment or a delimiter tag at the top leaves empty lines (the mustache
     // library keeps their newlines); the file starts at its first line of content
     out.erase(0, out.find_first_not_of('\n'));
@@ -441,7 +448,7 @@ std::string cm(double x) {
 }  // namespace
 
 std::string render_answer_table(const Sheet& sheet, const Templates& t) {
-    if (sheet.variants.empty()) throw std::logic_error("render_answer_table(): a sheet without variants");
+    if (sheet.variants.empty()) throw InternalError("render_answer_table(): a sheet without variants");
     // the narrowest column that holds every answer's widest unbreakable piece, and the
     // label column wide enough for the longest id
     double need_units = 8;
@@ -552,18 +559,18 @@ bool plain_name(const std::string& name) {
 
 Staging::Staging(const fs::path& dir) : dir_(normalised_dir(dir)) {
     if (dir_.filename().empty() || dir_ == dir_.root_path())
-        throw std::runtime_error("cannot write into " + dir_.string() + ": choose an output directory");
+        throw SystemError("cannot write into " + dir_.string() + ": choose an output directory");
     std::error_code ec;
     if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec))
-        throw std::runtime_error(dir_.string() + " exists and is not a directory");
+        throw SystemError(dir_.string() + " exists and is not a directory");
     const fs::path parent = dir_.parent_path();
     fs::create_directories(parent, ec);
-    if (ec) throw std::runtime_error("cannot create " + parent.string() + ": " + ec.message());
+    if (ec) throw SystemError("cannot create " + parent.string() + ": " + ec.message());
     std::string tmpl = (parent / ("." + dir_.filename().string() + ".hamilton-XXXXXX")).string();
     std::vector<char> buf(tmpl.begin(), tmpl.end());
     buf.push_back('\0');
     if (!::mkdtemp(buf.data()))
-        throw std::runtime_error("cannot create a temporary directory in " + parent.string() + ": " +
+        throw SystemError("cannot create a temporary directory in " + parent.string() + ": " +
                                  std::strerror(errno));
     tmp_ = fs::path(buf.data());
 }
@@ -574,7 +581,7 @@ Staging::~Staging() {
 }
 
 void Staging::write(const OutputFile& f) {
-    if (!plain_name(f.name)) throw std::logic_error("Staging::write(): not a plain file name: " + f.name);
+    if (!plain_name(f.name)) throw InternalError("Staging::write(): not a plain file name: " + f.name);
     // on disk before commit() renames it into place; never in a staging folder made again
     write_file_atomically(tmp_ / f.name, f.content, Folders::must_exist);
 }
@@ -582,25 +589,25 @@ void Staging::write(const OutputFile& f) {
 void Staging::commit(const std::vector<std::string>& names) {
     std::error_code ec;
     fs::create_directories(dir_, ec);
-    if (ec) throw std::runtime_error("cannot create " + dir_.string() + ": " + ec.message());
+    if (ec) throw SystemError("cannot create " + dir_.string() + ": " + ec.message());
     for (const std::string& n : names) {
-        if (!plain_name(n)) throw std::logic_error("Staging::commit(): not a plain file name: " + n);
+        if (!plain_name(n)) throw InternalError("Staging::commit(): not a plain file name: " + n);
         fs::rename(tmp_ / n, dir_ / n, ec);
-        if (ec) throw std::runtime_error("cannot move " + n + " into " + dir_.string() + ": " + ec.message());
+        if (ec) throw SystemError("cannot move " + n + " into " + dir_.string() + ": " + ec.message());
     }
 }
 
 void Staging::commit_folder(const std::string& name) {
-    if (!plain_name(name)) throw std::logic_error("Staging::commit_folder(): not a plain file name: " + name);
+    if (!plain_name(name)) throw InternalError("Staging::commit_folder(): not a plain file name: " + name);
     std::error_code ec;
     if (!fs::is_directory(tmp_ / name, ec)) return;
     // the old one moves into the staging directory, which the destructor removes
     if (fs::exists(dir_ / name, ec)) {
         fs::rename(dir_ / name, tmp_ / (name + ".old"), ec);
-        if (ec) throw std::runtime_error("cannot replace " + (dir_ / name).string() + ": " + ec.message());
+        if (ec) throw SystemError("cannot replace " + (dir_ / name).string() + ": " + ec.message());
     }
     fs::rename(tmp_ / name, dir_ / name, ec);
-    if (ec) throw std::runtime_error("cannot move " + name + " into " + dir_.string() + ": " + ec.message());
+    if (ec) throw SystemError("cannot move " + name + " into " + dir_.string() + ": " + ec.message());
 }
 
 }  // namespace hamilton

@@ -53,6 +53,13 @@ Sheet build_sheet(SheetSpec spec, std::vector<Student> roster = {});
 /// CONTRACT.md's key.json object.
 nlohmann::ordered_json key_json(const Sheet& sheet);
 
+/// A template that cannot be read or rendered. A usage error when the teacher's own templates
+/// are at fault; `generate` says a failure when the built-in ones are (a broken install).
+class TemplateError : public Error {
+public:
+    explicit TemplateError(const std::string& message) : Error(message, Status::usage) {}
+};
+
 /// The LaTeX templates (templates/sheet.tex, templates/solutions.tex).
 struct Templates {
     std::string sheet;

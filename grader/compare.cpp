@@ -184,11 +184,12 @@ std::string compare_line(std::string_view line) {
         EquivalenceOptions eo;
         eo.mode = GradingMode::exact;
         if (in.contains("mode")) {
+            const std::string why = "\"mode\" must be \"exact\", \"auto\" or \"numeric\"";
+            if (!in["mode"].is_string()) return error_line(id, why);
             try {
-                if (!in["mode"].is_string()) throw std::invalid_argument("mode");
                 eo.mode = grading_mode_from_name(in["mode"].get<std::string>());
-            } catch (const std::exception&) {
-                return error_line(id, "\"mode\" must be \"exact\", \"auto\" or \"numeric\"");
+            } catch (const LookupError&) {
+                return error_line(id, why);
             }
         }
         if (in.contains("tolerance") && !in["tolerance"].is_null()) {

@@ -91,11 +91,12 @@ GradingOptions read_grading(const ordered_json& q, const std::string& file, cons
     }
     if (g.contains("form") && !g["form"].is_null()) {
         const auto& f = g["form"];
+        const auto fail = [&] { key_fail(file, path + ".grading.form", "expected \"evaluated\", \"any\" or \"simplest\""); };
+        if (!f.is_string()) fail();
         try {
-            if (!f.is_string()) throw std::invalid_argument("form");
             o.form = answer_form_from_name(f.get<std::string>());
-        } catch (const std::exception&) {
-            key_fail(file, path + ".grading.form", "expected \"evaluated\", \"any\" or \"simplest\"");
+        } catch (const LookupError&) {
+            fail();
         }
     }
     return o;
@@ -244,7 +245,7 @@ AnswerKey parse_key(const ordered_json& key, const std::string& file) {
                                             : prepare_question(*family, params, part);
                     } catch (const ParamError& e) {
                         key_fail(file, qpath + ".params." + e.param(), e.what());
-                    } catch (const std::out_of_range&) {
+                    } catch (const LookupError&) {
                         key_fail(file, apath, fmt::format("{} has no part {}", family->name(), quote_text(part)));
                     } catch (const std::exception& e) {
                         key_fail(file, qpath, e.what());

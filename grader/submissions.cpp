@@ -1,4 +1,5 @@
 // The submissions CSV streamed through libcsv, each answer graded as its row arrives.
+#include "common/error.h"
 #include "grader/grade.h"
 
 #include "grader/cells.h"
@@ -345,7 +346,7 @@ private:
 struct Parser {
     csv_parser p;
     Parser() {
-        if (csv_init(&p, 0) != 0) throw std::runtime_error("csv_init(): out of memory");
+        if (csv_init(&p, 0) != 0) throw SystemError("csv_init(): out of memory");
     }
     ~Parser() { csv_free(&p); }
     Parser(const Parser&) = delete;

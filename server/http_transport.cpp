@@ -3,6 +3,8 @@
 // includes Beast or Asio: they take long to compile.
 #include "server/http_transport.h"
 
+#include "common/error.h"
+
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -329,12 +331,12 @@ int HttpTransport::bind(const std::string& host, int port) {
             i.acceptor.close(ignored);
         }
     }
-    throw std::runtime_error("cannot listen on " + host + ":" + std::to_string(port) + " (" + ec.message() + ")");
+    throw SystemError("cannot listen on " + host + ":" + std::to_string(port) + " (" + ec.message() + ")");
 }
 
 void HttpTransport::run() {
     Impl& i = *impl_;
-    if (!i.acceptor.is_open()) throw std::logic_error("HttpTransport::run(): bind() first");
+    if (!i.acceptor.is_open()) throw InternalError("HttpTransport::run(): bind() first");
     i.accept();
     std::vector<std::thread> more;
     for (int n = 1; n < i.limits.io_threads; ++n) more.emplace_back([&i] { i.io.run(); });

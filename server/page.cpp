@@ -1,6 +1,7 @@
 // Server-rendered HTML: every dynamic string goes through html_escape; the script adds KaTeX and the API calls.
 #include "server/page.h"
 
+#include "common/error.h"
 #include "common/number_format.h"
 #include "common/text.h"
 #include "grader/grade.h"
@@ -199,7 +200,7 @@ namespace {
 
 std::string read_whole(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
-    if (!in) throw std::runtime_error(p.string() + ": cannot read (is libjs-katex installed?)");
+    if (!in) throw SystemError(p.string() + ": cannot read (is libjs-katex installed?)");
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();

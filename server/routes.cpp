@@ -45,11 +45,13 @@ constexpr const char* kContentSecurityPolicy =
     "font-src 'self'; img-src 'self' data:; "
     "connect-src 'self'; form-action 'self'; base-uri 'none'; frame-ancestors 'none'";
 
-/// The error of one request: its HTTP status and the sentence for {"error": …}.
-struct HttpError {
-    int status;
-    std::string message;
-    int retry_after = 0;  ///< seconds, for a 429's Retry-After header
+/// The refusal of one request: its HTTP status and the sentence for {"error": …}. A 4xx is
+/// the request's fault (usage), a 5xx the server's (failure).
+class HttpError : public Error {
+public:
+    HttpError(int http_status, const std::string& message, int retry_after = 0)
+        : Error(message, http_status < 500 ? Status::usage : Status::failure, http_status), retry_after(retry_after) {}
+    int retry_after;  ///< seconds, for a 429's Retry-After header
 };
 
 /// A request over its rate limit: 429, with when to try again.
@@ -164,6 +166,7 @@ struct Server::Impl {
             }
             if (!routed) res.status = 404;
         } catch (const std::exception& e) {
+            // not one of ours (a library's): the server's fault, said as it is
             res = HttpResponse{};
             send_error(res, 500, std::string("internal error: ") + e.what());
         } catch (...) {
@@ -197,15 +200,19 @@ struct Server::Impl {
         if (!res.has_header("Cache-Control")) res.set_header("Cache-Control", "no-store");
     }
 
-    /// Adds a route whose handler's HttpError becomes its JSON reply.
+    /// Adds a route whose handler's errors become its JSON reply, each with the HTTP status it
+    /// carries: a user error a 4xx with its one line, never a 500.
     template <class F>
     void route(const char* method, const char* path, F f) {
         table.push_back({method, std::regex(path), [this, f](const HttpRequest& req, HttpResponse& res) {
                              try {
                                  (this->*f)(req, res);
                              } catch (const HttpError& e) {
-                                 send_error(res, e.status, e.message);
+                                 send_error(res, e.http_status(), e.what());
                                  if (e.retry_after > 0) res.set_header("Retry-After", std::to_string(e.retry_after));
+                             } catch (const Error& e) {
+                                 res = HttpResponse{};
+                                 send_error(res, e.http_status(), e.what());
                              }
                          }});
     }

@@ -1,6 +1,8 @@
 // Tokens through libsodium: randombytes_buf, crypto_generichash, sodium_memcmp.
 #include "server/secrets.h"
 
+#include "common/error.h"
+
 #include <sodium.h>
 
 #include <algorithm>
@@ -16,7 +18,7 @@ constexpr std::size_t kTokenChars = 43;  // ceil(32 · 4 / 3), no padding
 
 void start_sodium() {
     static const bool ok = sodium_init() >= 0;
-    if (!ok) throw std::runtime_error("libsodium cannot start");
+    if (!ok) throw SystemError("libsodium cannot start");
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ TEST_CASE("angle: axes and quadrants in [0, 2pi) and (-pi, pi]") {
     CHECK(same(principal_argument(1, -1, ArgRange::zero_to_two_pi).theta, 7 * Pi / 4));
     CHECK(same(principal_argument(1, -1, ArgRange::minus_pi_to_pi).theta, -Pi / 4));
     CHECK(same(principal_argument(2 + sqrt(ex(3)), 1, ArgRange::zero_to_two_pi).theta, Pi / 12));
-    CHECK_THROWS_AS(principal_argument(0, 0, ArgRange::zero_to_two_pi), std::domain_error);
+    CHECK_THROWS_AS(principal_argument(0, 0, ArgRange::zero_to_two_pi), DomainError);
 }
 
 TEST_CASE("angle: an argument off the table is atan of the exact ratio, placed by quadrant") {

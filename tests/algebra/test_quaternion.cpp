@@ -64,7 +64,7 @@ TEST_CASE("quaternion: the exercise q1 q2 conj(q1) with q1 = 1 + i - 4j + 6k, q2
 }
 
 TEST_CASE("quaternion: the zero quaternion has no inverse") {
-    CHECK_THROWS_AS(Quaternion().inverse(), std::domain_error);
+    CHECK_THROWS_AS(Quaternion().inverse(), DomainError);
 }
 
 TEST_CASE("quaternion: random identities |pq| = |p||q|, q q^-1 = 1, conj(pq) = conj(q) conj(p)") {

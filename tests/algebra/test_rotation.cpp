@@ -53,7 +53,7 @@ TEST_CASE("rotation: the notes' triangle turned 60 degrees about z, area 3 sqrt(
 TEST_CASE("rotation: a non-unit axis is normalised, and a zero axis is refused") {
     const Vec3 n = normalise({1, 2, 2});
     CHECK(same_point(n, {ex_of("1/3"), ex_of("2/3"), ex_of("2/3")}));
-    CHECK_THROWS_AS(normalise({0, 0, 0}), std::domain_error);
+    CHECK_THROWS_AS(normalise({0, 0, 0}), DomainError);
 }
 
 TEST_CASE("rotation: random draws agree with the rotation matrix, undo with -theta, keep lengths") {

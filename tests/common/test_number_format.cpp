@@ -1,5 +1,6 @@
 // format_decimal: the one rule for points, marks and scores (whole numbers bare, else up to
 // 4 decimals trimmed, never "-0", never an exponent, non-finite values refused).
+#include "common/error.h"
 #include "common/number_format.h"
 
 #include <doctest/doctest.h>
@@ -9,6 +10,7 @@
 #include <stdexcept>
 
 using hamilton::format_decimal;
+using hamilton::InternalError;
 
 TEST_CASE("format_decimal: whole numbers without a point") {
     CHECK(format_decimal(2.0) == "2");
@@ -52,11 +54,11 @@ TEST_CASE("format_decimal: the number of places is the caller's") {
     CHECK(format_decimal(2.5, 1) == "2.5");
     CHECK(format_decimal(0.001366025404, 12) == "0.001366025404");
     CHECK(format_decimal(120, 0) == "120");  // no point, so the zeros are digits, not trimmed
-    CHECK_THROWS_AS(format_decimal(1, -1), std::invalid_argument);
+    CHECK_THROWS_AS(format_decimal(1, -1), InternalError);
 }
 
 TEST_CASE("format_decimal: NaN and infinity are refused, not printed as a number") {
-    CHECK_THROWS_AS(format_decimal(std::nan("")), std::invalid_argument);
-    CHECK_THROWS_AS(format_decimal(std::numeric_limits<double>::infinity()), std::invalid_argument);
-    CHECK_THROWS_AS(format_decimal(-std::numeric_limits<double>::infinity()), std::invalid_argument);
+    CHECK_THROWS_AS(format_decimal(std::nan("")), InternalError);
+    CHECK_THROWS_AS(format_decimal(std::numeric_limits<double>::infinity()), InternalError);
+    CHECK_THROWS_AS(format_decimal(-std::numeric_limits<double>::infinity()), InternalError);
 }

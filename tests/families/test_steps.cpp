@@ -143,7 +143,7 @@ TEST_CASE("guards: q must be a unit quaternion other than ±1; r > 0; no axis an
 }
 
 TEST_CASE("steps: a family without a chain cannot be solved in steps") {
-    CHECK_THROWS_AS(solve_in_steps(family("complex.add"), {{"z", "1+i"}, {"w", "2"}}), std::logic_error);
+    CHECK_THROWS_AS(solve_in_steps(family("complex.add"), {{"z", "1+i"}, {"w", "2"}}), LookupError);
     CHECK(family("complex.add").steps().empty());
 }
 
