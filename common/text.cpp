@@ -32,11 +32,10 @@ bool valid_utf8(std::string_view s) {
     return true;
 }
 
-std::string trim(std::string_view s) {
-    std::size_t b = 0, e = s.size();
-    while (b < e && (s[b] == ' ' || s[b] == '\t')) ++b;
-    while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t')) --e;
-    return std::string(s.substr(b, e - b));
+std::string trim(std::string_view s, std::string_view blanks) {
+    const std::size_t b = s.find_first_not_of(blanks);
+    if (b == std::string_view::npos) return "";
+    return std::string(s.substr(b, s.find_last_not_of(blanks) - b + 1));
 }
 
 std::string markup_escape(std::string_view s) {

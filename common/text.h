@@ -12,8 +12,9 @@ bool valid_utf8(std::string_view s);
 /// The number of code points of UTF-8 text ("√2/2" is four), valid UTF-8 assumed.
 std::size_t code_points(std::string_view s);
 
-/// s without leading and trailing spaces and tabs (a CSV cell as typed around its value).
-std::string trim(std::string_view s);
+/// s without the leading and trailing characters in `blanks`: by default spaces and tabs (a
+/// CSV cell as typed around its value); printers pass " \t\n" for text that ends a line.
+std::string trim(std::string_view s, std::string_view blanks = " \t");
 
 /// s safe as HTML or XML text and attribute values: & < > " ' as entities, control
 /// characters but tab and newline dropped, invalid UTF-8 as U+FFFD.

@@ -1,6 +1,8 @@
 // LaTeX rendering of a worked solution, with long display lines broken across align rows.
 #include "generator/latex_printer.h"
 
+#include "common/text.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstring>
@@ -324,12 +326,8 @@ BreakPoints break_points(const std::vector<Token>& toks, double row_room) {
     return bp;
 }
 
-std::string trim(const std::string& s) {
-    const auto b = s.find_first_not_of(" \n\t");
-    if (b == std::string::npos) return "";
-    const auto e = s.find_last_not_of(" \n\t");
-    return s.substr(b, e - b + 1);
-}
+/// TeX without the blanks around it, line ends included.
+std::string trim(const std::string& s) { return hamilton::trim(s, " \t\n"); }
 
 /// A step with more align rows than this may not fit on a page, so it is not kept in
 /// one block (rows of fractions are about 1cm; the text block is about 25cm).

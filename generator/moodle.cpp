@@ -5,6 +5,7 @@
 #include "algebra/exact_zero.h"
 #include "common/error.h"
 #include "common/number_format.h"
+#include "common/text.h"
 #include "families/family.h"
 #include "generator/latex_printer.h"
 
@@ -30,35 +31,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string html_escape(const std::string& s) {
-    std::string out;
-    out.reserve(s.size());
-    for (const char c : s) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
-
 /// TeX for inside \( … \) in HTML: only the HTML specials need escaping (MathJax reads
 /// the decoded text); a line break would split nothing, but keep it on one line.
 std::string tex_html(const std::string& tex) {
-    std::string t = html_escape(tex);
+    std::string t = markup_escape(tex);
     std::replace(t.begin(), t.end(), '\n', ' ');
     return t;
 }
 
-std::string trim(const std::string& s) {
-    const auto b = s.find_first_not_of(" \n\t");
-    if (b == std::string::npos) return "";
-    const auto e = s.find_last_not_of(" \n\t");
-    return s.substr(b, e - b + 1);
-}
+/// HTML without the blanks around it, line ends included.
+std::string trim(const std::string& s) { return hamilton::trim(s, " \t\n"); }
 
 /// At s[i] == '{': the group's content, i left after the matching '}'.
 std::string brace_group(const std::string& s, std::size_t& i) {
@@ -91,7 +73,7 @@ std::string text_latex_html(const std::string& s) {
                 continue;
             }
             if (std::strchr("{}$&#_%", n)) {
-                out += html_escape(std::string(1, n));
+                out += markup_escape(std::string(1, n));
                 i += 2;
                 continue;
             }
@@ -124,8 +106,11 @@ std::string text_latex_html(const std::string& s) {
         if (s.compare(i, 3, "---") == 0) { out += "\u2014"; i += 3; continue; }
         if (s.compare(i, 2, "--") == 0) { out += "\u2013"; i += 2; continue; }
         if (c == '~') { out += "&nbsp;"; ++i; continue; }
-        out += html_escape(std::string(1, c));
-        ++i;
+        // plain text up to the next character read specially, escaped whole (a code point's
+        // bytes stay together)
+        const std::size_t next = std::min(s.find_first_of("\\-~", i + 1), s.size());
+        out += markup_escape(std::string_view(s).substr(i, next - i));
+        i = next;
     }
     return out;
 }
@@ -316,7 +301,7 @@ std::string moodle_question_name(const Sheet& sheet, const Exercise& e, int vari
 }
 
 std::string formula_html(const Formula& f) {
-    if (f.latex == latex_escape(f.text)) return html_escape(f.text);  // plain prose: keep its Unicode
+    if (f.latex == latex_escape(f.text)) return markup_escape(f.text);  // plain prose: keep its Unicode
     return text_latex_html(f.latex);
 }
 
@@ -420,8 +405,8 @@ std::string moodle_quiz_xml(const Sheet& sheet) {
         cat.append_attribute("type") = "category";
         add_text(cat, "category", moodle_category(sheet, ex));
         add_html(cat, "info",
-                 "<p>" + html_escape(sheet.spec.title) + ": exercise " + html_escape(ex.id) + " (" +
-                     html_escape(std::string(ex.family->name())) + "), " + std::to_string(sheet.variants.size()) +
+                 "<p>" + markup_escape(sheet.spec.title) + ": exercise " + markup_escape(ex.id) + " (" +
+                     markup_escape(std::string(ex.family->name())) + "), " + std::to_string(sheet.variants.size()) +
                      (sheet.variants.size() == 1 ? " variant" : " variants") +
                      ". Draw one question at random from this category.</p>");
 

@@ -202,7 +202,8 @@ TEST_CASE("moodle: the example sheet, 3 variants, parsed back") {
         if (id == "tri1") {
             saw_triangle = true;
             CHECK(subs.size() == 10);  // A', B', C' (3 each) and the area
-            for (const char* label : {"\\(A' =\\)", "\\(B' =\\)", "\\(C' =\\)", "\\(\\text{area} =\\)"})
+            // the HTML escapes the prime (&#39;); MathJax reads the decoded A' as TeX
+            for (const char* label : {"\\(A&#39; =\\)", "\\(B&#39; =\\)", "\\(C&#39; =\\)", "\\(\\text{area} =\\)"})
                 CHECK_MESSAGE(html.find(label) != std::string::npos, label);
             CHECK(feedback.find("3\\sqrt{2}") != std::string::npos);
         }

@@ -110,7 +110,7 @@ TEST_CASE("moodle: an exercise in steps is one Cloze field group per part") {
     CHECK(fields.back().part == "point");
     const std::string html = moodle_question_html(sheet, e);
     CHECK(html.find("(a) \\(q =\\)") != std::string::npos);
-    CHECK(html.find("(d) \\(r' =\\)") != std::string::npos);
+    CHECK(html.find("(d) \\(r&#39; =\\)") != std::string::npos);
 }
 
 TEST_CASE("spec: follow-through: normalise is follow-through from q/|q|, written in the key; another word is refused") {
