@@ -83,6 +83,11 @@ Quaternion Quaternion::scaled(const ex& s) const {
     return {{c * w(), c * x(), c * y(), c * z()}, Expanded{}};
 }
 
+Quaternion Quaternion::of(const Value& v) {
+    if (v.kind != Kind::quaternion || v.components.size() != 4) throw InternalError("Quaternion::of(): not a quaternion");
+    return {v.components[0], v.components[1], v.components[2], v.components[3]};
+}
+
 Value Quaternion::to_value() const { return {Kind::quaternion, {w(), x(), y(), z()}}; }
 
 Value Quaternion::to_point() const { return Value::point(x(), y(), z()); }

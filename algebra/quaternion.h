@@ -17,6 +17,8 @@ public:
     Quaternion() : Quaternion(0, 0, 0, 0) {}
     Quaternion(const GiNaC::ex& w, const GiNaC::ex& x, const GiNaC::ex& y, const GiNaC::ex& z);
 
+    /// The quaternion of a Value of kind quaternion (w, x, y, z); an InternalError otherwise.
+    static Quaternion of(const Value& v);
     /// The pure quaternion xi + yj + zk of a point or vector.
     static Quaternion pure(const GiNaC::ex& x, const GiNaC::ex& y, const GiNaC::ex& z);
     static Quaternion unit_i() { return {0, 1, 0, 0}; }
@@ -37,9 +39,9 @@ public:
     GiNaC::ex squaredNorm() const;
     /// |q| = √(w² + x² + y² + z²) with radicals reduced.
     GiNaC::ex norm() const;
-    /// q̄ / |q|²; throws std::domain_error("Quaternion::inverse(): zero quaternion") for q = 0.
+    /// q̄ / |q|²; throws DomainError("Quaternion::inverse(): zero quaternion") for q = 0.
     Quaternion inverse() const;
-    /// q / |q|; throws std::domain_error for q = 0.
+    /// q / |q|; throws DomainError for q = 0.
     Quaternion normalized() const;
 
     bool is_zero() const;

@@ -119,7 +119,7 @@ Quaternion ParamSet::quaternion(const std::string& name) const {
             const auto [x, y] = cartesian(v);
             return {x, y, 0, 0};
         }
-        case Kind::quaternion: return {v.components[0], v.components[1], v.components[2], v.components[3]};
+        case Kind::quaternion: return Quaternion::of(v);
         default: throw ParamError(name, "cannot read \"" + text(name) + "\" as a quaternion w + xi + yj + zk");
     }
 }

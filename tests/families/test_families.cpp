@@ -47,9 +47,6 @@ bool has_step_result(const Solution& s, const Value& v) {
     return false;
 }
 
-Quaternion as_quaternion(const Value& v) {
-    return {v.components[0], v.components[1], v.components[2], v.components[3]};
-}
 
 }  // namespace
 
@@ -228,12 +225,12 @@ TEST_CASE("families: random draws are deterministic, solvable, and right by an i
             }
             const std::string name(f->name());
             if (name == "quaternion.inverse") {
-                const Quaternion q = as_quaternion(read_answer(p[0].second).value.kind == Kind::quaternion
+                const Quaternion q = Quaternion::of(read_answer(p[0].second).value.kind == Kind::quaternion
                                                        ? read_answer(p[0].second).value
                                                        : quat("0", "0", "0", "0"));
-                if (!q.is_zero()) CHECK(q * as_quaternion(s.answer()) == Quaternion(1, 0, 0, 0));
+                if (!q.is_zero()) CHECK(q * Quaternion::of(s.answer()) == Quaternion(1, 0, 0, 0));
             } else if (name == "rotation.quaternion") {
-                CHECK(same(as_quaternion(s.answer()).squaredNorm(), 1));
+                CHECK(same(Quaternion::of(s.answer()).squaredNorm(), 1));
             } else if (name == "complex.polar") {
                 // r(cos θ + i sin θ) gives z back, exactly
                 const ex r = s.answer().components[0], t = s.answer().components[1];

@@ -28,7 +28,6 @@ const Family& family(const std::string& name) {
     return *f;
 }
 
-Quaternion quaternion_of(const Value& v) { return {v.components[0], v.components[1], v.components[2], v.components[3]}; }
 
 Quaternion read_quaternion(const std::string& text) {
     std::vector<ex> c = read_answer(text).value.components;
@@ -115,14 +114,14 @@ TEST_CASE("rotation.axis_angle: theta = 2 acos w and n = v / sin(theta/2), with 
 TEST_CASE("rotation.from_matrix: the branch of the largest of T, R11, R22, R33, and the matrix of q is R again") {
     const Family& f = family("rotation.from_matrix");
     // 90° about z: T = 1 is the largest, w = √2/2, z = (R21 − R12)/(4w) = 2/(2√2) = √2/2
-    CHECK(quaternion_of(f.solve({{"matrix", "[[0,-1,0],[1,0,0],[0,0,1]]"}}).answer()) ==
+    CHECK(Quaternion::of(f.solve({{"matrix", "[[0,-1,0],[1,0,0],[0,0,1]]"}}).answer()) ==
           Quaternion(sqrt(ex(2)) / 2, 0, 0, sqrt(ex(2)) / 2));
     // a half turn about x: T = −1 < R11 = 1, so x comes first: x = √(1 + 1 + 1 + 1)/2 = 1
     const Solution half = f.solve({{"matrix", "[[1,0,0],[0,-1,0],[0,0,-1]]"}});
-    CHECK(quaternion_of(half.answer()) == Quaternion(0, 1, 0, 0));
+    CHECK(Quaternion::of(half.answer()) == Quaternion(0, 1, 0, 0));
     CHECK(half.steps[1].title.text == "Start from x");
     // 120° about (1,1,1): the cyclic permutation, q = (1 + i + j + k)/2
-    CHECK(quaternion_of(f.solve({{"matrix", "[[0,0,1],[1,0,0],[0,1,0]]"}}).answer()) == Quaternion(ex(1) / 2, ex(1) / 2, ex(1) / 2, ex(1) / 2));
+    CHECK(Quaternion::of(f.solve({{"matrix", "[[0,0,1],[1,0,0],[0,1,0]]"}}).answer()) == Quaternion(ex(1) / 2, ex(1) / 2, ex(1) / 2, ex(1) / 2));
     CHECK_THROWS_AS(f.solve({{"matrix", "[[1,0,0],[0,1,0],[0,0,-1]]"}}), ParamError);  // a reflection
     CHECK_THROWS_AS(f.solve({{"matrix", "[[1,1,0],[0,1,0],[0,0,1]]"}}), ParamError);   // not orthogonal
 
@@ -130,7 +129,7 @@ TEST_CASE("rotation.from_matrix: the branch of the largest of T, R11, R22, R33, 
     for (int k = 0; k < 30; ++k) {
         const Params p = f.draw(rng);
         CAPTURE(p[0].second);
-        const Quaternion q = quaternion_of(f.solve(p).answer());
+        const Quaternion q = Quaternion::of(f.solve(p).answer());
         CHECK(approx(q.w()) >= 0);
         CHECK(same(q.squaredNorm(), 1));
         const auto m = rotation_matrix(q);
@@ -141,13 +140,13 @@ TEST_CASE("rotation.from_matrix: the branch of the largest of T, R11, R22, R33, 
 TEST_CASE("rotation.euler: q_z q_y q_x has the matrix R_z R_y R_x of the three turns") {
     const Family& f = family("rotation.euler");
     // pitch 90°, roll 90°: (√2/2)(1 + j) · (√2/2)(1 + i) = (1 + i + j + ji)/2 = (1 + i + j − k)/2
-    CHECK(quaternion_of(f.solve({{"yaw", "0"}, {"pitch", "90deg"}, {"roll", "90deg"}}).answer()) ==
+    CHECK(Quaternion::of(f.solve({{"yaw", "0"}, {"pitch", "90deg"}, {"roll", "90deg"}}).answer()) ==
           Quaternion(ex(1) / 2, ex(1) / 2, ex(1) / 2, ex(-1) / 2));
     Rng rng(hamilton::test::test_seed());
     for (int k = 0; k < 30; ++k) {
         const Params p = f.draw(rng);
         CAPTURE(p[0].second + " " + p[1].second + " " + p[2].second);
-        const Quaternion q = quaternion_of(f.solve(p).answer());
+        const Quaternion q = Quaternion::of(f.solve(p).answer());
         const Matrix expected = times(elementary(2, angle_of(p[0].second)),
                                       times(elementary(1, angle_of(p[1].second)), elementary(0, angle_of(p[2].second))));
         CHECK(same_matrix(Matrix(rotation_matrix(q)), expected));
@@ -176,17 +175,17 @@ TEST_CASE("rotation.slerp: the shorter arc, a unit quaternion, and the same poin
     // from 1 to the 90° turn about z, a third of the way: the 30° turn, cos 15° + sin 15° k
     const Params third{{"axis1", "(0,0,1)"}, {"angle1", "0deg"}, {"axis2", "(0,0,1)"}, {"angle2", "90deg"}, {"t", "1/3"}};
     const ex c15 = (sqrt(ex(6)) + sqrt(ex(2))) / 4, s15 = (sqrt(ex(6)) - sqrt(ex(2))) / 4;
-    CHECK(quaternion_of(f.solve(third).answer()) == Quaternion(c15, 0, 0, s15));
+    CHECK(Quaternion::of(f.solve(third).answer()) == Quaternion(c15, 0, 0, s15));
     // towards the 270° turn: q₁·q₂ = −√2/2 < 0, so −q₂ (the −90° turn) and a third of it, −30°
     Params back = third;
     back[3].second = "270deg";
-    CHECK(quaternion_of(f.solve(back).answer()) == Quaternion(c15, 0, 0, -s15));
+    CHECK(Quaternion::of(f.solve(back).answer()) == Quaternion(c15, 0, 0, -s15));
     // q₁·q₂ = 0 (1 and k, a half turn about z): both arcs are a quarter circle, and either is right
     Params tie = third;
     tie[3].second = "180deg";
-    CHECK(quaternion_of(f.solve(tie).answer()) == Quaternion(sqrt(ex(3)) / 2, 0, 0, ex(1) / 2));
+    CHECK(Quaternion::of(f.solve(tie).answer()) == Quaternion(sqrt(ex(3)) / 2, 0, 0, ex(1) / 2));
     REQUIRE(f.also_accepted(tie, "").size() == 3);
-    CHECK(quaternion_of(f.also_accepted(tie, "")[1].value) == Quaternion(sqrt(ex(3)) / 2, 0, 0, ex(-1) / 2));
+    CHECK(Quaternion::of(f.also_accepted(tie, "")[1].value) == Quaternion(sqrt(ex(3)) / 2, 0, 0, ex(-1) / 2));
     Params bad = third;
     bad[4].second = "3/2";
     CHECK_THROWS_AS(f.solve(bad), ParamError);
@@ -197,7 +196,7 @@ TEST_CASE("rotation.slerp: the shorter arc, a unit quaternion, and the same poin
         std::string shown;
         for (const auto& [n, v] : p) shown += n + "=" + v + " ";
         CAPTURE(shown);
-        const Quaternion q = quaternion_of(f.solve(p).answer());
+        const Quaternion q = Quaternion::of(f.solve(p).answer());
         CHECK(same(q.squaredNorm(), 1));
         // the second route, in doubles: q₁, q₂ from the half angles, the shorter arc, the weights
         auto unit = [&](const std::string& axis, const std::string& angle) {

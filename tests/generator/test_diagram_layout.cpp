@@ -61,9 +61,10 @@ void check_layout(const PictureLayout& l) {
 
 TEST_CASE("diagram: no label overlaps another or covers a point, and the axes hold everything, in drawn exercises of every family") {
     const unsigned long seed = hamilton::test::test_seed();
-    int pictures = 0;
+    int pictures = 0, solution_pictures = 0, families = 0;
     for (const Family* f : all_families()) {
         if (!has_diagram(*f)) continue;
+        ++families;
         for (int n = 0; n < kDraws; ++n) {
             Rng rng(derive_seed(seed, n, f->name()));
             const Params p = f->draw(rng);
@@ -73,13 +74,20 @@ TEST_CASE("diagram: no label overlaps another or covers a point, and the axes ho
                 CAPTURE(describe(p));
                 CAPTURE(mode == DiagramMode::solution ? "solution" : "problem");
                 const PictureLayout l = diagram_layout(s, mode);
-                if (l.labels.empty() && l.dots.empty()) continue;  // no picture without the answer
+                // a problem sheet may have no picture without the answer; a solution always has one
+                if (mode == DiagramMode::solution) {
+                    CHECK_MESSAGE(!(l.labels.empty() && l.dots.empty()), "a solution without its picture");
+                    ++solution_pictures;
+                }
+                if (l.labels.empty() && l.dots.empty()) continue;
                 ++pictures;
                 check_layout(l);
             }
         }
     }
-    CHECK(pictures > 500);
+    MESSAGE(pictures << " pictures of " << families << " families checked");
+    CHECK(families >= 21);  // every family with a diagram
+    CHECK(solution_pictures == families * kDraws);
 }
 
 TEST_CASE("diagram: the notes' awkward cases keep their labels apart (regressions: theta past a short Im axis, 90 degrees on a tick)") {

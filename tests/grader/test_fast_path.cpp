@@ -234,6 +234,15 @@ TEST_CASE("fast path: hand-picked readings agree with read_answer, and errors de
         check_reading(s, t);
     }
     MESSAGE(t.fast << " of " << t.readings << " read fast, " << t.errors << " errors");
+    // a fast reader that declined everything would agree with everything: most are read fast
+    CHECK(t.fast >= 50);
+}
+
+TEST_CASE("fast path: the everyday notations are read fast, not passed to the slow reader") {
+    for (const char* s : {"2 + 13i + 8j + 13k", "(2, 13, 8, 13)", "(3, 1, 2)", "3i + j + 2k", "1/30 (2+3i-j-4k)",
+                          "\\frac{1}{30}(2+3i-j-4k)", "3√2(cos(π/4) + i sin(π/4))", "3*sqrt(2)*cis(pi/4)", "3√2 e^(iπ/4)",
+                          "sqrt(18)", "cos(pi/12)", "[[1,0,0],[0,1,0],[0,0,1]]", "0.333", "22.5"})
+        CHECK_MESSAGE(read_fast(s).has_value(), "declined: " << std::string(s));
 }
 
 TEST_CASE("fast path: every answer of the grading bank reads alike, and pairs judge alike") {
@@ -252,6 +261,10 @@ TEST_CASE("fast path: every answer of the grading bank reads alike, and pairs ju
                 }
     MESSAGE(t.fast << " of " << t.readings << " bank answers read fast; " << t.pairs_fast << " of " << t.pairs
                    << " pairs judged fast (" << t.pairs_equal << " equal)");
+    // the comparisons above hold only where the fast path decides: it must decide most
+    CHECK(t.fast * 10 >= t.readings * 8);
+    CHECK(t.pairs_fast * 10 >= t.pairs * 2);
+    CHECK(t.pairs_equal > 1000);
 }
 
 TEST_CASE("fast path: every line of the baseline corpus gives the slow path's line") {
@@ -298,6 +311,8 @@ TEST_CASE("fast path: random expressions, read both ways, judge alike") {
     MESSAGE(t.fast << " of " << t.readings << " random answers read fast (" << t.errors << " errors); "
                    << t.pairs_fast << " of " << t.pairs << " pairs judged fast, " << t.pairs_equal << " equal");
     CHECK(t.pairs_equal > 100);
+    CHECK(t.fast * 3 >= t.readings);
+    CHECK(t.pairs_fast > 1000);
 }
 
 TEST_CASE("fast path: the evaluator's work bound is mirrored: read_answer's errors decline") {
@@ -325,6 +340,7 @@ TEST_CASE("fast path: the evaluator's work bound is mirrored: read_answer's erro
     }
     MESSAGE(t.fast << " of " << t.readings << " read fast, " << t.errors << " errors (all declined)");
     CHECK(t.errors > 50);
+    CHECK(t.fast > 1000);  // both sides of each bound: read fast below it, declined above
 }
 
 TEST_CASE("fast path: the radicand and divisor bounds of ReaderBounds are one for both readers") {

@@ -24,7 +24,7 @@ std::vector<fs::path> inputs(const std::string& harness,
     std::vector<fs::path> out;
     for (const char* room : rooms) {
         const fs::path dir = fs::path(HAMILTON_SOURCE_DIR) / "tests/fuzz" / room / harness;
-        if (!fs::is_directory(dir)) continue;
+        REQUIRE_MESSAGE(fs::is_directory(dir), "no folder " << dir.string());
         for (const auto& e : fs::directory_iterator(dir))
             if (e.is_regular_file() && e.path().filename().string()[0] != '.') out.push_back(e.path());
     }
@@ -34,9 +34,11 @@ std::vector<fs::path> inputs(const std::string& harness,
 
 using Harness = hamilton::fuzz::Outcome (*)(const std::uint8_t*, std::size_t);
 
-void replay(const std::string& name, Harness h, std::size_t at_least) {
+/// Every stored input of one harness: `stored` is how many the repository holds (corpus and
+/// regressions), so a replay that silently finds fewer fails; both outcomes must occur.
+void replay(const std::string& name, Harness h, std::size_t stored) {
     const auto files = inputs(name);
-    CHECK(files.size() >= at_least);
+    CHECK(files.size() >= stored);
     std::size_t accepted = 0;
     double slowest = 0;
     std::string slowest_name;
@@ -55,6 +57,8 @@ void replay(const std::string& name, Harness h, std::size_t at_least) {
         }
         if (outcome == hamilton::fuzz::Outcome::accepted) ++accepted;
     }
+    CHECK(accepted > 0);
+    CHECK(accepted < files.size());
     MESSAGE(name << ": replayed " << files.size() << " inputs, " << accepted << " accepted; slowest "
                  << slowest << " ms (" << slowest_name << ")");
 }
@@ -62,15 +66,15 @@ void replay(const std::string& name, Harness h, std::size_t at_least) {
 }  // namespace
 
 TEST_CASE("fuzz corpus: reader + equivalence inputs end in a value or ReadError, and a sane verdict") {
-    replay("reader", hamilton::fuzz::reader_one, 8);
+    replay("reader", hamilton::fuzz::reader_one, 594);
 }
 
 TEST_CASE("fuzz corpus: spec inputs end in a sheet or SpecError") {
-    replay("spec", hamilton::fuzz::spec_one, 10);
+    replay("spec", hamilton::fuzz::spec_one, 490);
 }
 
 TEST_CASE("fuzz corpus: submissions CSV inputs end in a report or InputError, with no formula cells") {
-    replay("csv", hamilton::fuzz::csv_one, 10);
+    replay("csv", hamilton::fuzz::csv_one, 456);
 }
 
 // libFuzzer's timeout is wall-clock time under ASan, a coarse detector. The budget of
@@ -81,7 +85,9 @@ TEST_CASE("fuzz regressions: every slow answer ever found is graded within a sec
     const auto& fixture = hamilton::fuzz::ReaderFixture::get();
     double worst = 0;
     std::string worst_name;
-    for (const fs::path& f : inputs("reader", {"regressions"})) {
+    const auto slow_answers = inputs("reader", {"regressions"});
+    CHECK(slow_answers.size() >= 21);  // as many as the repository holds
+    for (const fs::path& f : slow_answers) {
         const std::string answer = hamilton::test::slurp(f);
         for (const auto& q : fixture.questions) {
             INFO("input: " << f.string());
