@@ -69,75 +69,72 @@ std::pair<std::vector<Step>, C> multiply_steps(const Formula& lhs, const C& z, c
     return {steps, {re, im}};
 }
 
-Family* complex_add() {
-    return (new FunctionFamily(
-        "complex.add", "z + w", {kZ, kW}, {{"", Kind::complex}},
-        {[](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; },
-         [](const ParamSet& p) {
-             const C z = p.complex("z"), w = p.complex("w");
-             const ex re = canonical(z.first + w.first), im = canonical(z.second + w.second);
-             return single_answer(prose("Find ") + inline_math(sym("z + w")) + prose(", where ") + z_is("z", z) +
-                                    prose(" and ") + z_is("w", w) + prose("."),
-                                {make_step("Add the real parts and the imaginary parts",
-                                           {line(sym("z + w"), paren(show_complex(z.first, z.second)) + sym(" + ") +
-                                                                   paren(show_complex(w.first, w.second))),
-                                            cont(paren(raw_sum({z.first, w.first})) + sym(" + ") +
-                                                 paren(raw_sum({z.second, w.second})) + sym("i")),
-                                            cont(show_complex(re, im))},
-                                           complex_value(re, im))},
-                                complex_value(re, im));
-         },
-         nullptr, nullptr}, {Figure::binary("z + w").with(&Figure::parallelogram)}))
+FunctionFamily* complex_add() {
+    return (new FunctionFamily("complex.add", "z + w", {kZ, kW}, {{"", Kind::complex}}))
+        ->draws([](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; })
+        ->solves([](const ParamSet& p) {
+            const C z = p.complex("z"), w = p.complex("w");
+            const ex re = canonical(z.first + w.first), im = canonical(z.second + w.second);
+            return single_answer(prose("Find ") + inline_math(sym("z + w")) + prose(", where ") + z_is("z", z) +
+                                   prose(" and ") + z_is("w", w) + prose("."),
+                               {make_step("Add the real parts and the imaginary parts",
+                                          {line(sym("z + w"), paren(show_complex(z.first, z.second)) + sym(" + ") +
+                                                                  paren(show_complex(w.first, w.second))),
+                                           cont(paren(raw_sum({z.first, w.first})) + sym(" + ") +
+                                                paren(raw_sum({z.second, w.second})) + sym("i")),
+                                           cont(show_complex(re, im))},
+                                          complex_value(re, im))},
+                               complex_value(re, im));
+        })
+        ->pictured(Figure::binary("z + w").with(&Figure::parallelogram))
         ->drawn_with(kOffTheAxes);
 }
 
-Family* complex_sub() {
-    return (new FunctionFamily(
-        "complex.sub", "z − w", {kZ, kW}, {{"", Kind::complex}},
-        {[](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; },
-         [](const ParamSet& p) {
-             const C z = p.complex("z"), w = p.complex("w");
-             const ex re = canonical(z.first - w.first), im = canonical(z.second - w.second);
-             return single_answer(prose("Find ") + inline_math(sym("z - w")) + prose(", where ") + z_is("z", z) +
-                                    prose(" and ") + z_is("w", w) + prose("."),
-                                {make_step("Subtract the real parts and the imaginary parts",
-                                           {line(sym("z - w"), paren(show_complex(z.first, z.second)) + sym(" - ") +
-                                                                   paren(show_complex(w.first, w.second))),
-                                            cont(paren(raw_sum({z.first, -w.first})) + sym(" + ") +
-                                                 paren(raw_sum({z.second, -w.second})) + sym("i")),
-                                            cont(show_complex(re, im))},
-                                           complex_value(re, im))},
-                                complex_value(re, im));
-         },
-         [](const ParamSet& p, const std::string&) {
-             const C z = p.complex("z"), w = p.complex("w");
-             return std::vector<Misconception>{
-                 {Feedback::order_reversed, complex_value(w.first - z.first, w.second - z.second),
-                  "This is w − z; the exercise asks for z − w."}};
-         },
-         nullptr}, {Figure::binary("z - w").with(&Figure::difference)}))
+FunctionFamily* complex_sub() {
+    return (new FunctionFamily("complex.sub", "z − w", {kZ, kW}, {{"", Kind::complex}}))
+        ->draws([](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; })
+        ->solves([](const ParamSet& p) {
+            const C z = p.complex("z"), w = p.complex("w");
+            const ex re = canonical(z.first - w.first), im = canonical(z.second - w.second);
+            return single_answer(prose("Find ") + inline_math(sym("z - w")) + prose(", where ") + z_is("z", z) +
+                                   prose(" and ") + z_is("w", w) + prose("."),
+                               {make_step("Subtract the real parts and the imaginary parts",
+                                          {line(sym("z - w"), paren(show_complex(z.first, z.second)) + sym(" - ") +
+                                                                  paren(show_complex(w.first, w.second))),
+                                           cont(paren(raw_sum({z.first, -w.first})) + sym(" + ") +
+                                                paren(raw_sum({z.second, -w.second})) + sym("i")),
+                                           cont(show_complex(re, im))},
+                                          complex_value(re, im))},
+                               complex_value(re, im));
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) {
+            const C z = p.complex("z"), w = p.complex("w");
+            return std::vector<Misconception>{
+                {Feedback::order_reversed, complex_value(w.first - z.first, w.second - z.second),
+                 "This is w − z; the exercise asks for z − w."}};
+        })
+        ->pictured(Figure::binary("z - w").with(&Figure::difference))
         ->drawn_with(kOffTheAxes);
 }
 
-Family* complex_mul() {
-    return (new FunctionFamily(
-        "complex.mul", "z w", {kZ, kW}, {{"", Kind::complex}},
-        {[](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; },
-         [](const ParamSet& p) {
-             const C z = p.complex("z"), w = p.complex("w");
-             auto [steps, zw] = multiply_steps(sym("z w"), z, w);
-             return single_answer(prose("Find the product ") + inline_math(sym("z w")) + prose(", where ") +
-                                    z_is("z", z) + prose(" and ") + z_is("w", w) + prose("."),
-                                steps, complex_value(zw.first, zw.second));
-         },
-         [](const ParamSet& p, const std::string&) {
-             const C z = p.complex("z"), w = p.complex("w");
-             // i² taken as +1
-             return std::vector<Misconception>{
-                 {Feedback::sign_error, complex_value(z.first * w.first + z.second * w.second, z.first * w.second + z.second * w.first),
-                  "The real part has the wrong sign of bd: remember i² = −1."}};
-         },
-         nullptr}, {Figure::binary("zw")}))
+FunctionFamily* complex_mul() {
+    return (new FunctionFamily("complex.mul", "z w", {kZ, kW}, {{"", Kind::complex}}))
+        ->draws([](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; })
+        ->solves([](const ParamSet& p) {
+            const C z = p.complex("z"), w = p.complex("w");
+            auto [steps, zw] = multiply_steps(sym("z w"), z, w);
+            return single_answer(prose("Find the product ") + inline_math(sym("z w")) + prose(", where ") +
+                                   z_is("z", z) + prose(" and ") + z_is("w", w) + prose("."),
+                               steps, complex_value(zw.first, zw.second));
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) {
+            const C z = p.complex("z"), w = p.complex("w");
+            // i² taken as +1
+            return std::vector<Misconception>{
+                {Feedback::sign_error, complex_value(z.first * w.first + z.second * w.second, z.first * w.second + z.second * w.first),
+                 "The real part has the wrong sign of bd: remember i² = −1."}};
+        })
+        ->pictured(Figure::binary("zw"))
         ->drawn_with(kOffTheAxes);
 }
 
@@ -169,123 +166,119 @@ std::pair<std::vector<Step>, C> divide_steps(const Formula& lhs, const std::stri
     return {steps, {re, im}};
 }
 
-Family* complex_div() {
-    return (new FunctionFamily(
-        "complex.div", "z / w", {kZ, kW}, {{"", Kind::complex}},
-        {[](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; },
-         [](const ParamSet& p) {
-             const C z = p.complex("z"), w = p.nonzero_complex("w");
-             auto [steps, q] = divide_steps(sym("z/w", "\\frac{z}{w}"), "z", z, "w", w);
-             return single_answer(prose("Find the quotient ") + inline_math(sym("z/w", "\\dfrac{z}{w}")) +
-                                    prose(", where ") + z_is("z", z) + prose(" and ") + z_is("w", w) + prose("."),
-                                steps, complex_value(q.first, q.second));
-         },
-         [](const ParamSet& p, const std::string&) {
-             const C z = p.complex("z"), w = p.nonzero_complex("w");
-             std::vector<Misconception> out;
-             if (!(z.first.is_zero() && z.second.is_zero())) {
-                 const ex n2 = canonical(z.first * z.first + z.second * z.second);
-                 out.push_back({Feedback::order_reversed,
-                                complex_value((w.first * z.first + w.second * z.second) / n2,
-                                              (w.second * z.first - w.first * z.second) / n2),
-                                "This is w/z; the exercise asks for z/w."});
-             }
-             return out;
-         },
-         nullptr}, {Figure::binary("z/w")}))
+FunctionFamily* complex_div() {
+    return (new FunctionFamily("complex.div", "z / w", {kZ, kW}, {{"", Kind::complex}}))
+        ->draws([](Rng& r) { return Params{{"z", draw_complex(r)}, {"w", draw_complex(r)}}; })
+        ->solves([](const ParamSet& p) {
+            const C z = p.complex("z"), w = p.nonzero_complex("w");
+            auto [steps, q] = divide_steps(sym("z/w", "\\frac{z}{w}"), "z", z, "w", w);
+            return single_answer(prose("Find the quotient ") + inline_math(sym("z/w", "\\dfrac{z}{w}")) +
+                                   prose(", where ") + z_is("z", z) + prose(" and ") + z_is("w", w) + prose("."),
+                               steps, complex_value(q.first, q.second));
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) {
+            const C z = p.complex("z"), w = p.nonzero_complex("w");
+            std::vector<Misconception> out;
+            if (!(z.first.is_zero() && z.second.is_zero())) {
+                const ex n2 = canonical(z.first * z.first + z.second * z.second);
+                out.push_back({Feedback::order_reversed,
+                               complex_value((w.first * z.first + w.second * z.second) / n2,
+                                             (w.second * z.first - w.first * z.second) / n2),
+                               "This is w/z; the exercise asks for z/w."});
+            }
+            return out;
+        })
+        ->pictured(Figure::binary("z/w"))
         ->drawn_with(kOffTheAxes);
 }
 
-Family* complex_reciprocal() {
-    return (new FunctionFamily(
-        "complex.reciprocal", "1/z", {kZ}, {{"", Kind::complex}},
-        {[](Rng& r) { return Params{{"z", draw_complex(r)}}; },
-         [](const ParamSet& p) {
-             const C z = p.nonzero_complex("z");
-             const ex n2 = canonical(z.first * z.first + z.second * z.second);
-             const ex re = canonical(z.first / n2), im = canonical(-z.second / n2);
-             std::vector<Step> steps;
-             steps.push_back(make_step("The conjugate and the squared modulus",
-                                       {line(sym("conj(z)", "\\bar{z}"), show_complex(z.first, -z.second)),
-                                        line(sym("|z|^2"), raw_sum({z.first * z.first, z.second * z.second})),
-                                        cont(show(n2))},
-                                       Value::scalar(n2)));
-             steps.push_back(make_step("Divide the conjugate by the squared modulus",
-                                       {line(sym("1/z", "z^{-1}"), sym("conj(z)/|z|^2", "\\frac{\\bar{z}}{|z|^2}")),
-                                        cont(show_complex(re, im))},
-                                       complex_value(re, im)));
-             steps.push_back(make_step(prose("Check: ") + inline_math(sym("z")) + prose(" times its reciprocal is 1"),
-                                       {line(sym("z z^-1", "z z^{-1}"), show_complex(canonical(z.first * re - z.second * im),
-                                                                                    canonical(z.first * im + z.second * re)))}));
-             return single_answer(prose("Find the reciprocal ") + inline_math(sym("1/z", "z^{-1}")) + prose(" of ") +
-                                    z_is("z", z) + prose("."),
-                                steps, complex_value(re, im));
-         },
-         [](const ParamSet& p, const std::string&) {
-             const C z = p.nonzero_complex("z");
-             const ex n2 = canonical(z.first * z.first + z.second * z.second);
-             std::vector<Misconception> out;
-             if (!canonical(n2 - 1).is_zero())
-                 out.push_back({Feedback::conjugate_not_inverse, complex_value(z.first, -z.second),
-                                "That is the conjugate; the reciprocal is the conjugate divided by |z|²."});
-             if (!z.second.is_zero())
-                 out.push_back({Feedback::incorrect, complex_value(canonical(z.first / n2), canonical(z.second / n2)),
-                                "That is z/|z|²: the reciprocal divides the conjugate z̄ (the imaginary part negated) by |z|²."});
-             return out;
-         },
-         nullptr}, {Figure::unary("1/z").with(&Figure::unit_circle)}))
+FunctionFamily* complex_reciprocal() {
+    return (new FunctionFamily("complex.reciprocal", "1/z", {kZ}, {{"", Kind::complex}}))
+        ->draws([](Rng& r) { return Params{{"z", draw_complex(r)}}; })
+        ->solves([](const ParamSet& p) {
+            const C z = p.nonzero_complex("z");
+            const ex n2 = canonical(z.first * z.first + z.second * z.second);
+            const ex re = canonical(z.first / n2), im = canonical(-z.second / n2);
+            std::vector<Step> steps;
+            steps.push_back(make_step("The conjugate and the squared modulus",
+                                      {line(sym("conj(z)", "\\bar{z}"), show_complex(z.first, -z.second)),
+                                       line(sym("|z|^2"), raw_sum({z.first * z.first, z.second * z.second})),
+                                       cont(show(n2))},
+                                      Value::scalar(n2)));
+            steps.push_back(make_step("Divide the conjugate by the squared modulus",
+                                      {line(sym("1/z", "z^{-1}"), sym("conj(z)/|z|^2", "\\frac{\\bar{z}}{|z|^2}")),
+                                       cont(show_complex(re, im))},
+                                      complex_value(re, im)));
+            steps.push_back(make_step(prose("Check: ") + inline_math(sym("z")) + prose(" times its reciprocal is 1"),
+                                      {line(sym("z z^-1", "z z^{-1}"), show_complex(canonical(z.first * re - z.second * im),
+                                                                                   canonical(z.first * im + z.second * re)))}));
+            return single_answer(prose("Find the reciprocal ") + inline_math(sym("1/z", "z^{-1}")) + prose(" of ") +
+                                   z_is("z", z) + prose("."),
+                               steps, complex_value(re, im));
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) {
+            const C z = p.nonzero_complex("z");
+            const ex n2 = canonical(z.first * z.first + z.second * z.second);
+            std::vector<Misconception> out;
+            if (!canonical(n2 - 1).is_zero())
+                out.push_back({Feedback::conjugate_not_inverse, complex_value(z.first, -z.second),
+                               "That is the conjugate; the reciprocal is the conjugate divided by |z|²."});
+            if (!z.second.is_zero())
+                out.push_back({Feedback::incorrect, complex_value(canonical(z.first / n2), canonical(z.second / n2)),
+                               "That is z/|z|²: the reciprocal divides the conjugate z̄ (the imaginary part negated) by |z|²."});
+            return out;
+        })
+        ->pictured(Figure::unary("1/z").with(&Figure::unit_circle))
         ->drawn_with(kOffTheAxes);
 }
 
-Family* complex_conjugate() {
-    return (new FunctionFamily(
-        "complex.conjugate", "the conjugate z̄", {kZ}, {{"", Kind::complex}},
-        {[](Rng& r) { return Params{{"z", draw_complex(r)}}; },
-         [](const ParamSet& p) {
-             const C z = p.complex("z");
-             return single_answer(prose("Write down the conjugate ") + inline_math(sym("conj(z)", "\\bar{z}")) +
-                                    prose(" of ") + z_is("z", z) + prose("."),
-                                {make_step("Change the sign of the imaginary part",
-                                           {line(sym("conj(z)", "\\bar{z}"), show_complex(z.first, -z.second))},
-                                           complex_value(z.first, -z.second))},
-                                complex_value(z.first, -z.second));
-         },
-         [](const ParamSet& p, const std::string&) {
-             const C z = p.complex("z");
-             std::vector<Misconception> out;
-             if (!z.first.is_zero() && !z.second.is_zero())
-                 out.push_back({Feedback::sign_error, complex_value(-z.first, z.second),
-                                "The conjugate keeps the real part and changes the sign of the imaginary part."});
-             return out;
-         },
-         nullptr}, {Figure::unary("\\bar z").with(&Figure::mirror)}))
+FunctionFamily* complex_conjugate() {
+    return (new FunctionFamily("complex.conjugate", "the conjugate z̄", {kZ}, {{"", Kind::complex}}))
+        ->draws([](Rng& r) { return Params{{"z", draw_complex(r)}}; })
+        ->solves([](const ParamSet& p) {
+            const C z = p.complex("z");
+            return single_answer(prose("Write down the conjugate ") + inline_math(sym("conj(z)", "\\bar{z}")) +
+                                   prose(" of ") + z_is("z", z) + prose("."),
+                               {make_step("Change the sign of the imaginary part",
+                                          {line(sym("conj(z)", "\\bar{z}"), show_complex(z.first, -z.second))},
+                                          complex_value(z.first, -z.second))},
+                               complex_value(z.first, -z.second));
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) {
+            const C z = p.complex("z");
+            std::vector<Misconception> out;
+            if (!z.first.is_zero() && !z.second.is_zero())
+                out.push_back({Feedback::sign_error, complex_value(-z.first, z.second),
+                               "The conjugate keeps the real part and changes the sign of the imaginary part."});
+            return out;
+        })
+        ->pictured(Figure::unary("\\bar z").with(&Figure::mirror))
         ->drawn_with(kOffTheAxes);
 }
 
-Family* complex_modulus() {
-    return (new FunctionFamily(
-        "complex.modulus", "|z|", {kZ}, {{"", Kind::scalar}},
-        {[](Rng& r) { return Params{{"z", draw_complex(r)}}; },
-         [](const ParamSet& p) {
-             const C z = p.complex("z");
-             const ex n2 = canonical(z.first * z.first + z.second * z.second), r = exact_sqrt(n2);
-             return single_answer(prose("Find the modulus ") + inline_math(sym("|z|")) + prose(" of ") + z_is("z", z) + prose("."),
-                                {make_step(prose("The distance from the origin: ") + inline_math("|z| = √(x² + y²)", "|z| = \\sqrt{x^2 + y^2}"),
-                                           {line(sym("|z|"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))),
-                                            cont(sqrt_of(show(n2))),
-                                            cont(show(r))},
-                                           Value::scalar(r))},
-                                Value::scalar(r));
-         },
-         [](const ParamSet& p, const std::string&) {
-             const C z = p.complex("z");
-             const ex n2 = canonical(z.first * z.first + z.second * z.second);
-             std::vector<Misconception> out;
-             if (!canonical(n2 - 1).is_zero() && !n2.is_zero())
-                 out.push_back({Feedback::modulus_squared, Value::scalar(n2), "That is |z|²; take its square root."});
-             return out;
-         },
-         nullptr}, {Figure::length("|z|")}))
+FunctionFamily* complex_modulus() {
+    return (new FunctionFamily("complex.modulus", "|z|", {kZ}, {{"", Kind::scalar}}))
+        ->draws([](Rng& r) { return Params{{"z", draw_complex(r)}}; })
+        ->solves([](const ParamSet& p) {
+            const C z = p.complex("z");
+            const ex n2 = canonical(z.first * z.first + z.second * z.second), r = exact_sqrt(n2);
+            return single_answer(prose("Find the modulus ") + inline_math(sym("|z|")) + prose(" of ") + z_is("z", z) + prose("."),
+                               {make_step(prose("The distance from the origin: ") + inline_math("|z| = √(x² + y²)", "|z| = \\sqrt{x^2 + y^2}"),
+                                          {line(sym("|z|"), sqrt_of(raw_sum({z.first * z.first, z.second * z.second}))),
+                                           cont(sqrt_of(show(n2))),
+                                           cont(show(r))},
+                                          Value::scalar(r))},
+                               Value::scalar(r));
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) {
+            const C z = p.complex("z");
+            const ex n2 = canonical(z.first * z.first + z.second * z.second);
+            std::vector<Misconception> out;
+            if (!canonical(n2 - 1).is_zero() && !n2.is_zero())
+                out.push_back({Feedback::modulus_squared, Value::scalar(n2), "That is |z|²; take its square root."});
+            return out;
+        })
+        ->pictured(Figure::length("|z|"))
         ->drawn_with(kOffTheAxes);
 }
 
@@ -441,57 +434,57 @@ ChainStep argument_part(std::function<ArgRange(const ParamSet&)> range_of) {
     return theta;
 }
 
-Family* complex_polar() {
+FunctionFamily* complex_polar() {
     return (new FunctionFamily(
         "complex.polar", "r(cos θ + i sin θ) with θ the principal argument",
         {kZ, {"argument", ParamType::arg_range, "the principal range: [0,2pi) or (-pi,pi]", "[0,2pi)"}},
-        {{"", Kind::polar}},
-        {[](Rng& r) {
-             // points whose argument is a table angle: integer multiples of nice directions, off
-             // the axes (4 or −3i would need no reference angle and no quadrant: trivial beside the rest)
-             const ex s3 = sqrt(ex(3));
-             const std::vector<std::pair<ex, ex>> dirs = {{1, 1}, {1, s3}, {s3, 1}};
-             const auto& d = r.pick(dirs);
-             const long k = r.uniform(1, 4);
-             const long sx = r.coin() ? 1 : -1, sy = r.coin() ? 1 : -1;
-             Params p{{"z", show_complex(canonical(sx * k * d.first), canonical(sy * k * d.second)).text}};
-             if (r.uniform(0, 3) == 0) p.emplace_back("argument", "(-pi,pi]");
-             return p;
-         },
-         [](const ParamSet& p) {
-             const C z = p.nonzero_complex("z");
-             const ArgRange range = polar_range(p);
-             std::vector<Step> steps;
-             const ex r = modulus_step(z, steps);
-             const Argument arg = argument_steps(z, range, steps);
-             const Value answer = Value::polar(r, arg.theta);
-             steps.push_back(make_step(prose("Write ") + inline_math(sym("z")) + prose(" in polar form"), {line(sym("z"), show(answer))}, answer));
-             return single_answer(prose("Write ") + z_is("z", z) + prose(" in polar form ") +
-                                    inline_math(sym("r(cos(theta) + i sin(theta))", "r(\\cos\\theta + i\\sin\\theta)")) +
-                                    prose(", with ") + inline_math(sym("theta", "\\theta")) + prose(" the principal argument in ") +
-                                    inline_math(range == ArgRange::zero_to_two_pi ? sym("[0, 2pi)", "[0, 2\\pi)") : sym("(-pi, pi]", "(-\\pi, \\pi]")) +
-                                    prose("."),
-                                steps, answer);
-         },
-         [](const ParamSet& p, const std::string&) {
-             const C z = p.nonzero_complex("z");
-             ArgRange range = ArgRange::zero_to_two_pi;
-             try { range = arg_range_from_text(p.text("argument")); } catch (...) {}
-             const ex r = exact_sqrt(canonical(z.first * z.first + z.second * z.second));
-             const Argument arg = principal_argument(z.first, z.second, range);
-             std::vector<Misconception> out;
-             auto quadrant = [&](const ex& theta, const std::string& why) {
-                 const ex t = reduce_angle(canonical(theta), range);
-                 if (!canonical(t - arg.theta).is_zero()) out.push_back({Feedback::argument_quadrant, Value::polar(r, t), why});
-             };
-             quadrant(arg.theta + Pi, "The argument is off by π: check which quadrant z lies in.");
-             quadrant(-arg.theta, "The argument has the wrong sign: check which quadrant z lies in.");
-             const ex n2 = canonical(r * r);
-             if (!canonical(n2 - r).is_zero())
-                 out.push_back({Feedback::modulus_squared, Value::polar(n2, arg.theta), "The modulus is √(x² + y²), not x² + y²."});
-             return out;
-         },
-         nullptr}, {Figure::length("r").with(&Figure::argument)}))
+        {{"", Kind::polar}}))
+        ->draws([](Rng& r) {
+            // points whose argument is a table angle: integer multiples of nice directions, off
+            // the axes (4 or −3i would need no reference angle and no quadrant: trivial beside the rest)
+            const ex s3 = sqrt(ex(3));
+            const std::vector<std::pair<ex, ex>> dirs = {{1, 1}, {1, s3}, {s3, 1}};
+            const auto& d = r.pick(dirs);
+            const long k = r.uniform(1, 4);
+            const long sx = r.coin() ? 1 : -1, sy = r.coin() ? 1 : -1;
+            Params p{{"z", show_complex(canonical(sx * k * d.first), canonical(sy * k * d.second)).text}};
+            if (r.uniform(0, 3) == 0) p.emplace_back("argument", "(-pi,pi]");
+            return p;
+        })
+        ->solves([](const ParamSet& p) {
+            const C z = p.nonzero_complex("z");
+            const ArgRange range = polar_range(p);
+            std::vector<Step> steps;
+            const ex r = modulus_step(z, steps);
+            const Argument arg = argument_steps(z, range, steps);
+            const Value answer = Value::polar(r, arg.theta);
+            steps.push_back(make_step(prose("Write ") + inline_math(sym("z")) + prose(" in polar form"), {line(sym("z"), show(answer))}, answer));
+            return single_answer(prose("Write ") + z_is("z", z) + prose(" in polar form ") +
+                                   inline_math(sym("r(cos(theta) + i sin(theta))", "r(\\cos\\theta + i\\sin\\theta)")) +
+                                   prose(", with ") + inline_math(sym("theta", "\\theta")) + prose(" the principal argument in ") +
+                                   inline_math(range == ArgRange::zero_to_two_pi ? sym("[0, 2pi)", "[0, 2\\pi)") : sym("(-pi, pi]", "(-\\pi, \\pi]")) +
+                                   prose("."),
+                               steps, answer);
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) {
+            const C z = p.nonzero_complex("z");
+            ArgRange range = ArgRange::zero_to_two_pi;
+            try { range = arg_range_from_text(p.text("argument")); } catch (...) {}
+            const ex r = exact_sqrt(canonical(z.first * z.first + z.second * z.second));
+            const Argument arg = principal_argument(z.first, z.second, range);
+            std::vector<Misconception> out;
+            auto quadrant = [&](const ex& theta, const std::string& why) {
+                const ex t = reduce_angle(canonical(theta), range);
+                if (!canonical(t - arg.theta).is_zero()) out.push_back({Feedback::argument_quadrant, Value::polar(r, t), why});
+            };
+            quadrant(arg.theta + Pi, "The argument is off by π: check which quadrant z lies in.");
+            quadrant(-arg.theta, "The argument has the wrong sign: check which quadrant z lies in.");
+            const ex n2 = canonical(r * r);
+            if (!canonical(n2 - r).is_zero())
+                out.push_back({Feedback::modulus_squared, Value::polar(n2, arg.theta), "The modulus is √(x² + y²), not x² + y²."});
+            return out;
+        })
+        ->pictured(Figure::length("r").with(&Figure::argument))
         ->in_steps({{modulus_part(), argument_part(polar_range)}})
         ->drawn_with(kOffTheAxes);
 }
@@ -567,38 +560,39 @@ ChainStep power_part() {
     return power;
 }
 
-Family* complex_power() {
+FunctionFamily* complex_power() {
     return (new FunctionFamily(
         "complex.power", "zⁿ by De Moivre: the polar form, then back to x + yi",
-        {kZ, {"n", ParamType::scalar, "the power, a whole number from -12 to 12", ""}}, {{"", Kind::complex}},
-        {[](Rng& r) {
-             // a table direction, so nθ stays a table angle: 1 + i, 1 + √3 i, √3 + i and multiples
-             const ex s3 = sqrt(ex(3));
-             const std::vector<std::pair<ex, ex>> dirs = {{1, 1}, {1, s3}, {s3, 1}};
-             const auto& d = r.pick(dirs);
-             const long k = r.uniform(1, 2);
-             const long sx = r.coin() ? 1 : -1, sy = r.coin() ? 1 : -1;
-             return Params{{"z", show_complex(canonical(sx * k * d.first), canonical(sy * k * d.second)).text},
-                           {"n", std::to_string(r.uniform(2, 6))}};
-         },
-         [](const ParamSet& p) {
-             const C z = p.nonzero_complex("z");
-             const long n = power_exponent(p);
-             const DeMoivre d(z, n);
-             const ex& r = d.r;
-             const Argument& arg = d.arg;
-             const std::string ns = std::to_string(n);
-             const Formula zn = sym("z^" + ns, "z^{" + ns + "}");
-             std::vector<Step> steps;
-             steps.push_back(polar_form_step(z, r, arg));
-             const C power = de_moivre_steps(r, arg.theta, n, steps);
-             return single_answer(prose("Use De Moivre's theorem to find ") +
-                                      inline_math(zn) + prose(", where ") +
-                                      z_is("z", z) + prose(", and write it as ") + inline_math(sym("x + yi")) + prose("."),
-                                  steps, complex_value(power.first, power.second));
-         },
-         [](const ParamSet& p, const std::string&) { return power_mistakes(p); },
-         nullptr}, {Figure::powers(), "4.5cm"}))
+        {kZ, {"n", ParamType::scalar, "the power, a whole number from -12 to 12", ""}}, {{"", Kind::complex}}))
+        ->draws([](Rng& r) {
+            // a table direction, so nθ stays a table angle: 1 + i, 1 + √3 i, √3 + i and multiples
+            const ex s3 = sqrt(ex(3));
+            const std::vector<std::pair<ex, ex>> dirs = {{1, 1}, {1, s3}, {s3, 1}};
+            const auto& d = r.pick(dirs);
+            const long k = r.uniform(1, 2);
+            const long sx = r.coin() ? 1 : -1, sy = r.coin() ? 1 : -1;
+            return Params{{"z", show_complex(canonical(sx * k * d.first), canonical(sy * k * d.second)).text},
+                          {"n", std::to_string(r.uniform(2, 6))}};
+        })
+        ->solves([](const ParamSet& p) {
+            const C z = p.nonzero_complex("z");
+            const long n = power_exponent(p);
+            const DeMoivre d(z, n);
+            const ex& r = d.r;
+            const Argument& arg = d.arg;
+            const std::string ns = std::to_string(n);
+            const Formula zn = sym("z^" + ns, "z^{" + ns + "}");
+            std::vector<Step> steps;
+            steps.push_back(polar_form_step(z, r, arg));
+            const C power = de_moivre_steps(r, arg.theta, n, steps);
+            return single_answer(prose("Use De Moivre's theorem to find ") +
+                                     inline_math(zn) + prose(", where ") +
+                                     z_is("z", z) + prose(", and write it as ") + inline_math(sym("x + yi")) + prose("."),
+                                 steps, complex_value(power.first, power.second));
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) { return power_mistakes(p); })
+        ->pictured(Figure::powers())
+        ->leaves_room("4.5cm")
         ->in_steps({{modulus_part(), argument_part([](const ParamSet&) { return ArgRange::zero_to_two_pi; }),
                      power_part()}})
         ->drawn_with(kOffTheAxes);
@@ -643,136 +637,136 @@ struct Roots {
     }
 };
 
-Family* complex_roots() {
+FunctionFamily* complex_roots() {
     return (new FunctionFamily(
         "complex.roots", "the n n-th roots of z: modulus r^(1/n), arguments (θ + 2πk)/n",
-        {kZ, {"n", ParamType::scalar, "how many roots, a whole number from 2 to 12", ""}}, root_parts(kMostRoots),
-        {[](Rng& r) {
-             // z = mⁿ cis(nφ) for a table angle φ: the roots m cis(φ + 2πk/n) have whole moduli
-             // and table arguments; z on an axis (φ = 0, π/n, …) or off it (2 + 2√3 i, 4√2 + 4√2 i)
-             for (;;) {
-                 const long n = r.pick(std::vector<long>{2, 3, 4, 6, 3, 4, 5, 2, 3});
-                 const long m = n >= 5 ? 1 : r.uniform(1, 2);
-                 const long mn = static_cast<long>(std::pow(m, n));
-                 const long twelfths = r.uniform(0, 23);  // φ = twelfths·π/12, z's argument nφ
-                 const ex arg = canonical(n * twelfths * Pi / 12);
-                 const C z{canonical(mn * exact_cos(arg)), canonical(mn * exact_sin(arg))};
-                 if (!is_exact_real(z.first) || z.first.has(cos(wild())) || z.second.has(sin(wild())) ||
-                     has_more_nodes_than(z.first, 8) || has_more_nodes_than(z.second, 8))
-                     continue;
-                 const Roots roots(z, n);
-                 bool short_enough = true;
-                 for (const C& w : roots.values)
-                     short_enough = short_enough && !has_more_nodes_than(w.first, 14) && !has_more_nodes_than(w.second, 14);
-                 if (short_enough) return Params{{"z", show_complex(z.first, z.second).text}, {"n", std::to_string(n)}};
-             }
-         },
-         [](const ParamSet& p) {
-             const C z = p.nonzero_complex("z");
-             const long n = root_count(p);
-             const Roots roots(z, n);
-             const std::string ns = std::to_string(n);
-             std::vector<Step> steps;
-             steps.push_back(polar_form_step(z, roots.r, roots.arg));
-             steps.push_back(make_step(prose("Every root has modulus ") + inline_math("r^(1/n)", "r^{1/n}"),
-                                       {line(sym("r^(1/" + ns + ")", "r^{1/" + ns + "}"), show(roots.root_r))},
-                                       Value::scalar(roots.root_r),
-                                       prose("If ") + inline_math("w = ρ(cos φ + i sin φ)", "w = \\rho(\\cos\\varphi + i\\sin\\varphi)") + prose(" and ") +
-                                           inline_math("wⁿ = z", "w^n = z") + prose(", then ") + inline_math("ρⁿ = r", "\\rho^n = r") + prose(" and ") +
-                                           inline_math("nφ = θ + 2πk", "n\\varphi = \\theta + 2\\pi k") + prose(" for a whole number ") + inline_math("k", "k") + prose(".")));
-             std::vector<MathLine> angle_lines{line(sym("phi_k", "\\varphi_k"), sym("(theta + 2 pi k)/" + ns, "\\frac{\\theta + 2\\pi k}{" + ns + "}"))};
-             for (long k = 0; k < n; ++k)
-                 angle_lines.push_back(line(sym("phi_" + std::to_string(k), "\\varphi_{" + std::to_string(k) + "}"), show(roots.angles[static_cast<std::size_t>(k)])));
-             steps.push_back(make_step(prose("The arguments, ") + inline_math("k = 0, …, n − 1", "k = 0, \\dots, n - 1"), angle_lines, std::nullopt,
-                                       inline_math("k = n", "k = n") + prose(" gives the argument of ") + inline_math("k = 0", "k = 0") + prose(" again plus ") +
-                                           inline_math("2π", "2\\pi") + prose(": there are exactly ") + inline_math("n", "n") + prose(" roots, ") +
-                                           inline_math("2π/n", "\\tfrac{2\\pi}{n}") + prose(" apart.")));
-             std::vector<MathLine> root_lines;
-             Solution s;
-             for (long k = 0; k < n; ++k) {
-                 const auto i = static_cast<std::size_t>(k);
-                 const std::string ks = std::to_string(k);
-                 const Formula a = show(roots.angles[i]);
-                 root_lines.push_back(line(sym("w_" + ks, "w_{" + ks + "}"),
-                                           show(roots.root_r) + sym(" (cos(", "\\left(\\cos ") + a + sym(") + i sin(", " + i\\sin ") + a +
-                                               sym("))", "\\right)")));
-                 root_lines.push_back(cont(show_complex(roots.values[i].first, roots.values[i].second)));
-                 s.answers.push_back({root_part(k), complex_value(roots.values[i].first, roots.values[i].second)});
-             }
-             steps.push_back(make_step(prose("The roots in the form ") + inline_math(sym("x + yi")), root_lines, std::nullopt,
-                                       prose("They are " + polygon_of(n) + " on the circle of radius ") +
-                                           inline_math("r^(1/n)", "r^{1/n}") + prose(".")));
-             s.statement = prose("Find the " + count_word(n) + " complex numbers ") + inline_math(sym("w")) + prose(" with ") +
-                           inline_math(sym("w^" + ns + " = z", "w^{" + ns + "} = z")) + prose(", where ") + z_is("z", z) +
-                           prose(": root ") + inline_math(sym("w_k")) + prose(" has argument ") +
-                           inline_math(sym("(theta + 2 pi k)/" + ns, "(\\theta + 2\\pi k)/" + ns)) + prose(" with ") +
-                           inline_math(sym("theta = arg z", "\\theta = \\arg z")) + prose(" in ") + inline_math(sym("[0, 2pi)", "[0, 2\\pi)")) +
-                           prose(". Write each as ") + inline_math(sym("x + yi")) + prose(".");
-             s.steps = std::move(steps);
-             return s;
-         },
-         [](const ParamSet& p, const std::string& part) {
-             const long n = root_count(p);
-             const Roots roots(p.nonzero_complex("z"), n);
-             const long asked = std::stol(part.substr(1));
-             std::vector<Misconception> out;
-             for (long k = 0; k < n; ++k)
-                 if (k != asked)
-                     out.push_back({Feedback::missing_branch, complex_value(roots.values[static_cast<std::size_t>(k)].first, roots.values[static_cast<std::size_t>(k)].second),
-                                    "That is the root with k = " + std::to_string(k) + ": root k = " + std::to_string(asked) +
-                                        " has argument (θ + 2π·" + std::to_string(asked) + ")/n."});
-             const ex a = roots.angles[static_cast<std::size_t>(asked)];
-             if (!canonical(roots.root_r - roots.r).is_zero())
-                 out.push_back({Feedback::incorrect, complex_value(canonical(roots.r * exact_cos(a)), canonical(roots.r * exact_sin(a))),
-                                "The argument is right, but the modulus of a root is r^(1/n), not r."});
-             return out;
-         },
-         nullptr, nullptr,
-         [](const ParamSet& p) { return root_parts(root_count(p)); }},
-        {Figure::roots(), "5cm"}))
+        {kZ, {"n", ParamType::scalar, "how many roots, a whole number from 2 to 12", ""}}, root_parts(kMostRoots)))
+        ->draws([](Rng& r) {
+            // z = mⁿ cis(nφ) for a table angle φ: the roots m cis(φ + 2πk/n) have whole moduli
+            // and table arguments; z on an axis (φ = 0, π/n, …) or off it (2 + 2√3 i, 4√2 + 4√2 i)
+            for (;;) {
+                const long n = r.pick(std::vector<long>{2, 3, 4, 6, 3, 4, 5, 2, 3});
+                const long m = n >= 5 ? 1 : r.uniform(1, 2);
+                const long mn = static_cast<long>(std::pow(m, n));
+                const long twelfths = r.uniform(0, 23);  // φ = twelfths·π/12, z's argument nφ
+                const ex arg = canonical(n * twelfths * Pi / 12);
+                const C z{canonical(mn * exact_cos(arg)), canonical(mn * exact_sin(arg))};
+                if (!is_exact_real(z.first) || z.first.has(cos(wild())) || z.second.has(sin(wild())) ||
+                    has_more_nodes_than(z.first, 8) || has_more_nodes_than(z.second, 8))
+                    continue;
+                const Roots roots(z, n);
+                bool short_enough = true;
+                for (const C& w : roots.values)
+                    short_enough = short_enough && !has_more_nodes_than(w.first, 14) && !has_more_nodes_than(w.second, 14);
+                if (short_enough) return Params{{"z", show_complex(z.first, z.second).text}, {"n", std::to_string(n)}};
+            }
+        })
+        ->solves([](const ParamSet& p) {
+            const C z = p.nonzero_complex("z");
+            const long n = root_count(p);
+            const Roots roots(z, n);
+            const std::string ns = std::to_string(n);
+            std::vector<Step> steps;
+            steps.push_back(polar_form_step(z, roots.r, roots.arg));
+            steps.push_back(make_step(prose("Every root has modulus ") + inline_math("r^(1/n)", "r^{1/n}"),
+                                      {line(sym("r^(1/" + ns + ")", "r^{1/" + ns + "}"), show(roots.root_r))},
+                                      Value::scalar(roots.root_r),
+                                      prose("If ") + inline_math("w = ρ(cos φ + i sin φ)", "w = \\rho(\\cos\\varphi + i\\sin\\varphi)") + prose(" and ") +
+                                          inline_math("wⁿ = z", "w^n = z") + prose(", then ") + inline_math("ρⁿ = r", "\\rho^n = r") + prose(" and ") +
+                                          inline_math("nφ = θ + 2πk", "n\\varphi = \\theta + 2\\pi k") + prose(" for a whole number ") + inline_math("k", "k") + prose(".")));
+            std::vector<MathLine> angle_lines{line(sym("phi_k", "\\varphi_k"), sym("(theta + 2 pi k)/" + ns, "\\frac{\\theta + 2\\pi k}{" + ns + "}"))};
+            for (long k = 0; k < n; ++k)
+                angle_lines.push_back(line(sym("phi_" + std::to_string(k), "\\varphi_{" + std::to_string(k) + "}"), show(roots.angles[static_cast<std::size_t>(k)])));
+            steps.push_back(make_step(prose("The arguments, ") + inline_math("k = 0, …, n − 1", "k = 0, \\dots, n - 1"), angle_lines, std::nullopt,
+                                      inline_math("k = n", "k = n") + prose(" gives the argument of ") + inline_math("k = 0", "k = 0") + prose(" again plus ") +
+                                          inline_math("2π", "2\\pi") + prose(": there are exactly ") + inline_math("n", "n") + prose(" roots, ") +
+                                          inline_math("2π/n", "\\tfrac{2\\pi}{n}") + prose(" apart.")));
+            std::vector<MathLine> root_lines;
+            Solution s;
+            for (long k = 0; k < n; ++k) {
+                const auto i = static_cast<std::size_t>(k);
+                const std::string ks = std::to_string(k);
+                const Formula a = show(roots.angles[i]);
+                root_lines.push_back(line(sym("w_" + ks, "w_{" + ks + "}"),
+                                          show(roots.root_r) + sym(" (cos(", "\\left(\\cos ") + a + sym(") + i sin(", " + i\\sin ") + a +
+                                              sym("))", "\\right)")));
+                root_lines.push_back(cont(show_complex(roots.values[i].first, roots.values[i].second)));
+                s.answers.push_back({root_part(k), complex_value(roots.values[i].first, roots.values[i].second)});
+            }
+            steps.push_back(make_step(prose("The roots in the form ") + inline_math(sym("x + yi")), root_lines, std::nullopt,
+                                      prose("They are " + polygon_of(n) + " on the circle of radius ") +
+                                          inline_math("r^(1/n)", "r^{1/n}") + prose(".")));
+            s.statement = prose("Find the " + count_word(n) + " complex numbers ") + inline_math(sym("w")) + prose(" with ") +
+                          inline_math(sym("w^" + ns + " = z", "w^{" + ns + "} = z")) + prose(", where ") + z_is("z", z) +
+                          prose(": root ") + inline_math(sym("w_k")) + prose(" has argument ") +
+                          inline_math(sym("(theta + 2 pi k)/" + ns, "(\\theta + 2\\pi k)/" + ns)) + prose(" with ") +
+                          inline_math(sym("theta = arg z", "\\theta = \\arg z")) + prose(" in ") + inline_math(sym("[0, 2pi)", "[0, 2\\pi)")) +
+                          prose(". Write each as ") + inline_math(sym("x + yi")) + prose(".");
+            s.steps = std::move(steps);
+            return s;
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string& part) {
+            const long n = root_count(p);
+            const Roots roots(p.nonzero_complex("z"), n);
+            const long asked = std::stol(part.substr(1));
+            std::vector<Misconception> out;
+            for (long k = 0; k < n; ++k)
+                if (k != asked)
+                    out.push_back({Feedback::missing_branch, complex_value(roots.values[static_cast<std::size_t>(k)].first, roots.values[static_cast<std::size_t>(k)].second),
+                                   "That is the root with k = " + std::to_string(k) + ": root k = " + std::to_string(asked) +
+                                       " has argument (θ + 2π·" + std::to_string(asked) + ")/n."});
+            const ex a = roots.angles[static_cast<std::size_t>(asked)];
+            if (!canonical(roots.root_r - roots.r).is_zero())
+                out.push_back({Feedback::incorrect, complex_value(canonical(roots.r * exact_cos(a)), canonical(roots.r * exact_sin(a))),
+                               "The argument is right, but the modulus of a root is r^(1/n), not r."});
+            return out;
+        })
+        ->parts_from([](const ParamSet& p) { return root_parts(root_count(p)); })
+        ->pictured(Figure::roots())
+        ->leaves_room("5cm")
         ->drawn_with(kRootsOnTheAxes);
 }
 
-Family* complex_rotate() {
+FunctionFamily* complex_rotate() {
     return (new FunctionFamily(
         "complex.rotate", "z turned anticlockwise about 0 by the angle",
-        {kZ, {"angle", ParamType::angle, "the angle, anticlockwise (120deg, 2pi/3)", ""}}, {{"", Kind::complex}},
-        {[](Rng& r) { return Params{{"z", draw_complex(r, 4)}, {"angle", draw_angle(r)}}; },
-         [](const ParamSet& p) {
-             const C z = p.complex("z");
-             const ex phi = p.angle("angle");
-             const ex c = exact_cos(phi), s = exact_sin(phi);
-             std::vector<Step> steps;
-             steps.push_back(make_step("The unit complex number of the angle",
-                                       {line(sym("u"), sym("cos(" + show(phi).text + ") + i sin(" + show(phi).text + ")",
-                                                           "\\cos" + show(phi).latex + " + i\\sin" + show(phi).latex)),
-                                        cont(show_complex(c, s))},
-                                       complex_value(c, s), prose("Multiplying by a complex number of modulus 1 turns z about 0 by its argument.")));
-             auto [mul, zu] = multiply_steps(sym("z u"), z, {c, s});
-             for (auto& st : mul) steps.push_back(std::move(st));
-             return single_answer(prose("Turn ") + z_is("z", z) + prose(" about 0") + turn_phrase(p, "angle") +
-                                    prose(" by multiplying it by a complex number of modulus 1."),
-                                steps, complex_value(zu.first, zu.second));
-         },
-         [](const ParamSet& p, const std::string&) {
-             const C z = p.complex("z");
-             const ex phi = p.angle("angle");
-             const ex c = exact_cos(phi), s = exact_sin(phi);
-             std::vector<Misconception> out;
-             out.push_back({Feedback::wrong_direction, complex_value(z.first * c + z.second * s, z.second * c - z.first * s),
-                            "That turns z clockwise: use cos θ + i sin θ, not cos θ − i sin θ."});
-             return out;
-         },
-         nullptr}, {Figure::turn("z'")}))
+        {kZ, {"angle", ParamType::angle, "the angle, anticlockwise (120deg, 2pi/3)", ""}}, {{"", Kind::complex}}))
+        ->draws([](Rng& r) { return Params{{"z", draw_complex(r, 4)}, {"angle", draw_angle(r)}}; })
+        ->solves([](const ParamSet& p) {
+            const C z = p.complex("z");
+            const ex phi = p.angle("angle");
+            const ex c = exact_cos(phi), s = exact_sin(phi);
+            std::vector<Step> steps;
+            steps.push_back(make_step("The unit complex number of the angle",
+                                      {line(sym("u"), sym("cos(" + show(phi).text + ") + i sin(" + show(phi).text + ")",
+                                                          "\\cos" + show(phi).latex + " + i\\sin" + show(phi).latex)),
+                                       cont(show_complex(c, s))},
+                                      complex_value(c, s), prose("Multiplying by a complex number of modulus 1 turns z about 0 by its argument.")));
+            auto [mul, zu] = multiply_steps(sym("z u"), z, {c, s});
+            for (auto& st : mul) steps.push_back(std::move(st));
+            return single_answer(prose("Turn ") + z_is("z", z) + prose(" about 0") + turn_phrase(p, "angle") +
+                                   prose(" by multiplying it by a complex number of modulus 1."),
+                               steps, complex_value(zu.first, zu.second));
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) {
+            const C z = p.complex("z");
+            const ex phi = p.angle("angle");
+            const ex c = exact_cos(phi), s = exact_sin(phi);
+            std::vector<Misconception> out;
+            out.push_back({Feedback::wrong_direction, complex_value(z.first * c + z.second * s, z.second * c - z.first * s),
+                           "That turns z clockwise: use cos θ + i sin θ, not cos θ − i sin θ."});
+            return out;
+        })
+        ->pictured(Figure::turn("z'"))
         ->drawn_with(kOffTheAxes);
 }
 
 }  // namespace
 
 void register_complex_families(std::vector<const Family*>& out) {
-    for (Family* f : {complex_add(), complex_sub(), complex_mul(), complex_div(), complex_reciprocal(),
+    for (FunctionFamily* f : {complex_add(), complex_sub(), complex_mul(), complex_div(), complex_reciprocal(),
                       complex_conjugate(), complex_modulus(), complex_polar(), complex_rotate(), complex_power(), complex_roots()})
-        out.push_back(f);
+        out.push_back(declared(f));
 }
 
 }  // namespace hamilton

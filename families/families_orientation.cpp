@@ -75,105 +75,106 @@ Quaternion unit_quaternion_param(const ParamSet& p, const std::string& name) {
     return q;
 }
 
-Family* rotation_axis_angle() {
-    return new FunctionFamily(
+FunctionFamily* rotation_axis_angle() {
+    return (new FunctionFamily(
         "rotation.axis_angle", "the axis and angle (θ in [0, π]) of the rotation of a unit quaternion",
         {{"q", ParamType::quaternion, "a unit quaternion w + xi + yj + zk", ""}},
         {{"axis", Kind::point, "\\hat{n}", "the unit axis \\(\\hat{n}\\)"},
-         {"angle", Kind::scalar, "\\theta", "the angle \\(\\theta\\) in \\([0, \\pi]\\)"}},
-        {[](Rng& r) {
-             // w < 0 in a third of the draws (240°, 270°, 300°): the case that needs −q
-             static const std::vector<long> angles = {60, 90, 120, 180, 240, 270, 300};
-             const Vec3 n = normalise(draw_axis_vector(r));
-             const long deg = r.pick(angles);
-             return Params{{"q", show(rotation_quaternion(n, ex(deg) * Pi / 180)).text}};
-         },
-         [](const ParamSet& p) {
-             const Quaternion q = unit_quaternion_param(p, "q");
-             const AxisAngle a = axis_angle_of(q);
-             std::vector<Step> steps;
-             steps.push_back(make_step(inline_math(sym("q")) + prose(" is a unit quaternion, so it describes a rotation"),
-                                       {line(sym("|q|^2"), raw_sum(squares_of({q.w(), q.x(), q.y(), q.z()}))), cont(sym("1"))},
-                                       std::nullopt, prose("A rotation through ") + inline_math("θ", "\\theta") + prose(" about the unit axis ") + inline_math("n̂", "\\hat{n}") +
-                                               prose(" is ") + inline_math("q = cos(θ/2) + sin(θ/2) n̂", "q = \\cos\\tfrac{\\theta}{2} + \\sin\\tfrac{\\theta}{2}\\,\\hat{n}") + prose(".")));
-             if (a.used != q)
-                 steps.push_back(make_step(inline_math("w < 0", "w < 0") + prose(": use ") + inline_math("−q", "-q") + prose(", the same rotation, so that ") +
-                                               inline_math("θ", "\\theta") + prose(" lies in ") + inline_math("[0, π]", "[0, \\pi]"),
-                                           {line(sym("-q"), show(a.used))}, a.used.to_value(),
-                                           inline_math("q", "q") + prose(" and ") + inline_math("−q", "-q") + prose(" rotate every point alike; ") +
-                                               inline_math("cos(θ/2) ≥ 0", "\\cos\\tfrac{\\theta}{2} \\ge 0") + prose(" exactly when ") +
-                                               inline_math("θ ∈ [0, π]", "\\theta \\in [0, \\pi]") + prose(".")));
-             const Formula w = show(a.used.w());
-             steps.push_back(make_step(prose("The scalar part is ") + inline_math("cos(θ/2)", "\\cos\\tfrac{\\theta}{2}"),
-                                       {line(sym("cos(theta/2)", "\\cos\\tfrac{\\theta}{2}"), w),
-                                        line(sym("theta", "\\theta"), sym("2 acos(", "2\\arccos\\left(") + w + sym(")", "\\right)")),
-                                        cont(show(a.theta))},
-                                       Value::scalar(a.theta)));
-             if (a.identity) {
-                 steps.push_back(make_step(inline_math("θ = 0", "\\theta = 0") + prose(": ") + inline_math(sym("q")) +
-                                               prose(" is the identity, and every axis describes it"),
-                                           {line(sym("q"), show(a.used))}, point_value(a.axis),
-                                           prose("Any unit vector is a right axis; (0, 0, 1) is one.")));
-             } else {
-                 const Formula v = show_point({a.used.x(), a.used.y(), a.used.z()});
-                 steps.push_back(make_step(
-                     prose("The vector part is ") + inline_math("sin(θ/2) n̂", "\\sin\\tfrac{\\theta}{2}\\,\\hat{n}") +
-                         prose(": divide by ") + inline_math("sin(θ/2)", "\\sin\\tfrac{\\theta}{2}"),
-                     {line(sym("sin(theta/2)", "\\sin\\tfrac{\\theta}{2}"), sqrt_of(sym("1 - ", "1 - ") + paren(w) + sym("^2"))),
-                      cont(show(a.half_sin)),
-                      line(sym("n", "\\hat{n}"), sym("(x, y, z)/sin(theta/2)", "\\frac{(x, y, z)}{\\sin\\tfrac{\\theta}{2}}")),
-                      cont(v + sym(" / ", "\\,/\\,") + divisor(a.half_sin)), cont(show_point(a.axis))},
-                     point_value(a.axis)));
-             }
-             Solution s;
-             s.statement = prose("The unit quaternion ") + inline_math(sym("q = ") + show(q)) +
-                           prose(" describes a rotation. Find its unit axis ") + inline_math(sym("n", "\\hat{n}")) +
-                           prose(" and its angle ") + inline_math(sym("theta", "\\theta")) + prose(" in ") +
-                           inline_math(sym("[0, pi]", "[0, \\pi]")) + prose(".");
-             s.steps = std::move(steps);
-             s.answers = {{"axis", point_value(a.axis)}, {"angle", Value::scalar(a.theta)}};
-             return s;
-         },
-         [](const ParamSet& p, const std::string& part) {
-             const AxisAngle a = axis_angle_of(unit_quaternion_param(p, "q"));
-             std::vector<Misconception> out;
-             const bool flipped = a.used != a.q;
-             if (part == "angle") {
-                 out.push_back({Feedback::angle_not_doubled, Value::scalar(canonical(a.theta / 2)),
-                                "That is acos w = θ/2: the scalar part of q is cos(θ/2), so θ = 2 acos w."});
-                 if (flipped)
-                     out.push_back({Feedback::argument_not_principal, Value::scalar(canonical(2 * Pi - a.theta)),
-                                    "2 acos w with w < 0 is more than π: take −q (the same rotation) first, so that θ lies in [0, π]."});
-                 if (!a.theta.is_zero())
-                     out.push_back({Feedback::degrees_as_radians, Value::scalar(canonical(a.theta * 180 / Pi)),
-                                    "That is the angle in degrees read as radians: write it with ° or in radians with π."});
-             } else if (!a.identity) {
-                 if (!canonical(a.half_sin - 1).is_zero())
-                     out.push_back({Feedback::axis_not_normalised, point_value({a.used.x(), a.used.y(), a.used.z()}),
-                                    "That is the vector part sin(θ/2) n̂: divide it by sin(θ/2) for the unit axis."});
-                 if (flipped)
-                     out.push_back({Feedback::argument_not_principal, point_value({-a.axis[0], -a.axis[1], -a.axis[2]}),
-                                    "That axis goes with an angle over π: with w < 0, take −q first so that θ lies in [0, π]."});
-             }
-             return out;
-         },
-         [](const ParamSet& p, const std::string& part) {
-             const AxisAngle a = axis_angle_of(unit_quaternion_param(p, "q"));
-             // at θ = π, q = n̂ and −q = −n̂ are the same half turn
-             if (part == "axis" && a.used.w().is_zero())
-                 return std::vector<Accepted>{{point_value({-a.axis[0], -a.axis[1], -a.axis[2]}),
-                                               "Correct: a half turn about −n̂ is the same rotation as about n̂."}};
-             return std::vector<Accepted>{};
-         },
-         [](const ParamSet& p, const std::string& part, const Value& answer) -> std::optional<std::string> {
-             if (part != "axis" || answer.kind != Kind::point) return std::nullopt;
-             if (!axis_angle_of(unit_quaternion_param(p, "q")).identity) return std::nullopt;
-             const ex len2 = answer.components[0] * answer.components[0] + answer.components[1] * answer.components[1] +
-                             answer.components[2] * answer.components[2];
-             if (equal_exactly(len2, 1) != Truth::yes) return std::nullopt;
-             return std::string("Correct: q = ±1 is the identity, and every unit axis describes it.");
-         }},
-        {Figure::frames([](const ParamSet& p) { return std::vector<Orientation>{{unit_quaternion_param(p, "q"), "", true}}; }), "5cm"});
+         {"angle", Kind::scalar, "\\theta", "the angle \\(\\theta\\) in \\([0, \\pi]\\)"}}))
+        ->draws([](Rng& r) {
+            // w < 0 in a third of the draws (240°, 270°, 300°): the case that needs −q
+            static const std::vector<long> angles = {60, 90, 120, 180, 240, 270, 300};
+            const Vec3 n = normalise(draw_axis_vector(r));
+            const long deg = r.pick(angles);
+            return Params{{"q", show(rotation_quaternion(n, ex(deg) * Pi / 180)).text}};
+        })
+        ->solves([](const ParamSet& p) {
+            const Quaternion q = unit_quaternion_param(p, "q");
+            const AxisAngle a = axis_angle_of(q);
+            std::vector<Step> steps;
+            steps.push_back(make_step(inline_math(sym("q")) + prose(" is a unit quaternion, so it describes a rotation"),
+                                      {line(sym("|q|^2"), raw_sum(squares_of({q.w(), q.x(), q.y(), q.z()}))), cont(sym("1"))},
+                                      std::nullopt, prose("A rotation through ") + inline_math("θ", "\\theta") + prose(" about the unit axis ") + inline_math("n̂", "\\hat{n}") +
+                                              prose(" is ") + inline_math("q = cos(θ/2) + sin(θ/2) n̂", "q = \\cos\\tfrac{\\theta}{2} + \\sin\\tfrac{\\theta}{2}\\,\\hat{n}") + prose(".")));
+            if (a.used != q)
+                steps.push_back(make_step(inline_math("w < 0", "w < 0") + prose(": use ") + inline_math("−q", "-q") + prose(", the same rotation, so that ") +
+                                              inline_math("θ", "\\theta") + prose(" lies in ") + inline_math("[0, π]", "[0, \\pi]"),
+                                          {line(sym("-q"), show(a.used))}, a.used.to_value(),
+                                          inline_math("q", "q") + prose(" and ") + inline_math("−q", "-q") + prose(" rotate every point alike; ") +
+                                              inline_math("cos(θ/2) ≥ 0", "\\cos\\tfrac{\\theta}{2} \\ge 0") + prose(" exactly when ") +
+                                              inline_math("θ ∈ [0, π]", "\\theta \\in [0, \\pi]") + prose(".")));
+            const Formula w = show(a.used.w());
+            steps.push_back(make_step(prose("The scalar part is ") + inline_math("cos(θ/2)", "\\cos\\tfrac{\\theta}{2}"),
+                                      {line(sym("cos(theta/2)", "\\cos\\tfrac{\\theta}{2}"), w),
+                                       line(sym("theta", "\\theta"), sym("2 acos(", "2\\arccos\\left(") + w + sym(")", "\\right)")),
+                                       cont(show(a.theta))},
+                                      Value::scalar(a.theta)));
+            if (a.identity) {
+                steps.push_back(make_step(inline_math("θ = 0", "\\theta = 0") + prose(": ") + inline_math(sym("q")) +
+                                              prose(" is the identity, and every axis describes it"),
+                                          {line(sym("q"), show(a.used))}, point_value(a.axis),
+                                          prose("Any unit vector is a right axis; (0, 0, 1) is one.")));
+            } else {
+                const Formula v = show_point({a.used.x(), a.used.y(), a.used.z()});
+                steps.push_back(make_step(
+                    prose("The vector part is ") + inline_math("sin(θ/2) n̂", "\\sin\\tfrac{\\theta}{2}\\,\\hat{n}") +
+                        prose(": divide by ") + inline_math("sin(θ/2)", "\\sin\\tfrac{\\theta}{2}"),
+                    {line(sym("sin(theta/2)", "\\sin\\tfrac{\\theta}{2}"), sqrt_of(sym("1 - ", "1 - ") + paren(w) + sym("^2"))),
+                     cont(show(a.half_sin)),
+                     line(sym("n", "\\hat{n}"), sym("(x, y, z)/sin(theta/2)", "\\frac{(x, y, z)}{\\sin\\tfrac{\\theta}{2}}")),
+                     cont(v + sym(" / ", "\\,/\\,") + divisor(a.half_sin)), cont(show_point(a.axis))},
+                    point_value(a.axis)));
+            }
+            Solution s;
+            s.statement = prose("The unit quaternion ") + inline_math(sym("q = ") + show(q)) +
+                          prose(" describes a rotation. Find its unit axis ") + inline_math(sym("n", "\\hat{n}")) +
+                          prose(" and its angle ") + inline_math(sym("theta", "\\theta")) + prose(" in ") +
+                          inline_math(sym("[0, pi]", "[0, \\pi]")) + prose(".");
+            s.steps = std::move(steps);
+            s.answers = {{"axis", point_value(a.axis)}, {"angle", Value::scalar(a.theta)}};
+            return s;
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string& part) {
+            const AxisAngle a = axis_angle_of(unit_quaternion_param(p, "q"));
+            std::vector<Misconception> out;
+            const bool flipped = a.used != a.q;
+            if (part == "angle") {
+                out.push_back({Feedback::angle_not_doubled, Value::scalar(canonical(a.theta / 2)),
+                               "That is acos w = θ/2: the scalar part of q is cos(θ/2), so θ = 2 acos w."});
+                if (flipped)
+                    out.push_back({Feedback::argument_not_principal, Value::scalar(canonical(2 * Pi - a.theta)),
+                                   "2 acos w with w < 0 is more than π: take −q (the same rotation) first, so that θ lies in [0, π]."});
+                if (!a.theta.is_zero())
+                    out.push_back({Feedback::degrees_as_radians, Value::scalar(canonical(a.theta * 180 / Pi)),
+                                   "That is the angle in degrees read as radians: write it with ° or in radians with π."});
+            } else if (!a.identity) {
+                if (!canonical(a.half_sin - 1).is_zero())
+                    out.push_back({Feedback::axis_not_normalised, point_value({a.used.x(), a.used.y(), a.used.z()}),
+                                   "That is the vector part sin(θ/2) n̂: divide it by sin(θ/2) for the unit axis."});
+                if (flipped)
+                    out.push_back({Feedback::argument_not_principal, point_value({-a.axis[0], -a.axis[1], -a.axis[2]}),
+                                   "That axis goes with an angle over π: with w < 0, take −q first so that θ lies in [0, π]."});
+            }
+            return out;
+        })
+        ->also_accepts([](const ParamSet& p, const std::string& part) {
+            const AxisAngle a = axis_angle_of(unit_quaternion_param(p, "q"));
+            // at θ = π, q = n̂ and −q = −n̂ are the same half turn
+            if (part == "axis" && a.used.w().is_zero())
+                return std::vector<Accepted>{{point_value({-a.axis[0], -a.axis[1], -a.axis[2]}),
+                                              "Correct: a half turn about −n̂ is the same rotation as about n̂."}};
+            return std::vector<Accepted>{};
+        })
+        ->accepts_by_rule([](const ParamSet& p, const std::string& part, const Value& answer) -> std::optional<std::string> {
+            if (part != "axis" || answer.kind != Kind::point) return std::nullopt;
+            if (!axis_angle_of(unit_quaternion_param(p, "q")).identity) return std::nullopt;
+            const ex len2 = answer.components[0] * answer.components[0] + answer.components[1] * answer.components[1] +
+                            answer.components[2] * answer.components[2];
+            if (equal_exactly(len2, 1) != Truth::yes) return std::nullopt;
+            return std::string("Correct: q = ±1 is the identity, and every unit axis describes it.");
+        })
+        ->pictured(Figure::frames([](const ParamSet& p) { return std::vector<Orientation>{{unit_quaternion_param(p, "q"), "", true}}; }))
+        ->leaves_room("5cm");
 }
 
 // --- rotation.from_matrix -----------------------------------------------------
@@ -335,47 +336,48 @@ Quaternion matrix_quaternion(const Matrix3& m, std::vector<Step>* steps) {
     return q;
 }
 
-Family* rotation_from_matrix() {
-    return new FunctionFamily(
+FunctionFamily* rotation_from_matrix() {
+    return (new FunctionFamily(
         "rotation.from_matrix", "the unit quaternion (w ≥ 0) of a rotation matrix",
-        {{"matrix", ParamType::matrix, "a rotation matrix [[a, b, c], [d, e, f], [g, h, i]]", ""}}, {{"", Kind::quaternion}},
-        {[](Rng& r) {
-             // a coordinate axis or a body diagonal, and a turn whose matrix has short entries
-             static const std::vector<Vec3> axes = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1},
-                                                    {1, 1, 1}, {1, -1, 1}, {-1, 1, 1}, {1, 1, -1}};
-             static const std::vector<long> degrees = {60, 90, 120, 180, 240, 270};
-             for (;;) {
-                 const Vec3 axis = r.pick(axes);
-                 const long deg = r.pick(degrees);
-                 // about a diagonal only by thirds of a turn: the matrix is then a permutation with signs
-                 if (!axis[0].is_zero() + !axis[1].is_zero() + !axis[2].is_zero() == 3 && deg % 120 != 0) continue;
-                 const auto m = rotation_matrix(rotation_quaternion(axis, ex(deg) * Pi / 180));
-                 return Params{{"matrix", show(Value::matrix(std::vector<ex>(m.begin(), m.end()))).text}};
-             }
-         },
-         [](const ParamSet& p) {
-             const Matrix3 m = rotation_matrix_param(p);
-             std::vector<Step> steps;
-             const Quaternion q = matrix_quaternion(m, &steps);
-             return single_answer(prose("Find the unit quaternion ") + inline_math(sym("q = w + xi + yj + zk")) +
-                                      prose(", with ") + inline_math(sym("w >= 0", "w \\ge 0")) +
-                                      prose(", of the rotation whose matrix (acting on column vectors) is ") +
-                                      inline_math(sym("R = ") + show(Value::matrix(std::vector<ex>(m.begin(), m.end())))) + prose("."),
-                                  steps, q.to_value());
-         },
-         [](const ParamSet& p, const std::string&) {
-             const Quaternion q = matrix_quaternion(rotation_matrix_param(p), nullptr);
-             std::vector<Misconception> out;
-             add_rotation_mistake(out, q, Feedback::wrong_direction, q.conjugate(),
-                                  "That quaternion turns the other way: x = (R₃₂ − R₂₃)/(4w), not (R₂₃ − R₃₂)/(4w) (that reads Rᵀ).");
-             add_rotation_mistake(out, q, Feedback::not_unit, q.scaled(2),
-                                  "This has length 2, not 1: w = √(1 + T)/2, and each component is halved likewise.");
-             return out;
-         },
-         [](const ParamSet& p, const std::string&) { return negation_accepted(matrix_quaternion(rotation_matrix_param(p), nullptr)); }},
-        {Figure::frames([](const ParamSet& p) {
+        {{"matrix", ParamType::matrix, "a rotation matrix [[a, b, c], [d, e, f], [g, h, i]]", ""}}, {{"", Kind::quaternion}}))
+        ->draws([](Rng& r) {
+            // a coordinate axis or a body diagonal, and a turn whose matrix has short entries
+            static const std::vector<Vec3> axes = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1},
+                                                   {1, 1, 1}, {1, -1, 1}, {-1, 1, 1}, {1, 1, -1}};
+            static const std::vector<long> degrees = {60, 90, 120, 180, 240, 270};
+            for (;;) {
+                const Vec3 axis = r.pick(axes);
+                const long deg = r.pick(degrees);
+                // about a diagonal only by thirds of a turn: the matrix is then a permutation with signs
+                if (!axis[0].is_zero() + !axis[1].is_zero() + !axis[2].is_zero() == 3 && deg % 120 != 0) continue;
+                const auto m = rotation_matrix(rotation_quaternion(axis, ex(deg) * Pi / 180));
+                return Params{{"matrix", show(Value::matrix(std::vector<ex>(m.begin(), m.end()))).text}};
+            }
+        })
+        ->solves([](const ParamSet& p) {
+            const Matrix3 m = rotation_matrix_param(p);
+            std::vector<Step> steps;
+            const Quaternion q = matrix_quaternion(m, &steps);
+            return single_answer(prose("Find the unit quaternion ") + inline_math(sym("q = w + xi + yj + zk")) +
+                                     prose(", with ") + inline_math(sym("w >= 0", "w \\ge 0")) +
+                                     prose(", of the rotation whose matrix (acting on column vectors) is ") +
+                                     inline_math(sym("R = ") + show(Value::matrix(std::vector<ex>(m.begin(), m.end())))) + prose("."),
+                                 steps, q.to_value());
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) {
+            const Quaternion q = matrix_quaternion(rotation_matrix_param(p), nullptr);
+            std::vector<Misconception> out;
+            add_rotation_mistake(out, q, Feedback::wrong_direction, q.conjugate(),
+                                 "That quaternion turns the other way: x = (R₃₂ − R₂₃)/(4w), not (R₂₃ − R₃₂)/(4w) (that reads Rᵀ).");
+            add_rotation_mistake(out, q, Feedback::not_unit, q.scaled(2),
+                                 "This has length 2, not 1: w = √(1 + T)/2, and each component is halved likewise.");
+            return out;
+        })
+        ->also_accepts([](const ParamSet& p, const std::string&) { return negation_accepted(matrix_quaternion(rotation_matrix_param(p), nullptr)); })
+        ->pictured(Figure::frames([](const ParamSet& p) {
              return std::vector<Orientation>{{matrix_quaternion(rotation_matrix_param(p), nullptr), "", true}};
-         }), "6cm"});
+         }))
+        ->leaves_room("6cm");
 }
 
 // --- rotation.euler and rotation.gimbal ------------------------------------------
@@ -415,52 +417,53 @@ Formula angle_given(const ParamSet& p, const std::string& name, const std::strin
     return inline_math(sym(greek_text + " = ", greek + " = ") + p.angle_as_given(name));
 }
 
-Family* rotation_euler() {
-    return new FunctionFamily(
+FunctionFamily* rotation_euler() {
+    return (new FunctionFamily(
         "rotation.euler", "the quaternion q_z(yaw) q_y(pitch) q_x(roll) of Z–Y′–X″ Euler angles",
-        {kYaw, kPitch, kRoll}, {{"", Kind::quaternion}},
-        {[](Rng& r) {
-             // half angles of 30°, 45°, 60°, 90°: the product stays short; pitch away from ±90° (gimbal lock)
-             static const std::vector<std::string> turns = {"60deg", "90deg", "120deg", "180deg", "-60deg", "-90deg", "-120deg"};
-             static const std::vector<std::string> pitches = {"60deg", "-60deg", "120deg"};
-             return Params{{"yaw", r.pick(turns)}, {"pitch", r.pick(pitches)}, {"roll", r.pick(turns)}};
-         },
-         [](const ParamSet& p) {
-             const ex yaw = p.angle("yaw"), pitch = p.angle("pitch"), roll = p.angle("roll");
-             const EulerFactors f = euler_factors(yaw, pitch, roll);
-             std::vector<Step> steps{axis_quaternions_step(f, yaw, pitch, roll)};
-             const Quaternion zy = expand_product(sym("q_z q_y"), f.yaw, f.pitch, steps,
-                                                  prose("Multiply yaw by pitch term by term: roll acts first, so it stands on the right"));
-             const Quaternion q = expand_product(sym("q = (q_z q_y) q_x"), zy, f.roll, steps, prose("Then multiply by the roll on the right"));
-             return single_answer(prose("Find the unit quaternion of the orientation with yaw ") + angle_given(p, "yaw", "psi", "\\psi") +
-                                      prose(", pitch ") + angle_given(p, "pitch", "theta", "\\theta") + prose(" and roll ") +
-                                      angle_given(p, "roll", "phi", "\\varphi") +
-                                      prose(" (") + inline_math("Z–Y′–X″", "Z\\text{--}Y'\\text{--}X''") +
-                                      prose(" Tait–Bryan angles: roll about x first, then pitch about y, then yaw about z, so ") +
-                                      inline_math(sym("q = q_z(psi) q_y(theta) q_x(phi)", "q = q_z(\\psi)\\,q_y(\\theta)\\,q_x(\\varphi)")) + prose(")."),
-                                  steps, q.to_value());
-         },
-         [](const ParamSet& p, const std::string&) {
-             const EulerFactors f = euler_factors(p.angle("yaw"), p.angle("pitch"), p.angle("roll"));
-             const Quaternion q = f.yaw * f.pitch * f.roll;
-             std::vector<Misconception> out;
-             const char* order = "The Euler product has its own order: q = q_z(ψ) q_y(θ) q_x(φ), roll on the right since it acts first.";
-             for (const Quaternion& wrong : {f.roll * f.pitch * f.yaw, f.yaw * f.roll * f.pitch, f.pitch * f.yaw * f.roll,
-                                             f.pitch * f.roll * f.yaw, f.roll * f.yaw * f.pitch})
-                 add_rotation_mistake(out, q, Feedback::euler_order, wrong, order);
-             const EulerFactors full = euler_factors(2 * p.angle("yaw"), 2 * p.angle("pitch"), 2 * p.angle("roll"));
-             add_rotation_mistake(out, q, Feedback::full_angle, full.yaw * full.pitch * full.roll,
-                                  "Each factor uses the half angle: q_z(ψ) = cos(ψ/2) + sin(ψ/2) k.");
-             return out;
-         },
-         [](const ParamSet& p, const std::string&) {
-             const EulerFactors f = euler_factors(p.angle("yaw"), p.angle("pitch"), p.angle("roll"));
-             return negation_accepted(f.yaw * f.pitch * f.roll);
-         }},
-        {Figure::frames([](const ParamSet& p) {
+        {kYaw, kPitch, kRoll}, {{"", Kind::quaternion}}))
+        ->draws([](Rng& r) {
+            // half angles of 30°, 45°, 60°, 90°: the product stays short; pitch away from ±90° (gimbal lock)
+            static const std::vector<std::string> turns = {"60deg", "90deg", "120deg", "180deg", "-60deg", "-90deg", "-120deg"};
+            static const std::vector<std::string> pitches = {"60deg", "-60deg", "120deg"};
+            return Params{{"yaw", r.pick(turns)}, {"pitch", r.pick(pitches)}, {"roll", r.pick(turns)}};
+        })
+        ->solves([](const ParamSet& p) {
+            const ex yaw = p.angle("yaw"), pitch = p.angle("pitch"), roll = p.angle("roll");
+            const EulerFactors f = euler_factors(yaw, pitch, roll);
+            std::vector<Step> steps{axis_quaternions_step(f, yaw, pitch, roll)};
+            const Quaternion zy = expand_product(sym("q_z q_y"), f.yaw, f.pitch, steps,
+                                                 prose("Multiply yaw by pitch term by term: roll acts first, so it stands on the right"));
+            const Quaternion q = expand_product(sym("q = (q_z q_y) q_x"), zy, f.roll, steps, prose("Then multiply by the roll on the right"));
+            return single_answer(prose("Find the unit quaternion of the orientation with yaw ") + angle_given(p, "yaw", "psi", "\\psi") +
+                                     prose(", pitch ") + angle_given(p, "pitch", "theta", "\\theta") + prose(" and roll ") +
+                                     angle_given(p, "roll", "phi", "\\varphi") +
+                                     prose(" (") + inline_math("Z–Y′–X″", "Z\\text{--}Y'\\text{--}X''") +
+                                     prose(" Tait–Bryan angles: roll about x first, then pitch about y, then yaw about z, so ") +
+                                     inline_math(sym("q = q_z(psi) q_y(theta) q_x(phi)", "q = q_z(\\psi)\\,q_y(\\theta)\\,q_x(\\varphi)")) + prose(")."),
+                                 steps, q.to_value());
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) {
+            const EulerFactors f = euler_factors(p.angle("yaw"), p.angle("pitch"), p.angle("roll"));
+            const Quaternion q = f.yaw * f.pitch * f.roll;
+            std::vector<Misconception> out;
+            const char* order = "The Euler product has its own order: q = q_z(ψ) q_y(θ) q_x(φ), roll on the right since it acts first.";
+            for (const Quaternion& wrong : {f.roll * f.pitch * f.yaw, f.yaw * f.roll * f.pitch, f.pitch * f.yaw * f.roll,
+                                            f.pitch * f.roll * f.yaw, f.roll * f.yaw * f.pitch})
+                add_rotation_mistake(out, q, Feedback::euler_order, wrong, order);
+            const EulerFactors full = euler_factors(2 * p.angle("yaw"), 2 * p.angle("pitch"), 2 * p.angle("roll"));
+            add_rotation_mistake(out, q, Feedback::full_angle, full.yaw * full.pitch * full.roll,
+                                 "Each factor uses the half angle: q_z(ψ) = cos(ψ/2) + sin(ψ/2) k.");
+            return out;
+        })
+        ->also_accepts([](const ParamSet& p, const std::string&) {
+            const EulerFactors f = euler_factors(p.angle("yaw"), p.angle("pitch"), p.angle("roll"));
+            return negation_accepted(f.yaw * f.pitch * f.roll);
+        })
+        ->pictured(Figure::frames([](const ParamSet& p) {
              const EulerFactors f = euler_factors(p.angle("yaw"), p.angle("pitch"), p.angle("roll"));
              return std::vector<Orientation>{{f.yaw * f.pitch * f.roll, ""}};
-         }), "6cm"});
+         }))
+        ->leaves_room("6cm");
 }
 
 /// ψ − φ in (−π, π]: the one yaw left at pitch 90°.
@@ -471,86 +474,87 @@ Quaternion locked_quaternion(const ParamSet& p) {
     return f.yaw * f.pitch * f.roll;
 }
 
-Family* rotation_gimbal() {
-    return new FunctionFamily(
+FunctionFamily* rotation_gimbal() {
+    return (new FunctionFamily(
         "rotation.gimbal", "gimbal lock: at pitch 90° only yaw − roll survives",
-        {kYaw, kRoll}, {{"", Kind::scalar, "", "", /*degrees=*/true}},  // asked in (−180°, 180°]
-        {[](Rng& r) {
-             for (;;) {
-                 const std::string yaw = draw_angle(r), roll = draw_angle(r);
-                 if (yaw != roll) return Params{{"yaw", yaw}, {"roll", roll}};
-             }
-         },
-         [](const ParamSet& p) {
-             const ex yaw = p.angle("yaw"), roll = p.angle("roll");
-             const ex phi = locked_yaw(p);
-             const bool deg = p.in_degrees("yaw") || p.in_degrees("roll");
-             auto angle = [&](const ex& a) { return deg ? degrees_formula(a) : show(a); };
-             std::vector<Step> steps;
-             const Quaternion qy = about_axis(1, Pi / 2);
-             steps.push_back(make_step(prose("At pitch ") + inline_math("90°", "90^\\circ") + prose(", the pitch quaternion is ") +
-                                           inline_math("(1 + j)/√2", "(1 + j)/\\sqrt{2}"),
-                                       {line(sym("q_y(90°)", "q_y(90^\\circ)"), sym("cos 45° + sin 45° j", "\\cos 45^\\circ + \\sin 45^\\circ\\, j")),
-                                        cont(show(qy))},
-                                       qy.to_value()));
-             // the product in the half angles a = ψ/2, b = φ/2, as the notes expand it
-             steps.push_back(make_step(
-                 prose("Multiply out with ") + inline_math("a = ψ/2", "a = \\psi/2") + prose(" and ") +
-                     inline_math("b = φ/2", "b = \\varphi/2") + prose(": only ") + inline_math("a − b", "a - b") + prose(" survives"),
-                 {line(sym("q"), sym("(cos a + sin a k) (sqrt(2)/2)(1 + j) (cos b + sin b i)",
-                                     "(\\cos a + \\sin a\\,k)\\,\\tfrac{\\sqrt{2}}{2}(1 + j)\\,(\\cos b + \\sin b\\,i)")),
-                  cont(sym("(sqrt(2)/2)(cos a + sin a k)(cos b + sin b i + cos b j - sin b k)",
-                           "\\tfrac{\\sqrt{2}}{2}(\\cos a + \\sin a\\,k)(\\cos b + \\sin b\\,i + \\cos b\\,j - \\sin b\\,k)")),
-                  cont(sym("(sqrt(2)/2)(cos(a - b) - sin(a - b) i + cos(a - b) j + sin(a - b) k)",
-                           "\\tfrac{\\sqrt{2}}{2}\\bigl(\\cos(a-b) - \\sin(a-b)\\,i + \\cos(a-b)\\,j + \\sin(a-b)\\,k\\bigr)")),
-                  cont(sym("(cos(a - b) + sin(a - b) k) (sqrt(2)/2)(1 + j)",
-                           "\\bigl(\\cos(a-b) + \\sin(a-b)\\,k\\bigr)\\,\\tfrac{\\sqrt{2}}{2}(1 + j)")),
-                  cont(sym("q_z(psi - phi) q_y(90°)", "q_z(\\psi - \\varphi)\\,q_y(90^\\circ)"))},
-                 std::nullopt,
-                 inline_math("cos a cos b + sin a sin b = cos(a − b)", "\\cos a\\cos b + \\sin a\\sin b = \\cos(a - b)") + prose(" and ") +
-                     inline_math("sin a cos b − cos a sin b = sin(a − b)", "\\sin a\\cos b - \\cos a\\sin b = \\sin(a - b)") +
-                     prose(": yaw and roll now turn about the same axis, so one of the three degrees of freedom is lost.")));
-             const ex diff = canonical(yaw - roll);
-             std::vector<MathLine> yaw_lines{line(sym("psi'", "\\psi'"), sym("psi - phi", "\\psi - \\varphi")),
-                                             cont(angle(yaw) + sym(" - ") + (negative(roll) ? paren(angle(roll)) : angle(roll))),
-                                             cont(angle(diff))};
-             if (!canonical(diff - phi).is_zero()) yaw_lines.push_back(cont(angle(phi)));
-             steps.push_back(make_step(prose("The one yaw left, in ") + inline_math("(−180°, 180°]", "(-180^\\circ, 180^\\circ]"), yaw_lines, Value::scalar(phi)));
-             const Quaternion q = locked_quaternion(p), locked = about_axis(2, phi) * qy;
-             // the check with the numbers only where they are plain radicals (not at 85°, say)
-             bool plain = true;
-             for (const ex& c : q.components()) plain = plain && !c.has(cos(wild())) && !c.has(sin(wild()));
-             if (plain) steps.push_back(make_step(
-                 "Check with the numbers",
-                 {line(sym("q_z(psi) q_y(90°) q_x(phi)", "q_z(\\psi)\\,q_y(90^\\circ)\\,q_x(\\varphi)"), show(q)),
-                  line(sym("q_z(psi') q_y(90°)", "q_z(\\psi')\\,q_y(90^\\circ)"), show(locked))},
-                 std::nullopt, prose(locked == q ? "The same quaternion." : "The same rotation: the two differ only in sign.")));
-             return single_answer(prose("An orientation has yaw ") + angle_given(p, "yaw", "psi", "\\psi") +
-                                      prose(", pitch ") + inline_math(sym("theta = 90°", "\\theta = 90^\\circ")) + prose(" and roll ") +
-                                      angle_given(p, "roll", "phi", "\\varphi") + prose(", so ") +
-                                      inline_math(sym("q = q_z(psi) q_y(90°) q_x(phi)", "q = q_z(\\psi)\\,q_y(90^\\circ)\\,q_x(\\varphi)")) +
-                                      prose(". Show that this is gimbal lock: find the one yaw angle ") + inline_math(sym("psi'", "\\psi'")) +
-                                      prose(" in ") + inline_math(sym("(-180°, 180°]", "(-180^\\circ, 180^\\circ]")) + prose(" with ") +
-                                      inline_math(sym("q = ±q_z(psi') q_y(90°)", "q = \\pm q_z(\\psi')\\,q_y(90^\\circ)")) +
-                                      prose(", with no roll left."),
-                                  steps, Value::scalar(phi));
-         },
-         [](const ParamSet& p, const std::string&) {
-             const ex phi = locked_yaw(p), yaw = p.angle("yaw"), roll = p.angle("roll");
-             std::vector<Misconception> out;
-             auto add = [&](Feedback code, const ex& v, const std::string& message) {
-                 if (!canonical(v - phi).is_zero()) out.push_back({code, Value::scalar(canonical(v)), message});
-             };
-             add(Feedback::sign_error, reduce_angle(canonical(roll - yaw), ArgRange::minus_pi_to_pi),
-                 "The sign is reversed: at pitch +90° the yaw left is ψ − φ, not φ − ψ.");
-             add(Feedback::incorrect, reduce_angle(canonical(yaw + roll), ArgRange::minus_pi_to_pi),
-                 "At pitch +90° the roll subtracts from the yaw: the angle left is ψ − φ, not ψ + φ.");
-             add(Feedback::argument_not_principal, canonical(yaw - roll),
-                 "The angle is right, but it is asked in (−180°, 180°]: add or subtract 360°.");
-             return out;  // a bare number is read in degrees here: the grader names radians typed bare
-         },
-         nullptr},
-        {Figure::frames([](const ParamSet& p) { return std::vector<Orientation>{{locked_quaternion(p), ""}}; }), "5cm"});
+        {kYaw, kRoll}, {{"", Kind::scalar, "", "", /*degrees=*/true}}))
+        // asked in (−180°, 180°]
+        ->draws([](Rng& r) {
+            for (;;) {
+                const std::string yaw = draw_angle(r), roll = draw_angle(r);
+                if (yaw != roll) return Params{{"yaw", yaw}, {"roll", roll}};
+            }
+        })
+        ->solves([](const ParamSet& p) {
+            const ex yaw = p.angle("yaw"), roll = p.angle("roll");
+            const ex phi = locked_yaw(p);
+            const bool deg = p.in_degrees("yaw") || p.in_degrees("roll");
+            auto angle = [&](const ex& a) { return deg ? degrees_formula(a) : show(a); };
+            std::vector<Step> steps;
+            const Quaternion qy = about_axis(1, Pi / 2);
+            steps.push_back(make_step(prose("At pitch ") + inline_math("90°", "90^\\circ") + prose(", the pitch quaternion is ") +
+                                          inline_math("(1 + j)/√2", "(1 + j)/\\sqrt{2}"),
+                                      {line(sym("q_y(90°)", "q_y(90^\\circ)"), sym("cos 45° + sin 45° j", "\\cos 45^\\circ + \\sin 45^\\circ\\, j")),
+                                       cont(show(qy))},
+                                      qy.to_value()));
+            // the product in the half angles a = ψ/2, b = φ/2, as the notes expand it
+            steps.push_back(make_step(
+                prose("Multiply out with ") + inline_math("a = ψ/2", "a = \\psi/2") + prose(" and ") +
+                    inline_math("b = φ/2", "b = \\varphi/2") + prose(": only ") + inline_math("a − b", "a - b") + prose(" survives"),
+                {line(sym("q"), sym("(cos a + sin a k) (sqrt(2)/2)(1 + j) (cos b + sin b i)",
+                                    "(\\cos a + \\sin a\\,k)\\,\\tfrac{\\sqrt{2}}{2}(1 + j)\\,(\\cos b + \\sin b\\,i)")),
+                 cont(sym("(sqrt(2)/2)(cos a + sin a k)(cos b + sin b i + cos b j - sin b k)",
+                          "\\tfrac{\\sqrt{2}}{2}(\\cos a + \\sin a\\,k)(\\cos b + \\sin b\\,i + \\cos b\\,j - \\sin b\\,k)")),
+                 cont(sym("(sqrt(2)/2)(cos(a - b) - sin(a - b) i + cos(a - b) j + sin(a - b) k)",
+                          "\\tfrac{\\sqrt{2}}{2}\\bigl(\\cos(a-b) - \\sin(a-b)\\,i + \\cos(a-b)\\,j + \\sin(a-b)\\,k\\bigr)")),
+                 cont(sym("(cos(a - b) + sin(a - b) k) (sqrt(2)/2)(1 + j)",
+                          "\\bigl(\\cos(a-b) + \\sin(a-b)\\,k\\bigr)\\,\\tfrac{\\sqrt{2}}{2}(1 + j)")),
+                 cont(sym("q_z(psi - phi) q_y(90°)", "q_z(\\psi - \\varphi)\\,q_y(90^\\circ)"))},
+                std::nullopt,
+                inline_math("cos a cos b + sin a sin b = cos(a − b)", "\\cos a\\cos b + \\sin a\\sin b = \\cos(a - b)") + prose(" and ") +
+                    inline_math("sin a cos b − cos a sin b = sin(a − b)", "\\sin a\\cos b - \\cos a\\sin b = \\sin(a - b)") +
+                    prose(": yaw and roll now turn about the same axis, so one of the three degrees of freedom is lost.")));
+            const ex diff = canonical(yaw - roll);
+            std::vector<MathLine> yaw_lines{line(sym("psi'", "\\psi'"), sym("psi - phi", "\\psi - \\varphi")),
+                                            cont(angle(yaw) + sym(" - ") + (negative(roll) ? paren(angle(roll)) : angle(roll))),
+                                            cont(angle(diff))};
+            if (!canonical(diff - phi).is_zero()) yaw_lines.push_back(cont(angle(phi)));
+            steps.push_back(make_step(prose("The one yaw left, in ") + inline_math("(−180°, 180°]", "(-180^\\circ, 180^\\circ]"), yaw_lines, Value::scalar(phi)));
+            const Quaternion q = locked_quaternion(p), locked = about_axis(2, phi) * qy;
+            // the check with the numbers only where they are plain radicals (not at 85°, say)
+            bool plain = true;
+            for (const ex& c : q.components()) plain = plain && !c.has(cos(wild())) && !c.has(sin(wild()));
+            if (plain) steps.push_back(make_step(
+                "Check with the numbers",
+                {line(sym("q_z(psi) q_y(90°) q_x(phi)", "q_z(\\psi)\\,q_y(90^\\circ)\\,q_x(\\varphi)"), show(q)),
+                 line(sym("q_z(psi') q_y(90°)", "q_z(\\psi')\\,q_y(90^\\circ)"), show(locked))},
+                std::nullopt, prose(locked == q ? "The same quaternion." : "The same rotation: the two differ only in sign.")));
+            return single_answer(prose("An orientation has yaw ") + angle_given(p, "yaw", "psi", "\\psi") +
+                                     prose(", pitch ") + inline_math(sym("theta = 90°", "\\theta = 90^\\circ")) + prose(" and roll ") +
+                                     angle_given(p, "roll", "phi", "\\varphi") + prose(", so ") +
+                                     inline_math(sym("q = q_z(psi) q_y(90°) q_x(phi)", "q = q_z(\\psi)\\,q_y(90^\\circ)\\,q_x(\\varphi)")) +
+                                     prose(". Show that this is gimbal lock: find the one yaw angle ") + inline_math(sym("psi'", "\\psi'")) +
+                                     prose(" in ") + inline_math(sym("(-180°, 180°]", "(-180^\\circ, 180^\\circ]")) + prose(" with ") +
+                                     inline_math(sym("q = ±q_z(psi') q_y(90°)", "q = \\pm q_z(\\psi')\\,q_y(90^\\circ)")) +
+                                     prose(", with no roll left."),
+                                 steps, Value::scalar(phi));
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) {
+            const ex phi = locked_yaw(p), yaw = p.angle("yaw"), roll = p.angle("roll");
+            std::vector<Misconception> out;
+            auto add = [&](Feedback code, const ex& v, const std::string& message) {
+                if (!canonical(v - phi).is_zero()) out.push_back({code, Value::scalar(canonical(v)), message});
+            };
+            add(Feedback::sign_error, reduce_angle(canonical(roll - yaw), ArgRange::minus_pi_to_pi),
+                "The sign is reversed: at pitch +90° the yaw left is ψ − φ, not φ − ψ.");
+            add(Feedback::incorrect, reduce_angle(canonical(yaw + roll), ArgRange::minus_pi_to_pi),
+                "At pitch +90° the roll subtracts from the yaw: the angle left is ψ − φ, not ψ + φ.");
+            add(Feedback::argument_not_principal, canonical(yaw - roll),
+                "The angle is right, but it is asked in (−180°, 180°]: add or subtract 360°.");
+            return out;  // a bare number is read in degrees here: the grader names radians typed bare
+        })
+        ->pictured(Figure::frames([](const ParamSet& p) { return std::vector<Orientation>{{locked_quaternion(p), ""}}; }))
+        ->leaves_room("5cm");
 }
 
 // --- rotation.slerp -------------------------------------------------------------
@@ -667,125 +671,126 @@ Slerp slerp_params(const ParamSet& p, bool long_arc = false) {
 
 Formula omega_sym() { return sym("Omega", "\\Omega"); }
 
-Family* rotation_slerp() {
-    return new FunctionFamily(
+FunctionFamily* rotation_slerp() {
+    return (new FunctionFamily(
         "rotation.slerp", "the spherical linear interpolation slerp(q₁, q₂; t) along the shorter arc",
         {{"axis1", ParamType::axis, "the first orientation's axis", ""}, {"angle1", ParamType::angle, "the first orientation's angle", ""},
          {"axis2", ParamType::axis, "the second orientation's axis", ""}, {"angle2", ParamType::angle, "the second orientation's angle", ""},
          {"t", ParamType::scalar, "the fraction of the way, from 0 to 1", ""}},
-        {{"", Kind::quaternion}},
-        {[](Rng& r) {
-             // two coordinate-axis rotations whose quaternions meet at a table angle, and a t that
-             // keeps sin(tΩ)/sin Ω in closed form; short answers only
-             static const std::vector<std::string> axes = {"(1,0,0)", "(0,1,0)", "(0,0,1)", "(-1,0,0)", "(0,-1,0)", "(0,0,-1)"};
-             static const std::vector<std::string> angles = {"60deg", "90deg", "120deg", "180deg", "240deg", "270deg"};
-             static const std::vector<std::string> ts = {"1/2", "1/3", "2/3", "1/4", "3/4"};
-             for (;;) {
-                 Params p{{"axis1", r.pick(axes)}, {"angle1", r.pick(angles)}, {"axis2", r.pick(axes)},
-                          {"angle2", r.pick(angles)}, {"t", r.pick(ts)}};
-                 try {
-                     const Slerp s = slerp_params(ParamSet(*find_family("rotation.slerp"), p));
-                     bool plain = !s.same && !s.dot.is_zero();  // at q₁·q₂ = 0 both arcs are equally long
-                     for (const ex& c : s.result.components())
-                         plain = plain && !c.has(sin(wild())) && !c.has(cos(wild())) && !has_more_nodes_than(c, 24);
-                     if (plain) return p;
-                 } catch (const ParamError&) {
-                 }
-             }
-         },
-         [](const ParamSet& p) {
-             std::vector<Step> steps;
-             const Quaternion q1 = build_rotation(p.axis("axis1"), p.angle("angle1"), steps, "q1", " 1");
-             const Quaternion q2 = build_rotation(p.axis("axis2"), p.angle("angle2"), steps, "q2", " 2");
-             const Slerp s = slerp_params(p);
-             const Formula dot_name = sym("q1.q2", "q_1 \\cdot q_2");
-             std::vector<ex> products;
-             for (std::size_t k = 0; k < 4; ++k) products.push_back(canonical(q1[k] * q2[k]));
-             steps.push_back(make_step(prose("The dot product ") + inline_math("q₁·q₂ = cos Ω", "q_1 \\cdot q_2 = \\cos\\Omega"),
-                                       {line(dot_name, sym("w1 w2 + x1 x2 + y1 y2 + z1 z2", "w_1w_2 + x_1x_2 + y_1y_2 + z_1z_2")),
-                                        cont(raw_sum(products)), cont(show(dot4(q1, q2)))},
-                                       Value::scalar(dot4(q1, q2))));
-             if (s.flipped)
-                 steps.push_back(make_step(inline_math("q₁·q₂ < 0", "q_1 \\cdot q_2 < 0") + prose(": take ") + inline_math("−q₂", "-q_2") +
-                                               prose(", the same rotation, for the shorter arc"),
-                                           {line(sym("-q2", "-q_2"), show(s.end)), line(sym("q1.(-q2)", "q_1 \\cdot (-q_2)"), show(s.dot))},
-                                           s.end.to_value(),
-                                           inline_math("q₂", "q_2") + prose(" and ") + inline_math("−q₂", "-q_2") + prose(" are the same orientation; the one nearer ") +
-                                               inline_math("q₁", "q_1") + prose(" gives the shorter path.")));
-             const Formula tt = show(s.t);
-             if (s.same) {
-                 steps.push_back(make_step(inline_math("q₁", "q_1") + prose(" and ") + inline_math("q₂", "q_2") +
-                                               prose(" are the same orientation: nothing to interpolate"),
-                                           {line(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)"), show(s.result))},
-                                           s.result.to_value()));
-             } else {
-                 steps.push_back(make_step(prose("The angle ") + inline_math("Ω", "\\Omega") + prose(" between them"),
-                                           {line(omega_sym(), sym("acos(", "\\arccos\\left(") + show(s.dot) + sym(")", "\\right)")),
-                                            cont(show(s.omega)), line(sym("sin(Omega)", "\\sin\\Omega"), show(exact_sin(s.omega)))},
-                                           Value::scalar(s.omega)));
-                 const ex first = canonical((1 - s.t) * s.omega), second = canonical(s.t * s.omega);
-                 steps.push_back(make_step(
-                     prose("The weights, with ") + inline_math(sym("t = ") + tt),
-                     {line(sym("sin((1 - t) Omega)/sin(Omega)", "\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}"),
-                           sym("sin(", "\\sin ") + show(first) + sym(")/sin(", " \\,/\\, \\sin ") + show(s.omega) + sym(")", "")),
-                      cont(show(s.a)),
-                      line(sym("sin(t Omega)/sin(Omega)", "\\frac{\\sin(t\\Omega)}{\\sin\\Omega}"),
-                           sym("sin(", "\\sin ") + show(second) + sym(")/sin(", " \\,/\\, \\sin ") + show(s.omega) + sym(")", "")),
-                      cont(show(s.b))}));
-                 const Formula end_name = s.flipped ? sym("(-q2)", "(-q_2)") : sym("q2", "q_2");
-                 steps.push_back(make_step(
-                     prose("Combine: ") + inline_math("slerp = (weight) q₁ + (weight) q₂",
-                                                      "\\operatorname{slerp} = (\\text{weight})\\,q_1 + (\\text{weight})\\,q_2"),
-                     {line(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)"),
-                           show(s.a) + sym(" ") + paren(show(q1)) + sym(" + ") + show(s.b) + sym(" ") + paren(show(s.end))),
-                      cont(show(s.result))},
-                     s.result.to_value(), prose("The weights put ") + inline_math("q₁", "q_1") + prose(" at ") + inline_math("t = 0", "t = 0") + prose(" and ") +
-                         inline_math("q₂", "q_2") + prose(" at ") + inline_math("t = 1", "t = 1") + prose(", and keep the result a unit quaternion.")));
-             }
-             return single_answer(prose("Find the spherical linear interpolation ") +
-                                      inline_math(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)")) + prose(" at ") +
-                                      inline_math(sym("t = ") + tt) + prose(" between the rotation ") + inline_math(sym("q1", "q_1")) +
-                                      prose(" through ") + inline_math(p.angle_as_given("angle1")) + prose(" about ") +
-                                      inline_math(show_point(p.axis("axis1"))) + prose(" and the rotation ") + inline_math(sym("q2", "q_2")) +
-                                      prose(" through ") + inline_math(p.angle_as_given("angle2")) + prose(" about ") +
-                                      inline_math(show_point(p.axis("axis2"))) + prose(", along the shorter arc."),
-                                  steps, s.result.to_value());
-         },
-         [](const ParamSet& p, const std::string&) {
-             const Slerp s = slerp_params(p);
-             std::vector<Misconception> out;
-             if (s.flipped) {
-                 const Slerp longer = slerp_params(p, true);
-                 add_rotation_mistake(out, s.result, Feedback::long_arc, longer.result,
-                                      "That is the longer arc: q₁·q₂ < 0, so replace q₂ by −q₂ (the same rotation) first.");
-             }
-             if (!s.same)
-                 add_rotation_mistake(out, s.result, Feedback::incorrect, s.q1.scaled(s.b) + s.end.scaled(s.a),
-                                      "The weights are swapped: sin((1−t)Ω)/sin Ω belongs to q₁, so that t = 0 gives q₁.");
-             return out;
-         },
-         [](const ParamSet& p, const std::string&) {
-             const Slerp s = slerp_params(p);
-             std::vector<Accepted> out = negation_accepted(s.result);
-             if (s.dot.is_zero()) {
-                 // q₁·q₂ = 0: towards −q₂ is just as short, and as right
-                 const Slerp other = slerp_of(s.q1, -s.q2, s.t);
-                 for (const Quaternion& q : {other.result, -other.result})
-                     out.push_back({q.to_value(), "Correct: with q₁·q₂ = 0 both arcs are equally long, and this is the other one."});
-             }
-             return out;
-         }},
-        {Figure::frames([](const ParamSet& p) {
+        {{"", Kind::quaternion}}))
+        ->draws([](Rng& r) {
+            // two coordinate-axis rotations whose quaternions meet at a table angle, and a t that
+            // keeps sin(tΩ)/sin Ω in closed form; short answers only
+            static const std::vector<std::string> axes = {"(1,0,0)", "(0,1,0)", "(0,0,1)", "(-1,0,0)", "(0,-1,0)", "(0,0,-1)"};
+            static const std::vector<std::string> angles = {"60deg", "90deg", "120deg", "180deg", "240deg", "270deg"};
+            static const std::vector<std::string> ts = {"1/2", "1/3", "2/3", "1/4", "3/4"};
+            for (;;) {
+                Params p{{"axis1", r.pick(axes)}, {"angle1", r.pick(angles)}, {"axis2", r.pick(axes)},
+                         {"angle2", r.pick(angles)}, {"t", r.pick(ts)}};
+                try {
+                    const Slerp s = slerp_params(ParamSet(*find_family("rotation.slerp"), p));
+                    bool plain = !s.same && !s.dot.is_zero();  // at q₁·q₂ = 0 both arcs are equally long
+                    for (const ex& c : s.result.components())
+                        plain = plain && !c.has(sin(wild())) && !c.has(cos(wild())) && !has_more_nodes_than(c, 24);
+                    if (plain) return p;
+                } catch (const ParamError&) {
+                }
+            }
+        })
+        ->solves([](const ParamSet& p) {
+            std::vector<Step> steps;
+            const Quaternion q1 = build_rotation(p.axis("axis1"), p.angle("angle1"), steps, "q1", " 1");
+            const Quaternion q2 = build_rotation(p.axis("axis2"), p.angle("angle2"), steps, "q2", " 2");
+            const Slerp s = slerp_params(p);
+            const Formula dot_name = sym("q1.q2", "q_1 \\cdot q_2");
+            std::vector<ex> products;
+            for (std::size_t k = 0; k < 4; ++k) products.push_back(canonical(q1[k] * q2[k]));
+            steps.push_back(make_step(prose("The dot product ") + inline_math("q₁·q₂ = cos Ω", "q_1 \\cdot q_2 = \\cos\\Omega"),
+                                      {line(dot_name, sym("w1 w2 + x1 x2 + y1 y2 + z1 z2", "w_1w_2 + x_1x_2 + y_1y_2 + z_1z_2")),
+                                       cont(raw_sum(products)), cont(show(dot4(q1, q2)))},
+                                      Value::scalar(dot4(q1, q2))));
+            if (s.flipped)
+                steps.push_back(make_step(inline_math("q₁·q₂ < 0", "q_1 \\cdot q_2 < 0") + prose(": take ") + inline_math("−q₂", "-q_2") +
+                                              prose(", the same rotation, for the shorter arc"),
+                                          {line(sym("-q2", "-q_2"), show(s.end)), line(sym("q1.(-q2)", "q_1 \\cdot (-q_2)"), show(s.dot))},
+                                          s.end.to_value(),
+                                          inline_math("q₂", "q_2") + prose(" and ") + inline_math("−q₂", "-q_2") + prose(" are the same orientation; the one nearer ") +
+                                              inline_math("q₁", "q_1") + prose(" gives the shorter path.")));
+            const Formula tt = show(s.t);
+            if (s.same) {
+                steps.push_back(make_step(inline_math("q₁", "q_1") + prose(" and ") + inline_math("q₂", "q_2") +
+                                              prose(" are the same orientation: nothing to interpolate"),
+                                          {line(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)"), show(s.result))},
+                                          s.result.to_value()));
+            } else {
+                steps.push_back(make_step(prose("The angle ") + inline_math("Ω", "\\Omega") + prose(" between them"),
+                                          {line(omega_sym(), sym("acos(", "\\arccos\\left(") + show(s.dot) + sym(")", "\\right)")),
+                                           cont(show(s.omega)), line(sym("sin(Omega)", "\\sin\\Omega"), show(exact_sin(s.omega)))},
+                                          Value::scalar(s.omega)));
+                const ex first = canonical((1 - s.t) * s.omega), second = canonical(s.t * s.omega);
+                steps.push_back(make_step(
+                    prose("The weights, with ") + inline_math(sym("t = ") + tt),
+                    {line(sym("sin((1 - t) Omega)/sin(Omega)", "\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}"),
+                          sym("sin(", "\\sin ") + show(first) + sym(")/sin(", " \\,/\\, \\sin ") + show(s.omega) + sym(")", "")),
+                     cont(show(s.a)),
+                     line(sym("sin(t Omega)/sin(Omega)", "\\frac{\\sin(t\\Omega)}{\\sin\\Omega}"),
+                          sym("sin(", "\\sin ") + show(second) + sym(")/sin(", " \\,/\\, \\sin ") + show(s.omega) + sym(")", "")),
+                     cont(show(s.b))}));
+                const Formula end_name = s.flipped ? sym("(-q2)", "(-q_2)") : sym("q2", "q_2");
+                steps.push_back(make_step(
+                    prose("Combine: ") + inline_math("slerp = (weight) q₁ + (weight) q₂",
+                                                     "\\operatorname{slerp} = (\\text{weight})\\,q_1 + (\\text{weight})\\,q_2"),
+                    {line(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)"),
+                          show(s.a) + sym(" ") + paren(show(q1)) + sym(" + ") + show(s.b) + sym(" ") + paren(show(s.end))),
+                     cont(show(s.result))},
+                    s.result.to_value(), prose("The weights put ") + inline_math("q₁", "q_1") + prose(" at ") + inline_math("t = 0", "t = 0") + prose(" and ") +
+                        inline_math("q₂", "q_2") + prose(" at ") + inline_math("t = 1", "t = 1") + prose(", and keep the result a unit quaternion.")));
+            }
+            return single_answer(prose("Find the spherical linear interpolation ") +
+                                     inline_math(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)")) + prose(" at ") +
+                                     inline_math(sym("t = ") + tt) + prose(" between the rotation ") + inline_math(sym("q1", "q_1")) +
+                                     prose(" through ") + inline_math(p.angle_as_given("angle1")) + prose(" about ") +
+                                     inline_math(show_point(p.axis("axis1"))) + prose(" and the rotation ") + inline_math(sym("q2", "q_2")) +
+                                     prose(" through ") + inline_math(p.angle_as_given("angle2")) + prose(" about ") +
+                                     inline_math(show_point(p.axis("axis2"))) + prose(", along the shorter arc."),
+                                 steps, s.result.to_value());
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) {
+            const Slerp s = slerp_params(p);
+            std::vector<Misconception> out;
+            if (s.flipped) {
+                const Slerp longer = slerp_params(p, true);
+                add_rotation_mistake(out, s.result, Feedback::long_arc, longer.result,
+                                     "That is the longer arc: q₁·q₂ < 0, so replace q₂ by −q₂ (the same rotation) first.");
+            }
+            if (!s.same)
+                add_rotation_mistake(out, s.result, Feedback::incorrect, s.q1.scaled(s.b) + s.end.scaled(s.a),
+                                     "The weights are swapped: sin((1−t)Ω)/sin Ω belongs to q₁, so that t = 0 gives q₁.");
+            return out;
+        })
+        ->also_accepts([](const ParamSet& p, const std::string&) {
+            const Slerp s = slerp_params(p);
+            std::vector<Accepted> out = negation_accepted(s.result);
+            if (s.dot.is_zero()) {
+                // q₁·q₂ = 0: towards −q₂ is just as short, and as right
+                const Slerp other = slerp_of(s.q1, -s.q2, s.t);
+                for (const Quaternion& q : {other.result, -other.result})
+                    out.push_back({q.to_value(), "Correct: with q₁·q₂ = 0 both arcs are equally long, and this is the other one."});
+            }
+            return out;
+        })
+        ->pictured(Figure::frames([](const ParamSet& p) {
              const Slerp s = slerp_params(p);
              return std::vector<Orientation>{{s.q1, "t = 0", true}, {s.result, "t = " + show(s.t).latex, false}, {s.end, "t = 1", true}};
-         }), "7cm"});
+         }))
+        ->leaves_room("7cm");
 }
 
 }  // namespace
 
 void register_orientation_families(std::vector<const Family*>& out) {
-    for (Family* f : {rotation_axis_angle(), rotation_slerp(), rotation_from_matrix(), rotation_euler(), rotation_gimbal()})
-        out.push_back(f);
+    for (FunctionFamily* f : {rotation_axis_angle(), rotation_slerp(), rotation_from_matrix(), rotation_euler(), rotation_gimbal()})
+        out.push_back(declared(f));
 }
 
 }  // namespace hamilton

@@ -161,20 +161,22 @@ std::vector<Misconception> rotation_quaternion_mistakes(const Vec3& axis, const 
     return out;
 }
 
-Family* rotation_quaternion_family() {
-    return new FunctionFamily(
-        "rotation.quaternion", "the unit quaternion of a rotation", {kAxis, kAngle}, {{"", Kind::quaternion}},
-        {[](Rng& r) { return Params{{"axis", draw_axis(r)}, {"angle", draw_rotation_angle(r)}}; },
-         [](const ParamSet& p) {
-             std::vector<Step> steps;
-             const Quaternion q = build_rotation(p.axis("axis"), p.angle("angle"), steps);
-             return single_answer(prose("Find the unit quaternion q of the rotation") + rotation_phrase(p) + prose("."), steps,
-                           q.to_value());
-         },
-         [](const ParamSet& p, const std::string&) { return rotation_quaternion_mistakes(p.axis("axis"), p.angle("angle")); },
-         [](const ParamSet& p, const std::string&) {
-             return negation_accepted(rotation_quaternion(p.axis("axis"), p.angle("angle")));
-         }}, {Figure::rotation_axes({{"axis", "angle"}}), "7cm"});
+FunctionFamily* rotation_quaternion_family() {
+    return (new FunctionFamily(
+        "rotation.quaternion", "the unit quaternion of a rotation", {kAxis, kAngle}, {{"", Kind::quaternion}}))
+        ->draws([](Rng& r) { return Params{{"axis", draw_axis(r)}, {"angle", draw_rotation_angle(r)}}; })
+        ->solves([](const ParamSet& p) {
+            std::vector<Step> steps;
+            const Quaternion q = build_rotation(p.axis("axis"), p.angle("angle"), steps);
+            return single_answer(prose("Find the unit quaternion q of the rotation") + rotation_phrase(p) + prose("."), steps,
+                          q.to_value());
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) { return rotation_quaternion_mistakes(p.axis("axis"), p.angle("angle")); })
+        ->also_accepts([](const ParamSet& p, const std::string&) {
+            return negation_accepted(rotation_quaternion(p.axis("axis"), p.angle("angle")));
+        })
+        ->pictured(Figure::rotation_axes({{"axis", "angle"}}))
+        ->leaves_room("7cm");
 }
 
 Quaternion quaternion_of(const Value& v) { return {v.components[0], v.components[1], v.components[2], v.components[3]}; }
@@ -250,36 +252,37 @@ StepChain point_chain() {
     return {{q, inv, qr, image}};
 }
 
-Family* rotation_point() {
+FunctionFamily* rotation_point() {
     return (new FunctionFamily(
         "rotation.point", "the rotated point, via q r q⁻¹",
-        {{"point", ParamType::point, "the point (x, y, z)", ""}, kAxis, kAngle}, {{"", Kind::point}},
-        {[](Rng& r) {
-             Vec3 point = draw_point_vector(r);
-             const Vec3 axis = draw_axis_vector(r);
-             // a point on the axis does not move: r′ = r is no exercise
-             const auto on_axis = [&] {
-                 const Vec3 n = cross(point, axis);
-                 return n[0].is_zero() && n[1].is_zero() && n[2].is_zero();
-             };
-             while (on_axis()) point = draw_point_vector(r);
-             return Params{{"point", show_point(point).text}, {"axis", show_point(axis).text},
-                           {"angle", draw_rotation_angle(r)}};
-         },
-         [](const ParamSet& p) {
-             const Vec3 point = p.point("point");
-             std::vector<Step> steps;
-             const Vec3 axis = p.axis("axis");
-             const ex angle = p.angle("angle");
-             const Quaternion q = build_rotation(axis, angle, steps);
-             const Quaternion inv = unit_inverse(q, steps);
-             const Vec3 image = rotate_steps(q, inv, point, "r", steps, axis, angle);
-             return single_answer(prose("Using a quaternion, rotate the point ") + inline_math(sym("r = ") + show_point(point)) +
-                               rotation_phrase(p) + prose("."),
-                           steps, point_value(image));
-         },
-         [](const ParamSet& p, const std::string&) { return point_mistakes(p.axis("axis"), p.angle("angle"), p.point("point")); },
-         nullptr}, {Figure::turned_points({"point"}, {"P"}), "7cm"}))
+        {{"point", ParamType::point, "the point (x, y, z)", ""}, kAxis, kAngle}, {{"", Kind::point}}))
+        ->draws([](Rng& r) {
+            Vec3 point = draw_point_vector(r);
+            const Vec3 axis = draw_axis_vector(r);
+            // a point on the axis does not move: r′ = r is no exercise
+            const auto on_axis = [&] {
+                const Vec3 n = cross(point, axis);
+                return n[0].is_zero() && n[1].is_zero() && n[2].is_zero();
+            };
+            while (on_axis()) point = draw_point_vector(r);
+            return Params{{"point", show_point(point).text}, {"axis", show_point(axis).text},
+                          {"angle", draw_rotation_angle(r)}};
+        })
+        ->solves([](const ParamSet& p) {
+            const Vec3 point = p.point("point");
+            std::vector<Step> steps;
+            const Vec3 axis = p.axis("axis");
+            const ex angle = p.angle("angle");
+            const Quaternion q = build_rotation(axis, angle, steps);
+            const Quaternion inv = unit_inverse(q, steps);
+            const Vec3 image = rotate_steps(q, inv, point, "r", steps, axis, angle);
+            return single_answer(prose("Using a quaternion, rotate the point ") + inline_math(sym("r = ") + show_point(point)) +
+                              rotation_phrase(p) + prose("."),
+                          steps, point_value(image));
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) { return point_mistakes(p.axis("axis"), p.angle("angle"), p.point("point")); })
+        ->pictured(Figure::turned_points({"point"}, {"P"}))
+        ->leaves_room("7cm")
         ->in_steps(point_chain());
 }
 
@@ -329,7 +332,7 @@ StepChain triangle_chain() {
              vertex_step("B", "b"), vertex_step("C", "c"), area}};
 }
 
-Family* rotation_triangle() {
+FunctionFamily* rotation_triangle() {
     return (new FunctionFamily(
         "rotation.triangle", "the rotated triangle A'B'C' and its (unchanged) area",
         {{"a", ParamType::point, "vertex A", ""}, {"b", ParamType::point, "vertex B", ""},
@@ -337,58 +340,59 @@ Family* rotation_triangle() {
         {{"A", Kind::point, "A'", "the image \\(A'\\) of \\(A\\)"},
          {"B", Kind::point, "B'", "the image \\(B'\\) of \\(B\\)"},
          {"C", Kind::point, "C'", "the image \\(C'\\) of \\(C\\)"},
-         {"area", Kind::scalar, "\\text{area}", "the area of the triangle"}},
-        {[](Rng& r) {
-             for (;;) {
-                 Vec3 v[3];
-                 for (auto& x : v) x = {r.uniform(-3, 3), r.uniform(-3, 3), r.uniform(-3, 3)};
-                 // a real triangle: the vertices not on one line
-                 const Vec3 ab{v[1][0] - v[0][0], v[1][1] - v[0][1], v[1][2] - v[0][2]};
-                 const Vec3 ac{v[2][0] - v[0][0], v[2][1] - v[0][1], v[2][2] - v[0][2]};
-                 const Vec3 n = cross(ab, ac);
-                 if (n[0].is_zero() && n[1].is_zero() && n[2].is_zero()) continue;
-                 return Params{{"a", show_point(v[0]).text}, {"b", show_point(v[1]).text}, {"c", show_point(v[2]).text},
-                               {"axis", draw_axis(r)}, {"angle", draw_rotation_angle(r)}};
-             }
-         },
-         [](const ParamSet& p) {
-             const Vec3 a = p.point("a"), b = p.point("b"), c = p.point("c");
-             std::vector<Step> steps;
-             const Vec3 axis = p.axis("axis");
-             const ex angle = p.angle("angle");
-             const Quaternion q = build_rotation(axis, angle, steps);
-             const Quaternion inv = unit_inverse(q, steps);
-             const Vec3 a2 = rotate_steps(q, inv, a, "A", steps, axis, angle);
-             const Vec3 b2 = rotate_steps(q, inv, b, "B", steps, axis, angle);
-             const Vec3 c2 = rotate_steps(q, inv, c, "C", steps, axis, angle);
-             const ex before = area_steps(a, b, c, "", steps), after = area_steps(a2, b2, c2, "'", steps);
-             Step same = make_step("The rotation keeps the area",
-                                   {line(sym("area(ABC)", "\\text{area}(ABC)"), show(before)),
-                                    line(sym("area(A'B'C')", "\\text{area}(A'B'C')"), show(after))},
-                                   std::nullopt, prose("A rotation preserves lengths and angles, so the two areas agree."));
-             steps.push_back(same);
-             Solution s;
-             s.statement = prose("Using quaternions, rotate the triangle ") + inline_math("ABC", "ABC") + prose(" with vertices ") +
-                           inline_math(sym("A") + show_point(a)) + prose(", ") + inline_math(sym("B") + show_point(b)) +
-                           prose(", ") + inline_math(sym("C") + show_point(c)) + rotation_phrase(p) + prose(". Find the rotated vertices ") +
-                           inline_math("A', B', C'", "A', B', C'") +
-                           prose(" and the area of the triangle, and confirm that the rotation leaves it unchanged.");
-             s.steps = std::move(steps);
-             s.answers = {{"A", point_value(a2)}, {"B", point_value(b2)}, {"C", point_value(c2)}, {"area", Value::scalar(before)}};
-             return s;
-         },
-         [](const ParamSet& p, const std::string& part) {
-             const Vec3 axis = p.axis("axis");
-             const ex angle = p.angle("angle");
-             if (part == "A") return point_mistakes(axis, angle, p.point("a"));
-             if (part == "B") return point_mistakes(axis, angle, p.point("b"));
-             if (part == "C") return point_mistakes(axis, angle, p.point("c"));
-             const ex area = triangle_area(p.point("a"), p.point("b"), p.point("c"));
-             return std::vector<Misconception>{
-                 {Feedback::incorrect, Value::scalar(canonical(2 * area)), "The area is half the length of the cross product AB × AC."},
-                 {Feedback::modulus_squared, Value::scalar(canonical(area * area)), "That is the square of the area: take the square root of |AB × AC|² before halving."}};
-         },
-         nullptr}, {Figure::turned_points({"a", "b", "c"}, {"A", "B", "C"}), "3cm"}))
+         {"area", Kind::scalar, "\\text{area}", "the area of the triangle"}}))
+        ->draws([](Rng& r) {
+            for (;;) {
+                Vec3 v[3];
+                for (auto& x : v) x = {r.uniform(-3, 3), r.uniform(-3, 3), r.uniform(-3, 3)};
+                // a real triangle: the vertices not on one line
+                const Vec3 ab{v[1][0] - v[0][0], v[1][1] - v[0][1], v[1][2] - v[0][2]};
+                const Vec3 ac{v[2][0] - v[0][0], v[2][1] - v[0][1], v[2][2] - v[0][2]};
+                const Vec3 n = cross(ab, ac);
+                if (n[0].is_zero() && n[1].is_zero() && n[2].is_zero()) continue;
+                return Params{{"a", show_point(v[0]).text}, {"b", show_point(v[1]).text}, {"c", show_point(v[2]).text},
+                              {"axis", draw_axis(r)}, {"angle", draw_rotation_angle(r)}};
+            }
+        })
+        ->solves([](const ParamSet& p) {
+            const Vec3 a = p.point("a"), b = p.point("b"), c = p.point("c");
+            std::vector<Step> steps;
+            const Vec3 axis = p.axis("axis");
+            const ex angle = p.angle("angle");
+            const Quaternion q = build_rotation(axis, angle, steps);
+            const Quaternion inv = unit_inverse(q, steps);
+            const Vec3 a2 = rotate_steps(q, inv, a, "A", steps, axis, angle);
+            const Vec3 b2 = rotate_steps(q, inv, b, "B", steps, axis, angle);
+            const Vec3 c2 = rotate_steps(q, inv, c, "C", steps, axis, angle);
+            const ex before = area_steps(a, b, c, "", steps), after = area_steps(a2, b2, c2, "'", steps);
+            Step same = make_step("The rotation keeps the area",
+                                  {line(sym("area(ABC)", "\\text{area}(ABC)"), show(before)),
+                                   line(sym("area(A'B'C')", "\\text{area}(A'B'C')"), show(after))},
+                                  std::nullopt, prose("A rotation preserves lengths and angles, so the two areas agree."));
+            steps.push_back(same);
+            Solution s;
+            s.statement = prose("Using quaternions, rotate the triangle ") + inline_math("ABC", "ABC") + prose(" with vertices ") +
+                          inline_math(sym("A") + show_point(a)) + prose(", ") + inline_math(sym("B") + show_point(b)) +
+                          prose(", ") + inline_math(sym("C") + show_point(c)) + rotation_phrase(p) + prose(". Find the rotated vertices ") +
+                          inline_math("A', B', C'", "A', B', C'") +
+                          prose(" and the area of the triangle, and confirm that the rotation leaves it unchanged.");
+            s.steps = std::move(steps);
+            s.answers = {{"A", point_value(a2)}, {"B", point_value(b2)}, {"C", point_value(c2)}, {"area", Value::scalar(before)}};
+            return s;
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string& part) {
+            const Vec3 axis = p.axis("axis");
+            const ex angle = p.angle("angle");
+            if (part == "A") return point_mistakes(axis, angle, p.point("a"));
+            if (part == "B") return point_mistakes(axis, angle, p.point("b"));
+            if (part == "C") return point_mistakes(axis, angle, p.point("c"));
+            const ex area = triangle_area(p.point("a"), p.point("b"), p.point("c"));
+            return std::vector<Misconception>{
+                {Feedback::incorrect, Value::scalar(canonical(2 * area)), "The area is half the length of the cross product AB × AC."},
+                {Feedback::modulus_squared, Value::scalar(canonical(area * area)), "That is the square of the area: take the square root of |AB × AC|² before halving."}};
+        })
+        ->pictured(Figure::turned_points({"a", "b", "c"}, {"A", "B", "C"}))
+        ->leaves_room("3cm")
         ->in_steps(triangle_chain());
 }
 
@@ -434,29 +438,31 @@ StepChain compose_chain() {
              q_step("axis2", "angle2", "q2", "q₂", "q_2", "the unit quaternion \\(q_2\\) of rotation 2"), q}};
 }
 
-Family* rotation_compose() {
+FunctionFamily* rotation_compose() {
     return (new FunctionFamily(
         "rotation.compose", "the one quaternion doing rotation 1 then rotation 2 (q₂q₁)",
         {{"axis1", ParamType::axis, "the first rotation's axis", ""}, {"angle1", ParamType::angle, "the first rotation's angle", ""},
          {"axis2", ParamType::axis, "the second rotation's axis", ""}, {"angle2", ParamType::angle, "the second rotation's angle", ""}},
-        {{"", Kind::quaternion}},
-        {[](Rng& r) {
-             return Params{{"axis1", draw_axis(r)}, {"angle1", draw_rotation_angle(r)},
-                           {"axis2", draw_axis(r)}, {"angle2", draw_rotation_angle(r)}};
-         },
-         [](const ParamSet& p) {
-             std::vector<Step> steps;
-             const Quaternion q1 = build_rotation(p.axis("axis1"), p.angle("angle1"), steps, "q1", " 1");
-             const Quaternion q2 = build_rotation(p.axis("axis2"), p.angle("angle2"), steps, "q2", " 2");
-             const Quaternion q = expand_product(sym("q2 q1", "q_2 q_1"), q2, q1, steps, compose_title());
-             return single_answer(prose("Find the single unit quaternion for the rotation through ") + inline_math(p.angle_as_given("angle1")) +
-                               prose(" about ") + inline_math(show_point(p.axis("axis1"))) + prose(" followed by the rotation through ") +
-                               inline_math(p.angle_as_given("angle2")) + prose(" about ") + inline_math(show_point(p.axis("axis2"))) +
-                               prose(" (both anticlockwise)."),
-                           steps, q.to_value());
-         },
-         [](const ParamSet& p, const std::string&) { return compose_mistakes(p); },
-         [](const ParamSet& p, const std::string&) { return compose_accepted(p); }}, {Figure::rotation_axes({{"axis1", "angle1"}, {"axis2", "angle2"}}), "7cm"}))
+        {{"", Kind::quaternion}}))
+        ->draws([](Rng& r) {
+            return Params{{"axis1", draw_axis(r)}, {"angle1", draw_rotation_angle(r)},
+                          {"axis2", draw_axis(r)}, {"angle2", draw_rotation_angle(r)}};
+        })
+        ->solves([](const ParamSet& p) {
+            std::vector<Step> steps;
+            const Quaternion q1 = build_rotation(p.axis("axis1"), p.angle("angle1"), steps, "q1", " 1");
+            const Quaternion q2 = build_rotation(p.axis("axis2"), p.angle("angle2"), steps, "q2", " 2");
+            const Quaternion q = expand_product(sym("q2 q1", "q_2 q_1"), q2, q1, steps, compose_title());
+            return single_answer(prose("Find the single unit quaternion for the rotation through ") + inline_math(p.angle_as_given("angle1")) +
+                              prose(" about ") + inline_math(show_point(p.axis("axis1"))) + prose(" followed by the rotation through ") +
+                              inline_math(p.angle_as_given("angle2")) + prose(" about ") + inline_math(show_point(p.axis("axis2"))) +
+                              prose(" (both anticlockwise)."),
+                          steps, q.to_value());
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) { return compose_mistakes(p); })
+        ->also_accepts([](const ParamSet& p, const std::string&) { return compose_accepted(p); })
+        ->pictured(Figure::rotation_axes({{"axis1", "angle1"}, {"axis2", "angle2"}}))
+        ->leaves_room("7cm")
         ->in_steps(compose_chain());
 }
 
@@ -465,47 +471,48 @@ Value matrix_value(const Quaternion& q) {
     return Value::matrix(std::vector<ex>(m.begin(), m.end()));
 }
 
-Family* rotation_matrix_family() {
-    return new FunctionFamily(
-        "rotation.matrix", "the 3×3 rotation matrix (acting on column vectors)", {kAxis, kAngle}, {{"", Kind::matrix}},
-        {[](Rng& r) { return Params{{"axis", draw_axis(r)}, {"angle", draw_rotation_angle(r)}}; },
-         [](const ParamSet& p) {
-             std::vector<Step> steps;
-             const Quaternion q = build_rotation(p.axis("axis"), p.angle("angle"), steps);
-             const Value m = matrix_value(q);
-             steps.push_back(make_step(
-                 prose("Read the matrix off the components of ") + inline_math("q = w + xi + yj + zk", "q = w + xi + yj + zk"),
-                 {line(sym("R"), sym("[[1-2(y^2+z^2), 2(xy-wz), 2(xz+wy)], [2(xy+wz), 1-2(x^2+z^2), 2(yz-wx)], [2(xz-wy), 2(yz+wx), 1-2(x^2+y^2)]]",
-                                     "\\begin{pmatrix} 1-2(y^2+z^2) & 2(xy-wz) & 2(xz+wy) \\\\ 2(xy+wz) & 1-2(x^2+z^2) & 2(yz-wx) \\\\ 2(xz-wy) & 2(yz+wx) & 1-2(x^2+y^2) \\end{pmatrix}")),
-                  cont(show(m))},
-                 m, inline_math("R r", "R\\,r") + prose(" equals ") + inline_math("q r q⁻¹", "q\\,r\\,q^{-1}") + prose(" for every column vector ") +
-                    inline_math("r", "r") + prose(".")));
-             return single_answer(prose("Find the matrix R of the rotation") + rotation_phrase(p) +
-                               prose(", acting on column vectors."),
-                           steps, m);
-         },
-         [](const ParamSet& p, const std::string&) {
-             const Vec3 axis = p.axis("axis");
-             const ex angle = p.angle("angle");
-             std::vector<Misconception> out;
-             const Quaternion q = rotation_quaternion(axis, angle);
-             if (q.conjugate() != q && q.conjugate() != -q)
-                 out.push_back({Feedback::wrong_direction, matrix_value(q.conjugate()),
-                                "That is the transpose, the clockwise rotation: check the signs of the off-diagonal entries."});
-             const Quaternion q2 = rotation_quaternion(axis, 2 * angle);
-             if (q2 != q && q2 != -q)
-                 out.push_back({Feedback::full_angle, matrix_value(q2), "That matrix rotates by 2θ: q must be built from the half angle."});
-             return out;
-         },
-         nullptr}, {Figure::rotation_axes({{"axis", "angle"}}), "7cm"});
+FunctionFamily* rotation_matrix_family() {
+    return (new FunctionFamily(
+        "rotation.matrix", "the 3×3 rotation matrix (acting on column vectors)", {kAxis, kAngle}, {{"", Kind::matrix}}))
+        ->draws([](Rng& r) { return Params{{"axis", draw_axis(r)}, {"angle", draw_rotation_angle(r)}}; })
+        ->solves([](const ParamSet& p) {
+            std::vector<Step> steps;
+            const Quaternion q = build_rotation(p.axis("axis"), p.angle("angle"), steps);
+            const Value m = matrix_value(q);
+            steps.push_back(make_step(
+                prose("Read the matrix off the components of ") + inline_math("q = w + xi + yj + zk", "q = w + xi + yj + zk"),
+                {line(sym("R"), sym("[[1-2(y^2+z^2), 2(xy-wz), 2(xz+wy)], [2(xy+wz), 1-2(x^2+z^2), 2(yz-wx)], [2(xz-wy), 2(yz+wx), 1-2(x^2+y^2)]]",
+                                    "\\begin{pmatrix} 1-2(y^2+z^2) & 2(xy-wz) & 2(xz+wy) \\\\ 2(xy+wz) & 1-2(x^2+z^2) & 2(yz-wx) \\\\ 2(xz-wy) & 2(yz+wx) & 1-2(x^2+y^2) \\end{pmatrix}")),
+                 cont(show(m))},
+                m, inline_math("R r", "R\\,r") + prose(" equals ") + inline_math("q r q⁻¹", "q\\,r\\,q^{-1}") + prose(" for every column vector ") +
+                   inline_math("r", "r") + prose(".")));
+            return single_answer(prose("Find the matrix R of the rotation") + rotation_phrase(p) +
+                              prose(", acting on column vectors."),
+                          steps, m);
+        })
+        ->misconceptions_from([](const ParamSet& p, const std::string&) {
+            const Vec3 axis = p.axis("axis");
+            const ex angle = p.angle("angle");
+            std::vector<Misconception> out;
+            const Quaternion q = rotation_quaternion(axis, angle);
+            if (q.conjugate() != q && q.conjugate() != -q)
+                out.push_back({Feedback::wrong_direction, matrix_value(q.conjugate()),
+                               "That is the transpose, the clockwise rotation: check the signs of the off-diagonal entries."});
+            const Quaternion q2 = rotation_quaternion(axis, 2 * angle);
+            if (q2 != q && q2 != -q)
+                out.push_back({Feedback::full_angle, matrix_value(q2), "That matrix rotates by 2θ: q must be built from the half angle."});
+            return out;
+        })
+        ->pictured(Figure::rotation_axes({{"axis", "angle"}}))
+        ->leaves_room("7cm");
 }
 
 }  // namespace
 
 void register_rotation_families(std::vector<const Family*>& out) {
-    for (Family* f : {rotation_quaternion_family(), rotation_point(), rotation_triangle(), rotation_compose(),
+    for (FunctionFamily* f : {rotation_quaternion_family(), rotation_point(), rotation_triangle(), rotation_compose(),
                       rotation_matrix_family()})
-        out.push_back(f);
+        out.push_back(declared(f));
 }
 
 }  // namespace hamilton

@@ -195,11 +195,16 @@ std::string count_word(long n) {
     return n >= 0 && n <= 12 ? words[n] : std::to_string(n);
 }
 
+const Family* declared(const FunctionFamily* f) {
+    if (!f->complete()) throw InternalError(std::string(f->name()) + " is declared without draws or solves");
+    return f;
+}
+
 Solution FunctionFamily::solve(const Params& params) const {
     const CanonicalMemo memo;  // the steps show each value more than once
     const ParamSet ps(*this, params);
     try {
-        Solution s = fns_.solve(ps);
+        Solution s = solve_(ps);
         s.family = std::string(name());
         s.params = ps.all();
         drop_repeated_lines(s.steps);
@@ -232,9 +237,9 @@ std::vector<Misconception> FunctionFamily::misconceptions(const Params& params, 
         const CanonicalMemo memo;
         return step->misconceptions(ParamSet(*this, params));
     }
-    if (!fns_.misconceptions) return {};
+    if (!misconceptions_) return {};
     const CanonicalMemo memo;
-    return fns_.misconceptions(ParamSet(*this, params), part);
+    return misconceptions_(ParamSet(*this, params), part);
 }
 
 std::vector<Accepted> FunctionFamily::also_accepted(const Params& params, const std::string& part) const {
@@ -242,19 +247,19 @@ std::vector<Accepted> FunctionFamily::also_accepted(const Params& params, const 
         if (!step->accepted) return {};
         return step->accepted(ParamSet(*this, params));
     }
-    if (!fns_.accepted) return {};
-    return fns_.accepted(ParamSet(*this, params), part);
+    if (!accepted_) return {};
+    return accepted_(ParamSet(*this, params), part);
 }
 
 std::optional<std::string> FunctionFamily::accepts(const Params& params, const std::string& part, const Value& answer) const {
-    if (!fns_.accepts) return std::nullopt;
+    if (!accepts_) return std::nullopt;
     const CanonicalMemo memo;
-    return fns_.accepts(ParamSet(*this, params), part, answer);
+    return accepts_(ParamSet(*this, params), part, answer);
 }
 
 std::vector<PartInfo> FunctionFamily::parts_for(const Params& params) const {
-    if (!fns_.parts_for) return parts();
-    return fns_.parts_for(ParamSet(*this, params));
+    if (!parts_for_) return parts();
+    return parts_for_(ParamSet(*this, params));
 }
 
 }  // namespace hamilton

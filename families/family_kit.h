@@ -117,56 +117,83 @@ namespace hamilton {
 
 class ParamSet;
 
-/// A family defined by functions over its checked parameters (see families_*.cpp).
-struct FamilyFns {
-    std::function<Params(Rng&)> draw;
-    std::function<Solution(const ParamSet&)> solve;
-    std::function<std::vector<Misconception>(const ParamSet&, const std::string&)> misconceptions;
-    std::function<std::vector<Accepted>(const ParamSet&, const std::string&)> accepted;
-    /// Optional: an answer right by a rule (Family::accepts).
-    std::function<std::optional<std::string>(const ParamSet&, const std::string&, const Value&)> accepts = nullptr;
-    /// Optional: parts that depend on the parameters (Family::parts_for).
-    std::function<std::vector<PartInfo>(const ParamSet&)> parts_for = nullptr;
-};
-
-/// How a family appears on a sheet: its diagram and the room left for the working.
-struct Presentation {
-    Figure figure = {};
-    std::string answer_space = "3.5cm";
-};
-
+/// A family defined by functions over its checked parameters (see families_*.cpp), declared
+/// in one place by named hooks, each returning the family so they chain, as GiNaC registers a
+/// function (`REGISTER_FUNCTION(f, eval_func(…).latex_name(…))`):
+///
+///     (new FunctionFamily("complex.add", "z + w", {kZ, kW}, {{"", Kind::complex}}))
+///         ->draws(…)->solves(…)->misconceptions_from(…)->pictured(Figure::binary("z + w"));
+///
+/// draws and solves are required (all_families() refuses a family without them); every other
+/// hook is optional and has the default its comment gives.
 class FunctionFamily : public FamilyBase {
 public:
-    FunctionFamily(std::string name, std::string summary, std::vector<ParamInfo> params,
-                   std::vector<PartInfo> parts, FamilyFns fns, Presentation shown = {})
-        : FamilyBase(std::move(name), std::move(summary), std::move(params), std::move(parts)), fns_(std::move(fns)),
-          shown_(std::move(shown)) {}
-    const Figure& figure() const override { return shown_.figure; }
-    std::string_view answer_space() const override { return shown_.answer_space; }
-    Params draw(Rng& rng) const override { return fns_.draw(rng); }
+    using DrawFn = std::function<Params(Rng&)>;
+    using SolveFn = std::function<Solution(const ParamSet&)>;
+    using MisconceptionsFn = std::function<std::vector<Misconception>(const ParamSet&, const std::string&)>;
+    using AcceptedFn = std::function<std::vector<Accepted>(const ParamSet&, const std::string&)>;
+    using AcceptsFn = std::function<std::optional<std::string>(const ParamSet&, const std::string&, const Value&)>;
+    using PartsFn = std::function<std::vector<PartInfo>(const ParamSet&)>;
+
+    FunctionFamily(std::string name, std::string summary, std::vector<ParamInfo> params, std::vector<PartInfo> parts)
+        : FamilyBase(std::move(name), std::move(summary), std::move(params), std::move(parts)) {}
+
+    /// Random parameters (Family::draw).
+    FunctionFamily* draws(DrawFn f) { return set(draw_, std::move(f)); }
+    /// The exact answer with its steps (Family::solve).
+    FunctionFamily* solves(SolveFn f) { return set(solve_, std::move(f)); }
+    /// The answers typical mistakes give (Family::misconceptions); default none.
+    FunctionFamily* misconceptions_from(MisconceptionsFn f) { return set(misconceptions_, std::move(f)); }
+    /// Other right answers (Family::also_accepted, −q for q); default none.
+    FunctionFamily* also_accepts(AcceptedFn f) { return set(accepted_, std::move(f)); }
+    /// An answer right by a rule (Family::accepts, any axis of the identity); default none.
+    FunctionFamily* accepts_by_rule(AcceptsFn f) { return set(accepts_, std::move(f)); }
+    /// Parts that depend on the parameters (Family::parts_for); default parts().
+    FunctionFamily* parts_from(PartsFn f) { return set(parts_for_, std::move(f)); }
+    /// What its diagram shows (Family::figure); default no diagram.
+    FunctionFamily* pictured(Figure f) { return set(figure_, std::move(f)); }
+    /// The room for the working on a problem sheet (Family::answer_space); default 3.5cm.
+    FunctionFamily* leaves_room(std::string tex_length) { return set(answer_space_, std::move(tex_length)); }
+    /// Its chain of steps for `ask: steps` (families/steps.h); default none.
+    FunctionFamily* in_steps(StepChain chain) { return set(chain_, std::move(chain)); }
+    /// What its draws keep to, the `draw:` defaults (families/draw_rules.h); default no rules.
+    FunctionFamily* drawn_with(DrawRules rules) { return set(rules_, std::move(rules)); }
+
+    /// True once draws and solves are declared.
+    bool complete() const { return draw_ && solve_; }
+
+    const Figure& figure() const override { return figure_; }
+    std::string_view answer_space() const override { return answer_space_; }
+    Params draw(Rng& rng) const override { return draw_(rng); }
     Solution solve(const Params& params) const override;
     std::vector<Misconception> misconceptions(const Params& params, const std::string& part) const override;
     std::vector<Accepted> also_accepted(const Params& params, const std::string& part) const override;
     std::optional<std::string> accepts(const Params& params, const std::string& part, const Value& answer) const override;
     std::vector<PartInfo> parts_for(const Params& params) const override;
     const StepChain& steps() const override { return chain_; }
-    /// Declares the family's chain of steps (families/steps.h); returns this family.
-    FunctionFamily* in_steps(StepChain chain) {
-        chain_ = std::move(chain);
-        return this;
-    }
     DrawRules draw_rules() const override { return rules_; }
-    /// Declares what the family's draws keep to (the `draw:` defaults); returns this family.
-    FunctionFamily* drawn_with(DrawRules rules) {
-        rules_ = rules;
+
+private:
+    template <class T, class U>
+    FunctionFamily* set(T& slot, U&& value) {
+        slot = std::forward<U>(value);
         return this;
     }
 
-private:
-    FamilyFns fns_;
-    Presentation shown_;
+    DrawFn draw_;
+    SolveFn solve_;
+    MisconceptionsFn misconceptions_;
+    AcceptedFn accepted_;
+    AcceptsFn accepts_;
+    PartsFn parts_for_;
+    Figure figure_;
+    std::string answer_space_ = "3.5cm";
     DrawRules rules_;
     StepChain chain_;
 };
+
+/// f, checked to be complete: a family declared without draws or solves is an InternalError
+/// when the registry is first built, never a crash when a sheet first asks for it.
+const Family* declared(const FunctionFamily* f);
 
 }  // namespace hamilton
