@@ -44,6 +44,17 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 
+# The house's arrows, held by the build: a room's only include folder is build/rooms/<room>,
+# which holds one link, <room> → its source folder. A room sees its own headers and those of
+# the rooms it links to (PUBLIC links pass theirs on), nothing else: an include up the house,
+# or across to a room it does not link, fails to compile (docs/ARCHITECTURE.md).
+function(hamilton_room target room)
+  set(dir ${PROJECT_BINARY_DIR}/rooms/${room})
+  file(MAKE_DIRECTORY ${dir})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${room} ${dir}/${room} SYMBOLIC)
+  target_include_directories(${target} PUBLIC ${dir})
+endfunction()
+
 add_subdirectory(common)     # hamilton::common   — what every room shares: the atomic file writer, the number formatter
 add_subdirectory(algebra)    # hamilton::algebra  — exact values, quaternions, the answer reader
 add_subdirectory(families)   # hamilton::families — every exercise family, solutions as steps, the grading vocabulary

@@ -1,5 +1,5 @@
 file(GLOB ALGEBRA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(hamilton_algebra STATIC ${ALGEBRA_SOURCES})
 add_library(hamilton::algebra ALIAS hamilton_algebra)
-target_include_directories(hamilton_algebra PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hamilton_algebra PUBLIC PkgConfig::GINAC PRIVATE fmt::fmt)
+hamilton_room(hamilton_algebra algebra)
+target_link_libraries(hamilton_algebra PUBLIC hamilton::common PkgConfig::GINAC PRIVATE fmt::fmt)

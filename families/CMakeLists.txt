@@ -1,5 +1,5 @@
 file(GLOB FAMILIES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(hamilton_families STATIC ${FAMILIES_SOURCES})
 add_library(hamilton::families ALIAS hamilton_families)
-target_include_directories(hamilton_families PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hamilton_families PUBLIC hamilton::algebra PRIVATE hamilton::common fmt::fmt)
+hamilton_room(hamilton_families families)
+target_link_libraries(hamilton_families PUBLIC hamilton::algebra hamilton::common PRIVATE fmt::fmt)

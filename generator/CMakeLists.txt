@@ -1,6 +1,7 @@
 file(GLOB GENERATOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(hamilton_generator STATIC ${GENERATOR_SOURCES})
 add_library(hamilton::generator ALIAS hamilton_generator)
-target_include_directories(hamilton_generator PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${MUSTACHE_INCLUDE_DIR})
+hamilton_room(hamilton_generator generator)
+target_include_directories(hamilton_generator PRIVATE ${MUSTACHE_INCLUDE_DIR})
 target_compile_definitions(hamilton_generator PRIVATE HAMILTON_TEMPLATE_DIR="${PROJECT_SOURCE_DIR}/templates")
 target_link_libraries(hamilton_generator PUBLIC hamilton::families hamilton::common nlohmann_json::nlohmann_json PRIVATE fmt::fmt yaml-cpp pugixml::pugixml)

@@ -1,5 +1,6 @@
 file(GLOB GRADER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(hamilton_grader STATIC ${GRADER_SOURCES})
 add_library(hamilton::grader ALIAS hamilton_grader)
-target_include_directories(hamilton_grader PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${LIBCSV_INCLUDE_DIR})
-target_link_libraries(hamilton_grader PUBLIC hamilton::families hamilton::common PRIVATE fmt::fmt simdjson::simdjson ${LIBCSV_LIBRARY})
+hamilton_room(hamilton_grader grader)
+target_include_directories(hamilton_grader PRIVATE ${LIBCSV_INCLUDE_DIR})
+target_link_libraries(hamilton_grader PUBLIC hamilton::families hamilton::common nlohmann_json::nlohmann_json PRIVATE fmt::fmt simdjson::simdjson ${LIBCSV_LIBRARY})

@@ -1,7 +1,7 @@
 file(GLOB SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(hamilton_server STATIC ${SERVER_SOURCES})
 add_library(hamilton::server ALIAS hamilton_server)
-target_include_directories(hamilton_server PUBLIC ${PROJECT_SOURCE_DIR})
+hamilton_room(hamilton_server server)
 target_compile_definitions(hamilton_server PRIVATE HAMILTON_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
 target_link_libraries(hamilton_server
   PUBLIC hamilton::grader hamilton::generator hamilton::common nlohmann_json::nlohmann_json

@@ -8,6 +8,7 @@ function(hamilton_room_tests room)
   endif()
   add_executable(test_${room} ${CMAKE_CURRENT_SOURCE_DIR}/doctest_main.cpp ${sources})
   target_link_libraries(test_${room} PRIVATE ${ARGN} doctest::doctest fmt::fmt)
+  hamilton_room(test_${room} tests)  # "tests/test_support.h"; the rooms under test come with their links
   target_compile_definitions(test_${room} PRIVATE
     HAMILTON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HAMILTON_BINARY="$<TARGET_FILE:hamilton>")
@@ -42,3 +43,9 @@ set_tests_properties(browser PROPERTIES TIMEOUT 300
 add_test(NAME verdict_fuzz COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/verdict/run.sh)
 set_tests_properties(verdict_fuzz PROPERTIES TIMEOUT 900
   ENVIRONMENT "HAMILTON_BINARY=$<TARGET_FILE:hamilton>")
+
+# The house's rules read from the source (tests/house/check_rooms.py): includes and links
+# only down the house, every throw a hamilton::Error. python3 is installed by scripts/setup.sh.
+find_program(PYTHON3_EXECUTABLE python3 REQUIRED)
+add_test(NAME house COMMAND ${PYTHON3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/house/check_rooms.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(house PROPERTIES TIMEOUT 60)

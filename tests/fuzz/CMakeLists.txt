@@ -4,6 +4,6 @@
 # The corpora are replayed deterministically by the ordinary test suite (test_fuzz_corpus.cpp).
 foreach(harness reader spec csv)
   add_executable(fuzz_${harness} fuzz_${harness}.cpp)
-  target_link_libraries(fuzz_${harness} PRIVATE hamilton::grader -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${harness} PRIVATE hamilton::grader hamilton::generator -fsanitize=fuzzer)
   target_compile_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)
 endforeach()

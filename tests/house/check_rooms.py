@@ -1,0 +1,69 @@
+#!/usr/bin/env python3
+"""The house's rules, read from the source: each room includes and links only rooms below it,
+and every exception the project throws is a hamilton::Error. The build holds the include
+arrows too (CMakeLists.txt, hamilton_room); this says which arrows are allowed, so a link
+added up the house fails here. Exit 0 when all hold; otherwise one line per breach, exit 1."""
+import pathlib
+import re
+import sys
+
+ROOT = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parents[2])
+
+# cli → server → generator / grader → families → algebra → common (docs/ARCHITECTURE.md)
+BELOW = {
+    "common": set(),
+    "algebra": {"common"},
+    "families": {"algebra", "common"},
+    "generator": {"families", "algebra", "common"},
+    "grader": {"families", "algebra", "common"},
+    "server": {"generator", "grader", "families", "algebra", "common"},
+    "cli": {"server", "generator", "grader", "families", "algebra", "common"},
+}
+ROOMS = set(BELOW)
+
+INCLUDE = re.compile(r'^\s*#\s*include\s*"([a-z_]+)/')
+LINK = re.compile(r"hamilton::([a-z_]+)")
+BARE_THROW = re.compile(r"\bthrow\s+std::")
+FOREIGN_BASE = re.compile(r"(class|struct)\s+\w+\s*(final\s*)?:\s*(public\s+)?std::(\w+_)?(exception|error|argument|range)\b")
+
+
+def sources(room):
+    d = ROOT / room
+    return sorted(p for p in d.iterdir() if p.suffix in (".h", ".cpp"))
+
+
+def main():
+    breaches = []
+    checked = 0
+    for room, allowed in BELOW.items():
+        for path in sources(room):
+            checked += 1
+            rel = path.relative_to(ROOT)
+            for n, text in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+                m = INCLUDE.match(text)
+                if m and m.group(1) in ROOMS and m.group(1) != room and m.group(1) not in allowed:
+                    breaches.append(f"{rel}:{n}: {room} includes {m.group(1)}, which is not below it")
+                code = text.split("//", 1)[0]
+                if BARE_THROW.search(code):
+                    breaches.append(f"{rel}:{n}: a bare std:: throw; throw a hamilton::Error (common/error.h)")
+                if FOREIGN_BASE.search(code) and rel.as_posix() != "common/error.h":
+                    breaches.append(f"{rel}:{n}: an exception outside the hamilton::Error tree")
+        cmake = (ROOT / room / "CMakeLists.txt").read_text(encoding="utf-8")
+        for target in set(LINK.findall(cmake)) - {room}:
+            if target not in allowed:
+                breaches.append(f"{room}/CMakeLists.txt: {room} links hamilton::{target}, which is not below it")
+        if "${PROJECT_SOURCE_DIR})" in cmake and "target_include_directories" in cmake:
+            for line in cmake.splitlines():
+                if "target_include_directories" in line and "${PROJECT_SOURCE_DIR}" in line:
+                    breaches.append(f"{room}/CMakeLists.txt: the whole source tree as an include folder")
+    for b in breaches:
+        print(b)
+    if checked < 100:
+        print(f"only {checked} source files found under {ROOT}: the wrong folder?")
+        return 1
+    print(f"{checked} files of {len(BELOW)} rooms: {len(breaches)} breaches")
+    return 1 if breaches else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
