@@ -98,30 +98,16 @@ int run_check(const CheckOptions& o, const CLI::App& cmd) {
                              join(part_names, ", ") + ")");
     }
 
+    // the flags, by the one reader of grading options
     GradingOptions options;
-    if (cmd.count("--mode")) {
-        try {
-            options.mode = grading_mode_from_name(o.mode);
-        } catch (const std::exception&) {
-            throw UsageError("--mode must be exact, numeric or auto, not \"" + o.mode + "\"");
-        }
-    }
-    if (cmd.count("--form")) {
-        try {
-            options.form = answer_form_from_name(o.form);
-        } catch (const std::exception&) {
-            throw UsageError("--form must be evaluated, any or simplest, not \"" + o.form + "\"");
-        }
-    }
+    for (const auto& [flag, value] : {std::pair<std::string, const std::string*>{"mode", &o.mode}, {"form", &o.form},
+                                      {"tolerance", &o.tolerance}})
+        if (cmd.count("--" + flag))
+            if (auto why = set_grading_option(options, flag, *value)) throw UsageError("--" + flag + ": " + *why);
     if (cmd.count("--tolerance")) {
-        char* end = nullptr;
-        const double t = std::strtod(o.tolerance.c_str(), &end);
-        if (o.tolerance.empty() || *end != '\0' || !(t > 0) || !std::isfinite(t))
-            throw UsageError("--tolerance must be a positive number, not \"" + o.tolerance + "\"");
         if (cmd.count("--mode") && options.mode != GradingMode::numeric)
             throw UsageError("--tolerance applies to --mode numeric only");
         options.mode = GradingMode::numeric;
-        options.tolerance = t;
     }
     if (!cmd.count("--answer")) throw UsageError("give the answer to grade with --answer \"…\"");
 

@@ -9,7 +9,7 @@ namespace hamilton {
 enum class GradingMode { automatic, exact, numeric };
 
 std::string grading_mode_name(GradingMode m);  ///< "auto", "exact", "numeric"
-/// Throws std::invalid_argument for another name.
+/// Throws LookupError for another name.
 GradingMode grading_mode_from_name(const std::string& name);
 
 /// How far an equal answer must be worked out (CONTRACT.md, grading option `form`):
@@ -18,7 +18,7 @@ GradingMode grading_mode_from_name(const std::string& name);
 enum class AnswerForm { evaluated, any, simplest };
 
 std::string answer_form_name(AnswerForm f);  ///< "evaluated", "any", "simplest"
-/// Throws std::invalid_argument for another name.
+/// Throws LookupError for another name.
 AnswerForm answer_form_from_name(const std::string& name);
 
 /// The one rule for a question's (or a part's) points, shared by the spec and the key:
@@ -45,5 +45,14 @@ struct GradingOptions {
     /// q₁, q₂; its own part still `not-unit`) is followed through as q/|q|.
     bool follow_through_normalise = false;
 };
+
+/// The one reader of grading options, for the spec (YAML), the key (JSON), `compare`'s lines
+/// and `check`'s flags alike: the option `name` set in `o` from its value as written (YAML's
+/// scalar; a JSON string, number or boolean as its text), or the reason it cannot be, a phrase
+/// such as `"fuzzy" is not a grading mode; expected auto, exact or numeric` that the caller
+/// places after its file and field. The names: mode, tolerance, points, partial, form,
+/// follow-through (true, false or normalise), follow-through-credit, follow-through-normalise.
+/// A name it does not know is a LookupError: the callers list which names they take.
+std::optional<std::string> set_grading_option(GradingOptions& o, const std::string& name, const std::string& value);
 
 }  // namespace hamilton

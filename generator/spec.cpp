@@ -220,41 +220,19 @@ std::string param_text(const Reader& r, const YAML::Node& v, const std::string& 
     return s;
 }
 
+/// One grading option of an exercise (in `grading:` or beside it), read by the one reader
+/// of options (families/grading_options.h).
+void set_option(const Reader& r, const YAML::Node& v, ExerciseSpec& ex, const std::string& field, const std::string& name) {
+    const std::string sub = field + "." + name;
+    if (auto why = set_grading_option(ex.grading, name, r.scalar(v, sub, "a value"))) r.fail(r.value_line(name, v), sub, *why);
+}
+
 void read_grading(const Reader& r, const YAML::Node& g, ExerciseSpec& ex, const std::string& field,
                   int& tolerance_line) {
     if (!g.IsMap()) r.fail(g, field, "expected a mapping such as {mode: numeric, tolerance: 0.001}");
     for (const auto& [name, v] : r.entries(g, field, {"mode", "tolerance", "partial", "points", "form"}, "grading option")) {
-        const std::string sub = field + "." + name;
-        const int line = r.value_line(name, v);
-        if (name == "mode") {
-            const std::string m = r.scalar(v, sub, "auto, exact or numeric");
-            try {
-                ex.grading.mode = grading_mode_from_name(m);
-            } catch (const std::exception&) {
-                r.fail(line, sub, "\"" + m + "\" is not a grading mode; expected auto, exact or numeric");
-            }
-        } else if (name == "tolerance") {
-            const double t = r.number(v, sub);
-            if (!(t > 0)) r.fail(line, sub, "must be a positive number");
-            ex.grading.tolerance = t;
-            tolerance_line = line;
-        } else if (name == "partial") {
-            const std::string p = r.scalar(v, sub, "components or none");
-            if (p == "components") ex.grading.partial_components = true;
-            else if (p == "none" || p == "false" || p == "no") ex.grading.partial_components = false;
-            else r.fail(line, sub, "\"" + p + "\" is not a partial-credit rule; expected components or none");
-        } else if (name == "form") {
-            const std::string f = r.scalar(v, sub, "evaluated, any or simplest");
-            try {
-                ex.grading.form = answer_form_from_name(f);
-            } catch (const std::exception&) {
-                r.fail(line, sub, "\"" + f + "\" is not an answer form; expected evaluated, any or simplest");
-            }
-        } else if (name == "points") {
-            const double p = r.number(v, sub);
-            if (const std::string why = points_problem(p); !why.empty()) r.fail(line, sub, why);
-            ex.grading.points = p;
-        }
+        set_option(r, v, ex, field, name);
+        if (name == "tolerance") tolerance_line = r.value_line(name, v);
     }
 }
 
@@ -370,15 +348,8 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
         else if (name == "family") family_node = v, family_line = line, have_family = true;
         else if (name == "params") params_node = v, ex.params_line = line;
         else if (name == "grading") grading_node = v;
-        else if (name == "points") {
-            const double p = r.number(v, field + ".points");
-            if (const std::string why = points_problem(p); !why.empty()) r.fail(line, field + ".points", why);
-            ex.grading.points = p;
-        } else if (name == "partial") {
-            const std::string p = r.scalar(v, field + ".partial", "components or none");
-            if (p == "components") ex.grading.partial_components = true;
-            else if (p == "none" || p == "false" || p == "no") ex.grading.partial_components = false;
-            else r.fail(line, field + ".partial", "\"" + p + "\" is not a partial-credit rule; expected components or none");
+        else if (name == "points" || name == "partial") {
+            set_option(r, v, ex, field, name);
         } else if (name == "draw") {
             ex.draw = read_draw_rules(r, v, field + ".draw");
             ex.draw_line = line;
@@ -392,17 +363,10 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
             ask_line = line;
         } else if (name == "follow-through") {
             // true, false, or normalise: follow through from q/|q| for a q that is not unit
-            const std::string f = r.scalar(v, field + ".follow-through", "true, false or normalise");
-            static const std::set<std::string> words{"true", "yes", "on", "false", "no", "off", "True", "False", "Yes", "No"};
-            if (f == "normalise") ex.grading.follow_through = ex.grading.follow_through_normalise = true;
-            else if (words.count(f)) ex.grading.follow_through = r.boolean(v, field + ".follow-through");
-            else r.fail(line, field + ".follow-through", "\"" + f + "\" is not a follow-through rule; expected true, false or normalise");
+            set_option(r, v, ex, field, name);
             follow_line = line;
         } else if (name == "follow-through-credit") {
-            const double c = r.number(v, field + ".follow-through-credit");
-            if (!(c >= 0 && c <= 1))
-                r.fail(line, field + ".follow-through-credit", "must be between 0 and 1 (the share of the part's points)");
-            ex.grading.follow_through_credit = c;
+            set_option(r, v, ex, field, name);
             credit_line = line;
         }
     }

@@ -4,6 +4,8 @@
 
 #include "common/text.h"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -21,5 +23,10 @@ std::string csv_cell(const std::string& s);
 /// One RFC 4180 cell, quoted when needed and otherwise as it is: for identifiers (student and
 /// question ids), which an LMS matches character for character, so `-s1` must stay `-s1`.
 std::string csv_id_cell(const std::string& s);
+
+/// A JSON value as the text a teacher would write it: a string as it is, a number or a
+/// boolean as JSON writes it (0.001, true). The key's params and grading options, and
+/// compare's options, are read from this text.
+std::string json_text(const nlohmann::ordered_json& v);
 
 }  // namespace hamilton

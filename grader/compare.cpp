@@ -4,6 +4,7 @@
 #include "algebra/exact.h"
 #include "algebra/fast_reader.h"
 #include "algebra/reader.h"
+#include "grader/cells.h"
 #include "grader/check.h"
 #include "grader/equivalence.h"
 
@@ -114,14 +115,15 @@ std::optional<std::string> fast_line(std::string_view line, bool& tried) {
     if (!fields) return std::nullopt;
     const LineFields& f = *fields;
     Kind kind;
-    GradingMode mode = GradingMode::exact;
     try {
         kind = kind_from_name(f.kind);
-        if (f.has_mode) mode = grading_mode_from_name(f.mode);
-    } catch (const std::exception&) {
+    } catch (const LookupError&) {
         return std::nullopt;
     }
-    auto v = fast_verdict(f.expected, f.answer, kind, mode);
+    GradingOptions options;
+    options.mode = GradingMode::exact;
+    if (f.has_mode && set_grading_option(options, "mode", f.mode)) return std::nullopt;  // the DOM path says why
+    auto v = fast_verdict(f.expected, f.answer, kind, options.mode);
     tried = !v;
     if (!v) return std::nullopt;
     // {"id":…,"equal":…,"parsed":"…"}, byte for byte as dump() of the ordered object
@@ -181,23 +183,16 @@ std::string compare_line(std::string_view line) {
             return error_line(id, "unknown kind \"" + in["kind"].get<std::string>() +
                                       "\" (quaternion, complex, point, scalar, matrix, polar)");
         }
+        // the line's options, by the one reader of grading options; compare's default is exact
+        GradingOptions options;
+        options.mode = GradingMode::exact;
+        for (const char* name : {"mode", "tolerance"})
+            if (in.contains(name) && !in[name].is_null())
+                if (auto why = set_grading_option(options, name, json_text(in[name])))
+                    return error_line(id, "\"" + std::string(name) + "\": " + *why);
         EquivalenceOptions eo;
-        eo.mode = GradingMode::exact;
-        if (in.contains("mode")) {
-            const std::string why = "\"mode\" must be \"exact\", \"auto\" or \"numeric\"";
-            if (!in["mode"].is_string()) return error_line(id, why);
-            try {
-                eo.mode = grading_mode_from_name(in["mode"].get<std::string>());
-            } catch (const LookupError&) {
-                return error_line(id, why);
-            }
-        }
-        if (in.contains("tolerance") && !in["tolerance"].is_null()) {
-            const auto& t = in["tolerance"];
-            if (!t.is_number() || !(t.get<double>() > 0) || !std::isfinite(t.get<double>()))
-                return error_line(id, "\"tolerance\" must be a positive number");
-            eo.tolerance = t.get<double>();
-        }
+        eo.mode = options.mode;
+        eo.tolerance = options.tolerance;
         if (auto fast = tried ? std::nullopt
                               : fast_verdict(in["expected"].get_ref<const std::string&>(),
                                              in["answer"].get_ref<const std::string&>(), kind, eo.mode)) {

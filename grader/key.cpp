@@ -37,68 +37,30 @@ namespace {
 
 std::string json_type(const ordered_json& j) { return j.type_name(); }
 
-std::string param_text(const ordered_json& v) {
+}  // namespace
+
+std::string json_text(const ordered_json& v) {
     if (v.is_string()) return v.get<std::string>();
     return v.dump();
 }
 
+namespace {
+
+/// A question's points and `grading` object, each option read by the one reader of options
+/// (families/grading_options.h); a null option is left at its default.
 GradingOptions read_grading(const ordered_json& q, const std::string& file, const std::string& path) {
     GradingOptions o;
-    if (q.contains("points")) {
-        const auto& p = q["points"];
-        if (!p.is_number()) key_fail(file, path + ".points", points_problem(-1));
-        if (const std::string why = points_problem(p.get<double>()); !why.empty()) key_fail(file, path + ".points", why);
-        o.points = p.get<double>();
-    }
+    const auto set = [&](const std::string& name, const ordered_json& v, const std::string& field) {
+        if (v.is_null()) return;
+        if (auto why = set_grading_option(o, name, json_text(v))) key_fail(file, field, *why);
+    };
+    if (q.contains("points")) set("points", q["points"], path + ".points");
     if (!q.contains("grading")) return o;
     const auto& g = q["grading"];
     if (!g.is_object()) key_fail(file, path + ".grading", "expected an object, found " + json_type(g));
-    if (g.contains("mode")) {
-        if (!g["mode"].is_string()) key_fail(file, path + ".grading.mode", "expected \"auto\", \"exact\" or \"numeric\"");
-        try {
-            o.mode = grading_mode_from_name(g["mode"].get<std::string>());
-        } catch (const std::exception&) {
-            key_fail(file, path + ".grading.mode",
-                     "expected \"auto\", \"exact\" or \"numeric\", found " + quote_text(g["mode"].get<std::string>()));
-        }
-    }
-    if (g.contains("tolerance") && !g["tolerance"].is_null()) {
-        const auto& t = g["tolerance"];
-        if (!t.is_number() || !(t.get<double>() > 0) || !std::isfinite(t.get<double>()))
-            key_fail(file, path + ".grading.tolerance", "expected a positive number");
-        o.tolerance = t.get<double>();
-    }
-    if (g.contains("partial") && !g["partial"].is_null()) {
-        const auto& p = g["partial"];
-        if (p.is_string() && p.get<std::string>() == "components") o.partial_components = true;
-        else if (!(p.is_string() && p.get<std::string>() == "none") && !(p.is_boolean() && !p.get<bool>()))
-            key_fail(file, path + ".grading.partial", "expected \"components\"");
-    }
-    if (g.contains("follow-through") && !g["follow-through"].is_null()) {
-        if (!g["follow-through"].is_boolean()) key_fail(file, path + ".grading.follow-through", "expected true or false");
-        o.follow_through = g["follow-through"].get<bool>();
-    }
-    if (g.contains("follow-through-normalise") && !g["follow-through-normalise"].is_null()) {
-        if (!g["follow-through-normalise"].is_boolean())
-            key_fail(file, path + ".grading.follow-through-normalise", "expected true or false");
-        o.follow_through_normalise = g["follow-through-normalise"].get<bool>();
-    }
-    if (g.contains("follow-through-credit") && !g["follow-through-credit"].is_null()) {
-        const auto& c = g["follow-through-credit"];
-        if (!c.is_number() || !(c.get<double>() >= 0 && c.get<double>() <= 1))
-            key_fail(file, path + ".grading.follow-through-credit", "expected a number from 0 to 1");
-        o.follow_through_credit = c.get<double>();
-    }
-    if (g.contains("form") && !g["form"].is_null()) {
-        const auto& f = g["form"];
-        const auto fail = [&] { key_fail(file, path + ".grading.form", "expected \"evaluated\", \"any\" or \"simplest\""); };
-        if (!f.is_string()) fail();
-        try {
-            o.form = answer_form_from_name(f.get<std::string>());
-        } catch (const LookupError&) {
-            fail();
-        }
-    }
+    for (const char* name : {"mode", "tolerance", "partial", "follow-through", "follow-through-normalise",
+                             "follow-through-credit", "form"})
+        if (g.contains(name)) set(name, g[name], path + ".grading." + name);
     return o;
 }
 
@@ -121,7 +83,7 @@ Value value_from_answer(const ordered_json& a, const std::string& file, const st
         const std::string field = fmt::format("{}.components[{}]", path, i++);
         if (!c.is_string() && !c.is_number()) key_fail(file, field, "expected an exact number as text");
         try {
-            const Reading r = read_answer(param_text(c));
+            const Reading r = read_answer(json_text(c));
             if (r.value.kind != Kind::scalar) key_fail(file, field, "expected a real number");
             v.components.push_back(r.value.components.at(0));
         } catch (const ReadError& e) {
@@ -193,7 +155,7 @@ AnswerKey parse_key(const ordered_json& key, const std::string& file) {
                 if (q.contains("params")) {
                     if (!q["params"].is_object()) key_fail(file, qpath + ".params", "expected an object");
                     for (auto it = q["params"].begin(); it != q["params"].end(); ++it)
-                        params.emplace_back(it.key(), param_text(it.value()));
+                        params.emplace_back(it.key(), json_text(it.value()));
                 }
                 const auto infos = family->params();
                 for (const auto& [name, value] : params) {
@@ -224,12 +186,9 @@ AnswerKey parse_key(const ordered_json& key, const std::string& file) {
                 kq.options = options;
                 if (has_parts) {
                     kq.options.points = options.points / static_cast<double>(parts.size());
-                    if (answer->is_object() && answer->contains("points")) {
-                        const auto& pp = (*answer)["points"];
-                        const std::string why = pp.is_number() ? points_problem(pp.get<double>()) : points_problem(-1);
-                        if (!why.empty()) key_fail(file, qpath + ".parts." + part + ".points", why);
-                        kq.options.points = pp.get<double>();
-                    }
+                    if (answer->is_object() && answer->contains("points"))
+                        if (auto why = set_grading_option(kq.options, "points", json_text((*answer)["points"])))
+                            key_fail(file, qpath + ".parts." + part + ".points", *why);
                 }
                 const std::string apath = has_parts ? qpath + ".parts." + part : qpath + ".answer";
                 if (family) {
