@@ -441,109 +441,126 @@ bool EarlyFormat::wait() {
     return made_;
 }
 
-PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_files, const PdfOptions& opts) {
-    const std::string pdflatex = find_pdflatex();
-    if (pdflatex.empty())
-        throw SystemError("--pdf needs pdflatex, which is not on PATH (Debian: apt install texlive-latex-extra)");
-    const std::string pdftex = find_on_path("pdftex");
-    unsigned jobs = opts.jobs ? opts.jobs : std::max(1u, std::thread::hardware_concurrency());
-    jobs = std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(1, tex_files.size())));
-    const fs::path build = dir / kBuildFolder;
-    const bool early_made = opts.early && opts.early->wait();  // before the folder's files are written again
-    fs::create_directory(build);  // in `dir`, which must be there
+namespace {
 
-    // files with the same preamble share a format; one alone is not worth making one
-    const std::size_t n = tex_files.size();
-    std::vector<std::string> texts(n);
-    std::vector<int> group_of(n, -1);
-    std::vector<Group> groups;
-    {
+/// One run of build_pdfs, in named stages: plan the formats (files of one preamble), plan
+/// the shared pictures, then workers take tasks (a format, a pictures document, a file) until
+/// every one is claimed; report() gathers what they left.
+class PdfBuild {
+public:
+    PdfBuild(const fs::path& dir, const std::vector<std::string>& tex_files, const PdfOptions& opts)
+        : dir_(dir), tex_files_(tex_files), opts_(opts), build_(dir / kBuildFolder), n_(tex_files.size()),
+          texts_(n_), group_of_(n_, -1), ok_(n_, 0), passes_(n_, 0), pages_(n_, 0), errors_(n_), warnings_(n_),
+          taken_(n_, false) {
+        pdflatex_ = find_pdflatex();
+        if (pdflatex_.empty())
+            throw SystemError("--pdf needs pdflatex, which is not on PATH (Debian: apt install texlive-latex-extra)");
+        pdftex_ = find_on_path("pdftex");
+    }
+
+    PdfReport run() {
+        unsigned jobs = opts_.jobs ? opts_.jobs : std::max(1u, std::thread::hardware_concurrency());
+        jobs = std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(1, n_)));
+        const bool early_made = opts_.early && opts_.early->wait();  // before the folder's files are written again
+        fs::create_directory(build_);                                  // in `dir`, which must be there
+        plan_formats(early_made);
+        plan_pictures();
+        order_longest_first();
+        write_onepass(build_);
+        std::vector<std::thread> threads;
+        for (unsigned t = 0; t < jobs; ++t) threads.emplace_back([this] { work(); });
+        for (auto& t : threads) t.join();
+        return report();
+    }
+
+private:
+    enum class Task { none, format, pictures, file };
+
+    /// Files with the same preamble share a format; one alone is not worth making one.
+    void plan_formats(bool early_made) {
         std::map<std::string, std::vector<std::size_t>> by_preamble;
-        for (std::size_t k = 0; k < n; ++k) {
-            texts[k] = file_text(dir / tex_files[k]);
-            if (const auto p = dumped_preamble(texts[k])) by_preamble[*p].push_back(k);
+        for (std::size_t k = 0; k < n_; ++k) {
+            texts_[k] = file_text(dir_ / tex_files_[k]);
+            if (const auto p = dumped_preamble(texts_[k])) by_preamble[*p].push_back(k);
         }
         for (const auto& [preamble, files] : by_preamble) {
-            if (files.size() < 2 || pdftex.empty()) continue;
+            if (files.size() < 2 || pdftex_.empty()) continue;
             Group g;
             g.first = files.front();
-            g.format = "preamble-" + std::to_string(groups.size() + 1);
-            if (early_made && preamble == opts.early->key()) {
+            g.format = "preamble-" + std::to_string(groups_.size() + 1);
+            if (early_made && preamble == opts_.early->key()) {
                 g.format = EarlyFormat::kName;
                 g.claimed = g.ready = true;
             }
-            for (std::size_t k : files) group_of[k] = static_cast<int>(groups.size());
-            groups.push_back(g);
+            for (std::size_t k : files) group_of_[k] = static_cast<int>(groups_.size());
+            groups_.push_back(g);
         }
     }
 
-    // pictures that recur among the files of one template and preamble, typeset once
-    SharedPictures shared;
-    shared.document_of.assign(n, -1);
-    shared.places.resize(n);
-    if (opts.share_pictures) {
-        std::vector<std::string> kinds(n);
-        for (std::size_t k = 0; k < n; ++k) kinds[k] = file_kind(tex_files[k]) + "/" + std::to_string(group_of[k]);
-        shared = find_shared_pictures(texts, kinds);
-        if (!shared.documents.empty()) write_text(build / kSharedPicturesTexFile, shared_pictures_kernel());
+    /// Pictures that recur among the files of one template and preamble, typeset once.
+    void plan_pictures() {
+        shared_.document_of.assign(n_, -1);
+        shared_.places.resize(n_);
+        if (opts_.share_pictures) {
+            std::vector<std::string> kinds(n_);
+            for (std::size_t k = 0; k < n_; ++k) kinds[k] = file_kind(tex_files_[k]) + "/" + std::to_string(group_of_[k]);
+            shared_ = find_shared_pictures(texts_, kinds);
+            if (!shared_.documents.empty()) write_text(build_ / kSharedPicturesTexFile, shared_pictures_kernel());
+        }
+        pictures_.assign(shared_.documents.size(), PicturesTask{});
     }
-    std::vector<PicturesTask> pictures(shared.documents.size());
-    auto format_ready = [&](int g) { return g < 0 || groups[static_cast<std::size_t>(g)].ready; };
 
-    // the longest first, so that no core is left with one long file at the end
-    std::vector<std::size_t> order(n);
-    for (std::size_t k = 0; k < n; ++k) order[k] = k;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return texts[a].size() > texts[b].size(); });
-    write_onepass(build);
+    /// The longest first, so that no core is left with one long file at the end.
+    void order_longest_first() {
+        order_.resize(n_);
+        for (std::size_t k = 0; k < n_; ++k) order_[k] = k;
+        std::stable_sort(order_.begin(), order_.end(),
+                         [&](std::size_t a, std::size_t b) { return texts_[a].size() > texts_[b].size(); });
+    }
 
-    const bool tty = ::isatty(2) != 0;
-    std::vector<int> ok(n, 0), passes(n, 0), pages(n, 0);
-    std::vector<std::string> errors(n);
-    std::vector<std::vector<std::string>> warnings(n);
-    std::vector<bool> taken(n, false);
-    std::size_t done = 0;
-    std::mutex mu;
-    std::condition_variable changed;
+    bool format_ready(int g) const { return g < 0 || groups_[static_cast<std::size_t>(g)].ready; }
 
-    // What a worker does next, under the lock: a format not made yet, else a pictures
-    // document whose format is ready, else the longest file left whose format and pictures are
-    enum class Kind { none, format, pictures, file };
-    auto next_task = [&](std::size_t& which) -> Kind {
-        for (std::size_t g = 0; g < groups.size(); ++g)
-            if (!groups[g].claimed) {
-                groups[g].claimed = true;
+    /// What a worker does next, under the lock: a format not made yet, else a pictures
+    /// document whose format is ready, else the longest file left whose format and pictures are.
+    Task next_task(std::size_t& which) {
+        for (std::size_t g = 0; g < groups_.size(); ++g)
+            if (!groups_[g].claimed) {
+                groups_[g].claimed = true;
                 which = g;
-                return Kind::format;
+                return Task::format;
             }
-        for (std::size_t d = 0; d < pictures.size(); ++d)
-            if (!pictures[d].claimed && format_ready(group_of[shared.documents[d].preamble_from])) {
-                pictures[d].claimed = true;
+        for (std::size_t d = 0; d < pictures_.size(); ++d)
+            if (!pictures_[d].claimed && format_ready(group_of_[shared_.documents[d].preamble_from])) {
+                pictures_[d].claimed = true;
                 which = d;
-                return Kind::pictures;
+                return Task::pictures;
             }
-        for (std::size_t k : order) {
-            if (taken[k] || !format_ready(group_of[k])) continue;
-            const int d = shared.document_of[k];
-            if (d >= 0 && !pictures[static_cast<std::size_t>(d)].ready) continue;
+        for (std::size_t k : order_) {
+            if (taken_[k] || !format_ready(group_of_[k])) continue;
+            const int d = shared_.document_of[k];
+            if (d >= 0 && !pictures_[static_cast<std::size_t>(d)].ready) continue;
             which = k;
-            return Kind::file;
+            return Task::file;
         }
-        return Kind::none;
-    };
-    auto all_claimed = [&] {
-        return std::all_of(taken.begin(), taken.end(), [](bool t) { return t; }) &&
-               std::all_of(groups.begin(), groups.end(), [](const Group& g) { return g.claimed; }) &&
-               std::all_of(pictures.begin(), pictures.end(), [](const PicturesTask& p) { return p.claimed; });
-    };
-    auto format_of = [&](std::size_t file) {
-        const int g = group_of[file];
+        return Task::none;
+    }
+
+    bool all_claimed() const {
+        return std::all_of(taken_.begin(), taken_.end(), [](bool t) { return t; }) &&
+               std::all_of(groups_.begin(), groups_.end(), [](const Group& g) { return g.claimed; }) &&
+               std::all_of(pictures_.begin(), pictures_.end(), [](const PicturesTask& p) { return p.claimed; });
+    }
+
+    std::string format_of(std::size_t file) {
+        const int g = group_of_[file];
         if (g < 0) return std::string();
-        std::lock_guard<std::mutex> lock(mu);
-        return groups[static_cast<std::size_t>(g)].format;
-    };
-    // pdflatex's arguments for `input` (a path from the build folder) named `job`: with its
-    // format, which holds the held pages already, or with them read first
-    auto tex_args = [](const std::string& format, const std::string& job, const std::string& input) {
+        std::lock_guard<std::mutex> lock(mu_);
+        return groups_[static_cast<std::size_t>(g)].format;
+    }
+
+    /// pdflatex's arguments for `input` (a path from the build folder) named `job`: with its
+    /// format, which holds the held pages already, or with them read first.
+    static std::vector<std::string> tex_args(const std::string& format, const std::string& job, const std::string& input) {
         std::vector<std::string> args = {"-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape"};
         if (!format.empty()) {
             args.push_back("-fmt=" + format);
@@ -553,156 +570,224 @@ PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_fi
             args.push_back(std::string("\\input{") + kOnePassFile + "}\\input{" + input + "}");
         }
         return args;
-    };
+    }
 
-    auto make_format = [&](std::size_t g) {
-        const bool made = make_format_file(pdftex, build, groups[g].format, "../" + tex_files[groups[g].first]);
-        std::lock_guard<std::mutex> lock(mu);
-        if (!made) groups[g].format.clear();  // its files are compiled as they are (and report the error)
-        groups[g].ready = true;
-        changed.notify_all();
-    };
+    void make_format(std::size_t g) {
+        const bool made = make_format_file(pdftex_, build_, groups_[g].format, "../" + tex_files_[groups_[g].first]);
+        std::lock_guard<std::mutex> lock(mu_);
+        if (!made) groups_[g].format.clear();  // its files are compiled as they are (and report the error)
+        groups_[g].ready = true;
+        changed_.notify_all();
+    }
 
-    auto make_pictures = [&](std::size_t d) {
-        const PictureDocument& doc = shared.documents[d];
-        write_text(build / (doc.name + ".tex"), pictures_document_text(doc, texts[doc.preamble_from]));
+    void make_pictures(std::size_t d) {
+        const PictureDocument& doc = shared_.documents[d];
+        write_text(build_ / (doc.name + ".tex"), pictures_document_text(doc, texts_[doc.preamble_from]));
         std::error_code ec;
-        const fs::path pdf = build / (doc.name + ".pdf");
+        const fs::path pdf = build_ / (doc.name + ".pdf");
         fs::remove(pdf, ec);
-        const int rc = run(pdflatex, tex_args(format_of(doc.preamble_from), doc.name, doc.name + ".tex"), build);
+        const int rc = hamilton::run(pdflatex_, tex_args(format_of(doc.preamble_from), doc.name, doc.name + ".tex"), build_);
         PictureLog log;
-        if (rc == 0 && fs::exists(pdf, ec)) log = read_picture_log(file_text(build / (doc.name + ".log")), doc.pictures.size());
-        std::lock_guard<std::mutex> lock(mu);
-        pictures[d].log = std::move(log);  // not ok: its files typeset their pictures as they stand
-        pictures[d].ready = true;
-        changed.notify_all();
-    };
+        if (rc == 0 && fs::exists(pdf, ec)) log = read_picture_log(file_text(build_ / (doc.name + ".log")), doc.pictures.size());
+        std::lock_guard<std::mutex> lock(mu_);
+        pictures_[d].log = std::move(log);  // not ok: its files typeset their pictures as they stand
+        pictures_[d].ready = true;
+        changed_.notify_all();
+    }
 
-    auto compile = [&](std::size_t k) {
-        const std::string& tex = tex_files[k];
-        const std::string name = stem(tex);
-        const std::string format = format_of(k);
-        // with shared pictures, a copy in the build folder that places them (its lines the original's)
-        std::string input = "../" + tex;
-        if (const int d = shared.document_of[k]; d >= 0) {
-            const PictureLog& log = pictures[static_cast<std::size_t>(d)].log;  // ready, so no longer written
+    /// The file pdflatex reads for file k: with shared pictures, a copy in the build folder
+    /// that places them (its lines the original's); else the original.
+    std::string input_of(std::size_t k) {
+        const std::string& tex = tex_files_[k];
+        if (const int d = shared_.document_of[k]; d >= 0) {
+            const PictureLog& log = pictures_[static_cast<std::size_t>(d)].log;  // ready, so no longer written
             if (log.ok) {
-                write_text(build / tex, with_shared_pictures(texts[k], shared.places[k], shared.documents[static_cast<std::size_t>(d)].name + ".pdf", log));
-                input = tex;
+                write_text(build_ / tex, with_shared_pictures(texts_[k], shared_.places[k],
+                                                              shared_.documents[static_cast<std::size_t>(d)].name + ".pdf", log));
+                return tex;
             }
         }
-        // the .aux of the last run: its references (other than the last page, which the held
-        // pages get right) are the first pass's
+        return "../" + tex;
+    }
+
+    /// The .aux of the last run: its references (other than the last page, which the held
+    /// pages get right) are the first pass's.
+    void start_from_earlier_aux(const std::string& name) {
         std::error_code ec;
-        const fs::path aux = build / (name + ".aux");
-        const fs::path earlier = opts.earlier.empty() ? fs::path() : opts.earlier / (name + ".aux");
+        const fs::path aux = build_ / (name + ".aux");
+        const fs::path earlier = opts_.earlier.empty() ? fs::path() : opts_.earlier / (name + ".aux");
         if (!earlier.empty() && fs::exists(earlier, ec)) fs::copy_file(earlier, aux, fs::copy_options::overwrite_existing, ec);
         else fs::remove(aux, ec);
+    }
 
-        const std::vector<std::string> args = tex_args(format, name, input);
-        const fs::path pdf = build / (name + ".pdf");
-        std::string log, error;
-        int rc = 0, pass = 0;
+    /// What the passes over one file came to.
+    struct Typeset {
         bool built = false;
-        while (pass < kMaxPasses) {
-            ++pass;
-            rc = run(pdflatex, args, build);
-            log = file_text(build / (name + ".log"));
-            if (rc != 0 || !fs::exists(pdf, ec)) break;
-            if (!log_asks_rerun(log) || pass == kMaxPasses) {
-                built = true;
+        int rc = 0;
+        int passes = 0;
+        std::string log;
+    };
+
+    /// pdflatex over and over while the log asks for a rerun, at most kMaxPasses times.
+    Typeset typeset(const std::string& name, const std::vector<std::string>& args) {
+        Typeset t;
+        std::error_code ec;
+        const fs::path pdf = build_ / (name + ".pdf");
+        while (t.passes < kMaxPasses) {
+            ++t.passes;
+            t.rc = hamilton::run(pdflatex_, args, build_);
+            t.log = file_text(build_ / (name + ".log"));
+            if (t.rc != 0 || !fs::exists(pdf, ec)) break;
+            if (!log_asks_rerun(t.log) || t.passes == kMaxPasses) {
+                t.built = true;
                 break;
             }
         }
-        if (input == tex) fs::remove(build / tex, ec);  // the copy: its lines are the original's, for the log
-        if (built) {
-            fs::rename(pdf, dir / (name + ".pdf"), ec);
-            if (ec) {
-                built = false;
-                error = "cannot move " + name + ".pdf out of the build folder: " + ec.message();
-            }
+        return t;
+    }
+
+    /// The PDF moved out into `dir`, or the error said and every trace of a PDF removed;
+    /// "" when the file was built.
+    std::string settle(const std::string& name, Typeset& t) {
+        std::error_code ec;
+        if (t.built) {
+            fs::rename(build_ / (name + ".pdf"), dir_ / (name + ".pdf"), ec);
+            if (!ec) return "";
+            t.built = false;
+            return "cannot move " + name + ".pdf out of the build folder: " + ec.message();
+        }
+        std::string error = first_error(t.log);
+        if (error.empty())
+            error = t.rc == -2   ? "pdflatex took longer than " + std::to_string(kTimeoutSeconds) + " s and was stopped"
+                    : t.rc == -1 ? "pdflatex could not be run"
+                                 : "pdflatex failed (exit " + std::to_string(t.rc) + ") without a LaTeX error in the log";
+        fs::remove(build_ / (name + ".pdf"), ec);
+        fs::remove(dir_ / (name + ".pdf"), ec);  // never leave a PDF that does not match its .tex
+        fs::copy_file(build_ / (name + ".log"), dir_ / (name + ".log"), fs::copy_options::overwrite_existing, ec);
+        return error;
+    }
+
+    void compile(std::size_t k) {
+        const std::string& tex = tex_files_[k];
+        const std::string name = stem(tex);
+        const std::string input = input_of(k);
+        start_from_earlier_aux(name);
+        Typeset t = typeset(name, tex_args(format_of(k), name, input));
+        std::error_code ec;
+        if (input == tex) fs::remove(build_ / tex, ec);  // the copy: its lines are the original's, for the log
+        const std::string error = settle(name, t);
+        std::vector<std::string> found = t.built ? log_warnings(t.log, texts_[k]) : std::vector<std::string>{};
+
+        std::lock_guard<std::mutex> lock(mu_);
+        ok_[k] = t.built;
+        passes_[k] = t.passes;
+        pages_[k] = t.built ? pages_of(t.log) : 0;
+        errors_[k] = error;
+        warnings_[k] = std::move(found);
+        finished_one(name);
+    }
+
+    /// Under the lock: one more file done, and the progress line on a terminal.
+    void finished_one(const std::string& name) {
+        ++done_;
+        if (tty_) {
+            std::cerr << "\r[" << done_ << "/" << n_ << "] " << name << ".pdf\x1b[K" << std::flush;
+            if (done_ == n_) std::cerr << "\n";
+        }
+        changed_.notify_all();
+    }
+
+    /// Under the lock: a task that threw (a file that cannot be written, a full disk) fails
+    /// alone, and the others go on.
+    void failed(Task task, std::size_t which, const std::string& why) {
+        if (task == Task::format) {
+            groups_[which].format.clear();
+            groups_[which].ready = true;
+        } else if (task == Task::pictures) {
+            pictures_[which].ready = true;
         } else {
-            error = first_error(log);
-            if (error.empty())
-                error = rc == -2   ? "pdflatex took longer than " + std::to_string(kTimeoutSeconds) + " s and was stopped"
-                        : rc == -1 ? "pdflatex could not be run"
-                                   : "pdflatex failed (exit " + std::to_string(rc) + ") without a LaTeX error in the log";
-            fs::remove(pdf, ec);
-            fs::remove(dir / (name + ".pdf"), ec);  // never leave a PDF that does not match its .tex
-            fs::copy_file(build / (name + ".log"), dir / (name + ".log"), fs::copy_options::overwrite_existing, ec);
+            errors_[which] = why;
+            ++done_;
         }
-        std::vector<std::string> found = built ? log_warnings(log, texts[k]) : std::vector<std::string>{};
+        changed_.notify_all();
+    }
 
-        std::lock_guard<std::mutex> lock(mu);
-        ok[k] = built;
-        passes[k] = pass;
-        pages[k] = built ? pages_of(log) : 0;
-        errors[k] = error;
-        warnings[k] = std::move(found);
-        ++done;
-        if (tty) {
-            std::cerr << "\r[" << done << "/" << n << "] " << name << ".pdf\x1b[K" << std::flush;
-            if (done == n) std::cerr << "\n";
-        }
-        changed.notify_all();
-    };
-
-    auto worker = [&] {
+    /// One worker: tasks until every one is claimed.
+    void work() {
         for (;;) {
             std::size_t which = 0;
-            Kind kind = Kind::none;
+            Task task = Task::none;
             {
-                std::unique_lock<std::mutex> lock(mu);
+                std::unique_lock<std::mutex> lock(mu_);
                 for (;;) {
                     if (all_claimed()) return;
-                    kind = next_task(which);
-                    if (kind != Kind::none) break;
-                    changed.wait(lock);  // the files left wait for a format being made
+                    task = next_task(which);
+                    if (task != Task::none) break;
+                    changed_.wait(lock);  // the files left wait for a format being made
                 }
-                if (kind == Kind::file) taken[which] = true;
+                if (task == Task::file) taken_[which] = true;
             }
             try {
-                if (kind == Kind::format) make_format(which);
-                else if (kind == Kind::pictures) make_pictures(which);
+                if (task == Task::format) make_format(which);
+                else if (task == Task::pictures) make_pictures(which);
                 else compile(which);
             } catch (const std::exception& e) {
-                // a file that cannot be written (a full disk): that task fails, the others go on
-                std::lock_guard<std::mutex> lock(mu);
-                if (kind == Kind::format) {
-                    groups[which].format.clear();
-                    groups[which].ready = true;
-                } else if (kind == Kind::pictures) {
-                    pictures[which].ready = true;
-                } else {
-                    errors[which] = e.what();
-                    ++done;
-                }
-                changed.notify_all();
+                std::lock_guard<std::mutex> lock(mu_);
+                failed(task, which, e.what());
             }
         }
-    };
-    std::vector<std::thread> threads;
-    for (unsigned t = 0; t < jobs; ++t) threads.emplace_back(worker);
-    for (auto& t : threads) t.join();
-
-    PdfReport report;
-    for (const Group& g : groups)
-        if (!g.format.empty()) ++report.formats;
-    for (std::size_t d = 0; d < pictures.size(); ++d)
-        if (pictures[d].log.ok) report.shared_pictures += shared.documents[d].pictures.size();
-    for (std::size_t k = 0; k < n; ++k)
-        if (const int d = shared.document_of[k]; d >= 0 && pictures[static_cast<std::size_t>(d)].log.ok)
-            report.placed_pictures += shared.places[k].size();
-    for (std::size_t k = 0; k < n; ++k) {
-        if (ok[k]) {
-            report.built.push_back(stem(tex_files[k]) + ".pdf");
-            report.details.push_back({stem(tex_files[k]) + ".pdf", pages[k], passes[k]});
-        } else {
-            report.failures.push_back({tex_files[k], errors[k]});
-        }
-        for (const std::string& w : warnings[k]) report.warnings.push_back({tex_files[k], w});
     }
-    return report;
+
+    PdfReport report() const {
+        PdfReport r;
+        for (const Group& g : groups_)
+            if (!g.format.empty()) ++r.formats;
+        for (std::size_t d = 0; d < pictures_.size(); ++d)
+            if (pictures_[d].log.ok) r.shared_pictures += shared_.documents[d].pictures.size();
+        for (std::size_t k = 0; k < n_; ++k)
+            if (const int d = shared_.document_of[k]; d >= 0 && pictures_[static_cast<std::size_t>(d)].log.ok)
+                r.placed_pictures += shared_.places[k].size();
+        for (std::size_t k = 0; k < n_; ++k) {
+            if (ok_[k]) {
+                r.built.push_back(stem(tex_files_[k]) + ".pdf");
+                r.details.push_back({stem(tex_files_[k]) + ".pdf", pages_[k], passes_[k]});
+            } else {
+                r.failures.push_back({tex_files_[k], errors_[k]});
+            }
+            for (const std::string& w : warnings_[k]) r.warnings.push_back({tex_files_[k], w});
+        }
+        return r;
+    }
+
+    const fs::path dir_;
+    const std::vector<std::string>& tex_files_;
+    const PdfOptions& opts_;
+    const fs::path build_;
+    const std::size_t n_;
+    const bool tty_ = ::isatty(2) != 0;
+    std::string pdflatex_, pdftex_;
+
+    std::vector<std::string> texts_;
+    std::vector<int> group_of_;
+    std::vector<Group> groups_;
+    SharedPictures shared_;
+    std::vector<PicturesTask> pictures_;
+    std::vector<std::size_t> order_;
+
+    // written by the workers, under mu_
+    std::vector<int> ok_, passes_, pages_;
+    std::vector<std::string> errors_;
+    std::vector<std::vector<std::string>> warnings_;
+    std::vector<bool> taken_;
+    std::size_t done_ = 0;
+    std::mutex mu_;
+    std::condition_variable changed_;
+};
+
+}  // namespace
+
+PdfReport build_pdfs(const fs::path& dir, const std::vector<std::string>& tex_files, const PdfOptions& opts) {
+    return PdfBuild(dir, tex_files, opts).run();
 }
 
 namespace {

@@ -318,6 +318,176 @@ Verdict check_answer(const PreparedQuestion& q, const GradingOptions& options, s
 
 namespace {
 
+/// One read answer against one prepared question, in the order a marker goes: right (or
+/// right another way, or nearly right), a known mistake, a slip of units, and last what is
+/// wrong about it component by component.
+class AnswerCheck {
+public:
+    AnswerCheck(const PreparedQuestion& q, const GradingOptions& options, std::string_view typed, Reading reading)
+        : q_(q), options_(options), reading_(std::move(reading)), as_typed_(reading_.value),
+          // an angle asked in degrees: a bare number (170, 170.0) is read in degrees
+          bare_degrees_(q.degrees() && reading_.value.kind == Kind::scalar &&
+                        GiNaC::is_a<GiNaC::numeric>(reading_.value.components[0])),
+          typed_decimals_(AnswerDecimals::of(typed, reading_.decimals)) {
+        if (bare_degrees_) {
+            reading_.value = to_radians(reading_.value);
+            // shown back as read: 170°, (340/2)°
+            const bool single = reading_.plain.find_first_not_of("-0123456789.") == std::string::npos;
+            reading_.plain = single ? reading_.plain + "°" : "(" + reading_.plain + ")°";
+            reading_.latex = single ? reading_.latex + "^\\circ" : "\\left(" + reading_.latex + "\\right)^\\circ";
+        }
+        answer_ = Operand::of(reading_.value);
+        decimals_ = bare_degrees_ ? typed_decimals_.mapped(to_radians) : typed_decimals_;
+        eo_.mode = options.mode;
+        eo_.tolerance = options.tolerance;
+        eo_.principal = q.principal();
+    }
+
+    Verdict verdict() {
+        const Comparison main = compare(*answer_, decimals_, q_.expected(), eo_);
+        if (std::optional<Verdict> v = right(main)) return finish(std::move(*v));
+        if (std::optional<Verdict> v = misconception()) return finish(std::move(*v));
+        if (std::optional<Verdict> v = unit_slip()) return finish(std::move(*v));
+        return finish(diagnosis(main));
+    }
+
+private:
+    static Value to_radians(const Value& v) { return Value::scalar(v.components[0] * GiNaC::Pi / 180); }
+
+    Verdict finish(Verdict v) const {
+        v.parsed = reading_.plain;
+        v.parsed_latex = reading_.latex;
+        return v;
+    }
+
+    /// An equal answer still has to be worked out, and be exact where exact is asked.
+    Verdict equal_verdict(const Comparison& c, std::string message) const {
+        if (options_.form != AnswerForm::any && !reading_.undone.empty())
+            return make(feedback::not_evaluated,
+                        "This has the right value, but " + reading_.undone + ": the exercise asks you to do that work.");
+        if (options_.mode == GradingMode::exact && reading_.decimals.any)
+            return near_miss_verdict(Outcome::decimal_when_exact, q_);
+        if (options_.form != AnswerForm::any && !reading_.unsimplified.empty()) {
+            Verdict v = make(feedback::not_simplest,
+                             "Right, but not in simplest form (" + reading_.unsimplified + "); simplest is " +
+                                 (q_.degrees() ? degrees_formula(q_.expected().exact[0]) : show(q_.expected().value())).text + ".",
+                             options_.form == AnswerForm::simplest ? 0 : 1);
+            v.correct = options_.form != AnswerForm::simplest;
+            return v;
+        }
+        if (c.by_decimals) message = "Correct to the precision you gave.";
+        return make(feedback::correct, std::move(message), 1);
+    }
+
+    /// The key, another right answer (−q), a rule (any axis of the identity), or nearly so.
+    std::optional<Verdict> right(const Comparison& main) const {
+        if (main.outcome == Outcome::equal) return equal_verdict(main, "Correct.");
+        std::optional<Outcome> near;
+        if (near_miss(main.outcome)) near = main.outcome;
+        for (const auto& alt : q_.accepted()) {
+            const Comparison c = compare(*answer_, decimals_, alt.value, eo_);
+            if (c.outcome == Outcome::equal) return equal_verdict(c, alt.message);
+            if (!near && near_miss(c.outcome)) near = c.outcome;
+        }
+        if (auto message = q_.accepted_by_rule(reading_.value)) return equal_verdict(main, *message);
+        if (near) return near_miss_verdict(*near, q_);
+        return std::nullopt;
+    }
+
+    /// A misconception: the same equivalence, decimals allowed at their stated precision.
+    std::optional<Verdict> misconception() const {
+        EquivalenceOptions mo;
+        mo.mode = options_.mode == GradingMode::numeric ? GradingMode::numeric : GradingMode::automatic;
+        if (options_.mode == GradingMode::numeric) mo.tolerance = options_.tolerance;
+        mo.require_figures = false;
+        for (const auto& m : q_.mistakes()) {
+            const Comparison c = compare(*answer_, decimals_, m.value, mo);
+            if (c.outcome == Outcome::equal || c.outcome == Outcome::not_principal) {
+                Verdict v;
+                v.feedback = {m.code};
+                v.message = m.message;
+                return v;
+            }
+        }
+        return std::nullopt;
+    }
+
+    /// An angle right in the other unit: typed in radians where a bare number is read in
+    /// degrees (2.967 for 170°), or in degrees where it is read in radians (3 cis 180).
+    std::optional<Verdict> unit_slip() const {
+        if (bare_degrees_) {
+            const Comparison c = compare(Operand::of(as_typed_), typed_decimals_, q_.expected(), eo_);
+            if (c.outcome == Outcome::equal || c.outcome == Outcome::not_principal)
+                return make(feedback::radians_as_degrees,
+                            "That angle is right in radians, but a bare number is read in degrees here: write it "
+                            "in degrees (" + degrees_formula(q_.expected().exact[0]).text + ") or with π.");
+        }
+        const Value& v = reading_.value;
+        if (v.kind == Kind::polar && GiNaC::is_a<GiNaC::numeric>(v.components[1]) && !v.components[1].is_zero()) {
+            const auto as_degrees = [](const Value& p) { return Value::polar(p.components[0], p.components[1] * GiNaC::Pi / 180); };
+            const Comparison c = compare(Operand::of(as_degrees(v)), decimals_.mapped(as_degrees), q_.expected(), eo_);
+            if (c.outcome == Outcome::equal || c.outcome == Outcome::not_principal)
+                return make(feedback::degrees_as_radians,
+                            "That angle is right in degrees, but a bare number is read in radians: write " +
+                                text(v.components[1]) + "° (or the angle in radians, with π).");
+        }
+        return std::nullopt;
+    }
+
+    /// What is wrong, said as precisely as the comparison allows: the kind, the quadrant, one
+    /// sign, some components; undecided where neither was proven; else not the answer.
+    Verdict diagnosis(const Comparison& main) const {
+        if (main.outcome == Outcome::wrong_kind) return make(feedback::wrong_kind, wrong_kind_message(main, *answer_, q_));
+        if (main.argument_quadrant)
+            return make(feedback::argument_quadrant,
+                        "The modulus is right but the angle is in the wrong quadrant: look again at the "
+                        "signs of the real and imaginary parts.");
+        const std::size_t n = main.components.size();
+        std::size_t equal = 0, negated = 0, negated_at = 0;
+        std::vector<std::string> wrong;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (main.components[i] == ComponentMatch::equal) {
+                ++equal;
+                continue;
+            }
+            wrong.push_back(component_name(q_.expected().kind, i));
+            if (main.components[i] == ComponentMatch::negated) {
+                ++negated;
+                negated_at = i;
+            }
+        }
+        const bool partial = options_.partial_components && n > 1 && equal > 0;
+        const double share = n ? static_cast<double>(equal) / static_cast<double>(n) : 0.0;
+        if (negated == 1 && equal + 1 == n) {
+            Verdict v = make(feedback::sign_error,
+                             n == 1 ? std::string("The sign is wrong.")
+                                    : "One component has the wrong sign: check the " +
+                                          component_name(q_.expected().kind, negated_at) + ".");
+            if (partial) {
+                v.feedback.push_back(feedback::partly_correct);
+                v.score = share;
+            }
+            return v;
+        }
+        if (partial)
+            return make(feedback::partly_correct,
+                        fmt::format("{} of {} components are right; check the {}.", equal, n, join_names(wrong)), share);
+        if (main.undecided) return make(feedback::undecided, kUndecidedMessage);
+        if (auto why = q_.inadmissible(reading_.value)) return make(why->first.c_str(), why->second);
+        return make(feedback::incorrect, "This is not the expected answer.");
+    }
+
+    const PreparedQuestion& q_;
+    const GradingOptions& options_;
+    Reading reading_;
+    const Value as_typed_;
+    const bool bare_degrees_;
+    const AnswerDecimals typed_decimals_;
+    std::optional<Operand> answer_;
+    AnswerDecimals decimals_;
+    EquivalenceOptions eo_;
+};
+
 Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& options, std::string_view typed) {
     if (blank(typed)) return make(feedback::missing, kMissingMessage);
     Reading reading;
@@ -329,137 +499,7 @@ Verdict check_read_answer(const PreparedQuestion& q, const GradingOptions& optio
     } catch (const std::exception& e) {
         return make(feedback::unreadable, unreadable_message(1, e.what()));
     }
-    // an angle asked in degrees: a bare number (170, 170.0) is read in degrees
-    const bool bare_degrees = q.degrees() && reading.value.kind == Kind::scalar &&
-                              GiNaC::is_a<GiNaC::numeric>(reading.value.components[0]);
-    const Value as_typed = reading.value;
-    const auto to_radians = [](const Value& v) { return Value::scalar(v.components[0] * GiNaC::Pi / 180); };
-    if (bare_degrees) {
-        reading.value = to_radians(reading.value);
-        // shown back as read: 170°, (340/2)°
-        const bool single = reading.plain.find_first_not_of("-0123456789.") == std::string::npos;
-        reading.plain = single ? reading.plain + "°" : "(" + reading.plain + ")°";
-        reading.latex = single ? reading.latex + "^\\circ" : "\\left(" + reading.latex + "\\right)^\\circ";
-    }
-    const auto finish = [&](Verdict v) {
-        v.parsed = reading.plain;
-        v.parsed_latex = reading.latex;
-        return v;
-    };
-    const Operand answer = Operand::of(reading.value);
-    const AnswerDecimals typed_decimals = AnswerDecimals::of(typed, reading.decimals);
-    const AnswerDecimals decimals = bare_degrees ? typed_decimals.mapped(to_radians) : typed_decimals;
-    EquivalenceOptions eo;
-    eo.mode = options.mode;
-    eo.tolerance = options.tolerance;
-    eo.principal = q.principal();
-
-    // an equal answer still has to be worked out, and be exact where exact is asked
-    const auto equal_verdict = [&](const Comparison& c, std::string message) {
-        if (options.form != AnswerForm::any && !reading.undone.empty())
-            return make(feedback::not_evaluated,
-                        "This has the right value, but " + reading.undone + ": the exercise asks you to do that work.");
-        if (options.mode == GradingMode::exact && reading.decimals.any)
-            return near_miss_verdict(Outcome::decimal_when_exact, q);
-        if (options.form != AnswerForm::any && !reading.unsimplified.empty()) {
-            Verdict v = make(feedback::not_simplest,
-                             "Right, but not in simplest form (" + reading.unsimplified + "); simplest is " +
-                                 (q.degrees() ? degrees_formula(q.expected().exact[0]) : show(q.expected().value())).text + ".",
-                             options.form == AnswerForm::simplest ? 0 : 1);
-            v.correct = options.form != AnswerForm::simplest;
-            return v;
-        }
-        if (c.by_decimals) message = "Correct to the precision you gave.";
-        return make(feedback::correct, std::move(message), 1);
-    };
-    const Comparison main = compare(answer, decimals, q.expected(), eo);
-    if (main.outcome == Outcome::equal) return finish(equal_verdict(main, "Correct."));
-
-    std::optional<Outcome> near;
-    if (near_miss(main.outcome)) near = main.outcome;
-    for (const auto& alt : q.accepted()) {
-        const Comparison c = compare(answer, decimals, alt.value, eo);
-        if (c.outcome == Outcome::equal) return finish(equal_verdict(c, alt.message));
-        if (!near && near_miss(c.outcome)) near = c.outcome;
-    }
-    if (auto message = q.accepted_by_rule(reading.value)) return finish(equal_verdict(main, *message));
-    if (near) return finish(near_miss_verdict(*near, q));
-
-    // Misconceptions: the same equivalence, decimals allowed at their stated precision.
-    EquivalenceOptions mo;
-    mo.mode = options.mode == GradingMode::numeric ? GradingMode::numeric : GradingMode::automatic;
-    if (options.mode == GradingMode::numeric) mo.tolerance = options.tolerance;
-    mo.require_figures = false;
-    for (const auto& m : q.mistakes()) {
-        const Comparison c = compare(answer, decimals, m.value, mo);
-        if (c.outcome == Outcome::equal || c.outcome == Outcome::not_principal) {
-            Verdict v;
-            v.feedback = {m.code};
-            v.message = m.message;
-            return finish(v);
-        }
-    }
-
-    // 2.967 for 170°: the angle in radians, typed bare where a bare number is read in degrees
-    if (bare_degrees) {
-        const Comparison c = compare(Operand::of(as_typed), typed_decimals, q.expected(), eo);
-        if (c.outcome == Outcome::equal || c.outcome == Outcome::not_principal)
-            return finish(make(feedback::radians_as_degrees,
-                               "That angle is right in radians, but a bare number is read in degrees here: write it "
-                               "in degrees (" + degrees_formula(q.expected().exact[0]).text + ") or with π."));
-    }
-    // 3 cis 180: an angle typed as a bare number that is right in degrees
-    if (reading.value.kind == Kind::polar && GiNaC::is_a<GiNaC::numeric>(reading.value.components[1]) &&
-        !reading.value.components[1].is_zero()) {
-        const auto as_degrees = [](const Value& v) { return Value::polar(v.components[0], v.components[1] * GiNaC::Pi / 180); };
-        const Comparison c = compare(Operand::of(as_degrees(reading.value)), decimals.mapped(as_degrees), q.expected(), eo);
-        if (c.outcome == Outcome::equal || c.outcome == Outcome::not_principal)
-            return finish(make(feedback::degrees_as_radians,
-                               "That angle is right in degrees, but a bare number is read in radians: write " +
-                                   text(reading.value.components[1]) + "° (or the angle in radians, with π)."));
-    }
-    if (main.outcome == Outcome::wrong_kind)
-        return finish(make(feedback::wrong_kind, wrong_kind_message(main, answer, q)));
-    if (main.argument_quadrant)
-        return finish(make(feedback::argument_quadrant,
-                           "The modulus is right but the angle is in the wrong quadrant: look again at the "
-                           "signs of the real and imaginary parts."));
-
-    const std::size_t n = main.components.size();
-    std::size_t equal = 0, negated = 0;
-    std::size_t negated_at = 0;
-    std::vector<std::string> wrong;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (main.components[i] == ComponentMatch::equal) {
-            ++equal;
-        } else {
-            wrong.push_back(component_name(q.expected().kind, i));
-            if (main.components[i] == ComponentMatch::negated) {
-                ++negated;
-                negated_at = i;
-            }
-        }
-    }
-    const bool partial = options.partial_components && n > 1 && equal > 0;
-    const double share = n ? static_cast<double>(equal) / static_cast<double>(n) : 0.0;
-    if (negated == 1 && equal + 1 == n) {
-        Verdict v = make(feedback::sign_error,
-                         n == 1 ? std::string("The sign is wrong.")
-                                : "One component has the wrong sign: check the " +
-                                      component_name(q.expected().kind, negated_at) + ".");
-        if (partial) {
-            v.feedback.push_back(feedback::partly_correct);
-            v.score = share;
-        }
-        return finish(v);
-    }
-    if (partial)
-        return finish(make(feedback::partly_correct,
-                           fmt::format("{} of {} components are right; check the {}.", equal, n, join_names(wrong)),
-                           share));
-    if (main.undecided) return finish(make(feedback::undecided, kUndecidedMessage));
-    if (auto why = q.inadmissible(reading.value)) return finish(make(why->first.c_str(), why->second));
-    return finish(make(feedback::incorrect, "This is not the expected answer."));
+    return AnswerCheck(q, options, typed, std::move(reading)).verdict();
 }
 
 }  // namespace

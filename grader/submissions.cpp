@@ -174,6 +174,7 @@ private:
         problems_.push_back(std::move(p));
     }
 
+    /// One row of the file: the header, a blank line, or an answer to grade.
     void handle(std::size_t line) {
         if (!header_seen_) {
             header_seen_ = true;
@@ -181,22 +182,11 @@ private:
             return;
         }
         if (count_ == 1 && trim(fields_[0]).empty()) return;  // a blank line
-        if (count_ != columns_) {
-            problem(line, fmt::format("expected {} cells ({}), found {}", columns_, header_text(), count_));
+        if (std::optional<std::string> why = shape_problem()) {
+            problem(line, std::move(*why));
             return;
         }
-        if (too_long_) {
-            problem(line, "a cell is longer than 64 KB");
-            return;
-        }
-        for (std::size_t i = 0; i < columns_; ++i)
-            if (!valid_utf8(fields_[i])) {
-                problem(line, "the row is not valid UTF-8 (save the file as UTF-8)");
-                return;
-            }
         const std::string student = trim(fields_[col_student_]);
-        const std::string variant_text = col_variant_ >= 0 ? trim(fields_[col_variant_]) : std::string();
-        const std::string question = trim(fields_[col_question_]);
         if (student.empty()) {
             problem(line, "no student named");
             return;
@@ -206,48 +196,65 @@ private:
             problem(line, "student " + quote_text(student) + " is not on the key's roster");
             return;
         }
-        long variant = 0;
-        if (variant_text.empty() && on_roster) {
-            variant = on_roster->variant;
-        } else {
-            const bool digits = !variant_text.empty() && variant_text.size() <= 9 &&
-                                std::all_of(variant_text.begin(), variant_text.end(),
-                                            [](char c) { return c >= '0' && c <= '9'; });
-            if (!digits) {
-                problem(line, variant_text.empty() ? "no variant given" : "variant " + quote_text(variant_text) + " is not a variant number");
-                return;
-            }
-            variant = std::strtol(variant_text.c_str(), nullptr, 10);
-            if (on_roster && variant != on_roster->variant) {
-                problem(line, fmt::format("variant {} is not {}'s: their sheet is variant {}", variant, quote_text(student),
-                                          on_roster->variant));
-                return;
-            }
-        }
-        const auto vit = key_.index.find(variant);
+        const std::optional<long> variant = variant_of(line, student, on_roster);
+        if (!variant) return;
+        const auto vit = key_.index.find(*variant);
         if (vit == key_.index.end()) {
-            problem(line, fmt::format("variant {} is not in the key", variant));
+            problem(line, fmt::format("variant {} is not in the key", *variant));
             return;
         }
         const std::size_t vi = vit->second;
-        const KeyVariant& kv = key_.variants[vi];
-        std::size_t qi = kv.questions.size();
-        if (auto qit = kv.index.find(question); qit != kv.index.end()) {
-            qi = qit->second;
-        } else {
-            const std::string lq = lower(question);
-            for (std::size_t i = 0; i < kv.questions.size(); ++i)
-                if (lower(kv.questions[i].id) == lq) {
-                    qi = i;
-                    break;
-                }
-        }
-        if (qi == kv.questions.size()) {
-            problem(line, fmt::format("question {} is not in variant {} of the key", quote_text(question), variant));
+        const std::optional<std::size_t> qi = question_of(key_.variants[vi], trim(fields_[col_question_]));
+        if (!qi) {
+            problem(line, fmt::format("question {} is not in variant {} of the key", quote_text(trim(fields_[col_question_])), *variant));
             return;
         }
+        grade(line, student, on_roster, *variant, vi, *qi);
+    }
 
-        // a roster names each student once; otherwise a student is a (student, variant) pair
+    /// What is wrong with the row's shape, before any cell is read: its cell count, a cell's
+    /// length, its encoding.
+    std::optional<std::string> shape_problem() const {
+        if (count_ != columns_) return fmt::format("expected {} cells ({}), found {}", columns_, header_text(), count_);
+        if (too_long_) return std::string("a cell is longer than 64 KB");
+        for (std::size_t i = 0; i < columns_; ++i)
+            if (!valid_utf8(fields_[i])) return std::string("the row is not valid UTF-8 (save the file as UTF-8)");
+        return std::nullopt;
+    }
+
+    /// The row's variant: its cell, or the roster's when the cell is empty; a problem (and
+    /// nullopt) when it is no number or not the student's.
+    std::optional<long> variant_of(std::size_t line, const std::string& student, const KeyStudent* on_roster) {
+        const std::string variant_text = col_variant_ >= 0 ? trim(fields_[col_variant_]) : std::string();
+        if (variant_text.empty() && on_roster) return on_roster->variant;
+        const bool digits = !variant_text.empty() && variant_text.size() <= 9 &&
+                            std::all_of(variant_text.begin(), variant_text.end(), [](char c) { return c >= '0' && c <= '9'; });
+        if (!digits) {
+            problem(line, variant_text.empty() ? "no variant given" : "variant " + quote_text(variant_text) + " is not a variant number");
+            return std::nullopt;
+        }
+        const long variant = std::strtol(variant_text.c_str(), nullptr, 10);
+        if (on_roster && variant != on_roster->variant) {
+            problem(line, fmt::format("variant {} is not {}'s: their sheet is variant {}", variant, quote_text(student),
+                                      on_roster->variant));
+            return std::nullopt;
+        }
+        return variant;
+    }
+
+    /// The question's index in the variant, its id matched exactly, else without case.
+    static std::optional<std::size_t> question_of(const KeyVariant& kv, const std::string& question) {
+        if (auto qit = kv.index.find(question); qit != kv.index.end()) return qit->second;
+        const std::string lq = lower(question);
+        for (std::size_t i = 0; i < kv.questions.size(); ++i)
+            if (lower(kv.questions[i].id) == lq) return i;
+        return std::nullopt;
+    }
+
+    /// The student the row is about, met for the first time or again. A roster names each
+    /// student once; otherwise a student is a (student, variant) pair.
+    std::size_t student_index(const std::string& student, const KeyStudent* on_roster, long variant, std::size_t vi) {
+        const KeyVariant& kv = key_.variants[vi];
         std::string id = student;
         if (!on_roster) {
             id += '\x1f';
@@ -259,43 +266,54 @@ private:
                                  std::vector<bool>(kv.questions.size(), false), 0, 0, {}});
             sink_.student(sit->second, student, kv);
         }
-        Student& st = students_[sit->second];
+        return sit->second;
+    }
+
+    /// The verdict on one answer to question qi of variant vi, remembered for the next
+    /// student who types the same.
+    std::shared_ptr<const Verdict> verdict_of(std::size_t vi, std::size_t qi, const std::string& answer) {
+        const KeyQuestion& kq = key_.variants[vi].questions[qi];
+        auto& memo = memo_[vi][qi];
+        if (auto mit = memo.find(answer); mit != memo.end()) return mit->second;
+        auto verdict = std::make_shared<const Verdict>(check_answer(*kq.prepared, kq.options, answer));
+        if (memo.size() < kMemoPerQuestion) memo.emplace(answer, verdict);
+        return verdict;
+    }
+
+    /// The row's answer graded and given to the sink, or held for follow-through; a second
+    /// answer to one question is a problem (a blank row never blocks a real answer: the first
+    /// answer that says something counts).
+    void grade(std::size_t line, const std::string& student, const KeyStudent* on_roster, long variant, std::size_t vi,
+               std::size_t qi) {
+        const std::size_t si = student_index(student, on_roster, variant, vi);
+        Student& st = students_[si];
+        const KeyQuestion& kq = key_.variants[vi].questions[qi];
         const std::string& answer = fields_[col_answer_];
         const bool blank_answer = trim(answer).empty();
         if (st.lines[qi]) {
-            // a blank row never blocks a real answer: the first answer that says something counts
             if (blank_answer) return;
             if (!st.blank[qi]) {
                 problem(line, fmt::format("{} already answered {} (variant {}) on line {}: the first answer counts",
-                                          quote_text(student), kv.questions[qi].id, variant, st.lines[qi]));
+                                          quote_text(student), kq.id, variant, st.lines[qi]));
                 return;
             }
         }
         st.blank[qi] = blank_answer;
-        const KeyQuestion& kq = kv.questions[qi];
-        auto& memo = memo_[vi][qi];
-        std::shared_ptr<const Verdict> verdict;
-        if (auto mit = memo.find(answer); mit != memo.end()) {
-            verdict = mit->second;
-        } else {
-            verdict = std::make_shared<const Verdict>(check_answer(*kq.prepared, kq.options, answer));
-            if (memo.size() < kMemoPerQuestion) memo.emplace(answer, verdict);
-        }
         st.lines[qi] = static_cast<std::uint32_t>(std::min<std::size_t>(line, UINT32_MAX));
         GradedAnswer a;
         a.question = kq.id;
         a.answer = answer;
         a.max = kq.options.points;
-        a.score = verdict->score * a.max;
+        a.verdict = verdict_of(vi, qi, answer);
+        a.score = a.verdict->score * a.max;
         a.line = line;
-        a.verdict = std::move(verdict);
         if (kq.options.follow_through) {  // graded at the end, with the student's other parts
             st.held.emplace_back(qi, std::move(a));
             return;
         }
         st.total += a.score;
         st.correct += a.verdict->correct ? 1 : 0;
-        sink_.answer(sit->second, qi, std::move(a));
+        sink_.answer(si, qi, std::move(a));
     }
 
     /// The header names the columns, in any order: student, question, answer, and variant
