@@ -38,6 +38,8 @@ const std::vector<const Family*>& all_families() {
     return families;
 }
 
+bool has_diagram(const Family& family) { return family.figure().kind != Figure::Kind::none; }
+
 const Family* find_family(std::string_view name) {
     for (const Family* f : all_families())
         if (f->name() == name) return f;

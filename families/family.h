@@ -109,6 +109,9 @@ public:
     Kind part_kind(const std::string& part) const;
 };
 
+/// True if the family declares a diagram (families/figure.h).
+bool has_diagram(const Family& family);
+
 /// Every family of CONTRACT.md, in the contract's order.
 const std::vector<const Family*>& all_families();
 /// The family of that name; nullptr if there is none.

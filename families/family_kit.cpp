@@ -4,6 +4,7 @@
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
 #include "common/error.h"
+#include "families/figure_scene.h"
 
 #include <ginac/ginac.h>
 
@@ -217,6 +218,7 @@ Solution FunctionFamily::solve(const Params& params) const {
                 a.symbol_latex = p.symbol_latex.empty() ? "\\text{" + latex_escape(p.name) + "}" : p.symbol_latex;
                 a.label_latex = p.label_latex.empty() ? latex_escape(p.name) : p.label_latex;
             }
+        s.figure = figure_of(figure_, ps, s);
         return s;
     } catch (const DomainError& e) {
         // a degenerate value (division by zero, zero axis) names no single parameter

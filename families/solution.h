@@ -3,6 +3,7 @@
 
 #include "algebra/format.h"
 #include "algebra/value.h"
+#include "families/scene.h"
 
 #include <optional>
 #include <string>
@@ -56,6 +57,8 @@ struct Solution {
     std::vector<Step> steps;
     std::vector<PartAnswer> answers;
     bool in_steps = false;           ///< asked as the family's chain of steps (`ask: steps`)
+    /// Its diagram's geometry (families/scene.h), from the family's Figure; empty for none.
+    SolutionFigure figure;
 
     /// The answer of a part ("" for the only one); throws std::out_of_range.
     const Value& answer(const std::string& part = "") const;

@@ -1,21 +1,14 @@
-// Diagrams: Argand diagrams for the complex families, 3-D pictures for rotations, laid out
-// once as a Drawing. Coordinates are computed here (cm) from approx() of the exact data; the
-// Canvas places the labels, the View chooses where a 3-D picture is seen from; the TikZ and
-// SVG printers print the same Drawing.
+// Diagrams laid out from a solution's Scene (families/scene.h): Argand diagrams and 3-D
+// pictures, once as a Drawing. The geometry comes with the solution; here the Canvas places
+// the labels, the View chooses where a 3-D picture is seen from, and the TikZ and SVG
+// printers print the same Drawing. Nothing here reads a parameter or an exact value.
 #include "generator/diagram.h"
 
-#include "algebra/exact.h"
-#include "algebra/exact_zero.h"
-#include "algebra/format.h"
-#include "algebra/rotation.h"
-#include "families/family.h"
-#include "families/param_set.h"
+#include "families/scene.h"
 #include "generator/canvas.h"
 #include "generator/svg_printer.h"
 #include "generator/tikz_printer.h"
 #include "generator/view.h"
-
-#include <ginac/ginac.h>
 
 #include <algorithm>
 #include <array>
@@ -46,29 +39,17 @@ double tick_step(double R, double unit) {
             if (R / (m * step) <= 5 && m * step * unit >= 0.6) return m * step;
 }
 
-/// An angle for a label: "120^\circ" when it is a whole number of degrees, else its exact form.
-std::string angle_latex(const GiNaC::ex& radians) {
-    const double deg = approx(radians) * 180 / kPi;
-    if (std::fabs(deg - std::round(deg)) < 1e-9) return std::to_string(static_cast<long>(std::round(deg))) + "^\\circ";
-    return latex(radians);
-}
-
-// --- Argand diagrams ---------------------------------------------------------------
-
-struct C2 {
-    double re = 0, im = 0;
-};
 
 class Argand {
 public:
     /// Scaled so that the points of `fit` take about 4.4 cm; the axes are drawn last,
     /// sized to what was drawn and labelled.
-    explicit Argand(const std::vector<C2>& fit) {
+    explicit Argand(const std::vector<V3>& fit) {
         double minx = 0, maxx = 0, miny = 0, maxy = 0, R = 0;
-        for (const C2& z : fit) {
-            minx = std::min(minx, z.re), maxx = std::max(maxx, z.re);
-            miny = std::min(miny, z.im), maxy = std::max(maxy, z.im);
-            R = std::max({R, std::fabs(z.re), std::fabs(z.im)});
+        for (const V3& z : fit) {
+            minx = std::min(minx, z.x), maxx = std::max(maxx, z.x);
+            miny = std::min(miny, z.y), maxy = std::max(maxy, z.y);
+            R = std::max({R, std::fabs(z.x), std::fabs(z.y)});
         }
         if (R <= 0) R = 1;
         const double pad = 0.3 * R;
@@ -78,26 +59,26 @@ public:
         frame_ = {(minx - pad) * unit_, (miny - pad) * unit_, (maxx + pad) * unit_, (maxy + pad) * unit_};
     }
 
-    P2 at(C2 z) const { return {z.re * unit_, z.im * unit_}; }
+    P2 at(V3 z) const { return {z.x * unit_, z.y * unit_}; }
     double unit() const { return unit_; }
     Canvas& canvas() { return c_; }
 
-    void arrow(C2 z, const std::string& label, Pen pen = Pen::thick_arrow) {
+    void arrow(V3 z, const std::string& label, Pen pen = Pen::thick_arrow) {
         const P2 p = at(z);
         c_.draw(Vector{pen, p});
         c_.draw(Dot{p, 1.6, false});
         c_.obstacle({0, 0}, p);
         c_.dot(p);
-        if (!label.empty()) c_.label(p, label, std::atan2(z.im, z.re) * 180 / kPi);
+        if (!label.empty()) c_.label(p, label, std::atan2(z.y, z.x) * 180 / kPi);
     }
-    void dashed(C2 a, C2 b) {
+    void dashed(V3 a, V3 b) {
         c_.draw(Line{Pen::dashed, {at(a), at(b)}});
         c_.obstacle(at(a), at(b));
     }
     /// A closed polygon through the points, dashed.
-    void dashed_polygon(const std::vector<C2>& zs) {
+    void dashed_polygon(const std::vector<V3>& zs) {
         std::vector<P2> ps;
-        for (const C2& w : zs) ps.push_back(at(w));
+        for (const V3& w : zs) ps.push_back(at(w));
         c_.draw(Line{Pen::dashed, ps, true});
         for (std::size_t k = 0; k < zs.size(); ++k) c_.obstacle(at(zs[k]), at(zs[(k + 1) % zs.size()]));
     }
@@ -109,9 +90,9 @@ public:
         c_.polyline_obstacle(ps);
     }
     /// A label that may slide along the segment from 0 to z, beside it.
-    void segment_label(C2 z, const std::string& label) {
+    void segment_label(V3 z, const std::string& label) {
         const P2 p = at(z);
-        const double side = std::atan2(z.im, z.re) * 180 / kPi + 90;
+        const double side = std::atan2(z.y, z.x) * 180 / kPi + 90;
         c_.label_along(anchors_along([&](double t) { return t * p; }, [&](double) { return side; }), label, 0.08);
     }
     /// An arc about 0 from angle a to angle b (radians) at radius r (cm), with a label that
@@ -209,140 +190,6 @@ private:
     }
 };
 
-C2 cnum(const std::pair<GiNaC::ex, GiNaC::ex>& z) { return {approx(z.first), approx(z.second)}; }
-C2 cval(const Value& v) {
-    if (v.kind == Kind::complex) return {approx(v.components[0]), approx(v.components[1])};
-    if (v.kind == Kind::polar) {
-        const double r = approx(v.components[0]), t = approx(v.components[1]);
-        return {r * std::cos(t), r * std::sin(t)};
-    }
-    if (v.kind == Kind::scalar) return {approx(v.components[0]), 0};
-    return {};
-}
-std::string complex_latex(const std::pair<GiNaC::ex, GiNaC::ex>& z) {
-    return show(Value::complex(z.first, z.second)).latex;
-}
-double arg(C2 z) { return std::atan2(z.im, z.re); }
-double modulus(C2 z) { return std::hypot(z.re, z.im); }
-
-Drawing complex_diagram(const Figure& fig, const ParamSet& ps, const Solution& s, bool answer) {
-    const auto zx = ps.complex("z");
-    const C2 z = cnum(zx);
-    const std::string zl = "z = " + complex_latex(zx);
-    if (fig.kind == Figure::Kind::argand_binary) {
-        const auto wx = ps.complex("w");
-        const C2 w = cnum(wx);
-        const C2 r = cval(s.answer());
-        std::vector<C2> fit{z, w};
-        if (answer) fit.push_back(r);
-        Argand a(fit);
-        a.arrow(z, "z");
-        a.arrow(w, "w");
-        if (answer) {
-            if (fig.parallelogram) a.dashed(z, r), a.dashed(w, r);
-            if (fig.difference) a.dashed(w, z);
-            a.arrow(r, fig.result, Pen::bold_arrow);
-        }
-        std::string caption = "\\(" + zl + "\\), \\(w = " + complex_latex(wx) + "\\)";
-        return a.finish(caption);
-    }
-    if (fig.kind == Figure::Kind::argand_unary) {
-        const C2 r = cval(s.answer());
-        std::vector<C2> fit{z};
-        if (answer) fit.push_back(r);
-        if (fig.unit_circle) fit.push_back({1, 1}), fit.push_back({-1, -1});
-        Argand a(fit);
-        if (fig.unit_circle) a.circle(1);
-        a.arrow(z, "z");
-        if (answer) {
-            if (fig.mirror) a.dashed(z, r);
-            a.arrow(r, fig.result, Pen::bold_arrow);
-        }
-        return a.finish("\\(" + zl + "\\)" + (fig.unit_circle ? ", dotted: \\(|z| = 1\\)" : ""));
-    }
-    if (fig.kind == Figure::Kind::argand_length) {
-        // short labels on the picture (r, θ), their values in the caption: fractions
-        // such as -5π/6 next to the small arc would crowd the ticks
-        Argand a({z});
-        a.arrow(z, "z");
-        std::string values;
-        if (answer && modulus(z) > 0) {
-            const std::string& r = fig.result;
-            a.segment_label(z, r);
-            values = r + " = " + show(s.answer().components[0]).latex;
-            if (fig.argument) {
-                const double theta = approx(s.answer().components[1]);
-                const double rad = std::min(0.8, 0.45 * modulus(z) * a.unit());
-                if (std::fabs(theta) > 1e-9) a.arc(0, theta, rad, "\\theta");
-                values += ",\\ \\theta = " + latex(s.answer().components[1]);
-            }
-        }
-        return a.finish("\\(" + zl + "\\)" + (values.empty() ? "" : ": \\(" + values + "\\)"));
-    }
-    if (fig.kind == Figure::Kind::argand_turn) {
-        const GiNaC::ex angle = ps.angle("angle");
-        const double t = approx(angle);
-        const C2 r = answer ? cval(s.answer()) : C2{z.re * std::cos(t) - z.im * std::sin(t), z.re * std::sin(t) + z.im * std::cos(t)};
-        Argand a({z, r});
-        a.arrow(z, "z");
-        const double rz = modulus(z) * a.unit();
-        a.arc(arg(z), arg(z) + t, std::min(0.7, 0.4 * rz), angle_latex(angle));
-        if (answer) {
-            a.arc(arg(z), arg(z) + t, rz, "", Pen::dotted);
-            a.arrow(r, "z'", Pen::bold_arrow);
-        }
-        return a.finish("\\(" + zl + "\\) turned by \\(" + angle_latex(angle) + "\\)");
-    }
-    if (fig.kind == Figure::Kind::argand_roots) {
-        // the roots on their circle, a regular polygon; z itself only where it fits beside them
-        std::vector<C2> roots;
-        for (const PartAnswer& a : s.answers) roots.push_back(cval(a.value));
-        if (roots.empty()) return {};
-        if (!answer) {
-            // the problem shows z: axes sized to the roots would be empty where z lies off
-            // them, and would give away the roots' modulus
-            Argand a({z});
-            a.arrow(z, "z");
-            return a.finish("\\(" + zl + "\\)");
-        }
-        const double rho = modulus(roots[0]);
-        const bool show_z = modulus(z) <= 2.5 * rho;
-        std::vector<C2> fit{{rho, rho}, {-rho, -rho}};
-        if (show_z) fit.push_back(z);
-        Argand a(fit);
-        if (show_z) a.arrow(z, "z", Pen::thin_arrow);
-        a.circle(rho);
-        if (roots.size() > 2) a.dashed_polygon(roots);
-        for (std::size_t k = 0; k < roots.size(); ++k) a.arrow(roots[k], "w_{" + std::to_string(k) + "}", Pen::bold_arrow);
-        const auto& w0 = s.answers[0].value.components;
-        const GiNaC::ex radius = exact_sqrt(canonical(w0[0] * w0[0] + w0[1] * w0[1]));
-        return a.finish("\\(" + zl + "\\): the " + std::to_string(roots.size()) + " roots on \\(|w| = " + latex(radius) + "\\)");
-    }
-    if (fig.kind == Figure::Kind::argand_power) {
-        const GiNaC::ex nx = ps.scalar("n");
-        const long n = GiNaC::is_a<GiNaC::numeric>(nx) ? GiNaC::ex_to<GiNaC::numeric>(nx).to_long() : 1;
-        // z, z², …: each power turns by θ and scales by r, a spiral; the last one is the answer
-        std::vector<C2> powers{z};
-        for (long k = 2; k <= std::labs(n) && k <= 12; ++k) {
-            const C2 p = powers.back();
-            powers.push_back({p.re * z.re - p.im * z.im, p.re * z.im + p.im * z.re});
-        }
-        Argand a(answer ? powers : std::vector<C2>{z});
-        a.arrow(z, "z");
-        if (answer && n > 1) {
-            for (std::size_t k = 1; k < powers.size(); ++k) a.dashed(powers[k - 1], powers[k]);
-            a.arrow(powers.back(), "z^{" + std::to_string(n) + "}", Pen::bold_arrow);
-        }
-        return a.finish("\\(" + zl + "\\), \\(n = " + std::to_string(n) + "\\)");
-    }
-    return {};
-}
-
-// --- 3-D pictures ----------------------------------------------------------------------
-
-V3 v3(const Vec3& v) { return {approx(v[0]), approx(v[1]), approx(v[2])}; }
-V3 v3(const Value& v) { return {approx(v.components[0]), approx(v.components[1]), approx(v.components[2])}; }
-
 /// Rodrigues' rotation of p by t about the unit axis n (for drawing the path only).
 V3 turn(V3 p, V3 n, double t) {
     return std::cos(t) * p + std::sin(t) * cross3(n, p) + (1 - std::cos(t)) * dot3(n, p) * n;
@@ -439,79 +286,62 @@ private:
     }
 };
 
-std::string axis_latex(const Vec3& a) { return show(Value::point(a[0], a[1], a[2])).latex; }
 
-V3 unit3(V3 v) {
-    const double l = len3(v);
-    return l > 0 ? (1 / l) * v : V3{0, 0, 1};
+/// The pen of a stroke, for an Argand diagram's arrows and lines.
+Pen pen_of(Stroke s) {
+    switch (s) {
+    case Stroke::given: return Pen::thick_arrow;
+    case Stroke::thin: return Pen::thin_arrow;
+    case Stroke::answer: return Pen::bold_arrow;
+    case Stroke::dashed: return Pen::dashed;
+    case Stroke::dotted: return Pen::dotted;
+    case Stroke::arc: return Pen::arrow;
+    case Stroke::face: return Pen::face;
+    case Stroke::shaded_face: return Pen::shaded_face;
+    }
+    return Pen::plain;
 }
 
-/// A unit quaternion as doubles, for drawing.
-struct Q4 {
-    double w = 1;
-    V3 u;
-};
+Drawing argand_drawing(const Scene& scene) {
+    Argand a(scene.fit);
+    for (const Mark& m : scene.marks) {
+        switch (m.kind) {
+        case Mark::Kind::arrow: a.arrow(m.at[0], m.label, pen_of(m.stroke)); break;
+        case Mark::Kind::segment: a.dashed(m.at[0], m.at[1]); break;
+        case Mark::Kind::polygon: a.dashed_polygon(m.at); break;
+        case Mark::Kind::circle: a.circle(m.to); break;
+        case Mark::Kind::length_label: a.segment_label(m.at[0], m.label); break;
+        case Mark::Kind::arc: {
+            const double r = m.share * (std::hypot(m.at[0].x, m.at[0].y) * a.unit());
+            a.arc(m.from, m.to, m.cap > 0 ? std::min(m.cap, r) : r, m.label, pen_of(m.stroke));
+            break;
+        }
+        default: break;  // a 3-D mark has no place in the plane
+        }
+    }
+    return a.finish(scene.caption);
+}
 
-Q4 q4(const Quaternion& q) { return {approx(q.w()), {approx(q.x()), approx(q.y()), approx(q.z())}}; }
-
-/// p turned by q: p + 2w (u × p) + 2 u × (u × p).
-V3 turn_by(const Q4& q, V3 p) {
+/// p turned by the unit quaternion q: p + 2w (u × p) + 2 u × (u × p).
+V3 turn_by(const Turn& q, V3 p) {
     const V3 t = cross3(q.u, p);
     return p + (2 * q.w) * t + 2.0 * cross3(q.u, t);
 }
 
 /// slerp between unit quaternions as doubles, the path drawn between two frames.
-Q4 slerp4(const Q4& a, const Q4& b, double t) {
+Turn slerp4(const Turn& a, const Turn& b, double t) {
     const double d = std::clamp(a.w * b.w + dot3(a.u, b.u), -1.0, 1.0), om = std::acos(d);
     if (std::sin(om) < 1e-9) return a;
     const double ka = std::sin((1 - t) * om) / std::sin(om), kb = std::sin(t * om) / std::sin(om);
     return {ka * a.w + kb * b.w, ka * a.u + kb * b.u};
 }
 
-std::string degrees_latex(double radians) {
-    const double deg = radians * 180 / kPi;
-    if (std::fabs(deg - std::round(deg)) < 1e-6) return std::to_string(static_cast<long>(std::round(deg))) + "^\\circ";
-    return "\\theta";
-}
-
-/// The frame turned by each orientation. One frame: x', y', z' with the rotation's axis and
-/// the path of one axis tip through θ. Several (slerp): the turned x-axis of each, labelled,
-/// and the path its tip takes from the first to the last.
-Drawing frames_diagram(const Figure& fig, const ParamSet& ps, bool answer) {
-    std::vector<Orientation> all = fig.orientations(ps);
-    std::vector<Orientation> shown;
-    for (const auto& o : all)
-        if (answer || o.given) shown.push_back(o);
-    if (shown.empty()) return {};
+/// The path of one axis tip along the interpolation, then that axis in each frame: the axis
+/// whose tip travels furthest on the page, so the arc is not seen end-on. Returns its name.
+const char* tip_path(Space& sp, const Mark& m) {
     const V3 e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    if (all.size() == 1) {
-        const Q4 q = q4(shown[0].q);
-        const double s_half = len3(q.u);
-        const double sign = q.w < 0 ? -1 : 1;  // θ in [0, π]: the axis of the q with w ≥ 0
-        const V3 n = s_half > 1e-9 ? (sign / s_half) * q.u : V3{0, 0, 1};
-        Space sp({{1.25, 1.25, 1.25}}, View::choose({}, {n}, {n}));
-        if (s_half > 1e-9) {
-            const double theta = 2 * std::atan2(s_half, sign * q.w);
-            sp.rotation_axis(n, "\\hat n");
-            // the tip of the coordinate axis furthest from n, carried round it
-            int k = 0;
-            for (int i = 1; i < 3; ++i)
-                if (std::fabs(dot3(e[i], n)) < std::fabs(dot3(e[k], n))) k = i;
-            sp.path(e[k], n, theta, degrees_latex(theta), false);
-        }
-        const char* names[3] = {"x'", "y'", "z'"};
-        for (int i = 0; i < 3; ++i) {
-            const V3 tip = turn_by(q, e[i]);
-            sp.segment({0, 0, 0}, tip, Pen::bold_arrow);
-            sp.point(tip, names[i], false);
-        }
-        return sp.finish("The frame turned by \\(q\\): axes \\(x', y', z'\\)");
-    }
-    // the path of one axis tip along the interpolation, then that axis in each frame: the axis
-    // whose tip travels furthest on the page, so the arc is not seen end-on
-    Space sp({{1.25, 1.25, 1.25}}, View::standard());
-    const Q4 first = q4(all.front().q), last = q4(all.back().q);
-    auto tip_path = [&](V3 v) {
+    const Turn first = m.turns[0], last = m.turns[1];
+    auto path_of = [&](V3 v) {
         std::vector<P2> ps;
         for (int k = 0; k <= 24; ++k) ps.push_back(sp.at(turn_by(slerp4(first, last, k / 24.0), v)));
         return ps;
@@ -523,113 +353,50 @@ Drawing frames_diagram(const Figure& fig, const ParamSet& ps, bool answer) {
     };
     int best = 0;
     for (int i = 1; i < 3; ++i)
-        if (drawn_length(tip_path(e[i])) > drawn_length(tip_path(e[best])) + 1e-6) best = i;
-    const std::vector<P2> tip = tip_path(e[best]);
+        if (drawn_length(path_of(e[i])) > drawn_length(path_of(e[best])) + 1e-6) best = i;
+    const std::vector<P2> tip = path_of(e[best]);
     sp.canvas().draw(Line{Pen::dotted_arrow, tip});
     sp.canvas().polyline_obstacle(tip);
-    for (const auto& o : shown) {
-        const V3 end = turn_by(q4(o.q), e[best]);
+    for (std::size_t k = 2; k < m.turns.size(); ++k) {
+        const V3 end = turn_by(m.turns[k], e[best]);
         sp.segment({0, 0, 0}, end, Pen::bold_arrow);
-        sp.point(end, o.label, true);
+        sp.point(end, m.labels[k - 2], true);
     }
-    const char* axis_names[3] = {"x", "y", "z"};
-    return sp.finish(std::string("The \\(") + axis_names[best] + "\\)-axis turned by each orientation, and the path of its tip");
+    static const char* names[3] = {"x", "y", "z"};
+    return names[best];
 }
 
-/// The unit normal of the triangle a, b, c (0 for a degenerate one).
-V3 face_normal(const std::vector<V3>& t) { return unit3(cross3(t[1] - t[0], t[2] - t[0])); }
-
-Drawing rotation_diagram(const Figure& fig, const ParamSet& ps, const Solution& s, bool answer) {
-    if (fig.kind == Figure::Kind::space_points) {
-        const Vec3 axis_x = ps.axis("axis");
-        const GiNaC::ex angle = ps.angle("angle");
-        const V3 n = unit3(v3(axis_x));
-        const double t = approx(angle);
-        std::vector<V3> orig;
-        const std::vector<std::string>& names = fig.labels;
-        for (const std::string& p : fig.points) orig.push_back(v3(ps.point(p)));
-        std::vector<V3> image;
-        for (std::size_t k = 0; k < orig.size(); ++k) {
-            if (answer && s.answers.size() == 1 && !s.has_parts()) image.push_back(v3(s.answer()));
-            else if (answer && s.has_parts()) image.push_back(v3(s.answer(names[k])));
-            else image.push_back(turn(orig[k], n, t));
+Drawing space_drawing(const Scene& scene) {
+    Space sp(scene.fit, scene.standard_view ? View::standard() : View::choose(scene.faces, scene.lines, scene.circles));
+    std::string caption = scene.caption;
+    for (const Mark& m : scene.marks) {
+        switch (m.kind) {
+        case Mark::Kind::axis: sp.rotation_axis(m.at[0], m.label); break;
+        case Mark::Kind::polygon: sp.polygon(m.at, pen_of(m.stroke)); break;
+        case Mark::Kind::path: sp.path(m.at[0], m.at[1], m.to, m.label, m.flag); break;
+        case Mark::Kind::point: sp.point(m.at[0], m.label, m.flag); break;
+        case Mark::Kind::segment: sp.segment(m.at[0], m.at[1], pen_of(m.stroke)); break;
+        case Mark::Kind::tip_path:
+            caption = std::string("The \\(") + tip_path(sp, m) + "\\)-axis turned by each orientation, and the path of its tip";
+            break;
+        default: break;  // a plane mark has no place in space
         }
-        std::vector<V3> fit = orig;
-        fit.insert(fit.end(), image.begin(), image.end());
-        // a triangle and its image each seen with a fair share of its area, not edge-on
-        std::vector<V3> faces;
-        if (orig.size() == 3) {
-            faces.push_back(face_normal(orig));
-            if (answer) faces.push_back(face_normal(image));
-        }
-        // a single point: its circular path open
-        Space sp(fit, orig.size() == 3 ? View::choose(faces, {n}) : View::choose({}, {n}, {n}));
-        sp.rotation_axis(n, "\\vec n");
-        if (orig.size() == 3) {
-            sp.polygon(orig, Pen::face);
-            if (answer) sp.polygon(image, Pen::shaded_face);
-        }
-        // the path of the first vertex (or the point), with the angle
-        sp.path(orig[0], n, t, angle_latex(angle), orig.size() == 1);
-        for (std::size_t k = 0; k < orig.size(); ++k) {
-            sp.point(orig[k], names[k]);
-            if (answer) sp.point(image[k], names[k] + "'", false);
-        }
-        std::string caption = "Rotation by \\(" + angle_latex(angle) + "\\) about \\(\\vec n = " + axis_latex(axis_x) + "\\)";
-        if (orig.size() == 1 && answer) caption += ": \\(" + names[0] + " \\mapsto " + names[0] + "'\\)";
-        return sp.finish(caption);
     }
-    if (fig.kind == Figure::Kind::space_axes && !fig.rotations.empty()) {
-        const bool two = fig.rotations.size() > 1;
-        const Vec3 a1 = ps.axis(fig.rotations[0].first);
-        const GiNaC::ex t1 = ps.angle(fig.rotations[0].second);
-        std::vector<std::pair<V3, GiNaC::ex>> rots{{unit3(v3(a1)), t1}};
-        std::optional<Vec3> a2;
-        if (two) {
-            a2 = ps.axis(fig.rotations[1].first);
-            rots.push_back({unit3(v3(*a2)), ps.angle(fig.rotations[1].second)});
-        }
-        std::vector<V3> lines;
-        for (const auto& r : rots) lines.push_back(r.first);
-        Space sp({{1.6, 1.6, 1.6}}, View::choose({}, lines, lines));
-        for (std::size_t k = 0; k < rots.size(); ++k) {
-            const V3 n = rots[k].first;
-            const std::string sub = two ? "_" + std::to_string(k + 1) : "";
-            sp.rotation_axis(n, "\\vec n" + sub);
-            // a point off the axis, to show the sense of the turn
-            V3 helper = std::fabs(n.z) < 0.9 ? cross3(n, {0, 0, 1}) : cross3(n, {1, 0, 0});
-            helper = (0.6 * sp.extent()) * unit3(helper) + (0.9 * sp.extent()) * n;
-            sp.path(helper, n, approx(rots[k].second), angle_latex(rots[k].second) + (two ? "\\ (" + std::to_string(k + 1) + ")" : ""), false);
-        }
-        std::string caption = two ? "First \\(" + angle_latex(t1) + "\\) about \\(" + axis_latex(a1) + "\\), then \\(" +
-                                        angle_latex(rots[1].second) + "\\) about \\(" + axis_latex(*a2) + "\\)"
-                                  : "Rotation by \\(" + angle_latex(t1) + "\\) about \\(\\vec n = " + axis_latex(a1) + "\\)";
-        return sp.finish(caption);
+    return sp.finish(caption);
+}
+
+/// The picture of the solution in this mode, or none (an empty Drawing).
+Drawing draw(const Solution& s, DiagramMode mode) {
+    const Scene& scene = mode == DiagramMode::solution ? s.figure.solution : s.figure.problem;
+    switch (scene.kind) {
+    case Scene::Kind::argand: return argand_drawing(scene);
+    case Scene::Kind::space: return space_drawing(scene);
+    case Scene::Kind::none: return {};
     }
     return {};
 }
 
-/// The picture of the solution's family, or none (an empty Drawing).
-Drawing draw(const Solution& s, DiagramMode mode) {
-    const Family* f = find_family(s.family);
-    if (!f || !has_diagram(*f)) return {};
-    try {
-        const ParamSet ps(*f, s.params);
-        const bool answer = mode == DiagramMode::solution;
-        switch (f->figure().kind) {
-        case Figure::Kind::space_points:
-        case Figure::Kind::space_axes: return rotation_diagram(f->figure(), ps, s, answer);
-        case Figure::Kind::space_frames: return frames_diagram(f->figure(), ps, answer);
-        default: return complex_diagram(f->figure(), ps, s, answer);
-        }
-    } catch (const std::exception&) {
-        return {};  // a picture is a help, never a reason to fail the sheet
-    }
-}
-
 }  // namespace
-
-bool has_diagram(const Family& family) { return family.figure().kind != Figure::Kind::none; }
 
 Drawing diagram_drawing(const Solution& s, DiagramMode mode) { return draw(s, mode); }
 

@@ -1,4 +1,4 @@
-// Diagrams drawn from an exercise's exact data (Argand diagrams, 3-D rotation pictures): one
+// Diagrams laid out from a solution's figure (Argand diagrams, 3-D rotation pictures): one
 // layout, printed as TikZ for the sheets and as SVG for the web page.
 #pragma once
 
@@ -14,15 +14,10 @@ namespace hamilton {
 /// it also shows the answer (the rotated point, the argument θ, …).
 enum class DiagramMode { problem, solution };
 
-class Family;
-
-/// True if the family declares a diagram (families/figure.h).
-bool has_diagram(const Family& family);
-
-/// The laid-out picture of the solution, drawn from the family's declared Figure, or an
-/// empty Drawing when the family has none or its data cannot be read. Coordinates come
-/// from approx() of the exact values; no label overlaps another or covers a point while
-/// there is room; black and white only.
+/// The laid-out picture of the solution, from the geometry its family's solve put in
+/// s.figure (families/scene.h), or an empty Drawing when it has none in this mode. Nothing
+/// is read here from parameters or exact values; no label overlaps another or covers a
+/// point while there is room; black and white only.
 Drawing diagram_drawing(const Solution& s, DiagramMode mode);
 
 /// diagram_drawing as a self-contained `tikzpicture` (needs \usepackage{tikz}), or "".

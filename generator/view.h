@@ -1,23 +1,13 @@
 // The direction a 3-D picture is seen from, chosen so that its faces are not seen edge-on.
 #pragma once
 
+#include "families/scene.h"
 #include "generator/canvas.h"
 
 #include <cmath>
 #include <vector>
 
 namespace hamilton {
-
-/// A point or direction in space (the data's units).
-struct V3 {
-    double x = 0, y = 0, z = 0;
-};
-inline V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
-inline double dot3(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline V3 cross3(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-inline double len3(V3 a) { return std::sqrt(dot3(a, a)); }
 
 /// An orthographic view with z drawn up: the viewer in direction d = (cos e cos φ, cos e sin φ,
 /// sin e), azimuth φ from the x-axis towards y and elevation e above the xy-plane (degrees).

@@ -192,12 +192,10 @@ std::unique_ptr<Course> Course::open(const SheetSpec& spec, const std::vector<St
                 ce.parts.push_back(std::move(p));
             }
             ce.solution = solution_json(e.solution);
-            if (const Family* f = find_family(e.solution.family); f && has_diagram(*f)) {
+            if (!e.solution.figure.solution.empty()) {
                 // what its diagram is drawn from; not the steps, most of a solution's size
                 auto drawn_from = std::make_shared<Solution>();
-                drawn_from->family = e.solution.family;
-                drawn_from->params = e.solution.params;
-                drawn_from->answers = e.solution.answers;
+                drawn_from->figure = e.solution.figure;
                 ce.worked = std::move(drawn_from);
             }
             cv.exercises.push_back(std::move(ce));
@@ -208,20 +206,18 @@ std::unique_ptr<Course> Course::open(const SheetSpec& spec, const std::vector<St
     return owned;
 }
 
-const SolutionDiagram& Course::diagram(const CourseExercise& e, std::mutex& algebra) const {
+const SolutionDiagram& Course::diagram(const CourseExercise& e) const {
     static const SolutionDiagram none;
     if (!e.worked) return none;
     {
         std::lock_guard<std::mutex> lock(diagrams_mu_);
         if (auto it = diagrams_.find(&e); it != diagrams_.end()) return *it->second;
     }
+    // laid out from doubles alone: no GiNaC, so no algebra lock
     auto drawn = std::make_unique<SolutionDiagram>();
-    {
-        std::lock_guard<std::mutex> lock(algebra);
-        const Drawing d = diagram_drawing(*e.worked, DiagramMode::solution);
-        drawn->svg = svg_picture(d);
-        drawn->caption_latex = d.caption;
-    }
+    const Drawing d = diagram_drawing(*e.worked, DiagramMode::solution);
+    drawn->svg = svg_picture(d);
+    drawn->caption_latex = d.caption;
     std::lock_guard<std::mutex> lock(diagrams_mu_);
     return *diagrams_.emplace(&e, std::move(drawn)).first->second;  // another thread's, if it drew it first
 }

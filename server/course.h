@@ -46,9 +46,8 @@ struct CourseExercise {
     };
     std::vector<Part> parts;
     nlohmann::ordered_json solution;  ///< {"steps": [{"title", "note", "latex"}], "answer_latex"}
-    /// What the solution's diagram is drawn from (its family, parameters and answers; no
-    /// steps), kept for drawing it on demand (Course::diagram); null when its family has no
-    /// figure. Holds GiNaC values: read under the algebra lock.
+    /// What the solution's diagram is drawn from (its figure's geometry, families/scene.h;
+    /// no steps), kept for drawing it on demand (Course::diagram); null when it has none.
     std::shared_ptr<const Solution> worked;
 };
 
@@ -109,9 +108,9 @@ public:
     /// The key's grading of a question (its points, mode, form).
     const KeyVariant& key_variant(const StudentRecord& s) const;
     /// The exercise's solution diagram, drawn the first time it is asked for and kept (about
-    /// a millisecond each: every student's at start would add seconds). Drawing uses GiNaC:
-    /// `algebra` is the lock that serialises it, held only while drawing. Thread-safe.
-    const SolutionDiagram& diagram(const CourseExercise& e, std::mutex& algebra) const;
+    /// a millisecond each: every student's at start would add seconds). The layout reads only
+    /// the figure's doubles, never GiNaC, so it needs no algebra lock. Thread-safe.
+    const SolutionDiagram& diagram(const CourseExercise& e) const;
 
 private:
     Course() = default;

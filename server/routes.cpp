@@ -468,7 +468,7 @@ struct Server::Impl {
         }
         // the solution sheet's diagram, drawn from the same layout as its TikZ (docs/SERVE.md)
         ordered_json body = e->solution;
-        const SolutionDiagram& d = course.diagram(*e, algebra_mutex());
+        const SolutionDiagram& d = course.diagram(*e);
         if (!d.svg.empty()) {
             body["diagram_svg"] = d.svg;
             body["diagram_caption_latex"] = d.caption_latex;

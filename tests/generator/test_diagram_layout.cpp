@@ -3,6 +3,7 @@
 #include "algebra/exact_zero.h"
 #include "families/family.h"
 #include "families/random.h"
+#include "families/steps.h"
 #include "generator/canvas.h"
 #include "generator/diagram.h"
 
@@ -127,4 +128,24 @@ TEST_CASE("diagram: a drawn triangle and its image are each seen with at least 0
         }
     }
     MESSAGE("the smallest share of a triangle's area seen: " << worst);
+}
+
+TEST_CASE("diagram: an exercise asked in steps keeps its pictures, the image where the plain exercise has it (regression: the steps' parts hid it)") {
+    for (const char* name : {"rotation.point", "rotation.triangle"}) {
+        CAPTURE(name);
+        const Family* f = find_family(name);
+        REQUIRE(f != nullptr);
+        Rng rng(derive_seed(7, 1, name));
+        const Params p = f->draw(rng);
+        const Solution plain = f->solve(p);
+        const Solution steps = solve_in_steps(*f, p);
+        REQUIRE(steps.in_steps);
+        for (const DiagramMode mode : {DiagramMode::problem, DiagramMode::solution}) {
+            const std::string svg = diagram_svg(steps, mode);
+            CHECK(svg.find("<svg") != std::string::npos);
+            CHECK(svg == diagram_svg(plain, mode));
+        }
+        // the image is drawn in the solution only
+        CHECK(diagram_svg(steps, DiagramMode::solution) != diagram_svg(steps, DiagramMode::problem));
+    }
 }

@@ -21,6 +21,14 @@ BELOW = {
 }
 ROOMS = set(BELOW)
 
+# The drawing code lays out a solution's figure (families/scene.h) and prints it; it never
+# goes back to the families or the algebra for a parameter or an exact value.
+DRAWING = {"generator/diagram.cpp", "generator/diagram.h", "generator/canvas.cpp", "generator/canvas.h",
+           "generator/view.cpp", "generator/view.h", "generator/drawing.h", "generator/tikz_printer.cpp",
+           "generator/tikz_printer.h", "generator/svg_printer.cpp", "generator/svg_printer.h"}
+DRAWING_MAY_INCLUDE = {"families/scene.h", "families/solution.h"}
+QUOTED = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
+
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([a-z_]+)/')
 LINK = re.compile(r"hamilton::([a-z_]+)")
 BARE_THROW = re.compile(r"\bthrow\s+std::")
@@ -43,6 +51,10 @@ def main():
                 m = INCLUDE.match(text)
                 if m and m.group(1) in ROOMS and m.group(1) != room and m.group(1) not in allowed:
                     breaches.append(f"{rel}:{n}: {room} includes {m.group(1)}, which is not below it")
+                q = QUOTED.match(text)
+                if (q and rel.as_posix() in DRAWING and q.group(1).split("/")[0] in ("algebra", "families")
+                        and q.group(1) not in DRAWING_MAY_INCLUDE):
+                    breaches.append(f"{rel}:{n}: the drawing code includes {q.group(1)}; it lays out the solution's figure only")
                 code = text.split("//", 1)[0]
                 if BARE_THROW.search(code):
                     breaches.append(f"{rel}:{n}: a bare std:: throw; throw a hamilton::Error (common/error.h)")
@@ -56,6 +68,9 @@ def main():
             for line in cmake.splitlines():
                 if "target_include_directories" in line and "${PROJECT_SOURCE_DIR}" in line:
                     breaches.append(f"{room}/CMakeLists.txt: the whole source tree as an include folder")
+    for path in sorted(DRAWING):
+        if not (ROOT / path).is_file():
+            breaches.append(f"{path}: listed as drawing code but not there; keep DRAWING up to date")
     for b in breaches:
         print(b)
     if checked < 100:
