@@ -23,13 +23,43 @@ const char* fn_latex(Fn f) {
 }
 
 // ---------------------------------------------------------------------------------------
-// Echo printers: the reading in explicit plain syntax and in LaTeX.
+// Echo printers: the reading in explicit plain syntax (Echo) and in LaTeX (LatexEcho, which
+// overrides only what LaTeX writes differently), as SymEngine's LatexPrinter : StrPrinter.
 
 enum Prec { kSum = 1, kNeg = 2, kProduct = 3, kPower = 4, kAtom = 5 };
 
-class Printer {
+class Echo {
 public:
-    Printer(const Tree& tree, std::string_view text) : tree_(tree), s_(text) {}
+    Echo(const Tree& tree, std::string_view text) : tree_(tree), s_(text) {}
+    virtual ~Echo() = default;
+
+    void print(std::int32_t id, std::string& o) const {
+        const Node& n = tree_[id];
+        switch (n.kind) {
+        case NodeKind::number: o.append(s_.substr(n.begin, n.end - n.begin)); return;
+        case NodeKind::integer: o += std::to_string(n.value); return;
+        case NodeKind::unit: o += n.aux == 1 ? 'i' : n.aux == 2 ? 'j' : 'k'; return;
+        case NodeKind::pi: o += pi(); return;
+        case NodeKind::euler: o += "e"; return;
+        case NodeKind::add: case NodeKind::sub:
+            print(n.a, o);
+            o += n.kind == NodeKind::add ? " + " : " - ";
+            wrapped(n.b, o, prec(n.b) <= kNeg);
+            return;
+        case NodeKind::neg: negation(n, o); return;
+        case NodeKind::mul: product(n, o); return;
+        case NodeKind::div: quotient(n, o); return;
+        case NodeKind::pow: power(n, o); return;
+        case NodeKind::exp: exponential(n, o); return;
+        case NodeKind::func: function(n, o); return;
+        case NodeKind::root: root(n, o); return;
+        case NodeKind::angle: angle(n, o); return;
+        case NodeKind::tuple: tuple(n, o); return;
+        }
+    }
+
+protected:
+    const Tree& tree_;
 
     int prec(std::int32_t id) const {
         const Node& n = tree_[id];
@@ -45,221 +75,160 @@ public:
         }
     }
 
-    // ---- plain ----
-    void plain(std::int32_t id, std::string& o) const {
-        const Node& n = tree_[id];
-        switch (n.kind) {
-        case NodeKind::number: o.append(s_.substr(n.begin, n.end - n.begin)); return;
-        case NodeKind::integer: o += std::to_string(n.value); return;
-        case NodeKind::unit: o += n.aux == 1 ? 'i' : n.aux == 2 ? 'j' : 'k'; return;
-        case NodeKind::pi: o += "pi"; return;
-        case NodeKind::euler: o += "e"; return;
-        case NodeKind::add: case NodeKind::sub:
-            plain(n.a, o);
-            o += n.kind == NodeKind::add ? " + " : " - ";
-            plain_wrapped(n.b, o, prec(n.b) <= kNeg);
-            return;
-        case NodeKind::neg:
-            o += '-';
-            plain_wrapped(n.a, o, prec(n.a) < kAtom);
-            return;
-        case NodeKind::mul:
-            plain_wrapped(n.a, o, prec(n.a) == kSum || tree_[n.a].kind == NodeKind::div);
-            o += '*';
-            plain_wrapped(n.b, o, prec(n.b) <= kProduct);
-            return;
-        case NodeKind::div:  // a^b/c is shown as (a^b)/c: 2^1/2 is often meant as 2^(1/2)
-            plain_wrapped(n.a, o, prec(n.a) == kSum || prec(n.a) == kProduct || prec(n.a) == kPower ||
-                                      (tree_[n.a].kind == NodeKind::neg && prec(tree_[n.a].a) < kAtom));
-            o += '/';
-            plain_wrapped(n.b, o, prec(n.b) <= kPower);
-            return;
-        case NodeKind::pow:
-            plain_wrapped(n.a, o, prec(n.a) < kAtom);
-            o += '^';
-            plain_wrapped(n.b, o, prec(n.b) < kAtom);
-            return;
-        case NodeKind::exp:
-            if (n.aux == 1) {
-                o += "exp(";
-                plain(n.a, o);
-                o += ')';
-            } else {
-                o += "e^";
-                plain_wrapped(n.a, o, prec(n.a) < kAtom);
-            }
-            return;
-        case NodeKind::func:
-            o += fn_name(Fn(n.aux));
-            o += '(';
-            plain(n.a, o);
-            o += ')';
-            return;
-        case NodeKind::root:
-            if (n.aux == 2) {
-                o += "sqrt(";
-                plain(n.a, o);
-                o += ')';
-            } else {
-                plain_wrapped(n.a, o, prec(n.a) < kAtom);
-                o += "^(1/" + std::to_string(int(n.aux)) + ")";
-            }
-            return;
-        case NodeKind::angle:
-            if (n.b >= 0) {
-                o += '(';
-                plain(n.a, o);
-                o += " + ";
-                plain(n.b, o);
-                o += "/60";
-                if (n.c >= 0) {
-                    o += " + ";
-                    plain(n.c, o);
-                    o += "/3600";
-                }
-                o += ')';
-            } else {
-                plain_wrapped(n.a, o, prec(n.a) < kAtom);
-            }
-            o += "deg";
-            return;
-        case NodeKind::tuple: {
-            const bool square = n.aux == std::uint8_t(Bracket::square);
-            o += square ? '[' : '(';
-            for (std::int32_t e = n.a; e >= 0; e = tree_[e].next) {
-                plain(e, o);
-                if (tree_[e].next >= 0) o += ", ";
-            }
-            o += square ? ']' : ')';
-            return;
-        }
-        }
+    void wrapped(std::int32_t id, std::string& o, bool wrap) const {
+        if (wrap) o += open();
+        print(id, o);
+        if (wrap) o += close();
+    }
+    /// print(id) between `before` and `after`: f(x), sqrt(x), \frac{a}{b}'s halves.
+    void enclosed(const char* before, std::int32_t id, const char* after, std::string& o) const {
+        o += before;
+        print(id, o);
+        o += after;
     }
 
-    // ---- LaTeX ----
-    void latex(std::int32_t id, std::string& o) const {
-        const Node& n = tree_[id];
-        switch (n.kind) {
-        case NodeKind::number: o.append(s_.substr(n.begin, n.end - n.begin)); return;
-        case NodeKind::integer: o += std::to_string(n.value); return;
-        case NodeKind::unit: o += n.aux == 1 ? 'i' : n.aux == 2 ? 'j' : 'k'; return;
-        case NodeKind::pi: o += "\\pi"; return;
-        case NodeKind::euler: o += "e"; return;
-        case NodeKind::add: case NodeKind::sub:
-            latex(n.a, o);
-            o += n.kind == NodeKind::add ? " + " : " - ";
-            latex_wrapped(n.b, o, prec(n.b) <= kNeg);
-            return;
-        case NodeKind::neg:
-            o += '-';
-            latex_wrapped(n.a, o, prec(n.a) < kPower && tree_[n.a].kind != NodeKind::div);
-            return;
-        case NodeKind::mul: {
-            std::string left, right;
-            latex_wrapped(n.a, left, prec(n.a) == kSum);
-            latex_wrapped(n.b, right, prec(n.b) <= kNeg);
-            o += left;
-            const char first = right.empty() ? ' ' : right[0];
-            const char last = left.empty() ? ' ' : left.back();
-            if ((first >= '0' && first <= '9') || first == '-' || first == '.' || n.aux == 0)
-                o += " \\cdot ";
-            else if ((last >= 'a' && last <= 'z') || (last >= 'A' && last <= 'Z'))
-                o += ' ';
-            o += right;
-            return;
+    virtual const char* open() const { return "("; }
+    virtual const char* close() const { return ")"; }
+    virtual const char* pi() const { return "pi"; }
+
+    virtual void negation(const Node& n, std::string& o) const {
+        o += '-';
+        wrapped(n.a, o, prec(n.a) < kAtom);
+    }
+    virtual void product(const Node& n, std::string& o) const {
+        wrapped(n.a, o, prec(n.a) == kSum || tree_[n.a].kind == NodeKind::div);
+        o += '*';
+        wrapped(n.b, o, prec(n.b) <= kProduct);
+    }
+    /// a^b/c is shown as (a^b)/c: 2^1/2 is often meant as 2^(1/2).
+    virtual void quotient(const Node& n, std::string& o) const {
+        wrapped(n.a, o, prec(n.a) == kSum || prec(n.a) == kProduct || prec(n.a) == kPower ||
+                            (tree_[n.a].kind == NodeKind::neg && prec(tree_[n.a].a) < kAtom));
+        o += '/';
+        wrapped(n.b, o, prec(n.b) <= kPower);
+    }
+    virtual void power(const Node& n, std::string& o) const {
+        wrapped(n.a, o, prec(n.a) < kAtom);
+        o += '^';
+        wrapped(n.b, o, prec(n.b) < kAtom);
+    }
+    virtual void exponential(const Node& n, std::string& o) const {
+        if (n.aux == 1) return enclosed("exp(", n.a, ")", o);
+        o += "e^";
+        wrapped(n.a, o, prec(n.a) < kAtom);
+    }
+    virtual void function(const Node& n, std::string& o) const {
+        o += fn_name(Fn(n.aux));
+        enclosed("(", n.a, ")", o);
+    }
+    virtual void root(const Node& n, std::string& o) const {
+        if (n.aux == 2) return enclosed("sqrt(", n.a, ")", o);
+        wrapped(n.a, o, prec(n.a) < kAtom);
+        o += "^(1/" + std::to_string(int(n.aux)) + ")";
+    }
+    virtual void angle(const Node& n, std::string& o) const {
+        if (n.b >= 0) {
+            enclosed("(", n.a, " + ", o);
+            print(n.b, o);
+            o += "/60";
+            if (n.c >= 0) enclosed(" + ", n.c, "/3600", o);
+            o += ')';
+        } else {
+            wrapped(n.a, o, prec(n.a) < kAtom);
         }
-        case NodeKind::div:
-            o += "\\frac{";
-            latex(n.a, o);
-            o += "}{";
-            latex(n.b, o);
-            o += '}';
-            return;
-        case NodeKind::pow:
-            latex_wrapped(n.a, o, prec(n.a) < kAtom);
-            o += "^{";
-            latex(n.b, o);
-            o += '}';
-            return;
-        case NodeKind::exp:
-            o += "e^{";
-            latex(n.a, o);
-            o += '}';
-            return;
-        case NodeKind::func:
-            o += fn_latex(Fn(n.aux));
-            o += "\\left(";
-            latex(n.a, o);
-            o += "\\right)";
-            return;
-        case NodeKind::root:
-            o += "\\sqrt";
-            if (n.aux != 2) o += "[" + std::to_string(int(n.aux)) + "]";
-            o += '{';
-            latex(n.a, o);
-            o += '}';
-            return;
-        case NodeKind::angle:
-            latex_wrapped(n.a, o, prec(n.a) < kAtom);
-            o += "^\\circ";
-            if (n.b >= 0) {
-                o += ' ';
-                latex(n.b, o);
-                o += "'";
-                if (n.c >= 0) {
-                    o += ' ';
-                    latex(n.c, o);
-                    o += "''";
-                }
-            }
-            return;
-        case NodeKind::tuple:
-            if (n.a >= 0 && tree_[n.a].kind == NodeKind::tuple) {
-                o += "\\begin{pmatrix} ";
-                for (std::int32_t r = n.a; r >= 0; r = tree_[r].next) {
-                    for (std::int32_t e = tree_[r].a; e >= 0; e = tree_[e].next) {
-                        latex(e, o);
-                        if (tree_[e].next >= 0) o += " & ";
-                    }
-                    if (tree_[r].next >= 0) o += " \\\\ ";
-                }
-                o += " \\end{pmatrix}";
-                return;
-            }
-            o += "\\left(";
-            for (std::int32_t e = n.a; e >= 0; e = tree_[e].next) {
-                latex(e, o);
-                if (tree_[e].next >= 0) o += ", ";
-            }
-            o += "\\right)";
-            return;
+        o += "deg";
+    }
+    virtual void tuple(const Node& n, std::string& o) const {
+        const bool square = n.aux == std::uint8_t(Bracket::square);
+        o += square ? '[' : '(';
+        elements(n.a, ", ", o);
+        o += square ? ']' : ')';
+    }
+    /// The elements of a list from `first` on, `between` each two.
+    void elements(std::int32_t first, const char* between, std::string& o) const {
+        for (std::int32_t e = first; e >= 0; e = tree_[e].next) {
+            print(e, o);
+            if (tree_[e].next >= 0) o += between;
         }
     }
 
 private:
-    const Tree& tree_;
     std::string_view s_;
+};
 
-    void plain_wrapped(std::int32_t id, std::string& o, bool wrap) const {
-        if (wrap) o += '(';
-        plain(id, o);
-        if (wrap) o += ')';
+class LatexEcho : public Echo {
+public:
+    using Echo::Echo;
+
+protected:
+    const char* open() const override { return "\\left("; }
+    const char* close() const override { return "\\right)"; }
+    const char* pi() const override { return "\\pi"; }
+
+    void negation(const Node& n, std::string& o) const override {
+        o += '-';
+        wrapped(n.a, o, prec(n.a) < kPower && tree_[n.a].kind != NodeKind::div);
     }
-    void latex_wrapped(std::int32_t id, std::string& o, bool wrap) const {
-        if (wrap) o += "\\left(";
-        latex(id, o);
-        if (wrap) o += "\\right)";
+    /// Juxtaposition where it reads as a product (2i, x y), \cdot before a digit or a sign.
+    void product(const Node& n, std::string& o) const override {
+        std::string left, right;
+        wrapped(n.a, left, prec(n.a) == kSum);
+        wrapped(n.b, right, prec(n.b) <= kNeg);
+        o += left;
+        const char first = right.empty() ? ' ' : right[0];
+        const char last = left.empty() ? ' ' : left.back();
+        if ((first >= '0' && first <= '9') || first == '-' || first == '.' || n.aux == 0)
+            o += " \\cdot ";
+        else if ((last >= 'a' && last <= 'z') || (last >= 'A' && last <= 'Z'))
+            o += ' ';
+        o += right;
+    }
+    void quotient(const Node& n, std::string& o) const override {
+        enclosed("\\frac{", n.a, "}{", o);
+        enclosed("", n.b, "}", o);
+    }
+    void power(const Node& n, std::string& o) const override {
+        wrapped(n.a, o, prec(n.a) < kAtom);
+        enclosed("^{", n.b, "}", o);
+    }
+    void exponential(const Node& n, std::string& o) const override { enclosed("e^{", n.a, "}", o); }
+    void function(const Node& n, std::string& o) const override {
+        o += fn_latex(Fn(n.aux));
+        enclosed("\\left(", n.a, "\\right)", o);
+    }
+    void root(const Node& n, std::string& o) const override {
+        o += "\\sqrt";
+        if (n.aux != 2) o += "[" + std::to_string(int(n.aux)) + "]";
+        enclosed("{", n.a, "}", o);
+    }
+    void angle(const Node& n, std::string& o) const override {
+        wrapped(n.a, o, prec(n.a) < kAtom);
+        o += "^\\circ";
+        if (n.b < 0) return;
+        enclosed(" ", n.b, "'", o);
+        if (n.c >= 0) enclosed(" ", n.c, "''", o);
+    }
+    /// A list of lists is a matrix; a list, a bracketed tuple.
+    void tuple(const Node& n, std::string& o) const override {
+        if (n.a >= 0 && tree_[n.a].kind == NodeKind::tuple) {
+            o += "\\begin{pmatrix} ";
+            for (std::int32_t r = n.a; r >= 0; r = tree_[r].next) {
+                elements(tree_[r].a, " & ", o);
+                if (tree_[r].next >= 0) o += " \\\\ ";
+            }
+            o += " \\end{pmatrix}";
+            return;
+        }
+        o += "\\left(";
+        elements(n.a, ", ", o);
+        o += "\\right)";
     }
 };
 
 }  // namespace
 
-void echo_plain(const Tree& tree, std::string_view text, std::string& out) {
-    Printer(tree, text).plain(tree.root, out);
-}
+void echo_plain(const Tree& tree, std::string_view text, std::string& out) { Echo(tree, text).print(tree.root, out); }
 
-void echo_latex(const Tree& tree, std::string_view text, std::string& out) {
-    Printer(tree, text).latex(tree.root, out);
-}
+void echo_latex(const Tree& tree, std::string_view text, std::string& out) { LatexEcho(tree, text).print(tree.root, out); }
 
 }  // namespace hamilton::reading
