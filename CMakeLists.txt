@@ -58,6 +58,7 @@ endfunction()
 add_subdirectory(common)     # hamilton::common   — what every room shares: the atomic file writer, the number formatter
 add_subdirectory(algebra)    # hamilton::algebra  — exact values, quaternions, the answer reader
 add_subdirectory(families)   # hamilton::families — every exercise family, solutions as steps, the grading vocabulary
+add_subdirectory(key)        # hamilton::key      — the answer key as a typed value, its one JSON writer and reader
 add_subdirectory(generator)  # hamilton::generator — sheets, templates, diagrams, the key, Moodle export
 add_subdirectory(grader)     # hamilton::grader   — equivalence, misconceptions, CSV grading
 add_subdirectory(server)     # hamilton::server   — hamilton serve: routes, sessions, pages, storage

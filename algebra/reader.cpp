@@ -10,8 +10,10 @@
 #include "algebra/reader_bounds.h"
 #include "algebra/reader_syntax.h"
 
+#include <fmt/format.h>
 #include <ginac/ginac.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <algorithm>
@@ -963,6 +965,19 @@ std::vector<DecimalProbe> probe_decimals(std::string_view text, const ReadLimits
         probes.push_back(std::move(p));
     }
     return probes;
+}
+
+std::string unreadable_message(std::size_t column, const std::string& what) {
+    std::string w = what;
+    // ReadError::what() starts "at column N: "; the sentence names the column itself
+    const std::string prefix = "at column " + std::to_string(column) + ": ";
+    if (w.compare(0, prefix.size(), prefix) == 0) w.erase(0, prefix.size());
+    while (!w.empty() && (w.back() == '.' || w.back() == ' ')) w.pop_back();
+    if (w.size() >= 2 && std::isupper(static_cast<unsigned char>(w[0])) &&
+        std::islower(static_cast<unsigned char>(w[1])))
+        w[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(w[0])));
+    if (w.empty()) w = "the answer could not be read";
+    return fmt::format("Reading stopped at column {}: {}.", column, w);
 }
 
 }  // namespace hamilton

@@ -80,6 +80,9 @@ private:
 /// Throws ReadError; never anything else for any input.
 Reading read_answer(std::string_view text, const ReadLimits& limits = {});
 
+/// The one-sentence message of a reading failure: "Reading stopped at column 7: …".
+std::string unreadable_message(std::size_t column, const std::string& what);
+
 /// The decimal literals of an answer that read_answer reads, each with the answer read again
 /// with it moved (in the order they first occur); empty when it has none. Past 16 distinct
 /// literals one more, unmoved, stands for the rest. Throws ReadError only where read_answer

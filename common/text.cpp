@@ -78,4 +78,15 @@ std::size_t code_points(std::string_view s) {
     return n;
 }
 
+std::string quote_text(std::string_view s, std::size_t max) {
+    std::string out = "\"";
+    if (s.size() > max) {
+        out += std::string(s.substr(0, max));
+        out += "…";
+    } else {
+        out += std::string(s);
+    }
+    return out + "\"";
+}
+
 }  // namespace hamilton

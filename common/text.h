@@ -16,6 +16,9 @@ std::size_t code_points(std::string_view s);
 /// CSV cell as typed around its value); printers pass " \t\n" for text that ends a line.
 std::string trim(std::string_view s, std::string_view blanks = " \t");
 
+/// s in double quotes for a message, cut after `max` bytes with "…".
+std::string quote_text(std::string_view s, std::size_t max = 40);
+
 /// s safe as HTML or XML text and attribute values: & < > " ' as entities, control
 /// characters but tab and newline dropped, invalid UTF-8 as U+FFFD.
 std::string markup_escape(std::string_view s);

@@ -1,51 +1,13 @@
 // Plain-text and JSON printers of a worked solution.
 #include "generator/printers.h"
 
+#include "key/sheet_key.h"
+
 #include <nlohmann/json.hpp>
 
 #include <sstream>
 
 namespace hamilton {
-
-nlohmann::ordered_json value_json(const Value& v) {
-    nlohmann::ordered_json j;
-    j["kind"] = std::string(kind_name(v.kind));
-    j["components"] = component_texts(v);
-    const Formula f = show(v);
-    j["text"] = f.text;
-    j["latex"] = f.latex;
-    return j;
-}
-
-namespace {
-
-/// value_json, with an angle asked in degrees written in degrees and marked "unit": "deg"
-/// (its components stay the machine form, in radians).
-nlohmann::ordered_json answer_json(const PartAnswer& a) {
-    nlohmann::ordered_json j = value_json(a.value);
-    if (a.degrees) {
-        const Formula f = show_answer(a);
-        j["text"] = f.text;
-        j["latex"] = f.latex;
-        j["unit"] = "deg";
-    }
-    return j;
-}
-
-}  // namespace
-
-void add_answers_json(const Solution& s, nlohmann::ordered_json& into) {
-    if (!s.has_parts()) {
-        into["answer"] = answer_json(s.answers.at(0));
-        return;
-    }
-    nlohmann::ordered_json parts = nlohmann::ordered_json::object();
-    for (const auto& a : s.answers) {
-        parts[a.part] = answer_json(a);
-        if (s.in_steps) parts[a.part]["depends"] = a.depends;
-    }
-    into["parts"] = parts;
-}
 
 nlohmann::ordered_json render_json(const Solution& s) {
     nlohmann::ordered_json j;

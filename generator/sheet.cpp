@@ -175,62 +175,34 @@ Sheet build_sheet(SheetSpec spec, std::vector<Student> roster) {
     return sheet;
 }
 
-namespace {
-
-nlohmann::ordered_json number_json(double x) {
-    if (std::floor(x) == x && std::fabs(x) < 1e15) return static_cast<long long>(x);
-    return x;
-}
-
-}  // namespace
-
-nlohmann::ordered_json key_json(const Sheet& sheet) {
-    using json = nlohmann::ordered_json;
-    json key;
-    key["format"] = "hamilton-key/1";
-    key["title"] = sheet.spec.title;
-    key["seed"] = sheet.spec.seed;
-    json variants = json::array();
+SheetKey sheet_key(const Sheet& sheet) {
+    SheetKey key;
+    key.title = sheet.spec.title;
+    key.seed = sheet.spec.seed;
     for (const Variant& v : sheet.variants) {
-        json jv;
-        jv["variant"] = v.number;
-        json questions = json::array();
+        SheetKey::Variant kv;
+        kv.number = v.number;
         for (const Exercise& e : v.exercises) {
             const ExerciseSpec& ex = sheet.spec_of(e);
-            json q;
-            q["id"] = ex.id;
-            q["family"] = std::string(ex.family->name());
-            json params = json::object();
-            for (const auto& [n, val] : e.solution.params.empty() ? e.params : e.solution.params) params[n] = val;
-            q["params"] = params;
-            q["points"] = number_json(ex.grading.points);
-            json grading;
-            grading["mode"] = grading_mode_name(ex.grading.mode);
-            if (ex.grading.tolerance) grading["tolerance"] = *ex.grading.tolerance;
-            if (ex.grading.partial_components) grading["partial"] = "components";
-            if (ex.grading.form != AnswerForm::evaluated) grading["form"] = answer_form_name(ex.grading.form);
-            if (ex.grading.follow_through) {
-                grading["follow-through"] = true;
-                grading["follow-through-credit"] = number_json(ex.grading.follow_through_credit);
-                if (ex.grading.follow_through_normalise) grading["follow-through-normalise"] = true;
-            }
-            q["grading"] = grading;
-            if (ex.steps) q["ask"] = "steps";
-            add_answers_json(e.solution, q);
-            questions.push_back(std::move(q));
+            SheetKey::Question q;
+            q.id = ex.id;
+            q.where = "variants[" + std::to_string(key.variants.size()) + "].questions[" + std::to_string(kv.questions.size()) + "]";
+            q.family = ex.family;
+            q.params = e.solution.params.empty() ? e.params : e.solution.params;
+            q.options = ex.grading;
+            q.steps = ex.steps;
+            q.single = !e.solution.has_parts();
+            for (const PartAnswer& a : e.solution.answers) q.parts.push_back({a, true, std::nullopt});
+            kv.questions.push_back(std::move(q));
         }
-        jv["questions"] = std::move(questions);
-        variants.push_back(std::move(jv));
+        key.variants.push_back(std::move(kv));
     }
-    key["variants"] = std::move(variants);
-    if (!sheet.roster.empty()) {
-        json students = json::array();
-        for (const Variant& v : sheet.variants)
-            students.push_back({{"student", v.student->id}, {"name", v.student->name}, {"variant", v.number}});
-        key["students"] = std::move(students);
-    }
+    for (const Variant& v : sheet.variants)
+        if (v.student) key.students.push_back({v.student->id, v.student->name, v.number});
     return key;
 }
+
+nlohmann::ordered_json key_json(const Sheet& sheet) { return key_json(sheet_key(sheet)); }
 
 // --- templates -------------------------------------------------------------------
 

@@ -4,6 +4,7 @@
 #include "common/roster.h"
 #include "families/solution.h"
 #include "generator/spec.h"
+#include "key/sheet_key.h"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -50,7 +51,9 @@ constexpr int kMaxDrawAttempts = 64;
 /// sheet; spec.variants becomes the roster's size.
 Sheet build_sheet(SheetSpec spec, std::vector<Student> roster = {});
 
-/// CONTRACT.md's key.json object.
+/// The sheet's answer key as a typed value (key/sheet_key.h): what grade and serve read.
+SheetKey sheet_key(const Sheet& sheet);
+/// CONTRACT.md's key.json object: key_json(sheet_key(sheet)).
 nlohmann::ordered_json key_json(const Sheet& sheet);
 
 /// A template that cannot be read or rendered. A usage error when the teacher's own templates

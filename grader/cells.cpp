@@ -12,16 +12,6 @@ std::string lower(std::string s) {
     return s;
 }
 
-std::string quote_text(std::string_view s, std::size_t max) {
-    std::string out = "\"";
-    if (s.size() > max) {
-        out += std::string(s.substr(0, max));
-        out += "…";
-    } else {
-        out += std::string(s);
-    }
-    return out + "\"";
-}
 
 std::string csv_id_cell(const std::string& v) {
     const bool quote = v.find_first_of(",\"\r\n") != std::string::npos || (!v.empty() && (v.front() == ' ' || v.back() == ' '));

@@ -150,18 +150,6 @@ std::string wrong_kind_message(const Comparison& c, const Operand& given, const 
 
 }  // namespace
 
-std::string unreadable_message(std::size_t column, const std::string& what) {
-    std::string w = what;
-    // ReadError::what() starts "at column N: "; the sentence names the column itself
-    const std::string prefix = "at column " + std::to_string(column) + ": ";
-    if (w.compare(0, prefix.size(), prefix) == 0) w.erase(0, prefix.size());
-    while (!w.empty() && (w.back() == '.' || w.back() == ' ')) w.pop_back();
-    if (w.size() >= 2 && std::isupper(static_cast<unsigned char>(w[0])) &&
-        std::islower(static_cast<unsigned char>(w[1])))
-        w[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(w[0])));
-    if (w.empty()) w = "the answer could not be read";
-    return fmt::format("Reading stopped at column {}: {}.", column, w);
-}
 
 PreparedQuestion::PreparedQuestion(const Family* family, Params params, std::string part, const Value& expected)
     : family_(family), params_(std::move(params)), part_(std::move(part)), expected_(Operand::of(expected)) {

@@ -105,7 +105,5 @@ struct AnswerEcho {
 };
 AnswerEcho echo_answer(std::string_view typed);
 
-/// The one-sentence message of a reading failure: "Reading stopped at column 7: …".
-std::string unreadable_message(std::size_t column, const std::string& what);
 
 }  // namespace hamilton

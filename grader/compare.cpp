@@ -5,6 +5,7 @@
 #include "algebra/fast_reader.h"
 #include "algebra/reader.h"
 #include "grader/cells.h"
+#include "key/sheet_key.h"
 #include "grader/check.h"
 #include "grader/equivalence.h"
 

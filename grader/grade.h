@@ -9,6 +9,7 @@
 #include "families/grading_options.h"
 #include "grader/check.h"
 #include "grader/verdict.h"
+#include "key/sheet_key.h"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -22,14 +23,6 @@
 #include <vector>
 
 namespace hamilton {
-
-/// The key or the submissions file cannot be used at all: a one-line message naming
-/// the file and the field or line ("key.json: variants[0].questions[2].family: unknown
-/// family \"x\""). The CLI maps it to exit status 2.
-class InputError : public Error {
-public:
-    explicit InputError(const std::string& message) : Error(message, Status::usage) {}
-};
 
 /// One gradable question of a variant: an exercise id, or "id.part" for a part.
 struct KeyQuestion {
@@ -46,13 +39,6 @@ struct KeyVariant {
     std::unordered_map<std::string, std::size_t> index;  ///< id → position in questions
 };
 
-/// A student of a key made with --roster, and their personal variant.
-struct KeyStudent {
-    std::string id;
-    std::string name;
-    long variant = 0;
-};
-
 struct AnswerKey {
     std::string title;
     std::vector<KeyVariant> variants;
@@ -64,10 +50,13 @@ struct AnswerKey {
     const KeyStudent* student(const std::string& id) const;
 };
 
-/// Reads a key object ("hamilton-key/1"): each question is re-solved from its family and
-/// params (so misconceptions are known); a question without a family is graded against
-/// its `answer` components. An exercise's points are shared equally by its parts unless
-/// a part carries its own "points". `file` names the source in messages. Throws InputError.
+/// A key made ready for grading: each question prepared once from its family and params (so
+/// misconceptions are known), against the key's value of each part where it has one; a
+/// question without a family is graded against its answers alone. A question's points are
+/// shared equally by its parts unless a part has its own. `file` names the key in messages
+/// (a parameter the family refuses, a part it does not have). Throws InputError.
+AnswerKey prepare_key(const SheetKey& key, const std::string& file);
+/// read_key (key/sheet_key.h), then prepare_key. Throws InputError.
 AnswerKey parse_key(const nlohmann::ordered_json& key, const std::string& file);
 /// Reads and parses a key file. Throws InputError.
 AnswerKey load_key(const std::string& path);

@@ -117,7 +117,9 @@ std::unique_ptr<Course> Course::open(const SheetSpec& spec, const std::vector<St
     // a personal variant depends on the seed and its student alone (families/random.h), so
     // the students the course has keep theirs, in their places, whoever is added after them
     const Sheet sheet = build_sheet(spec, order);
-    const ordered_json key = key_json(sheet);
+    // the key in memory for grading; its JSON only to store and to recognise the course by
+    const SheetKey typed_key = sheet_key(sheet);
+    const ordered_json key = key_json(typed_key);
     const std::string key_text = key.dump();
 
     std::unique_ptr<Course> owned(new Course);
@@ -163,7 +165,7 @@ std::unique_ptr<Course> Course::open(const SheetSpec& spec, const std::vector<St
     }
     for (std::size_t i = 0; i < c.students_.size(); ++i) c.student_index_[c.students_[i].id] = i;
 
-    c.key_ = parse_key(key, db_file);
+    c.key_ = prepare_key(typed_key, db_file);
     for (const Variant& v : sheet.variants) {
         const KeyVariant* kv = c.key_.find(v.number);
         if (!kv) throw CourseError(db_file + ": variant " + std::to_string(v.number) + " is missing from the key");

@@ -2,7 +2,7 @@
 // answer, problem rows in the report, overrides, the gradebook and the summary.
 #include <doctest/doctest.h>
 
-#include "generator/printers.h"
+#include "key/sheet_key.h"
 #include "grader/cells.h"
 #include "grader/grade.h"
 #include "grader/summary.h"

@@ -2,7 +2,7 @@
 #include <doctest/doctest.h>
 
 #include "families/family.h"
-#include "generator/printers.h"
+#include "key/sheet_key.h"
 #include "grader_support.h"
 
 #include <nlohmann/json.hpp>

@@ -4,7 +4,7 @@
 
 #include "algebra/format.h"
 #include "families/steps.h"
-#include "generator/printers.h"
+#include "key/sheet_key.h"
 #include "grader/follow_through.h"
 #include "grader/grade.h"
 #include "grader/working.h"

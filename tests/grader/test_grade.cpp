@@ -1,7 +1,7 @@
 // Grading a class: key.json, the submissions CSV (BOM, CRLF, quotes, bad rows, duplicates), the reports.
 #include <doctest/doctest.h>
 
-#include "generator/printers.h"
+#include "key/sheet_key.h"
 #include "grader/cells.h"
 #include "grader/grade.h"
 #include "grader_support.h"

@@ -9,15 +9,16 @@ import sys
 
 ROOT = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parents[2])
 
-# cli → server → generator / grader → families → algebra → common (docs/ARCHITECTURE.md)
+# cli → server → generator / grader → key → families → algebra → common (docs/ARCHITECTURE.md)
 BELOW = {
     "common": set(),
     "algebra": {"common"},
     "families": {"algebra", "common"},
-    "generator": {"families", "algebra", "common"},
-    "grader": {"families", "algebra", "common"},
-    "server": {"generator", "grader", "families", "algebra", "common"},
-    "cli": {"server", "generator", "grader", "families", "algebra", "common"},
+    "key": {"families", "algebra", "common"},
+    "generator": {"key", "families", "algebra", "common"},
+    "grader": {"key", "families", "algebra", "common"},
+    "server": {"generator", "grader", "key", "families", "algebra", "common"},
+    "cli": {"server", "generator", "grader", "key", "families", "algebra", "common"},
 }
 ROOMS = set(BELOW)
 

@@ -1,0 +1,5 @@
+file(GLOB KEY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(hamilton_key STATIC ${KEY_SOURCES})
+add_library(hamilton::key ALIAS hamilton_key)
+hamilton_room(hamilton_key key)
+target_link_libraries(hamilton_key PUBLIC hamilton::families hamilton::common nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
