@@ -637,6 +637,52 @@ struct Roots {
     }
 };
 
+/// The worked solution of complex.roots, with every step.
+Solution roots_solution(const ParamSet& p) {
+    const C z = p.nonzero_complex("z");
+    const long n = root_count(p);
+    const Roots roots(z, n);
+    const std::string ns = std::to_string(n);
+    std::vector<Step> steps;
+    steps.push_back(polar_form_step(z, roots.r, roots.arg));
+    steps.push_back(make_step(prose("Every root has modulus ") + inline_math("r^(1/n)", "r^{1/n}"),
+                              {line(sym("r^(1/" + ns + ")", "r^{1/" + ns + "}"), show(roots.root_r))},
+                              Value::scalar(roots.root_r),
+                              prose("If ") + inline_math("w = ρ(cos φ + i sin φ)", "w = \\rho(\\cos\\varphi + i\\sin\\varphi)") + prose(" and ") +
+                                  inline_math("wⁿ = z", "w^n = z") + prose(", then ") + inline_math("ρⁿ = r", "\\rho^n = r") + prose(" and ") +
+                                  inline_math("nφ = θ + 2πk", "n\\varphi = \\theta + 2\\pi k") + prose(" for a whole number ") + inline_math("k", "k") + prose(".")));
+    std::vector<MathLine> angle_lines{line(sym("phi_k", "\\varphi_k"), sym("(theta + 2 pi k)/" + ns, "\\frac{\\theta + 2\\pi k}{" + ns + "}"))};
+    for (long k = 0; k < n; ++k)
+        angle_lines.push_back(line(sym("phi_" + std::to_string(k), "\\varphi_{" + std::to_string(k) + "}"), show(roots.angles[static_cast<std::size_t>(k)])));
+    steps.push_back(make_step(prose("The arguments, ") + inline_math("k = 0, …, n − 1", "k = 0, \\dots, n - 1"), angle_lines, std::nullopt,
+                              inline_math("k = n", "k = n") + prose(" gives the argument of ") + inline_math("k = 0", "k = 0") + prose(" again plus ") +
+                                  inline_math("2π", "2\\pi") + prose(": there are exactly ") + inline_math("n", "n") + prose(" roots, ") +
+                                  inline_math("2π/n", "\\tfrac{2\\pi}{n}") + prose(" apart.")));
+    std::vector<MathLine> root_lines;
+    Solution s;
+    for (long k = 0; k < n; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        const std::string ks = std::to_string(k);
+        const Formula a = show(roots.angles[i]);
+        root_lines.push_back(line(sym("w_" + ks, "w_{" + ks + "}"),
+                                  show(roots.root_r) + sym(" (cos(", "\\left(\\cos ") + a + sym(") + i sin(", " + i\\sin ") + a +
+                                      sym("))", "\\right)")));
+        root_lines.push_back(cont(show_complex(roots.values[i].first, roots.values[i].second)));
+        s.answers.push_back({root_part(k), complex_value(roots.values[i].first, roots.values[i].second)});
+    }
+    steps.push_back(make_step(prose("The roots in the form ") + inline_math(sym("x + yi")), root_lines, std::nullopt,
+                              prose("They are " + polygon_of(n) + " on the circle of radius ") +
+                                  inline_math("r^(1/n)", "r^{1/n}") + prose(".")));
+    s.statement = prose("Find the " + count_word(n) + " complex numbers ") + inline_math(sym("w")) + prose(" with ") +
+                  inline_math(sym("w^" + ns + " = z", "w^{" + ns + "} = z")) + prose(", where ") + z_is("z", z) +
+                  prose(": root ") + inline_math(sym("w_k")) + prose(" has argument ") +
+                  inline_math(sym("(theta + 2 pi k)/" + ns, "(\\theta + 2\\pi k)/" + ns)) + prose(" with ") +
+                  inline_math(sym("theta = arg z", "\\theta = \\arg z")) + prose(" in ") + inline_math(sym("[0, 2pi)", "[0, 2\\pi)")) +
+                  prose(". Write each as ") + inline_math(sym("x + yi")) + prose(".");
+    s.steps = std::move(steps);
+    return s;
+}
+
 FunctionFamily* complex_roots() {
     return (new FunctionFamily(
         "complex.roots", "the n n-th roots of z: modulus r^(1/n), arguments (θ + 2πk)/n",
@@ -661,50 +707,7 @@ FunctionFamily* complex_roots() {
                 if (short_enough) return Params{{"z", show_complex(z.first, z.second).text}, {"n", std::to_string(n)}};
             }
         })
-        ->solves([](const ParamSet& p) {
-            const C z = p.nonzero_complex("z");
-            const long n = root_count(p);
-            const Roots roots(z, n);
-            const std::string ns = std::to_string(n);
-            std::vector<Step> steps;
-            steps.push_back(polar_form_step(z, roots.r, roots.arg));
-            steps.push_back(make_step(prose("Every root has modulus ") + inline_math("r^(1/n)", "r^{1/n}"),
-                                      {line(sym("r^(1/" + ns + ")", "r^{1/" + ns + "}"), show(roots.root_r))},
-                                      Value::scalar(roots.root_r),
-                                      prose("If ") + inline_math("w = ρ(cos φ + i sin φ)", "w = \\rho(\\cos\\varphi + i\\sin\\varphi)") + prose(" and ") +
-                                          inline_math("wⁿ = z", "w^n = z") + prose(", then ") + inline_math("ρⁿ = r", "\\rho^n = r") + prose(" and ") +
-                                          inline_math("nφ = θ + 2πk", "n\\varphi = \\theta + 2\\pi k") + prose(" for a whole number ") + inline_math("k", "k") + prose(".")));
-            std::vector<MathLine> angle_lines{line(sym("phi_k", "\\varphi_k"), sym("(theta + 2 pi k)/" + ns, "\\frac{\\theta + 2\\pi k}{" + ns + "}"))};
-            for (long k = 0; k < n; ++k)
-                angle_lines.push_back(line(sym("phi_" + std::to_string(k), "\\varphi_{" + std::to_string(k) + "}"), show(roots.angles[static_cast<std::size_t>(k)])));
-            steps.push_back(make_step(prose("The arguments, ") + inline_math("k = 0, …, n − 1", "k = 0, \\dots, n - 1"), angle_lines, std::nullopt,
-                                      inline_math("k = n", "k = n") + prose(" gives the argument of ") + inline_math("k = 0", "k = 0") + prose(" again plus ") +
-                                          inline_math("2π", "2\\pi") + prose(": there are exactly ") + inline_math("n", "n") + prose(" roots, ") +
-                                          inline_math("2π/n", "\\tfrac{2\\pi}{n}") + prose(" apart.")));
-            std::vector<MathLine> root_lines;
-            Solution s;
-            for (long k = 0; k < n; ++k) {
-                const auto i = static_cast<std::size_t>(k);
-                const std::string ks = std::to_string(k);
-                const Formula a = show(roots.angles[i]);
-                root_lines.push_back(line(sym("w_" + ks, "w_{" + ks + "}"),
-                                          show(roots.root_r) + sym(" (cos(", "\\left(\\cos ") + a + sym(") + i sin(", " + i\\sin ") + a +
-                                              sym("))", "\\right)")));
-                root_lines.push_back(cont(show_complex(roots.values[i].first, roots.values[i].second)));
-                s.answers.push_back({root_part(k), complex_value(roots.values[i].first, roots.values[i].second)});
-            }
-            steps.push_back(make_step(prose("The roots in the form ") + inline_math(sym("x + yi")), root_lines, std::nullopt,
-                                      prose("They are " + polygon_of(n) + " on the circle of radius ") +
-                                          inline_math("r^(1/n)", "r^{1/n}") + prose(".")));
-            s.statement = prose("Find the " + count_word(n) + " complex numbers ") + inline_math(sym("w")) + prose(" with ") +
-                          inline_math(sym("w^" + ns + " = z", "w^{" + ns + "} = z")) + prose(", where ") + z_is("z", z) +
-                          prose(": root ") + inline_math(sym("w_k")) + prose(" has argument ") +
-                          inline_math(sym("(theta + 2 pi k)/" + ns, "(\\theta + 2\\pi k)/" + ns)) + prose(" with ") +
-                          inline_math(sym("theta = arg z", "\\theta = \\arg z")) + prose(" in ") + inline_math(sym("[0, 2pi)", "[0, 2\\pi)")) +
-                          prose(". Write each as ") + inline_math(sym("x + yi")) + prose(".");
-            s.steps = std::move(steps);
-            return s;
-        })
+        ->solves(roots_solution)
         ->misconceptions_from([](const ParamSet& p, const std::string& part) {
             const long n = root_count(p);
             const Roots roots(p.nonzero_complex("z"), n);

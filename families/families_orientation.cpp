@@ -75,6 +75,54 @@ Quaternion unit_quaternion_param(const ParamSet& p, const std::string& name) {
     return q;
 }
 
+/// The worked solution of rotation.axis_angle, with every step.
+Solution axis_angle_solution(const ParamSet& p) {
+    const Quaternion q = unit_quaternion_param(p, "q");
+    const AxisAngle a = axis_angle_of(q);
+    std::vector<Step> steps;
+    steps.push_back(make_step(inline_math(sym("q")) + prose(" is a unit quaternion, so it describes a rotation"),
+                              {line(sym("|q|^2"), raw_sum(squares_of({q.w(), q.x(), q.y(), q.z()}))), cont(sym("1"))},
+                              std::nullopt, prose("A rotation through ") + inline_math("θ", "\\theta") + prose(" about the unit axis ") + inline_math("n̂", "\\hat{n}") +
+                                      prose(" is ") + inline_math("q = cos(θ/2) + sin(θ/2) n̂", "q = \\cos\\tfrac{\\theta}{2} + \\sin\\tfrac{\\theta}{2}\\,\\hat{n}") + prose(".")));
+    if (a.used != q)
+        steps.push_back(make_step(inline_math("w < 0", "w < 0") + prose(": use ") + inline_math("−q", "-q") + prose(", the same rotation, so that ") +
+                                      inline_math("θ", "\\theta") + prose(" lies in ") + inline_math("[0, π]", "[0, \\pi]"),
+                                  {line(sym("-q"), show(a.used))}, a.used.to_value(),
+                                  inline_math("q", "q") + prose(" and ") + inline_math("−q", "-q") + prose(" rotate every point alike; ") +
+                                      inline_math("cos(θ/2) ≥ 0", "\\cos\\tfrac{\\theta}{2} \\ge 0") + prose(" exactly when ") +
+                                      inline_math("θ ∈ [0, π]", "\\theta \\in [0, \\pi]") + prose(".")));
+    const Formula w = show(a.used.w());
+    steps.push_back(make_step(prose("The scalar part is ") + inline_math("cos(θ/2)", "\\cos\\tfrac{\\theta}{2}"),
+                              {line(sym("cos(theta/2)", "\\cos\\tfrac{\\theta}{2}"), w),
+                               line(sym("theta", "\\theta"), sym("2 acos(", "2\\arccos\\left(") + w + sym(")", "\\right)")),
+                               cont(show(a.theta))},
+                              Value::scalar(a.theta)));
+    if (a.identity) {
+        steps.push_back(make_step(inline_math("θ = 0", "\\theta = 0") + prose(": ") + inline_math(sym("q")) +
+                                      prose(" is the identity, and every axis describes it"),
+                                  {line(sym("q"), show(a.used))}, point_value(a.axis),
+                                  prose("Any unit vector is a right axis; (0, 0, 1) is one.")));
+    } else {
+        const Formula v = show_point({a.used.x(), a.used.y(), a.used.z()});
+        steps.push_back(make_step(
+            prose("The vector part is ") + inline_math("sin(θ/2) n̂", "\\sin\\tfrac{\\theta}{2}\\,\\hat{n}") +
+                prose(": divide by ") + inline_math("sin(θ/2)", "\\sin\\tfrac{\\theta}{2}"),
+            {line(sym("sin(theta/2)", "\\sin\\tfrac{\\theta}{2}"), sqrt_of(sym("1 - ", "1 - ") + paren(w) + sym("^2"))),
+             cont(show(a.half_sin)),
+             line(sym("n", "\\hat{n}"), sym("(x, y, z)/sin(theta/2)", "\\frac{(x, y, z)}{\\sin\\tfrac{\\theta}{2}}")),
+             cont(v + sym(" / ", "\\,/\\,") + divisor(a.half_sin)), cont(show_point(a.axis))},
+            point_value(a.axis)));
+    }
+    Solution s;
+    s.statement = prose("The unit quaternion ") + inline_math(sym("q = ") + show(q)) +
+                  prose(" describes a rotation. Find its unit axis ") + inline_math(sym("n", "\\hat{n}")) +
+                  prose(" and its angle ") + inline_math(sym("theta", "\\theta")) + prose(" in ") +
+                  inline_math(sym("[0, pi]", "[0, \\pi]")) + prose(".");
+    s.steps = std::move(steps);
+    s.answers = {{"axis", point_value(a.axis)}, {"angle", Value::scalar(a.theta)}};
+    return s;
+}
+
 FunctionFamily* rotation_axis_angle() {
     return (new FunctionFamily(
         "rotation.axis_angle", "the axis and angle (θ in [0, π]) of the rotation of a unit quaternion",
@@ -88,52 +136,7 @@ FunctionFamily* rotation_axis_angle() {
             const long deg = r.pick(angles);
             return Params{{"q", show(rotation_quaternion(n, ex(deg) * Pi / 180)).text}};
         })
-        ->solves([](const ParamSet& p) {
-            const Quaternion q = unit_quaternion_param(p, "q");
-            const AxisAngle a = axis_angle_of(q);
-            std::vector<Step> steps;
-            steps.push_back(make_step(inline_math(sym("q")) + prose(" is a unit quaternion, so it describes a rotation"),
-                                      {line(sym("|q|^2"), raw_sum(squares_of({q.w(), q.x(), q.y(), q.z()}))), cont(sym("1"))},
-                                      std::nullopt, prose("A rotation through ") + inline_math("θ", "\\theta") + prose(" about the unit axis ") + inline_math("n̂", "\\hat{n}") +
-                                              prose(" is ") + inline_math("q = cos(θ/2) + sin(θ/2) n̂", "q = \\cos\\tfrac{\\theta}{2} + \\sin\\tfrac{\\theta}{2}\\,\\hat{n}") + prose(".")));
-            if (a.used != q)
-                steps.push_back(make_step(inline_math("w < 0", "w < 0") + prose(": use ") + inline_math("−q", "-q") + prose(", the same rotation, so that ") +
-                                              inline_math("θ", "\\theta") + prose(" lies in ") + inline_math("[0, π]", "[0, \\pi]"),
-                                          {line(sym("-q"), show(a.used))}, a.used.to_value(),
-                                          inline_math("q", "q") + prose(" and ") + inline_math("−q", "-q") + prose(" rotate every point alike; ") +
-                                              inline_math("cos(θ/2) ≥ 0", "\\cos\\tfrac{\\theta}{2} \\ge 0") + prose(" exactly when ") +
-                                              inline_math("θ ∈ [0, π]", "\\theta \\in [0, \\pi]") + prose(".")));
-            const Formula w = show(a.used.w());
-            steps.push_back(make_step(prose("The scalar part is ") + inline_math("cos(θ/2)", "\\cos\\tfrac{\\theta}{2}"),
-                                      {line(sym("cos(theta/2)", "\\cos\\tfrac{\\theta}{2}"), w),
-                                       line(sym("theta", "\\theta"), sym("2 acos(", "2\\arccos\\left(") + w + sym(")", "\\right)")),
-                                       cont(show(a.theta))},
-                                      Value::scalar(a.theta)));
-            if (a.identity) {
-                steps.push_back(make_step(inline_math("θ = 0", "\\theta = 0") + prose(": ") + inline_math(sym("q")) +
-                                              prose(" is the identity, and every axis describes it"),
-                                          {line(sym("q"), show(a.used))}, point_value(a.axis),
-                                          prose("Any unit vector is a right axis; (0, 0, 1) is one.")));
-            } else {
-                const Formula v = show_point({a.used.x(), a.used.y(), a.used.z()});
-                steps.push_back(make_step(
-                    prose("The vector part is ") + inline_math("sin(θ/2) n̂", "\\sin\\tfrac{\\theta}{2}\\,\\hat{n}") +
-                        prose(": divide by ") + inline_math("sin(θ/2)", "\\sin\\tfrac{\\theta}{2}"),
-                    {line(sym("sin(theta/2)", "\\sin\\tfrac{\\theta}{2}"), sqrt_of(sym("1 - ", "1 - ") + paren(w) + sym("^2"))),
-                     cont(show(a.half_sin)),
-                     line(sym("n", "\\hat{n}"), sym("(x, y, z)/sin(theta/2)", "\\frac{(x, y, z)}{\\sin\\tfrac{\\theta}{2}}")),
-                     cont(v + sym(" / ", "\\,/\\,") + divisor(a.half_sin)), cont(show_point(a.axis))},
-                    point_value(a.axis)));
-            }
-            Solution s;
-            s.statement = prose("The unit quaternion ") + inline_math(sym("q = ") + show(q)) +
-                          prose(" describes a rotation. Find its unit axis ") + inline_math(sym("n", "\\hat{n}")) +
-                          prose(" and its angle ") + inline_math(sym("theta", "\\theta")) + prose(" in ") +
-                          inline_math(sym("[0, pi]", "[0, \\pi]")) + prose(".");
-            s.steps = std::move(steps);
-            s.answers = {{"axis", point_value(a.axis)}, {"angle", Value::scalar(a.theta)}};
-            return s;
-        })
+        ->solves(axis_angle_solution)
         ->misconceptions_from([](const ParamSet& p, const std::string& part) {
             const AxisAngle a = axis_angle_of(unit_quaternion_param(p, "q"));
             std::vector<Misconception> out;
@@ -247,6 +250,31 @@ ex unit_component(const ex& e) {
     return e;
 }
 
+/// The components c of the matrix's quaternion written simplest: the quotients of the
+/// branch may keep a root in a denominator (sqrt(2)/(2 sqrt(2 + sqrt(2))) at 45°).
+Quaternion simplest_of(const Matrix3& m, const ex& trace, const std::array<ex, 4>& c) {
+    // the same numbers written simplest, through the angle when the trace gives one
+    // (q = cos(θ/2) + sin(θ/2) n̂, cos θ = (T − 1)/2), else each as ±√(1 ± R11 ± R22 ± R33)/2
+    const auto angle = table_acos(canonical((trace - 1) / 2));
+    if (angle && !angle->is_zero() && !canonical(*angle - Pi).is_zero()) {
+        // R − Rᵀ holds 2 sin θ n̂: divided by the sine itself, n̂ stays free of √(sin²)
+        const ex twice_sin = canonical(2 * exact_sin(*angle));
+        const ex half = canonical(*angle / 2), c_half = exact_cos(half), s_half = exact_sin(half);
+        const Vec3 n{unit_component(canonical((m[7] - m[5]) / twice_sin)), unit_component(canonical((m[2] - m[6]) / twice_sin)),
+                     unit_component(canonical((m[3] - m[1]) / twice_sin))};
+        return Quaternion(c_half, canonical(s_half * n[0]), canonical(s_half * n[1]), canonical(s_half * n[2]));
+    }
+    static const std::array<std::array<int, 3>, 4> signs = {{{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}};
+    std::array<ex, 4> r;
+    for (std::size_t k = 0; k < 4; ++k) {
+        ex sq = 1;
+        for (std::size_t d = 0; d < 3; ++d) sq += signs[k][d] * m[4 * d];
+        const ex root = canonical(exact_sqrt(canonical(sq)) / 2);
+        r[k] = canonical(c[k]).is_zero() ? ex(0) : negative(c[k]) ? canonical(-root) : root;
+    }
+    return Quaternion(r[0], r[1], r[2], r[3]);
+}
+
 /// The quaternion of R by the branch of its largest diagonal term, w ≥ 0; the steps if asked.
 Quaternion matrix_quaternion(const Matrix3& m, std::vector<Step>* steps) {
     const ex trace = canonical(m[0] + m[4] + m[8]);
@@ -263,29 +291,7 @@ Quaternion matrix_quaternion(const Matrix3& m, std::vector<Step>* steps) {
     c[static_cast<std::size_t>(b.pivot)] = pivot;
     for (const auto& o : b.others)
         c[static_cast<std::size_t>(o.component)] = canonical((at(m, o.a) + o.sign * at(m, o.b)) / (4 * pivot));
-    // the quotients above may keep a root in a denominator (sqrt(2)/(2 sqrt(2 + sqrt(2))) at 45°):
-    // the same numbers written simplest, through the angle when the trace gives one
-    // (q = cos(θ/2) + sin(θ/2) n̂, cos θ = (T − 1)/2), else each as ±√(1 ± R11 ± R22 ± R33)/2
-    const auto angle = table_acos(canonical((trace - 1) / 2));
-    Quaternion simplest;
-    if (angle && !angle->is_zero() && !canonical(*angle - Pi).is_zero()) {
-        // R − Rᵀ holds 2 sin θ n̂: divided by the sine itself, n̂ stays free of √(sin²)
-        const ex twice_sin = canonical(2 * exact_sin(*angle));
-        const ex half = canonical(*angle / 2), c_half = exact_cos(half), s_half = exact_sin(half);
-        const Vec3 n{unit_component(canonical((m[7] - m[5]) / twice_sin)), unit_component(canonical((m[2] - m[6]) / twice_sin)),
-                     unit_component(canonical((m[3] - m[1]) / twice_sin))};
-        simplest = Quaternion(c_half, canonical(s_half * n[0]), canonical(s_half * n[1]), canonical(s_half * n[2]));
-    } else {
-        static const std::array<std::array<int, 3>, 4> signs = {{{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}};
-        std::array<ex, 4> r;
-        for (std::size_t k = 0; k < 4; ++k) {
-            ex sq = 1;
-            for (std::size_t d = 0; d < 3; ++d) sq += signs[k][d] * m[4 * d];
-            const ex root = canonical(exact_sqrt(canonical(sq)) / 2);
-            r[k] = canonical(c[k]).is_zero() ? ex(0) : negative(c[k]) ? canonical(-root) : root;
-        }
-        simplest = Quaternion(r[0], r[1], r[2], r[3]);
-    }
+    const Quaternion simplest = simplest_of(m, trace, c);
     for (std::size_t k = 0; k < 4; ++k) c[k] = negative(c[b.pivot]) == negative(simplest[static_cast<std::size_t>(b.pivot)]) ? simplest[k] : canonical(-simplest[k]);
     Quaternion q(c[0], c[1], c[2], c[3]);
     const bool flip = negative(q.w());
@@ -474,6 +480,62 @@ Quaternion locked_quaternion(const ParamSet& p) {
     return f.yaw * f.pitch * f.roll;
 }
 
+/// The worked solution of rotation.gimbal, with every step.
+Solution gimbal_solution(const ParamSet& p) {
+    const ex yaw = p.angle("yaw"), roll = p.angle("roll");
+    const ex phi = locked_yaw(p);
+    const bool deg = p.in_degrees("yaw") || p.in_degrees("roll");
+    auto angle = [&](const ex& a) { return deg ? degrees_formula(a) : show(a); };
+    std::vector<Step> steps;
+    const Quaternion qy = about_axis(1, Pi / 2);
+    steps.push_back(make_step(prose("At pitch ") + inline_math("90°", "90^\\circ") + prose(", the pitch quaternion is ") +
+                                  inline_math("(1 + j)/√2", "(1 + j)/\\sqrt{2}"),
+                              {line(sym("q_y(90°)", "q_y(90^\\circ)"), sym("cos 45° + sin 45° j", "\\cos 45^\\circ + \\sin 45^\\circ\\, j")),
+                               cont(show(qy))},
+                              qy.to_value()));
+    // the product in the half angles a = ψ/2, b = φ/2, as the notes expand it
+    steps.push_back(make_step(
+        prose("Multiply out with ") + inline_math("a = ψ/2", "a = \\psi/2") + prose(" and ") +
+            inline_math("b = φ/2", "b = \\varphi/2") + prose(": only ") + inline_math("a − b", "a - b") + prose(" survives"),
+        {line(sym("q"), sym("(cos a + sin a k) (sqrt(2)/2)(1 + j) (cos b + sin b i)",
+                            "(\\cos a + \\sin a\\,k)\\,\\tfrac{\\sqrt{2}}{2}(1 + j)\\,(\\cos b + \\sin b\\,i)")),
+         cont(sym("(sqrt(2)/2)(cos a + sin a k)(cos b + sin b i + cos b j - sin b k)",
+                  "\\tfrac{\\sqrt{2}}{2}(\\cos a + \\sin a\\,k)(\\cos b + \\sin b\\,i + \\cos b\\,j - \\sin b\\,k)")),
+         cont(sym("(sqrt(2)/2)(cos(a - b) - sin(a - b) i + cos(a - b) j + sin(a - b) k)",
+                  "\\tfrac{\\sqrt{2}}{2}\\bigl(\\cos(a-b) - \\sin(a-b)\\,i + \\cos(a-b)\\,j + \\sin(a-b)\\,k\\bigr)")),
+         cont(sym("(cos(a - b) + sin(a - b) k) (sqrt(2)/2)(1 + j)",
+                  "\\bigl(\\cos(a-b) + \\sin(a-b)\\,k\\bigr)\\,\\tfrac{\\sqrt{2}}{2}(1 + j)")),
+         cont(sym("q_z(psi - phi) q_y(90°)", "q_z(\\psi - \\varphi)\\,q_y(90^\\circ)"))},
+        std::nullopt,
+        inline_math("cos a cos b + sin a sin b = cos(a − b)", "\\cos a\\cos b + \\sin a\\sin b = \\cos(a - b)") + prose(" and ") +
+            inline_math("sin a cos b − cos a sin b = sin(a − b)", "\\sin a\\cos b - \\cos a\\sin b = \\sin(a - b)") +
+            prose(": yaw and roll now turn about the same axis, so one of the three degrees of freedom is lost.")));
+    const ex diff = canonical(yaw - roll);
+    std::vector<MathLine> yaw_lines{line(sym("psi'", "\\psi'"), sym("psi - phi", "\\psi - \\varphi")),
+                                    cont(angle(yaw) + sym(" - ") + (negative(roll) ? paren(angle(roll)) : angle(roll))),
+                                    cont(angle(diff))};
+    if (!canonical(diff - phi).is_zero()) yaw_lines.push_back(cont(angle(phi)));
+    steps.push_back(make_step(prose("The one yaw left, in ") + inline_math("(−180°, 180°]", "(-180^\\circ, 180^\\circ]"), yaw_lines, Value::scalar(phi)));
+    const Quaternion q = locked_quaternion(p), locked = about_axis(2, phi) * qy;
+    // the check with the numbers only where they are plain radicals (not at 85°, say)
+    bool plain = true;
+    for (const ex& c : q.components()) plain = plain && !c.has(cos(wild())) && !c.has(sin(wild()));
+    if (plain) steps.push_back(make_step(
+        "Check with the numbers",
+        {line(sym("q_z(psi) q_y(90°) q_x(phi)", "q_z(\\psi)\\,q_y(90^\\circ)\\,q_x(\\varphi)"), show(q)),
+         line(sym("q_z(psi') q_y(90°)", "q_z(\\psi')\\,q_y(90^\\circ)"), show(locked))},
+        std::nullopt, prose(locked == q ? "The same quaternion." : "The same rotation: the two differ only in sign.")));
+    return single_answer(prose("An orientation has yaw ") + angle_given(p, "yaw", "psi", "\\psi") +
+                             prose(", pitch ") + inline_math(sym("theta = 90°", "\\theta = 90^\\circ")) + prose(" and roll ") +
+                             angle_given(p, "roll", "phi", "\\varphi") + prose(", so ") +
+                             inline_math(sym("q = q_z(psi) q_y(90°) q_x(phi)", "q = q_z(\\psi)\\,q_y(90^\\circ)\\,q_x(\\varphi)")) +
+                             prose(". Show that this is gimbal lock: find the one yaw angle ") + inline_math(sym("psi'", "\\psi'")) +
+                             prose(" in ") + inline_math(sym("(-180°, 180°]", "(-180^\\circ, 180^\\circ]")) + prose(" with ") +
+                             inline_math(sym("q = ±q_z(psi') q_y(90°)", "q = \\pm q_z(\\psi')\\,q_y(90^\\circ)")) +
+                             prose(", with no roll left."),
+                         steps, Value::scalar(phi));
+}
+
 FunctionFamily* rotation_gimbal() {
     return (new FunctionFamily(
         "rotation.gimbal", "gimbal lock: at pitch 90° only yaw − roll survives",
@@ -485,60 +547,7 @@ FunctionFamily* rotation_gimbal() {
                 if (yaw != roll) return Params{{"yaw", yaw}, {"roll", roll}};
             }
         })
-        ->solves([](const ParamSet& p) {
-            const ex yaw = p.angle("yaw"), roll = p.angle("roll");
-            const ex phi = locked_yaw(p);
-            const bool deg = p.in_degrees("yaw") || p.in_degrees("roll");
-            auto angle = [&](const ex& a) { return deg ? degrees_formula(a) : show(a); };
-            std::vector<Step> steps;
-            const Quaternion qy = about_axis(1, Pi / 2);
-            steps.push_back(make_step(prose("At pitch ") + inline_math("90°", "90^\\circ") + prose(", the pitch quaternion is ") +
-                                          inline_math("(1 + j)/√2", "(1 + j)/\\sqrt{2}"),
-                                      {line(sym("q_y(90°)", "q_y(90^\\circ)"), sym("cos 45° + sin 45° j", "\\cos 45^\\circ + \\sin 45^\\circ\\, j")),
-                                       cont(show(qy))},
-                                      qy.to_value()));
-            // the product in the half angles a = ψ/2, b = φ/2, as the notes expand it
-            steps.push_back(make_step(
-                prose("Multiply out with ") + inline_math("a = ψ/2", "a = \\psi/2") + prose(" and ") +
-                    inline_math("b = φ/2", "b = \\varphi/2") + prose(": only ") + inline_math("a − b", "a - b") + prose(" survives"),
-                {line(sym("q"), sym("(cos a + sin a k) (sqrt(2)/2)(1 + j) (cos b + sin b i)",
-                                    "(\\cos a + \\sin a\\,k)\\,\\tfrac{\\sqrt{2}}{2}(1 + j)\\,(\\cos b + \\sin b\\,i)")),
-                 cont(sym("(sqrt(2)/2)(cos a + sin a k)(cos b + sin b i + cos b j - sin b k)",
-                          "\\tfrac{\\sqrt{2}}{2}(\\cos a + \\sin a\\,k)(\\cos b + \\sin b\\,i + \\cos b\\,j - \\sin b\\,k)")),
-                 cont(sym("(sqrt(2)/2)(cos(a - b) - sin(a - b) i + cos(a - b) j + sin(a - b) k)",
-                          "\\tfrac{\\sqrt{2}}{2}\\bigl(\\cos(a-b) - \\sin(a-b)\\,i + \\cos(a-b)\\,j + \\sin(a-b)\\,k\\bigr)")),
-                 cont(sym("(cos(a - b) + sin(a - b) k) (sqrt(2)/2)(1 + j)",
-                          "\\bigl(\\cos(a-b) + \\sin(a-b)\\,k\\bigr)\\,\\tfrac{\\sqrt{2}}{2}(1 + j)")),
-                 cont(sym("q_z(psi - phi) q_y(90°)", "q_z(\\psi - \\varphi)\\,q_y(90^\\circ)"))},
-                std::nullopt,
-                inline_math("cos a cos b + sin a sin b = cos(a − b)", "\\cos a\\cos b + \\sin a\\sin b = \\cos(a - b)") + prose(" and ") +
-                    inline_math("sin a cos b − cos a sin b = sin(a − b)", "\\sin a\\cos b - \\cos a\\sin b = \\sin(a - b)") +
-                    prose(": yaw and roll now turn about the same axis, so one of the three degrees of freedom is lost.")));
-            const ex diff = canonical(yaw - roll);
-            std::vector<MathLine> yaw_lines{line(sym("psi'", "\\psi'"), sym("psi - phi", "\\psi - \\varphi")),
-                                            cont(angle(yaw) + sym(" - ") + (negative(roll) ? paren(angle(roll)) : angle(roll))),
-                                            cont(angle(diff))};
-            if (!canonical(diff - phi).is_zero()) yaw_lines.push_back(cont(angle(phi)));
-            steps.push_back(make_step(prose("The one yaw left, in ") + inline_math("(−180°, 180°]", "(-180^\\circ, 180^\\circ]"), yaw_lines, Value::scalar(phi)));
-            const Quaternion q = locked_quaternion(p), locked = about_axis(2, phi) * qy;
-            // the check with the numbers only where they are plain radicals (not at 85°, say)
-            bool plain = true;
-            for (const ex& c : q.components()) plain = plain && !c.has(cos(wild())) && !c.has(sin(wild()));
-            if (plain) steps.push_back(make_step(
-                "Check with the numbers",
-                {line(sym("q_z(psi) q_y(90°) q_x(phi)", "q_z(\\psi)\\,q_y(90^\\circ)\\,q_x(\\varphi)"), show(q)),
-                 line(sym("q_z(psi') q_y(90°)", "q_z(\\psi')\\,q_y(90^\\circ)"), show(locked))},
-                std::nullopt, prose(locked == q ? "The same quaternion." : "The same rotation: the two differ only in sign.")));
-            return single_answer(prose("An orientation has yaw ") + angle_given(p, "yaw", "psi", "\\psi") +
-                                     prose(", pitch ") + inline_math(sym("theta = 90°", "\\theta = 90^\\circ")) + prose(" and roll ") +
-                                     angle_given(p, "roll", "phi", "\\varphi") + prose(", so ") +
-                                     inline_math(sym("q = q_z(psi) q_y(90°) q_x(phi)", "q = q_z(\\psi)\\,q_y(90^\\circ)\\,q_x(\\varphi)")) +
-                                     prose(". Show that this is gimbal lock: find the one yaw angle ") + inline_math(sym("psi'", "\\psi'")) +
-                                     prose(" in ") + inline_math(sym("(-180°, 180°]", "(-180^\\circ, 180^\\circ]")) + prose(" with ") +
-                                     inline_math(sym("q = ±q_z(psi') q_y(90°)", "q = \\pm q_z(\\psi')\\,q_y(90^\\circ)")) +
-                                     prose(", with no roll left."),
-                                 steps, Value::scalar(phi));
-        })
+        ->solves(gimbal_solution)
         ->misconceptions_from([](const ParamSet& p, const std::string&) {
             const ex phi = locked_yaw(p), yaw = p.angle("yaw"), roll = p.angle("roll");
             std::vector<Misconception> out;
@@ -671,6 +680,66 @@ Slerp slerp_params(const ParamSet& p, bool long_arc = false) {
 
 Formula omega_sym() { return sym("Omega", "\\Omega"); }
 
+/// The worked solution of rotation.slerp, with every step.
+Solution slerp_solution(const ParamSet& p) {
+    std::vector<Step> steps;
+    const Quaternion q1 = build_rotation(p.axis("axis1"), p.angle("angle1"), steps, "q1", " 1");
+    const Quaternion q2 = build_rotation(p.axis("axis2"), p.angle("angle2"), steps, "q2", " 2");
+    const Slerp s = slerp_params(p);
+    const Formula dot_name = sym("q1.q2", "q_1 \\cdot q_2");
+    std::vector<ex> products;
+    for (std::size_t k = 0; k < 4; ++k) products.push_back(canonical(q1[k] * q2[k]));
+    steps.push_back(make_step(prose("The dot product ") + inline_math("q₁·q₂ = cos Ω", "q_1 \\cdot q_2 = \\cos\\Omega"),
+                              {line(dot_name, sym("w1 w2 + x1 x2 + y1 y2 + z1 z2", "w_1w_2 + x_1x_2 + y_1y_2 + z_1z_2")),
+                               cont(raw_sum(products)), cont(show(dot4(q1, q2)))},
+                              Value::scalar(dot4(q1, q2))));
+    if (s.flipped)
+        steps.push_back(make_step(inline_math("q₁·q₂ < 0", "q_1 \\cdot q_2 < 0") + prose(": take ") + inline_math("−q₂", "-q_2") +
+                                      prose(", the same rotation, for the shorter arc"),
+                                  {line(sym("-q2", "-q_2"), show(s.end)), line(sym("q1.(-q2)", "q_1 \\cdot (-q_2)"), show(s.dot))},
+                                  s.end.to_value(),
+                                  inline_math("q₂", "q_2") + prose(" and ") + inline_math("−q₂", "-q_2") + prose(" are the same orientation; the one nearer ") +
+                                      inline_math("q₁", "q_1") + prose(" gives the shorter path.")));
+    const Formula tt = show(s.t);
+    if (s.same) {
+        steps.push_back(make_step(inline_math("q₁", "q_1") + prose(" and ") + inline_math("q₂", "q_2") +
+                                      prose(" are the same orientation: nothing to interpolate"),
+                                  {line(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)"), show(s.result))},
+                                  s.result.to_value()));
+    } else {
+        steps.push_back(make_step(prose("The angle ") + inline_math("Ω", "\\Omega") + prose(" between them"),
+                                  {line(omega_sym(), sym("acos(", "\\arccos\\left(") + show(s.dot) + sym(")", "\\right)")),
+                                   cont(show(s.omega)), line(sym("sin(Omega)", "\\sin\\Omega"), show(exact_sin(s.omega)))},
+                                  Value::scalar(s.omega)));
+        const ex first = canonical((1 - s.t) * s.omega), second = canonical(s.t * s.omega);
+        steps.push_back(make_step(
+            prose("The weights, with ") + inline_math(sym("t = ") + tt),
+            {line(sym("sin((1 - t) Omega)/sin(Omega)", "\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}"),
+                  sym("sin(", "\\sin ") + show(first) + sym(")/sin(", " \\,/\\, \\sin ") + show(s.omega) + sym(")", "")),
+             cont(show(s.a)),
+             line(sym("sin(t Omega)/sin(Omega)", "\\frac{\\sin(t\\Omega)}{\\sin\\Omega}"),
+                  sym("sin(", "\\sin ") + show(second) + sym(")/sin(", " \\,/\\, \\sin ") + show(s.omega) + sym(")", "")),
+             cont(show(s.b))}));
+        const Formula end_name = s.flipped ? sym("(-q2)", "(-q_2)") : sym("q2", "q_2");
+        steps.push_back(make_step(
+            prose("Combine: ") + inline_math("slerp = (weight) q₁ + (weight) q₂",
+                                             "\\operatorname{slerp} = (\\text{weight})\\,q_1 + (\\text{weight})\\,q_2"),
+            {line(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)"),
+                  show(s.a) + sym(" ") + paren(show(q1)) + sym(" + ") + show(s.b) + sym(" ") + paren(show(s.end))),
+             cont(show(s.result))},
+            s.result.to_value(), prose("The weights put ") + inline_math("q₁", "q_1") + prose(" at ") + inline_math("t = 0", "t = 0") + prose(" and ") +
+                inline_math("q₂", "q_2") + prose(" at ") + inline_math("t = 1", "t = 1") + prose(", and keep the result a unit quaternion.")));
+    }
+    return single_answer(prose("Find the spherical linear interpolation ") +
+                             inline_math(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)")) + prose(" at ") +
+                             inline_math(sym("t = ") + tt) + prose(" between the rotation ") + inline_math(sym("q1", "q_1")) +
+                             prose(" through ") + inline_math(p.angle_as_given("angle1")) + prose(" about ") +
+                             inline_math(show_point(p.axis("axis1"))) + prose(" and the rotation ") + inline_math(sym("q2", "q_2")) +
+                             prose(" through ") + inline_math(p.angle_as_given("angle2")) + prose(" about ") +
+                             inline_math(show_point(p.axis("axis2"))) + prose(", along the shorter arc."),
+                         steps, s.result.to_value());
+}
+
 FunctionFamily* rotation_slerp() {
     return (new FunctionFamily(
         "rotation.slerp", "the spherical linear interpolation slerp(q₁, q₂; t) along the shorter arc",
@@ -697,64 +766,7 @@ FunctionFamily* rotation_slerp() {
                 }
             }
         })
-        ->solves([](const ParamSet& p) {
-            std::vector<Step> steps;
-            const Quaternion q1 = build_rotation(p.axis("axis1"), p.angle("angle1"), steps, "q1", " 1");
-            const Quaternion q2 = build_rotation(p.axis("axis2"), p.angle("angle2"), steps, "q2", " 2");
-            const Slerp s = slerp_params(p);
-            const Formula dot_name = sym("q1.q2", "q_1 \\cdot q_2");
-            std::vector<ex> products;
-            for (std::size_t k = 0; k < 4; ++k) products.push_back(canonical(q1[k] * q2[k]));
-            steps.push_back(make_step(prose("The dot product ") + inline_math("q₁·q₂ = cos Ω", "q_1 \\cdot q_2 = \\cos\\Omega"),
-                                      {line(dot_name, sym("w1 w2 + x1 x2 + y1 y2 + z1 z2", "w_1w_2 + x_1x_2 + y_1y_2 + z_1z_2")),
-                                       cont(raw_sum(products)), cont(show(dot4(q1, q2)))},
-                                      Value::scalar(dot4(q1, q2))));
-            if (s.flipped)
-                steps.push_back(make_step(inline_math("q₁·q₂ < 0", "q_1 \\cdot q_2 < 0") + prose(": take ") + inline_math("−q₂", "-q_2") +
-                                              prose(", the same rotation, for the shorter arc"),
-                                          {line(sym("-q2", "-q_2"), show(s.end)), line(sym("q1.(-q2)", "q_1 \\cdot (-q_2)"), show(s.dot))},
-                                          s.end.to_value(),
-                                          inline_math("q₂", "q_2") + prose(" and ") + inline_math("−q₂", "-q_2") + prose(" are the same orientation; the one nearer ") +
-                                              inline_math("q₁", "q_1") + prose(" gives the shorter path.")));
-            const Formula tt = show(s.t);
-            if (s.same) {
-                steps.push_back(make_step(inline_math("q₁", "q_1") + prose(" and ") + inline_math("q₂", "q_2") +
-                                              prose(" are the same orientation: nothing to interpolate"),
-                                          {line(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)"), show(s.result))},
-                                          s.result.to_value()));
-            } else {
-                steps.push_back(make_step(prose("The angle ") + inline_math("Ω", "\\Omega") + prose(" between them"),
-                                          {line(omega_sym(), sym("acos(", "\\arccos\\left(") + show(s.dot) + sym(")", "\\right)")),
-                                           cont(show(s.omega)), line(sym("sin(Omega)", "\\sin\\Omega"), show(exact_sin(s.omega)))},
-                                          Value::scalar(s.omega)));
-                const ex first = canonical((1 - s.t) * s.omega), second = canonical(s.t * s.omega);
-                steps.push_back(make_step(
-                    prose("The weights, with ") + inline_math(sym("t = ") + tt),
-                    {line(sym("sin((1 - t) Omega)/sin(Omega)", "\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}"),
-                          sym("sin(", "\\sin ") + show(first) + sym(")/sin(", " \\,/\\, \\sin ") + show(s.omega) + sym(")", "")),
-                     cont(show(s.a)),
-                     line(sym("sin(t Omega)/sin(Omega)", "\\frac{\\sin(t\\Omega)}{\\sin\\Omega}"),
-                          sym("sin(", "\\sin ") + show(second) + sym(")/sin(", " \\,/\\, \\sin ") + show(s.omega) + sym(")", "")),
-                     cont(show(s.b))}));
-                const Formula end_name = s.flipped ? sym("(-q2)", "(-q_2)") : sym("q2", "q_2");
-                steps.push_back(make_step(
-                    prose("Combine: ") + inline_math("slerp = (weight) q₁ + (weight) q₂",
-                                                     "\\operatorname{slerp} = (\\text{weight})\\,q_1 + (\\text{weight})\\,q_2"),
-                    {line(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)"),
-                          show(s.a) + sym(" ") + paren(show(q1)) + sym(" + ") + show(s.b) + sym(" ") + paren(show(s.end))),
-                     cont(show(s.result))},
-                    s.result.to_value(), prose("The weights put ") + inline_math("q₁", "q_1") + prose(" at ") + inline_math("t = 0", "t = 0") + prose(" and ") +
-                        inline_math("q₂", "q_2") + prose(" at ") + inline_math("t = 1", "t = 1") + prose(", and keep the result a unit quaternion.")));
-            }
-            return single_answer(prose("Find the spherical linear interpolation ") +
-                                     inline_math(sym("slerp(q1, q2; t)", "\\operatorname{slerp}(q_1, q_2; t)")) + prose(" at ") +
-                                     inline_math(sym("t = ") + tt) + prose(" between the rotation ") + inline_math(sym("q1", "q_1")) +
-                                     prose(" through ") + inline_math(p.angle_as_given("angle1")) + prose(" about ") +
-                                     inline_math(show_point(p.axis("axis1"))) + prose(" and the rotation ") + inline_math(sym("q2", "q_2")) +
-                                     prose(" through ") + inline_math(p.angle_as_given("angle2")) + prose(" about ") +
-                                     inline_math(show_point(p.axis("axis2"))) + prose(", along the shorter arc."),
-                                 steps, s.result.to_value());
-        })
+        ->solves(slerp_solution)
         ->misconceptions_from([](const ParamSet& p, const std::string&) {
             const Slerp s = slerp_params(p);
             std::vector<Misconception> out;

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cstring>
+#include <map>
+#include <set>
 
 namespace hamilton {
 
@@ -122,80 +124,90 @@ private:
 
     Token next() {
         const std::size_t start = i_;
+        Token t = s_[i_] == '\\' ? command() : s_[i_] == '{' ? group() : symbol();
+        t.text = s_.substr(start, i_ - start);
+        return t;
+    }
+
+    /// A command that takes no argument: its kind and width (em-ish units); else nullptr.
+    static const std::pair<TokKind, double>* plain_command(const std::string& name) {
+        static const std::map<std::string, std::pair<TokKind, double>> widths = {
+            {"cdot", {TokKind::binop, 1.9}}, {"times", {TokKind::binop, 1.9}},
+            {"ne", {TokKind::rel, 2.6}}, {"neq", {TokKind::rel, 2.6}}, {"le", {TokKind::rel, 2.6}}, {"ge", {TokKind::rel, 2.6}},
+            {"leq", {TokKind::rel, 2.6}}, {"geq", {TokKind::rel, 2.6}}, {"approx", {TokKind::rel, 2.6}},
+            {"equiv", {TokKind::rel, 2.6}}, {"Leftrightarrow", {TokKind::rel, 2.6}}, {"Rightarrow", {TokKind::rel, 2.6}},
+            {"mapsto", {TokKind::rel, 2.6}}, {"to", {TokKind::rel, 2.6}},
+            {"quad", {TokKind::atom, 2}}, {"qquad", {TokKind::atom, 4}},
+            {",", {TokKind::atom, 0.35}}, {":", {TokKind::atom, 0.35}}, {">", {TokKind::atom, 0.35}},
+            {";", {TokKind::atom, 0.55}}, {"!", {TokKind::atom, -0.3}}, {" ", {TokKind::atom, 0.7}},
+            {"cos", {TokKind::atom, 2.8}}, {"sin", {TokKind::atom, 2.8}}, {"tan", {TokKind::atom, 2.8}},
+            {"cis", {TokKind::atom, 2.8}}, {"exp", {TokKind::atom, 2.8}}, {"arctan", {TokKind::atom, 5}}, {"atan", {TokKind::atom, 5}},
+            {"ldots", {TokKind::atom, 2.6}}, {"cdots", {TokKind::atom, 2.6}}, {"dots", {TokKind::atom, 2.6}},
+            {"{", {TokKind::atom, 1}}, {"}", {TokKind::atom, 1}}, {"|", {TokKind::atom, 1}},
+        };
+        const auto it = widths.find(name);
+        return it == widths.end() ? nullptr : &it->second;
+    }
+
+    /// At '\\': a command, with the arguments whose width it takes.
+    Token command() {
+        static const std::set<std::string> sizers = {"left", "right", "bigl", "bigr", "Bigl", "Bigr", "big", "Big"};
+        static const std::set<std::string> as_wide_as_argument = {
+            "text", "mathrm", "textbf", "mathbf", "operatorname", "mathit", "textit", "bar",
+            "overline", "overrightarrow", "vec", "hat", "tilde", "mathbb"};
+        Token t;
+        const std::string name = command_name();
+        i_ += 1 + name.size();
+        if (sizers.count(name)) {
+            while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+            if (i_ < s_.size() && s_[i_] == '\\') i_ += 1 + command_name().size();
+            else if (i_ < s_.size()) ++i_;
+            t.kind = name == "left" ? TokKind::left : name == "right" ? TokKind::right : TokKind::atom;
+            t.sized = true;
+            t.width = 1.1;
+        } else if (name == "frac" || name == "dfrac" || name == "tfrac") {
+            const double a = argument_width();
+            const double b = argument_width();
+            t.width = std::max(a, b) * (name == "tfrac" ? 0.7 : name == "dfrac" ? 1.0 : frac_scale) + 0.4;
+        } else if (name == "sqrt") {
+            double idx = 0;
+            if (i_ < s_.size() && s_[i_] == '[') {
+                const std::size_t close = s_.find(']', i_);
+                idx = 0.5;
+                i_ = close == std::string::npos ? s_.size() : close + 1;
+            }
+            t.width = argument_width() + 1.8 + idx;
+        } else if (as_wide_as_argument.count(name)) {
+            t.width = argument_width();
+        } else if (name == "displaystyle") {
+            t.width = 0;
+        } else if (name == "boxed") {
+            t.width = argument_width() + 2;
+        } else if (const auto* fixed = plain_command(name)) {
+            t.kind = fixed->first;
+            t.width = fixed->second;
+        } else if (name == "begin") {
+            t.width = environment_width();
+        } else if (name == "end") {
+            argument_width();
+            t.width = 0;
+        } else {
+            t.width = 1.1;  // \pi, \theta, \alpha…
+        }
+        return t;
+    }
+
+    Token group() {
+        Token t;
+        t.width = group_width();
+        return t;
+    }
+
+    /// A sign, a relation, an alignment mark, or one UTF-8 character.
+    Token symbol() {
         Token t;
         const char c = s_[i_];
-        if (c == '\\') {
-            const std::string name = command_name();
-            i_ += 1 + name.size();
-            if (name == "left" || name == "right" || name == "bigl" || name == "bigr" || name == "Bigl" ||
-                name == "Bigr" || name == "big" || name == "Big") {
-                while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
-                if (i_ < s_.size() && s_[i_] == '\\') {
-                    i_ += 1 + command_name().size();
-                } else if (i_ < s_.size()) {
-                    ++i_;
-                }
-                t.kind = name == "left" ? TokKind::left : name == "right" ? TokKind::right : TokKind::atom;
-                t.sized = true;
-                t.width = 1.1;
-            } else if (name == "frac" || name == "dfrac" || name == "tfrac") {
-                const double a = argument_width();
-                const double b = argument_width();
-                t.width = std::max(a, b) * (name == "tfrac" ? 0.7 : name == "dfrac" ? 1.0 : frac_scale) + 0.4;
-            } else if (name == "sqrt") {
-                double idx = 0;
-                if (i_ < s_.size() && s_[i_] == '[') {
-                    const std::size_t close = s_.find(']', i_);
-                    idx = 0.5;
-                    i_ = close == std::string::npos ? s_.size() : close + 1;
-                }
-                t.width = argument_width() + 1.8 + idx;
-            } else if (name == "text" || name == "mathrm" || name == "textbf" || name == "mathbf" ||
-                       name == "operatorname" || name == "mathit" || name == "textit" || name == "bar" ||
-                       name == "overline" || name == "overrightarrow" || name == "vec" || name == "hat" || name == "tilde" ||
-                       name == "mathbb" || name == "displaystyle") {
-                t.width = name == "displaystyle" ? 0 : argument_width();
-            } else if (name == "boxed") {
-                t.width = argument_width() + 2;
-            } else if (name == "cdot" || name == "times") {
-                t.kind = TokKind::binop;
-                t.width = 1.9;
-            } else if (name == "ne" || name == "neq" || name == "le" || name == "ge" || name == "leq" ||
-                       name == "geq" || name == "approx" || name == "equiv" || name == "Leftrightarrow" ||
-                       name == "Rightarrow" || name == "mapsto" || name == "to") {
-                t.kind = TokKind::rel;
-                t.width = 2.6;
-            } else if (name == "quad") {
-                t.width = 2;
-            } else if (name == "qquad") {
-                t.width = 4;
-            } else if (name == "," || name == ":" || name == ">") {
-                t.width = 0.35;
-            } else if (name == ";") {
-                t.width = 0.55;
-            } else if (name == "!") {
-                t.width = -0.3;
-            } else if (name == " ") {
-                t.width = 0.7;
-            } else if (name == "cos" || name == "sin" || name == "tan" || name == "cis" || name == "exp") {
-                t.width = 2.8;
-            } else if (name == "arctan" || name == "atan") {
-                t.width = 5;
-            } else if (name == "ldots" || name == "cdots" || name == "dots") {
-                t.width = 2.6;
-            } else if (name == "{" || name == "}" || name == "|") {
-                t.width = 1;
-            } else if (name == "begin") {
-                t.width = environment_width();
-            } else if (name == "end") {
-                argument_width();
-                t.width = 0;
-            } else {
-                t.width = 1.1;  // \pi, \theta, \alpha…
-            }
-        } else if (c == '{') {
-            t.width = group_width();
-        } else if (c == '+' || c == '-') {
+        if (c == '+' || c == '-') {
             ++i_;
             t.kind = TokKind::binop;
             t.width = 2.4;
@@ -207,7 +219,6 @@ private:
             ++i_;
             t.width = 0;
         } else {
-            // one UTF-8 character
             std::size_t len = 1;
             const unsigned char u = static_cast<unsigned char>(c);
             if (u >= 0xf0) len = 4;
@@ -221,7 +232,6 @@ private:
                       : 1.0;
             if (c == ',') t.width = 1.0;  // a comma in a tuple is followed by thin space
         }
-        t.text = s_.substr(start, i_ - start);
         return t;
     }
 };

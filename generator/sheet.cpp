@@ -23,6 +23,7 @@
 #include <cstring>
 #include <fstream>
 #include <optional>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -90,85 +91,95 @@ Error with_context(const std::string& where, const std::exception& cause) {
 
 }  // namespace
 
+namespace {
+
+/// A fully fixed exercise, solved once for every variant.
+Exercise fixed_exercise(const SheetSpec& sp, std::size_t i, int v) {
+    const ExerciseSpec& ex = sp.exercises[i];
+    Exercise e;
+    e.spec_index = i;
+    e.params = ex.params;
+    try {
+        e.solution = solve_exercise(ex, ex.params);
+    } catch (const ParamError& err) {
+        throw SpecError(sp.file, ex.line_of_param(err.param()),
+                        ex.field(is_fixed(ex, err.param()) ? "params." + err.param() : "params"), err.what());
+    } catch (const std::exception& err) {
+        throw with_context(context(ex, v), err);
+    }
+    return e;
+}
+
+/// Exercise i of variant v drawn: the first draw that solves, keeps the draw rules and is not
+/// a repeat of another variant's (`seen`); a repeat when there is nothing else. A personal
+/// sheet (`student`) depends on its student alone, never on who came before.
+Exercise drawn_exercise(const SheetSpec& sp, std::size_t i, int v, const Student* student, const std::set<std::string>& seen) {
+    const ExerciseSpec& ex = sp.exercises[i];
+    std::optional<Exercise> chosen, duplicate;
+    std::string last_error, last_param, last_broken_rule;
+    const DrawRules rules = ex.draw_rules();
+    for (int attempt = 0; attempt < kMaxDrawAttempts && !chosen; ++attempt) {
+        Rng rng(student ? derive_seed(student_seed(sp.seed, student->id), 1, ex.id, attempt) : derive_seed(sp.seed, v, ex.id, attempt));
+        Params params = merge(*ex.family, ex.params, ex.family->draw(rng));
+        const bool repeat = !student && seen.count(params_key(params)) > 0;
+        if (repeat && duplicate) continue;  // one usable repeat is enough as a fallback
+        Exercise e;
+        e.spec_index = i;
+        e.params = std::move(params);
+        try {
+            e.solution = solve_exercise(ex, e.params);
+        } catch (const ParamError& err) {
+            last_error = err.what();
+            last_param = err.param();
+            continue;
+        } catch (const std::exception& err) {
+            throw with_context(context(ex, v), err);
+        }
+        if (auto broken = broken_draw_rule(rules, *ex.family, drawn_only(ex, e.params), e.solution)) {
+            last_broken_rule = std::move(*broken);
+            continue;
+        }
+        if (repeat) duplicate = std::move(e);
+        else chosen = std::move(e);
+    }
+    if (!chosen) chosen = std::move(duplicate);  // the family has fewer exercises than variants
+    if (!chosen && !last_broken_rule.empty())
+        throw SpecError(sp.file, ex.draw_line ? ex.draw_line : ex.line, ex.field(ex.draw_line ? "draw" : ""),
+                        "no draw of " + std::to_string(kMaxDrawAttempts) + " meets the draw rules " + rules.describe() +
+                            " (the last: " + last_broken_rule + "); loosen them");
+    if (!chosen) {
+        const bool on_fixed = is_fixed(ex, last_param);
+        throw SpecError(sp.file, on_fixed ? ex.line_of_param(last_param) : ex.line,
+                        on_fixed ? ex.field("params." + last_param) : ex.field("params"),
+                        "no usable exercise could be drawn with these parameters: " + last_error);
+    }
+    return std::move(*chosen);
+}
+
+}  // namespace
+
 Sheet build_sheet(SheetSpec spec, std::vector<Student> roster) {
     Sheet sheet;
     sheet.spec = std::move(spec);
     sheet.roster = std::move(roster);
     if (!sheet.roster.empty()) sheet.spec.variants = static_cast<int>(sheet.roster.size());
     const SheetSpec& sp = sheet.spec;
-    const bool personal = !sheet.roster.empty();
     std::vector<std::set<std::string>> seen(sp.exercises.size());
-    std::vector<std::optional<Exercise>> fixed_cache(sp.exercises.size());
-
+    std::map<std::size_t, Exercise> fixed;  // fully fixed exercises, solved once
     for (int v = 1; v <= sp.variants; ++v) {
         Variant variant;
         variant.number = v;
-        if (personal) variant.student = sheet.roster[static_cast<std::size_t>(v - 1)];
+        if (!sheet.roster.empty()) variant.student = sheet.roster[static_cast<std::size_t>(v - 1)];
         for (std::size_t i = 0; i < sp.exercises.size(); ++i) {
-            const ExerciseSpec& ex = sp.exercises[i];
-            if (ex.fully_fixed()) {
-                if (!fixed_cache[i]) {
-                    Exercise e;
-                    e.spec_index = i;
-                    e.params = ex.params;
-                    try {
-                        e.solution = solve_exercise(ex, ex.params);
-                    } catch (const ParamError& err) {
-                        throw SpecError(sp.file, ex.line_of_param(err.param()),
-                                        ex.field(is_fixed(ex, err.param()) ? "params." + err.param() : "params"),
-                                        err.what());
-                    } catch (const std::exception& err) {
-                        throw with_context(context(ex, v), err);
-                    }
-                    fixed_cache[i] = std::move(e);
-                }
-                variant.exercises.push_back(*fixed_cache[i]);
+            if (sp.exercises[i].fully_fixed()) {
+                auto it = fixed.find(i);
+                if (it == fixed.end()) it = fixed.emplace(i, fixed_exercise(sp, i, v)).first;
+                variant.exercises.push_back(it->second);
                 continue;
             }
-
-            std::optional<Exercise> chosen, duplicate;
-            std::string last_error, last_param, last_broken_rule;
-            const DrawRules rules = ex.draw_rules();
-            for (int attempt = 0; attempt < kMaxDrawAttempts && !chosen; ++attempt) {
-                Rng rng(personal ? derive_seed(student_seed(sp.seed, variant.student->id), 1, ex.id, attempt)
-                                 : derive_seed(sp.seed, v, ex.id, attempt));
-                Params params = merge(*ex.family, ex.params, ex.family->draw(rng));
-                const std::string key = params_key(params);
-                // a personal sheet depends on its student alone, never on who came before
-                const bool repeat = !personal && seen[i].count(key) > 0;
-                if (repeat && duplicate) continue;  // one usable repeat is enough as a fallback
-                Exercise e;
-                e.spec_index = i;
-                e.params = std::move(params);
-                try {
-                    e.solution = solve_exercise(ex, e.params);
-                } catch (const ParamError& err) {
-                    last_error = err.what();
-                    last_param = err.param();
-                    continue;
-                } catch (const std::exception& err) {
-                    throw with_context(context(ex, v), err);
-                }
-                if (auto broken = broken_draw_rule(rules, *ex.family, drawn_only(ex, e.params), e.solution)) {
-                    last_broken_rule = std::move(*broken);
-                    continue;
-                }
-                if (repeat) duplicate = std::move(e);
-                else chosen = std::move(e);
-            }
-            if (!chosen) chosen = std::move(duplicate);  // the family has fewer exercises than variants
-            if (!chosen && !last_broken_rule.empty())
-                throw SpecError(sp.file, ex.draw_line ? ex.draw_line : ex.line, ex.field(ex.draw_line ? "draw" : ""),
-                                "no draw of " + std::to_string(kMaxDrawAttempts) + " meets the draw rules " +
-                                    rules.describe() + " (the last: " + last_broken_rule + "); loosen them");
-            if (!chosen) {
-                const bool on_fixed = is_fixed(ex, last_param);
-                throw SpecError(sp.file, on_fixed ? ex.line_of_param(last_param) : ex.line,
-                                on_fixed ? ex.field("params." + last_param) : ex.field("params"),
-                                "no usable exercise could be drawn with these parameters: " + last_error);
-            }
-            seen[i].insert(params_key(chosen->params));
-            variant.exercises.push_back(std::move(*chosen));
+            Exercise e = drawn_exercise(sp, i, v, variant.student ? &*variant.student : nullptr, seen[i]);
+            seen[i].insert(params_key(e.params));
+            variant.exercises.push_back(std::move(e));
         }
         sheet.variants.push_back(std::move(variant));
     }

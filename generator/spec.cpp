@@ -327,6 +327,34 @@ std::string families_in_steps() {
     return out;
 }
 
+/// The family of that name, or a failure that suggests the nearest name.
+const Family* family_named(const Reader& r, const std::string& family, int line, const std::string& field) {
+    if (const Family* f = find_family(family)) return f;
+    std::vector<std::string> names;
+    for (const Family* f : all_families()) names.emplace_back(f->name());
+    std::string reason = "unknown family \"" + family + "\"";
+    const std::string near = Reader::nearest(family, names);
+    reason += near.empty() ? " (hamilton families lists them)" : " (did you mean " + near + "?)";
+    r.fail(line, field, reason);
+}
+
+/// An exercise's fixed parameters, in the family's order, so the key reads the same however
+/// the spec was written.
+void read_params(const Reader& r, const YAML::Node& params, ExerciseSpec& ex, const std::string& field) {
+    if (!params.IsMap()) r.fail(ex.params_line, field, "expected a mapping such as {z: \"3+4i\"}");
+    std::vector<std::string> names;
+    for (const auto& p : ex.family->params()) names.push_back(p.name);
+    const std::vector<std::pair<std::string, YAML::Node>> given =
+        r.entries(params, field, names, "parameter of " + std::string(ex.family->name()));
+    for (const auto& name : names)
+        for (const auto& [n, v] : given) {
+            if (n != name) continue;
+            const int line = r.value_line(n, v);
+            ex.params.emplace_back(n, param_text(r, v, field + "." + n, line));
+            ex.param_lines.push_back(line);
+        }
+}
+
 ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, std::set<std::string>& ids,
                            std::map<std::string, int>& id_lines) {
     ExerciseSpec ex;
@@ -384,15 +412,7 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
 
     if (!have_family) r.fail(ex.line, field, "has no family (hamilton families lists them)");
     const std::string family = r.scalar(family_node, field + ".family", "a family name");
-    ex.family = find_family(family);
-    if (!ex.family) {
-        std::vector<std::string> names;
-        for (const Family* f : all_families()) names.emplace_back(f->name());
-        std::string reason = "unknown family \"" + family + "\"";
-        const std::string near = Reader::nearest(family, names);
-        reason += near.empty() ? " (hamilton families lists them)" : " (did you mean " + near + "?)";
-        r.fail(family_line, field + ".family", reason);
-    }
+    ex.family = family_named(r, family, family_line, field + ".family");
 
     if (ex.draw_line) check_draw_rules(r, ex);
     if (ex.steps && ex.family->steps().empty())
@@ -407,23 +427,7 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
     if (ex.grading.tolerance && ex.grading.mode != GradingMode::numeric)
         r.fail(tolerance_line, field + ".grading.tolerance", "a tolerance needs mode: numeric");
 
-    if (params_node.IsDefined() && !params_node.IsNull()) {
-        if (!params_node.IsMap())
-            r.fail(ex.params_line, field + ".params", "expected a mapping such as {z: \"3+4i\"}");
-        std::vector<std::string> names;
-        for (const auto& p : ex.family->params()) names.push_back(p.name);
-        std::vector<std::pair<std::string, YAML::Node>> given =
-            r.entries(params_node, field + ".params", names, "parameter of " + family);
-        // keep the family's order, so the key reads the same however the spec was written
-        for (const auto& name : names) {
-            for (const auto& [n, v] : given) {
-                if (n != name) continue;
-                const int line = r.value_line(n, v);
-                ex.params.emplace_back(n, param_text(r, v, field + ".params." + n, line));
-                ex.param_lines.push_back(line);
-            }
-        }
-    }
+    if (params_node.IsDefined() && !params_node.IsNull()) read_params(r, params_node, ex, field + ".params");
     return ex;
 }
 

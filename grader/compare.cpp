@@ -158,6 +158,45 @@ std::optional<FastVerdict> fast_verdict(const std::string& expected_text, const 
     return FastVerdict{*equal, std::move(answer->plain)};
 }
 
+namespace {
+
+/// The line's verdict by the exact path: both sides read, the expected side taken as `kind`,
+/// compared; equal, not equal, or undecided (null) when neither is proven.
+std::string exact_line(const ordered_json& id, const std::string& expected_text, const std::string& answer_text, Kind kind,
+                       const EquivalenceOptions& eo) {
+    Reading expected, answer;
+    try {
+        expected = read_answer(expected_text);
+    } catch (const ReadError& e) {
+        return error_line(id, read_error("expected", e));
+    }
+    const auto target = adapt(Operand::of(expected.value), kind);
+    if (!target) return error_line(id, "expected: this is not a " + std::string(kind_name(kind)));
+    ordered_json out;
+    out["id"] = id;
+    try {
+        answer = read_answer(answer_text);
+    } catch (const ReadError& e) {
+        if (!e.resource_bound()) return error_line(id, read_error("answer", e));
+        // it reads, but is too large to evaluate exactly: not decided, as in check
+        out["equal"] = nullptr;
+        out["undecided"] = true;
+        out["parsed"] = "";
+        return dump(out);
+    }
+    const Comparison c = compare(Operand::of(answer.value), AnswerDecimals::of(answer_text, answer.decimals), *target, eo);
+    if (c.outcome != Outcome::equal && c.undecided) {
+        out["equal"] = nullptr;  // neither proven: a lecturer decides
+        out["undecided"] = true;
+    } else {
+        out["equal"] = c.outcome == Outcome::equal;
+    }
+    out["parsed"] = answer.plain;
+    return dump(out);
+}
+
+}  // namespace
+
 std::string compare_line(std::string_view line) {
     ordered_json id = nullptr;
     try {
@@ -203,39 +242,7 @@ std::string compare_line(std::string_view line) {
             out["parsed"] = std::move(fast->parsed);
             return dump(out);
         }
-        Reading expected, answer;
-        try {
-            expected = read_answer(in["expected"].get<std::string>());
-        } catch (const ReadError& e) {
-            return error_line(id, read_error("expected", e));
-        }
-        const auto target = adapt(Operand::of(expected.value), kind);
-        if (!target) return error_line(id, "expected: this is not a " + std::string(kind_name(kind)));
-        try {
-            answer = read_answer(in["answer"].get<std::string>());
-        } catch (const ReadError& e) {
-            if (!e.resource_bound()) return error_line(id, read_error("answer", e));
-            // it reads, but is too large to evaluate exactly: not decided, as in check
-            ordered_json out;
-            out["id"] = id;
-            out["equal"] = nullptr;
-            out["undecided"] = true;
-            out["parsed"] = "";
-            return dump(out);
-        }
-        const Comparison c = compare(Operand::of(answer.value),
-                                     AnswerDecimals::of(in["answer"].get_ref<const std::string&>(), answer.decimals),
-                                     *target, eo);
-        ordered_json out;
-        out["id"] = id;
-        if (c.outcome != Outcome::equal && c.undecided) {
-            out["equal"] = nullptr;  // neither proven: a lecturer decides
-            out["undecided"] = true;
-        } else {
-            out["equal"] = c.outcome == Outcome::equal;
-        }
-        out["parsed"] = answer.plain;
-        return dump(out);
+        return exact_line(id, in["expected"].get_ref<const std::string&>(), in["answer"].get_ref<const std::string&>(), kind, eo);
     } catch (const std::exception& e) {
         return error_line(id, std::string("internal error: ") + e.what());
     }

@@ -283,146 +283,175 @@ ComponentMatch decimal_match(const ex& g, const ex& e, const ComponentTolerance&
 
 }  // namespace
 
-Comparison compare(const Operand& answer, const AnswerDecimals& decimals, const Operand& expected,
-                   const EquivalenceOptions& options) {
+namespace {
+
+/// An answer of another kind: wrong_kind, and for a polar form asked, whether the answer is its
+/// value written in Cartesian form.
+Comparison wrong_kind(const Operand& answer, const Operand& expected) {
     Comparison c;
-    const std::optional<Operand> adapted = adapt(answer, expected.kind);
-    if (!adapted || adapted->exact.size() != expected.exact.size()) {
-        c.outcome = Outcome::wrong_kind;
-        if (expected.kind == Kind::polar) {
-            // a Cartesian answer of the right value: say so
-            const auto as_complex = adapt(answer, Kind::complex);
-            if (as_complex) {
-                const Operand e = polar_to_complex(expected);
-                bool unproven = false;
-                c.same_value = true;
-                for (std::size_t i = 0; i < 2; ++i)
-                    if (exact_match(as_complex->exact[i], as_complex->approx[i], e.exact[i], e.approx[i],
-                                    unproven) != ComponentMatch::equal)
-                        c.same_value = false;
-            }
+    c.outcome = Outcome::wrong_kind;
+    if (expected.kind != Kind::polar) return c;
+    const auto as_complex = adapt(answer, Kind::complex);
+    if (!as_complex) return c;
+    const Operand e = polar_to_complex(expected);
+    bool unproven = false;
+    c.same_value = true;
+    for (std::size_t i = 0; i < 2; ++i)
+        if (exact_match(as_complex->exact[i], as_complex->approx[i], e.exact[i], e.approx[i], unproven) != ComponentMatch::equal)
+            c.same_value = false;
+    return c;
+}
+
+/// What one comparison knows as it goes: the answer as the expected kind, and which of the
+/// components are neither proven equal nor different.
+struct Judging {
+    const Operand& g;
+    const Operand& expected;
+    const EquivalenceOptions& options;
+    bool polar;
+    std::vector<bool> unknown_at;
+
+    bool principal_ok() const { return !(polar && options.principal) || angle_in_range(g.exact[1], *options.principal); }
+};
+
+/// Every component compared exactly; undecided when nothing is proven different and
+/// something is not proven equal.
+void compare_exactly(Comparison& c, Judging& j) {
+    const std::size_t n = j.expected.exact.size();
+    c.components.resize(n);
+    j.unknown_at.assign(n, false);
+    bool any_unknown = false, proven_different = false;
+    for (std::size_t i = 0; i < n; ++i) {
+        bool u = false;
+        c.components[i] = (j.polar && i == 1) ? angle_match(j.g.exact[i], j.g.approx[i], j.expected.exact[i], j.expected.approx[i], u)
+                                              : exact_match(j.g.exact[i], j.g.approx[i], j.expected.exact[i], j.expected.approx[i], u);
+        c.unproven = c.unproven || u;
+        if (c.components[i] == ComponentMatch::equal) continue;
+        j.unknown_at[i] = u && c.components[i] == ComponentMatch::different;
+        if (j.unknown_at[i]) any_unknown = true;
+        else proven_different = true;
+    }
+    c.undecided = any_unknown && !proven_different;
+}
+
+/// Numeric mode: an absolute tolerance per component, decimals or not (doubles: NaN and ∞
+/// never match).
+Comparison compare_numerically(Comparison c, const Judging& j) {
+    const std::size_t n = j.expected.exact.size();
+    std::vector<ComponentMatch> m = c.components;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (m[i] == ComponentMatch::equal) continue;
+        const double allowance = numeric_tolerance(j.expected.approx[i], j.options);
+        m[i] = (j.polar && i == 1) ? approx_angle_match(j.g.approx[i], j.expected.approx[i], allowance)
+                                   : approx_match(j.g.approx[i], j.expected.approx[i], allowance);
+    }
+    c.components = m;
+    if (all_equal(m)) {
+        c.unproven = false;
+        c.undecided = false;
+        c.outcome = j.principal_ok() ? Outcome::equal : Outcome::not_principal;
+        c.by_decimals = true;
+        return c;
+    }
+    if (j.polar && c.components[0] == ComponentMatch::equal) {
+        const double sd = j.expected.approx[1] + M_PI;
+        if (c.components[1] == ComponentMatch::negated ||
+            approx_angle_match(j.g.approx[1], sd, numeric_tolerance(j.expected.approx[1], j.options)) == ComponentMatch::equal)
+            c.argument_quadrant = true;
+    }
+    c.outcome = Outcome::different;
+    return c;
+}
+
+/// The decimal rule's bound on each component its literals produce (none: unbounded).
+struct Tolerances {
+    std::vector<ComponentTolerance> of;
+    std::vector<bool> has;
+};
+
+/// Exact and auto modes: the decimal rule, component by component. A verdict when it
+/// settles the comparison; otherwise c is updated (undecided, unproven) and nullopt.
+std::optional<Comparison> compare_by_decimals(Comparison& c, const Judging& j, const AnswerDecimals& decimals, Tolerances& t) {
+    const std::size_t n = j.expected.exact.size();
+    std::vector<std::optional<Operand>> moved;
+    for (const auto& l : decimals.literals) moved.push_back(l.moved ? adapt(*l.moved, j.expected.kind) : std::nullopt);
+    std::vector<ComponentMatch> m = c.components;
+    bool unknown = false, different = false, imprecise = false, coarse = false;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (m[i] == ComponentMatch::equal) continue;  // exact: its decimals are no approximation
+        const auto tol = component_tolerance(shifts_of(j.g, i, moved, decimals));
+        if (!tol) {  // no literal produces it: judged exactly, as above
+            (j.unknown_at[i] ? unknown : different) = true;
+            continue;
+        }
+        t.of[i] = *tol;
+        t.has[i] = true;
+        bool u = false;
+        m[i] = decimal_match(j.g.exact[i], j.expected.exact[i], *tol, j.polar && i == 1, u);
+        if (m[i] == ComponentMatch::equal) {
+            if (tol->significant < 3) imprecise = true;
+            continue;
+        }
+        if (u) unknown = true;
+        else if (j.options.require_figures && too_coarse(j.expected.exact[i], tol->width) == Truth::yes) coarse = true;
+        else different = true;
+    }
+    c.components = m;
+    if (all_equal(m)) {
+        c.unproven = false;
+        c.undecided = false;
+        if (!j.principal_ok()) {
+            c.outcome = Outcome::not_principal;
+        } else if (j.options.mode == GradingMode::exact) {
+            c.outcome = Outcome::decimal_when_exact;
+        } else if (j.options.require_figures && imprecise) {
+            c.outcome = Outcome::too_imprecise;
+        } else {
+            c.outcome = Outcome::equal;
+            c.by_decimals = true;
         }
         return c;
     }
-    const Operand& g = *adapted;
-    const std::size_t n = expected.exact.size();
-    const bool polar = expected.kind == Kind::polar;
-    c.components.resize(n);
-    bool any_unknown = false, proven_different = false;
-    std::vector<bool> unknown_at(n, false);  // neither proven equal nor different
-    for (std::size_t i = 0; i < n; ++i) {
-        bool u = false;
-        c.components[i] = (polar && i == 1)
-                              ? angle_match(g.exact[i], g.approx[i], expected.exact[i], expected.approx[i], u)
-                              : exact_match(g.exact[i], g.approx[i], expected.exact[i], expected.approx[i], u);
-        c.unproven = c.unproven || u;
-        if (c.components[i] == ComponentMatch::equal) continue;
-        unknown_at[i] = u && c.components[i] == ComponentMatch::different;
-        if (unknown_at[i]) any_unknown = true;
-        else proven_different = true;
+    if (coarse && !different && !unknown && j.options.mode == GradingMode::automatic) {
+        c.outcome = Outcome::too_coarse;
+        return c;
     }
-    // undecided: nothing proven different, something not proven equal
-    c.undecided = any_unknown && !proven_different;
-    const auto principal_ok = [&] { return !(polar && options.principal) || angle_in_range(g.exact[1], *options.principal); };
+    c.undecided = unknown && !different;
+    c.unproven = c.unproven || unknown;
+    return std::nullopt;
+}
+
+/// A polar answer of the right modulus whose argument is off by π: the wrong quadrant.
+bool off_by_half_turn(const Comparison& c, const Judging& j, const Tolerances& t) {
+    if (!j.polar || c.components[0] != ComponentMatch::equal) return false;
+    if (c.components[1] == ComponentMatch::negated) return true;
+    const ex shifted = j.expected.exact[1] + Pi;
+    const double sd = j.expected.approx[1] + M_PI;
+    if (maybe_congruent(j.g.approx[1], sd) && angles_congruent(j.g.exact[1], shifted) == Truth::yes) return true;
+    return t.has[1] && within(j.g.exact[1], shifted, t.of[1].width, true) == Truth::yes;
+}
+
+}  // namespace
+
+Comparison compare(const Operand& answer, const AnswerDecimals& decimals, const Operand& expected,
+                   const EquivalenceOptions& options) {
+    const std::optional<Operand> adapted = adapt(answer, expected.kind);
+    if (!adapted || adapted->exact.size() != expected.exact.size()) return wrong_kind(answer, expected);
+    Judging j{*adapted, expected, options, expected.kind == Kind::polar, {}};
+    Comparison c;
+    compare_exactly(c, j);
     if (all_equal(c.components)) {
         c.unproven = false;
         c.undecided = false;
-        c.outcome = principal_ok() ? Outcome::equal : Outcome::not_principal;
+        c.outcome = j.principal_ok() ? Outcome::equal : Outcome::not_principal;
         return c;
     }
-
-    if (options.mode == GradingMode::numeric) {
-        // an absolute tolerance per component, decimals or not (doubles: NaN and ∞ never match)
-        std::vector<ComponentMatch> m = c.components;
-        for (std::size_t i = 0; i < n; ++i) {
-            if (m[i] == ComponentMatch::equal) continue;
-            const double allowance = numeric_tolerance(expected.approx[i], options);
-            m[i] = (polar && i == 1) ? approx_angle_match(g.approx[i], expected.approx[i], allowance)
-                                     : approx_match(g.approx[i], expected.approx[i], allowance);
-        }
-        c.components = m;
-        if (all_equal(m)) {
-            c.unproven = false;
-            c.undecided = false;
-            c.outcome = principal_ok() ? Outcome::equal : Outcome::not_principal;
-            c.by_decimals = true;
-            return c;
-        }
-        if (polar && c.components[0] == ComponentMatch::equal) {
-            const double sd = expected.approx[1] + M_PI;
-            if (c.components[1] == ComponentMatch::negated ||
-                approx_angle_match(g.approx[1], sd, numeric_tolerance(expected.approx[1], options)) == ComponentMatch::equal)
-                c.argument_quadrant = true;
-        }
-        c.outcome = Outcome::different;
-        return c;
-    }
-
-    // exact and auto: the decimal rule, component by component
-    std::vector<ComponentTolerance> tolerance(n);
-    std::vector<bool> has_tolerance(n, false);
-    bool imprecise = false, coarse = false;
-    if (decimals.any()) {
-        std::vector<std::optional<Operand>> moved;
-        for (const auto& l : decimals.literals)
-            moved.push_back(l.moved ? adapt(*l.moved, expected.kind) : std::nullopt);
-        std::vector<ComponentMatch> m = c.components;
-        bool unknown = false, different = false;
-        for (std::size_t i = 0; i < n; ++i) {
-            if (m[i] == ComponentMatch::equal) continue;  // exact: its decimals are no approximation
-            const auto t = component_tolerance(shifts_of(g, i, moved, decimals));
-            if (!t) {  // no literal produces it: judged exactly, as above
-                (unknown_at[i] ? unknown : different) = true;
-                continue;
-            }
-            tolerance[i] = *t;
-            has_tolerance[i] = true;
-            bool u = false;
-            m[i] = decimal_match(g.exact[i], expected.exact[i], *t, polar && i == 1, u);
-            if (m[i] == ComponentMatch::equal) {
-                if (t->significant < 3) imprecise = true;
-                continue;
-            }
-            if (u) unknown = true;
-            else if (options.require_figures && too_coarse(expected.exact[i], t->width) == Truth::yes) coarse = true;
-            else different = true;
-        }
-        c.components = m;
-        if (all_equal(m)) {
-            c.unproven = false;
-            c.undecided = false;
-            if (!principal_ok()) {
-                c.outcome = Outcome::not_principal;
-            } else if (options.mode == GradingMode::exact) {
-                c.outcome = Outcome::decimal_when_exact;
-            } else if (options.require_figures && imprecise) {
-                c.outcome = Outcome::too_imprecise;
-            } else {
-                c.outcome = Outcome::equal;
-                c.by_decimals = true;
-            }
-            return c;
-        }
-        if (coarse && !different && !unknown && options.mode == GradingMode::automatic) {
-            c.outcome = Outcome::too_coarse;
-            return c;
-        }
-        c.undecided = unknown && !different;
-        c.unproven = c.unproven || unknown;
-    }
-
-    if (polar && c.components[0] == ComponentMatch::equal) {
-        if (c.components[1] == ComponentMatch::negated) {
-            c.argument_quadrant = true;
-        } else {
-            const ex shifted = expected.exact[1] + Pi;
-            const double sd = expected.approx[1] + M_PI;
-            if (maybe_congruent(g.approx[1], sd) && angles_congruent(g.exact[1], shifted) == Truth::yes)
-                c.argument_quadrant = true;
-            else if (has_tolerance[1] && within(g.exact[1], shifted, tolerance[1].width, true) == Truth::yes)
-                c.argument_quadrant = true;
-        }
-    }
+    if (options.mode == GradingMode::numeric) return compare_numerically(std::move(c), j);
+    const std::size_t n = expected.exact.size();
+    Tolerances t{std::vector<ComponentTolerance>(n), std::vector<bool>(n, false)};
+    if (decimals.any())
+        if (std::optional<Comparison> settled = compare_by_decimals(c, j, decimals, t)) return std::move(*settled);
+    c.argument_quadrant = off_by_half_turn(c, j, t);
     c.outcome = Outcome::different;
     return c;
 }

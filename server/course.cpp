@@ -100,6 +100,67 @@ ordered_json solution_json(const Solution& s) {
     return j;
 }
 
+/// Students added to the roster since the course began: their links, stored hashed, and
+/// their records appended to `students` (their variants come after everyone's before).
+FreshLinks add_late_students(Storage& db, const std::string& key_text, const std::vector<Student>& late,
+                             std::vector<StudentRecord>& students) {
+    FreshLinks links;
+    links.late = true;
+    std::vector<StudentRecord> added;
+    for (std::size_t k = 0; k < late.size(); ++k) {
+        const std::string token = random_token();
+        links.students.emplace_back(late[k], token);
+        added.push_back({late[k].id, late[k].name, static_cast<int>(students.size() + k + 1), token_hash(token)});
+    }
+    db.add_students(key_text, added);
+    students.insert(students.end(), added.begin(), added.end());
+    return links;
+}
+
+/// A new course in the database: the teacher's link and one per student, stored hashed.
+FreshLinks create_course(Storage& db, const std::string& title, const Sheet& sheet, const std::string& key_text,
+                         std::vector<StudentRecord>& students, SecretHash& teacher_token) {
+    FreshLinks links;
+    links.teacher = random_token();
+    CourseRecord record{title, key_text, token_hash(links.teacher), static_cast<std::int64_t>(std::time(nullptr))};
+    for (const Variant& v : sheet.variants) {
+        const std::string token = random_token();
+        links.students.emplace_back(*v.student, token);
+        students.push_back({v.student->id, v.student->name, v.number, token_hash(token)});
+    }
+    db.create_course(record, students);
+    teacher_token = record.teacher_token;
+    return links;
+}
+
+/// One exercise of a variant as the page shows it: its statement, its parts with their
+/// points from the key, its worked solution, and what its diagram is drawn from.
+CourseExercise course_exercise(const Sheet& sheet, const Exercise& e, const std::map<std::string, CourseQuestion>& questions,
+                               const std::string& db_file) {
+    const ExerciseSpec& es = sheet.spec_of(e);
+    CourseExercise ce;
+    ce.id = es.id;
+    ce.statement_latex = e.solution.statement.latex;
+    ce.points = es.grading.points;
+    for (const PartAnswer& a : e.solution.answers) {
+        CourseExercise::Part p;
+        p.question = a.part.empty() ? es.id : es.id + "." + a.part;
+        p.label_latex = a.part.empty() ? std::string() : a.label_latex;
+        auto it = questions.find(p.question);
+        if (it == questions.end()) throw CourseError(db_file + ": question " + p.question + " is missing from the key");
+        p.points = it->second.key->options.points;
+        ce.parts.push_back(std::move(p));
+    }
+    ce.solution = solution_json(e.solution);
+    if (!e.solution.figure.solution.empty()) {
+        // what its diagram is drawn from; not the steps, most of a solution's size
+        auto drawn_from = std::make_shared<Solution>();
+        drawn_from->figure = e.solution.figure;
+        ce.worked = std::move(drawn_from);
+    }
+    return ce;
+}
+
 }  // namespace
 
 std::unique_ptr<Course> Course::open(const SheetSpec& spec, const std::vector<Student>& roster, Storage& db, const std::string& db_file,
@@ -135,33 +196,9 @@ std::unique_ptr<Course> Course::open(const SheetSpec& spec, const std::vector<St
         }
         c.teacher_token_ = stored->teacher_token;
         c.students_ = std::move(known);
-        if (!late.empty()) {
-            FreshLinks links;
-            links.late = true;
-            std::vector<StudentRecord> added;
-            for (std::size_t k = 0; k < late.size(); ++k) {
-                const std::string token = random_token();
-                links.students.emplace_back(late[k], token);
-                added.push_back({late[k].id, late[k].name, static_cast<int>(c.students_.size() + k + 1), token_hash(token)});
-            }
-            db.add_students(key_text, added);
-            c.students_.insert(c.students_.end(), added.begin(), added.end());
-            fresh = std::move(links);
-        }
+        if (!late.empty()) fresh = add_late_students(db, key_text, late, c.students_);
     } else {
-        FreshLinks links;
-        links.teacher = random_token();
-        CourseRecord record{spec.title, key_text, token_hash(links.teacher), static_cast<std::int64_t>(std::time(nullptr))};
-        std::vector<StudentRecord> students;
-        for (const Variant& v : sheet.variants) {
-            const std::string token = random_token();
-            links.students.emplace_back(*v.student, token);
-            students.push_back({v.student->id, v.student->name, v.number, token_hash(token)});
-        }
-        db.create_course(record, students);
-        c.teacher_token_ = record.teacher_token;
-        c.students_ = std::move(students);
-        fresh = std::move(links);
+        fresh = create_course(db, spec.title, sheet, key_text, c.students_, c.teacher_token_);
     }
     for (std::size_t i = 0; i < c.students_.size(); ++i) c.student_index_[c.students_[i].id] = i;
 
@@ -178,28 +215,8 @@ std::unique_ptr<Course> Course::open(const SheetSpec& spec, const std::vector<St
             if (v.number == 1) c.question_ids_.push_back(q.id);
         }
         for (const Exercise& e : v.exercises) {
-            const ExerciseSpec& es = sheet.spec_of(e);
-            CourseExercise ce;
-            ce.id = es.id;
-            ce.statement_latex = e.solution.statement.latex;
-            ce.points = es.grading.points;
-            for (const PartAnswer& a : e.solution.answers) {
-                CourseExercise::Part p;
-                p.question = a.part.empty() ? es.id : es.id + "." + a.part;
-                p.label_latex = a.part.empty() ? std::string() : a.label_latex;
-                auto it = questions.find(p.question);
-                if (it == questions.end()) throw CourseError(db_file + ": question " + p.question + " is missing from the key");
-                p.points = it->second.key->options.points;
-                cv.question_exercise[p.question] = cv.exercises.size();
-                ce.parts.push_back(std::move(p));
-            }
-            ce.solution = solution_json(e.solution);
-            if (!e.solution.figure.solution.empty()) {
-                // what its diagram is drawn from; not the steps, most of a solution's size
-                auto drawn_from = std::make_shared<Solution>();
-                drawn_from->figure = e.solution.figure;
-                ce.worked = std::move(drawn_from);
-            }
+            CourseExercise ce = course_exercise(sheet, e, questions, db_file);
+            for (const CourseExercise::Part& p : ce.parts) cv.question_exercise[p.question] = cv.exercises.size();
             cv.exercises.push_back(std::move(ce));
         }
         c.variants_.push_back(std::move(cv));
