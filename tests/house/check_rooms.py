@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The house's rules, read from the source: each room includes and links only rooms below it,
-and every exception the project throws is a hamilton::Error. The build holds the include
+every exception the project throws is a hamilton::Error, the drawing code never goes back to
+the families or the algebra, and no function is longer than 80 lines. The build holds the include
 arrows too (CMakeLists.txt, hamilton_room); this says which arrows are allowed, so a link
 added up the house fails here. Exit 0 when all hold; otherwise one line per breach, exit 1."""
 import pathlib
@@ -36,6 +37,56 @@ BARE_THROW = re.compile(r"\bthrow\s+std::")
 FOREIGN_BASE = re.compile(r"(class|struct)\s+\w+\s*(final\s*)?:\s*(public\s+)?std::(\w+_)?(exception|error|argument|range)\b")
 
 
+MAX_FUNCTION_LINES = 80
+FUNCTION_HEAD = re.compile(r"\)\s*(const)?\s*(noexcept)?\s*(override)?\s*(mutable)?\s*(->\s*[\w:<>,\s\*&]+)?$")
+CONTROL = re.compile(r"\b(if|for|while|switch|catch|do|else|try|namespace|class|struct|enum|union)\b")
+
+
+def closing(s, i):
+    """The index of the brace that closes s[i] == '{', strings, characters and comments skipped."""
+    depth, j = 0, i
+    while j < len(s):
+        c = s[j]
+        if c in "\"'":
+            raw = c == '"' and s[j - 1] == "R" and s[j + 1] == "("
+            if raw:
+                j = s.index(')"', j) + 2
+                continue
+            j += 1
+            while s[j] != c:
+                j += 2 if s[j] == "\\" else 1
+        elif s.startswith("//", j):
+            j = s.index("\n", j)
+            continue
+        elif s.startswith("/*", j):
+            j = s.index("*/", j) + 2
+            continue
+        elif c == "{":
+            depth += 1
+        elif c == "}":
+            depth -= 1
+            if depth == 0:
+                return j
+        j += 1
+    return len(s) - 1
+
+
+def long_functions(text):
+    """(line, length) of every function or lambda body longer than MAX_FUNCTION_LINES."""
+    out, i = [], 0
+    while (j := text.find("{", i)) >= 0:
+        before = text[max(0, j - 300):j].rstrip()
+        if FUNCTION_HEAD.search(before):
+            head = before[max(before.rfind(";"), before.rfind("{"), before.rfind("}")) + 1:].split("(")[0].split()
+            if head and not CONTROL.search(head[-1]):
+                k = closing(text, j)
+                n = text.count("\n", j, k) + 1
+                if n > MAX_FUNCTION_LINES:
+                    out.append((text.count("\n", 0, j) + 1, n))
+        i = j + 1
+    return out
+
+
 def sources(room):
     d = ROOT / room
     return sorted(p for p in d.iterdir() if p.suffix in (".h", ".cpp"))
@@ -48,6 +99,8 @@ def main():
         for path in sources(room):
             checked += 1
             rel = path.relative_to(ROOT)
+            for line, n in long_functions(path.read_text(encoding="utf-8")):
+                breaches.append(f"{rel}:{line}: a function of {n} lines; split it (at most {MAX_FUNCTION_LINES})")
             for n, text in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
                 m = INCLUDE.match(text)
                 if m and m.group(1) in ROOMS and m.group(1) != room and m.group(1) not in allowed:
