@@ -10,6 +10,7 @@
 #include "grader/cells.h"
 #include "grader/check.h"
 #include "grader/compare.h"
+#include "generator/class_summary.h"
 #include "generator/pdf.h"
 #include "grader/grade.h"
 #include "grader/summary.h"
@@ -139,7 +140,7 @@ int write_summary(const GradeReport& report, const AnswerKey& key, const std::st
     const std::vector<QuestionSummary> summary = summarise(report);
     const fs::path d(dir);
     write_file_atomically(d / "summary.csv", [&](std::ostream& out) { write_summary_csv(summary, out); });
-    write_file_atomically(d / "summary.tex", summary_latex(summary, key.title));
+    write_file_atomically(d / "summary.tex", class_summary_latex(summary_json(summary, key.title)));
     // no references to resolve: one pdflatex pass, not latexmk's two
     if (const std::string error = build_pdf_single_pass(d, "summary.tex"); !error.empty()) {
         std::cerr << "hamilton grade: " << (d / "summary.pdf").string() << " not built: " << error << "\n";

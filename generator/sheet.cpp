@@ -221,7 +221,9 @@ fs::path Templates::default_dir() { return fs::path(HAMILTON_TEMPLATE_DIR); }
 
 namespace {
 
-std::string read_file(const fs::path& p) {
+}  // namespace
+
+std::string read_template(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     if (!in) throw TemplateError(p.string() + ": cannot open the template: " + std::strerror(errno));
     std::ostringstream ss;
@@ -229,15 +231,13 @@ std::string read_file(const fs::path& p) {
     return ss.str();
 }
 
-}  // namespace
-
 Templates Templates::load(const fs::path& dir) {
     Templates t;
-    t.sheet = read_file(dir / "sheet.tex");
-    t.solutions = read_file(dir / "solutions.tex");
+    t.sheet = read_template(dir / "sheet.tex");
+    t.solutions = read_template(dir / "solutions.tex");
     // a teacher's directory of templates from before the answer table may not have one
     std::error_code ec;
-    t.answers = read_file(fs::exists(dir / "answers.tex", ec) ? dir / "answers.tex" : default_dir() / "answers.tex");
+    t.answers = read_template(fs::exists(dir / "answers.tex", ec) ? dir / "answers.tex" : default_dir() / "answers.tex");
     return t;
 }
 
@@ -362,7 +362,9 @@ data exercise_data(const Sheet& sheet, const Exercise& e, std::size_t number, bo
     return d;
 }
 
-std::string render(const std::string& tmpl_text, const std::string& name, const data& d) {
+}  // namespace
+
+std::string render_template(const std::string& tmpl_text, const std::string& name, const data& d) {
     // The templates use << >> for tags, so TeX's braces stay plain TeX. A template may
     // set its own delimiters by starting with a {{=… …=}} tag.
     const std::string text = tmpl_text.rfind("{{=", 0) == 0 ? tmpl_text : "{{=<< >>=}}" + tmpl_text;
@@ -377,6 +379,8 @@ std::string render(const std::string& tmpl_text, const std::string& name, const 
     return out;
 }
 
+namespace {
+
 std::string render_variant(const Sheet& sheet, const Variant& v, const std::string& tmpl, const std::string& name,
                            bool solutions) {
     data d = header_data(sheet, v);
@@ -384,7 +388,7 @@ std::string render_variant(const Sheet& sheet, const Variant& v, const std::stri
     std::size_t number = 1;
     for (const Exercise& e : v.exercises) exercises.push_back(exercise_data(sheet, e, number++, solutions));
     d.set("exercises", exercises);
-    return render(tmpl, name, d);
+    return render_template(tmpl, name, d);
 }
 
 }  // namespace
@@ -394,7 +398,7 @@ std::string template_preamble(const std::string& tmpl_text) {
     if (marker == std::string::npos) return "";
     const std::size_t end = tmpl_text.find('\n', marker);
     try {
-        return render(tmpl_text.substr(0, end == std::string::npos ? tmpl_text.size() : end + 1), "", data{});
+        return render_template(tmpl_text.substr(0, end == std::string::npos ? tmpl_text.size() : end + 1), "", data{});
     } catch (const std::exception&) {
         return "";  // a section that the marker cuts in two: the files will tell
     }
@@ -507,7 +511,7 @@ std::string render_answer_table(const Sheet& sheet, const Templates& t) {
         tables.push_back(table);
     }
     d.set("tables", tables);
-    return render(t.answers, "answers.tex", d);
+    return render_template(t.answers, "answers.tex", d);
 }
 
 std::vector<OutputFile> sheet_files(const Sheet& sheet, const Templates& t) {

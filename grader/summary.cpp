@@ -1,7 +1,6 @@
-// The class summary: counted from the graded report, written as CSV and as pgfplots charts.
+// The class summary: counted from the graded report, written as CSV and as data for its document.
 #include "grader/summary.h"
 
-#include "algebra/format.h"
 #include "common/number_format.h"
 #include "families/feedback.h"
 #include "grader/cells.h"
@@ -9,6 +8,8 @@
 #include <algorithm>
 #include <map>
 #include <ostream>
+#include <nlohmann/json.hpp>
+
 #include <sstream>
 
 namespace hamilton {
@@ -16,7 +17,6 @@ namespace hamilton {
 namespace {
 
 constexpr std::size_t kCommonWrong = 3;
-constexpr std::size_t kShownAnswerLength = 40;
 
 /// The contract's codes in the contract's order (families/feedback.h), for stable columns.
 const std::vector<std::string>& all_codes() {
@@ -40,16 +40,6 @@ std::size_t bin_of(double score, double max) {
     return f <= 0.25 ? 1 : f <= 0.5 ? 2 : f <= 0.75 ? 3 : 4;
 }
 
-/// A typed answer for the PDF: cut short, and ASCII only (a student's emoji must not stop
-/// pdflatex; the CSV keeps the answer as typed).
-std::string shorten(const std::string& s) {
-    std::string out;
-    for (unsigned char c : s.substr(0, kShownAnswerLength)) {
-        if (c < 0x80) out += static_cast<char>(c < 0x20 ? ' ' : c);
-        else if ((c & 0xC0) != 0x80) out += '?';
-    }
-    return s.size() > kShownAnswerLength ? out + "..." : out;
-}
 
 }  // namespace
 
@@ -123,52 +113,22 @@ void write_summary_csv(const std::vector<QuestionSummary>& summary, std::ostream
     }
 }
 
-std::string summary_latex(const std::vector<QuestionSummary>& summary, const std::string& title) {
-    std::ostringstream t;
-    t << "% hamilton grade --summary: the class at a glance (pgfplots).\n"
-      << "\\documentclass[11pt,a4paper]{article}\n\\usepackage[T1]{fontenc}\n\\usepackage[utf8]{inputenc}\n"
-      << "\\usepackage[margin=2cm]{geometry}\n\\usepackage{pgfplots}\n\\pgfplotsset{compat=1.18}\n"
-      << "\\usepackage{needspace}\n\\setlength{\\parindent}{0pt}\n\\begin{document}\n"
-      << "{\\Large\\bfseries " << latex_escape(title.empty() ? "Class summary" : title) << " --- class summary\\par}\\medskip\n";
-    for (const QuestionSummary& qs : summary) {
-        t << "\\needspace{7cm}\\subsection*{" << latex_escape(qs.question) << "}\n"
-          << qs.answered << " of " << qs.students << " answered; mean score " << format_decimal(qs.mean_score) << " of "
-          << format_decimal(qs.max) << "; " << format_decimal(100 * qs.share_correct, 1) << "\\,\\% correct.\\par\\smallskip\n";
-        if (qs.answered == 0) {
-            t << "Nobody answered this question.\\par\n";
-            continue;
-        }
-        // the score distribution; integer ticks, and room above the tallest bar for its count
-        const std::size_t tallest = *std::max_element(qs.score_bins.begin(), qs.score_bins.end());
-        t << "\\begin{tikzpicture}[baseline=(current bounding box.north)]\n\\begin{axis}[ybar, width=7.5cm, height=4.5cm, ymin=0, ymax="
-          << static_cast<double>(tallest) * 1.3 + 0.5 << ", ytick distance=" << std::max<std::size_t>(1, (tallest + 3) / 4)
-          << ", bar width=12pt, symbolic x coords={0,25,50,75,100}, xtick=data,"
-          << " xticklabels={0, 1--25, 26--50, 51--75, 76--100}, xticklabel style={font=\\footnotesize},"
-          << " xlabel={\\% of the marks}, ylabel={students}, title={scores}, nodes near coords, enlarge x limits=0.15]\n"
-          << "\\addplot coordinates {";
-        const char* bins[5] = {"0", "25", "50", "75", "100"};
-        for (std::size_t b = 0; b < 5; ++b) t << "(" << bins[b] << "," << qs.score_bins[b] << ") ";
-        t << "};\n\\end{axis}\n\\end{tikzpicture}\\hfill\n";
-        // the feedback codes
-        if (!qs.feedback.empty()) {
-            t << "\\begin{tikzpicture}[baseline=(current bounding box.north)]\n\\begin{axis}[xbar, width=7cm, height=" << 1.6 + 0.55 * static_cast<double>(qs.feedback.size())
-              << "cm, xmin=0, bar width=8pt, symbolic y coords={";
-            for (std::size_t k = 0; k < qs.feedback.size(); ++k) t << (k ? "," : "") << qs.feedback[k].first;
-            t << "}, ytick=data, title={feedback}, nodes near coords, enlarge y limits=0.2,"
-              << " yticklabel style={font=\\footnotesize\\ttfamily}]\n\\addplot coordinates {";
-            for (const auto& [code, n] : qs.feedback) t << "(" << n << "," << code << ") ";
-            t << "};\n\\end{axis}\n\\end{tikzpicture}\n";
-        }
-        if (!qs.common_wrong.empty()) {
-            t << "\\par\\smallskip Most common wrong answers: ";
-            for (std::size_t k = 0; k < qs.common_wrong.size(); ++k)
-                t << (k ? "; " : "") << "\\texttt{" << latex_escape(shorten(qs.common_wrong[k].first)) << "} ("
-                  << qs.common_wrong[k].second << ")";
-            t << ".\\par\n";
-        }
-    }
-    t << "\\end{document}\n";
-    return t.str();
+nlohmann::ordered_json summary_json(const std::vector<QuestionSummary>& summary, const std::string& title) {
+    nlohmann::ordered_json j;
+    j["title"] = title;
+    nlohmann::ordered_json questions = nlohmann::ordered_json::array();
+    for (const QuestionSummary& qs : summary)
+        questions.push_back({{"question", qs.question},
+                             {"students", qs.students},
+                             {"answered", qs.answered},
+                             {"max", qs.max},
+                             {"mean_score", qs.mean_score},
+                             {"share_correct", qs.share_correct},
+                             {"score_bins", qs.score_bins},
+                             {"feedback", qs.feedback},
+                             {"common_wrong", qs.common_wrong}});
+    j["questions"] = std::move(questions);
+    return j;
 }
 
 }  // namespace hamilton

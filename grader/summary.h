@@ -1,8 +1,10 @@
 // The class at a glance: per question how many answered, how well, which mistakes, and the
-// wrong answers typed most often; as summary.csv and as the LaTeX of summary.pdf (pgfplots).
+// wrong answers typed most often; as summary.csv and as data for summary.pdf.
 #pragma once
 
 #include "grader/grade.h"
+
+#include <nlohmann/json_fwd.hpp>
 
 #include <iosfwd>
 #include <string>
@@ -29,8 +31,9 @@ std::vector<QuestionSummary> summarise(const GradeReport& report);
 /// question,students,answered,mean_score,max,share_correct,<every code that occurs…>,wrong_1,wrong_2,wrong_3
 void write_summary_csv(const std::vector<QuestionSummary>& summary, std::ostream& out);
 
-/// A LaTeX document (pgfplots): per question a bar chart of the score distribution and one of
-/// the feedback codes, and the most common wrong answers (escaped: they are students' text).
-std::string summary_latex(const std::vector<QuestionSummary>& summary, const std::string& title);
+/// The same counts as data, for the document generator/class_summary.h typesets:
+/// {"title", "questions": [{"question", "students", "answered", "max", "mean_score",
+/// "share_correct", "score_bins", "feedback": [[code, n]…], "common_wrong": [[answer, n]…]}]}.
+nlohmann::ordered_json summary_json(const std::vector<QuestionSummary>& summary, const std::string& title);
 
 }  // namespace hamilton

@@ -5,6 +5,7 @@
 #include "key/sheet_key.h"
 #include "grader/cells.h"
 #include "grader/grade.h"
+#include "generator/class_summary.h"
 #include "grader/summary.h"
 #include "grader_support.h"
 
@@ -198,7 +199,7 @@ TEST_CASE("class: the summary counts answers, scores and feedback per question, 
     CHECK(csv.str().find("q1,3,3,0.6667,2,0.3333,") != std::string::npos);
     // a student's text reaches the PDF escaped
     const GradeReport hostile = grade_text("student,question,answer\nann,q1,\\input{/etc/passwd}\n");
-    const std::string tex = summary_latex(summarise(hostile), "t");
+    const std::string tex = class_summary_latex(summary_json(summarise(hostile), "t"));
     CHECK(tex.find("\\input{/etc") == std::string::npos);
     CHECK(tex.find("\\textbackslash{}input") != std::string::npos);
 }
