@@ -9,6 +9,7 @@
 #include "families/steps.h"
 #include "grader/cells.h"
 #include "grader/check.h"
+#include "grader/check_request.h"
 #include "grader/compare.h"
 #include "generator/class_summary.h"
 #include "generator/pdf.h"
@@ -54,72 +55,18 @@ struct CheckOptions {
 };
 
 int run_check(const CheckOptions& o, const CLI::App& cmd) {
-    if (o.family.empty()) throw UsageError("name a family (see `hamilton families`)");
-    const Family& family = family_or_usage_error(o.family);
-    Params params = parse_assignments(o.params);
-    std::string part_name = o.part;  // the part as the family spells it
-    const auto infos = family.params();
-    for (auto& [name, value] : params) {
-        bool known = false;
-        for (const auto& p : infos) known = known || p.name == name;
-        if (!known) {
-            std::vector<std::string> names;
-            for (const auto& p : infos) names.push_back(p.name);
-            throw UsageError("unknown parameter \"" + name + "\" for " + std::string(family.name()) +
-                             " (parameters: " + join(names, ", ") + ")");
-        }
-        value = strip_quotes(value);
-    }
-
-    std::vector<PartInfo> parts;
-    try {
-        parts = family.parts_for(params);
-    } catch (const ParamError&) {
-        parts = family.parts();  // the parameter's own error comes with the grading below
-    }
-    const bool single = parts.size() == 1 && parts[0].name.empty();
-    std::vector<std::string> part_names;
-    for (const auto& p : parts) part_names.push_back(p.name);
-    const bool step_part = cmd.count("--part") && family.steps().find(o.part);  // asked in steps (ask: steps)
-    if (single && cmd.count("--part") && !step_part)
-        throw UsageError(std::string(family.name()) + " has no parts; leave out --part");
-    if (!single && !step_part) {
-        if (!cmd.count("--part"))
-            throw UsageError(std::string(family.name()) + " has parts " + join(part_names, ", ") +
-                             ": choose one with --part");
-        // part names match case-insensitively, as question ids do in grade (--part Area)
-        bool known = false;
-        for (const auto& n : part_names)
-            if (lower(n) == lower(o.part)) {
-                known = true;
-                part_name = n;
-            }
-        if (!known)
-            throw UsageError(std::string(family.name()) + " has no part \"" + o.part + "\" (parts: " +
-                             join(part_names, ", ") + ")");
-    }
-
-    // the flags, by the one reader of grading options
-    GradingOptions options;
-    for (const auto& [flag, value] : {std::pair<std::string, const std::string*>{"mode", &o.mode}, {"form", &o.form},
-                                      {"tolerance", &o.tolerance}})
-        if (cmd.count("--" + flag))
-            if (auto why = set_grading_option(options, flag, *value)) throw UsageError("--" + flag + ": " + *why);
-    if (cmd.count("--tolerance")) {
-        if (cmd.count("--mode") && options.mode != GradingMode::numeric)
-            throw UsageError("--tolerance applies to --mode numeric only");
-        options.mode = GradingMode::numeric;
-    }
+    CheckRequest request;
+    if (!o.family.empty()) request.family = &family_or_usage_error(o.family);
+    request.params = parse_assignments(o.params);
+    for (auto& [name, value] : request.params) value = strip_quotes(value);
+    if (cmd.count("--part")) request.part = o.part;
+    if (cmd.count("--mode")) request.mode = o.mode;
+    if (cmd.count("--form")) request.form = o.form;
+    if (cmd.count("--tolerance")) request.tolerance = o.tolerance;
+    const CheckQuestion checked = prepare_check(request);
     if (!cmd.count("--answer")) throw UsageError("give the answer to grade with --answer \"…\"");
-
-    std::shared_ptr<const PreparedQuestion> question;
-    try {
-        question = prepare_question(family, params, single ? std::string() : part_name);
-    } catch (const ParamError& e) {
-        throw UsageError(std::string(family.name()) + ": " + e.param() + ": " + e.what());
-    } catch (const LookupError& e) {
-        throw UsageError(e.what());
-    }
+    const std::shared_ptr<const PreparedQuestion>& question = checked.question;
+    const GradingOptions& options = checked.options;
     const Verdict v = check_answer(*question, options, o.answer);
     if (o.json) {
         std::cout << check_json(v).dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";

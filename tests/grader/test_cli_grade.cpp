@@ -131,6 +131,21 @@ TEST_CASE("cli check: parts, modes, tolerance and answers that start with a minu
     CHECK(with({"--part", "area", "--answer", "1", "--tolerance", "-1"}).status == 2);
 }
 
+TEST_CASE("cli check: --part names a step of a single-answer family (regression: it graded the final answer)") {
+    // rotation.point has one answer, and in steps q, q⁻¹, q r and the point; q of 90° about z is (√2 + √2 k)/2
+    const std::vector<std::string> point = {"check", "rotation.point", "point=(1,2,3)", "axis=(0,0,1)", "angle=90deg"};
+    auto with = [&](std::vector<std::string> extra) {
+        std::vector<std::string> a = point;
+        a.insert(a.end(), extra.begin(), extra.end());
+        return run_hamilton(a);
+    };
+    CHECK(with({"--part", "q", "--answer", "sqrt(2)/2 + sqrt(2)/2 k"}).out.rfind("correct", 0) == 0);
+    CHECK(with({"--part", "point", "--answer", "(-2, 1, 3)"}).out.rfind("correct", 0) == 0);
+    CHECK(with({"--answer", "(-2, 1, 3)"}).out.rfind("correct", 0) == 0);
+    CHECK(with({"--part", "q", "--answer", "(-2, 1, 3)"}).out.rfind("correct", 0) != 0);
+    CHECK(with({"--part", "A", "--answer", "1"}).status == 2);  // no parts, and no such step
+}
+
 TEST_CASE("cli check: usage errors are exit 2 with one line; a bad answer is a verdict") {
     const Run unknown = run_hamilton({"check", "quaternion.nonsense", "--answer", "1"});
     CHECK(unknown.status == 2);
