@@ -250,9 +250,9 @@ double extent(const std::vector<V3>& fit) {
 
 Sketch space(std::vector<V3> fit) { return Sketch(Scene::Kind::space, std::move(fit)); }
 
-/// The frame turned by each orientation. One frame: x', y', z' with the rotation's axis and
-/// the path of one axis tip through θ. Several (slerp): the turned x-axis of each, labelled,
-/// and the path its tip takes from the first to the last.
+/// The frame turned by each orientation. One frame: x', y', z', and in the solutions the
+/// rotation's axis and the path of one axis tip through θ. Several (slerp): the turned x-axis
+/// of each, labelled, and the path its tip takes from the first to the last.
 Scene frames_scene(const Figure& fig, const ParamSet& ps, bool answer) {
     std::vector<Orientation> all = fig.orientations(ps);
     std::vector<Orientation> shown;
@@ -267,7 +267,9 @@ Scene frames_scene(const Figure& fig, const ParamSet& ps, bool answer) {
         const V3 n = s_half > 1e-9 ? (sign / s_half) * q.u : V3{0, 0, 1};
         Sketch sp = space({{1.25, 1.25, 1.25}});
         sp.scene().lines = sp.scene().circles = {n};
-        if (s_half > 1e-9) {
+        // the axis and the angle are worked out from q, and asked (rotation.axis_angle): the
+        // problem sheet shows the frame alone
+        if (answer && s_half > 1e-9) {
             const double theta = 2 * std::atan2(s_half, sign * q.w);
             sp.rotation_axis(n, "\\hat n");
             // the tip of the coordinate axis furthest from n, carried round it

@@ -9,6 +9,7 @@
 
 #include "tests/test_support.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -147,5 +148,28 @@ TEST_CASE("diagram: an exercise asked in steps keeps its pictures, the image whe
         }
         // the image is drawn in the solution only
         CHECK(diagram_svg(steps, DiagramMode::solution) != diagram_svg(steps, DiagramMode::problem));
+    }
+}
+
+TEST_CASE("diagram: a problem sheet's frame shows the frame alone, never the axis or angle worked out from it (issue 24: Ex 33 drew n and 120 degrees, the parts it asks)") {
+    for (const char* name : {"rotation.axis_angle", "rotation.from_matrix"}) {
+        CAPTURE(name);
+        const Family* f = find_family(name);
+        REQUIRE(f != nullptr);
+        for (int n = 0; n < 20; ++n) {
+            Rng rng(derive_seed(3, n, name));
+            const Solution s = f->solve(f->draw(rng));
+            const auto has = [](const Scene& sc, Mark::Kind k) {
+                return std::any_of(sc.marks.begin(), sc.marks.end(), [k](const Mark& m) { return m.kind == k; });
+            };
+            REQUIRE(s.figure.problem.kind == Scene::Kind::space);
+            CHECK_FALSE(has(s.figure.problem, Mark::Kind::axis));
+            CHECK_FALSE(has(s.figure.problem, Mark::Kind::path));
+            // the solutions show them, unless the rotation is the identity
+            if (has(s.figure.solution, Mark::Kind::axis)) CHECK(has(s.figure.solution, Mark::Kind::path));
+            const std::string svg = diagram_svg(s, DiagramMode::problem);
+            CHECK(svg.find("n̂") == std::string::npos);
+            CHECK(svg.find("°") == std::string::npos);
+        }
     }
 }
