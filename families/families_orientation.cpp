@@ -120,6 +120,7 @@ Solution axis_angle_solution(const ParamSet& p) {
                   inline_math(sym("[0, pi]", "[0, \\pi]")) + prose(".");
     s.steps = std::move(steps);
     s.answers = {{"axis", point_value(a.axis)}, {"angle", Value::scalar(a.theta)}};
+    if (a.identity) s.answers[0].rule = "any unit axis";  // rotation.axis_angle accepts every one
     return s;
 }
 

@@ -45,6 +45,10 @@ struct PartAnswer {
     /// everywhere (show_answer), marked `"unit": "deg"` in the key, and a bare number typed
     /// for it is read in degrees. The value stays in radians.
     bool degrees = false;
+    /// When a rule makes other answers right too, the rule in a few words ("any unit axis", for
+    /// the identity rotation's axis): the answer table says it beside the value shown, and the
+    /// Moodle export, whose number fields hold one value, leaves the part's fields out.
+    std::string rule = {};
 };
 
 /// How an answer is shown: its value, or for an angle asked in degrees the angle in degrees (170°).

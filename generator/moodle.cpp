@@ -266,6 +266,8 @@ std::vector<MoodleField> moodle_fields(const Sheet& sheet, const Exercise& e) {
     const GradingOptions& g = sheet.spec_of(e).grading;
     std::vector<MoodleField> out;
     for (const PartAnswer& a : e.solution.answers) {
+        // a number field holds one value: a part that a rule makes right in many ways is left out
+        if (!a.rule.empty()) continue;
         const std::vector<std::string> labels = component_labels(a.value.kind);
         for (std::size_t k = 0; k < a.value.components.size(); ++k) {
             MoodleField f;
@@ -312,8 +314,11 @@ std::string moodle_question_html(const Sheet& sheet, const Exercise& e) {
     std::size_t next = 0;
     if (!e.solution.has_parts()) {
         const Value& v = e.solution.answers.at(0).value;
+        const std::string& rule = e.solution.answers.at(0).rule;
         // a table may not stand inside <p>
-        if (v.kind == Kind::matrix)
+        if (!rule.empty())
+            out += "<p>" + markup_escape(rule) + ": not marked here</p>\n";
+        else if (v.kind == Kind::matrix)
             out += "<div>\\(R =\\) " + answer_fields_html(v, fields, next, argument) + "</div>\n";
         else
             out += "<p>" + answer_fields_html(v, fields, next, argument) + "</p>\n";
@@ -325,7 +330,8 @@ std::string moodle_question_html(const Sheet& sheet, const Exercise& e) {
             out += std::string("<") + tag + ">";
             if (k < 26) out += std::string("(") + letters[k] + ") ";
             out += "\\(" + tex_html(part_symbol_latex(a)) + " =\\) ";
-            out += answer_fields_html(a.value, fields, next, argument) + "</" + tag + ">\n";
+            if (!a.rule.empty()) out += markup_escape(a.rule) + ": not marked here</" + tag + ">\n";
+            else out += answer_fields_html(a.value, fields, next, argument) + "</" + tag + ">\n";
         }
     }
     const int places = decimal_places_for(sheet.spec_of(e).grading);

@@ -434,6 +434,26 @@ std::string cm(double x) {
 
 }  // namespace
 
+namespace {
+
+/// Part k of exercise i in variants from … to−1: each the answer as the key has it, and the
+/// rule that makes other answers right too, when there is one ("any unit axis").
+list answer_cells(const Sheet& sheet, std::size_t from, std::size_t to, std::size_t i, std::size_t k) {
+    list cells;
+    for (std::size_t v = from; v < to; ++v) {
+        const std::vector<PartAnswer>& answers = sheet.variants[v].exercises.at(i).solution.answers;
+        data c;
+        c.set("answer", k < answers.size() ? trim_latex(show_answer(answers[k]).latex) : std::string());
+        const std::string rule = k < answers.size() ? answers[k].rule : std::string();
+        c.set("rule", prose_latex(rule));
+        c.set("has_rule", !rule.empty());
+        cells.push_back(c);
+    }
+    return cells;
+}
+
+}  // namespace
+
 std::string render_answer_table(const Sheet& sheet, const Templates& t) {
     if (sheet.variants.empty()) throw InternalError("render_answer_table(): a sheet without variants");
     // the narrowest column that holds every answer's widest unbreakable piece, and the
@@ -496,14 +516,7 @@ std::string render_answer_table(const Sheet& sheet, const Templates& t) {
                 row.set("part", e.solution.has_parts() ? std::string("(") + letters[k % 26] + ")~\\(" +
                                                              part_symbol_latex(parts[k]) + "\\)"
                                                        : std::string());
-                list cells;
-                for (std::size_t v = from; v < to; ++v) {
-                    const std::vector<PartAnswer>& answers = sheet.variants[v].exercises.at(i).solution.answers;
-                    data c;
-                    c.set("answer", k < answers.size() ? trim_latex(show_answer(answers[k]).latex) : std::string());
-                    cells.push_back(c);
-                }
-                row.set("cells", cells);
+                row.set("cells", answer_cells(sheet, from, to, i, k));
                 rows.push_back(row);
             }
         }

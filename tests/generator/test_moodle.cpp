@@ -252,6 +252,30 @@ TEST_CASE("moodle: category paths escape slashes as Moodle does") {
     CHECK(html.find("{1:NUMERICAL:=3:0.0005} \\(+\\) {1:NUMERICAL:=0:0.0005}\\(\\,i\\)") != std::string::npos);
 }
 
+TEST_CASE("moodle and the answer table: the identity rotation's axis, which any unit axis answers, has no number fields and says so (issue 24)") {
+    const SheetSpec spec = parse_spec("title: Identity\nseed: 1\nexercises:\n  - id: aa\n    family: rotation.axis_angle\n"
+                                      "    params: {q: \"1\"}\n  - id: ab\n    family: rotation.axis_angle\n"
+                                      "    params: {q: \"-1/2+1/2i+1/2j+1/2k\"}\n",
+                                      "t.yaml");
+    const Sheet sheet = build_sheet(spec);
+    const Exercise& identity = sheet.variants[0].exercises[0];
+    REQUIRE(identity.solution.answers.at(0).rule == "any unit axis");
+    const std::vector<MoodleField> fields = moodle_fields(sheet, identity);
+    REQUIRE(fields.size() == 1);  // θ alone
+    CHECK(fields[0].part == "angle");
+    CHECK(moodle_question_html(sheet, identity).find("any unit axis: not marked here") != std::string::npos);
+    // a turn that is not the identity keeps its axis fields
+    const Exercise& turn = sheet.variants[0].exercises[1];
+    CHECK(turn.solution.answers.at(0).rule.empty());
+    CHECK(moodle_fields(sheet, turn).size() == 4);
+    // the markers' table says the rule beside the axis it shows
+    std::string answers;
+    for (const OutputFile& f : sheet_files(sheet, Templates::load(Templates::default_dir())))
+        if (f.name == "answers.tex") answers = f.content;
+    CHECK(answers.find("\\((0, 0, 1)\\) {\\footnotesize(any unit axis)}") != std::string::npos);
+    CHECK(answers.find("(any unit axis)") == answers.rfind("(any unit axis)"));  // once: the identity only
+}
+
 TEST_CASE("moodle: a component that is 0, though not written as 0, is written 0") {
     SheetSpec spec = parse_spec(
         "title: Zero\nseed: 1\nexercises:\n  - id: q1\n    family: complex.add\n    params: {z: \"1+i\", w: \"2-i\"}\n",
