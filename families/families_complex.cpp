@@ -505,6 +505,13 @@ long power_exponent(const ParamSet& p) {
     return ex_to<numeric>(n).to_long();
 }
 
+/// r(cos θ + i sin θ) written out, and for r = 1 without the 1: cos θ + i sin θ.
+Formula polar_written(const ex& r, const Formula& angle) {
+    const Formula turn = sym("cos(", "\\cos ") + angle + sym(") + i sin(", " + i\\sin ") + angle + sym(")", "");
+    if (canonical(r - 1).is_zero()) return turn;
+    return show(r) + sym(" (", "\\left(") + turn + sym(")", "\\right)");
+}
+
 /// The pieces of De Moivre's zⁿ = rⁿ(cos nθ + i sin nθ), θ in [0, 2π).
 struct DeMoivre {
     ex r, rn, ntheta;
@@ -530,8 +537,7 @@ C de_moivre_steps(const ex& r, const ex& theta, long n, std::vector<Step>& steps
                                line(sym(ns + " theta", ns + "\\theta"), show(ntheta))},
                               Value::polar(rn, ntheta)));
     steps.push_back(make_step(prose("Back to ") + inline_math(sym("x + yi")),
-                              {line(zn, show(rn) + sym(" (cos(", "\\left(\\cos ") + show(ntheta) +
-                                        sym(") + i sin(", " + i\\sin ") + show(ntheta) + sym("))", "\\right)")),
+                              {line(zn, polar_written(rn, show(ntheta))),
                                cont(show_complex(re, im))},
                               complex_value(re, im)));
     return {re, im};
@@ -664,9 +670,7 @@ Solution roots_solution(const ParamSet& p) {
         const auto i = static_cast<std::size_t>(k);
         const std::string ks = std::to_string(k);
         const Formula a = show(roots.angles[i]);
-        root_lines.push_back(line(sym("w_" + ks, "w_{" + ks + "}"),
-                                  show(roots.root_r) + sym(" (cos(", "\\left(\\cos ") + a + sym(") + i sin(", " + i\\sin ") + a +
-                                      sym("))", "\\right)")));
+        root_lines.push_back(line(sym("w_" + ks, "w_{" + ks + "}"), polar_written(roots.root_r, a)));
         root_lines.push_back(cont(show_complex(roots.values[i].first, roots.values[i].second)));
         s.answers.push_back({root_part(k), complex_value(roots.values[i].first, roots.values[i].second)});
     }

@@ -259,7 +259,7 @@ FunctionFamily* quaternion_inverse() {
                      unit ? sym("q conj(q)", "q\\bar{q}") : sym("q conj(q)/|q|^2", "\\frac{1}{|q|^2}\\,q\\bar{q}")),
                 cont(scale + paren(show(q)) + paren(show(c)))};
             if (!unit) check.push_back(cont(scale + paren(show_full(q * c))));
-            check.push_back(cont(show_full(q * inv)));
+            check.push_back(cont(show(q * inv)));  // = 1, not 1 + 0i + 0j + 0k
             steps.push_back(make_step(prose("Check: ") + inline_math("q q⁻¹ = 1", "q\\,q^{-1} = 1"), check, (q * inv).to_value()));
             return single_answer(prose("Find the inverse ") + inline_math(sym("q^-1", "q^{-1}")) + prose(" of ") + q_is("q", q) +
                                    prose(", and check that ") + inline_math(sym("q q^-1 = 1", "q q^{-1} = 1")) + prose("."),

@@ -300,3 +300,32 @@ TEST_CASE("house style: the roots' moduli are in lowest terms") {
         }
     CHECK(checked > 300);
 }
+
+TEST_CASE("house style: no 1 before a polar bracket, and q q⁻¹ checked to 1, not 1 + 0i + 0j + 0k (issue 24)") {
+    const auto lines_of = [](const Solution& s) {
+        std::vector<std::string> out;
+        for (const Step& step : s.steps)
+            for (const std::string& l : display_text(step)) out.push_back(l);
+        return out;
+    };
+    // the fourth roots of i lie on |w| = 1; (cos π/6 + i sin π/6)³ has r³ = 1
+    for (const auto& [name, params] : std::vector<std::pair<std::string, Params>>{
+             {"complex.roots", {{"z", "i"}, {"n", "4"}}}, {"complex.power", {{"z", "sqrt(3)/2 + i/2"}, {"n", "3"}}}}) {
+        CAPTURE(name);
+        const Solution s = find_family(name)->solve(params);
+        bool polar_lines = false;
+        for (const std::string& l : lines_of(s)) {
+            CHECK_MESSAGE(l.find("= 1 (cos") == std::string::npos, l);
+            polar_lines = polar_lines || l.find("cos(") != std::string::npos;
+        }
+        CHECK(polar_lines);  // the polar form is still written, without its 1
+    }
+    for (const char* q : {"2-3i+j+4k", "1/2+1/2i+1/2j+1/2k"}) {
+        CAPTURE(q);
+        const Solution s = find_family("quaternion.inverse")->solve({{"q", q}});
+        const std::vector<std::string> lines = lines_of(s);
+        REQUIRE(!lines.empty());
+        const std::string& last = lines.back();
+        CHECK(last.substr(last.size() - 3) == "= 1");
+    }
+}
