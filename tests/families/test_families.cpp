@@ -361,9 +361,8 @@ TEST_CASE("families: the check q q^-1 = 1 shows the product, and a unit q has no
     };
     CHECK(check_lines(solve("quaternion.inverse", {{"q", "2-3i+j+4k"}})) ==
           std::vector<std::string>{"q conj(q)/|q|^2", "1/30 (2 - 3i + j + 4k)(2 + 3i - j - 4k)", "1/30 (30 + 0i + 0j + 0k)",
-                                   "1 + 0i + 0j + 0k"});
-    CHECK(check_lines(solve("quaternion.inverse", {{"q", "j"}})) ==
-          std::vector<std::string>{"q conj(q)", "(j)(-j)", "1 + 0i + 0j + 0k"});
+                                   "1"});
+    CHECK(check_lines(solve("quaternion.inverse", {{"q", "j"}})) == std::vector<std::string>{"q conj(q)", "(j)(-j)", "1"});
 }
 
 TEST_CASE("families: a negative half-angle sine is subtracted when q is built (regression: sqrt2/2 + -sqrt2/2(-k))") {
