@@ -222,16 +222,7 @@ V3 unit3(V3 v) {
     return l > 0 ? (1 / l) * v : V3{0, 0, 1};
 }
 
-/// Rodrigues' rotation of p by t about the unit axis n (where no answer says where p goes).
-V3 turn(V3 p, V3 n, double t) { return std::cos(t) * p + std::sin(t) * cross3(n, p) + (1 - std::cos(t)) * dot3(n, p) * n; }
-
 Turn turn_of(const Quaternion& q) { return {approx(q.w()), {approx(q.x()), approx(q.y()), approx(q.z())}}; }
-
-/// p turned by q: p + 2w (u × p) + 2 u × (u × p).
-V3 turn_by(const Turn& q, V3 p) {
-    const V3 t = cross3(q.u, p);
-    return p + (2 * q.w) * t + 2.0 * cross3(q.u, t);
-}
 
 std::string degrees_latex(double radians) {
     const double deg = radians * 180 / kPi;
@@ -240,13 +231,6 @@ std::string degrees_latex(double radians) {
 }
 
 std::string axis_latex(const Vec3& a) { return show(Value::point(a[0], a[1], a[2])).latex; }
-
-/// The largest coordinate the picture holds, at least 1: what the drawing scales to ~5 cm.
-double extent(const std::vector<V3>& fit) {
-    double M = 1;
-    for (const V3& p : fit) M = std::max({M, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
-    return M;
-}
 
 Sketch space(std::vector<V3> fit) { return Sketch(Scene::Kind::space, std::move(fit)); }
 

@@ -3,6 +3,7 @@
 // values (families/figure_scene.cpp); the drawing room only lays it out and prints it.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -22,11 +23,29 @@ inline double dot3(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline V3 cross3(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 inline double len3(V3 a) { return std::sqrt(dot3(a, a)); }
 
+/// Rodrigues' rotation of p by t about the unit axis n, in doubles: for drawing only.
+inline V3 turn(V3 p, V3 n, double t) {
+    return std::cos(t) * p + std::sin(t) * cross3(n, p) + (1 - std::cos(t)) * dot3(n, p) * n;
+}
+
 /// A unit quaternion as doubles (w, u), for drawing frames.
 struct Turn {
     double w = 1;
     V3 u;
 };
+
+/// p turned by the unit quaternion q: p + 2w (u × p) + 2 u × (u × p).
+inline V3 turn_by(const Turn& q, V3 p) {
+    const V3 t = cross3(q.u, p);
+    return p + (2 * q.w) * t + 2.0 * cross3(q.u, t);
+}
+
+/// The largest coordinate of the points a picture holds, at least 1: what it is scaled to.
+inline double extent(const std::vector<V3>& fit) {
+    double M = 1;
+    for (const V3& p : fit) M = std::max({M, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+    return M;
+}
 
 /// How a mark is stroked; the drawing room gives each its pen.
 enum class Stroke : std::uint8_t {

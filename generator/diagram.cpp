@@ -190,24 +190,15 @@ private:
     }
 };
 
-/// Rodrigues' rotation of p by t about the unit axis n (for drawing the path only).
-V3 turn(V3 p, V3 n, double t) {
-    return std::cos(t) * p + std::sin(t) * cross3(n, p) + (1 - std::cos(t)) * dot3(n, p) * n;
-}
-
 /// A 3-D picture seen orthographically from a View (z up), scaled so the data fit ~5 cm.
 class Space {
 public:
-    Space(const std::vector<V3>& fit, const View& view) : view_(view) {
-        double M = 1;
-        for (const V3& p : fit) M = std::max({M, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
-        M_ = M;
-        unit_ = 2.3 / M;
+    Space(const std::vector<V3>& fit, const View& view) : view_(view), M_(extent(fit)) {
+        unit_ = 2.3 / M_;
         c_.set_unit(unit_);
         axes();
     }
     P2 at(V3 p) const { return unit_ * view_.at(p); }
-    double extent() const { return M_; }
     Canvas& canvas() { return c_; }
 
     void segment(V3 a, V3 b, Pen pen) {
@@ -320,12 +311,6 @@ Drawing argand_drawing(const Scene& scene) {
         }
     }
     return a.finish(scene.caption);
-}
-
-/// p turned by the unit quaternion q: p + 2w (u × p) + 2 u × (u × p).
-V3 turn_by(const Turn& q, V3 p) {
-    const V3 t = cross3(q.u, p);
-    return p + (2 * q.w) * t + 2.0 * cross3(q.u, t);
 }
 
 /// slerp between unit quaternions as doubles, the path drawn between two frames.
