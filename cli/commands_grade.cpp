@@ -38,12 +38,6 @@ std::string strip_quotes(const std::string& v) {
     return v;
 }
 
-std::string join(const std::vector<std::string>& v, const char* sep) {
-    std::string out;
-    for (const auto& s : v) out += (out.empty() ? "" : sep) + s;
-    return out;
-}
-
 struct CheckOptions {
     std::string family;
     std::vector<std::string> params;

@@ -89,4 +89,13 @@ std::string quote_text(std::string_view s, std::size_t max) {
     return out + "\"";
 }
 
+std::string join(const std::vector<std::string>& parts, std::string_view sep) {
+    std::string out;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        if (i > 0) out += sep;
+        out += parts[i];
+    }
+    return out;
+}
+
 }  // namespace hamilton

@@ -3,6 +3,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace hamilton {
 
@@ -15,6 +16,9 @@ std::size_t code_points(std::string_view s);
 /// s without the leading and trailing characters in `blanks`: by default spaces and tabs (a
 /// CSV cell as typed around its value); printers pass " \t\n" for text that ends a line.
 std::string trim(std::string_view s, std::string_view blanks = " \t");
+
+/// The parts with `sep` between each two: join({"a", "b"}, ", ") is "a, b".
+std::string join(const std::vector<std::string>& parts, std::string_view sep);
 
 /// s in double quotes for a message, cut after `max` bytes with "…".
 std::string quote_text(std::string_view s, std::size_t max = 40);

@@ -13,12 +13,6 @@ namespace {
 
 [[noreturn]] void refuse(const std::string& why) { throw Error(why, Error::Status::usage); }
 
-std::string join(const std::vector<std::string>& v, const char* sep) {
-    std::string out;
-    for (const auto& s : v) out += (out.empty() ? "" : sep) + s;
-    return out;
-}
-
 void check_params(const Family& family, const Params& params) {
     const auto infos = family.params();
     std::vector<std::string> names;

@@ -18,7 +18,7 @@ using nlohmann::ordered_json;
 namespace {
 
 [[noreturn]] void key_fail(const std::string& file, const std::string& field, const std::string& what) {
-    throw InputError(file + ": " + field + ": " + what);
+    throw InputError::in_key(file, field, what);
 }
 
 /// One part's question, ready to grade: the family's, against the key's value when it has

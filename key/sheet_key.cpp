@@ -80,7 +80,7 @@ public:
     explicit KeyReader(std::string file) : file_(std::move(file)) {}
 
     [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-        throw InputError(file_ + ": " + field + ": " + what);
+        throw InputError::in_key(file_, field, what);
     }
 
     SheetKey read(const ordered_json& key) const {

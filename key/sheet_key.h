@@ -22,6 +22,10 @@ namespace hamilton {
 class InputError : public Error {
 public:
     explicit InputError(const std::string& message) : Error(message, Status::usage) {}
+    /// The key's way of saying it: "key.json: variants[0].questions[2].family: what".
+    static InputError in_key(const std::string& file, const std::string& field, const std::string& what) {
+        return InputError(file + ": " + field + ": " + what);
+    }
 };
 
 /// A student of a key made with --roster, and their personal variant.

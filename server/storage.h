@@ -2,6 +2,7 @@
 #pragma once
 
 #include "common/error.h"
+#include "common/text.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -64,11 +65,7 @@ struct AttemptRecord {
 };
 
 /// Feedback codes as an attempt stores them, "incorrect;sign-error", and back.
-inline std::string join_feedback(const std::vector<std::string>& codes) {
-    std::string out;
-    for (const auto& c : codes) out += (out.empty() ? "" : ";") + c;
-    return out;
-}
+inline std::string join_feedback(const std::vector<std::string>& codes) { return join(codes, ";"); }
 inline std::vector<std::string> split_feedback(const std::string& joined) {
     std::vector<std::string> out;
     for (std::size_t i = 0; i < joined.size();) {
