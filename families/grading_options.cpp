@@ -76,19 +76,18 @@ std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 }  // namespace
 
 std::optional<std::string> set_grading_option(GradingOptions& o, const std::string& name, const std::string& value) {
-    if (name == "mode") {
-        if (value == "auto" || value == "exact" || value == "numeric") {
+    try {
+        if (name == "mode") {
             o.mode = grading_mode_from_name(value);
             return std::nullopt;
         }
-        return quoted(value) + " is not a grading mode; expected auto, exact or numeric";
-    }
-    if (name == "form") {
-        if (value == "evaluated" || value == "any" || value == "simplest") {
+        if (name == "form") {
             o.form = answer_form_from_name(value);
             return std::nullopt;
         }
-        return quoted(value) + " is not an answer form; expected evaluated, any or simplest";
+    } catch (const LookupError&) {
+        return quoted(value) + (name == "mode" ? " is not a grading mode; expected auto, exact or numeric"
+                                               : " is not an answer form; expected evaluated, any or simplest");
     }
     if (name == "partial") {
         if (value == "components") o.partial_components = true;
