@@ -63,6 +63,8 @@ void add_solve_commands(CLI::App& app, int& exit_code) {
 
     auto* families = app.add_subcommand("families", "List the exercise families and their parameters");
     families->callback([] {
+        std::cout << "Drawn exercises keep the balance by default: every variant's answers as long, and its\n"
+                     "denominators as large, as the exercise's usual work (docs/SHEETS.md; draw: {balance: false}).\n\n";
         for (const Family* f : all_families()) {
             std::cout << f->name() << " — " << f->summary() << "\n";
             for (const auto& p : f->params())
@@ -70,6 +72,8 @@ void add_solve_commands(CLI::App& app, int& exit_code) {
                           << (p.default_text.empty() ? "" : " [default " + p.default_text + "]") << "\n";
             if (const DrawRules rules = f->draw_rules(); !rules.empty())
                 std::cout << "    draw: " << rules.describe() << "\n";
+            for (const std::string& name : f->draw_rules().same_in_every_variant)
+                std::cout << "    " << name << ": the same in every variant (draw: {" << name << ": [2, 6]} draws it per variant)\n";
             if (f->parts().size() > 1) {
                 std::cout << "    parts:";
                 for (const auto& part : f->parts()) std::cout << " " << part.name << " (" << kind_name(part.kind) << ")";

@@ -17,10 +17,20 @@ DrawRules DrawRules::overridden_by(const DrawRules& over) const {
     if (over.zero_components) out.zero_components = over.zero_components;
     if (over.max_denominator) out.max_denominator = over.max_denominator;
     if (over.max_answer_length) out.max_answer_length = over.max_answer_length;
+    if (over.balance) out.balance = over.balance;
+    if (over.n_range) out.n_range = over.n_range;
     return out;
 }
 
-bool DrawRules::empty() const { return !on_axis && !zero_components && !max_denominator && !max_answer_length; }
+bool DrawRules::empty() const {
+    return !on_axis && !zero_components && !max_denominator && !max_answer_length && !balance && !n_range &&
+           same_in_every_variant.empty();
+}
+
+bool DrawRules::shares(const std::string& name) const {
+    if (name == "n" && n_range) return false;
+    return std::find(same_in_every_variant.begin(), same_in_every_variant.end(), name) != same_in_every_variant.end();
+}
 
 std::string DrawRules::describe() const {
     std::string out;
@@ -30,6 +40,8 @@ std::string DrawRules::describe() const {
     if (zero_components) add("zero_components: " + flag(*zero_components));
     if (max_denominator) add("max_denominator: " + std::to_string(*max_denominator));
     if (max_answer_length) add("max_answer_length: " + std::to_string(*max_answer_length));
+    if (balance) add("balance: " + flag(*balance));
+    if (n_range) add("n: [" + std::to_string(n_range->first) + ", " + std::to_string(n_range->second) + "]");
     return "{" + out + "}";
 }
 

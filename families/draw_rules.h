@@ -6,6 +6,8 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace hamilton {
 
@@ -18,10 +20,17 @@ struct DrawRules {
     std::optional<bool> zero_components;  ///< false: no drawn complex, quaternion or point parameter with a zero component
     std::optional<long> max_denominator;  ///< every rational number in the answers has a denominator ≤ this
     std::optional<long> max_answer_length;///< no answer is longer than this many characters as text
+    std::optional<bool> balance;          ///< false: no fair-variants window (generator/fairness.h); default true
+    std::optional<std::pair<long, long>> n_range;  ///< `n: [3, 6]`: n drawn per variant from this range
+    /// The family's parameters drawn once for the exercise, the same in every variant (n, the
+    /// power or the count of roots), unless the sheet gives their range. Only a family sets it.
+    std::vector<std::string> same_in_every_variant;
 
     /// These rules with every rule `over` sets in their place (a sheet's block over the family's defaults).
     DrawRules overridden_by(const DrawRules& over) const;
     bool empty() const;
+    /// Whether `name` is drawn once for the whole exercise under these rules.
+    bool shares(const std::string& name) const;
     /// As a sheet writes them: "{on_axis: false, max_denominator: 60}"; "{}" when empty.
     std::string describe() const;
 };

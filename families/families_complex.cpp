@@ -45,6 +45,13 @@ const DrawRules kOffTheAxes = [] {
 const DrawRules kRootsOnTheAxes = [] {
     DrawRules rules;
     rules.on_axis = true;
+    rules.same_in_every_variant = {"n"};  // six roots in one variant and three in another is not one exercise
+    return rules;
+}();
+/// De Moivre's power: z off the axes, and one exponent for every variant.
+const DrawRules kOnePower = [] {
+    DrawRules rules = kOffTheAxes;
+    rules.same_in_every_variant = {"n"};
     return rules;
 }();
 
@@ -601,7 +608,7 @@ FunctionFamily* complex_power() {
         ->leaves_room("4.5cm")
         ->in_steps({{modulus_part(), argument_part([](const ParamSet&) { return ArgRange::zero_to_two_pi; }),
                      power_part()}})
-        ->drawn_with(kOffTheAxes);
+        ->drawn_with(kOnePower);
 }
 
 /// n for the roots: a whole number from 2 to 12.

@@ -262,6 +262,50 @@ std::string cloze_numerical(double value, double tolerance) {
     return "{1:NUMERICAL:=" + moodle_decimal(value) + ":" + moodle_decimal(tolerance) + "}";
 }
 
+namespace {
+
+/// Whether the exercise also accepts −q for this part (a rotation's quaternion): then a
+/// number field per component can hold only one of the two, the one the question states.
+bool sign_is_free(const Sheet& sheet, const Exercise& e, const PartAnswer& a) {
+    if (a.value.kind != Kind::quaternion) return false;
+    try {
+        for (const Accepted& alt : sheet.spec_of(e).family->also_accepted(e.params, a.part)) {
+            bool negated = alt.value.components.size() == a.value.components.size();
+            for (std::size_t k = 0; negated && k < a.value.components.size(); ++k)
+                negated = is_zero_exactly(alt.value.components[k] + a.value.components[k]) == Truth::yes;
+            if (negated) return true;
+        }
+    } catch (const std::exception&) {
+        return false;  // no alternatives known: the key's sign, as before
+    }
+    return false;
+}
+
+/// q or −q, whichever the Moodle question states: w > 0, or w = 0 and the first nonzero of
+/// x, y, z positive (kSignConvention).
+std::vector<GiNaC::ex> with_stated_sign(const std::vector<GiNaC::ex>& q) {
+    for (const GiNaC::ex& c : q) {
+        if (is_zero_exactly(c) == Truth::yes) continue;
+        if (approx(c) > 0) return q;
+        std::vector<GiNaC::ex> out;
+        for (const GiNaC::ex& d : q) out.push_back(-d);
+        return out;
+    }
+    return q;
+}
+
+const char* const kSignConvention =
+    "q and \u2212q are the same rotation: enter the one with w &gt; 0 (when w = 0, the one whose first nonzero "
+    "component of x, y, z is positive).";
+
+/// Whether any field of the exercise is a quaternion entered under kSignConvention.
+bool states_sign(const Sheet& sheet, const Exercise& e) {
+    return std::any_of(e.solution.answers.begin(), e.solution.answers.end(),
+                       [&](const PartAnswer& a) { return a.rule.empty() && sign_is_free(sheet, e, a); });
+}
+
+}  // namespace
+
 std::vector<MoodleField> moodle_fields(const Sheet& sheet, const Exercise& e) {
     const GradingOptions& g = sheet.spec_of(e).grading;
     std::vector<MoodleField> out;
@@ -269,13 +313,15 @@ std::vector<MoodleField> moodle_fields(const Sheet& sheet, const Exercise& e) {
         // a number field holds one value: a part that a rule makes right in many ways is left out
         if (!a.rule.empty()) continue;
         const std::vector<std::string> labels = component_labels(a.value.kind);
-        for (std::size_t k = 0; k < a.value.components.size(); ++k) {
+        const std::vector<GiNaC::ex> components =
+            sign_is_free(sheet, e, a) ? with_stated_sign(a.value.components) : a.value.components;
+        for (std::size_t k = 0; k < components.size(); ++k) {
             MoodleField f;
             f.part = a.part;
             f.component = k;
             f.label = k < labels.size() ? labels[k] : std::to_string(k + 1);
             // an angle asked in degrees is typed in degrees in Moodle too
-            const GiNaC::ex c = a.degrees ? a.value.components[k] * 180 / GiNaC::Pi : a.value.components[k];
+            const GiNaC::ex c = a.degrees ? components[k] * 180 / GiNaC::Pi : components[k];
             f.value = approx(c);
             // a component that is 0 but not written so (sums of cosines that cancel) is 0, not
             // the double's leftover 1.08e-19
@@ -338,6 +384,7 @@ std::string moodle_question_html(const Sheet& sheet, const Exercise& e) {
     out += "<p><small>Enter each number as a decimal";
     if (places > 0) out += ", to at least " + std::to_string(places) + (places == 1 ? " decimal place" : " decimal places");
     out += " (a negative number with its minus sign).</small></p>\n";
+    if (states_sign(sheet, e)) out += std::string("<p><small>") + kSignConvention + "</small></p>\n";
     return out;
 }
 
@@ -389,7 +436,9 @@ std::string moodle_feedback_html(const Sheet& sheet, const Exercise& e) {
         out += ", each within \\(\\pm\\) " + moodle_decimal(fields.front().tolerance);
     else
         out += ", each within \\(\\pm 0.001 \\cdot \\max(1, |\\text{value}|)\\)";
-    out += ".</small></p>\n";
+    out += ".";
+    if (states_sign(sheet, e)) out += std::string(" ") + kSignConvention;
+    out += "</small></p>\n";
     return out;
 }
 

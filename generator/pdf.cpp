@@ -320,6 +320,16 @@ std::vector<std::string> log_warnings(const std::string& log, const std::string&
             if (line > 0) msg << " (line " << line << ")";
             out.push_back(msg.str());
         }
+        for (const char* box : {"Underfull \\hbox (badness ", "Underfull \\vbox (badness "}) {
+            if (!starts_with(l, box)) continue;
+            const long badness = std::strtol(l.c_str() + std::strlen(box), nullptr, 10);
+            const long line = std::max(number_after(l, "lines"), number_after(l, "line"));
+            const bool h = box[11] == 'h';
+            std::string msg = exercise_prefix(tex, line) + (h ? "a line underfull" : "a page underfull") +
+                              " (badness " + std::to_string(badness) + ")";
+            if (line > 0) msg += " (line " + std::to_string(line) + ")";
+            out.push_back(std::move(msg));
+        }
         if (!is_warning_line(l)) continue;
         std::string msg = l;
         // the continuation lines: "(hyperref)                Rerun …"

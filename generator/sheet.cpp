@@ -5,6 +5,7 @@
 #include "common/number_format.h"
 
 #include "generator/diagram.h"
+#include "generator/fairness.h"
 #include "families/family.h"
 #include "generator/latex_printer.h"
 #include "generator/printers.h"
@@ -110,48 +111,110 @@ Exercise fixed_exercise(const SheetSpec& sp, std::size_t i, int v) {
     return e;
 }
 
-/// Exercise i of variant v drawn: the first draw that solves, keeps the draw rules and is not
-/// a repeat of another variant's (`seen`); a repeat when there is nothing else. A personal
-/// sheet (`student`) depends on its student alone, never on who came before.
-Exercise drawn_exercise(const SheetSpec& sp, std::size_t i, int v, const Student* student, const std::set<std::string>& seen) {
+/// The parameters of one draw: the sheet's fixed ones over the exercise's shared ones (n)
+/// over the family's draw; with `n: [a, b]`, n drawn from that range.
+Params one_draw(const ExerciseSpec& ex, const DrawRules& rules, const Params& shared, Rng& rng) {
+    Params drawn = ex.family->draw(rng);
+    for (auto& [name, value] : drawn) {
+        for (const auto& [s, v] : shared)
+            if (s == name) value = v;
+        if (name == "n" && rules.n_range) value = std::to_string(rng.uniform(rules.n_range->first, rules.n_range->second));
+    }
+    return merge(*ex.family, ex.params, drawn);
+}
+
+/// Why the last draws were not used: the family refused a parameter, or a rule was broken.
+struct Rejection {
+    std::string param_error, param, broken_rule;
+};
+
+/// The exercise solved with `params`, when they solve and keep the static draw rules.
+std::optional<Exercise> usable_draw(const ExerciseSpec& ex, const DrawRules& rules, Params params, Rejection& why) {
+    Exercise e;
+    e.spec_index = static_cast<std::size_t>(ex.index);
+    e.params = std::move(params);
+    try {
+        e.solution = solve_exercise(ex, e.params);
+    } catch (const ParamError& err) {
+        why.param_error = err.what();
+        why.param = err.param();
+        return std::nullopt;
+    }
+    if (auto broken = broken_draw_rule(rules, *ex.family, drawn_only(ex, e.params), e.solution)) {
+        why.broken_rule = std::move(*broken);
+        return std::nullopt;
+    }
+    return e;
+}
+
+/// The exercise's usual work, from the sheet's seed alone (variant 0, which no sheet
+/// numbers): its shared parameters, and the windows of sizes every variant keeps to (those
+/// holding most of kReferenceDraws usable draws). Without balance, the shared parameters only.
+Fairness fairness_of(const SheetSpec& sp, const ExerciseSpec& ex) {
+    const DrawRules rules = ex.draw_rules();
+    Params shared;
+    std::vector<Solution> reference;
+    Rejection why;
+    for (int attempt = 0; attempt < kMaxDrawAttempts && static_cast<int>(reference.size()) < kReferenceDraws; ++attempt) {
+        Rng rng(derive_seed(sp.seed, 0, ex.id, attempt));
+        std::optional<Exercise> e;
+        try {
+            e = usable_draw(ex, rules, one_draw(ex, rules, shared, rng), why);
+        } catch (const std::exception& err) {
+            throw with_context(context(ex, 0), err);
+        }
+        if (!e) continue;
+        if (reference.empty())
+            for (const auto& [name, value] : drawn_only(ex, e->params))
+                if (rules.shares(name)) shared.emplace_back(name, value);
+        reference.push_back(std::move(e->solution));
+    }
+    // the teacher who varies n chose unequal work; balance: false turns the windows off
+    if (!rules.balance.value_or(true) || rules.n_range) reference.clear();
+    return fairness_from(reference, std::move(shared));
+}
+
+/// Exercise i of variant v drawn: the first draw that solves, keeps the draw rules and the
+/// exercise's fairness, and is not a repeat of another variant's (`seen`); a repeat when there
+/// is nothing else. A personal sheet (`student`) depends on its student alone, never on who
+/// came before.
+Exercise drawn_exercise(const SheetSpec& sp, std::size_t i, int v, const Student* student, const Fairness& fair,
+                        const std::set<std::string>& seen) {
     const ExerciseSpec& ex = sp.exercises[i];
     std::optional<Exercise> chosen, duplicate;
-    std::string last_error, last_param, last_broken_rule;
+    Rejection last;
     const DrawRules rules = ex.draw_rules();
     for (int attempt = 0; attempt < kMaxDrawAttempts && !chosen; ++attempt) {
         Rng rng(student ? derive_seed(student_seed(sp.seed, student->id), 1, ex.id, attempt) : derive_seed(sp.seed, v, ex.id, attempt));
-        Params params = merge(*ex.family, ex.params, ex.family->draw(rng));
+        Params params = one_draw(ex, rules, fair.shared, rng);
         const bool repeat = !student && seen.count(params_key(params)) > 0;
         if (repeat && duplicate) continue;  // one usable repeat is enough as a fallback
-        Exercise e;
-        e.spec_index = i;
-        e.params = std::move(params);
+        std::optional<Exercise> e;
         try {
-            e.solution = solve_exercise(ex, e.params);
-        } catch (const ParamError& err) {
-            last_error = err.what();
-            last_param = err.param();
-            continue;
+            e = usable_draw(ex, rules, std::move(params), last);
         } catch (const std::exception& err) {
             throw with_context(context(ex, v), err);
         }
-        if (auto broken = broken_draw_rule(rules, *ex.family, drawn_only(ex, e.params), e.solution)) {
-            last_broken_rule = std::move(*broken);
+        if (!e) continue;
+        if (auto unfair = fair.broken(e->solution)) {
+            last.broken_rule = std::move(*unfair);
             continue;
         }
         if (repeat) duplicate = std::move(e);
         else chosen = std::move(e);
     }
     if (!chosen) chosen = std::move(duplicate);  // the family has fewer exercises than variants
-    if (!chosen && !last_broken_rule.empty())
+    if (!chosen && !last.broken_rule.empty()) {
+        const std::string balance = fair.describe().empty() ? "" : " and the balance (" + fair.describe() + ")";
         throw SpecError(sp.file, ex.draw_line ? ex.draw_line : ex.line, ex.field(ex.draw_line ? "draw" : ""),
                         "no draw of " + std::to_string(kMaxDrawAttempts) + " meets the draw rules " + rules.describe() +
-                            " (the last: " + last_broken_rule + "); loosen them");
+                            balance + " (the last: " + last.broken_rule + "); loosen them");
+    }
     if (!chosen) {
-        const bool on_fixed = is_fixed(ex, last_param);
-        throw SpecError(sp.file, on_fixed ? ex.line_of_param(last_param) : ex.line,
-                        on_fixed ? ex.field("params." + last_param) : ex.field("params"),
-                        "no usable exercise could be drawn with these parameters: " + last_error);
+        const bool on_fixed = is_fixed(ex, last.param);
+        throw SpecError(sp.file, on_fixed ? ex.line_of_param(last.param) : ex.line,
+                        on_fixed ? ex.field("params." + last.param) : ex.field("params"),
+                        "no usable exercise could be drawn with these parameters: " + last.param_error);
     }
     return std::move(*chosen);
 }
@@ -166,6 +229,9 @@ Sheet build_sheet(SheetSpec spec, std::vector<Student> roster) {
     const SheetSpec& sp = sheet.spec;
     std::vector<std::set<std::string>> seen(sp.exercises.size());
     std::map<std::size_t, Exercise> fixed;  // fully fixed exercises, solved once
+    std::vector<Fairness> fairness(sp.exercises.size());
+    for (std::size_t i = 0; i < sp.exercises.size(); ++i)
+        if (!sp.exercises[i].fully_fixed()) fairness[i] = fairness_of(sp, sp.exercises[i]);
     for (int v = 1; v <= sp.variants; ++v) {
         Variant variant;
         variant.number = v;
@@ -177,7 +243,7 @@ Sheet build_sheet(SheetSpec spec, std::vector<Student> roster) {
                 variant.exercises.push_back(it->second);
                 continue;
             }
-            Exercise e = drawn_exercise(sp, i, v, variant.student ? &*variant.student : nullptr, seen[i]);
+            Exercise e = drawn_exercise(sp, i, v, variant.student ? &*variant.student : nullptr, fairness[i], seen[i]);
             seen[i].insert(params_key(e.params));
             variant.exercises.push_back(std::move(e));
         }

@@ -2,6 +2,7 @@
 #include "generator/spec.h"
 
 #include "families/family.h"
+#include "families/random.h"
 #include "families/steps.h"
 
 #include <yaml-cpp/yaml.h>
@@ -284,6 +285,23 @@ ServeSpec read_serve(const Reader& r, const YAML::Node& node, int line) {
     return s;
 }
 
+/// `n: [3, 6]`: two whole numbers from -12 to 12, the first not above the second.
+std::pair<long, long> read_n_range(const Reader& r, const YAML::Node& v, const std::string& field) {
+    const std::string expected = "expected a range of two whole numbers such as [3, 6]";
+    if (!v.IsSequence() || v.size() != 2) r.fail(v, field, expected);
+    long ends[2];
+    for (std::size_t k = 0; k < 2; ++k) {
+        const std::string s = r.scalar(v[k], field, "a whole number");
+        const bool digits = s.size() >= 1 && s.size() <= 3 &&
+                            std::all_of(s.begin() + (s[0] == '-' ? 1 : 0), s.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+                            s != "-";
+        if (!digits || std::abs(std::stol(s)) > 12) r.fail(v, field, "\"" + s + "\" is not a whole number from -12 to 12");
+        ends[k] = std::stol(s);
+    }
+    if (ends[0] > ends[1]) r.fail(v, field, "the range [" + std::to_string(ends[0]) + ", " + std::to_string(ends[1]) + "] is empty");
+    return {ends[0], ends[1]};
+}
+
 /// A `draw:` block: {on_axis: false, zero_components: false, max_denominator: 30, max_answer_length: 60}.
 DrawRules read_draw_rules(const Reader& r, const YAML::Node& node, const std::string& field) {
     if (!node.IsMap()) r.fail(node, field, "expected a mapping such as {on_axis: false, max_denominator: 30}");
@@ -294,15 +312,38 @@ DrawRules read_draw_rules(const Reader& r, const YAML::Node& node, const std::st
         if (n < 1 || n > static_cast<std::uint64_t>(kMaxDrawBound)) r.fail(v, sub, "must be " + range);
         return static_cast<long>(n);
     };
-    for (const auto& [name, v] : r.entries(node, field, {"on_axis", "zero_components", "max_denominator", "max_answer_length"},
+    for (const auto& [name, v] : r.entries(node, field,
+                                           {"on_axis", "zero_components", "max_denominator", "max_answer_length", "balance", "n"},
                                            "draw rule")) {
         const std::string sub = field + "." + name;
         if (name == "on_axis") rules.on_axis = r.boolean(v, sub);
         else if (name == "zero_components") rules.zero_components = r.boolean(v, sub);
         else if (name == "max_denominator") rules.max_denominator = bound(v, sub);
+        else if (name == "balance") rules.balance = r.boolean(v, sub);
+        else if (name == "n") rules.n_range = read_n_range(r, v, sub);
         else rules.max_answer_length = bound(v, sub);
     }
     return rules;
+}
+
+/// `n: [a, b]` needs a family that shares n across variants, an n the sheet leaves to the
+/// draw, and ends the family can solve (complex.roots needs n ≥ 2).
+void check_n_range(const Reader& r, const ExerciseSpec& ex) {
+    const std::string family(ex.family->name()), field = ex.field("draw.n");
+    if (!ex.family->draw_rules().shares("n")) r.fail(ex.draw_line, field, family + " draws no n for the whole exercise");
+    for (const auto& [k, v] : ex.params)
+        if (k == "n") r.fail(ex.draw_line, field, "n is fixed in params; give either params.n or draw.n");
+    for (long end : {ex.draw.n_range->first, ex.draw.n_range->second}) {
+        Rng rng(0);
+        Params ps = ex.family->draw(rng);
+        for (auto& [k, v] : ps)
+            if (k == "n") v = std::to_string(end);
+        try {
+            ex.family->solve(ps);
+        } catch (const ParamError& e) {
+            if (e.param() == "n") r.fail(ex.draw_line, field, e.what());
+        }
+    }
 }
 
 /// A rule that could never reject anything is a mistake in the spec, not a silent no-op.
@@ -317,6 +358,7 @@ void check_draw_rules(const Reader& r, const ExerciseSpec& ex) {
         r.fail(ex.draw_line, ex.field("draw.on_axis"), family + " draws no complex number");
     if (ex.draw.zero_components && !has_param({ParamType::complex, ParamType::quaternion, ParamType::point}))
         r.fail(ex.draw_line, ex.field("draw.zero_components"), family + " draws no complex number, quaternion or point");
+    if (ex.draw.n_range) check_n_range(r, ex);
 }
 
 /// "rotation.point, rotation.compose, …": the families that can be asked in steps.
@@ -414,7 +456,6 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
     const std::string family = r.scalar(family_node, field + ".family", "a family name");
     ex.family = family_named(r, family, family_line, field + ".family");
 
-    if (ex.draw_line) check_draw_rules(r, ex);
     if (ex.steps && ex.family->steps().empty())
         r.fail(ask_line, field + ".ask", family + " has no chain of steps; ask: steps is for " + families_in_steps());
     if (ex.grading.follow_through && !ex.steps)
@@ -428,6 +469,7 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
         r.fail(tolerance_line, field + ".grading.tolerance", "a tolerance needs mode: numeric");
 
     if (params_node.IsDefined() && !params_node.IsNull()) read_params(r, params_node, ex, field + ".params");
+    if (ex.draw_line) check_draw_rules(r, ex);  // after params: draw.n is refused beside params.n
     return ex;
 }
 

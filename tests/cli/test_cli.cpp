@@ -49,6 +49,11 @@ TEST_CASE("cli: solve prints text and LaTeX, families lists every family") {
     CHECK(f.status == 0);
     CHECK(f.out.find("rotation.triangle") != std::string::npos);
     CHECK(f.out.find("complex.polar") != std::string::npos);
+    // each family's defaults are said: the balance for all, one n for powers and roots
+    CHECK(f.out.find("keep the balance by default") != std::string::npos);
+    const auto roots = f.out.find("complex.roots —");
+    REQUIRE(roots != std::string::npos);
+    CHECK(f.out.find("n: the same in every variant", roots) < f.out.find("quaternion.add", roots));
 }
 
 TEST_CASE("cli: usage errors exit 2 with one line; no traceback") {

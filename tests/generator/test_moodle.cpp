@@ -185,11 +185,30 @@ TEST_CASE("moodle: the example sheet, 3 variants, parsed back") {
 
         const ExerciseSpec& ex = *std::find_if(sheet.spec.exercises.begin(), sheet.spec.exercises.end(),
                                               [&](const ExerciseSpec& s) { return s.id == id; });
+        const auto near = [](double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); };
+        // a rotation's quaternion may be entered as -q: only where the question says so, and
+        // then the fields hold the sign it states (the first nonzero of w, x, y, z positive)
+        const bool states_sign = html.find("enter the one with w &gt; 0") != std::string::npos;
+        std::vector<double> negated(expected.size());
+        std::vector<bool> flipped(expected.size(), false);
+        for (std::size_t k = 0; k < expected.size(); ++k) negated[k] = -expected[k];
+        for (std::size_t g = 0; states_sign && g + 4 <= subs.size(); g += 4) {
+            bool all_negated = true, all_same = true;
+            for (std::size_t k = g; k < g + 4; ++k) {
+                all_negated = all_negated && near(subs[k].value, negated[k]);
+                all_same = all_same && near(subs[k].value, expected[k]);
+            }
+            if (!all_negated || all_same) continue;
+            for (std::size_t k = g; k < g + 4; ++k) flipped[k] = true;
+            const auto first = std::find_if(subs.begin() + static_cast<long>(g), subs.begin() + static_cast<long>(g) + 4,
+                                            [](const SubAnswer& a) { return std::fabs(a.value) > 1e-12; });
+            CHECK_MESSAGE((first != subs.begin() + static_cast<long>(g) + 4 && first->value > 0), name);
+        }
         for (std::size_t k = 0; k < subs.size(); ++k) {
             INFO(name << " field " << k << ": " << subs[k].value_text);
             CHECK(subs[k].weight == 1);
             // 10 significant digits: equal to the exact value well inside any tolerance
-            CHECK(std::fabs(subs[k].value - expected[k]) <= 1e-9 * std::max(1.0, std::fabs(expected[k])));
+            CHECK(near(subs[k].value, flipped[k] ? negated[k] : expected[k]));
             // auto and exact: half a unit of the third decimal place the question asks for, as
             // `check` bounds such a decimal; numeric: its own tolerance
             const double tol = ex.grading.mode != GradingMode::numeric ? 0.0005
@@ -317,4 +336,30 @@ TEST_CASE("moodle: the quiz file is written whole or not at all") {
     }
     CHECK(n == 2);  // sub/ and taken.xml/
     fs::remove_all(d.parent_path());
+}
+
+TEST_CASE("moodle: a rotation's quaternion is marked under the stated sign, w > 0 (issue 24: -q scored 1/4 to 2/4)") {
+    const SheetSpec spec = parse_spec(
+        "title: Signs\nseed: 1\nexercises:\n"
+        "  - {id: a, family: rotation.quaternion, params: {axis: \"(0,0,1)\", angle: 240deg}}\n"  // -1/2 + (√3/2)k
+        "  - {id: b, family: rotation.quaternion, params: {axis: \"(0,-1,0)\", angle: 180deg}}\n"  // -j: w = 0
+        "  - {id: c, family: quaternion.product, params: {p: \"-1+i\", q: \"2\"}}\n",                 // -2 + 2i, no ±
+        "t.yaml");
+    const Sheet sheet = build_sheet(spec);
+    const auto values = [&](std::size_t i) {
+        std::vector<double> out;
+        for (const MoodleField& f : moodle_fields(sheet, sheet.variants[0].exercises[i])) out.push_back(f.value);
+        return out;
+    };
+    const std::vector<double> a = values(0);
+    REQUIRE(a.size() == 4);
+    CHECK(a[0] == doctest::Approx(0.5));
+    CHECK(a[3] == doctest::Approx(-std::sqrt(3.0) / 2));
+    CHECK(values(1) == std::vector<double>{0, 0, 1, 0});
+    CHECK(values(2) == std::vector<double>{-2, 2, 0, 0});
+    // the question says which of q and -q to enter; the product, with one answer, does not
+    const std::string convention = "enter the one with w &gt; 0";
+    CHECK(moodle_question_html(sheet, sheet.variants[0].exercises[0]).find(convention) != std::string::npos);
+    CHECK(moodle_feedback_html(sheet, sheet.variants[0].exercises[1]).find(convention) != std::string::npos);
+    CHECK(moodle_question_html(sheet, sheet.variants[0].exercises[2]).find(convention) == std::string::npos);
 }
