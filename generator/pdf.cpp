@@ -70,8 +70,11 @@ constexpr const char* kOnePassFile = "hamilton-onepass.tex";
 /// needs the .aux of a pass before: every reference goes through \@setref, which notes it,
 /// and then the label is left as read, so that LaTeX's own check asks for a rerun when it
 /// changed. Past kHeldPages pages (TeX's memory), or when a package (hyperref) has replaced
-/// the kernel's references, the pages go out as they come, as without it.
+/// the kernel's references, the pages go out as they come, as without it. Holding a page is
+/// a "dead cycle" of the output routine, and so is each longtable's start, so LaTeX's limit
+/// of 100 in a row is raised (an answer table of 300 students passed it).
 constexpr const char* kOnePassTex = R"TEX(\makeatletter
+\maxdeadcycles=10000 % a held page is an output cycle that ships nothing: 100 in a row stopped TeX
 \newcount\hamilton@held \newcount\hamilton@k
 \newif\ifhamilton@replaying \newif\ifhamilton@bodyref
 \def\hamilton@LastPage{LastPage}

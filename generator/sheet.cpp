@@ -275,7 +275,7 @@ SheetKey sheet_key(const Sheet& sheet) {
         key.variants.push_back(std::move(kv));
     }
     for (const Variant& v : sheet.variants)
-        if (v.student) key.students.push_back({v.student->id, v.student->name, v.number});
+        if (v.student) key.students.push_back({v.student->id, v.student->name, v.student->email, v.number});
     return key;
 }
 

@@ -84,6 +84,7 @@ struct GradedAnswer {
 struct StudentReport {
     std::string student;
     std::string name;  ///< from the key's roster, else empty
+    std::string email; ///< from the key's roster, when it has emails
     long variant = 0;
     double total = 0;
     double max = 0;
@@ -140,8 +141,7 @@ void write_report_file(const GradeReport& report, const std::string& path);
 /// their working corrected (grader/working.h), one entry per such exercise.
 nlohmann::ordered_json report_json(const GradeReport& report, const AnswerKey* key = nullptr);
 
-/// The gradebook: student,name,total,max,<question ids…>, one row per student in report
-/// order, in the shape Moodle's CSV grade import reads (docs/MOODLE.md).
+/// The gradebook of the report (grader/gradebook.h), written.
 void write_gradebook_csv(const GradeReport& report, std::ostream& out);
 
 /// A score or a maximum as a JSON number: a whole number (within 1e-9) as an integer, else

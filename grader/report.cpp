@@ -141,25 +141,4 @@ ordered_json report_json(const GradeReport& report, const AnswerKey* key) {
     return {{"students", std::move(students)}, {"problems", std::move(problems)}};
 }
 
-void write_gradebook_csv(const GradeReport& report, std::ostream& out) {
-    // the file an LMS imports and maps by id: ids as they are (csv_id_cell), names neutralised
-    // the question ids in the key's order, as the first student's variant lists them (every
-    // variant of a sheet has the same exercises)
-    std::vector<std::string> questions;
-    for (const StudentReport& s : report.students)
-        for (const GradedAnswer& a : s.answers)
-            if (std::find(questions.begin(), questions.end(), a.question) == questions.end()) questions.push_back(a.question);
-    out << "student,name,total,max";
-    for (const std::string& q : questions) out << ',' << csv_id_cell(q);
-    out << "\r\n";
-    for (const StudentReport& s : report.students) {
-        out << csv_id_cell(s.student) << ',' << csv_cell(s.name) << ',' << format_decimal(s.total) << ',' << format_decimal(s.max);
-        for (const std::string& q : questions) {
-            const auto it = std::find_if(s.answers.begin(), s.answers.end(), [&](const GradedAnswer& a) { return a.question == q; });
-            out << ',' << (it == s.answers.end() ? std::string() : format_decimal(it->score));
-        }
-        out << "\r\n";
-    }
-}
-
 }  // namespace hamilton

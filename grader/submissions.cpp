@@ -479,7 +479,10 @@ GradeReport grade_submissions(const AnswerKey& key, std::istream& in, const std:
     std::vector<Problem> problems = run_grading(key, in, file, collector);
     collector.report.problems = std::move(problems);
     for (StudentReport& st : collector.report.students) {
-        if (const KeyStudent* ks = key.student(st.student)) st.name = ks->name;
+        if (const KeyStudent* ks = key.student(st.student)) {
+            st.name = ks->name;
+            st.email = ks->email;
+        }
         for (GradedAnswer& a : st.answers)
             if (a.verdict && std::find(a.verdict->feedback.begin(), a.verdict->feedback.end(), feedback::undecided) !=
                                  a.verdict->feedback.end())

@@ -256,6 +256,7 @@ private:
             KeyStudent ks;
             ks.id = st["student"].get<std::string>();
             if (st.contains("name") && st["name"].is_string()) ks.name = st["name"].get<std::string>();
+            if (st.contains("email") && st["email"].is_string()) ks.email = st["email"].get<std::string>();
             if (!st.contains("variant") || !st["variant"].is_number_integer()) fail(path + ".variant", "expected a variant number");
             ks.variant = st["variant"].get<long>();
             if (!variants.count(ks.variant)) fail(path + ".variant", fmt::format("variant {} is not in the key", ks.variant));
@@ -315,7 +316,12 @@ ordered_json key_json(const SheetKey& key) {
     j["variants"] = std::move(variants);
     if (!key.students.empty()) {
         ordered_json students = ordered_json::array();
-        for (const KeyStudent& s : key.students) students.push_back({{"student", s.id}, {"name", s.name}, {"variant", s.variant}});
+        for (const KeyStudent& s : key.students) {
+            ordered_json st = {{"student", s.id}, {"name", s.name}};
+            if (!s.email.empty()) st["email"] = s.email;
+            st["variant"] = s.variant;
+            students.push_back(std::move(st));
+        }
         j["students"] = std::move(students);
     }
     return j;

@@ -32,6 +32,7 @@ public:
 struct KeyStudent {
     std::string id;
     std::string name;
+    std::string email;  ///< the roster's, when it has the column (for an LMS that maps by email)
     long variant = 0;
 };
 

@@ -252,6 +252,11 @@ const CourseVariant& Course::variant_of(const StudentRecord& s) const {
 
 const KeyVariant& Course::key_variant(const StudentRecord& s) const { return *key_.find(s.variant); }
 
+std::string Course::email_of(const StudentRecord& s) const {
+    const KeyStudent* ks = key_.student(s.id);
+    return ks ? ks->email : std::string();
+}
+
 const CourseQuestion* Course::question(const StudentRecord& s, const std::string& id) const {
     const auto& qs = questions_.at(static_cast<std::size_t>(s.variant - 1));
     auto it = qs.find(id);

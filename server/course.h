@@ -96,6 +96,8 @@ public:
     const std::string& title() const { return title_; }
     const std::vector<StudentRecord>& students() const { return students_; }
     const StudentRecord* student(const std::string& id) const;
+    /// The student's email from the roster, or "" (the gradebook's email column).
+    std::string email_of(const StudentRecord& s) const;
     /// The teacher's login-token hash.
     const SecretHash& teacher_token() const { return teacher_token_; }
 

@@ -2,9 +2,9 @@
 #include "server/routes.h"
 
 #include "common/number_format.h"
-#include "grader/cells.h"
 #include "grader/check.h"
 #include "grader/grade.h"
+#include "grader/gradebook.h"
 #include "server/http_transport.h"
 #include "server/rate_limit.h"
 #include "server/sessions.h"
@@ -19,6 +19,7 @@
 #include <functional>
 #include <mutex>
 #include <regex>
+#include <sstream>
 #include <stdexcept>
 
 namespace hamilton::server {
@@ -501,28 +502,25 @@ struct Server::Impl {
         if (!teacher(s)) throw HttpError{403, "the gradebook is for the teacher only"};
         std::map<std::string, std::vector<AttemptRecord>> by_student;
         for (AttemptRecord& a : db.attempts("")) by_student[a.student].push_back(std::move(a));
-        // the file an LMS imports and maps by id: ids as they are (csv_id_cell), names neutralised
-        std::string csv = "student,name,total,max";
-        for (const std::string& q : course.question_ids()) csv += "," + csv_id_cell(q);
-        csv += "\r\n";
+        Gradebook book;
+        book.questions = course.question_ids();
         for (const StudentRecord& st : course.students()) {
             const auto states = question_states(by_student[st.id]);
-            const KeyVariant& kv = course.key_variant(st);
-            double total = 0, max = 0;
-            for (const KeyQuestion& q : kv.questions) {
-                max += q.options.points;
-                auto it = states.find(q.id);
-                if (it != states.end()) total += it->second.best;
+            Gradebook::Row row{st.id, st.name, course.email_of(st), 0, 0, {}};
+            for (const KeyQuestion& q : course.key_variant(st).questions) {
+                row.max += q.options.points;
+                if (auto it = states.find(q.id); it != states.end()) row.total += it->second.best;
             }
-            csv += csv_id_cell(st.id) + "," + csv_cell(st.name) + "," + format_decimal(total) + "," + format_decimal(max);
-            for (const std::string& q : course.question_ids()) {
+            for (const std::string& q : book.questions) {
                 auto it = states.find(q);
-                csv += "," + format_decimal(it == states.end() ? 0 : it->second.best);
+                row.scores.push_back(it == states.end() ? 0 : it->second.best);
             }
-            csv += "\r\n";
+            book.rows.push_back(std::move(row));
         }
+        std::ostringstream csv;
+        write_gradebook_csv(book, csv);
         res.set_header("Content-Disposition", "attachment; filename=\"gradebook.csv\"");
-        res.set_content(csv, "text/csv; charset=utf-8");
+        res.set_content(csv.str(), "text/csv; charset=utf-8");
     }
 
     void static_file(const HttpRequest& req, HttpResponse& res) {

@@ -41,7 +41,7 @@ void check_no_failure_nor_warning(const PdfReport& report, const fs::path& dir) 
 
 }  // namespace
 
-TEST_CASE("pdf: every overfull line over 1pt and every LaTeX warning is named with its exercise and line") {
+TEST_CASE("pdf: every overfull line over 1pt, underfull box and LaTeX warning is named with its exercise and line") {
     const std::string tex = "\\begin{document}\n\\exerciseheading{1}{1 mark}\nx\n\\exerciseheading{2}{2 marks}\ny\nz\n";
     const std::string log =
         "Overfull \\hbox (81.2pt too wide) in paragraph at lines 5--6\n"
@@ -59,7 +59,8 @@ TEST_CASE("pdf: every overfull line over 1pt and every LaTeX warning is named wi
                                    "a page 12.0pt too high",
                                    "exercise 2: LaTeX Warning: Reference `LastPage' on page 1 undefined (line 5)",
                                    "exercise 1: LaTeX Font Warning: Font shape `T1/ppl/m/scit' undefined using `T1/ppl/m/sc' instead (line 3)",
-                                   "Package needspace Warning: something odd."});
+                                   "Package needspace Warning: something odd.",
+                                   "exercise 1: a line underfull (badness 10000) (line 3)"});
     CHECK(overfull_lines(log, tex) ==
           std::vector<std::string>{"exercise 2: a line 81.2pt too wide (line 5)", "exercise 1: a line 1.5pt too wide (line 3)"});
 }
@@ -120,6 +121,24 @@ TEST_CASE("pdf: 'Page k of N' in the foot takes one pass; the last page referred
     CHECK(report.details[2].pages == 4);
     // the second pass read the label the first wrote
     CHECK(hamilton::test::slurp(d / "build" / "body.aux").find("\\newlabel{LastPage}{{}{4}}") != std::string::npos);
+}
+
+TEST_CASE("pdf: a document of 140 pages and 100 tables builds, its pages held to the end (issue 24: the answers of a class of 300, \"Output loop---100 consecutive dead cycles\")") {
+    REQUIRE_MESSAGE(!find_pdflatex().empty(), "pdflatex is not on PATH: run scripts/setup.sh");
+    const fs::path d = hamilton::test::scratch("pdf", "long");
+    std::string tex =
+        "\\documentclass{article}\n\\usepackage{longtable}\n\\usepackage{fancyhdr}\n\\usepackage{lastpage}\n"
+        "\\csname endofdump\\endcsname\n\\pagestyle{fancy}\\fancyhf{}\\fancyfoot[C]{Page \\thepage\\ of \\pageref{LastPage}}\n"
+        "\\begin{document}\n";
+    for (int k = 0; k < 100; ++k) tex += "\\begin{longtable}{ll}a & b\\\\\n\\end{longtable}\n";
+    for (int k = 0; k < 140; ++k) tex += "Page " + std::to_string(k) + ".\\newpage\n";
+    tex += "\\end{document}\n";
+    hamilton::test::spit(d / "long.tex", tex);
+    const PdfReport report = build_pdfs(d, {"long.tex"});
+    for (const PdfFailure& f : report.failures) FAIL_CHECK(f.file << ": " << f.error);
+    REQUIRE(report.details.size() == 1);
+    CHECK(report.details[0].pages > 140);  // the tables take a few pages before the 140
+    CHECK(report.details[0].passes == 1);  // still "Page k of N" in one pass
 }
 
 TEST_CASE("pdf: a template's preamble is known before the sheet is solved when its lines up to the marker hold no tag but comments") {

@@ -79,9 +79,12 @@ TEST_CASE("roster: a student's sheet depends on the seed and their id, not on wh
     CHECK(two.at("s1") == four.at("s1"));
     CHECK(two.at("s2") == four.at("s2"));
     CHECK(four.at("s0") != four.at("s1"));  // and different students get different sheets
-    const Sheet sheet = build_sheet(parse_spec(kSpec, "t.yaml"), {{"s1", "Ada", ""}, {"s2", "Bo", ""}});
+    const Sheet sheet = build_sheet(parse_spec(kSpec, "t.yaml"), {{"s1", "Ada", ""}, {"s2", "Bo", "bo@uni.example"}});
     CHECK(sheet.spec.variants == 2);
     const auto key = key_json(sheet);
     CHECK(key["students"][1]["name"] == "Bo");
     CHECK(key["students"][1]["variant"] == 2);
+    // the roster's email goes into the key (for the gradebook), only where there is one
+    CHECK(key["students"][1]["email"] == "bo@uni.example");
+    CHECK_FALSE(key["students"][0].contains("email"));
 }

@@ -158,6 +158,21 @@ TEST_CASE("class: the gradebook has one row per student in roster order, in Mood
                        "cy,Cy C,1,3,0,1\r\n");
 }
 
+TEST_CASE("class: a roster's emails go from the key into the gradebook, for an LMS that maps by email (issue 24)") {
+    ordered_json k = {{"format", "hamilton-key/1"}, {"title", "emails"}, {"seed", 3}};
+    k["variants"] = ordered_json::array();
+    k["variants"].push_back({{"variant", 1}, {"questions", {product_question("q1", "i", "j", 1)}}});
+    k["students"] = {{{"student", "ann"}, {"name", "Ann A"}, {"email", "ann@uni.example"}, {"variant", 1}},
+                     {{"student", "bo"}, {"name", "Bo B"}, {"variant", 1}}};
+    const AnswerKey key = parse_key(k, "key.json");
+    std::istringstream in("student,question,answer\nann,q1,k\n");
+    std::ostringstream out;
+    write_gradebook_csv(grade_submissions(key, in, "subs.csv"), out);
+    CHECK(out.str() == "student,name,email,total,max,q1\r\n"
+                       "ann,Ann A,ann@uni.example,1,1,1\r\n"
+                       "bo,Bo B,,0,1,0\r\n");
+}
+
 TEST_CASE("class: the gradebook keeps ids as they are, for the LMS to map, and neutralises names") {
     GradeReport r;
     StudentReport s;
