@@ -407,9 +407,11 @@ Formula show_factored(const Quaternion& q) {
 Formula show(const Value& v) {
     const auto& c = v.components;
     auto list = [&](const std::string& open, const std::string& close) {
-        Formula out = Formula::same(open);
-        for (std::size_t i = 0; i < c.size(); ++i) out += (i ? Formula::same(", ") : Formula()) + show(c[i]);
-        return out + Formula::same(close);
+        Formula inner;
+        for (std::size_t i = 0; i < c.size(); ++i) inner += (i ? Formula::same(", ") : Formula()) + show(c[i]);
+        // brackets grow round fractions; (3, 1, 2) stays as plain as it is
+        const bool tall = inner.latex.find("\\frac") != std::string::npos;
+        return Formula(open, tall ? "\\left" + open : open) + inner + Formula(close, tall ? "\\right" + close : close);
     };
     switch (v.kind) {
         case Kind::scalar: return show(c[0]);

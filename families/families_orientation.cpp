@@ -104,14 +104,18 @@ Solution axis_angle_solution(const ParamSet& p) {
                                   prose("Any unit vector is a right axis; (0, 0, 1) is one.")));
     } else {
         const Formula v = show_point({a.used.x(), a.used.y(), a.used.z()});
+        const Formula sin_half = sym("sin(theta/2)", "\\sin\\tfrac{\\theta}{2}");
+        std::vector<MathLine> lines;
+        // a half turn (w = 0) has sin(θ/2) = sin(π/2) = 1: no √(1 − 0²), no division by 1
+        if (a.used.w().is_zero()) lines.push_back(line(sin_half, show(a.half_sin)));
+        else lines.insert(lines.end(), {line(sin_half, sqrt_of(sym("1 - ", "1 - ") + paren(w) + sym("^2"))), cont(show(a.half_sin))});
+        lines.push_back(line(sym("n", "\\hat{n}"), sym("(x, y, z)/sin(theta/2)", "\\frac{(x, y, z)}{\\sin\\tfrac{\\theta}{2}}")));
+        if (!a.half_sin.is_equal(1)) lines.push_back(cont(v + sym(" / ", "\\,/\\,") + divisor(a.half_sin)));
+        lines.push_back(cont(show_point(a.axis)));
         steps.push_back(make_step(
             prose("The vector part is ") + inline_math("sin(θ/2) n̂", "\\sin\\tfrac{\\theta}{2}\\,\\hat{n}") +
                 prose(": divide by ") + inline_math("sin(θ/2)", "\\sin\\tfrac{\\theta}{2}"),
-            {line(sym("sin(theta/2)", "\\sin\\tfrac{\\theta}{2}"), sqrt_of(sym("1 - ", "1 - ") + paren(w) + sym("^2"))),
-             cont(show(a.half_sin)),
-             line(sym("n", "\\hat{n}"), sym("(x, y, z)/sin(theta/2)", "\\frac{(x, y, z)}{\\sin\\tfrac{\\theta}{2}}")),
-             cont(v + sym(" / ", "\\,/\\,") + divisor(a.half_sin)), cont(show_point(a.axis))},
-            point_value(a.axis)));
+            lines, point_value(a.axis)));
     }
     Solution s;
     s.statement = prose("The unit quaternion ") + inline_math(sym("q = ") + show(q)) +
@@ -177,7 +181,8 @@ FunctionFamily* rotation_axis_angle() {
             if (equal_exactly(len2, 1) != Truth::yes) return std::nullopt;
             return std::string("Correct: q = ±1 is the identity, and every unit axis describes it.");
         })
-        ->pictured(Figure::frames([](const ParamSet& p) { return std::vector<Orientation>{{unit_quaternion_param(p, "q"), "", true}}; }))
+        ->pictured(Figure::frames([](const ParamSet& p) { return std::vector<Orientation>{{unit_quaternion_param(p, "q"), "", true}}; },
+                                  "\\theta"))  // the angle the exercise asks for
         ->leaves_room("5cm");
 }
 

@@ -62,8 +62,10 @@ struct Figure {
         return f;
     }
     static Figure roots() { return make(Kind::argand_roots, ""); }
-    static Figure frames(std::function<std::vector<Orientation>(const ParamSet&)> of) {
-        Figure f = make(Kind::space_frames, "");
+    /// `angle`: the letter of the turn's angle where it is no whole number of degrees (the
+    /// exercise's own θ for rotation.axis_angle; α elsewhere, where θ is Euler's pitch).
+    static Figure frames(std::function<std::vector<Orientation>(const ParamSet&)> of, std::string angle = "\\alpha") {
+        Figure f = make(Kind::space_frames, std::move(angle));
         f.orientations = std::move(of);
         return f;
     }

@@ -224,10 +224,11 @@ V3 unit3(V3 v) {
 
 Turn turn_of(const Quaternion& q) { return {approx(q.w()), {approx(q.x()), approx(q.y()), approx(q.z())}}; }
 
+/// "120^\\circ" for a whole number of degrees, else "" (the picture names the angle instead).
 std::string degrees_latex(double radians) {
     const double deg = radians * 180 / kPi;
     if (std::fabs(deg - std::round(deg)) < 1e-6) return std::to_string(static_cast<long>(std::round(deg))) + "^\\circ";
-    return "\\theta";
+    return "";
 }
 
 std::string axis_latex(const Vec3& a) { return show(Value::point(a[0], a[1], a[2])).latex; }
@@ -251,6 +252,7 @@ Scene frames_scene(const Figure& fig, const ParamSet& ps, bool answer) {
         const V3 n = s_half > 1e-9 ? (sign / s_half) * q.u : V3{0, 0, 1};
         Sketch sp = space({{1.25, 1.25, 1.25}});
         sp.scene().lines = sp.scene().circles = {n};
+        std::string named;  // the angle's letter, said in the caption, when it has no whole degrees
         // the axis and the angle are worked out from q, and asked (rotation.axis_angle): the
         // problem sheet shows the frame alone
         if (answer && s_half > 1e-9) {
@@ -260,7 +262,9 @@ Scene frames_scene(const Figure& fig, const ParamSet& ps, bool answer) {
             int k = 0;
             for (int i = 1; i < 3; ++i)
                 if (std::fabs(dot3(e[i], n)) < std::fabs(dot3(e[k], n))) k = i;
-            sp.path(e[k], n, theta, degrees_latex(theta), false);
+            std::string label = degrees_latex(theta);
+            if (label.empty()) label = named = fig.result.empty() ? "\\alpha" : fig.result;
+            sp.path(e[k], n, theta, label, false);
         }
         const char* names[3] = {"x'", "y'", "z'"};
         for (int i = 0; i < 3; ++i) {
@@ -268,7 +272,8 @@ Scene frames_scene(const Figure& fig, const ParamSet& ps, bool answer) {
             sp.segment({0, 0, 0}, tip, Stroke::answer);
             sp.point(tip, names[i], false);
         }
-        return sp.finish("The frame turned by \\(q\\): axes \\(x', y', z'\\)");
+        return sp.finish("The frame turned by \\(q\\): axes \\(x', y', z'\\)" +
+                         (named.empty() ? std::string() : ", turned through \\(" + named + "\\) about \\(\\hat n\\)"));
     }
     Sketch sp = space({{1.25, 1.25, 1.25}});
     sp.scene().standard_view = true;

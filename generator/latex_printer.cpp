@@ -371,9 +371,15 @@ double widest_unbreakable_width(const std::string& math) {
     return std::max(widest, run);
 }
 
-std::string column_if_wider(const std::string& math, double room) {
-    // a tuple "(a, b, c)": its first bracket closes at its end, with commas at its top level
-    if (math.size() < 2 || math.front() != '(' || math.back() != ')' || latex_width(math) <= room) return math;
+std::string column_if_wider(const std::string& written, double room) {
+    // a tuple "(a, b, c)", or \left( … \right) round fractions: its first bracket closes
+    // at its end, with commas at its top level
+    const std::string open = "\\left(", close = "\\right)";
+    const bool grown = written.size() > open.size() + close.size() && written.compare(0, open.size(), open) == 0 &&
+                       written.compare(written.size() - close.size(), close.size(), close) == 0;
+    const std::string math =
+        grown ? "(" + written.substr(open.size(), written.size() - open.size() - close.size()) + ")" : written;
+    if (math.size() < 2 || math.front() != '(' || math.back() != ')' || latex_width(math) <= room) return written;
     std::vector<std::string> items;
     int parens = 0, braces = 0;
     std::size_t from = 1;
@@ -389,18 +395,56 @@ std::string column_if_wider(const std::string& math, double room) {
         if (c == '{') ++braces;
         else if (c == '}') --braces;
         else if (c == '(') ++parens;
-        else if (c == ')' && --parens == 0 && k + 1 != math.size()) return math;  // "(a)(b)": not one tuple
+        else if (c == ')' && --parens == 0 && k + 1 != math.size()) return written;  // "(a)(b)": not one tuple
         else if (c == ',' && parens == 1 && braces == 0) {
             items.push_back(trim(math.substr(from, k - from)));
             from = k + 1;
         }
     }
-    if (items.empty() || parens != 0 || braces != 0) return math;
+    if (items.empty() || parens != 0 || braces != 0) return written;
     items.push_back(trim(math.substr(from, math.size() - 1 - from)));
     // each entry at display size, as the line it came from, and with room for its fractions
     std::string out = "\\begin{pmatrix} ";
     for (std::size_t k = 0; k < items.size(); ++k) out += (k ? " \\\\[12pt] " : "") + std::string("\\displaystyle ") + items[k];
     return out + " \\end{pmatrix}";
+}
+
+std::string display_matrix_if_fits(const std::string& math, double room) {
+    const std::string begin = "\\begin{pmatrix}", end = "\\end{pmatrix}";
+    // a column made by column_if_wider is at display size already
+    if (math.compare(0, begin.size(), begin) != 0 || math.find(begin, 1) != std::string::npos ||
+        math.find("\\displaystyle") != std::string::npos)
+        return math;
+    std::string out;
+    int braces = 0, grown = 0;  // grown: depth of \left … \right
+    bool changed = false;
+    for (std::size_t k = 0; k < math.size();) {
+        const auto at = [&](const char* word) { return math.compare(k, std::strlen(word), word) == 0; };
+        if (at("\\left")) ++grown;
+        else if (at("\\right")) --grown;
+        if (braces == 0 && grown == 0 && at("\\frac")) {
+            out += "\\dfrac";
+            k += 5;
+            changed = true;
+            continue;
+        }
+        if (braces == 0 && at(" \\\\ ")) {
+            out += " \\\\[8pt] ";
+            k += 4;
+            continue;
+        }
+        if (math[k] == '\\' && k + 1 < math.size()) {  // \{ and the like are no structure
+            out += math.substr(k, 2);
+            k += 2;
+            continue;
+        }
+        if (math[k] == '{') ++braces;
+        else if (math[k] == '}') --braces;
+        out += math[k++];
+    }
+    // "{pmatrix}" is itself a brace group at depth 0: the entries sit between, at depth 0
+    if (!changed || math.compare(math.size() - end.size(), end.size(), end) != 0) return math;
+    return latex_width(out) <= room ? out : math;
 }
 
 std::vector<std::string> align_rows(const MathLine& line, double lhs_units, const LatexLayout& layout) {
@@ -409,7 +453,7 @@ std::vector<std::string> align_rows(const MathLine& line, double lhs_units, cons
     const double rel_units = 2.6;
     const double first_room = layout.line_units - lhs_units - rel_units;
     // a point too wide for its row is written as a column, which no break could shorten
-    const std::string rhs = column_if_wider(trim(line.rhs.latex), first_room);
+    const std::string rhs = display_matrix_if_fits(column_if_wider(trim(line.rhs.latex), first_room), first_room);
     if (latex_width(rhs) <= first_room) return {head + rhs};
 
     const std::vector<Token> toks = MathLexer(rhs).tokens();
@@ -496,7 +540,8 @@ namespace {
 /// An answer's value for the framed line: a point too wide for the line as a column.
 std::string answer_math(const PartAnswer& a) {
     const std::string math = trim(show_answer(a).latex);
-    return widest_unbreakable_width(math) > LatexLayout{}.line_units - 12 ? column_if_wider(math, 0) : math;
+    if (widest_unbreakable_width(math) > LatexLayout{}.line_units - 12) return column_if_wider(math, 0);
+    return display_matrix_if_fits(math, LatexLayout{}.line_units - 12);
 }
 
 }  // namespace
@@ -515,7 +560,9 @@ std::string render_answer_latex(const Solution& s) {
             body += "\\(\\displaystyle " + part_symbol_latex(a) + " = " + answer_math(a) + "\\)";
         }
     }
-    return "\\par\\medskip\\noindent\\fbox{\\parbox{\\dimexpr\\linewidth-2\\fboxsep-2\\fboxrule\\relax}{" + body +
+    // ragged right: an answer too long to share the line with "Answer:" leaves it alone on
+    // its line, which justified would be an underfull box
+    return "\\par\\medskip\\noindent\\fbox{\\parbox{\\dimexpr\\linewidth-2\\fboxsep-2\\fboxrule\\relax}{\\raggedright " + body +
            "}}\n";
 }
 

@@ -14,6 +14,11 @@ namespace hamilton {
 /// (pmatrix), which a line breaker cannot shorten otherwise; anything else as it is.
 std::string column_if_wider(const std::string& math, double room);
 
+/// A matrix (pmatrix) whose entries hold fractions with them at display size (\dfrac, and
+/// 8pt more between its rows) when it still fits in `room` units; anything else as it is.
+/// Only an entry's own fractions grow, not those inside its \left…\right (cos(5π/18)).
+std::string display_matrix_if_fits(const std::string& math, double room);
+
 struct LatexLayout {
     double line_units = 70;
 };

@@ -173,3 +173,23 @@ TEST_CASE("diagram: a problem sheet's frame shows the frame alone, never the axi
         }
     }
 }
+
+TEST_CASE("diagram: an Euler or gimbal frame names its turn α, never θ, which is the pitch (issue 24); axis_angle's is its own θ") {
+    const auto path_labels = [](const Solution& s) {
+        std::vector<std::string> out;
+        for (const Mark& m : s.figure.solution.marks)
+            if (m.kind == Mark::Kind::path) out.push_back(m.label);
+        return out;
+    };
+    // yaw 30°, pitch 20°, roll 10°: the one turn is no whole number of degrees
+    const Solution euler = find_family("rotation.euler")->solve({{"yaw", "30deg"}, {"pitch", "20deg"}, {"roll", "10deg"}});
+    CHECK(path_labels(euler) == std::vector<std::string>{"\\alpha"});
+    CHECK(euler.figure.solution.caption.find("turned through \\(\\alpha\\) about") != std::string::npos);
+    const Solution gimbal = find_family("rotation.gimbal")->solve({{"yaw", "50deg"}, {"roll", "20deg"}});
+    for (const std::string& l : path_labels(gimbal)) CHECK(l != "\\theta");
+    // the quaternion of a 120° turn is labelled in degrees; an off-table one by the θ asked
+    const Solution whole = find_family("rotation.axis_angle")->solve({{"q", "1/2+1/2i+1/2j+1/2k"}});
+    CHECK(path_labels(whole) == std::vector<std::string>{"120^\\circ"});
+    const Solution off = find_family("rotation.axis_angle")->solve({{"q", "3/5+4/5i"}});
+    CHECK(path_labels(off) == std::vector<std::string>{"\\theta"});
+}

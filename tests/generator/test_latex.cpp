@@ -201,6 +201,16 @@ TEST_CASE("latex: a point too wide for its line is a column of display-size entr
     CHECK(column_if_wider("(a + b)(c, d)", 1) == "(a + b)(c, d)");  // two brackets, not one tuple
     CHECK(column_if_wider("(a + b)", 1) == "(a + b)");              // a bracket without commas
     CHECK(column_if_wider("x + (a, b)", 1) == "x + (a, b)");
+    // a matrix's own fractions at display size where it fits; those inside a cos stay small
+    const std::string m = "\\begin{pmatrix} \\frac{1}{2} & 0 \\\\ 0 & \\cos\\left(\\frac{\\pi}{7}\\right) \\end{pmatrix}";
+    CHECK(display_matrix_if_fits(m, 70) ==
+          "\\begin{pmatrix} \\dfrac{1}{2} & 0 \\\\[8pt] 0 & \\cos\\left(\\frac{\\pi}{7}\\right) \\end{pmatrix}");
+    CHECK(display_matrix_if_fits(m, 1) == m);
+    CHECK(display_matrix_if_fits("\\frac{1}{2}", 70) == "\\frac{1}{2}");
+    // brackets grown round fractions are the tuple's own
+    CHECK(column_if_wider("\\left(\\frac{1}{2}, 3\\right)", 1) ==
+          "\\begin{pmatrix} \\displaystyle \\frac{1}{2} \\\\[12pt] \\displaystyle 3 \\end{pmatrix}");
+    CHECK(column_if_wider("\\left(\\frac{1}{2}, 3\\right)", 500) == "\\left(\\frac{1}{2}, 3\\right)");
 
     // the notes' kind of exercise at an angle off the table: each coordinate a long fraction
     const Solution s = solve("rotation.point", {{"point", "(7,-3,11)"}, {"axis", "(2,-3,6)"}, {"angle", "35deg"}});

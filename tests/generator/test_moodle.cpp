@@ -291,7 +291,7 @@ TEST_CASE("moodle and the answer table: the identity rotation's axis, which any 
     std::string answers;
     for (const OutputFile& f : sheet_files(sheet, Templates::load(Templates::default_dir())))
         if (f.name == "answers.tex") answers = f.content;
-    CHECK(answers.find("\\((0, 0, 1)\\) {\\footnotesize(any unit axis)}") != std::string::npos);
+    CHECK(answers.find("\\(\\displaystyle (0, 0, 1)\\) {\\footnotesize(any unit axis)}") != std::string::npos);
     CHECK(answers.find("(any unit axis)") == answers.rfind("(any unit axis)"));  // once: the identity only
 }
 

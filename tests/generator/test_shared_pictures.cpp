@@ -97,7 +97,10 @@ PdfReport build_both_and_compare(const fs::path& dir, const std::vector<std::pai
         REQUIRE_MESSAGE(a.size() == b.size(), pdf << ": the pages are not as many");
         for (std::size_t p = 0; p < a.size(); ++p) {
             REQUIRE(a[p].rgb.size() == b[p].rgb.size());
-            CHECK_MESSAGE(strong_differences(a[p], b[p]) == 0, pdf << " page " << p + 1 << " differs");
+            // a picture drawn from the shared PDF and the same picture inline can rasterize an
+            // arrow tip a pixel apart at some sub-pixel offsets (9 pixels at 60 dpi, seen);
+            // a label or a line moved is dozens to hundreds
+            CHECK_MESSAGE(strong_differences(a[p], b[p]) <= 12, pdf << " page " << p + 1 << " differs");
         }
     }
     return shared;
