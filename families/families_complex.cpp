@@ -159,7 +159,9 @@ std::pair<std::vector<Step>, C> divide_steps(const Formula& lhs, const std::stri
                                line(sym("conj(" + wname + ")", "\\bar{" + wname + "}"), show_complex(c, -d))},
                               complex_value(c, -d)));
     for (auto& s : num_steps) steps.push_back(std::move(s));
-    steps.push_back(make_step(prose("The denominator is real: ") + inline_math("|w|² = u² + v²", "|w|^2 = u^2 + v^2"),
+    steps.push_back(make_step(prose("The denominator is real: ") +
+                                  inline_math(wname + " conj(" + wname + ") = u² + v²", wname + "\\bar{" + wname + "} = u^2 + v^2") +
+                                  prose(" for ") + inline_math(wname + " = u + vi", wname + " = u + vi"),
                               {line(sym(wname + " conj(" + wname + ")", wname + "\\bar{" + wname + "}"),
                                     raw_sum({c * c, d * d})),
                                cont(show(n2))},

@@ -133,7 +133,8 @@ Quaternion build_rotation(const Vec3& axis, const ex& angle, std::vector<Step>& 
                                   prose(" from the half angle"),
                               lines, q.to_value(), prose("A rotation through ") + inline_math("θ", "\\theta") + prose(" uses ") +
                                   inline_math("cos(θ/2)", "\\cos\\tfrac{\\theta}{2}") + prose(" and ") +
-                                  inline_math("sin(θ/2)", "\\sin\\tfrac{\\theta}{2}") + prose(": half the angle.")));
+                                  inline_math("sin(θ/2)", "\\sin\\tfrac{\\theta}{2}") + prose(": half the angle, with ") +
+                                  inline_math("n̂ = (l, m, n)", "\\hat{n} = (l, m, n)") + prose(" the unit axis.")));
     return q;
 }
 

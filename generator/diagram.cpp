@@ -351,8 +351,19 @@ const char* tip_path(Space& sp, const Mark& m) {
     return names[best];
 }
 
-Drawing space_drawing(const Scene& scene) {
-    Space sp(scene.fit, scene.standard_view ? View::standard() : View::choose(scene.faces, scene.lines, scene.circles));
+/// What the picture asks of its view.
+View::Needs needs_of(const Scene& scene) { return {scene.faces, scene.lines, scene.circles}; }
+
+/// The view a 3-D scene is seen from: the usual one where it asks for it, else the sheet's
+/// one where that serves it, else its own best.
+View view_of(const Scene& scene, const std::optional<View>& sheet_view) {
+    if (scene.standard_view) return View::standard();
+    if (sheet_view && sheet_view->serves(needs_of(scene))) return *sheet_view;
+    return View::choose(scene.faces, scene.lines, scene.circles);
+}
+
+Drawing space_drawing(const Scene& scene, const std::optional<View>& sheet_view) {
+    Space sp(scene.fit, view_of(scene, sheet_view));
     std::string caption = scene.caption;
     for (const Mark& m : scene.marks) {
         switch (m.kind) {
@@ -370,12 +381,16 @@ Drawing space_drawing(const Scene& scene) {
     return sp.finish(caption);
 }
 
+const Scene& scene_of(const Solution& s, DiagramMode mode) {
+    return mode == DiagramMode::solution ? s.figure.solution : s.figure.problem;
+}
+
 /// The picture of the solution in this mode, or none (an empty Drawing).
-Drawing draw(const Solution& s, DiagramMode mode) {
-    const Scene& scene = mode == DiagramMode::solution ? s.figure.solution : s.figure.problem;
+Drawing draw(const Solution& s, DiagramMode mode, const std::optional<View>& sheet_view = std::nullopt) {
+    const Scene& scene = scene_of(s, mode);
     switch (scene.kind) {
     case Scene::Kind::argand: return argand_drawing(scene);
-    case Scene::Kind::space: return space_drawing(scene);
+    case Scene::Kind::space: return space_drawing(scene, sheet_view);
     case Scene::Kind::none: return {};
     }
     return {};
@@ -385,7 +400,18 @@ Drawing draw(const Solution& s, DiagramMode mode) {
 
 Drawing diagram_drawing(const Solution& s, DiagramMode mode) { return draw(s, mode); }
 
-std::string diagram_latex(const Solution& s, DiagramMode mode) { return tikz_picture(draw(s, mode)); }
+std::string diagram_latex(const Solution& s, DiagramMode mode, const std::optional<View>& sheet_view) {
+    return tikz_picture(draw(s, mode, sheet_view));
+}
+
+std::optional<View> sheet_view_of(const std::vector<const Solution*>& solutions, DiagramMode mode) {
+    std::vector<View::Needs> pictures;
+    for (const Solution* s : solutions) {
+        const Scene& scene = scene_of(*s, mode);
+        if (scene.kind == Scene::Kind::space && !scene.standard_view) pictures.push_back(needs_of(scene));
+    }
+    return View::shared_by(pictures);
+}
 
 std::string diagram_svg(const Solution& s, DiagramMode mode) { return svg_picture(draw(s, mode)); }
 

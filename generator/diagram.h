@@ -4,6 +4,7 @@
 
 #include "families/solution.h"
 #include "generator/drawing.h"
+#include "generator/view.h"
 
 #include <string>
 #include <string_view>
@@ -21,7 +22,14 @@ enum class DiagramMode { problem, solution };
 Drawing diagram_drawing(const Solution& s, DiagramMode mode);
 
 /// diagram_drawing as a self-contained `tikzpicture` (needs \usepackage{tikz}), or "".
-std::string diagram_latex(const Solution& s, DiagramMode mode);
+/// `sheet_view`: the one view of the file's 3-D pictures (sheet_view_of), taken where it
+/// serves this picture; else the picture's own best view.
+std::string diagram_latex(const Solution& s, DiagramMode mode, const std::optional<View>& sheet_view = std::nullopt);
+
+/// The one view from which the 3-D pictures of these solutions (in this mode) are seen,
+/// so that one file does not turn its point of view from diagram to diagram (View::shared_by);
+/// nullopt when fewer than two pictures would share one.
+std::optional<View> sheet_view_of(const std::vector<const Solution*>& solutions, DiagramMode mode);
 
 /// diagram_drawing as a standalone SVG element (generator/svg_printer.h), or "".
 std::string diagram_svg(const Solution& s, DiagramMode mode);

@@ -380,7 +380,8 @@ std::optional<double> marks_per_part(double points, std::size_t parts) {
     return std::nullopt;
 }
 
-data exercise_data(const Sheet& sheet, const Exercise& e, std::size_t number, bool solutions) {
+data exercise_data(const Sheet& sheet, const Exercise& e, std::size_t number, bool solutions,
+                   const std::optional<View>& sheet_view) {
     const ExerciseSpec& ex = sheet.spec_of(e);
     data d;
     d.set("number", std::to_string(number));
@@ -416,8 +417,8 @@ data exercise_data(const Sheet& sheet, const Exercise& e, std::size_t number, bo
     d.set("has_parts", e.solution.has_parts());
     d.set("parts", parts);
     const std::string diagram =
-        solutions ? diagram_latex(e.solution, DiagramMode::solution)
-                  : (ex.diagram ? diagram_latex(e.solution, DiagramMode::problem) : std::string());
+        solutions ? diagram_latex(e.solution, DiagramMode::solution, sheet_view)
+                  : (ex.diagram ? diagram_latex(e.solution, DiagramMode::problem, sheet_view) : std::string());
     d.set("diagram", diagram);
     d.set("has_diagram", !diagram.empty());
     if (solutions) {
@@ -452,7 +453,12 @@ std::string render_variant(const Sheet& sheet, const Variant& v, const std::stri
     data d = header_data(sheet, v);
     list exercises;
     std::size_t number = 1;
-    for (const Exercise& e : v.exercises) exercises.push_back(exercise_data(sheet, e, number++, solutions));
+    // one point of view for the file's 3-D pictures, where one serves them
+    std::vector<const Solution*> pictured;
+    for (const Exercise& e : v.exercises)
+        if (solutions || sheet.spec_of(e).diagram) pictured.push_back(&e.solution);
+    const std::optional<View> sheet_view = sheet_view_of(pictured, solutions ? DiagramMode::solution : DiagramMode::problem);
+    for (const Exercise& e : v.exercises) exercises.push_back(exercise_data(sheet, e, number++, solutions, sheet_view));
     d.set("exercises", exercises);
     return render_template(tmpl, name, d);
 }

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 using namespace hamilton;
@@ -192,4 +193,41 @@ TEST_CASE("diagram: an Euler or gimbal frame names its turn α, never θ, which 
     CHECK(path_labels(whole) == std::vector<std::string>{"120^\\circ"});
     const Solution off = find_family("rotation.axis_angle")->solve({{"q", "3/5+4/5i"}});
     CHECK(path_labels(off) == std::vector<std::string>{"\\theta"});
+}
+
+TEST_CASE("diagram: the 3-D pictures of one file are seen from one place where it serves them (issue 24: the viewpoint changed between diagrams)") {
+    // the notes' rotations: about x, (1,1,1), z, z, (0,1,1), the frame of a half-turn quaternion
+    const std::vector<std::pair<std::string, Params>> exercises = {
+        {"rotation.quaternion", {{"axis", "(-1,0,0)"}, {"angle", "300deg"}}},
+        {"rotation.point", {{"point", "(1,2,3)"}, {"axis", "(1,1,1)"}, {"angle", "120deg"}}},
+        {"rotation.point", {{"point", "(1,0,0)"}, {"axis", "(0,0,1)"}, {"angle", "90deg"}}},
+        {"rotation.triangle", {{"a", "(1,0,0)"}, {"b", "(0,1,0)"}, {"c", "(0,0,1)"}, {"axis", "(0,0,1)"}, {"angle", "60deg"}}},
+        {"rotation.matrix", {{"axis", "(0,0,-1)"}, {"angle", "30deg"}}},
+        {"rotation.axis_angle", {{"q", "1/2+1/2i+1/2j+1/2k"}}},
+    };
+    std::vector<Solution> solved;
+    for (const auto& [family, params] : exercises) solved.push_back(find_family(family)->solve(params));
+    std::vector<const Solution*> all;
+    for (const Solution& s : solved) all.push_back(&s);
+    const std::optional<View> shared = sheet_view_of(all, DiagramMode::solution);
+    REQUIRE(shared);
+    const auto first_axis = [](const std::string& tikz) {
+        const std::size_t at = tikz.find("\\draw[->, gray]");
+        return at == std::string::npos ? std::string() : tikz.substr(at, tikz.find('\n', at) - at);
+    };
+    std::set<std::string> served_axes;
+    std::size_t served = 0;
+    for (const Solution& s : solved) {
+        const Scene& sc = s.figure.solution;
+        if (!shared->serves({sc.faces, sc.lines, sc.circles})) continue;
+        ++served;
+        // a shared view never shows a face worse than 0.4 of its area where the picture's own does
+        const View own = View::choose(sc.faces, sc.lines, sc.circles);
+        for (const V3& n : sc.faces) CHECK(shared->area_fraction(n) >= std::min(0.4, own.area_fraction(n)) - 1e-9);
+        // and it is the view the picture is drawn from: its x axis the same on the page
+        served_axes.insert(first_axis(diagram_latex(s, DiagramMode::solution, shared)));
+    }
+    CHECK(served >= 5);
+    CHECK(served_axes.size() == 1);
+    CHECK(!sheet_view_of({all[0]}, DiagramMode::solution));  // one picture has nothing to share
 }
