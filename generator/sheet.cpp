@@ -3,6 +3,7 @@
 
 #include "common/atomic_file.h"
 #include "common/number_format.h"
+#include "common/text.h"
 
 #include "generator/diagram.h"
 #include "generator/fairness.h"
@@ -380,6 +381,13 @@ std::optional<double> marks_per_part(double points, std::size_t parts) {
     return std::nullopt;
 }
 
+/// The room below a part whose working is the exercise's (shared, above the parts): enough
+/// for its answer, a line of 45 characters in 0.8cm and 1.2cm for the line it is written on.
+std::string part_space(const PartAnswer& a) {
+    const double lines = std::ceil(static_cast<double>(code_points(show_answer(a).text)) / 45.0);
+    return format_decimal(1.2 + 0.8 * std::max(1.0, lines), 1) + "cm";
+}
+
 data exercise_data(const Sheet& sheet, const Exercise& e, std::size_t number, bool solutions,
                    const std::optional<View>& sheet_view) {
     const ExerciseSpec& ex = sheet.spec_of(e);
@@ -408,6 +416,7 @@ data exercise_data(const Sheet& sheet, const Exercise& e, std::size_t number, bo
             p.set("text", part_label_latex(e.solution.answers[k]));
             p.set("part", e.solution.answers[k].part);
             p.set("part_points", each ? points_text(*each) : std::string());
+            p.set("space", e.solution.in_steps ? std::string("3cm") : part_space(e.solution.answers[k]));
             p.set("has_part_points", each.has_value());
             parts.push_back(p);
         }
@@ -415,6 +424,9 @@ data exercise_data(const Sheet& sheet, const Exercise& e, std::size_t number, bo
     d.set("marks_note", marks_note);
     d.set("has_marks_note", !marks_note.empty());
     d.set("has_parts", e.solution.has_parts());
+    // parts of one exercise share its working (the roots' modulus and arguments, the
+    // triangle's q): that room once, before them; a step asked as a part is its own working
+    d.set("has_shared_working", e.solution.has_parts() && !e.solution.in_steps);
     d.set("parts", parts);
     const std::string diagram =
         solutions ? diagram_latex(e.solution, DiagramMode::solution, sheet_view)

@@ -351,3 +351,28 @@ TEST_CASE("sheet: an exercise graded numerically says so under its statement; ex
     CHECK(notes == 1);  // only q3 is numeric
 }
 
+
+TEST_CASE("sheet: parts that share their working get its room once, then room for each answer (issue 24: six roots took three pages)") {
+    const Sheet sheet = build_sheet(parse_spec(
+        "title: T\nseed: 1\nexercises:\n  - {id: r, family: complex.roots, params: {z: \"64\", n: 6}}\n"
+        "  - {id: s, family: rotation.point, ask: steps, params: {point: \"(1,2,3)\", axis: \"(1,1,1)\", angle: 120deg}}\n",
+        "t.yaml"));
+    std::string tex;
+    for (const OutputFile& f : sheet_files(sheet, templates()))
+        if (f.name == "sheet-1.tex" || f.name == "sheet-01.tex") tex = f.content;
+    REQUIRE(!tex.empty());
+    const std::string roots = tex.substr(tex.find("\\exerciseheading{1}"), tex.find("\\exerciseheading{2}") - tex.find("\\exerciseheading{1}"));
+    const auto count = [](const std::string& s, const std::string& what) {
+        std::size_t n = 0;
+        for (std::size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+        return n;
+    };
+    // the modulus and the six arguments once (the family's 5cm), then each root a line:
+    // "1 + √3i" is one line of 45 characters, 1.2 + 0.8 = 2cm
+    CHECK(count(roots, "\\answerspace{5cm}") == 1);
+    CHECK(count(roots, "\\answerspace{2cm}") == 6);
+    // a step asked as a part is its own working, with no shared room before the steps
+    const std::string steps = tex.substr(tex.find("\\exerciseheading{2}"));
+    CHECK(count(steps, "\\answerspace{3cm}") == 4);
+    CHECK(count(steps, "\\answerspace{") == 4);
+}
