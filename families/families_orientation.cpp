@@ -450,7 +450,8 @@ FunctionFamily* rotation_euler() {
                                      prose(", pitch ") + angle_given(p, "pitch", "theta", "\\theta") + prose(" and roll ") +
                                      angle_given(p, "roll", "phi", "\\varphi") +
                                      prose(" (") + inline_math("Z–Y′–X″", "Z\\text{--}Y'\\text{--}X''") +
-                                     prose(" Tait–Bryan angles: roll about x first, then pitch about y, then yaw about z, so ") +
+                                     prose(" Tait–Bryan angles: roll about ") + inline_math("x", "x") + prose(" first, then pitch about ") +
+                                     inline_math("y", "y") + prose(", then yaw about ") + inline_math("z", "z") + prose(", so ") +
                                      inline_math(sym("q = q_z(psi) q_y(theta) q_x(phi)", "q = q_z(\\psi)\\,q_y(\\theta)\\,q_x(\\varphi)")) + prose(")."),
                                  steps, q.to_value());
         })

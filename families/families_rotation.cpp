@@ -486,7 +486,7 @@ FunctionFamily* rotation_matrix_family() {
                  cont(show(m))},
                 m, inline_math("R r", "R\\,r") + prose(" equals ") + inline_math("q r q⁻¹", "q\\,r\\,q^{-1}") + prose(" for every column vector ") +
                    inline_math("r", "r") + prose(".")));
-            return single_answer(prose("Find the matrix R of the rotation") + rotation_phrase(p) +
+            return single_answer(prose("Find the matrix ") + inline_math("R", "R") + prose(" of the rotation") + rotation_phrase(p) +
                               prose(", acting on column vectors."),
                           steps, m);
         })
