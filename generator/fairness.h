@@ -38,7 +38,7 @@ struct Fairness {
 };
 
 /// How many usable draws the exercise's typical work is judged from.
-constexpr int kReferenceDraws = 24;
+constexpr int kReferenceDraws = 16;
 
 /// The windows of answer length and denominator that hold the most reference draws (none when
 /// `reference` is empty).

@@ -151,18 +151,20 @@ std::optional<Exercise> usable_draw(const ExerciseSpec& ex, const DrawRules& rul
 /// The exercise's usual work, from the sheet's seed alone (variant 0, which no sheet
 /// numbers): its shared parameters, and the windows of sizes every variant keeps to (those
 /// holding most of kReferenceDraws usable draws). Without balance, the shared parameters only.
-Fairness fairness_of(const SheetSpec& sp, const ExerciseSpec& ex) {
+Fairness fairness_of(const SheetSpec& sp, const ExerciseSpec& ex, bool several_variants) {
     const DrawRules rules = ex.draw_rules();
+    // one variant has no other to be fair to: its shared parameters (one draw) are enough
+    const int wanted = several_variants ? kReferenceDraws : 1;
     Params shared;
     std::vector<Solution> reference;
     Rejection why;
-    for (int attempt = 0; attempt < kMaxDrawAttempts && static_cast<int>(reference.size()) < kReferenceDraws; ++attempt) {
+    for (int attempt = 0; attempt < kMaxDrawAttempts && static_cast<int>(reference.size()) < wanted; ++attempt) {
         Rng rng(derive_seed(sp.seed, 0, ex.id, attempt));
         std::optional<Exercise> e;
         try {
             e = usable_draw(ex, rules, one_draw(ex, rules, shared, rng), why);
         } catch (const std::exception& err) {
-            throw with_context(context(ex, 0), err);
+            throw with_context("exercise " + ex.id + " (its reference draws, for fair variants)", err);
         }
         if (!e) continue;
         if (reference.empty())
@@ -171,7 +173,7 @@ Fairness fairness_of(const SheetSpec& sp, const ExerciseSpec& ex) {
         reference.push_back(std::move(e->solution));
     }
     // the teacher who varies n chose unequal work; balance: false turns the windows off
-    if (!rules.balance.value_or(true) || rules.n_range) reference.clear();
+    if (!several_variants || !rules.balance.value_or(true) || rules.n_range) reference.clear();
     return fairness_from(reference, std::move(shared));
 }
 
@@ -232,7 +234,7 @@ Sheet build_sheet(SheetSpec spec, std::vector<Student> roster) {
     std::map<std::size_t, Exercise> fixed;  // fully fixed exercises, solved once
     std::vector<Fairness> fairness(sp.exercises.size());
     for (std::size_t i = 0; i < sp.exercises.size(); ++i)
-        if (!sp.exercises[i].fully_fixed()) fairness[i] = fairness_of(sp, sp.exercises[i]);
+        if (!sp.exercises[i].fully_fixed()) fairness[i] = fairness_of(sp, sp.exercises[i], sp.variants > 1);
     for (int v = 1; v <= sp.variants; ++v) {
         Variant variant;
         variant.number = v;
