@@ -246,6 +246,21 @@ TEST_CASE("serve: the gradebook is the teacher's: student,name,total,max,<questi
           "s3,Cy,0,3,0,0,0,0,0,0\r\n");
 }
 
+TEST_CASE("serve: a roster with emails gives the gradebook its email column, as grade's (issue 24)") {
+    ServedCourse c("gradebook-email", {}, hamilton::test::kServeSpec, "student,name,email\r\ns1,Ada Lovelace,ada@uni.example\r\ns2,Bo,\r\n");
+    Browser s(c.port), t(c.port);
+    s.login(c.student_path(0));
+    REQUIRE(s.answer("q1", "2+13i+8j+13k")->status == 200);
+    t.login(c.teacher_path());
+    auto r = t.get("/api/gradebook.csv");
+    REQUIRE(r);
+    CHECK(r->status == 200);
+    CHECK(r->body ==
+          "student,name,email,total,max,q1,q2.A,q2.B,q2.C,q2.area,q3\r\n"
+          "s1,Ada Lovelace,ada@uni.example,1,3,1,0,0,0,0,0\r\n"
+          "s2,Bo,,0,3,0,0,0,0,0,0\r\n");
+}
+
 TEST_CASE("serve: malformed bodies and fields are 400; a 17 KiB body is 413") {
     ServedCourse c("bodies");
     Browser b(c.port);
