@@ -354,10 +354,11 @@ double latex_width(const std::string& math) {
 double widest_unbreakable_width(const std::string& math) {
     // inline maths breaks only after a relation or a sum sign at its top level, never
     // inside a bracket: every bracket sealed (an infinite row), the widest run between breaks
+    // in text style unless the maths says \displaystyle first, as TeX sets it
     struct TextStyle {
-        TextStyle() { frac_scale = 0.7; }
+        explicit TextStyle(bool on) { frac_scale = on ? 0.7 : 1.0; }
         ~TextStyle() { frac_scale = 1.0; }
-    } text_style;
+    } text_style(math.rfind("\\displaystyle", 0) != 0);
     const std::vector<Token> toks = MathLexer(math).tokens();
     const BreakPoints bp = break_points(toks, 1e300);
     double widest = 0, run = 0;

@@ -61,7 +61,7 @@ std::string prose_formula_latex(const Formula& f);
 double latex_width(const std::string& math);
 
 /// Estimated width, in digit widths, of the widest piece of `math` set as inline maths
-/// (fractions in text style) that it cannot break (TeX breaks a formula in a paragraph only after a top-level relation or
+/// (fractions in text style, or display style when `math` begins with \displaystyle) that it cannot break (TeX breaks a formula in a paragraph only after a top-level relation or
 /// sum sign): the narrowest column that holds it without running into the next.
 double widest_unbreakable_width(const std::string& math);
 

@@ -540,17 +540,6 @@ list answer_cells(const Sheet& sheet, std::size_t from, std::size_t to, std::siz
 
 }  // namespace
 
-namespace {
-
-/// The cells set their answers in \displaystyle (templates/answers.tex): measured so, a
-/// fraction is as wide as \dfrac's.
-std::string at_display_size(std::string latex) {
-    for (std::size_t at = 0; (at = latex.find("\\frac", at)) != std::string::npos; at += 6) latex.replace(at, 5, "\\dfrac");
-    return latex;
-}
-
-}  // namespace
-
 std::string render_answer_table(const Sheet& sheet, const Templates& t) {
     if (sheet.variants.empty()) throw InternalError("render_answer_table(): a sheet without variants");
     // the narrowest column that holds every answer's widest unbreakable piece, and the
@@ -561,7 +550,8 @@ std::string render_answer_table(const Sheet& sheet, const Templates& t) {
         for (const Exercise& e : v.exercises) {
             longest_id = std::max(longest_id, sheet.spec_of(e).id.size());
             for (const PartAnswer& a : e.solution.answers)
-                need_units = std::max(need_units, widest_unbreakable_width(at_display_size(show_answer(a).latex)));
+                // measured as the cells set it (templates/answers.tex)
+                need_units = std::max(need_units, widest_unbreakable_width("\\displaystyle " + show_answer(a).latex));
         }
     const double need = need_units * kDigitCm * 1.05;  // the estimate is a rough one
     // the exercise column holds "12 polar1", the part column "(d) area"
