@@ -298,10 +298,9 @@ const char* const kSignConvention =
     "q and \u2212q are the same rotation: enter the one with w &gt; 0 (when w = 0, the one whose first nonzero "
     "component of x, y, z is positive).";
 
-/// Whether any field of the exercise is a quaternion entered under kSignConvention.
-bool states_sign(const Sheet& sheet, const Exercise& e) {
-    return std::any_of(e.solution.answers.begin(), e.solution.answers.end(),
-                       [&](const PartAnswer& a) { return a.rule.empty() && sign_is_free(sheet, e, a); });
+/// Whether any of the fields is a quaternion entered under kSignConvention.
+bool states_sign(const std::vector<MoodleField>& fields) {
+    return std::any_of(fields.begin(), fields.end(), [](const MoodleField& f) { return f.stated_sign; });
 }
 
 }  // namespace
@@ -313,13 +312,14 @@ std::vector<MoodleField> moodle_fields(const Sheet& sheet, const Exercise& e) {
         // a number field holds one value: a part that a rule makes right in many ways is left out
         if (!a.rule.empty()) continue;
         const std::vector<std::string> labels = component_labels(a.value.kind);
-        const std::vector<GiNaC::ex> components =
-            sign_is_free(sheet, e, a) ? with_stated_sign(a.value.components) : a.value.components;
+        const bool stated_sign = sign_is_free(sheet, e, a);
+        const std::vector<GiNaC::ex> components = stated_sign ? with_stated_sign(a.value.components) : a.value.components;
         for (std::size_t k = 0; k < components.size(); ++k) {
             MoodleField f;
             f.part = a.part;
             f.component = k;
             f.label = k < labels.size() ? labels[k] : std::to_string(k + 1);
+            f.stated_sign = stated_sign;
             // an angle asked in degrees is typed in degrees in Moodle too
             const GiNaC::ex c = a.degrees ? components[k] * 180 / GiNaC::Pi : components[k];
             f.value = approx(c);
@@ -384,7 +384,7 @@ std::string moodle_question_html(const Sheet& sheet, const Exercise& e) {
     out += "<p><small>Enter each number as a decimal";
     if (places > 0) out += ", to at least " + std::to_string(places) + (places == 1 ? " decimal place" : " decimal places");
     out += " (a negative number with its minus sign).</small></p>\n";
-    if (states_sign(sheet, e)) out += std::string("<p><small>") + kSignConvention + "</small></p>\n";
+    if (states_sign(fields)) out += std::string("<p><small>") + kSignConvention + "</small></p>\n";
     return out;
 }
 
@@ -437,7 +437,7 @@ std::string moodle_feedback_html(const Sheet& sheet, const Exercise& e) {
     else
         out += ", each within \\(\\pm 0.001 \\cdot \\max(1, |\\text{value}|)\\)";
     out += ".";
-    if (states_sign(sheet, e)) out += std::string(" ") + kSignConvention;
+    if (states_sign(fields)) out += std::string(" ") + kSignConvention;
     out += "</small></p>\n";
     return out;
 }

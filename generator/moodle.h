@@ -25,6 +25,7 @@ struct MoodleField {
     std::string label;           ///< "w", "x", "re", "r", "theta", "m11", …
     double value = 0;            ///< the exact component, evaluated
     double tolerance = 0;        ///< absolute
+    bool stated_sign = false;    ///< a rotation's quaternion, entered as the ±q the question states (w > 0)
 };
 
 /// The fields of one exercise in the order they appear in the question: parts in the
