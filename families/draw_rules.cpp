@@ -98,6 +98,14 @@ long largest_denominator(const GiNaC::ex& e) {
     return out;
 }
 
+long largest_denominator(const PartAnswer& a) {
+    long d = 1;
+    for (const GiNaC::ex& c : a.value.components) d = std::max(d, largest_denominator(canonical(c)));
+    return d;
+}
+
+std::size_t characters_of(const PartAnswer& a) { return code_points(show_answer(a).text); }
+
 std::optional<std::string> broken_draw_rule(const DrawRules& rules, const Family& family, const Params& drawn,
                                             const Solution& solution) {
     if (rules.on_axis.value_or(true) == false || rules.zero_components.value_or(true) == false) {
@@ -113,14 +121,13 @@ std::optional<std::string> broken_draw_rule(const DrawRules& rules, const Family
     for (const PartAnswer& a : solution.answers) {
         const std::string which = a.part.empty() ? "the answer" : "the answer " + a.part;
         if (rules.max_denominator) {
-            long d = 1;
-            for (const GiNaC::ex& c : a.value.components) d = std::max(d, largest_denominator(canonical(c)));
+            const long d = largest_denominator(a);
             if (d > *rules.max_denominator)
                 return which + " has the denominator " + std::to_string(d) + ", more than " +
                        std::to_string(*rules.max_denominator);
         }
         if (rules.max_answer_length) {
-            const std::size_t n = code_points(show_answer(a).text);
+            const std::size_t n = characters_of(a);
             if (n > static_cast<std::size_t>(*rules.max_answer_length))
                 return which + " is " + std::to_string(n) + " characters long, more than " +
                        std::to_string(*rules.max_answer_length);

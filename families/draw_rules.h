@@ -47,5 +47,9 @@ std::optional<std::string> broken_draw_rule(const DrawRules& rules, const Family
 /// The largest denominator of a rational number in e, exponents aside (√2/2 has 2, not the ½
 /// of the square root); 1 when there is none.
 long largest_denominator(const GiNaC::ex& e);
+/// The largest denominator among an answer's components (1 when there is none).
+long largest_denominator(const PartAnswer& a);
+/// How long an answer is: its text, as `hamilton solve` prints it, in characters.
+std::size_t characters_of(const PartAnswer& a);
 
 }  // namespace hamilton

@@ -1,10 +1,6 @@
 #include "generator/fairness.h"
 
-#include "algebra/exact.h"
-#include "common/text.h"
 #include "families/draw_rules.h"
-
-#include <ginac/ginac.h>
 
 #include <algorithm>
 #include <set>
@@ -18,14 +14,13 @@ Window balance_window(long typical) {
 
 long answer_length(const Solution& s) {
     long n = 0;
-    for (const PartAnswer& a : s.answers) n += static_cast<long>(code_points(show_answer(a).text));
+    for (const PartAnswer& a : s.answers) n += static_cast<long>(characters_of(a));
     return n;
 }
 
 long answer_denominator(const Solution& s) {
     long d = 1;
-    for (const PartAnswer& a : s.answers)
-        for (const GiNaC::ex& c : a.value.components) d = std::max(d, largest_denominator(canonical(c)));
+    for (const PartAnswer& a : s.answers) d = std::max(d, largest_denominator(a));
     return d;
 }
 

@@ -3,7 +3,6 @@
 
 #include "common/atomic_file.h"
 #include "common/number_format.h"
-#include "common/text.h"
 
 #include "generator/diagram.h"
 #include "generator/fairness.h"
@@ -386,7 +385,7 @@ std::optional<double> marks_per_part(double points, std::size_t parts) {
 /// The room below a part whose working is the exercise's (shared, above the parts): enough
 /// for its answer, a line of 45 characters in 0.8cm and 1.2cm for the line it is written on.
 std::string part_space(const PartAnswer& a) {
-    const double lines = std::ceil(static_cast<double>(code_points(show_answer(a).text)) / 45.0);
+    const double lines = std::ceil(static_cast<double>(characters_of(a)) / 45.0);
     return format_decimal(1.2 + 0.8 * std::max(1.0, lines), 1) + "cm";
 }
 
