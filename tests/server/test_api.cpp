@@ -7,6 +7,7 @@
 
 using hamilton::test::Browser;
 using hamilton::test::json_of;
+using hamilton::test::Result;
 using hamilton::test::ServedCourse;
 using nlohmann::json;
 
@@ -16,6 +17,18 @@ const std::vector<std::string> kGetRoutes = {"/api/me", "/api/exercises", "/api/
                                              "/api/gradebook.csv"};
 const std::vector<std::string> kPostRoutes = {"/api/preview", "/api/answer"};
 const std::string kBody = R"({"question": "q1", "answer": "2+13i+8j+13k"})";
+
+/// The teacher's gradebook after student `k` answered q1 right (its one point), fetched.
+Result gradebook_after_one_answer(const ServedCourse& c, std::size_t k) {
+    Browser s(c.port), t(c.port);
+    s.login(c.student_path(k));
+    REQUIRE(s.answer("q1", "2+13i+8j+13k")->status == 200);
+    t.login(c.teacher_path());
+    Result r = t.get("/api/gradebook.csv");
+    REQUIRE(r);
+    CHECK(r->status == 200);
+    return r;
+}
 
 }  // namespace
 
@@ -231,13 +244,7 @@ TEST_CASE("serve: solutions: never is 403 even after the last attempt") {
 
 TEST_CASE("serve: the gradebook is the teacher's: student,name,total,max,<question ids…> in roster order") {
     ServedCourse c("gradebook");
-    Browser s(c.port), t(c.port);
-    s.login(c.student_path(1));
-    REQUIRE(s.answer("q1", "2+13i+8j+13k")->status == 200);
-    t.login(c.teacher_path());
-    auto r = t.get("/api/gradebook.csv");
-    REQUIRE(r);
-    CHECK(r->status == 200);
+    const auto r = gradebook_after_one_answer(c, 1);
     CHECK(r->get_header_value("Content-Type").rfind("text/csv", 0) == 0);
     CHECK(r->body ==
           "student,name,total,max,q1,q2.A,q2.B,q2.C,q2.area,q3\r\n"
@@ -248,13 +255,7 @@ TEST_CASE("serve: the gradebook is the teacher's: student,name,total,max,<questi
 
 TEST_CASE("serve: a roster with emails gives the gradebook its email column, as grade's (issue 24)") {
     ServedCourse c("gradebook-email", {}, hamilton::test::kServeSpec, "student,name,email\r\ns1,Ada Lovelace,ada@uni.example\r\ns2,Bo,\r\n");
-    Browser s(c.port), t(c.port);
-    s.login(c.student_path(0));
-    REQUIRE(s.answer("q1", "2+13i+8j+13k")->status == 200);
-    t.login(c.teacher_path());
-    auto r = t.get("/api/gradebook.csv");
-    REQUIRE(r);
-    CHECK(r->status == 200);
+    const auto r = gradebook_after_one_answer(c, 0);
     CHECK(r->body ==
           "student,name,email,total,max,q1,q2.A,q2.B,q2.C,q2.area,q3\r\n"
           "s1,Ada Lovelace,ada@uni.example,1,3,1,0,0,0,0,0\r\n"
