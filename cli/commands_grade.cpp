@@ -39,7 +39,7 @@ std::string strip_quotes(const std::string& v) {
 }
 
 struct CheckOptions {
-    std::string family;
+    std::string family, expression;
     std::vector<std::string> params;
     std::string part;
     std::string mode, form;
@@ -50,9 +50,12 @@ struct CheckOptions {
 
 int run_check(const CheckOptions& o, const CLI::App& cmd) {
     CheckRequest request;
-    if (!o.family.empty()) request.family = &family_or_usage_error(o.family);
-    request.params = parse_assignments(o.params);
+    std::vector<std::string> args = o.params;
+    if (!o.expression.empty() && !o.family.empty()) args.insert(args.begin(), o.family);  // a value, not a family
+    request.params = parse_assignments(args);
     for (auto& [name, value] : request.params) value = strip_quotes(value);
+    if (!o.expression.empty()) request.family = &expression_or_usage_error(o.expression, request.params);
+    else if (!o.family.empty()) request.family = &family_or_usage_error(o.family);
     if (cmd.count("--part")) request.part = o.part;
     if (cmd.count("--mode")) request.mode = o.mode;
     if (cmd.count("--form")) request.form = o.form;
@@ -130,6 +133,7 @@ void add_grade_commands(CLI::App& app, int& exit_code) {
         auto o = std::make_shared<CheckOptions>();
         cmd->add_option("family", o->family, "the exercise family (see `hamilton families`)");
         cmd->add_option("params", o->params, "parameters as NAME=VALUE, e.g. p=\"2+3i+k\"");
+        cmd->add_option("--expr", o->expression, "a teacher's expression instead of a family, e.g. --expr \"p q conj(p)\" p=2+3i+k q=1-j");
         cmd->add_option("--part", o->part, "the part to grade (A, B, C, area …)");
         cmd->add_option("--mode", o->mode, "exact, numeric or auto (default auto)");
         cmd->add_option("--form", o->form, "evaluated, any or simplest (default evaluated)");

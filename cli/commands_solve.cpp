@@ -34,12 +34,13 @@ std::string param_type_name(ParamType t) {
 void add_solve_commands(CLI::App& app, int& exit_code) {
     auto* solve = app.add_subcommand("solve", "Solve one exercise exactly, with every step");
     struct Options {
-        std::string family;
+        std::string family, expression;
         std::vector<std::string> params;
         bool text = false, latex = false, json = false;
     };
     auto opt = std::make_shared<Options>();
-    solve->add_option("family", opt->family, "the exercise family (see `hamilton families`)")->required();
+    solve->add_option("family", opt->family, "the exercise family (see `hamilton families`)");
+    solve->add_option("--expr", opt->expression, "a teacher's expression instead of a family, e.g. --expr \"p q conj(p)\" p=2+3i+k q=1-j");
     solve->add_option("params", opt->params, "parameters as NAME=VALUE, e.g. point=\"(1,2,3)\" angle=120deg");
     auto* t = solve->add_flag("--text", opt->text, "plain text for the terminal (default)");
     auto* l = solve->add_flag("--latex", opt->latex, "LaTeX");
@@ -48,8 +49,12 @@ void add_solve_commands(CLI::App& app, int& exit_code) {
     l->excludes(j);
     solve->callback([opt, &exit_code] {
         try {
-            const Family& f = family_or_usage_error(opt->family);
-            const Solution s = f.solve(parse_assignments(opt->params));
+            std::vector<std::string> args = opt->params;
+            if (!opt->expression.empty() && !opt->family.empty()) args.insert(args.begin(), opt->family);  // a value, not a family
+            if (opt->expression.empty() && opt->family.empty()) throw UsageError("give a family (see `hamilton families`) or --expr \"…\"");
+            const Params params = parse_assignments(args);
+            const Family& f = opt->expression.empty() ? family_or_usage_error(opt->family) : expression_or_usage_error(opt->expression, params);
+            const Solution s = f.solve(opt->expression.empty() ? params : Params{});
             if (opt->json)
                 std::cout << render_json(s).dump(2) << "\n";
             else if (opt->latex)
@@ -57,7 +62,7 @@ void add_solve_commands(CLI::App& app, int& exit_code) {
             else
                 std::cout << render_text(s);
         } catch (const ParamError& e) {
-            throw UsageError(opt->family + ": " + e.param() + ": " + e.what());  // with the family for context
+            throw UsageError((opt->expression.empty() ? opt->family : "--expr") + ": " + e.param() + ": " + e.what());  // with the family for context
         }
     });
 

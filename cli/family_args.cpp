@@ -1,6 +1,7 @@
 // NAME=VALUE argument parsing for family commands.
 #include "cli/family_args.h"
 
+#include "families/expression/exercise.h"
 #include "families/family.h"
 
 namespace hamilton::cli {
@@ -9,6 +10,24 @@ const Family& family_or_usage_error(const std::string& name) {
     const Family* f = find_family(name);
     if (!f) throw UsageError("unknown family \"" + name + "\" (see `hamilton families`)");
     return *f;
+}
+
+const Family& expression_or_usage_error(const std::string& expression, const Params& values) {
+    expression::Definition d;
+    for (const auto& [name, value] : values) {
+        expression::Given g;
+        g.name = name;
+        g.value = value;
+        d.given.push_back(std::move(g));
+    }
+    d.parts.push_back({"", expression});
+    try {
+        return expression::expression_family(d);
+    } catch (const expression::DefinitionError& e) {
+        if (e.column() > 0) throw UsageError("--expr:" + std::to_string(e.column()) + ": " + e.what());
+        if (e.field().rfind("given.", 0) == 0) throw UsageError(e.field().substr(6) + ": " + e.what());
+        throw UsageError(std::string("--expr: ") + e.what());
+    }
 }
 
 Params parse_assignments(const std::vector<std::string>& args) {

@@ -1,4 +1,5 @@
-file(GLOB FAMILIES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB FAMILIES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/expression/*.cpp)
 add_library(hamilton_families STATIC ${FAMILIES_SOURCES})
 add_library(hamilton::families ALIAS hamilton_families)
 hamilton_room(hamilton_families families)

@@ -6,6 +6,7 @@
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
 #include "families/family_kit.h"
+#include "families/operation_steps.h"
 #include "families/param_set.h"
 #include "families/quaternion_steps.h"
 
@@ -575,18 +576,11 @@ FunctionFamily* rotation_gimbal() {
 
 // --- rotation.slerp -------------------------------------------------------------
 
+}  // namespace
+
 ex dot4(const Quaternion& a, const Quaternion& b) {
     return canonical(a.w() * b.w() + a.x() * b.x() + a.y() * b.y() + a.z() * b.z());
 }
-
-/// slerp(q₁, q₂; t) = sin((1−t)Ω)/sin Ω q₁ + sin(tΩ)/sin Ω q₂ along the shorter arc.
-struct Slerp {
-    Quaternion q1, q2, end;  ///< end: q₂, or −q₂ when q₁·q₂ < 0
-    ex t, dot, omega;         ///< dot = q₁·end = cos Ω ≥ 0
-    ex a, b;                  ///< the weights of q₁ and end
-    Quaternion result;
-    bool flipped = false, same = false;
-};
 
 /// Each component reduced in the cyclotomic field of its angles (algebra/cyclotomic.h).
 Quaternion reduced(const Quaternion& q) {
@@ -596,7 +590,7 @@ Quaternion reduced(const Quaternion& q) {
 /// The interpolation with the shorter arc, or (long) the longer one, q₂ as given. `reduce`:
 /// the result reduced in its cyclotomic field (else the weighted sum as it comes, for a caller
 /// with a closed form).
-Slerp slerp_of(const Quaternion& q1, const Quaternion& q2, const ex& t, bool long_arc = false, bool reduce = true) {
+Slerp slerp_of(const Quaternion& q1, const Quaternion& q2, const ex& t, bool long_arc, bool reduce) {
     Slerp s;
     s.q1 = q1;
     s.q2 = q2;
@@ -638,6 +632,8 @@ bool irrational_denominator(const ex& e) {
         if (irrational_denominator(e.op(i))) return true;
     return false;
 }
+
+namespace {
 
 ex slerp_t(const ParamSet& p) {
     const ex t = p.scalar("t");

@@ -2,6 +2,7 @@
 // composing rotations, and the rotation matrix.
 #include "algebra/exact.h"
 #include "families/family_kit.h"
+#include "families/operation_steps.h"
 #include "families/param_set.h"
 #include "families/quaternion_steps.h"
 
@@ -23,6 +24,8 @@ Formula vec_sym(const std::string& name) { return sym(name, "\\vec{" + name + "}
 std::string segment_latex(const std::string& from, const std::string& to) {
     return "\\overrightarrow{" + from + to + "}";
 }
+
+}  // namespace
 
 /// q⁻¹ = q̄ for a unit quaternion, with |q|² = 1 shown.
 Quaternion unit_inverse(const Quaternion& q, std::vector<Step>& steps) {
@@ -100,6 +103,8 @@ Vec3 rotate_steps(const Quaternion& q, const Quaternion& inv, const Vec3& point,
                               {line(sym(name + "'"), show_point(out))}, point_value(out)));
     return out;
 }
+
+namespace {
 
 Vec3 rotate_by(const Vec3& axis, const ex& angle, const Vec3& point) {
     return rotate(rotation_quaternion(axis, angle), point);

@@ -2,6 +2,7 @@
 #include "families/family.h"
 
 #include "common/error.h"
+#include "families/expression/exercise.h"
 #include "families/steps.h"
 
 namespace hamilton {
@@ -44,6 +45,11 @@ const Family* find_family(std::string_view name) {
     for (const Family* f : all_families())
         if (f->name() == name) return f;
     return nullptr;
+}
+
+const Family* find_family(std::string_view name, const std::string& definition) {
+    if (definition.empty()) return find_family(name);
+    return &expression::expression_family(definition);
 }
 
 const StepChain& Family::steps() const {

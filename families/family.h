@@ -104,6 +104,11 @@ public:
     /// for an exercise with parts); default 3.5cm.
     virtual std::string_view answer_space() const { return "3.5cm"; }
 
+    /// A family made from a teacher's definition (families/expression/) gives it here, as the
+    /// JSON text the key carries so that a grader can make the same family again; the
+    /// registry's families have none (empty).
+    virtual std::string definition() const { return {}; }
+
     /// The kind of a part's answer (a part of parts() or of the chain of steps); throws
     /// std::out_of_range for an unknown part.
     Kind part_kind(const std::string& part) const;
@@ -116,5 +121,8 @@ bool has_diagram(const Family& family);
 const std::vector<const Family*>& all_families();
 /// The family of that name; nullptr if there is none.
 const Family* find_family(std::string_view name);
+/// The family a key names: the registry's by its name, or, with a definition, the one made
+/// from it (Family::definition). Throws an Error (usage) for a definition that is no family.
+const Family* find_family(std::string_view name, const std::string& definition);
 
 }  // namespace hamilton

@@ -38,7 +38,8 @@ namespace hamilton {
     X(angle_not_doubled, "angle-not-doubled")         \
     X(euler_order, "euler-order")                     \
     X(angle_not_multiplied, "angle-not-multiplied")   \
-    X(missing_branch, "missing-branch")
+    X(missing_branch, "missing-branch")               \
+    X(conjugate_dropped, "conjugate-dropped")
 
 enum class Feedback : std::uint8_t {
 #define HAMILTON_FEEDBACK_ENUM(id, name) id,

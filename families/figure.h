@@ -45,6 +45,7 @@ struct Figure {
     bool argument = false;       ///< argand_length: the arc of θ, the answer's second component
     std::vector<std::string> points;  ///< space_points: the point parameters, in order
     std::vector<std::string> labels;  ///< space_points: their labels (P; A, B, C)
+    std::string axis = "axis", angle = "angle";  ///< space_points: the parameters of the turn
     std::vector<std::pair<std::string, std::string>> rotations;  ///< space_axes: (axis, angle) parameter names
     /// space_frames: the rotations to draw, computed from the exercise's parameters (one frame:
     /// drawn with its axis and angle; several: the path of the turned x-axis from the first to the last)
@@ -55,10 +56,13 @@ struct Figure {
     static Figure length(std::string result) { return make(Kind::argand_length, std::move(result)); }
     static Figure turn(std::string result) { return make(Kind::argand_turn, std::move(result)); }
     static Figure powers() { return make(Kind::argand_power, ""); }
-    static Figure turned_points(std::vector<std::string> params, std::vector<std::string> names) {
+    static Figure turned_points(std::vector<std::string> params, std::vector<std::string> names,
+                                std::string axis = "axis", std::string angle = "angle") {
         Figure f = make(Kind::space_points, "");
         f.points = std::move(params);
         f.labels = std::move(names);
+        f.axis = std::move(axis);
+        f.angle = std::move(angle);
         return f;
     }
     static Figure roots() { return make(Kind::argand_roots, ""); }

@@ -292,8 +292,8 @@ Scene frames_scene(const Figure& fig, const ParamSet& ps, bool answer) {
 V3 face_normal(const std::vector<V3>& t) { return unit3(cross3(t[1] - t[0], t[2] - t[0])); }
 
 Scene points_scene(const Figure& fig, const ParamSet& ps, const Solution& s, bool answer) {
-    const Vec3 axis_x = ps.axis("axis");
-    const GiNaC::ex angle = ps.angle("angle");
+    const Vec3 axis_x = ps.axis(fig.axis);
+    const GiNaC::ex angle = ps.angle(fig.angle);
     const V3 n = unit3(v3(axis_x));
     const double t = approx(angle);
     std::vector<V3> orig;

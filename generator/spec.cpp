@@ -1,6 +1,8 @@
 // Reading the YAML sheet spec with yaml-cpp; every error names the file, the line and the field.
 #include "generator/spec.h"
 
+#include "generator/spec_reader.h"
+
 #include "families/family.h"
 #include "families/random.h"
 #include "families/steps.h"
@@ -23,9 +25,11 @@ namespace hamilton {
 
 namespace {
 
-std::string join_message(const std::string& file, int line, const std::string& field, const std::string& reason) {
+std::string join_message(const std::string& file, int line, std::size_t column, const std::string& field,
+                         const std::string& reason) {
     std::string s = file;
     if (line > 0) s += ":" + std::to_string(line);
+    if (line > 0 && column > 0) s += ":" + std::to_string(column);
     s += ": ";
     if (!field.empty()) s += field + ": ";
     return s + reason;
@@ -34,9 +38,13 @@ std::string join_message(const std::string& file, int line, const std::string& f
 }  // namespace
 
 SpecError::SpecError(std::string file, int line, std::string field, std::string reason)
-    : Error(join_message(file, line, field, reason), Status::usage),
+    : SpecError(std::move(file), line, 0, std::move(field), std::move(reason)) {}
+
+SpecError::SpecError(std::string file, int line, std::size_t column, std::string field, std::string reason)
+    : Error(join_message(file, line, column, field, reason), Status::usage),
       file_(std::move(file)),
       line_(line),
+      column_(column),
       field_(std::move(field)),
       reason_(std::move(reason)) {}
 
@@ -65,135 +73,7 @@ int ExerciseSpec::line_of_param(const std::string& name) const {
 
 namespace {
 
-/// Parsing state: the file name for messages.
-class Reader {
-public:
-    explicit Reader(std::string file) : file_(std::move(file)) {}
-
-    [[noreturn]] void fail(int line, const std::string& field, const std::string& reason) const {
-        throw SpecError(file_, line, field, reason);
-    }
-    [[noreturn]] void fail(const YAML::Node& at, const std::string& field, const std::string& reason) const {
-        fail(line_of(at), field, reason);
-    }
-
-    static int line_of(const YAML::Node& n) {
-        const YAML::Mark m = n.Mark();
-        return m.line >= 0 ? m.line + 1 : 0;
-    }
-
-    /// A scalar's text; anything else is an error.
-    std::string scalar(const YAML::Node& n, const std::string& field, const char* what = "a text") const {
-        if (!n.IsDefined() || n.IsNull()) fail(n, field, std::string("is empty; expected ") + what);
-        if (!n.IsScalar()) fail(n, field, std::string("expected ") + what + ", not a " + (n.IsMap() ? "mapping" : "list"));
-        const std::string& s = n.Scalar();
-        if (s.size() > SpecLimits::max_text)
-            fail(n, field, "is " + std::to_string(s.size()) + " characters long; at most " +
-                               std::to_string(SpecLimits::max_text) + " are allowed");
-        for (unsigned char c : s)
-            if (c < 0x20 || c == 0x7f) fail(n, field, "contains a control character (a line break?)");
-        return s;
-    }
-
-    /// `what` names the range the caller wants, for the message of anything else.
-    std::uint64_t unsigned_integer(const YAML::Node& n, const std::string& field,
-                                   const std::string& what = "a whole number ≥ 0") const {
-        const std::string s = scalar(n, field, "a whole number");
-        if (s.empty() || s.size() > 20 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
-            fail(n, field, "\"" + s + "\" is not " + what);
-        errno = 0;
-        char* end = nullptr;
-        const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
-        if (errno == ERANGE || *end != '\0') fail(n, field, "\"" + s + "\" is too large (at most 18446744073709551615)");
-        return static_cast<std::uint64_t>(v);
-    }
-
-    double number(const YAML::Node& n, const std::string& field) const {
-        const std::string s = scalar(n, field, "a number");
-        char* end = nullptr;
-        errno = 0;
-        const double v = std::strtod(s.c_str(), &end);
-        if (s.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v) ||
-            s.find_first_of("xXnN") != std::string::npos)  // no hex, nan, inf
-            fail(n, field, "\"" + s + "\" is not a number");
-        return v;
-    }
-
-    bool boolean(const YAML::Node& n, const std::string& field) const {
-        const std::string s = scalar(n, field, "true or false");
-        std::string l = s;
-        std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-        if (l == "true" || l == "yes" || l == "on") return true;
-        if (l == "false" || l == "no" || l == "off") return false;
-        fail(n, field, "\"" + s + "\" is neither true nor false");
-    }
-
-    /// The keys of a mapping, in order, checked against the allowed names and for repeats.
-    std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& map, const std::string& field,
-                                                            const std::vector<std::string>& allowed,
-                                                            const std::string& what) const {
-        std::vector<std::pair<std::string, YAML::Node>> out;
-        std::set<std::string> seen;
-        for (auto it = map.begin(); it != map.end(); ++it) {
-            const YAML::Node key = it->first;
-            const std::string prefix = field.empty() ? "" : field + ".";
-            if (!key.IsScalar()) fail(key, field, "a key must be a plain name");
-            const std::string name = key.Scalar();
-            const std::string sub = prefix + name;
-            if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
-                std::string list;
-                for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-                std::string reason = "unknown " + what;
-                const std::string near = nearest(name, allowed);
-                if (!near.empty()) reason += " (did you mean " + near + "?)";
-                reason += "; expected one of: " + list;
-                fail(key, sub, reason);
-            }
-            if (!seen.insert(name).second) fail(key, sub, "given twice");
-            out.emplace_back(name, it->second);
-            // a null value has no mark of its own: remember the key's line
-            if (line_of(it->second) == 0) null_lines_[name] = line_of(key);
-        }
-        return out;
-    }
-
-    int value_line(const std::string& name, const YAML::Node& value) const {
-        const int l = line_of(value);
-        if (l > 0) return l;
-        auto it = null_lines_.find(name);
-        return it == null_lines_.end() ? 0 : it->second;
-    }
-
-    /// The allowed name closest to a misspelling (edit distance ≤ 2), or "".
-    static std::string nearest(const std::string& s, const std::vector<std::string>& names) {
-        std::string best;
-        std::size_t best_d = 3;
-        for (const auto& n : names) {
-            const std::size_t d = distance(s, n);
-            if (d < best_d) best_d = d, best = n;
-        }
-        return best;
-    }
-
-    static std::size_t distance(const std::string& a, const std::string& b) {
-        if (a.size() > 64 || b.size() > 64) return 99;
-        std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-        for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-        for (std::size_t i = 1; i <= a.size(); ++i) {
-            cur[0] = i;
-            for (std::size_t j = 1; j <= b.size(); ++j)
-                cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            std::swap(prev, cur);
-        }
-        return prev[b.size()];
-    }
-
-    const std::string& file() const { return file_; }
-
-private:
-    std::string file_;
-    mutable std::map<std::string, int> null_lines_;
-};
+using spec_reading::Reader;
 
 bool valid_id(const std::string& id) {
     return !id.empty() && std::all_of(id.begin(), id.end(), [](unsigned char c) {
@@ -397,6 +277,34 @@ void read_params(const Reader& r, const YAML::Node& params, ExerciseSpec& ex, co
         }
 }
 
+/// A teacher's exercise: expressions instead of a family (CONTRACT.md, "Exercises a teacher
+/// writes"). `family_line`: the line of a family given as well (0: none).
+void read_expressions(const Reader& r, const spec_reading::ExpressionFields& expressions, ExerciseSpec& ex, int family_line,
+                      int ask_line) {
+    const std::string field = ex.field();
+    if (family_line && expressions.ask && !expressions.given && !expressions.parts)
+        r.fail(ask_line, field + ".ask", "\"" + expressions.ask->Scalar() + "\" is not a way to ask a family; expected steps or answer");
+    if (family_line) r.fail(family_line, field + ".family", "an exercise has a family or expressions (given, ask, parts), not both");
+    if (ex.params_line) r.fail(ex.params_line, field + ".params", "params are a family's; a teacher's exercise names its values in given");
+    if (ex.steps) r.fail(ask_line, field + ".ask", "ask: steps is for a family; a teacher's exercise in steps lists its parts");
+    spec_reading::read_expression_exercise(r, expressions, ex);
+}
+
+/// The exercise's family, by name.
+const Family* named_family(const Reader& r, const ExerciseSpec& ex, const YAML::Node* family_node, int family_line, int ask_line,
+                           const spec_reading::ExpressionFields& expressions) {
+    const std::string field = ex.field();
+    if (expressions.statement)
+        r.fail(Reader::line_of(*expressions.statement), field + ".statement",
+               "a statement is for a teacher's exercise (given, ask, parts); a family writes its own");
+    if (!family_node) r.fail(ex.line, field, "has no family (hamilton families lists them), or ask: \"…\" with given values");
+    const std::string family = r.scalar(*family_node, field + ".family", "a family name");
+    const Family* f = family_named(r, family, family_line, field + ".family");
+    if (ex.steps && f->steps().empty())
+        r.fail(ask_line, field + ".ask", family + " has no chain of steps; ask: steps is for " + families_in_steps());
+    return f;
+}
+
 ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, std::set<std::string>& ids,
                            std::map<std::string, int>& id_lines) {
     ExerciseSpec ex;
@@ -406,12 +314,13 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
     if (!node.IsMap()) r.fail(node, field, "expected a mapping with id, family and optionally params, grading, points");
 
     YAML::Node id_node, family_node, params_node, grading_node;
+    spec_reading::ExpressionFields expressions;
     bool have_id = false, have_family = false;
     int id_line = ex.line, family_line = ex.line;
     int tolerance_line = 0, ask_line = 0, follow_line = 0, credit_line = 0;
     for (const auto& [name, v] : r.entries(node, field,
                                            {"id", "family", "params", "grading", "points", "partial", "diagram", "ask",
-                                            "follow-through", "follow-through-credit", "draw"},
+                                            "follow-through", "follow-through-credit", "draw", "given", "parts", "statement"},
                                            "exercise field")) {
         const int line = r.value_line(name, v);
         if (name == "id") id_node = v, id_line = line, have_id = true;
@@ -426,11 +335,17 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
         } else if (name == "diagram") {
             ex.diagram = r.boolean(v, field + ".diagram");
         } else if (name == "ask") {
-            const std::string a = r.scalar(v, field + ".ask", "steps or answer");
-            if (a == "steps") ex.steps = true;
-            else if (a == "answer") ex.steps = false;
-            else r.fail(line, field + ".ask", "\"" + a + "\" is not a way to ask; expected steps or answer");
+            // steps or answer for a family; any other text is a teacher's expression
+            const bool way = v.IsScalar() && (v.Scalar() == "steps" || v.Scalar() == "answer");
+            if (way) ex.steps = v.Scalar() == "steps";
+            else expressions.ask = v;
             ask_line = line;
+        } else if (name == "given") {
+            expressions.given = v;
+        } else if (name == "parts") {
+            expressions.parts = v;
+        } else if (name == "statement") {
+            expressions.statement = v;
         } else if (name == "follow-through") {
             // true, false, or normalise: follow through from q/|q| for a q that is not unit
             set_option(r, v, ex, field, name);
@@ -452,14 +367,12 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
                "duplicate id \"" + ex.id + "\" (already used at line " + std::to_string(id_lines[ex.id]) + ")");
     id_lines[ex.id] = id_line;
 
-    if (!have_family) r.fail(ex.line, field, "has no family (hamilton families lists them)");
-    const std::string family = r.scalar(family_node, field + ".family", "a family name");
-    ex.family = family_named(r, family, family_line, field + ".family");
-
-    if (ex.steps && ex.family->steps().empty())
-        r.fail(ask_line, field + ".ask", family + " has no chain of steps; ask: steps is for " + families_in_steps());
+    const bool written = expressions.given || expressions.ask || expressions.parts;
+    if (written) read_expressions(r, expressions, ex, have_family ? family_line : 0, ask_line);
+    else ex.family = named_family(r, ex, have_family ? &family_node : nullptr, family_line, ask_line, expressions);
     if (ex.grading.follow_through && !ex.steps)
-        r.fail(follow_line, field + ".follow-through", "follow-through needs ask: steps (the parts it follows)");
+        r.fail(follow_line, field + ".follow-through",
+               written ? "follow-through needs parts (the parts it follows)" : "follow-through needs ask: steps (the parts it follows)");
     if (credit_line && !ex.grading.follow_through)
         r.fail(credit_line, field + ".follow-through-credit", "a follow-through credit needs follow-through: true");
 

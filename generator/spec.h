@@ -23,8 +23,11 @@ class Family;
 class SpecError : public Error {
 public:
     SpecError(std::string file, int line, std::string field, std::string reason);
+    /// At a column too (1-based): `spec.yaml:7:18: exercises[0].ask: unknown name "x"`.
+    SpecError(std::string file, int line, std::size_t column, std::string field, std::string reason);
     const std::string& file() const { return file_; }
     int line() const { return line_; }
+    std::size_t column() const { return column_; }
     const std::string& field() const { return field_; }
     const std::string& reason() const { return reason_; }
     bool names_its_place() const override { return true; }
@@ -32,6 +35,7 @@ public:
 private:
     std::string file_;
     int line_;
+    std::size_t column_ = 0;
     std::string field_;
     std::string reason_;
 };

@@ -59,6 +59,8 @@ ordered_json question_json(const SheetKey::Question& q) {
     j["id"] = q.id;
     if (q.family) {
         j["family"] = std::string(q.family->name());
+        // a teacher's expression: the key carries its definition, from which a grader makes it again
+        if (const std::string d = q.family->definition(); !d.empty()) j["definition"] = ordered_json::parse(d);
         ordered_json params = ordered_json::object();
         for (const auto& [n, val] : q.params) params[n] = val;
         j["params"] = params;
@@ -167,7 +169,15 @@ private:
     /// a key with answers is not solved again), none missing.
     void family(const ordered_json& q, const std::string& path, SheetKey::Question& out) const {
         if (!q["family"].is_string()) fail(path + ".family", "expected a family name");
-        out.family = find_family(q["family"].get<std::string>());
+        if (q.contains("definition")) {
+            try {
+                out.family = find_family(q["family"].get<std::string>(), q["definition"].dump());
+            } catch (const Error& e) {
+                fail(path + ".definition", e.what());
+            }
+        } else {
+            out.family = find_family(q["family"].get<std::string>());
+        }
         if (!out.family) fail(path + ".family", "unknown family " + quote_text(q["family"].get<std::string>()));
         if (q.contains("params")) {
             if (!q["params"].is_object()) fail(path + ".params", "expected an object");

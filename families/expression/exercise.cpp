@@ -1,0 +1,575 @@
+// A teacher's definition checked and made into a family: draws, solve, misconceptions, the
+// chain of parts, the diagram, and the definition's own JSON for the key.
+#include "families/expression/exercise.h"
+
+#include "algebra/exact.h"
+#include "algebra/reader.h"
+#include "families/expression/evaluate.h"
+#include "families/expression/syntax.h"
+#include "families/family_kit.h"
+#include "families/param_set.h"
+#include "families/steps.h"
+
+#include <ginac/ginac.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <memory>
+#include <mutex>
+
+namespace hamilton::expression {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+const char* draw_name(Given::Draw d) {
+    switch (d) {
+        case Given::Draw::fixed: return "fixed";
+        case Given::Draw::quaternion: return "quaternion";
+        case Given::Draw::complex: return "complex";
+        case Given::Draw::integer: return "integer";
+        case Given::Draw::angle: return "angle";
+        case Given::Draw::axis: return "axis";
+        case Given::Draw::point: return "point";
+    }
+    return "fixed";
+}
+
+std::optional<Given::Draw> draw_from_name(const std::string& s) {
+    for (Given::Draw d : {Given::Draw::fixed, Given::Draw::quaternion, Given::Draw::complex, Given::Draw::integer,
+                          Given::Draw::angle, Given::Draw::axis, Given::Draw::point})
+        if (s == draw_name(d)) return d;
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::string Definition::to_json() const {
+    ordered_json j;
+    j["given"] = ordered_json::array();
+    for (const Given& g : given) {
+        ordered_json e{{"name", g.name}, {"draw", draw_name(g.draw)}};
+        if (g.draw == Given::Draw::fixed) e["value"] = g.value;
+        if (g.draw == Given::Draw::quaternion || g.draw == Given::Draw::complex || g.draw == Given::Draw::point ||
+            g.draw == Given::Draw::integer)
+            e["range"] = {g.from, g.to};
+        if (g.on_axis) e["on_axis"] = *g.on_axis;
+        if (!g.angles.empty()) e["angles"] = g.angles;
+        j["given"].push_back(e);
+    }
+    j["parts"] = ordered_json::array();
+    for (const PartSpec& p : parts) j["parts"].push_back({p.id, p.expression});
+    if (!statement.empty()) j["statement"] = statement;
+    return j.dump();
+}
+
+Definition Definition::from_json(const std::string& text) {
+    const auto fail = [](const std::string& why) -> Definition { throw DefinitionError("definition", 0, why); };
+    const ordered_json j = ordered_json::parse(text, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("given") || !j["given"].is_array() || !j.contains("parts") ||
+        !j["parts"].is_array())
+        return fail("expected an object with given and parts");
+    Definition d;
+    try {
+        for (const auto& e : j["given"]) {
+            Given g;
+            g.name = e.at("name").get<std::string>();
+            const auto draw = draw_from_name(e.at("draw").get<std::string>());
+            if (!draw) return fail("unknown draw \"" + e.at("draw").get<std::string>() + "\"");
+            g.draw = *draw;
+            if (e.contains("value")) g.value = e["value"].get<std::string>();
+            if (e.contains("range")) g.from = e["range"].at(0).get<long>(), g.to = e["range"].at(1).get<long>();
+            if (e.contains("on_axis")) g.on_axis = e["on_axis"].get<bool>();
+            if (e.contains("angles")) g.angles = e["angles"].get<std::vector<std::string>>();
+            d.given.push_back(std::move(g));
+        }
+        for (const auto& p : j["parts"]) d.parts.push_back({p.at(0).get<std::string>(), p.at(1).get<std::string>()});
+        if (j.contains("statement")) d.statement = j["statement"].get<std::string>();
+    } catch (const nlohmann::json::exception& e) {
+        return fail(std::string("not a definition: ") + e.what());
+    }
+    return d;
+}
+
+namespace {
+
+using namespace GiNaC;
+
+bool reserved(const std::string& name) {
+    static const std::vector<std::string> words{"i", "j", "k", "pi", "deg", "e"};
+    const auto& f = function_names();
+    return std::find(words.begin(), words.end(), name) != words.end() || std::find(f.begin(), f.end(), name) != f.end();
+}
+
+bool valid_name(const std::string& s) {
+    if (s.empty() || s.size() > 20 || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+    return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+/// A given's value as the parameter reader takes it, and the kind it has.
+struct GivenInfo {
+    ParamType type = ParamType::scalar;
+    Kind kind = Kind::scalar;
+};
+
+bool mentions_angle(const std::string& text) {
+    return text.find("deg") != std::string::npos || text.find("°") != std::string::npos || text.find("pi") != std::string::npos ||
+           text.find("π") != std::string::npos;
+}
+
+GivenInfo info_of(const Given& g) {
+    switch (g.draw) {
+        case Given::Draw::quaternion: return {ParamType::quaternion, Kind::quaternion};
+        case Given::Draw::complex: return {ParamType::complex, Kind::complex};
+        case Given::Draw::integer: return {ParamType::scalar, Kind::scalar};
+        case Given::Draw::angle: return {ParamType::angle, Kind::scalar};
+        case Given::Draw::axis: return {ParamType::axis, Kind::point};
+        case Given::Draw::point: return {ParamType::point, Kind::point};
+        case Given::Draw::fixed: break;
+    }
+    Reading r;
+    try {
+        r = read_answer(g.value);
+    } catch (const ReadError& e) {
+        throw DefinitionError("given." + g.name, 0, "cannot read \"" + g.value + "\": " + e.what());
+    }
+    switch (r.value.kind) {
+        case Kind::complex: return {ParamType::complex, Kind::complex};
+        case Kind::quaternion: return {ParamType::quaternion, Kind::quaternion};
+        case Kind::point: return {ParamType::point, Kind::point};
+        case Kind::matrix: return {ParamType::matrix, Kind::matrix};
+        case Kind::scalar: return {mentions_angle(g.value) ? ParamType::angle : ParamType::scalar, Kind::scalar};
+        case Kind::polar: break;
+    }
+    throw DefinitionError("given." + g.name, 0, "\"" + g.value + "\" is in polar form; give it as x + yi");
+}
+
+/// One part, read and checked.
+struct Part {
+    PartSpec spec;
+    Tree tree;
+    Kind kind = Kind::scalar;
+    std::vector<std::string> depends;  ///< the earlier parts it names
+    std::vector<Mutation> mutations;
+    bool rotor = false;                ///< its value is a rotation quaternion (±q the same rotation)
+};
+
+/// The definition made ready: what every hook of the family reads.
+struct Compiled {
+    Definition def;
+    std::vector<GivenInfo> given;
+    std::vector<Part> parts;
+    bool single = true;
+};
+
+Value given_value(const ParamSet& ps, const std::string& name, ParamType type) {
+    switch (type) {
+        case ParamType::complex: {
+            const auto [re, im] = ps.complex(name);
+            return Value::complex(re, im);
+        }
+        case ParamType::quaternion: return ps.quaternion(name).to_value();
+        case ParamType::point: return point_value(ps.point(name));
+        case ParamType::axis: return point_value(ps.axis(name));
+        case ParamType::angle: return Value::scalar(ps.angle(name));
+        case ParamType::matrix: {
+            const auto m = ps.matrix(name);
+            return Value::matrix(std::vector<ex>(m.begin(), m.end()));
+        }
+        default: return Value::scalar(ps.scalar(name));
+    }
+}
+
+Values given_values(const Compiled& c, const ParamSet& ps) {
+    Values v;
+    for (std::size_t k = 0; k < c.def.given.size(); ++k) v[c.def.given[k].name] = given_value(ps, c.def.given[k].name, c.given[k].type);
+    return v;
+}
+
+/// The values of every part, in order (each from the ones before it).
+Values all_values(const Compiled& c, const ParamSet& ps, std::vector<Step>* steps = nullptr) {
+    Values v = given_values(c, ps);
+    for (const Part& p : c.parts) v[p.spec.id] = evaluate(p.tree, v, steps);
+    return v;
+}
+
+const Part& part_named(const Compiled& c, const std::string& id) {
+    for (const Part& p : c.parts)
+        if (p.spec.id == id) return p;
+    throw LookupError("this exercise has no part \"" + id + "\"");
+}
+
+/// A given value as the statement shows it: "120°" for an angle given in degrees.
+Formula shown_given(const Compiled& c, const ParamSet& ps, std::size_t k) {
+    const std::string& name = c.def.given[k].name;
+    if (c.given[k].type == ParamType::angle) return ps.angle_as_given(name);
+    const Value v = given_value(ps, name, c.given[k].type);
+    return show(v);
+}
+
+std::string name_latex(const std::string& name) {
+    Tree t;
+    t.nodes.push_back(Node{Op::name, name, {}, 0, false, 1});
+    t.root = 0;
+    return write(t, 0).latex;
+}
+
+/// "p = 2 + 3i + k and q = 1 - j": the given names an expression uses, with their values.
+Formula where_clause(const Compiled& c, const ParamSet& ps, const std::vector<std::string>& used) {
+    std::vector<Formula> items;
+    for (std::size_t k = 0; k < c.def.given.size(); ++k) {
+        const std::string& name = c.def.given[k].name;
+        if (std::find(used.begin(), used.end(), name) == used.end()) continue;
+        items.push_back(inline_math(sym(name, name_latex(name)) + sym(" = ") + shown_given(c, ps, k)));
+    }
+    Formula out;
+    for (std::size_t k = 0; k < items.size(); ++k) {
+        if (k) out += prose(k + 1 == items.size() ? " and " : ", ");
+        out += items[k];
+    }
+    return out;
+}
+
+/// The teacher's statement with {{name}} replaced by the value (or the part's label).
+Formula teacher_statement(const Compiled& c, const ParamSet& ps) {
+    std::string latex = c.def.statement, text = c.def.statement;
+    const auto replace_all = [](std::string& s, const std::string& from, const std::string& to) {
+        for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+    };
+    for (std::size_t k = 0; k < c.def.given.size(); ++k) {
+        const Formula v = shown_given(c, ps, k);
+        replace_all(latex, "{{" + c.def.given[k].name + "}}", v.latex);
+        replace_all(text, "{{" + c.def.given[k].name + "}}", v.text);
+    }
+    for (const Part& p : c.parts) {
+        replace_all(latex, "{{" + p.spec.id + "}}", name_latex(p.spec.id));
+        replace_all(text, "{{" + p.spec.id + "}}", p.spec.id);
+    }
+    std::string plain;
+    for (char ch : text)
+        if (ch != '$') plain += ch;
+    return {plain, latex};
+}
+
+Formula written_statement(const Compiled& c, const ParamSet& ps) {
+    std::vector<std::string> used;
+    for (const Part& p : c.parts)
+        for (const std::string& n : names_used(p.tree))
+            if (std::find(used.begin(), used.end(), n) == used.end()) used.push_back(n);
+    const Formula where = where_clause(c, ps, used);
+    if (c.single) {
+        const Part& p = c.parts.front();
+        const Written w = write(p.tree, p.tree.root);
+        Formula s = prose("Find ") + inline_math(Formula{w.text, w.latex});
+        if (p.kind == Kind::polar) s += prose(" in polar form");
+        if (!where.text.empty()) s += prose(", where ") + where;
+        return s + prose(".");
+    }
+    return where.text.empty() ? prose("Find each of the following.") : prose("Let ") + where + prose(". Find each of the following, in order.");
+}
+
+// --- draws -------------------------------------------------------------------------------
+
+std::string drawn_text(const Given& g, Rng& rng) {
+    const auto component = [&] { return rng.uniform(g.from, g.to); };
+    switch (g.draw) {
+        case Given::Draw::quaternion:
+            for (;;) {
+                const Quaternion q(component(), component(), component(), component());
+                if (!q.is_zero()) return show(q).text;
+            }
+        case Given::Draw::complex:
+            for (;;) {
+                const long re = component(), im = component();
+                if (re == 0 && im == 0) continue;
+                if (g.on_axis && !*g.on_axis && (re == 0 || im == 0)) continue;
+                if (g.on_axis && *g.on_axis && re != 0 && im != 0) continue;
+                return show_complex(re, im).text;
+            }
+        case Given::Draw::integer: return std::to_string(component());
+        case Given::Draw::angle: return g.angles.empty() ? draw_angle(rng) : rng.pick(g.angles);
+        case Given::Draw::axis: return draw_axis(rng);
+        case Given::Draw::point:
+            for (;;) {
+                const Vec3 v{component(), component(), component()};
+                if (!(v[0].is_zero() && v[1].is_zero() && v[2].is_zero())) return show_point(v).text;
+            }
+        case Given::Draw::fixed: break;
+    }
+    return g.value;
+}
+
+/// Draws that make a divisor, an inverse or an axis zero are drawn again.
+constexpr int kDrawAttempts = 200;
+
+}  // namespace
+
+class ExpressionFamily : public FunctionFamily {
+public:
+    ExpressionFamily(std::string name, std::string summary, std::vector<ParamInfo> params, std::vector<PartInfo> parts,
+                     std::string definition)
+        : FunctionFamily(std::move(name), std::move(summary), std::move(params), std::move(parts)),
+          definition_(std::move(definition)) {}
+    std::string definition() const override { return definition_; }
+
+private:
+    std::string definition_;
+};
+
+namespace {
+
+std::vector<Misconception> part_mistakes(const Compiled& c, const ParamSet& ps, const Part& p) {
+    Values v = given_values(c, ps);
+    for (const Part& q : c.parts) {
+        if (&q == &p) break;
+        v[q.spec.id] = evaluate(q.tree, v);
+    }
+    const Value key = evaluate(p.tree, v);
+    std::vector<Misconception> out;
+    const auto known = [&](const Value& x) {
+        if (same_value(x, key)) return true;
+        return std::any_of(out.begin(), out.end(), [&](const Misconception& m) { return same_value(m.value, x); });
+    };
+    for (const Mutation& m : p.mutations) {
+        Value wrong;
+        try {
+            wrong = evaluate(p.tree, v, nullptr, &m);
+        } catch (const Error&) {
+            continue;  // the change divides by zero here: no answer a student would reach
+        }
+        if (wrong.kind != key.kind || known(wrong)) continue;
+        out.push_back({m.code, wrong, m.message});
+        if (p.rotor) {  // −q is the same wrong rotation
+            Value negated = wrong;
+            for (ex& x : negated.components) x = canonical(-x);
+            if (!known(negated)) out.push_back({m.code, negated, m.message});
+        }
+    }
+    return out;
+}
+
+std::vector<Accepted> part_accepted(const Compiled& c, const ParamSet& ps, const Part& p) {
+    if (!p.rotor) return {};
+    const Value q = all_values(c, ps).at(p.spec.id);
+    return negation_accepted(Quaternion::of(q));
+}
+
+StepChain chain_of(const std::shared_ptr<const Compiled>& c, const std::vector<PartInfo>& infos) {
+    StepChain chain;
+    for (std::size_t k = 0; k < c->parts.size(); ++k) {
+        const Part& p = c->parts[k];
+        ChainStep step{infos[k], p.spec.id, p.depends, nullptr};
+        step.value = [c, k](const ParamSet& ps, const std::vector<Value>& in, std::vector<Step>& steps) -> std::optional<Value> {
+            const Part& part = c->parts[k];
+            Values v = given_values(*c, ps);
+            for (std::size_t d = 0; d < part.depends.size(); ++d) v[part.depends[d]] = in[d];
+            const Value out = evaluate(part.tree, v, &steps);
+            if (out.kind != part.kind) return std::nullopt;
+            return out;
+        };
+        step.admissible = [c, k](const ParamSet&, const Value& v) -> std::optional<Inadmissible> {
+            const Part& part = c->parts[k];
+            if (part.rotor) return rotation_quaternion_guard(v, part.spec.id);
+            if (std::all_of(v.components.begin(), v.components.end(), [](const ex& x) { return nearly_zero(x); }))
+                return Inadmissible{std::nullopt, part.spec.id + " = 0 leaves nothing to follow"};
+            return std::nullopt;
+        };
+        step.misconceptions = [c, k](const ParamSet& ps) { return part_mistakes(*c, ps, c->parts[k]); };
+        step.accepted = [c, k](const ParamSet& ps) { return part_accepted(*c, ps, c->parts[k]); };
+        chain.steps.push_back(std::move(step));
+    }
+    return chain;
+}
+
+/// The diagram where the one answer is a point turned by rotate(r, u, t), all three given.
+Figure figure_of(const Compiled& c) {
+    if (!c.single) return {};
+    const Tree& t = c.parts.front().tree;
+    const Node& top = t[t.root];
+    if (top.op != Op::call || top.text != "rotate" || top.args.size() != 3) return {};
+    for (int a : top.args)
+        if (t[a].op != Op::name) return {};
+    const auto type_of = [&](const std::string& name) {
+        for (std::size_t k = 0; k < c.def.given.size(); ++k)
+            if (c.def.given[k].name == name) return c.given[k].type;
+        return ParamType::arg_range;  // a part, not a given
+    };
+    const std::string r = t[top.args[0]].text, u = t[top.args[1]].text, a = t[top.args[2]].text;
+    if (type_of(r) != ParamType::point || (type_of(u) != ParamType::point && type_of(u) != ParamType::axis) ||
+        type_of(a) != ParamType::angle)
+        return {};
+    return Figure::turned_points({r}, {"P"}, u, a);
+}
+
+Part read_part(const PartSpec& spec, std::size_t index, const Definition& def, Kinds& kinds) {
+    const std::string field = spec.id.empty() ? "ask" : "parts." + spec.id;
+    std::vector<std::string> names;
+    for (const Given& g : def.given) names.push_back(g.name);
+    for (const PartSpec& p : def.parts)
+        if (!p.id.empty()) names.push_back(p.id);
+    const auto is_name = [&](std::string_view s) { return std::find(names.begin(), names.end(), s) != names.end(); };
+    Part p;
+    p.spec = spec;
+    try {
+        p.tree = parse(spec.expression, is_name, names);
+        for (const Node& n : p.tree.nodes) {
+            if (n.op != Op::name) continue;
+            for (std::size_t later = index; later < def.parts.size(); ++later)
+                if (def.parts[later].id == n.text)
+                    throw ExpressionError(n.column, later == index ? n.text + " names this part itself"
+                                                                   : n.text + " is a later part: a part may use only the parts before it");
+            const bool is_part = std::any_of(def.parts.begin(), def.parts.end(), [&](const PartSpec& q) { return q.id == n.text; });
+            if (is_part && std::find(p.depends.begin(), p.depends.end(), n.text) == p.depends.end()) p.depends.push_back(n.text);
+        }
+        p.kind = check_kinds(p.tree, kinds);
+        p.mutations = mutations(p.tree, kinds);
+    } catch (const ExpressionError& e) {
+        throw DefinitionError(field, e.column(), e.what());
+    }
+    const Node& top = p.tree[p.tree.root];
+    p.rotor = top.op == Op::call && top.text == "rotor";
+    if (!spec.id.empty()) kinds[spec.id] = p.kind;
+    return p;
+}
+
+std::shared_ptr<const Compiled> compile(const Definition& def) {
+    auto c = std::make_shared<Compiled>();
+    c->def = def;
+    if (def.parts.empty()) throw DefinitionError("ask", 0, "an exercise needs ask (one expression) or parts");
+    c->single = def.parts.size() == 1 && def.parts[0].id.empty();
+    std::vector<std::string> seen;
+    const auto name_ok = [&](const std::string& name, const std::string& field) {
+        if (!valid_name(name)) throw DefinitionError(field, 0, "\"" + name + "\" is not a name: use a letter, then letters, digits or _");
+        if (reserved(name)) throw DefinitionError(field, 0, "\"" + name + "\" is a function or constant of the language; choose another name");
+        if (std::find(seen.begin(), seen.end(), name) != seen.end()) throw DefinitionError(field, 0, "\"" + name + "\" is named twice");
+        seen.push_back(name);
+        if (seen.size() > Bounds::max_names)
+            throw DefinitionError(field, 0, "more than " + std::to_string(Bounds::max_names) + " names (given values and parts)");
+    };
+    Kinds kinds;
+    for (const Given& g : def.given) {
+        name_ok(g.name, "given." + g.name);
+        if (g.from > g.to) throw DefinitionError("given." + g.name, 0, "the range is empty: from " + std::to_string(g.from) + " to " + std::to_string(g.to));
+        if (std::max(std::labs(g.from), std::labs(g.to)) > 1000) throw DefinitionError("given." + g.name, 0, "a range within [-1000, 1000], please");
+        if (g.draw == Given::Draw::integer && g.from == 0 && g.to == 0) throw DefinitionError("given." + g.name, 0, "the range holds only 0");
+        c->given.push_back(info_of(g));
+        kinds[g.name] = c->given.back().kind;
+    }
+    for (std::size_t k = 0; k < def.parts.size(); ++k) {
+        if (!c->single) name_ok(def.parts[k].id, "parts." + def.parts[k].id);
+        c->parts.push_back(read_part(def.parts[k], k, def, kinds));
+    }
+    return c;
+}
+
+std::vector<ParamInfo> params_of(const Compiled& c) {
+    std::vector<ParamInfo> out;
+    for (std::size_t k = 0; k < c.def.given.size(); ++k) {
+        const Given& g = c.def.given[k];
+        out.push_back({g.name, c.given[k].type, "given in the exercise", g.draw == Given::Draw::fixed ? g.value : ""});
+    }
+    return out;
+}
+
+std::vector<PartInfo> parts_of(const Compiled& c) {
+    std::vector<PartInfo> out;
+    for (const Part& p : c.parts) {
+        if (c.single) {
+            out.push_back({"", p.kind});
+            continue;
+        }
+        const Written w = write(p.tree, p.tree.root);
+        const std::string symbol = name_latex(p.spec.id);
+        const bool bare = p.tree[p.tree.root].op == Op::name;
+        out.push_back({p.spec.id, p.kind, symbol, "\\(" + symbol + (bare ? "" : " = " + w.latex) + "\\)" + (p.kind == Kind::polar ? " in polar form" : "")});
+    }
+    return out;
+}
+
+std::uint64_t fnv1a(const std::string& s) {
+    std::uint64_t h = 1469598103934665603ULL;
+    for (unsigned char ch : s) h = (h ^ ch) * 1099511628211ULL;
+    return h;
+}
+
+std::string family_name(const std::string& json) {
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(json)));
+    return std::string(kExpressionFamily) + ":" + std::string(hex, 12);
+}
+
+FunctionFamily* make_family(const std::shared_ptr<const Compiled>& c, const std::string& json) {
+    const std::vector<PartInfo> parts = parts_of(*c);
+    const Written summary = write(c->parts.front().tree, c->parts.front().tree.root);
+    auto* f = new ExpressionFamily(family_name(json), c->single ? summary.text : "a teacher's exercise in parts", params_of(*c), parts, json);
+    f->draws([c, f](Rng& rng) {
+         std::string why;
+         for (int attempt = 0; attempt < kDrawAttempts; ++attempt) {
+             Params drawn;
+             for (const Given& g : c->def.given)
+                 if (g.draw != Given::Draw::fixed) drawn.emplace_back(g.name, drawn_text(g, rng));
+             // the drawn values only: ParamSet fills in the fixed ones as the family's defaults
+             try {
+                 (void)all_values(*c, ParamSet(*f, drawn));
+                 return drawn;
+             } catch (const Error& e) {
+                 why = e.what();
+             }
+         }
+         const bool drawn = std::any_of(c->def.given.begin(), c->def.given.end(), [](const Given& g) { return g.draw != Given::Draw::fixed; });
+         throw ParamError(c->def.given.empty() ? "" : c->def.given.front().name,
+                          (drawn ? "no draw of the given values makes this exercise possible: " : "cannot be worked out: ") + why);
+     })
+        ->solves([c](const ParamSet& ps) {
+            std::vector<Step> steps;
+            Values v = given_values(*c, ps);
+            Solution s;
+            for (const Part& p : c->parts) {
+                const Value value = evaluate(p.tree, v, &steps);
+                if (!p.spec.id.empty()) v[p.spec.id] = value;
+                s.answers.push_back({p.spec.id, value});
+            }
+            s.statement = c->def.statement.empty() ? written_statement(*c, ps) : teacher_statement(*c, ps);
+            s.steps = std::move(steps);
+            return s;
+        })
+        ->misconceptions_from([c](const ParamSet& ps, const std::string& part) { return part_mistakes(*c, ps, part_named(*c, part)); })
+        ->also_accepts([c](const ParamSet& ps, const std::string& part) { return part_accepted(*c, ps, part_named(*c, part)); })
+        ->pictured(figure_of(*c))
+        ->leaves_room(c->single ? "6cm" : "4cm");
+    if (!c->single) f->in_steps(chain_of(c, parts));
+    return f;
+}
+
+}  // namespace
+
+const Family& expression_family(const Definition& definition) {
+    const std::string json = definition.to_json();
+    static std::mutex mutex;
+    // never destroyed, as the registry's families: they live as long as the program
+    static auto* families = new std::map<std::string, const Family*>;
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (auto it = families->find(json); it != families->end()) return *it->second;
+    }
+    const std::shared_ptr<const Compiled> c = compile(definition);
+    const Family* f = declared(make_family(c, json));
+    // a first draw, so that a definition no draw can satisfy fails here, with its line
+    Rng rng(derive_seed(0, 0, "expression"));
+    try {
+        (void)f->draw(rng);
+    } catch (const ParamError& e) {
+        throw DefinitionError(e.param().empty() ? "given" : "given." + e.param(), 0, e.what());
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    return *families->emplace(json, f).first->second;
+}
+
+const Family& expression_family(const std::string& definition_json) {
+    return expression_family(Definition::from_json(definition_json));
+}
+
+}  // namespace hamilton::expression
