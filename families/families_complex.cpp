@@ -3,6 +3,7 @@
 #include "algebra/exact.h"
 #include "algebra/exact_zero.h"
 #include "families/family_kit.h"
+#include "families/operation_steps.h"
 #include "families/param_set.h"
 
 #include <ginac/ginac.h>
@@ -59,6 +60,8 @@ Formula z_is(const std::string& name, const C& z) {
     return inline_math(sym(name) + sym(" = ") + show_complex(z.first, z.second));
 }
 
+}  // namespace
+
 /// (a + bi)(c + di) expanded term by term, then i² = −1 applied: the two steps and the product.
 std::pair<std::vector<Step>, C> multiply_steps(const Formula& lhs, const C& z, const C& w) {
     const ex a = z.first, b = z.second, c = w.first, d = w.second;
@@ -75,6 +78,8 @@ std::pair<std::vector<Step>, C> multiply_steps(const Formula& lhs, const C& z, c
                               complex_value(re, im)));
     return {steps, {re, im}};
 }
+
+namespace {
 
 FunctionFamily* complex_add() {
     return (new FunctionFamily("complex.add", "z + w", {kZ, kW}, {{"", Kind::complex}}))

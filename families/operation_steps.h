@@ -1,6 +1,6 @@
 // The worked steps of single operations that more than one family writes (and a teacher's
-// expression, families/expression/), each with one implementation: the rotation's inverse and
-// products, and slerp.
+// expression, families/expression/), each with one implementation: a complex product, the
+// rotation's inverse and products, and slerp.
 #pragma once
 
 #include "algebra/quaternion.h"
@@ -10,9 +10,15 @@
 #include <ginac/ex.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hamilton {
+
+/// (a + bi)(c + di) expanded term by term, then i² = −1 applied: the two steps and the
+/// product (re, im).
+std::pair<std::vector<Step>, std::pair<GiNaC::ex, GiNaC::ex>> multiply_steps(const Formula& lhs, const std::pair<GiNaC::ex, GiNaC::ex>& z,
+                                                                            const std::pair<GiNaC::ex, GiNaC::ex>& w);
 
 /// q⁻¹ = q̄ for a unit quaternion, with |q|² = 1 shown: one step.
 Quaternion unit_inverse(const Quaternion& q, std::vector<Step>& steps);

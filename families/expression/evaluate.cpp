@@ -66,6 +66,7 @@ const std::vector<Signature>& signatures(const std::string& f) {
 }
 
 std::string kinds_phrase(const std::vector<Kind>& ks) {
+    if (ks.size() == 1) return std::string(ks[0] == Kind::scalar ? "a number" : "a ") + (ks[0] == Kind::scalar ? "" : std::string(kind_name(ks[0])));
     std::string s = ks.size() > 1 ? "(" : "";
     for (std::size_t i = 0; i < ks.size(); ++i) s += (i ? ", " : "") + std::string(kind_name(ks[i]));
     return s + (ks.size() > 1 ? ")" : "");
@@ -312,10 +313,26 @@ std::array<ex, 9> rotation_matrix_of(const Quaternion& q) {
 
 class Evaluator {
 public:
-    Evaluator(const Tree& t, const Values& values, std::vector<Step>* steps, const Mutation* m)
-        : t_(t), values_(values), steps_(steps), mutation_(m) {}
+    Evaluator(const Tree& t, const Values& values, std::vector<Step>* steps, const Mutation* m, Worked* worked)
+        : t_(t), values_(values), steps_(steps), mutation_(m), memo_(worked ? *worked : own_) {}
 
     Value at(int node) {
+        // a subtree of numbers alone ((1, 1, 1), 3i, 120deg) is data, not working
+        std::vector<Step>* const saved = steps_;
+        if (steps_ && !mentions_name(node)) steps_ = nullptr;
+        Value v = at_node(node);
+        steps_ = saved;
+        return v;
+    }
+
+private:
+    bool mentions_name(int node) const {
+        const Node& n = t_[node];
+        if (n.op == Op::name) return true;
+        return std::any_of(n.args.begin(), n.args.end(), [&](int a) { return mentions_name(a); });
+    }
+
+    Value at_node(int node) {
         const Node& n = t_[node];
         const bool mutated = mutation_ && mutation_->node == node;
         const Written w = write(t_, node);
@@ -328,7 +345,6 @@ public:
         return v;
     }
 
-private:
     static bool worked(const Node& n) { return n.op != Op::number && n.op != Op::unit && n.op != Op::pi && n.op != Op::name; }
     bool writing() const { return steps_ != nullptr; }
 
@@ -415,6 +431,11 @@ private:
             return v;
         }
         const Quaternion p = quaternion_of_value(a), q = quaternion_of_value(b);
+        if (writing() && a.kind == Kind::complex && b.kind == Kind::complex) {
+            auto [written, product] = multiply_steps(formula_of(w), {p.w(), p.x()}, {q.w(), q.x()});
+            for (Step& st : written) steps_->push_back(std::move(st));
+            return Value::complex(product.first, product.second);
+        }
         Quaternion r;
         if (writing())
             r = expand_product(formula_of(w), p, q, *steps_, prose("Expand ") + inline_math(formula_of(w)) + prose(" term by term"));
@@ -471,8 +492,8 @@ private:
             return v;
         }
         const Written bw = write(t_, n.args[1]);
-        const bool simple = t_[n.args[1]].op == Op::name;
-        const Written inv_w{(simple ? bw.text : "(" + bw.text + ")") + "^-1", "\\left(" + bw.latex + "\\right)^{-1}",
+        const bool simple = t_[n.args[1]].op == Op::name || t_[n.args[1]].op == Op::call;
+        const Written inv_w{(simple ? bw.text : "(" + bw.text + ")") + "^-1", (simple ? bw.latex : "\\left(" + bw.latex + "\\right)") + "^{-1}",
                             (simple ? bw.notes : "(" + bw.notes + ")") + "⁻¹"};
         const Value binv = inverse(b, bw, inv_w);
         return product(a, binv, w);
@@ -522,8 +543,12 @@ private:
         Quaternion q;
         Vec3 axis{0, 0, 0};
         ex angle = 0;
+        const std::string q_text = a.size() == 3 ? "rotor(" + write(t_, n.args[1]).text + ", " + write(t_, n.args[2]).text + ")"
+                                                 : write(t_, n.args[1]).text;
+        const auto found = [&](const std::string& text) { return mutated ? memo_.end() : memo_.find(text); };
         if (a.size() == 3) {
-            q = rotor_of(n, a[1], a[2], steps_);
+            const auto it = found(q_text);  // the rotor of an earlier part
+            q = it != memo_.end() ? Quaternion::of(it->second) : rotor_of(n, a[1], a[2], steps_);
             axis = vec_of(a[1]), angle = a[2].components[0];
         } else {
             q = quaternion_of_value(a[1]);
@@ -539,7 +564,10 @@ private:
         }
         if (!writing()) return point_value(rotate(q, r));
         const bool unit = canonical(q.squaredNorm() - 1).is_zero();
-        const Quaternion inv = unit ? unit_inverse(q, *steps_) : Quaternion::of(inverse(q.to_value(), {"q", "q", "q"}, {"q^-1", "q^{-1}", "q⁻¹"}));
+        const auto earlier = found("inv(" + q_text + ")");  // q⁻¹ found in an earlier part
+        const Quaternion inv = earlier != memo_.end() ? Quaternion::of(earlier->second)
+                               : unit ? unit_inverse(q, *steps_)
+                                      : Quaternion::of(inverse(q.to_value(), {"q", "q", "q"}, {"q^-1", "q^{-1}", "q⁻¹"}));
         return point_value(rotate_steps(q, inv, r, "r", *steps_, axis, angle));
     }
 
@@ -684,13 +712,14 @@ private:
     const Values& values_;
     std::vector<Step>* steps_;
     const Mutation* mutation_;
-    std::map<std::string, Value> memo_;
+    Worked own_;
+    Worked& memo_;
 };
 
 }  // namespace
 
-Value evaluate(const Tree& tree, const Values& values, std::vector<Step>* steps, const Mutation* mutation) {
-    return Evaluator(tree, values, steps, mutation).at(tree.root);
+Value evaluate(const Tree& tree, const Values& values, std::vector<Step>* steps, const Mutation* mutation, Worked* worked) {
+    return Evaluator(tree, values, steps, mutation, worked).at(tree.root);
 }
 
 bool same_value(const Value& a, const Value& b) {

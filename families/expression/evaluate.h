@@ -49,8 +49,11 @@ std::vector<Mutation> mutations(const Tree& tree, const Kinds& kinds);
 /// Appends the worked steps to `steps` when it is not null; a subexpression met again is
 /// not worked again. Throws DomainError (a zero divisor, a zero axis), ParamError (a slerp
 /// that cannot stay exact) and ExpressionError (an exponent past the bounds).
+/// `worked`: the subexpressions worked out before (by their text) in the same solution, which
+/// the parts of one exercise share so that q⁻¹ found in one part is not found again in the next.
+using Worked = std::map<std::string, Value>;
 Value evaluate(const Tree& tree, const Values& values, std::vector<Step>* steps = nullptr,
-               const Mutation* mutation = nullptr);
+               const Mutation* mutation = nullptr, Worked* worked = nullptr);
 
 /// True if two values are equal exactly (components canonical, compared structurally).
 bool same_value(const Value& a, const Value& b);

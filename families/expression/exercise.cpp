@@ -217,6 +217,14 @@ std::string name_latex(const std::string& name) {
     return write(t, 0).latex;
 }
 
+/// What a part asks, as the sheet writes it: "q⁻¹" as `qinv = q^{-1}`; a part that is only a
+/// name, as the name.
+Formula asked(const Part& p) {
+    const Written w = write(p.tree, p.tree.root);
+    if (p.tree[p.tree.root].op == Op::name) return {p.spec.id, name_latex(p.spec.id)};
+    return {p.spec.id + " = " + w.notes, name_latex(p.spec.id) + " = " + w.latex};
+}
+
 /// "p = 2 + 3i + k and q = 1 - j": the given names an expression uses, with their values.
 Formula where_clause(const Compiled& c, const ParamSet& ps, const std::vector<std::string>& used) {
     std::vector<Formula> items;
@@ -268,7 +276,7 @@ Formula written_statement(const Compiled& c, const ParamSet& ps) {
         if (!where.text.empty()) s += prose(", where ") + where;
         return s + prose(".");
     }
-    return where.text.empty() ? prose("Find each of the following.") : prose("Let ") + where + prose(". Find each of the following, in order.");
+    return where.text.empty() ? Formula{} : prose("Let ") + where + prose(".");
 }
 
 // --- draws -------------------------------------------------------------------------------
@@ -477,14 +485,8 @@ std::vector<ParamInfo> params_of(const Compiled& c) {
 std::vector<PartInfo> parts_of(const Compiled& c) {
     std::vector<PartInfo> out;
     for (const Part& p : c.parts) {
-        if (c.single) {
-            out.push_back({"", p.kind});
-            continue;
-        }
-        const Written w = write(p.tree, p.tree.root);
-        const std::string symbol = name_latex(p.spec.id);
-        const bool bare = p.tree[p.tree.root].op == Op::name;
-        out.push_back({p.spec.id, p.kind, symbol, "\\(" + symbol + (bare ? "" : " = " + w.latex) + "\\)" + (p.kind == Kind::polar ? " in polar form" : "")});
+        if (c.single) out.push_back({"", p.kind});
+        else out.push_back({p.spec.id, p.kind, name_latex(p.spec.id), "\\(" + asked(p).latex + "\\)" + (p.kind == Kind::polar ? " in polar form" : "")});
     }
     return out;
 }
@@ -526,9 +528,13 @@ FunctionFamily* make_family(const std::shared_ptr<const Compiled>& c, const std:
         ->solves([c](const ParamSet& ps) {
             std::vector<Step> steps;
             Values v = given_values(*c, ps);
+            Worked worked;  // what one part works out, the next uses without working it again
             Solution s;
-            for (const Part& p : c->parts) {
-                const Value value = evaluate(p.tree, v, &steps);
+            for (std::size_t k = 0; k < c->parts.size(); ++k) {
+                const Part& p = c->parts[k];
+                if (!c->single)  // each part's working under its letter, as the sheet asks it
+                    steps.push_back(make_step(prose(std::string("(") + char('a' + k % 26) + ") ") + inline_math(asked(p)), {}));
+                const Value value = evaluate(p.tree, v, &steps, nullptr, &worked);
                 if (!p.spec.id.empty()) v[p.spec.id] = value;
                 s.answers.push_back({p.spec.id, value});
             }

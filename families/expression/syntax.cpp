@@ -318,15 +318,20 @@ private:
             }
             return product;
         }
-        std::string message = "unknown name \"" + t.text + "\"";
+        const bool called = peek().kind == Tok::open;
+        std::string message = std::string(called ? "unknown function \"" : "unknown name \"") + t.text + "\"";
         std::string best;
         std::size_t best_distance = 3;
-        std::vector<std::string> candidates = suggestions_;
-        for (const auto& f : function_names()) candidates.push_back(f);
+        std::vector<std::string> candidates = called ? function_names() : suggestions_;
+        if (!called)
+            for (const auto& f : function_names()) candidates.push_back(f);
         for (const auto& c : candidates)
             if (const std::size_t d = edit_distance(t.text, c); d < best_distance) best = c, best_distance = d;
         if (!best.empty()) message += " (did you mean " + best + "?)";
-        else if (!suggestions_.empty()) {
+        else if (called) {
+            message += "; the functions are";
+            for (std::size_t k = 0; k < function_names().size(); ++k) message += (k ? ", " : " ") + function_names()[k];
+        } else if (!suggestions_.empty()) {
             message += "; the names are";
             for (std::size_t k = 0; k < suggestions_.size(); ++k) message += (k ? ", " : " ") + suggestions_[k];
         }
@@ -493,6 +498,9 @@ Written call_written(const Tree& t, const Node& n) {
         return {text, x.latex + (f == "dot" ? "\\cdot " : "\\times ") + y.latex, x.notes + (f == "dot" ? " · " : " × ") + y.notes};
     }
     if (f == "matrix") return {text, "R" + bracketed(a[0]).latex, "R" + bracketed(a[0]).notes};
+    if (f == "rotor" && atomic(0) && atomic(1) && a[0].notes.size() == 1)
+        return {text, "\\cos\\tfrac{" + a[1].latex + "}{2} + \\sin\\tfrac{" + a[1].latex + "}{2}\\,\\hat{" + a[0].latex + "}",
+                "cos(" + a[1].notes + "/2) + sin(" + a[1].notes + "/2) " + a[0].notes + "\u0302"};
     if (f == "rotate" && a.size() == 2)
         return {text, b(1).latex + "\\," + b(0).latex + "\\," + b(1).latex + "^{-1}", b(1).notes + " " + b(0).notes + " " + b(1).notes + "⁻¹"};
     return {text, "\\operatorname{" + f + "}\\left(" + joined(a, &Written::latex, ",\\ ") + "\\right)", notes};
