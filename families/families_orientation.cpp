@@ -642,6 +642,8 @@ ex slerp_t(const ParamSet& p) {
     return t;
 }
 
+}  // namespace
+
 /// For rotations about one axis n̂ (or its opposite) by rational multiples of π, the slerp in
 /// closed form: q₁ = cos α + n̂ sin α and the end e = cos β + n̂ sin β lie on one great circle, so
 /// slerp = cos γ + n̂ sin γ with γ = (1 − t)α + tβ, β taken within π of α (the arc of Ω). The
@@ -662,6 +664,8 @@ std::optional<Quaternion> slerp_about_one_axis(const Vec3& axis1, const ex& angl
     const ex c = exact_cos(gamma), sn = exact_sin(gamma);
     return Quaternion(c, canonical(sn * n[0]), canonical(sn * n[1]), canonical(sn * n[2]));
 }
+
+namespace {
 
 Slerp slerp_params(const ParamSet& p, bool long_arc = false) {
     // the weighted sum reduced only when no closed form is at hand: the reduction in a field

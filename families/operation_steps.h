@@ -9,6 +9,7 @@
 
 #include <ginac/ex.h>
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,6 +49,11 @@ Quaternion reduced(const Quaternion& q);
 /// the result reduced in its cyclotomic field (else the weighted sum as it comes, for a caller
 /// with a closed form). Throws ParamError (on "angle2") when Ω is no table angle.
 Slerp slerp_of(const Quaternion& q1, const Quaternion& q2, const GiNaC::ex& t, bool long_arc = false, bool reduce = true);
+/// For rotations about one axis n̂ (or its opposite) by rational multiples of π, the slerp in
+/// closed form cos γ + n̂ sin γ, γ = (1 − t)α + tβ (shorter than the weighted sum's nested
+/// radicals); nullopt for axes that are not parallel.
+std::optional<Quaternion> slerp_about_one_axis(const Vec3& axis1, const GiNaC::ex& angle1, const Vec3& axis2,
+                                               const GiNaC::ex& angle2, const Slerp& s);
 /// True if some factor of e is a power with a negative exponent of anything but a number: a
 /// trig function or a nested radical left below a fraction bar.
 bool irrational_denominator(const GiNaC::ex& e);

@@ -109,6 +109,7 @@ public:
                 return of_rank(std::max(rank(a[0]), rank(a[1])));
             case Op::pow:
                 if (!numeric_kind(a[0])) fail("a power is of a number, a complex number or a quaternion, not a " + name(a[0]));
+                if (a.size() == 2 && a[1] != Kind::scalar) fail("an exponent must be a whole number, not a " + name(a[1]));
                 return a[0];
             case Op::call: return call(n, a, top);
         }
@@ -499,20 +500,30 @@ private:
         return product(a, binv, w);
     }
 
+    /// The exponent: written, or a given whole number from −12 to 12.
+    long exponent_of(const Node& n) {
+        if (n.args.size() < 2) return n.exponent;
+        const ex e = at(n.args[1]).components[0];
+        if (!is_a<numeric>(e) || !ex_to<numeric>(e).is_integer() || abs(ex_to<numeric>(e)) > Bounds::max_exponent)
+            throw DomainError("the exponent " + write(t_, n.args[1]).text + " = " + show(e).text + " is not a whole number from -12 to 12");
+        return ex_to<numeric>(e).to_long();
+    }
+
     Value power(const Node& n, const Written& w) {
         const Value base = at(n.args[0]);
+        const long exponent = exponent_of(n);
         const Written bw = write(t_, n.args[0]);
         Value b = base;
-        if (n.exponent < 0) b = inverse(base, bw, n.exponent == -1 ? w : Written{bw.text + "^-1", bw.latex + "^{-1}", bw.notes + "⁻¹"});
-        if (n.exponent == -1) return b;
-        const long e = std::labs(n.exponent);
+        if (exponent < 0) b = inverse(base, bw, exponent == -1 ? w : Written{bw.text + "^-1", bw.latex + "^{-1}", bw.notes + "⁻¹"});
+        if (exponent == -1) return b;
+        const long e = std::labs(exponent);
         if (e == 0) return as_kind(Quaternion(1, 0, 0, 0), base.kind);
         const Quaternion q = quaternion_of_value(b);
         Quaternion r = q;
         std::vector<MathLine> lines;
         for (long k = 2; k <= e; ++k) {
             r = r * q;
-            const std::string ks = std::to_string(n.exponent < 0 ? -k : k);
+            const std::string ks = std::to_string(exponent < 0 ? -k : k);
             lines.push_back(line(sym(bw.text + "^" + ks, "{" + bw.latex + "}^{" + ks + "}"), show(as_kind(r, base.kind))));
         }
         const Value v = as_kind(r, base.kind);
@@ -680,6 +691,18 @@ private:
         return v;
     }
 
+    /// Two rotors about one axis n̂, q = cos α + sin α n̂, in the closed form rotation.slerp uses.
+    static std::optional<Quaternion> about_one_axis(const Quaternion& q1, const Quaternion& q2, const Slerp& s) {
+        const Vec3 v1{q1.x(), q1.y(), q1.z()}, v2{q2.x(), q2.y(), q2.z()};
+        const Vec3 c = cross(v1, v2);
+        if (canonical(dot(v1, v1)).is_zero() || !canonical(dot(c, c)).is_zero()) return std::nullopt;
+        const Vec3 n = normalise(v1);
+        const auto alpha = table_acos(q1.w()), beta = table_acos(q2.w());  // sin α = |v₁| ≥ 0
+        if (!alpha || !beta) return std::nullopt;
+        const ex b = negative(dot(v2, n)) ? -*beta : *beta;
+        return slerp_about_one_axis(n, canonical(2 * *alpha), n, canonical(2 * b), s);
+    }
+
     Value interpolated(const std::vector<Value>& a, const Written& w) {
         const Quaternion q1 = quaternion_of_value(a[0]), q2 = quaternion_of_value(a[1]);
         const ex t = a[2].components[0];
@@ -687,9 +710,13 @@ private:
             if (!canonical(q->squaredNorm() - 1).is_zero()) throw DomainError("slerp: " + show(*q).text + " is not a unit quaternion");
         Slerp s;
         try {
-            s = slerp_of(q1, q2, t);
+            s = slerp_of(q1, q2, t, false, false);
         } catch (const ParamError& e) {
             throw DomainError(std::string("slerp: ") + e.what());
+        }
+        if (!s.same) {
+            const auto one_axis = about_one_axis(q1, q2, s);
+            s.result = one_axis ? *one_axis : reduced(s.result);
         }
         for (const ex& c : s.result.components())
             if (irrational_denominator(c)) throw DomainError("slerp's weights leave trig below a fraction bar; choose quaternions that meet at a table angle");

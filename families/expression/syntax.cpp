@@ -266,6 +266,20 @@ private:
                 if (op.value > Bounds::max_exponent || op.value < -Bounds::max_exponent)
                     throw ExpressionError(op.column, "an exponent must be a whole number from -12 to 12");
                 n.exponent = op.value;
+            } else if (const bool minus = peek().kind == Tok::minus && t_[pos_ + 1].kind == Tok::ident;
+                       (peek().kind == Tok::ident || minus) && is_name_(t_[pos_ + (minus ? 1 : 0)].text)) {
+                // z^n with n a given integer: its value is checked when the exercise is solved
+                if (minus) ++pos_;
+                const Token& name = take();
+                int e = leaf(Op::name, name.text, name.column);
+                if (minus) {
+                    Node negated;
+                    negated.op = Op::neg;
+                    negated.args = {e};
+                    negated.column = name.column;
+                    e = add(std::move(negated));
+                }
+                n.args.push_back(e);
             } else {
                 n.exponent = exponent();
             }
@@ -538,6 +552,10 @@ Written write(const Tree& t, int node) {
         }
         case Op::pow: {
             const Written a = operand(t, n.args[0], 5);
+            if (n.args.size() == 2) {  // a named exponent
+                const Written e = write(t, n.args[1]);
+                return {a.text + "^" + e.text, a.latex + "^{" + e.latex + "}", a.notes + "^" + e.notes};
+            }
             const std::string e = std::to_string(n.exponent);
             return {a.text + "^" + (n.exponent < 0 ? "(" + e + ")" : e), a.latex + "^{" + e + "}", a.notes + superscript(n.exponent)};
         }
