@@ -4,6 +4,7 @@
 #include "algebra/angle.h"
 #include "algebra/exact.h"
 #include "algebra/quaternion.h"
+#include "algebra/reader_bounds.h"
 #include "algebra/rotation.h"
 #include "families/family.h"
 #include "families/family_kit.h"
@@ -342,8 +343,29 @@ private:
             if (auto it = memo_.find(w.text); it != memo_.end()) return it->second;
         }
         Value v = compute(n, w, mutated);
+        guard(v, w);
         if (!mutated && worked(n)) memo_.emplace(w.text, v);
         return v;
+    }
+
+    /// The bounds of the answer reader on every intermediate value, so that ((q^12)^12)^12 is
+    /// refused in microseconds rather than worked for minutes.
+    static void guard(const Value& v, const Written& w) {
+        for (const ex& c : v.components)
+            if (has_more_nodes_than(c, reading::ReaderBounds::max_expr_nodes) || bits_of(c) > kMaxBits)
+                throw DomainError(w.text + " grows too large to work with exactly");
+    }
+    static constexpr long kMaxBits = reading::ReaderBounds::max_magnitude_bits;
+    /// The bits of the largest rational number in e (numerator and denominator together).
+    static long bits_of(const ex& e) {
+        if (is_a<numeric>(e)) {
+            const numeric& n = ex_to<numeric>(e);
+            if (!n.is_rational()) return 0;
+            return n.numer().int_length() + n.denom().int_length();
+        }
+        long most = 0;
+        for (std::size_t i = 0; i < e.nops() && most <= kMaxBits; ++i) most = std::max(most, bits_of(e.op(i)));
+        return most;
     }
 
     static bool worked(const Node& n) { return n.op != Op::number && n.op != Op::unit && n.op != Op::pi && n.op != Op::name; }

@@ -69,15 +69,18 @@ def is_num(v):
 RANK = {"scalar": 0, "complex": 1, "polar": 1, "quaternion": 2, "point": 2}
 
 
+ZERO = sp.Integer(0)
+
+
 def as_quat(v):
     if v.kind == "scalar":
-        return (v.c, 0, 0, 0)
+        return (v.c, ZERO, ZERO, ZERO)
     if v.kind in ("complex", "polar"):
-        return (v.c[0], v.c[1], 0, 0)
+        return (v.c[0], v.c[1], ZERO, ZERO)
     if v.kind == "quaternion":
         return v.c
     if v.kind == "point":
-        return (0,) + v.c
+        return (ZERO,) + v.c
     raise CheckError("a %s is not a number" % v.kind)
 
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "algebra/reader.h"
+#include "families/expression/exercise.h"
 #include "families/family.h"
 #include "generator/sheet.h"
 #include "generator/spec.h"
@@ -126,6 +127,41 @@ inline Outcome spec_one(const std::uint8_t* data, std::size_t size) {
     } catch (const SpecError&) {
         // a fixed parameter rejected together with a drawn one: allowed
     }
+    return Outcome::accepted;
+}
+
+// ------------------------------------------------------------------ a teacher's expression
+
+/// Any bytes as a teacher's `ask:` over names of every kind: a family or a DefinitionError at a
+/// column inside the text; a family then solves (with its steps) to a value of its kind, and
+/// its misconceptions are values of that kind too.
+inline Outcome expression_one(const std::uint8_t* data, std::size_t size) {
+    const std::string text(reinterpret_cast<const char*>(data), size);
+    expression::Definition d;
+    for (const auto& [name, value] : Params{{"p", "2+3i+k"}, {"q", "1-j+2k"}, {"z", "3-4i"}, {"w", "1+i"}, {"r", "(1,2,3)"},
+                                            {"u", "(1,1,1)"}, {"t", "120deg"}, {"n", "3"}, {"h", "1/2"},
+                                            {"m", "[[0,-1,0],[1,0,0],[0,0,1]]"}}) {
+        expression::Given g;
+        g.name = name;
+        g.value = value;
+        d.given.push_back(g);
+    }
+    d.parts.push_back({"", text});
+    const Family* family = nullptr;
+    try {
+        family = &expression::expression_family(d);
+    } catch (const expression::DefinitionError& e) {
+        require(e.column() <= text.size() + 1, "an expression's error column lies past its end");
+        require(std::string(e.what()).find('\n') == std::string::npos, "an expression's error is not one line");
+        return Outcome::rejected;
+    }
+    const Solution s = family->solve({});
+    require(s.answers.size() == 1, "a single ask gave several answers");
+    const Value& v = s.answers[0].value;
+    require(v.components.size() == component_count(v.kind), "components do not fit the kind");
+    require(v.kind == family->parts()[0].kind, "the answer is not of the kind the exercise declares");
+    for (const Misconception& m : family->misconceptions({}, ""))
+        require(m.value.kind == v.kind, "a misconception of another kind than the answer");
     return Outcome::accepted;
 }
 

@@ -77,6 +77,10 @@ TEST_CASE("fuzz corpus: submissions CSV inputs end in a report or InputError, wi
     replay("csv", hamilton::fuzz::csv_one, 456);
 }
 
+TEST_CASE("fuzz corpus: a teacher's expressions end in a family or an error at a column of the text") {
+    replay("expression", hamilton::fuzz::expression_one, 260);
+}
+
 // libFuzzer's timeout is wall-clock time under ASan, a coarse detector. The budget of
 // docs/HOSTILE-INPUT.md (100 ms of the release build for any answer and question) is measured
 // by bench/, side by side; here a tenfold bound catches a regression to seconds (a hang, a
