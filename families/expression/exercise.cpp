@@ -271,6 +271,21 @@ Formula written_statement(const Compiled& c, const ParamSet& ps) {
     if (c.single) {
         const Part& p = c.parts.front();
         const Written w = write(p.tree, p.tree.root);
+        const Node& top = p.tree[p.tree.root];
+        const auto arg = [&](std::size_t k) {
+            const Written a = write(p.tree, top.args[k]);
+            return inline_math(Formula{a.text, a.latex});
+        };
+        const Formula tail = where.text.empty() ? prose(".") : prose(", where ") + where + prose(".");
+        // a rotation said in words, as the rotation families say it
+        if (top.op == Op::call && top.text == "rotate" && top.args.size() == 3)
+            return prose("Using a quaternion, rotate the point ") + arg(0) + prose(" about the axis ") + arg(1) +
+                   prose(" through the angle ") + arg(2) + prose(" (anticlockwise)") + tail;
+        if (top.op == Op::call && top.text == "rotor")
+            return prose("Find the unit quaternion of the rotation about the axis ") + arg(0) + prose(" through the angle ") + arg(1) + tail;
+        if (top.op == Op::call && top.text == "matrix")
+            return prose("Find the matrix of the rotation ") + inline_math("r ↦ q r q⁻¹", "r \\mapsto q\\,r\\,q^{-1}") +
+                   prose(" for ") + inline_math(Formula{"q = ", "q = "}) + arg(0) + tail;
         Formula s = prose("Find ") + inline_math(Formula{w.text, w.latex});
         if (p.kind == Kind::polar) s += prose(" in polar form");
         if (!where.text.empty()) s += prose(", where ") + where;
@@ -491,6 +506,23 @@ std::vector<PartInfo> parts_of(const Compiled& c) {
     return out;
 }
 
+/// A drawn integer that is an exponent is drawn once for the exercise: z³ in one variant and
+/// z⁶ in the next are not the same work (as complex.power's n).
+DrawRules rules_of(const Compiled& c) {
+    DrawRules rules;
+    for (const Part& p : c.parts)
+        for (const Node& n : p.tree.nodes) {
+            if (n.op != Op::pow || n.args.size() < 2) continue;
+            int e = n.args[1];
+            if (p.tree[e].op == Op::neg) e = p.tree[e].args[0];
+            const std::string& name = p.tree[e].text;
+            const bool drawn = std::any_of(c.def.given.begin(), c.def.given.end(),
+                                           [&](const Given& g) { return g.name == name && g.draw != Given::Draw::fixed; });
+            if (drawn && !rules.shares(name)) rules.same_in_every_variant.push_back(name);
+        }
+    return rules;
+}
+
 std::uint64_t fnv1a(const std::string& s) {
     std::uint64_t h = 1469598103934665603ULL;
     for (unsigned char ch : s) h = (h ^ ch) * 1099511628211ULL;
@@ -545,7 +577,8 @@ FunctionFamily* make_family(const std::shared_ptr<const Compiled>& c, const std:
         ->misconceptions_from([c](const ParamSet& ps, const std::string& part) { return part_mistakes(*c, ps, part_named(*c, part)); })
         ->also_accepts([c](const ParamSet& ps, const std::string& part) { return part_accepted(*c, ps, part_named(*c, part)); })
         ->pictured(figure_of(*c))
-        ->leaves_room(c->single ? "6cm" : "4cm");
+        ->leaves_room(c->single ? "6cm" : "4cm")
+        ->drawn_with(rules_of(*c));
     if (!c->single) f->in_steps(chain_of(c, parts));
     return f;
 }
