@@ -2,6 +2,7 @@
 // family with its steps, and printing it. Run: build-bench/bench/bench_micro
 #include "algebra/exact_zero.h"
 #include "algebra/reader.h"
+#include "families/expression/exercise.h"
 #include "families/family.h"
 #include "generator/printers.h"
 
@@ -56,6 +57,33 @@ BENCHMARK_CAPTURE(BM_solve, quaternion_product, std::string("quaternion.product"
 BENCHMARK_CAPTURE(BM_solve, quaternion_inverse, std::string("quaternion.inverse"), Params{{"q", "2-3i+j+4k"}});
 BENCHMARK_CAPTURE(BM_solve, complex_polar, std::string("complex.polar"), Params{{"z", "-sqrt(6)-sqrt(2)i"}});
 BENCHMARK_CAPTURE(BM_solve, rotation_matrix, std::string("rotation.matrix"), Params{{"axis", "(1,2,2)"}, {"angle", "60deg"}});
+
+/// A teacher's expression solved with every step, beside the family that computes the same
+/// (the BM_solve lines above, same values): the ratio is what writing it yourself costs.
+void BM_solve_expression(benchmark::State& state, const std::string& ask, const Params& given) {
+    expression::Definition d;
+    for (const auto& [name, value] : given) {
+        expression::Given g;
+        g.name = name;
+        g.value = value;
+        d.given.push_back(g);
+    }
+    d.parts.push_back({"", ask});
+    const Family& f = expression::expression_family(d);
+    for (auto _ : state) benchmark::DoNotOptimize(f.solve({}));
+}
+BENCHMARK_CAPTURE(BM_solve_expression, rotation_point, std::string("rotate(r, u, t)"),
+                  Params{{"r", "(1,2,3)"}, {"u", "(1,1,1)"}, {"t", "120deg"}});
+BENCHMARK_CAPTURE(BM_solve_expression, rotation_point_30deg, std::string("rotate(r, u, t)"),
+                  Params{{"r", "(1,2,3)"}, {"u", "(1,2,2)"}, {"t", "30deg"}});
+BENCHMARK_CAPTURE(BM_solve_expression, quaternion_product, std::string("p q"), Params{{"p", "2+3i+k"}, {"q", "4+2i+3j"}});
+BENCHMARK_CAPTURE(BM_solve_expression, quaternion_inverse, std::string("inv(q)"), Params{{"q", "2-3i+j+4k"}});
+BENCHMARK_CAPTURE(BM_solve_expression, complex_polar, std::string("polar(z)"), Params{{"z", "-sqrt(6)-sqrt(2)i"}});
+BENCHMARK_CAPTURE(BM_solve_expression, rotation_matrix, std::string("matrix(rotor(u, t))"), Params{{"u", "(1,2,2)"}, {"t", "60deg"}});
+BENCHMARK_CAPTURE(BM_solve, quaternion_sandwich, std::string("quaternion.sandwich"), Params{{"p", "2+3i+k"}, {"q", "4+2i+3j"}});
+BENCHMARK_CAPTURE(BM_solve_expression, quaternion_sandwich, std::string("p q conj(p)"), Params{{"p", "2+3i+k"}, {"q", "4+2i+3j"}});
+BENCHMARK_CAPTURE(BM_solve_expression, composite_of_three, std::string("matrix(rotor(c, t) rotor(b, t) rotor(a, t)) rotate(r, a, t)"),
+                  Params{{"a", "(1,0,0)"}, {"b", "(0,1,0)"}, {"c", "(0,0,1)"}, {"t", "30deg"}, {"r", "(1,2,3)"}});
 
 void BM_render_json(benchmark::State& state) {
     const Solution s = find_family("rotation.point")->solve({{"point", "(1,2,3)"}, {"axis", "(1,1,1)"}, {"angle", "120deg"}});
