@@ -85,6 +85,8 @@ void add_solve_commands(CLI::App& app, int& exit_code) {
                 std::cout << "\n";
             }
         }
+        std::cout << "\nAn exercise no family has is written as expressions: given values, then ask: \"p q conj(p)\"\n"
+                     "or named parts (docs/EXERCISES.md; hamilton solve --expr \"p q conj(p)\" p=2+3i+k q=1-j).\n";
     });
 }
 

@@ -1,5 +1,5 @@
-# Notes 1.5: quaternion multiplication does not commute. The notes' own q1 q2, in both
-# orders, and the same pair of products with drawn quaternions.
+# Notes 1.5: quaternion multiplication is not commutative. The notes' own product
+# q1 q2 = (2 + 3i + k)(4 + 2i + 3j) in both orders, then the same with drawn quaternions.
 #   hamilton generate examples/own/01-product-orders.yaml --out out --pdf
 title: Quaternion products in both orders
 course: Mathematics for Computer Graphics
@@ -11,7 +11,7 @@ exercises:
     parts:
       pq: "p q"
       qp: "q p"
-    statement: "Multiply $p = {{p}}$ and $q = {{q}}$ in both orders. Are $pq$ and $qp$ equal?"
+    statement: "Multiply $p = {{p}}$ and $q = {{q}}$ in both orders. Is $pq = qp$?"
     points: 2
   - id: drawn
     given:
@@ -20,5 +20,5 @@ exercises:
     parts:
       pq: "p q"
       qp: "q p"
-      difference: "pq - qp"
+      d: "pq - qp"
     points: 3

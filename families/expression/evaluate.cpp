@@ -460,11 +460,40 @@ private:
             return Value::complex(product.first, product.second);
         }
         Quaternion r;
-        if (writing())
+        if (!writing()) r = p * q;
+        else if (!factored_product(p, q, w, r))
             r = expand_product(formula_of(w), p, q, *steps_, prose("Expand ") + inline_math(formula_of(w)) + prose(" term by term"));
-        else
-            r = p * q;
         return as_kind(r, wider(a.kind, b.kind));
+    }
+
+    /// q = c q' with q' of whole numbers and c = 1/(the common denominator); nullopt when q has
+    /// whole components already, or components that are not all rational.
+    static std::optional<std::pair<numeric, Quaternion>> common_denominator(const Quaternion& q) {
+        numeric d = 1;
+        for (const ex& c : q.components()) {
+            if (!is_a<numeric>(c) || !ex_to<numeric>(c).is_rational()) return std::nullopt;
+            d = lcm(d, ex_to<numeric>(c).denom());
+        }
+        if (d == 1) return std::nullopt;
+        return std::make_pair(numeric(1) / d, q.scaled(d));
+    }
+
+    /// A product with fractions, as a lecturer writes it: the common denominators taken out,
+    /// the whole numbers multiplied term by term, then scaled back. False when neither factor
+    /// has a common denominator to take out.
+    bool factored_product(const Quaternion& p, const Quaternion& q, const Written& w, Quaternion& out) {
+        const auto fp = common_denominator(p), fq = common_denominator(q);
+        if (!fp && !fq) return false;
+        const numeric scale = (fp ? fp->first : numeric(1)) * (fq ? fq->first : numeric(1));
+        const Quaternion p_whole = fp ? fp->second : p, q_whole = fq ? fq->second : q;
+        const Formula inner = paren(show(p_whole)) + paren(show(q_whole));
+        steps_->push_back(make_step("Take out the common denominators", {line(formula_of(w), show(ex(scale)) + sym(" ", "\\,") + inner)}));
+        const Quaternion whole = expand_product(inner, p_whole, q_whole, *steps_, prose("Expand the product of whole numbers term by term"));
+        out = whole.scaled(scale);
+        steps_->push_back(make_step(prose("Multiply by ") + inline_math(show(ex(scale))),
+                                    {line(formula_of(w), show(ex(scale)) + sym(" ", "\\,") + paren(show(whole))), cont(show(out))},
+                                    out.to_value()));
+        return true;
     }
 
     Value mutated_product(const Node& n) {

@@ -1,0 +1,27 @@
+# Notes 1.7, first example: the point (1, 2, 3) turned through 120° about (1, 1, 1) by
+# q r q^-1, asked step by step with follow-through; then a drawn point about the same axis.
+#   hamilton generate examples/own/06-rotate-point.yaml --out out --pdf
+title: Rotating a point with a quaternion
+course: Mathematics for Computer Graphics
+seed: 120
+variants: 3
+exercises:
+  - id: notes
+    given: {r: "(1,2,3)", u: "(1,1,1)", t: 120deg}
+    parts:
+      q: "rotor(u, t)"
+      qinv: "inv(q)"
+      qr: "q r"
+      image: "vec(qr qinv)"
+    statement: "Rotate the point $r = {{r}}$ through ${{t}}$ anticlockwise about the axis $u = {{u}}$, using $q = \\cos\\frac{\\theta}{2} + \\sin\\frac{\\theta}{2}\\,\\hat u$."
+    follow-through: true
+    points: 4
+    diagram: true
+  - id: drawn
+    given:
+      r: {draw: point, range: [-3, 3]}
+      u: "(0,0,1)"
+      t: {draw: angle, from: [60deg, 90deg, 120deg]}
+    ask: "rotate(r, u, t)"
+    points: 2
+    diagram: true
