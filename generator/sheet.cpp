@@ -537,6 +537,16 @@ list answer_cells(const Sheet& sheet, std::size_t from, std::size_t to, std::siz
     return cells;
 }
 
+/// True if part k of exercise i shows a fraction in some variant from … to−1: its row gets
+/// room below, since display fractions in rows one under the other would touch.
+bool has_fraction(const Sheet& sheet, std::size_t from, std::size_t to, std::size_t i, std::size_t k) {
+    for (std::size_t v = from; v < to; ++v) {
+        const std::vector<PartAnswer>& answers = sheet.variants[v].exercises.at(i).solution.answers;
+        if (k < answers.size() && show_answer(answers[k]).latex.find("\\frac") != std::string::npos) return true;
+    }
+    return false;
+}
+
 }  // namespace
 
 std::string render_answer_table(const Sheet& sheet, const Templates& t) {
@@ -603,6 +613,7 @@ std::string render_answer_table(const Sheet& sheet, const Templates& t) {
                                                              part_symbol_latex(parts[k]) + "\\)"
                                                        : std::string());
                 row.set("cells", answer_cells(sheet, from, to, i, k));
+                row.set("roomy", has_fraction(sheet, from, to, i, k));
                 rows.push_back(row);
             }
         }

@@ -11,7 +11,7 @@ exercises:
     parts:
       qbar: "conj(q)"
       qinv: "inv(q)"
-      check: "q qinv"
+      check: "q inv(q)"          # inv(q) is part qinv: its working is not repeated
     points: 3
   - id: mixed
     given:

@@ -1,5 +1,5 @@
-# De Moivre by hand: z^n with the exponent n drawn (once for the whole exercise, so every
-# variant is the same work), then the power in polar form.
+# De Moivre: z = r(cos θ + i sin θ) gives z^n = r^n(cos nθ + i sin nθ). The exponent n is
+# drawn once for the whole exercise (every variant is the same work), z per variant.
 #   hamilton generate examples/own/05-powers.yaml --out out --pdf
 title: Powers of a complex number
 course: Mathematics for Computer Graphics
@@ -8,9 +8,11 @@ variants: 3
 exercises:
   - id: power
     given:
-      z: {draw: complex, range: [-2, 2], on_axis: false}
-      n: {draw: integer, from: 3, to: 6}
+      z: {draw: complex, range: [-1, 1], on_axis: false}
+      n: {draw: integer, from: 4, to: 8}
     parts:
+      r: "abs(z)"
+      t: "arg(z)"
       zn: "z^n"
-      form: "polar(zn)"
-    points: 2
+    statement: "Let $z = {{z}}$. Find the modulus $r$ and the principal argument $t \\in [0, 2\\pi)$ of $z$, then $z^{ {{n}} }$ in the form $x + yi$."
+    points: 3

@@ -1,5 +1,6 @@
 # Notes 1.7, first example: the point (1, 2, 3) turned through 120° about (1, 1, 1) by
-# q r q^-1, asked step by step with follow-through; then a drawn point about the same axis.
+# q r q^-1, asked step by step with follow-through; then a drawn point about the z-axis,
+# asked as one answer, with its diagram on the sheet.
 #   hamilton generate examples/own/06-rotate-point.yaml --out out --pdf
 title: Rotating a point with a quaternion
 course: Mathematics for Computer Graphics
@@ -13,10 +14,9 @@ exercises:
       qinv: "inv(q)"
       qr: "q r"
       image: "vec(qr qinv)"
-    statement: "Rotate the point $r = {{r}}$ through ${{t}}$ anticlockwise about the axis $u = {{u}}$, using $q = \\cos\\frac{\\theta}{2} + \\sin\\frac{\\theta}{2}\\,\\hat u$."
+    statement: "Rotate the point $r = {{r}}$ through $t = {{t}}$ anticlockwise about the axis $u = {{u}}$, as $r' = q\\,r\\,q^{-1}$."
     follow-through: true
     points: 4
-    diagram: true
   - id: drawn
     given:
       r: {draw: point, range: [-3, 3]}

@@ -14,6 +14,6 @@ exercises:
       B: "rotate(b, q)"
       C: "rotate(c, q)"
       area: "abs(cross(B - A, C - A))/2"
+    statement: "Using quaternions, rotate the triangle with vertices $a = {{a}}$, $b = {{b}}$, $c = {{c}}$ through ${{t}}$ anticlockwise about the $z$-axis, and find the area of the rotated triangle $ABC$."
     follow-through: true
     points: 5
-    diagram: true

@@ -9,14 +9,14 @@ exercises:
   - id: compose
     given:
       u1: "(1,0,0)"
-      t1: 90deg
-      u2: {draw: axis}
+      t1: {draw: angle, from: [90deg, 180deg]}
+      u2: "(0,0,1)"
       t2: {draw: angle, from: [90deg, 120deg, 180deg]}
     parts:
       q1: "rotor(u1, t1)"
       q2: "rotor(u2, t2)"
       q: "q2 q1"
       R: "matrix(q)"
-    statement: "First rotate through $t_1 = {{t1}}$ about $u_1 = {{u1}}$, then through $t_2 = {{t2}}$ about $u_2 = {{u2}}$."
+    statement: "A body is turned through $t_1 = {{t1}}$ about $u_1 = {{u1}}$, then through $t_2 = {{t2}}$ about $u_2 = {{u2}}$. Find the quaternions of the two rotations, the one quaternion $q = q_2 q_1$ that does both, and its matrix $R$ (acting on column vectors)."
     follow-through: true
     points: 4

@@ -11,7 +11,8 @@ exercises:
       q: {draw: quaternion, range: [-2, 2]}
       r: {draw: point, range: [-3, 3]}
     parts:
-      lhs: "vec(q (conj(q) r))"
+      lhs: "vec(q (conj(q) r))"      # vec: the pure quaternion as a point, like the other side
       rhs: "abs(q)^2 r"
     statement: "Let $q = {{q}}$ and $r = {{r}}$. Show that $q\\,(\\bar q\\, r) = |q|^2\\, r$ by working out both sides."
-    points: 3
+    draw: {zero_components: false}
+    points: 2

@@ -19,4 +19,5 @@ exercises:
       d: "dot(A, B)"
       x: "cross(A, B)"
       y: "rotate(cross(a, b), q)"
+    statement: "Rotate $a = {{a}}$ and $b = {{b}}$ through $t = {{t}}$ about $u = {{u}}$ to $A$ and $B$. Compare $A \\cdot B$ with $a \\cdot b$, and $A \\times B$ with the rotated $a \\times b$."
     points: 6

@@ -4,6 +4,7 @@
 
 #include "algebra/exact.h"
 #include "algebra/reader.h"
+#include "common/text.h"
 #include "families/expression/evaluate.h"
 #include "families/expression/syntax.h"
 #include "families/family_kit.h"
@@ -389,9 +390,13 @@ StepChain chain_of(const std::shared_ptr<const Compiled>& c, const std::vector<P
             const Part& part = c->parts[k];
             Values v = given_values(*c, ps);
             for (std::size_t d = 0; d < part.depends.size(); ++d) v[part.depends[d]] = in[d];
-            const Value out = evaluate(part.tree, v, &steps);
-            if (out.kind != part.kind) return std::nullopt;
-            return out;
+            try {
+                const Value out = evaluate(part.tree, v, &steps);
+                if (out.kind != part.kind) return std::nullopt;
+                return out;
+            } catch (const Error&) {
+                return std::nullopt;  // a student's earlier value this part cannot be worked from (too large, a zero axis)
+            }
         };
         step.admissible = [c, k](const ParamSet&, const Value& v) -> std::optional<Inadmissible> {
             const Part& part = c->parts[k];
@@ -484,6 +489,14 @@ std::shared_ptr<const Compiled> compile(const Definition& def) {
     for (std::size_t k = 0; k < def.parts.size(); ++k) {
         if (!c->single) name_ok(def.parts[k].id, "parts." + def.parts[k].id);
         c->parts.push_back(read_part(def.parts[k], k, def, kinds));
+    }
+    // every {{name}} of the statement is a given value or a part
+    for (std::size_t at = def.statement.find("{{"); at != std::string::npos; at = def.statement.find("{{", at + 2)) {
+        const std::size_t end = def.statement.find("}}", at);
+        const std::string name = end == std::string::npos ? "" : def.statement.substr(at + 2, end - at - 2);
+        if (std::find(seen.begin(), seen.end(), name) == seen.end())
+            throw DefinitionError("statement", 0, "{{" + name + (end == std::string::npos ? "" : "}}") +
+                                                      " names no given value or part of this exercise");
     }
     return c;
 }
@@ -585,7 +598,36 @@ FunctionFamily* make_family(const std::shared_ptr<const Compiled>& c, const std:
 
 }  // namespace
 
+namespace {
+
+/// Every text of the definition is UTF-8 (the key is JSON, which holds nothing else), and
+/// none but the statement holds a control character (each message quotes the text in one line).
+void check_text(const Definition& d) {
+    const auto check = [](const std::string& text, const std::string& field, bool lines_allowed) {
+        if (!valid_utf8(text)) throw DefinitionError(field, 0, "is not valid UTF-8 text");
+        std::size_t column = 1;
+        for (unsigned char c : text) {
+            if ((c < 0x20 && !(lines_allowed && (c == '\n' || c == '\t'))) || c == 0x7f)
+                throw DefinitionError(field, column, "contains a control character (a line break?)");
+            if ((c & 0xC0) != 0x80) ++column;
+        }
+    };
+    for (const Given& g : d.given) {
+        check(g.name, "given", false);
+        check(g.value, "given." + g.name, false);
+        for (const std::string& a : g.angles) check(a, "given." + g.name, false);
+    }
+    for (const PartSpec& p : d.parts) {
+        check(p.id, "parts", false);
+        check(p.expression, p.id.empty() ? "ask" : "parts." + p.id, false);
+    }
+    check(d.statement, "statement", true);
+}
+
+}  // namespace
+
 const Family& expression_family(const Definition& definition) {
+    check_text(definition);
     const std::string json = definition.to_json();
     static std::mutex mutex;
     // never destroyed, as the registry's families: they live as long as the program
@@ -595,16 +637,19 @@ const Family& expression_family(const Definition& definition) {
         if (auto it = families->find(json); it != families->end()) return *it->second;
     }
     const std::shared_ptr<const Compiled> c = compile(definition);
-    const Family* f = declared(make_family(c, json));
+    std::unique_ptr<const Family> made(make_family(c, json));  // kept only if it can be drawn
+    (void)declared(static_cast<const FunctionFamily*>(made.get()));
     // a first draw, so that a definition no draw can satisfy fails here, with its line
     Rng rng(derive_seed(0, 0, "expression"));
     try {
-        (void)f->draw(rng);
+        (void)made->draw(rng);
     } catch (const ParamError& e) {
         throw DefinitionError(e.param().empty() ? "given" : "given." + e.param(), 0, e.what());
     }
     std::lock_guard<std::mutex> lock(mutex);
-    return *families->emplace(json, f).first->second;
+    const auto [it, added] = families->emplace(json, made.get());
+    if (added) (void)made.release();  // another thread may have made the same one meanwhile
+    return *it->second;
 }
 
 const Family& expression_family(const std::string& definition_json) {
