@@ -61,15 +61,7 @@ BENCHMARK_CAPTURE(BM_solve, rotation_matrix, std::string("rotation.matrix"), Par
 /// A teacher's expression solved with every step, beside the family that computes the same
 /// (the BM_solve lines above, same values): the ratio is what writing it yourself costs.
 void BM_solve_expression(benchmark::State& state, const std::string& ask, const Params& given) {
-    expression::Definition d;
-    for (const auto& [name, value] : given) {
-        expression::Given g;
-        g.name = name;
-        g.value = value;
-        d.given.push_back(g);
-    }
-    d.parts.push_back({"", ask});
-    const Family& f = expression::expression_family(d);
+    const Family& f = expression::expression_family(expression::single_ask(ask, given));
     for (auto _ : state) benchmark::DoNotOptimize(f.solve({}));
 }
 BENCHMARK_CAPTURE(BM_solve_expression, rotation_point, std::string("rotate(r, u, t)"),

@@ -13,16 +13,8 @@ const Family& family_or_usage_error(const std::string& name) {
 }
 
 const Family& expression_or_usage_error(const std::string& expression, const Params& values) {
-    expression::Definition d;
-    for (const auto& [name, value] : values) {
-        expression::Given g;
-        g.name = name;
-        g.value = value;
-        d.given.push_back(std::move(g));
-    }
-    d.parts.push_back({"", expression});
     try {
-        return expression::expression_family(d);
+        return expression::expression_family(expression::single_ask(expression, values));
     } catch (const expression::DefinitionError& e) {
         if (e.column() > 0) throw UsageError("--expr:" + std::to_string(e.column()) + ": " + e.what());
         if (e.field().rfind("given.", 0) == 0) throw UsageError(e.field().substr(6) + ": " + e.what());

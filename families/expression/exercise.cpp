@@ -48,6 +48,18 @@ std::optional<Given::Draw> draw_from_name(const std::string& s) {
 
 }  // namespace
 
+Definition single_ask(const std::string& expression, const Params& values) {
+    Definition d;
+    for (const auto& [name, value] : values) {
+        Given g;
+        g.name = name;
+        g.value = value;
+        d.given.push_back(std::move(g));
+    }
+    d.parts.push_back({"", expression});
+    return d;
+}
+
 std::string Definition::to_json() const {
     ordered_json j;
     j["given"] = ordered_json::array();

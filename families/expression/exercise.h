@@ -43,6 +43,9 @@ struct Definition {
     static Definition from_json(const std::string& text);
 };
 
+/// One expression asked, with these fixed values (`solve --expr "p q conj(p)" p=… q=…`).
+Definition single_ask(const std::string& expression, const Params& values);
+
 /// A definition that cannot be used: `field` names the entry ("given.q", "parts.qinv", "ask",
 /// "statement"), `column` the 1-based column in its expression text (0: none).
 class DefinitionError : public Error {

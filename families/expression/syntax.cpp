@@ -59,6 +59,23 @@ int superscript_digit(std::string_view s, std::size_t i, std::size_t& length) {
     return -2;
 }
 
+/// The token of a one-character sign; Tok::end for a character that is none.
+Tok punctuation(char c) {
+    switch (c) {
+        case '+': return Tok::plus;
+        case '-': return Tok::minus;
+        case '*': return Tok::times;
+        case '/': return Tok::divide;
+        case '^': return Tok::caret;
+        case '(': return Tok::open;
+        case ')': return Tok::close;
+        case '[': return Tok::open_square;
+        case ']': return Tok::close_square;
+        case ',': return Tok::comma;
+        default: return Tok::end;
+    }
+}
+
 std::vector<Token> lex(std::string_view s) {
     std::vector<Token> out;
     std::size_t i = 0, column = 1;
@@ -114,22 +131,11 @@ std::vector<Token> lex(std::string_view s) {
             t.kind = Tok::superscript;
             t.value = minus ? -v : v;
         } else {
-            switch (c) {
-                case '+': t.kind = Tok::plus; break;
-                case '-': t.kind = Tok::minus; break;
-                case '*': t.kind = Tok::times; break;
-                case '/': t.kind = Tok::divide; break;
-                case '^': t.kind = Tok::caret; break;
-                case '(': t.kind = Tok::open; break;
-                case ')': t.kind = Tok::close; break;
-                case '[': t.kind = Tok::open_square; break;
-                case ']': t.kind = Tok::close_square; break;
-                case ',': t.kind = Tok::comma; break;
-                default: {
-                    std::size_t len = 1;
-                    while (i + len < s.size() && (static_cast<unsigned char>(s[i + len]) & 0xC0) == 0x80) ++len;
-                    throw ExpressionError(column, "\"" + std::string(s.substr(i, len)) + "\" has no meaning in an expression");
-                }
+            t.kind = punctuation(static_cast<char>(c));
+            if (t.kind == Tok::end) {
+                std::size_t len = 1;
+                while (i + len < s.size() && (static_cast<unsigned char>(s[i + len]) & 0xC0) == 0x80) ++len;
+                throw ExpressionError(column, "\"" + std::string(s.substr(i, len)) + "\" has no meaning in an expression");
             }
             advance(1);
         }

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Independent sympy judge for teacher-written expression exercises in a hamilton key.json.
 
-Usage: python3 cas_check.py KEY.json [KEY.json ...]   (or --selftest)
+Usage: python3 cas_check.py [--stats] [--strict-form] KEY.json [KEY.json ...]   (or --selftest)
 
 For every question whose family is "expression:...", each part's expression (definition.parts)
 is re-evaluated from the question's params by this file's own parser and evaluator (it shares no
@@ -13,13 +13,16 @@ different is a mismatch at once, numerically equal but not proven is reported as
 
 Also checked, because they are what the key promises: fixed givens appear unchanged in params,
 drawn params obey their draw rules, components are exact (no decimals), a polar theta is
-principal in [0, 2pi).
+principal in [0, 2pi). An atan(...) in the key that is proven to be a rational multiple of pi is
+a FORM warning (the value is right; the contract promises p*pi/q there); --strict-form fails on it.
 
 Exit 0 when every expression question agrees, 1 on any mismatch, or when no expression question
 was found at all (so it can never pass vacuously); 2 for a usage error or unreadable key.
 """
 
 import json
+import signal
+from fractions import Fraction
 import sys
 
 import sympy as sp
@@ -232,6 +235,8 @@ def sign(x):
     v = sp.N(x, DIGITS)
     if not v.is_real:
         raise CheckError("not a real number: %s" % x)
+    if abs(v) < EPS:
+        raise CheckError("cannot decide the sign of %s (zero to %d digits, not proven)" % (x, DIGITS))
     return 1 if v > 0 else -1
 
 
@@ -641,41 +646,123 @@ def evaluate(text, env):
 X = sp.Symbol("x")
 
 
+class _Timeout(Exception):
+    pass
+
+
+def _alarm(signum, frame):
+    raise _Timeout()
+
+
+def bounded(f, *args, seconds=4.0):
+    """f(*args), or None when it raises or takes longer than `seconds` (a simplifier that gives
+    up only fails to prove; it never proves)."""
+    old = signal.signal(signal.SIGALRM, _alarm)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        return f(*args)
+    except _Timeout:
+        return None
+    except Exception:  # noqa: BLE001
+        return None
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+
+
+def _rat_gcd(values):
+    g = sp.Integer(0)
+    for v in values:
+        g = sp.Rational(sp.igcd(g.p * v.q, v.p * g.q), g.q * v.q) if g != 0 else abs(v)
+    return g
+
+
+def trig_reduced(e):
+    """Write every cos(m b), sin(m b) in e (b the gcd of the angles: a rational multiple of pi,
+    or a plain rational) as (Z^m +- Z^-m)/(2 or 2i) with Z = e^(i b), reduce Z^q = (-1)^p for
+    b = (p/q) pi, and return the coefficients of the powers of Z (None if e has other trig).
+    All coefficients zero proves e = 0 (the converse need not hold)."""
+    atoms = e.atoms(sp.cos, sp.sin)
+    if not atoms:
+        return None
+    groups = {}
+    for at in atoms:
+        arg = at.args[0]
+        c = arg / PI
+        if c.is_Rational:
+            groups.setdefault("pi", {})[at] = c
+        elif arg.is_Rational:
+            groups.setdefault("one", {})[at] = arg
+        else:
+            return None
+    subs, syms = {}, {}
+    for gname, members in groups.items():
+        base = _rat_gcd(list(members.values()))
+        z = sp.Symbol("Z_" + gname)
+        syms[z] = base if gname == "pi" else None
+        for at, c in members.items():
+            m = int(c / base)
+            if isinstance(at, sp.cos):
+                subs[at] = (z ** m + z ** -m) / 2
+            else:
+                subs[at] = (z ** m - z ** -m) / (2 * sp.I)
+    poly = sp.expand(e.xreplace(subs))
+    coeffs = {}
+    for term in sp.Add.make_args(poly):
+        powers = term.as_powers_dict()
+        key, factor = [], sp.Integer(1)
+        for z, base in syms.items():
+            n = int(powers.get(z, 0))
+            if base is not None:
+                q, p = base.q, base.p
+                k, r = divmod(n, q)
+                factor *= (-1) ** (p * k)
+                n = r
+            key.append(n)
+        coeff = term.xreplace({z: 1 for z in syms})
+        coeffs[tuple(key)] = coeffs.get(tuple(key), 0) + factor * coeff
+    return list(coeffs.values())
+
+
+PROOFS = {}  # how each proven equality was proven (for --stats)
+
+
+def proved(how):
+    PROOFS[how] = PROOFS.get(how, 0) + 1
+    return True
+
+
 def exact_zero(d):
     """True only when d is proven to be exactly 0."""
     d = sp.sympify(d)
     if d == 0:
-        return True
+        return proved("structural")
     e = sp.expand(d)
     if e == 0:
-        return True
+        return proved("expand")
     try:
-        if sp.N(e, DIGITS).is_zero is False and abs(sp.N(e, DIGITS)) > EPS:
+        v = sp.N(e, DIGITS)
+        if v.is_Number and abs(v) > EPS:
+            return False
+        if v.is_Add and abs(v) > EPS:  # a complex number a + b i
             return False
     except (TypeError, ValueError):
         pass
     for f in (sp.radsimp, sp.sqrtdenest):
-        try:
-            if sp.expand(f(e)) == 0:
-                return True
-        except Exception:  # noqa: BLE001 -- a failed simplifier only fails to prove
-            pass
-    if e.is_algebraic or not e.has(sp.atan, sp.acos, sp.asin):
-        try:
-            if sp.minimal_polynomial(e, X) == X:
-                return True
-        except Exception:  # noqa: BLE001
-            pass
-    try:
-        if sp.simplify(e) == 0:
-            return True
-    except Exception:  # noqa: BLE001
-        pass
-    try:
-        if sp.simplify(sp.expand_trig(e)) == 0:
-            return True
-    except Exception:  # noqa: BLE001
-        pass
+        r = bounded(f, e)
+        if r is not None and sp.expand(r) == 0:
+            return proved(f.__name__)
+    if e.has(sp.cos, sp.sin):
+        coeffs = bounded(trig_reduced, e, seconds=10)
+        if coeffs is not None and all(exact_zero(c) for c in coeffs):
+            return proved("trig-reduced")
+    if not e.has(sp.atan, sp.acos, sp.asin):
+        r = bounded(sp.minimal_polynomial, e, X)
+        if r is not None and r == X:
+            return proved("minimal_polynomial")
+    r = bounded(sp.simplify, e)
+    if r is not None and r == 0:
+        return proved("simplify")
     return False
 
 
@@ -706,16 +793,38 @@ def equal(a, b):
 
 
 def equal_mod_2pi(a, b):
-    """Angles equal modulo 2pi: numerically (a-b)/(2pi) an integer, and exactly equal cos and sin."""
+    """Angles equal modulo 2pi: numerically (a-b)/(2pi) an integer, and exactly equal tan (or
+    equal cos and sin)."""
     a, b = sp.sympify(a), sp.sympify(b)
     n = sp.N((a - b) / (2 * PI), DIGITS)
     if abs(n - round(n)) > EPS:
         return "different"
+    if exact_zero(a - b - 2 * PI * int(round(n))):
+        return "equal"
+    if abs(sp.N(sp.cos(b), DIGITS)) > sp.Rational(1, 10**6):  # tan is defined: a = b + m pi
+        if exact_zero(sp.expand_trig(sp.tan(a)) - sp.expand_trig(sp.tan(b))):
+            return "equal"
     for f in (sp.cos, sp.sin):
         if not exact_zero(sp.expand_trig(f(a)) - sp.expand_trig(f(b))):
-            if not exact_zero(sp.simplify(f(a) - f(b))):
-                return "unproven"
+            return "unproven"
     return "equal"
+
+
+def atan_form_problem(text, k):
+    """The contract writes atan(...) only for an angle that is no rational multiple of pi: if
+    this component is proven to be p/q pi, say so."""
+    if "atan" not in text:
+        return None
+    v = sp.N(k / PI, DIGITS)
+    if not v.is_real:
+        return None
+    r = Fraction(str(v)).limit_denominator(720)
+    r = sp.Rational(r.numerator, r.denominator)
+    if abs(v - r) > EPS:
+        return None
+    if equal(k, r * PI) == "equal":
+        return "%s is exactly %s, a rational multiple of pi; the key should say so" % (text, r * PI)
+    return None
 
 
 KEY_LOCALS = {"pi": PI, "sqrt": sp.sqrt, "atan": sp.atan, "cos": sp.cos, "sin": sp.sin,
@@ -777,6 +886,7 @@ def convert(v, kind):
     return None
 
 
+COMPARED = {}
 NCOMP = {"scalar": 1, "complex": 2, "polar": 2, "quaternion": 4, "point": 3, "matrix": 9}
 
 # --------------------------------------------------------------------------------------------
@@ -847,6 +957,7 @@ class Report:
         self.answers = 0
         self.failures = []
         self.notes = []
+        self.form = []  # the key's value is right but not in the promised form
 
     def fail(self, where, msg):
         self.failures.append("MISMATCH %s: %s" % (where, msg))
@@ -914,6 +1025,11 @@ def check_question(path, variant, q, rep):
             rep.fail(where, "key kind %s but the value is a %s %s; params %s"
                      % (kind, mine.kind, [str(c) for c in answer_components(mine)[1]], ptxt))
             continue
+        for idx, k in enumerate(keyvals):
+            if kind in ("scalar", "polar"):
+                fp = atan_form_problem(comps[idx], k)
+                if fp:
+                    rep.form.append("FORM %s: component %d: %s; params %s" % (where, idx, fp, ptxt))
         bad = []
         for idx, (m, k) in enumerate(zip(mycomps, keyvals)):
             rep.answers += 1
@@ -925,6 +1041,7 @@ def check_question(path, variant, q, rep):
                     continue
             else:
                 verdict = equal(m, k)
+            COMPARED[verdict] = COMPARED.get(verdict, 0) + 1
             if verdict != "equal":
                 bad.append("component %d: key %s, mine %s (%s; numerically key %s, mine %s)"
                            % (idx, comps[idx], sp.sstr(m), verdict,
@@ -1008,6 +1125,9 @@ def main(argv):
     if len(argv) < 2 or argv[1] in ("-h", "--help"):
         print(__doc__.strip().splitlines()[2], file=sys.stderr)
         return 2
+    stats = "--stats" in argv
+    strict_form = "--strict-form" in argv
+    argv = [a for a in argv if a not in ("--stats", "--strict-form")]
     rep = Report()
     for path in argv[1:]:
         try:
@@ -1022,6 +1142,12 @@ def main(argv):
                     check_question(path, var.get("variant"), q, rep)
     for n in rep.notes:
         print(n)
+    if stats:
+        print("cas_check stats: verdicts %s; zero proofs by %s" % (COMPARED, PROOFS))
+    for line in rep.form:
+        print(line)
+    if strict_form:
+        rep.failures += rep.form
     for line in rep.failures:
         print(line)
     if rep.questions == 0:
@@ -1031,7 +1157,8 @@ def main(argv):
         print("cas_check: FAIL: %d mismatch(es); %d answers of %d questions checked"
               % (len(rep.failures), rep.answers, rep.questions))
         return 1
-    print("cas_check: %d answers of %d questions agree" % (rep.answers, rep.questions))
+    print("cas_check: %d answers of %d questions agree%s" % (rep.answers, rep.questions,
+          " (%d FORM warning(s): right value, not the promised form)" % len(rep.form) if rep.form else ""))
     return 0
 
 

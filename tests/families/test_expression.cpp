@@ -17,15 +17,7 @@ namespace {
 
 /// The family of one expression with these fixed values.
 const Family& expression_of(const std::string& ask, const Params& given) {
-    expression::Definition d;
-    for (const auto& [name, value] : given) {
-        expression::Given g;
-        g.name = name;
-        g.value = value;
-        d.given.push_back(g);
-    }
-    d.parts.push_back({"", ask});
-    return expression::expression_family(d);
+    return expression::expression_family(expression::single_ask(ask, given));
 }
 
 /// The key's components; a complex number as the quaternion w + xi it also is (the family's
@@ -128,13 +120,7 @@ TEST_CASE("expression: q q⁻¹ = 1, and the functions with no family, by hand")
 }
 
 TEST_CASE("expression: the parts of one exercise, each from the parts before it") {
-    expression::Definition d;
-    for (const auto& [n, v] : Params{{"r", "(1,2,3)"}, {"u", "(1,1,1)"}, {"t", "120deg"}}) {
-        expression::Given g;
-        g.name = n;
-        g.value = v;
-        d.given.push_back(g);
-    }
+    expression::Definition d = expression::single_ask("", {{"r", "(1,2,3)"}, {"u", "(1,1,1)"}, {"t", "120deg"}});
     d.parts = {{"q", "rotor(u, t)"}, {"qinv", "inv(q)"}, {"image", "rotate(r, q)"}};
     const Family& f = expression::expression_family(d);
     const Solution s = f.solve({});

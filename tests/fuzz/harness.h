@@ -137,16 +137,10 @@ inline Outcome spec_one(const std::uint8_t* data, std::size_t size) {
 /// its misconceptions are values of that kind too.
 inline Outcome expression_one(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);
-    expression::Definition d;
-    for (const auto& [name, value] : Params{{"p", "2+3i+k"}, {"q", "1-j+2k"}, {"z", "3-4i"}, {"w", "1+i"}, {"r", "(1,2,3)"},
-                                            {"u", "(1,1,1)"}, {"t", "120deg"}, {"n", "3"}, {"h", "1/2"},
-                                            {"m", "[[0,-1,0],[1,0,0],[0,0,1]]"}}) {
-        expression::Given g;
-        g.name = name;
-        g.value = value;
-        d.given.push_back(g);
-    }
-    d.parts.push_back({"", text});
+    const expression::Definition d =
+        expression::single_ask(text, {{"p", "2+3i+k"}, {"q", "1-j+2k"}, {"z", "3-4i"}, {"w", "1+i"}, {"r", "(1,2,3)"},
+                                      {"u", "(1,1,1)"}, {"t", "120deg"}, {"n", "3"}, {"h", "1/2"},
+                                      {"m", "[[0,-1,0],[1,0,0],[0,0,1]]"}});
     const Family* family = nullptr;
     try {
         family = &expression::expression_family(d);

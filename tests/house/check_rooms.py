@@ -89,7 +89,7 @@ def long_functions(text):
 
 def sources(room):
     d = ROOT / room
-    return sorted(p for p in d.iterdir() if p.suffix in (".h", ".cpp"))
+    return sorted(p for p in d.rglob("*") if p.suffix in (".h", ".cpp"))  # a room's subfolders too (families/expression)
 
 
 def main():
