@@ -557,7 +557,10 @@ std::string render_answer_latex(const Solution& s) {
         body = "\\textbf{Answers:}";
         for (std::size_t k = 0; k < s.answers.size(); ++k) {
             const PartAnswer& a = s.answers[k];
-            body += (k == 0 ? " " : "\\\\\n\\phantom{\\textbf{Answers:}} ");
+            // display fractions one line under another need room between them
+            const bool fractions = answer_math(a).find("\\frac") != std::string::npos ||
+                                   answer_math(s.answers[k - (k ? 1 : 0)]).find("\\frac") != std::string::npos;
+            body += (k == 0 ? " " : std::string(fractions ? "\\\\[4pt]\n" : "\\\\\n") + "\\phantom{\\textbf{Answers:}} ");
             body += "\\(\\displaystyle " + part_symbol_latex(a) + " = " + answer_math(a) + "\\)";
         }
     }

@@ -317,7 +317,7 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
     spec_reading::ExpressionFields expressions;
     bool have_id = false, have_family = false;
     int id_line = ex.line, family_line = ex.line;
-    int tolerance_line = 0, ask_line = 0, follow_line = 0, credit_line = 0;
+    int tolerance_line = 0, ask_line = 0, follow_line = 0, credit_line = 0, diagram_line = 0;
     for (const auto& [name, v] : r.entries(node, field,
                                            {"id", "family", "params", "grading", "points", "partial", "diagram", "ask",
                                             "follow-through", "follow-through-credit", "draw", "given", "parts", "statement"},
@@ -334,6 +334,7 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
             ex.draw_line = line;
         } else if (name == "diagram") {
             ex.diagram = r.boolean(v, field + ".diagram");
+            diagram_line = line;
         } else if (name == "ask") {
             // steps or answer for a family; any other text is a teacher's expression
             const bool way = v.IsScalar() && (v.Scalar() == "steps" || v.Scalar() == "answer");
@@ -370,6 +371,12 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
     const bool written = expressions.given || expressions.ask || expressions.parts;
     if (written) read_expressions(r, expressions, ex, have_family ? family_line : 0, ask_line);
     else ex.family = named_family(r, ex, have_family ? &family_node : nullptr, family_line, ask_line, expressions);
+    // a family without a picture ignores diagram: true (a sheet may ask it of every exercise);
+    // a teacher's own exercise says why it has none
+    if (written && ex.diagram && !has_diagram(*ex.family))
+        r.fail(diagram_line, field + ".diagram",
+               "this exercise draws no diagram: one is drawn where given points are turned by rotate(r, u, t), "
+               "rotate(r, rotor(u, t)) or rotate(r, q) with q = rotor(u, t) an earlier part");
     if (ex.grading.follow_through && !ex.steps)
         r.fail(follow_line, field + ".follow-through",
                written ? "follow-through needs parts (the parts it follows)" : "follow-through needs ask: steps (the parts it follows)");

@@ -288,6 +288,16 @@ ex exact_number(const std::string& literal) {
 
 Formula formula_of(const Written& w) { return {w.text, w.latex}; }
 
+/// A value as one term of a sum or product: a point or matrix has its own brackets, and a
+/// number needs them only when it is negative or a sum (√2/2 stays as it is).
+Formula bracketed(const Value& v) {
+    const Formula f = show(v);
+    if (v.kind == Kind::point || v.kind == Kind::matrix) return f;
+    if (v.kind == Kind::scalar && is_a<numeric>(v.components[0]) && !ex_to<numeric>(v.components[0]).is_negative()) return f;
+    if (v.kind == Kind::scalar && !is_a<add>(v.components[0]) && !negative(v.components[0])) return f;
+    return paren(f);
+}
+
 std::array<ex, 9> times(const std::array<ex, 9>& a, const std::array<ex, 9>& b) {
     std::array<ex, 9> out;
     for (int r = 0; r < 3; ++r)
@@ -422,7 +432,8 @@ private:
             v = as_kind(q, wider(a.kind, b.kind));
         }
         if (writing())
-            one_line(w, paren(show(a)) + sym(sign > 0 ? " + " : " - ") + paren(show(b)), v, n.op == Op::add ? "Add, component by component:" : "Subtract, component by component:");
+            one_line(w, bracketed(a) + sym(sign > 0 ? " + " : " - ") + bracketed(b), v,
+                     n.op == Op::add ? "Add, component by component:" : "Subtract, component by component:");
         return v;
     }
 
@@ -432,10 +443,10 @@ private:
             const Value& s = a.kind == Kind::scalar ? a : b;
             Value v = a.kind == Kind::scalar ? b : a;
             for (ex& c : v.components) c = canonical(c * s.components[0]);
-            if (writing() && !(a.kind == Kind::scalar && b.kind == Kind::scalar && is_a<numeric>(v.components[0])))
-                one_line(w, show(a) + sym(" ", "\\,") + paren(show(b)), v, "Multiply out");
-            else if (writing() && a.kind == Kind::scalar && b.kind == Kind::scalar)
-                one_line(w, show(a) + sym(" * ", "\\cdot ") + show(b), v, "Multiply");
+            if (writing() && a.kind == Kind::scalar && b.kind == Kind::scalar)
+                one_line(w, bracketed(a) + sym(" * ", "\\cdot ") + bracketed(b), v, "Multiply");
+            else if (writing())
+                one_line(w, bracketed(s) + sym(" ", "\\,") + bracketed(a.kind == Kind::scalar ? b : a), v, "Multiply out");
             return v;
         }
         if (a.kind == Kind::matrix) {
@@ -540,9 +551,10 @@ private:
             if (canonical(b.components[0]).is_zero()) throw DomainError(write(t_, n.args[1]).text + " is 0: a division by zero");
             Value v = a;
             for (ex& c : v.components) c = canonical(c / b.components[0]);
-            one_line(w, paren(show(a)) + sym("/" + paren(show(b)).text, "\\,/\\," + paren(show(b)).latex), v, "Divide");
+            one_line(w, bracketed(a) + sym("/" + bracketed(b).text, "\\,/\\," + bracketed(b).latex), v, "Divide");
             return v;
         }
+        if (b.kind == Kind::complex && a.kind != Kind::quaternion && a.kind != Kind::point) return complex_quotient(a, b, n, w);
         const Written bw = write(t_, n.args[1]);
         const bool simple = t_[n.args[1]].op == Op::name || t_[n.args[1]].op == Op::call;
         const Written inv_w{(simple ? bw.text : "(" + bw.text + ")") + "^-1", (simple ? bw.latex : "\\left(" + bw.latex + "\\right)") + "^{-1}",
@@ -555,9 +567,35 @@ private:
     long exponent_of(const Node& n) {
         if (n.args.size() < 2) return n.exponent;
         const ex e = at(n.args[1]).components[0];
-        if (!is_a<numeric>(e) || !ex_to<numeric>(e).is_integer() || abs(ex_to<numeric>(e)) > Bounds::max_exponent)
-            throw DomainError("the exponent " + write(t_, n.args[1]).text + " = " + show(e).text + " is not a whole number from -12 to 12");
+        if (!is_a<numeric>(e) || !ex_to<numeric>(e).is_integer() || abs(ex_to<numeric>(e)) > Bounds::max_exponent) {
+            int named = n.args[1];
+            if (t_[named].op == Op::neg) named = t_[named].args[0];
+            throw ParamError(t_[named].text, "the exponent " + write(t_, n.args[1]).text + " = " + show(e).text +
+                                                 " is not a whole number from -12 to 12");
+        }
         return ex_to<numeric>(e).to_long();
+    }
+
+    /// z/w as complex.div and the notes divide: top and bottom times w̄, so the bottom is |w|².
+    Value complex_quotient(const Value& a, const Value& b, const Node& n, const Written& w) {
+        const Quaternion z = quaternion_of_value(a), d = quaternion_of_value(b);
+        if (d.is_zero()) throw DomainError(write(t_, n.args[1]).text + " is 0: a division by zero");
+        const ex n2 = canonical(d.w() * d.w() + d.x() * d.x());
+        const Value v = Value::complex(canonical((z.w() * d.w() + z.x() * d.x()) / n2), canonical((z.x() * d.w() - z.w() * d.x()) / n2));
+        if (!writing()) return v;
+        const Formula top = paren(show(a)), bottom = paren(show(b)), conj = paren(show_complex(d.w(), canonical(-d.x())));
+        steps_->push_back(make_step(prose("Multiply top and bottom by the conjugate of the bottom"),
+                                    {line(formula_of(w), Formula{top.text + conj.text + "/(" + bottom.text + conj.text + ")",
+                                                                 "\\frac{" + top.latex + conj.latex + "}{" + bottom.latex + conj.latex + "}"})}));
+        auto [product, numerator] = multiply_steps(top + conj, {z.w(), z.x()}, {d.w(), canonical(-d.x())});
+        for (Step& st : product) steps_->push_back(std::move(st));
+        const Formula num = show_complex(numerator.first, numerator.second);
+        steps_->push_back(make_step(prose("The bottom is ") + inline_math("|w|² = x² + y²", "|w|^2 = x^2 + y^2") + prose(": divide by it"),
+                                    {line(bottom + conj, raw_sum(squares_of({d.w(), d.x()}))), cont(show(n2)),
+                                     line(formula_of(w), Formula{"(" + num.text + ")/" + show(n2).text, "\\frac{" + num.latex + "}{" + show(n2).latex + "}"}),
+                                     cont(show(v))},
+                                    v));
+        return v;
     }
 
     Value power(const Node& n, const Written& w) {
@@ -589,6 +627,10 @@ private:
         if (canonical(u[0]).is_zero() && canonical(u[1]).is_zero() && canonical(u[2]).is_zero())
             throw DomainError("the axis " + write(t_, n.args[n.args.size() - 2]).text + " is the zero vector");
         ex theta = angle.components[0];
+        // as the rotation families: an angle in degrees or a multiple of π, so the key is in closed form
+        if (!rational_multiple_of_pi(theta))
+            throw DomainError("the angle " + write(t_, n.args.back()).text + " = " + show(theta).text +
+                              " is not a rational multiple of pi: give it in degrees (120deg) or as a multiple of pi (2pi/3)");
         const bool mutated = mutation_ && mutation_->node == int(&n - &t_.nodes[0]);
         if (mutated && mutation_->change == Change::full_angle) theta = canonical(2 * theta);
         if (mutated && mutation_->change == Change::negated_angle) theta = canonical(-theta);
@@ -630,6 +672,9 @@ private:
         const Quaternion inv = earlier != memo_.end() ? Quaternion::of(earlier->second)
                                : unit ? unit_inverse(q, *steps_)
                                       : Quaternion::of(inverse(q.to_value(), {"q", "q", "q"}, {"q^-1", "q^{-1}", "q⁻¹"}));
+        // the next part that turns by the same q finds both worked out
+        memo_.emplace(q_text, q.to_value());
+        memo_.emplace("inv(" + q_text + ")", inv.to_value());
         return point_value(rotate_steps(q, inv, r, "r", *steps_, axis, angle));
     }
 
@@ -657,7 +702,8 @@ private:
         }
         if (f == "abs" || f == "normalise") return modulus(f, a[0], x, w, change == Change::abs_squared);
         if (f == "re" || f == "im") {
-            const Value v = Value::scalar(a[0].components[f == "re" ? 0 : 1]);
+            const Quaternion q = quaternion_of_value(a[0]);  // a number is a complex number is a quaternion
+            const Value v = Value::scalar(f == "re" ? q.w() : q.x());
             one_line(w, show(v), v, f == "re" ? "The real part" : "The imaginary part");
             return v;
         }
@@ -685,7 +731,8 @@ private:
             return v;
         }
         if (f == "vec") {
-            const Value v = point_value({a[0].components[1], a[0].components[2], a[0].components[3]});
+            const Quaternion q = quaternion_of_value(a[0]);
+            const Value v = point_value({q.x(), q.y(), q.z()});
             one_line(w, show(v), v, "The vector part");
             return v;
         }
@@ -773,9 +820,13 @@ private:
             if (irrational_denominator(c)) throw DomainError("slerp's weights leave trig below a fraction bar; choose quaternions that meet at a table angle");
         const Value v = s.result.to_value();
         if (writing()) {
+            std::vector<MathLine> lines{line(sym("q1.q2", "q_1 \\cdot q_2"), show(dot4(q1, q2)))};
+            if (s.flipped)  // the shorter arc: −q₂ is the same orientation, and meets q₁ at less than 90°
+                lines.push_back(line(sym("q1.(-q2)", "q_1 \\cdot (-q_2)"), show(s.dot)));
+            lines.push_back(line(sym("Omega", "\\Omega"), show(s.omega)));
             steps_->push_back(make_step(prose("The angle between the two: ") + inline_math("cos Ω = q₁·q₂", "\\cos\\Omega = q_1\\cdot q_2") +
-                                            (s.flipped ? prose(" (negative, so the second is negated for the shorter arc)") : prose("")),
-                                        {line(sym("cos(Omega)", "\\cos\\Omega"), show(s.dot)), line(sym("Omega", "\\Omega"), show(s.omega))}));
+                                            (s.flipped ? prose(", negative, so q₂ is replaced by −q₂ for the shorter arc") : prose("")),
+                                        lines));
             steps_->push_back(make_step(prose("Weigh the two by ") + inline_math("sin((1−t)Ω)/sin Ω", "\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}") +
                                             prose(" and ") + inline_math("sin(tΩ)/sin Ω", "\\frac{\\sin(t\\Omega)}{\\sin\\Omega}"),
                                         {line(formula_of(w), show(s.a) + sym(" ", "\\,") + paren(show(s.q1)) + sym(" + ") + show(s.b) +

@@ -296,9 +296,14 @@ Formula written_statement(const Compiled& c, const ParamSet& ps) {
                    prose(" through the angle ") + arg(2) + prose(" (anticlockwise)") + tail;
         if (top.op == Op::call && top.text == "rotor")
             return prose("Find the unit quaternion of the rotation about the axis ") + arg(0) + prose(" through the angle ") + arg(1) + tail;
-        if (top.op == Op::call && top.text == "matrix")
-            return prose("Find the matrix of the rotation ") + inline_math("r ↦ q r q⁻¹", "r \\mapsto q\\,r\\,q^{-1}") +
-                   prose(" for ") + inline_math(Formula{"q = ", "q = "}) + arg(0) + tail;
+        if (top.op == Op::call && top.text == "matrix") {
+            const Written q = write(p.tree, top.args[0]);
+            const bool named = p.tree[top.args[0]].op == Op::name;
+            const Formula qf = named ? Formula{q.text, q.latex} : Formula{"q", "q"};
+            return prose("Find the matrix of the rotation ") +
+                   inline_math(Formula{"r -> " + qf.text + " r " + qf.text + "^-1", "r \\mapsto " + qf.latex + "\\,r\\," + qf.latex + "^{-1}"}) +
+                   (named ? Formula{} : prose(" for ") + inline_math(Formula{"q = " + q.text, "q = " + q.latex})) + tail;
+        }
         Formula s = prose("Find ") + inline_math(Formula{w.text, w.latex});
         if (p.kind == Kind::polar) s += prose(" in polar form");
         if (!where.text.empty()) s += prose(", where ") + where;
@@ -378,12 +383,15 @@ std::vector<Misconception> part_mistakes(const Compiled& c, const ParamSet& ps, 
         }
         if (wrong.kind != key.kind || known(wrong)) continue;
         out.push_back({m.code, wrong, m.message});
-        if (p.rotor) {  // −q is the same wrong rotation
-            Value negated = wrong;
-            for (ex& x : negated.components) x = canonical(-x);
-            if (!known(negated)) out.push_back({m.code, negated, m.message});
-        }
     }
+    // −q is the same wrong rotation; after every change itself, so that q̄ (−θ) is named
+    // wrong-direction, not the negative of the full angle's 2θ that it also is
+    if (p.rotor)
+        for (std::size_t k = 0, n = out.size(); k < n; ++k) {
+            Value negated = out[k].value;
+            for (ex& x : negated.components) x = canonical(-x);
+            if (!known(negated)) out.push_back({out[k].code, negated, out[k].message});
+        }
     return out;
 }
 
@@ -424,24 +432,65 @@ StepChain chain_of(const std::shared_ptr<const Compiled>& c, const std::vector<P
     return chain;
 }
 
-/// The diagram where the one answer is a point turned by rotate(r, u, t), all three given.
-Figure figure_of(const Compiled& c) {
-    if (!c.single) return {};
-    const Tree& t = c.parts.front().tree;
+/// The turn of a part that rotates a given point by given values: rotate(r, u, t),
+/// rotate(r, rotor(u, t)), or rotate(r, q) with q an earlier part rotor(u, t). nullopt else.
+struct Turn {
+    std::string point, axis, angle;
+};
+
+std::optional<Turn> turn_of(const Compiled& c, const Part& p) {
+    const Tree& t = p.tree;
     const Node& top = t[t.root];
-    if (top.op != Op::call || top.text != "rotate" || top.args.size() != 3) return {};
-    for (int a : top.args)
-        if (t[a].op != Op::name) return {};
-    const auto type_of = [&](const std::string& name) {
+    if (top.op != Op::call || top.text != "rotate") return std::nullopt;
+    const auto type_of = [&](int node) -> std::optional<ParamType> {
+        if (t[node].op != Op::name) return std::nullopt;
         for (std::size_t k = 0; k < c.def.given.size(); ++k)
-            if (c.def.given[k].name == name) return c.given[k].type;
-        return ParamType::arg_range;  // a part, not a given
+            if (c.def.given[k].name == t[node].text) return c.given[k].type;
+        return std::nullopt;  // a part, not a given
     };
-    const std::string r = t[top.args[0]].text, u = t[top.args[1]].text, a = t[top.args[2]].text;
-    if (type_of(r) != ParamType::point || (type_of(u) != ParamType::point && type_of(u) != ParamType::axis) ||
-        type_of(a) != ParamType::angle)
-        return {};
-    return Figure::turned_points({r}, {"P"}, u, a);
+    const auto axis_and_angle = [&](const Tree& tree, int axis, int angle) -> std::optional<std::pair<std::string, std::string>> {
+        const auto given_type = [&](int node) -> std::optional<ParamType> {
+            if (tree[node].op != Op::name) return std::nullopt;
+            for (std::size_t k = 0; k < c.def.given.size(); ++k)
+                if (c.def.given[k].name == tree[node].text) return c.given[k].type;
+            return std::nullopt;
+        };
+        const auto u = given_type(axis), a = given_type(angle);
+        if (!u || !a || (*u != ParamType::point && *u != ParamType::axis) || *a != ParamType::angle) return std::nullopt;
+        return std::make_pair(tree[axis].text, tree[angle].text);
+    };
+    if (type_of(top.args[0]) != ParamType::point) return std::nullopt;
+    std::optional<std::pair<std::string, std::string>> turn;
+    if (top.args.size() == 3) {
+        turn = axis_and_angle(t, top.args[1], top.args[2]);
+    } else if (const Node& q = t[top.args[1]]; q.op == Op::call && q.text == "rotor") {
+        turn = axis_and_angle(t, q.args[0], q.args[1]);
+    } else if (q.op == Op::name) {
+        for (const Part& earlier : c.parts)
+            if (earlier.spec.id == q.text && earlier.rotor) {
+                const Node& r = earlier.tree[earlier.tree.root];
+                turn = axis_and_angle(earlier.tree, r.args[0], r.args[1]);
+            }
+    }
+    if (!turn) return std::nullopt;
+    return Turn{t[top.args[0]].text, turn->first, turn->second};
+}
+
+/// The diagram of given points turned about one axis: the one answer's, or every part that
+/// turns a point, when they all turn by the same rotation (the notes' triangle).
+Figure figure_of(const Compiled& c) {
+    std::vector<std::string> points, labels;
+    std::optional<Turn> shared;
+    for (const Part& p : c.parts) {
+        const std::optional<Turn> turn = turn_of(c, p);
+        if (!turn) continue;
+        if (shared && (shared->axis != turn->axis || shared->angle != turn->angle)) return {};
+        shared = turn;
+        points.push_back(turn->point);
+        labels.push_back(c.single ? "P" : p.spec.id);
+    }
+    if (!shared) return {};
+    return Figure::turned_points(points, labels, shared->axis, shared->angle);
 }
 
 Part read_part(const PartSpec& spec, std::size_t index, const Definition& def, Kinds& kinds) {
@@ -475,6 +524,23 @@ Part read_part(const PartSpec& spec, std::size_t index, const Definition& def, K
     return p;
 }
 
+/// A drawn integer that is an exponent is drawn once for the exercise: z³ in one variant and
+/// z⁶ in the next are not the same work (as complex.power's n).
+DrawRules rules_of(const Compiled& c) {
+    DrawRules rules;
+    for (const Part& p : c.parts)
+        for (const Node& n : p.tree.nodes) {
+            if (n.op != Op::pow || n.args.size() < 2) continue;
+            int e = n.args[1];
+            if (p.tree[e].op == Op::neg) e = p.tree[e].args[0];
+            const std::string& name = p.tree[e].text;
+            const bool drawn = std::any_of(c.def.given.begin(), c.def.given.end(),
+                                           [&](const Given& g) { return g.name == name && g.draw != Given::Draw::fixed; });
+            if (drawn && !rules.shares(name)) rules.same_in_every_variant.push_back(name);
+        }
+    return rules;
+}
+
 std::shared_ptr<const Compiled> compile(const Definition& def) {
     auto c = std::make_shared<Compiled>();
     c->def = def;
@@ -501,6 +567,18 @@ std::shared_ptr<const Compiled> compile(const Definition& def) {
     for (std::size_t k = 0; k < def.parts.size(); ++k) {
         if (!c->single) name_ok(def.parts[k].id, "parts." + def.parts[k].id);
         c->parts.push_back(read_part(def.parts[k], k, def, kinds));
+    }
+    for (const std::string& n : rules_of(*c).same_in_every_variant)
+        for (const Given& g : def.given)
+            if (g.name == n && std::max(std::labs(g.from), std::labs(g.to)) > Bounds::max_exponent)
+                throw DefinitionError("given." + n, 0, n + " is an exponent: draw it from -12 to 12 at most");
+    for (const Given& g : def.given) {  // a value given and never used is a mistake in the spec
+        const bool used = def.statement.find("{{" + g.name + "}}") != std::string::npos ||
+                          std::any_of(c->parts.begin(), c->parts.end(), [&](const Part& p) {
+                              const auto names = names_used(p.tree);
+                              return std::find(names.begin(), names.end(), g.name) != names.end();
+                          });
+        if (!used) throw DefinitionError("given." + g.name, 0, g.name + " is given but no expression uses it");
     }
     // every {{name}} of the statement is a given value or a part
     for (std::size_t at = def.statement.find("{{"); at != std::string::npos; at = def.statement.find("{{", at + 2)) {
@@ -531,23 +609,6 @@ std::vector<PartInfo> parts_of(const Compiled& c) {
     return out;
 }
 
-/// A drawn integer that is an exponent is drawn once for the exercise: z³ in one variant and
-/// z⁶ in the next are not the same work (as complex.power's n).
-DrawRules rules_of(const Compiled& c) {
-    DrawRules rules;
-    for (const Part& p : c.parts)
-        for (const Node& n : p.tree.nodes) {
-            if (n.op != Op::pow || n.args.size() < 2) continue;
-            int e = n.args[1];
-            if (p.tree[e].op == Op::neg) e = p.tree[e].args[0];
-            const std::string& name = p.tree[e].text;
-            const bool drawn = std::any_of(c.def.given.begin(), c.def.given.end(),
-                                           [&](const Given& g) { return g.name == name && g.draw != Given::Draw::fixed; });
-            if (drawn && !rules.shares(name)) rules.same_in_every_variant.push_back(name);
-        }
-    return rules;
-}
-
 std::uint64_t fnv1a(const std::string& s) {
     std::uint64_t h = 1469598103934665603ULL;
     for (unsigned char ch : s) h = (h ^ ch) * 1099511628211ULL;
@@ -565,22 +626,27 @@ FunctionFamily* make_family(const std::shared_ptr<const Compiled>& c, const std:
     const Written summary = write(c->parts.front().tree, c->parts.front().tree.root);
     auto* f = new ExpressionFamily(family_name(json), c->single ? summary.text : "a teacher's exercise in parts", params_of(*c), parts, json);
     f->draws([c, f](Rng& rng) {
-         std::string why;
+         std::string why, where;  // where: the given or part the last failure is about ("" the ask)
          for (int attempt = 0; attempt < kDrawAttempts; ++attempt) {
              Params drawn;
              for (const Given& g : c->def.given)
                  if (g.draw != Given::Draw::fixed) drawn.emplace_back(g.name, drawn_text(g, rng));
              // the drawn values only: ParamSet fills in the fixed ones as the family's defaults
              try {
-                 (void)all_values(*c, ParamSet(*f, drawn));
+                 Values v = given_values(*c, ParamSet(*f, drawn));
+                 for (const Part& p : c->parts) {
+                     where = p.spec.id;
+                     v[p.spec.id] = evaluate(p.tree, v);
+                 }
                  return drawn;
+             } catch (const ParamError& e) {
+                 why = e.what(), where = e.param();
              } catch (const Error& e) {
                  why = e.what();
              }
          }
          const bool drawn = std::any_of(c->def.given.begin(), c->def.given.end(), [](const Given& g) { return g.draw != Given::Draw::fixed; });
-         throw ParamError(c->def.given.empty() ? "" : c->def.given.front().name,
-                          (drawn ? "no draw of the given values makes this exercise possible: " : "cannot be worked out: ") + why);
+         throw ParamError(where, (drawn ? "no draw of the given values makes this exercise possible: " : "cannot be worked out: ") + why);
      })
         ->solves([c](const ParamSet& ps) {
             std::vector<Step> steps;
@@ -656,7 +722,8 @@ const Family& expression_family(const Definition& definition) {
     try {
         (void)made->draw(rng);
     } catch (const ParamError& e) {
-        throw DefinitionError(e.param().empty() ? "given" : "given." + e.param(), 0, e.what());
+        const bool given = std::any_of(definition.given.begin(), definition.given.end(), [&](const Given& g) { return g.name == e.param(); });
+        throw DefinitionError(given ? "given." + e.param() : e.param().empty() ? "ask" : "parts." + e.param(), 0, e.what());
     }
     std::lock_guard<std::mutex> lock(mutex);
     const auto [it, added] = families->emplace(json, made.get());

@@ -457,6 +457,11 @@ int precedence(const Node& n) {
 
 std::string latex_name(const std::string& name) {
     if (name.size() == 1) return name;
+    // a Greek letter spelt out is that letter, with a subscript if it has digits: theta1 → θ₁
+    static const std::vector<std::string> greek{"alpha", "beta", "gamma", "delta", "theta", "phi", "psi", "omega", "lambda", "mu"};
+    for (const std::string& g : greek)
+        if (name.rfind(g, 0) == 0 && std::all_of(name.begin() + long(g.size()), name.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+            return "\\" + g + (name.size() > g.size() ? "_{" + name.substr(g.size()) + "}" : "");
     std::size_t digits = name.size();
     while (digits > 0 && std::isdigit(static_cast<unsigned char>(name[digits - 1]))) --digits;
     if (digits == 1 && digits < name.size()) return name.substr(0, 1) + "_{" + name.substr(1) + "}";
@@ -518,9 +523,9 @@ Written call_written(const Tree& t, const Node& n) {
         return {text, x.latex + (f == "dot" ? "\\cdot " : "\\times ") + y.latex, x.notes + (f == "dot" ? " · " : " × ") + y.notes};
     }
     if (f == "matrix") return {text, "R" + bracketed(a[0]).latex, "R" + bracketed(a[0]).notes};
-    if (f == "rotor" && atomic(0) && atomic(1) && a[0].notes.size() == 1)
+    if (f == "rotor" && t[n.args[0]].op == Op::name && atomic(1))
         return {text, "\\cos\\tfrac{" + a[1].latex + "}{2} + \\sin\\tfrac{" + a[1].latex + "}{2}\\,\\hat{" + a[0].latex + "}",
-                "cos(" + a[1].notes + "/2) + sin(" + a[1].notes + "/2) " + a[0].notes + "\u0302"};
+                "cos(" + a[1].notes + "/2) + sin(" + a[1].notes + "/2) " + marked(a[0], true, "\u0302", a[0].notes + "/|" + a[0].notes + "|")};
     if (f == "rotate" && a.size() == 2)
         return {text, b(1).latex + "\\," + b(0).latex + "\\," + b(1).latex + "^{-1}", b(1).notes + " " + b(0).notes + " " + b(1).notes + "⁻¹"};
     return {text, "\\operatorname{" + f + "}\\left(" + joined(a, &Written::latex, ",\\ ") + "\\right)", notes};

@@ -947,6 +947,40 @@ def check_draw(g, v, text):
             probs.append("drawn axis %r is zero" % text)
     return probs
 
+def draw_choices(g):
+    """How many values a draw can take (None when unbounded or unknown)."""
+    d = g.get("draw")
+    if d == "integer":
+        lo, hi = (g.get("range") or [g.get("from"), g.get("to")])[:2]
+        return hi - lo + 1 if isinstance(lo, int) and isinstance(hi, int) else None
+    if d == "angle":
+        a = g.get("angles", g.get("from"))
+        return len(a) if isinstance(a, list) else None
+    if d in ("quaternion", "complex"):
+        lo, hi = (g.get("range") or [0, 0])[:2]
+        return (hi - lo + 1) ** 2 - 1 if isinstance(lo, int) and isinstance(hi, int) else None
+    return None
+
+
+def constant_draws(path, seen):
+    """'Each variant draws its own random parameters': a draw with at least 3 possible values
+    that is the same in 8 or more variants has a chance below (1/3)^7 < 0.05% of being luck.
+    A warning, not a failure (the answers may still all be right)."""
+    out = []
+    for qid, rows in seen.items():
+        if len(rows) < 8:
+            continue
+        for g in rows[0][0].get("given") or []:
+            name, n = g.get("name"), draw_choices(g)
+            if g.get("draw") in (None, "fixed") or not n or n < 3:
+                continue
+            values = {str(p.get(name)) for _, p in rows}
+            if len(values) == 1:
+                out.append("DRAW %s question %s: %s (%s, %d possible values) is %s in all %d variants"
+                           % (path, qid, name, g.get("draw"), n, values.pop(), len(rows)))
+    return out
+
+
 # --------------------------------------------------------------------------------------------
 # Driver
 
@@ -958,6 +992,7 @@ class Report:
         self.failures = []
         self.notes = []
         self.form = []  # the key's value is right but not in the promised form
+        self.draws = []  # a draw that never varies over many variants
 
     def fail(self, where, msg):
         self.failures.append("MISMATCH %s: %s" % (where, msg))
@@ -1136,15 +1171,18 @@ def main(argv):
         except (OSError, ValueError) as e:
             print("cas_check: %s: unreadable key: %s" % (path, e), file=sys.stderr)
             return 2
+        seen = {}  # question id -> [(definition, params)] over the variants
         for var in key.get("variants") or []:
             for q in var.get("questions") or []:
                 if str(q.get("family", "")).startswith("expression:"):
                     check_question(path, var.get("variant"), q, rep)
+                    seen.setdefault(q.get("id"), []).append((q.get("definition") or {}, q.get("params") or {}))
+        rep.draws += constant_draws(path, seen)
     for n in rep.notes:
         print(n)
     if stats:
         print("cas_check stats: verdicts %s; zero proofs by %s" % (COMPARED, PROOFS))
-    for line in rep.form:
+    for line in rep.form + rep.draws:
         print(line)
     if strict_form:
         rep.failures += rep.form

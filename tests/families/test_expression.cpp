@@ -8,6 +8,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -134,4 +135,21 @@ TEST_CASE("expression: the parts of one exercise, each from the parts before it"
     // the same definition is the same family; its JSON makes it again
     CHECK(&expression::expression_family(d) == &f);
     CHECK(&expression::expression_family(f.definition()) == &f);
+}
+
+TEST_CASE("expression: the finds of a read of the pages and of the fuzzer stay fixed") {
+    // vec and im of a number read past its components (a crash)
+    CHECK(key_of(expression_of("vec(z)", {{"z", "1+i"}}), {}) == std::vector<std::string>{"1", "0", "0"});
+    CHECK(key_of(expression_of("im(s)", {{"s", "2"}}), {}) == std::vector<std::string>{"0"});
+    // an angle in bare radians would give cos(1) in the key: refused, as the rotation families refuse it
+    CHECK_THROWS_AS(expression_of("rotate(r, u, t)", {{"r", "(1,0,0)"}, {"u", "(1,2,2)"}, {"t", "2"}}), expression::DefinitionError);
+    // q̄ for the rotor of 120° about (1, 1, 1) is the turn the other way, not −(the 240° one) it also is
+    const auto mistakes = expression_of("rotor(u, t)", {{"u", "(1,1,1)"}, {"t", "120deg"}}).misconceptions({}, "");
+    const auto conjugate = std::find_if(mistakes.begin(), mistakes.end(), [](const Misconception& m) {
+        return component_texts(m.value) == std::vector<std::string>{"1/2", "-1/2", "-1/2", "-1/2"};
+    });
+    REQUIRE(conjugate != mistakes.end());
+    CHECK(conjugate->code == Feedback::wrong_direction);
+    // z/w as complex.div writes it: by the conjugate of the bottom; (1 + 2i)/(3 − i) = (1 + 7i)/10
+    CHECK(key_of(expression_of("z/w", {{"z", "1+2i"}, {"w", "3-i"}}), {}) == std::vector<std::string>{"1/10", "7/10", "0", "0"});
 }

@@ -54,8 +54,16 @@ TEST_CASE("spec: each mistake in a teacher's exercise is one line at file:line:c
     const SpecError later = expression_error("    given: {q: \"1+j\"}\n    parts:\n      a: \"b q\"\n      b: \"inv(q)\"\n");
     CHECK(std::string(later.what()) == "own.yaml:7:11: exercises[0].parts.a: b is a later part: a part may use only the parts before it");
     const SpecError never = expression_error("    given: {q: {draw: quaternion}}\n    ask: \"inv(q - q)\"\n");
-    CHECK(never.line() == 5);
+    CHECK(never.line() == 6);  // the ask that divides by q − q = 0, whatever is drawn
+    CHECK(never.field() == "exercises[0].ask");
     CHECK(never.reason().find("no draw of the given values makes this exercise possible") != std::string::npos);
+    const SpecError exponent_draw = expression_error("    given: {z: \"1+i\", n: {draw: integer, from: 3, to: 20}}\n    ask: \"z^n\"\n");
+    CHECK(exponent_draw.field() == "exercises[0].given.n");
+    CHECK(exponent_draw.reason() == "n is an exponent: draw it from -12 to 12 at most");
+    const SpecError unused = expression_error("    given: {p: \"1+i\", q: \"j\"}\n    ask: \"p p\"\n");
+    CHECK(unused.reason() == "q is given but no expression uses it");
+    const SpecError no_picture = expression_error("    given: {p: \"1+i\"}\n    ask: \"p p\"\n    diagram: true\n");
+    CHECK(no_picture.field() == "exercises[0].diagram");
     const SpecError reserved = expression_error("    given: {q: \"1+j\", conj: \"2\"}\n    ask: \"q\"\n");
     CHECK(reserved.reason().find("\"conj\" is a function or constant of the language") != std::string::npos);
     const SpecError both = expression_error("    family: complex.add\n    given: {q: \"1+j\"}\n    ask: \"q\"\n");

@@ -26,5 +26,7 @@ exercises:
       q1q2: "re(q1 conj(q2))"
       mid: "slerp(q1, q2, 1/2)"
   - id: two-axes
-    given: {t: {draw: angle, from: [60deg, 90deg, 120deg]}}
+    # 60deg and 120deg would be redrawn: generate refuses q1.q2 = 3/4 or 1/4 (see run.sh's
+    # known-bugs/slerp-same-axis.yaml), though slerp at 1/2 is (q1 + q2)/|q1 + q2|, exact.
+    given: {t: {draw: angle, from: [90deg, 180deg]}}
     ask: "slerp(rotor((1,0,0), t), rotor((0,1,0), t), 1/2)"

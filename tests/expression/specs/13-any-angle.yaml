@@ -19,3 +19,10 @@ exercises:
   - id: decimal
     given: {z: "0.5 + 1.25i", w: "2 - 0.5i"}
     ask: "z w"
+  - id: de-moivre
+    given:
+      t: {draw: angle, from: [20deg, 40deg, 80deg]}
+      n: {draw: integer, from: 2, to: 5}
+    parts:
+      w: "(cos(t) + i sin(t))^n"
+      form: "polar(w)"
