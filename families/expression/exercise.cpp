@@ -262,11 +262,11 @@ Formula teacher_statement(const Compiled& c, const ParamSet& ps) {
     };
     for (std::size_t k = 0; k < c.def.given.size(); ++k) {
         const Formula v = shown_given(c, ps, k);
-        replace_all(latex, "{{" + c.def.given[k].name + "}}", v.latex);
+        replace_all(latex, "{{" + c.def.given[k].name + "}}", "\\ensuremath{" + v.latex + "}");  // in $…$ or out
         replace_all(text, "{{" + c.def.given[k].name + "}}", v.text);
     }
     for (const Part& p : c.parts) {
-        replace_all(latex, "{{" + p.spec.id + "}}", name_latex(p.spec.id));
+        replace_all(latex, "{{" + p.spec.id + "}}", "\\ensuremath{" + name_latex(p.spec.id) + "}");
         replace_all(text, "{{" + p.spec.id + "}}", p.spec.id);
     }
     std::string plain;

@@ -951,8 +951,9 @@ def draw_choices(g):
     """How many values a draw can take (None when unbounded or unknown)."""
     d = g.get("draw")
     if d == "integer":
-        lo, hi = (g.get("range") or [g.get("from"), g.get("to")])[:2]
-        return hi - lo + 1 if isinstance(lo, int) and isinstance(hi, int) else None
+        # docs/EXERCISES.md: "An integer draw is made once for the exercise, from the seed
+        # alone, as complex.power's n" -- the same in every variant by design
+        return None
     if d == "angle":
         a = g.get("angles", g.get("from"))
         return len(a) if isinstance(a, list) else None

@@ -42,7 +42,8 @@ if [ -n "$keys" ]; then
   "$py" "$check" $keys || status=1
 fi
 
-# 2. draws vary: the integer exponent and the angle of the powers sheet, over 12 variants
+# 2. draws vary per variant (complex numbers and angles of the powers sheet, over 12 variants;
+#    an integer draw is the same in every variant by design, docs/EXERCISES.md)
 if "$bin" generate "$here/specs/06-powers.yaml" --variants 12 --out "$out/variety" >"$out/variety.log" 2>&1; then
   "$py" "$check" "$out/variety/key.json" >"$out/variety.txt" || status=1
   if grep '^DRAW' "$out/variety.txt" >&2; then
