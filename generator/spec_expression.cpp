@@ -175,6 +175,8 @@ void read_expression_exercise(const Reader& r, const ExpressionFields& f, Exerci
         if (e.column() > 0 && n.IsScalar()) r.fail_at(Reader::line_of(n), text_column(n) + e.column() - 1, ex.field(e.field()), e.what());
         r.fail(n, ex.field(e.field()), e.what());
     }
+    for (const std::string& name : expression::unused_given(def))  // a value given and never used is a slip
+        r.fail(at["given." + name], ex.field("given." + name), name + " is given but no expression uses it");
     ex.steps = in_parts;
     ex.params_line = ex.line;
 }

@@ -22,6 +22,7 @@ packages=(
   libjs-katex                        # hamilton serve: maths in the browser, served from /usr/share/javascript/katex
   chromium nodejs npm                # the browser test (tests/browser): Debian's chromium driven from node
   python3-mpmath                     # tests/verdict: the verdict fuzzer's independent judge (bench/verdict_fuzz.py)
+  python3-sympy                      # tests/expression: the independent judge of a teacher's expressions (cas_check.py)
 )
 
 # the browser test's node modules (playwright-core, pinned in package-lock.json; it downloads no

@@ -2,6 +2,8 @@
 #include "families/expression/evaluate.h"
 
 #include "algebra/angle.h"
+#include "algebra/cyclotomic.h"
+#include "algebra/exact_zero.h"
 #include "algebra/exact.h"
 #include "algebra/quaternion.h"
 #include "algebra/reader_bounds.h"
@@ -14,6 +16,7 @@
 #include <ginac/ginac.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace hamilton::expression {
 
@@ -56,7 +59,8 @@ const std::vector<Signature>& signatures(const std::string& f) {
                     {{K::point, K::point, K::scalar}, K::point, "(point, axis, angle)"}}},
         {"matrix", {{{K::quaternion}, K::matrix, "a quaternion"}}},
         {"slerp", {{{K::quaternion, K::quaternion, K::scalar}, K::quaternion, "(quaternion, quaternion, t)"}}},
-        {"dot", {{{K::point, K::point}, K::scalar, "(point, point)"}}},
+        {"dot", {{{K::point, K::point}, K::scalar, "(point, point)"},
+                 {{K::quaternion, K::quaternion}, K::scalar, "(quaternion, quaternion)"}}},
         {"cross", {{{K::point, K::point}, K::point, "(point, point)"}}},
         {"vec", {{{K::quaternion}, K::point, "a quaternion"}}},
         {"cos", {{{K::scalar}, K::scalar, "a number (an angle)"}}},
@@ -570,8 +574,9 @@ private:
         if (!is_a<numeric>(e) || !ex_to<numeric>(e).is_integer() || abs(ex_to<numeric>(e)) > Bounds::max_exponent) {
             int named = n.args[1];
             if (t_[named].op == Op::neg) named = t_[named].args[0];
-            throw ParamError(t_[named].text, "the exponent " + write(t_, n.args[1]).text + " = " + show(e).text +
-                                                 " is not a whole number from -12 to 12");
+            const std::string why = "the exponent " + write(t_, n.args[1]).text + " = " + show(e).text + " is not a whole number from -12 to 12";
+            if (t_[named].op == Op::name) throw ParamError(t_[named].text, why);  // the given it is about
+            throw DomainError(why);
         }
         return ex_to<numeric>(e).to_long();
     }
@@ -720,8 +725,9 @@ private:
             return v;
         }
         if (f == "slerp") return interpolated(a, w);
-        if (f == "dot") {
-            const Value v = Value::scalar(dot(vec_of(a[0]), vec_of(a[1])));
+        if (f == "dot") {  // of points, or of quaternions as 4-vectors (q₁·q₂ = cos Ω)
+            const bool points = a[0].kind == Kind::point;
+            const Value v = Value::scalar(points ? dot(vec_of(a[0]), vec_of(a[1])) : dot4(quaternion_of_value(a[0]), quaternion_of_value(a[1])));
             one_line(w, sym(show(a[0]).text + " . " + show(a[1]).text, show(a[0]).latex + "\\cdot" + show(a[1]).latex), v, "The dot product");
             return v;
         }
@@ -770,17 +776,40 @@ private:
         return v;
     }
 
+    /// The argument of x + iy as pπ/q when it is one, proven: (cos θ + i sin θ)⁴ at θ = 20° has
+    /// components in cos(2π/9), and atan of their ratio is exactly 4π/9. Candidates come from a
+    /// double, q ≤ 360; one is kept only when y cos θ − x sin θ = 0 is decided exactly and
+    /// x cos θ + y sin θ > 0. nullopt when x and y are plain numbers (the table has those).
+    static std::optional<ex> table_argument(const ex& x, const ex& y) {
+        if (is_a<numeric>(x) && is_a<numeric>(y)) return std::nullopt;
+        const double a = std::atan2(approx(y), approx(x));
+        if (!std::isfinite(a)) return std::nullopt;
+        for (long q = 1; q <= 360; ++q) {
+            const double p = std::round(a * q / M_PI);
+            if (std::fabs(a - p * M_PI / q) > 1e-9) continue;
+            ex theta = canonical(numeric(long(p), q) * Pi);
+            if (approx(theta) < 0) theta = canonical(theta + 2 * Pi);
+            const ex c = exact_cos(theta), sn = exact_sin(theta);
+            const ex off = canonical(y * c - x * sn);
+            const bool on_line = is_zero_exactly(off) == Truth::yes || zero_in_cyclotomic_field(off) == Truth::yes;
+            if (on_line && approx(x * c + y * sn) > 0) return theta;
+            return std::nullopt;  // the first candidate close enough is the only one a double can tell
+        }
+        return std::nullopt;
+    }
+
     Value argument(const std::string& f, const Value& z, const Written& x, const Written& w) {
         const ex re = z.components[0], im = z.kind == Kind::complex ? z.components[1] : ex(0);
         if (canonical(re).is_zero() && canonical(im).is_zero()) throw DomainError(x.text + " is 0, which has no argument");
         const Argument arg = principal_argument(re, im, ArgRange::zero_to_two_pi);
-        const ex r = exact_sqrt(canonical(re * re + im * im));
-        const Value v = f == "arg" ? Value::scalar(arg.theta) : Value::polar(r, arg.theta);
+        const ex theta = table_argument(re, im).value_or(arg.theta);
+        const ex r = exact_sqrt(reduce_cyclotomic(canonical(re * re + im * im)));
+        const Value v = f == "arg" ? Value::scalar(theta) : Value::polar(r, theta);
         if (writing()) {
             std::vector<MathLine> lines;
             if (f == "polar") lines.push_back(line(sym("r"), sqrt_of(raw_sum(squares_of({re, im})))));
             if (f == "polar") lines.push_back(cont(show(r)));
-            lines.push_back(line(sym("theta", "\\theta"), show(arg.theta)));
+            lines.push_back(line(sym("theta", "\\theta"), show(theta)));
             steps_->push_back(make_step(prose(f == "arg" ? "The argument of " : "The polar form of ") + inline_math(formula_of(x)) +
                                             prose(f == "arg" ? ", in [0, 2π), from the quadrant" : ": the modulus, and the argument in [0, 2π) from the quadrant"),
                                         lines, v));
@@ -794,11 +823,24 @@ private:
         const Vec3 v1{q1.x(), q1.y(), q1.z()}, v2{q2.x(), q2.y(), q2.z()};
         const Vec3 c = cross(v1, v2);
         if (canonical(dot(v1, v1)).is_zero() || !canonical(dot(c, c)).is_zero()) return std::nullopt;
-        const Vec3 n = normalise(v1);
         const auto alpha = table_acos(q1.w()), beta = table_acos(q2.w());  // sin α = |v₁| ≥ 0
         if (!alpha || !beta) return std::nullopt;
+        // n̂ = v₁ / sin α: the square root of sin²α would not simplify back to sin α
+        const ex sin_alpha = exact_sin(*alpha);
+        const Vec3 n{canonical(v1[0] / sin_alpha), canonical(v1[1] / sin_alpha), canonical(v1[2] / sin_alpha)};
         const ex b = negative(dot(v2, n)) ? -*beta : *beta;
         return slerp_about_one_axis(n, canonical(2 * *alpha), n, canonical(2 * b), s);
+    }
+
+    /// slerp where Ω is off the table, so slerp_of refuses it: rotors about one axis (20° to
+    /// 100° is 60° halfway) and the halfway point (q₁ + q₂)/|q₁ + q₂| stay exact.
+    static std::optional<Quaternion> closed_form(const Quaternion& q1, const Quaternion& q2, const ex& t, Slerp& s) {
+        s.q1 = q1, s.q2 = q2, s.t = t, s.flipped = negative(dot4(q1, q2));
+        s.end = s.flipped ? -q2 : q2;
+        s.dot = canonical(s.flipped ? -dot4(q1, q2) : dot4(q1, q2));
+        if (const auto one_axis = about_one_axis(q1, q2, s)) return one_axis;
+        if (t.is_equal(numeric(1, 2))) return (q1 + s.end).normalized();
+        return std::nullopt;
     }
 
     Value interpolated(const std::vector<Value>& a, const Written& w) {
@@ -807,33 +849,43 @@ private:
         for (const Quaternion* q : {&q1, &q2})
             if (!canonical(q->squaredNorm() - 1).is_zero()) throw DomainError("slerp: " + show(*q).text + " is not a unit quaternion");
         Slerp s;
+        bool closed = false;
         try {
             s = slerp_of(q1, q2, t, false, false);
+            if (!s.same) {
+                const auto one_axis = about_one_axis(q1, q2, s);
+                s.result = one_axis ? *one_axis : reduced(s.result);
+            }
         } catch (const ParamError& e) {
-            throw DomainError(std::string("slerp: ") + e.what());
-        }
-        if (!s.same) {
-            const auto one_axis = about_one_axis(q1, q2, s);
-            s.result = one_axis ? *one_axis : reduced(s.result);
+            const auto exact = closed_form(q1, q2, t, s);
+            if (!exact) throw DomainError(std::string("slerp: ") + e.what());
+            s.result = *exact;
+            closed = true;
         }
         for (const ex& c : s.result.components())
             if (irrational_denominator(c)) throw DomainError("slerp's weights leave trig below a fraction bar; choose quaternions that meet at a table angle");
         const Value v = s.result.to_value();
-        if (writing()) {
-            std::vector<MathLine> lines{line(sym("q1.q2", "q_1 \\cdot q_2"), show(dot4(q1, q2)))};
-            if (s.flipped)  // the shorter arc: −q₂ is the same orientation, and meets q₁ at less than 90°
-                lines.push_back(line(sym("q1.(-q2)", "q_1 \\cdot (-q_2)"), show(s.dot)));
-            lines.push_back(line(sym("Omega", "\\Omega"), show(s.omega)));
-            steps_->push_back(make_step(prose("The angle between the two: ") + inline_math("cos Ω = q₁·q₂", "\\cos\\Omega = q_1\\cdot q_2") +
-                                            (s.flipped ? prose(", negative, so q₂ is replaced by −q₂ for the shorter arc") : prose("")),
-                                        lines));
+        if (!writing()) return v;
+        std::vector<MathLine> lines{line(sym("q1.q2", "q_1 \\cdot q_2"), show(dot4(q1, q2)))};
+        if (s.flipped)  // the shorter arc: −q₂ is the same orientation, and meets q₁ at less than 90°
+            lines.push_back(line(sym("q1.(-q2)", "q_1 \\cdot (-q_2)"), show(s.dot)));
+        if (!closed) lines.push_back(line(sym("Omega", "\\Omega"), show(s.omega)));
+        steps_->push_back(make_step(prose("The angle between the two: ") + inline_math("cos Ω = q₁·q₂", "\\cos\\Omega = q_1\\cdot q_2") +
+                                        (s.flipped ? prose(", negative, so q₂ is replaced by −q₂ for the shorter arc") : prose("")),
+                                    lines));
+        if (closed)
+            steps_->push_back(make_step(t.is_equal(numeric(1, 2)) && !about_one_axis(q1, q2, s)
+                                            ? prose("Halfway, slerp is the sum normalised: ") + inline_math("(q₁ + q₂)/|q₁ + q₂|", "\\frac{q_1 + q_2}{|q_1 + q_2|}")
+                                            : prose("Both turn about one axis n̂: slerp turns through the angle in between, ") +
+                                                  inline_math("(1 − t)α + tβ", "(1 - t)\\alpha + t\\beta"),
+                                        {line(formula_of(w), show(v))}, v));
+        else
             steps_->push_back(make_step(prose("Weigh the two by ") + inline_math("sin((1−t)Ω)/sin Ω", "\\frac{\\sin((1-t)\\Omega)}{\\sin\\Omega}") +
                                             prose(" and ") + inline_math("sin(tΩ)/sin Ω", "\\frac{\\sin(t\\Omega)}{\\sin\\Omega}"),
                                         {line(formula_of(w), show(s.a) + sym(" ", "\\,") + paren(show(s.q1)) + sym(" + ") + show(s.b) +
                                                                  sym(" ", "\\,") + paren(show(s.end))),
                                          cont(show(v))},
                                         v));
-        }
         return v;
     }
 

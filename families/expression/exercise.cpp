@@ -572,14 +572,6 @@ std::shared_ptr<const Compiled> compile(const Definition& def) {
         for (const Given& g : def.given)
             if (g.name == n && std::max(std::labs(g.from), std::labs(g.to)) > Bounds::max_exponent)
                 throw DefinitionError("given." + n, 0, n + " is an exponent: draw it from -12 to 12 at most");
-    for (const Given& g : def.given) {  // a value given and never used is a mistake in the spec
-        const bool used = def.statement.find("{{" + g.name + "}}") != std::string::npos ||
-                          std::any_of(c->parts.begin(), c->parts.end(), [&](const Part& p) {
-                              const auto names = names_used(p.tree);
-                              return std::find(names.begin(), names.end(), g.name) != names.end();
-                          });
-        if (!used) throw DefinitionError("given." + g.name, 0, g.name + " is given but no expression uses it");
-    }
     // every {{name}} of the statement is a given value or a part
     for (std::size_t at = def.statement.find("{{"); at != std::string::npos; at = def.statement.find("{{", at + 2)) {
         const std::size_t end = def.statement.find("}}", at);
@@ -729,6 +721,20 @@ const Family& expression_family(const Definition& definition) {
     const auto [it, added] = families->emplace(json, made.get());
     if (added) (void)made.release();  // another thread may have made the same one meanwhile
     return *it->second;
+}
+
+std::vector<std::string> unused_given(const Definition& definition) {
+    const std::shared_ptr<const Compiled> c = compile(definition);
+    std::vector<std::string> out;
+    for (const Given& g : definition.given) {
+        const bool used = definition.statement.find("{{" + g.name + "}}") != std::string::npos ||
+                          std::any_of(c->parts.begin(), c->parts.end(), [&](const Part& p) {
+                              const auto names = names_used(p.tree);
+                              return std::find(names.begin(), names.end(), g.name) != names.end();
+                          });
+        if (!used) out.push_back(g.name);
+    }
+    return out;
 }
 
 const Family& expression_family(const std::string& definition_json) {

@@ -64,6 +64,10 @@ private:
 /// definition and kept for the life of the program. Throws DefinitionError.
 const Family& expression_family(const Definition& definition);
 
+/// The given names that no expression and not the statement uses, in order: a sheet refuses
+/// them as a mistake (a solve --expr does not mind). The definition must make a family.
+std::vector<std::string> unused_given(const Definition& definition);
+
 /// The family named by `name` whose definition the key carries. Throws DefinitionError.
 const Family& expression_family(const std::string& definition_json);
 

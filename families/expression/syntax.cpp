@@ -246,6 +246,13 @@ private:
         }
     }
 
+    /// "(3)" or "(-3)" next: an exponent written as a number in brackets.
+    bool literal_exponent_ahead() const {
+        std::size_t k = pos_ + 1;
+        if (t_[k].kind == Tok::minus) ++k;
+        return t_[k].kind == Tok::number && t_[k + 1].kind == Tok::close;
+    }
+
     long exponent() {
         const std::size_t column = peek().column;
         bool bracket = false, minus = false;
@@ -272,6 +279,11 @@ private:
                 if (op.value > Bounds::max_exponent || op.value < -Bounds::max_exponent)
                     throw ExpressionError(op.column, "an exponent must be a whole number from -12 to 12");
                 n.exponent = op.value;
+            } else if (peek().kind == Tok::open && !literal_exponent_ahead()) {
+                // z^(n - 1), z^(2n): a whole number worked out when the exercise is solved
+                ++pos_;
+                n.args.push_back(sum());
+                expect(Tok::close, "\")\" closing the exponent");
             } else if (const bool minus = peek().kind == Tok::minus && t_[pos_ + 1].kind == Tok::ident;
                        (peek().kind == Tok::ident || minus) && is_name_(t_[pos_ + (minus ? 1 : 0)].text)) {
                 // z^n with n a given integer: its value is checked when the exercise is solved
@@ -563,9 +575,9 @@ Written write(const Tree& t, int node) {
         }
         case Op::pow: {
             const Written a = operand(t, n.args[0], 5);
-            if (n.args.size() == 2) {  // a named exponent
-                const Written e = write(t, n.args[1]);
-                return {a.text + "^" + e.text, a.latex + "^{" + e.latex + "}", a.notes + "^" + e.notes};
+            if (n.args.size() == 2) {  // an exponent worked out: n, −n, (n − 1)
+                const Written e = operand(t, n.args[1], 5);
+                return {a.text + "^" + e.text, a.latex + "^{" + write(t, n.args[1]).latex + "}", a.notes + "^" + e.notes};
             }
             const std::string e = std::to_string(n.exponent);
             return {a.text + "^" + (n.exponent < 0 ? "(" + e + ")" : e), a.latex + "^{" + e + "}", a.notes + superscript(n.exponent)};

@@ -41,7 +41,7 @@ enum class Op : std::uint8_t {
     call,     ///< text: the function; args
     neg,      ///< args[0]
     add, sub, mul, div,  ///< args[0], args[1]; mul.implicit for a product written by juxtaposition
-    pow,      ///< args[0] ^ exponent, or ^ args[1] (a name, or its negative) when there are two
+    pow,      ///< args[0] ^ exponent, or ^ args[1] (n, −n, (n − 1): a whole number once solved) when there are two
     degrees,  ///< args[0] degrees, in radians
     tuple,    ///< (a, b, c) or (w, x, y, z); args
     matrix,   ///< [[a, b, c], [d, e, f], [g, h, i]]: nine args, row by row

@@ -4,7 +4,7 @@
 # judge that shares no code with the C++. Then the judge is shown able to fail: corrupted copies
 # of a key (a numerator bumped, a sign flipped, a polar angle turned by pi, every expression
 # question removed) must each be rejected. Exit nonzero on any generate error, any mismatch, or
-# a mutant that passes. Specs in known-bugs/ are tried too, and only reported (see each file).
+# a mutant that passes.
 # HAMILTON_BINARY and PYTHON override the defaults; python needs sympy (never skipped).
 set -u
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -129,17 +129,6 @@ else
   status=1
 fi
 
-# 4. known bugs: reported, never counted (a spec that now generates is judged like the others)
-for spec in "$here"/known-bugs/*.yaml; do
-  [ -f "$spec" ] || continue
-  name="known-$(basename "$spec" .yaml)"
-  if "$bin" generate "$spec" --out "$out/$name" >"$out/$name.log" 2>&1; then
-    echo "expression: known bug $(basename "$spec") now generates (move it into specs/ if its key agrees):"
-    "$py" "$check" "$out/$name/key.json" || status=1
-  else
-    echo "expression: known bug still present: $(tail -n 1 "$out/$name.log")"
-  fi
-done
 
 [ "$status" -eq 0 ] && echo "expression: OK ($nspecs specs)" || echo "expression: FAILED" >&2
 exit "$status"

@@ -150,6 +150,20 @@ TEST_CASE("expression: the finds of a read of the pages and of the fuzzer stay f
     });
     REQUIRE(conjugate != mistakes.end());
     CHECK(conjugate->code == Feedback::wrong_direction);
+    // the independent judge's finds (tests/expression): bracketed exponents that name a given,
+    // an argument that is a multiple of π though its components hold cos(2π/9), and slerp
+    // where Ω is off the table but the answer is not
+    CHECK(key_of(expression_of("z^(n-1)", {{"z", "1+i"}, {"n", "3"}}), {}) == std::vector<std::string>{"0", "2", "0", "0"});
+    CHECK(key_of(expression_of("z^(-n)", {{"z", "1+i"}, {"n", "2"}}), {}) == std::vector<std::string>{"0", "-1/2", "0", "0"});
+    CHECK(key_of(expression_of("polar((cos(t) + i sin(t))^n)", {{"t", "20deg"}, {"n", "4"}}), {}) ==
+          std::vector<std::string>{"1", "4*pi/9"});
+    // halfway between 20° and 100° about one axis is the turn through 60°
+    CHECK(key_of(expression_of("slerp(rotor(u, a), rotor(u, b), 1/2)", {{"u", "(1,0,0)"}, {"a", "20deg"}, {"b", "100deg"}}), {}) ==
+          std::vector<std::string>{"sqrt(3)/2", "1/2", "0", "0"});
+    // q₁·q₂ = 3/4 is no table cosine, but halfway is (q₁ + q₂)/|q₁ + q₂|, |q₁ + q₂|² = 7/2
+    CHECK(key_of(expression_of("slerp(rotor((1,0,0), 60deg), rotor((0,1,0), 60deg), 1/2)", {}), {}) ==
+          std::vector<std::string>{"sqrt(42)/7", "sqrt(14)/14", "sqrt(14)/14", "0"});
+    CHECK(key_of(expression_of("dot(p, q)", {{"p", "1+i"}, {"q", "2+i+j"}}), {}) == std::vector<std::string>{"3"});
     // z/w as complex.div writes it: by the conjugate of the bottom; (1 + 2i)/(3 − i) = (1 + 7i)/10
     CHECK(key_of(expression_of("z/w", {{"z", "1+2i"}, {"w", "3-i"}}), {}) == std::vector<std::string>{"1/10", "7/10", "0", "0"});
 }

@@ -1,6 +1,5 @@
-# Known bug (found by tests/expression): a bracketed exponent that names an integer is refused
-# with "an exponent must be a whole number from -12 to 12", though z^n and z^(-2) are accepted
-# and n = 3 is in range. Expected: z^(-n) = z^-3, z^(n) = z^3, z^(n-1) = z^2.
+# Bracketed exponents that name a given integer: z^(-n) = z^-3, z^(n) = z^3, z^(n-1) = z^2
+# (found refused by this judge at first; the key must agree).
 title: Complex numbers - negative powers
 seed: 5
 variants: 5
