@@ -305,6 +305,27 @@ const Family* named_family(const Reader& r, const ExerciseSpec& ex, const YAML::
     return f;
 }
 
+/// The lines of the options check_asked looks at (0: not given).
+struct AskedLines {
+    int diagram = 0, follow = 0, credit = 0;
+};
+
+/// The options that only some exercises can take: a diagram, follow-through and its credit.
+void check_asked(const Reader& r, const ExerciseSpec& ex, bool written, AskedLines at) {
+    const std::string field = ex.field();
+    // a family without a picture ignores diagram: true (a sheet may ask it of every exercise);
+    // a teacher's own exercise says why it has none
+    if (written && ex.diagram && !has_diagram(*ex.family))
+        r.fail(at.diagram, field + ".diagram",
+               "this exercise draws no diagram: one is drawn where given points are turned by rotate(r, u, t), "
+               "rotate(r, rotor(u, t)) or rotate(r, q) with q = rotor(u, t) an earlier part");
+    if (ex.grading.follow_through && !ex.steps)
+        r.fail(at.follow, field + ".follow-through",
+               written ? "follow-through needs parts (the parts it follows)" : "follow-through needs ask: steps (the parts it follows)");
+    if (at.credit && !ex.grading.follow_through)
+        r.fail(at.credit, field + ".follow-through-credit", "a follow-through credit needs follow-through: true");
+}
+
 ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, std::set<std::string>& ids,
                            std::map<std::string, int>& id_lines) {
     ExerciseSpec ex;
@@ -371,17 +392,7 @@ ExerciseSpec read_exercise(const Reader& r, const YAML::Node& node, int index, s
     const bool written = expressions.given || expressions.ask || expressions.parts;
     if (written) read_expressions(r, expressions, ex, have_family ? family_line : 0, ask_line);
     else ex.family = named_family(r, ex, have_family ? &family_node : nullptr, family_line, ask_line, expressions);
-    // a family without a picture ignores diagram: true (a sheet may ask it of every exercise);
-    // a teacher's own exercise says why it has none
-    if (written && ex.diagram && !has_diagram(*ex.family))
-        r.fail(diagram_line, field + ".diagram",
-               "this exercise draws no diagram: one is drawn where given points are turned by rotate(r, u, t), "
-               "rotate(r, rotor(u, t)) or rotate(r, q) with q = rotor(u, t) an earlier part");
-    if (ex.grading.follow_through && !ex.steps)
-        r.fail(follow_line, field + ".follow-through",
-               written ? "follow-through needs parts (the parts it follows)" : "follow-through needs ask: steps (the parts it follows)");
-    if (credit_line && !ex.grading.follow_through)
-        r.fail(credit_line, field + ".follow-through-credit", "a follow-through credit needs follow-through: true");
+    check_asked(r, ex, written, {diagram_line, follow_line, credit_line});
 
     if (grading_node.IsDefined() && !grading_node.IsNull())
         read_grading(r, grading_node, ex, field + ".grading", tolerance_line);
