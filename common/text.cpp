@@ -1,6 +1,7 @@
 // Strict UTF-8 validation.
 #include "common/text.h"
 
+#include <algorithm>
 #include <cstdint>
 
 namespace hamilton {
@@ -76,6 +77,32 @@ std::size_t code_points(std::string_view s) {
     for (char c : s)
         if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++n;
     return n;
+}
+
+namespace {
+
+/// Levenshtein distance; past 64 characters a name is no misspelling of another (99).
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    if (a.size() > 64 || b.size() > 64) return 99;
+    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        cur[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j)
+            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        std::swap(prev, cur);
+    }
+    return prev[b.size()];
+}
+
+}  // namespace
+
+std::string nearest_name(std::string_view s, const std::vector<std::string>& names) {
+    std::string best;
+    std::size_t best_distance = 3;
+    for (const auto& n : names)
+        if (const std::size_t d = edit_distance(s, n); d < best_distance) best_distance = d, best = n;
+    return best;
 }
 
 std::string quote_text(std::string_view s, std::size_t max) {

@@ -20,6 +20,10 @@ std::string trim(std::string_view s, std::string_view blanks = " \t");
 /// The parts with `sep` between each two: join({"a", "b"}, ", ") is "a, b".
 std::string join(const std::vector<std::string>& parts, std::string_view sep);
 
+/// The name of `names` closest to a misspelling `s` (edit distance ≤ 2; the first of the
+/// closest), or "" when none is that close: the "did you mean …?" of every message.
+std::string nearest_name(std::string_view s, const std::vector<std::string>& names);
+
 /// s in double quotes for a message, cut after `max` bytes with "…".
 std::string quote_text(std::string_view s, std::size_t max = 40);
 

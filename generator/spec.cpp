@@ -255,7 +255,7 @@ const Family* family_named(const Reader& r, const std::string& family, int line,
     std::vector<std::string> names;
     for (const Family* f : all_families()) names.emplace_back(f->name());
     std::string reason = "unknown family \"" + family + "\"";
-    const std::string near = Reader::nearest(family, names);
+    const std::string near = nearest_name(family, names);
     reason += near.empty() ? " (hamilton families lists them)" : " (did you mean " + near + "?)";
     r.fail(line, field, reason);
 }

@@ -2,6 +2,7 @@
 // reader of a teacher's expressions (generator/spec_expression.cpp). Internal to the spec.
 #pragma once
 
+#include "common/text.h"
 #include "generator/spec.h"
 
 #include <yaml-cpp/yaml.h>
@@ -103,7 +104,7 @@ public:
                 std::string list;
                 for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
                 std::string reason = "unknown " + what;
-                const std::string near = nearest(name, allowed);
+                const std::string near = nearest_name(name, allowed);
                 if (!near.empty()) reason += " (did you mean " + near + "?)";
                 reason += "; expected one of: " + list;
                 fail(key, sub, reason);
@@ -121,30 +122,6 @@ public:
         if (l > 0) return l;
         auto it = null_lines_.find(name);
         return it == null_lines_.end() ? 0 : it->second;
-    }
-
-    /// The allowed name closest to a misspelling (edit distance ≤ 2), or "".
-    static std::string nearest(const std::string& s, const std::vector<std::string>& names) {
-        std::string best;
-        std::size_t best_d = 3;
-        for (const auto& n : names) {
-            const std::size_t d = distance(s, n);
-            if (d < best_d) best_d = d, best = n;
-        }
-        return best;
-    }
-
-    static std::size_t distance(const std::string& a, const std::string& b) {
-        if (a.size() > 64 || b.size() > 64) return 99;
-        std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-        for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-        for (std::size_t i = 1; i <= a.size(); ++i) {
-            cur[0] = i;
-            for (std::size_t j = 1; j <= b.size(); ++j)
-                cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            std::swap(prev, cur);
-        }
-        return prev[b.size()];
     }
 
     const std::string& file() const { return file_; }

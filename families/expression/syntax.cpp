@@ -1,6 +1,8 @@
 // The expression language's lexer and recursive-descent parser, and its writer back to notation.
 #include "families/expression/syntax.h"
 
+#include "common/text.h"
+
 #include <algorithm>
 #include <cctype>
 
@@ -27,21 +29,6 @@ struct Token {
 bool is_function(std::string_view s) {
     const auto& f = function_names();
     return std::find(f.begin(), f.end(), s) != f.end();
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
 }
 
 /// Unicode superscript digits and minus, as UTF-8.
@@ -352,21 +339,11 @@ private:
         }
         const bool called = peek().kind == Tok::open;
         std::string message = std::string(called ? "unknown function \"" : "unknown name \"") + t.text + "\"";
-        std::string best;
-        std::size_t best_distance = 3;
         std::vector<std::string> candidates = called ? function_names() : suggestions_;
-        if (!called)
-            for (const auto& f : function_names()) candidates.push_back(f);
-        for (const auto& c : candidates)
-            if (const std::size_t d = edit_distance(t.text, c); d < best_distance) best = c, best_distance = d;
-        if (!best.empty()) message += " (did you mean " + best + "?)";
-        else if (called) {
-            message += "; the functions are";
-            for (std::size_t k = 0; k < function_names().size(); ++k) message += (k ? ", " : " ") + function_names()[k];
-        } else if (!suggestions_.empty()) {
-            message += "; the names are";
-            for (std::size_t k = 0; k < suggestions_.size(); ++k) message += (k ? ", " : " ") + suggestions_[k];
-        }
+        if (!called) candidates.insert(candidates.end(), function_names().begin(), function_names().end());
+        if (const std::string best = nearest_name(t.text, candidates); !best.empty()) message += " (did you mean " + best + "?)";
+        else if (called) message += "; the functions are " + join(function_names(), ", ");
+        else if (!suggestions_.empty()) message += "; the names are " + join(suggestions_, ", ");
         throw ExpressionError(t.column, message);
     }
 
