@@ -176,6 +176,7 @@ struct Compiled {
     std::vector<GivenInfo> given;
     std::vector<Part> parts;
     bool single = true;
+    DrawRules rules;  ///< a drawn exponent shared by every variant (rules_of)
 };
 
 Value given_value(const ParamSet& ps, const std::string& name, ParamType type) {
@@ -438,28 +439,25 @@ struct Turn {
     std::string point, axis, angle;
 };
 
+/// The parameter type of a node that names a given value; nullopt for anything else (a part,
+/// an expression).
+std::optional<ParamType> given_type(const Compiled& c, const Tree& tree, int node) {
+    if (tree[node].op != Op::name) return std::nullopt;
+    for (std::size_t k = 0; k < c.def.given.size(); ++k)
+        if (c.def.given[k].name == tree[node].text) return c.given[k].type;
+    return std::nullopt;
+}
+
 std::optional<Turn> turn_of(const Compiled& c, const Part& p) {
     const Tree& t = p.tree;
     const Node& top = t[t.root];
     if (top.op != Op::call || top.text != "rotate") return std::nullopt;
-    const auto type_of = [&](int node) -> std::optional<ParamType> {
-        if (t[node].op != Op::name) return std::nullopt;
-        for (std::size_t k = 0; k < c.def.given.size(); ++k)
-            if (c.def.given[k].name == t[node].text) return c.given[k].type;
-        return std::nullopt;  // a part, not a given
-    };
     const auto axis_and_angle = [&](const Tree& tree, int axis, int angle) -> std::optional<std::pair<std::string, std::string>> {
-        const auto given_type = [&](int node) -> std::optional<ParamType> {
-            if (tree[node].op != Op::name) return std::nullopt;
-            for (std::size_t k = 0; k < c.def.given.size(); ++k)
-                if (c.def.given[k].name == tree[node].text) return c.given[k].type;
-            return std::nullopt;
-        };
-        const auto u = given_type(axis), a = given_type(angle);
+        const auto u = given_type(c, tree, axis), a = given_type(c, tree, angle);
         if (!u || !a || (*u != ParamType::point && *u != ParamType::axis) || *a != ParamType::angle) return std::nullopt;
         return std::make_pair(tree[axis].text, tree[angle].text);
     };
-    if (type_of(top.args[0]) != ParamType::point) return std::nullopt;
+    if (given_type(c, t, top.args[0]) != ParamType::point) return std::nullopt;
     std::optional<std::pair<std::string, std::string>> turn;
     if (top.args.size() == 3) {
         turn = axis_and_angle(t, top.args[1], top.args[2]);
@@ -531,12 +529,17 @@ DrawRules rules_of(const Compiled& c) {
     for (const Part& p : c.parts)
         for (const Node& n : p.tree.nodes) {
             if (n.op != Op::pow || n.args.size() < 2) continue;
-            int e = n.args[1];
-            if (p.tree[e].op == Op::neg) e = p.tree[e].args[0];
-            const std::string& name = p.tree[e].text;
-            const bool drawn = std::any_of(c.def.given.begin(), c.def.given.end(),
-                                           [&](const Given& g) { return g.name == name && g.draw != Given::Draw::fixed; });
-            if (drawn && !rules.shares(name)) rules.same_in_every_variant.push_back(name);
+            // every name in the exponent: z^n, z^-n, z^(n - 1), z^(2n)
+            std::vector<int> open{n.args[1]};
+            while (!open.empty()) {
+                const Node& e = p.tree[open.back()];
+                open.pop_back();
+                open.insert(open.end(), e.args.begin(), e.args.end());
+                if (e.op != Op::name) continue;
+                const bool drawn = std::any_of(c.def.given.begin(), c.def.given.end(),
+                                               [&](const Given& g) { return g.name == e.text && g.draw != Given::Draw::fixed; });
+                if (drawn && !rules.shares(e.text)) rules.same_in_every_variant.push_back(e.text);
+            }
         }
     return rules;
 }
@@ -568,7 +571,8 @@ std::shared_ptr<const Compiled> compile(const Definition& def) {
         if (!c->single) name_ok(def.parts[k].id, "parts." + def.parts[k].id);
         c->parts.push_back(read_part(def.parts[k], k, def, kinds));
     }
-    for (const std::string& n : rules_of(*c).same_in_every_variant)
+    c->rules = rules_of(*c);
+    for (const std::string& n : c->rules.same_in_every_variant)
         for (const Given& g : def.given)
             if (g.name == n && std::max(std::labs(g.from), std::labs(g.to)) > Bounds::max_exponent)
                 throw DefinitionError("given." + n, 0, n + " is an exponent: draw it from -12 to 12 at most");
@@ -661,7 +665,7 @@ FunctionFamily* make_family(const std::shared_ptr<const Compiled>& c, const std:
         ->also_accepts([c](const ParamSet& ps, const std::string& part) { return part_accepted(*c, ps, part_named(*c, part)); })
         ->pictured(figure_of(*c))
         ->leaves_room(c->single ? "6cm" : "4cm")
-        ->drawn_with(rules_of(*c));
+        ->drawn_with(c->rules);
     if (!c->single) f->in_steps(chain_of(c, parts));
     return f;
 }
@@ -696,15 +700,24 @@ void check_text(const Definition& d) {
 
 }  // namespace
 
-const Family& expression_family(const Definition& definition) {
+namespace {
+
+/// A family of the registry and the definition it was made from, compiled.
+struct Made {
+    const Family* family = nullptr;
+    std::shared_ptr<const Compiled> compiled;
+};
+
+/// The definition's entry in the registry, made (and its first draw tried) the first time.
+const Made& made_of(const Definition& definition) {
     check_text(definition);
     const std::string json = definition.to_json();
     static std::mutex mutex;
     // never destroyed, as the registry's families: they live as long as the program
-    static auto* families = new std::map<std::string, const Family*>;
+    static auto* families = new std::map<std::string, Made>;
     {
         std::lock_guard<std::mutex> lock(mutex);
-        if (auto it = families->find(json); it != families->end()) return *it->second;
+        if (auto it = families->find(json); it != families->end()) return it->second;
     }
     const std::shared_ptr<const Compiled> c = compile(definition);
     std::unique_ptr<const Family> made(make_family(c, json));  // kept only if it can be drawn
@@ -718,17 +731,21 @@ const Family& expression_family(const Definition& definition) {
         throw DefinitionError(given ? "given." + e.param() : e.param().empty() ? "ask" : "parts." + e.param(), 0, e.what());
     }
     std::lock_guard<std::mutex> lock(mutex);
-    const auto [it, added] = families->emplace(json, made.get());
+    const auto [it, added] = families->emplace(json, Made{made.get(), c});
     if (added) (void)made.release();  // another thread may have made the same one meanwhile
-    return *it->second;
+    return it->second;
 }
 
+}  // namespace
+
+const Family& expression_family(const Definition& definition) { return *made_of(definition).family; }
+
 std::vector<std::string> unused_given(const Definition& definition) {
-    const std::shared_ptr<const Compiled> c = compile(definition);
+    const Compiled& c = *made_of(definition).compiled;
     std::vector<std::string> out;
     for (const Given& g : definition.given) {
         const bool used = definition.statement.find("{{" + g.name + "}}") != std::string::npos ||
-                          std::any_of(c->parts.begin(), c->parts.end(), [&](const Part& p) {
+                          std::any_of(c.parts.begin(), c.parts.end(), [&](const Part& p) {
                               const auto names = names_used(p.tree);
                               return std::find(names.begin(), names.end(), g.name) != names.end();
                           });
