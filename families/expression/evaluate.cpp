@@ -16,6 +16,7 @@
 #include <ginac/ginac.h>
 
 #include <algorithm>
+#include <tuple>
 #include <cmath>
 
 namespace hamilton::expression {
@@ -335,7 +336,7 @@ public:
     Value at(int node) {
         // a subtree of numbers alone ((1, 1, 1), 3i, 120deg) is data, not working
         std::vector<Step>* const saved = steps_;
-        if (steps_ && !mentions_name(node)) steps_ = nullptr;
+        if (steps_ && node != t_.root && !mentions_name(node)) steps_ = nullptr;  // the whole exercise is always worked
         Value v = at_node(node);
         steps_ = saved;
         return v;
@@ -834,12 +835,13 @@ private:
 
     /// slerp where Ω is off the table, so slerp_of refuses it: rotors about one axis (20° to
     /// 100° is 60° halfway) and the halfway point (q₁ + q₂)/|q₁ + q₂| stay exact.
-    static std::optional<Quaternion> closed_form(const Quaternion& q1, const Quaternion& q2, const ex& t, Slerp& s) {
+    enum class Route { weights, one_axis, halfway };  ///< how slerp was worked out
+    static std::optional<std::pair<Quaternion, Route>> closed_form(const Quaternion& q1, const Quaternion& q2, const ex& t, Slerp& s) {
         s.q1 = q1, s.q2 = q2, s.t = t, s.flipped = negative(dot4(q1, q2));
         s.end = s.flipped ? -q2 : q2;
         s.dot = canonical(s.flipped ? -dot4(q1, q2) : dot4(q1, q2));
-        if (const auto one_axis = about_one_axis(q1, q2, s)) return one_axis;
-        if (t.is_equal(numeric(1, 2))) return (q1 + s.end).normalized();
+        if (const auto one_axis = about_one_axis(q1, q2, s)) return std::make_pair(*one_axis, Route::one_axis);
+        if (t.is_equal(numeric(1, 2))) return std::make_pair((q1 + s.end).normalized(), Route::halfway);
         return std::nullopt;
     }
 
@@ -849,7 +851,7 @@ private:
         for (const Quaternion* q : {&q1, &q2})
             if (!canonical(q->squaredNorm() - 1).is_zero()) throw DomainError("slerp: " + show(*q).text + " is not a unit quaternion");
         Slerp s;
-        bool closed = false;
+        Route route = Route::weights;
         try {
             s = slerp_of(q1, q2, t, false, false);
             if (!s.same) {
@@ -859,8 +861,7 @@ private:
         } catch (const ParamError& e) {
             const auto exact = closed_form(q1, q2, t, s);
             if (!exact) throw DomainError(std::string("slerp: ") + e.what());
-            s.result = *exact;
-            closed = true;
+            std::tie(s.result, route) = *exact;
         }
         for (const ex& c : s.result.components())
             if (irrational_denominator(c)) throw DomainError("slerp's weights leave trig below a fraction bar; choose quaternions that meet at a table angle");
@@ -869,12 +870,12 @@ private:
         std::vector<MathLine> lines{line(sym("q1.q2", "q_1 \\cdot q_2"), show(dot4(q1, q2)))};
         if (s.flipped)  // the shorter arc: −q₂ is the same orientation, and meets q₁ at less than 90°
             lines.push_back(line(sym("q1.(-q2)", "q_1 \\cdot (-q_2)"), show(s.dot)));
-        if (!closed) lines.push_back(line(sym("Omega", "\\Omega"), show(s.omega)));
+        if (route == Route::weights) lines.push_back(line(sym("Omega", "\\Omega"), show(s.omega)));
         steps_->push_back(make_step(prose("The angle between the two: ") + inline_math("cos Ω = q₁·q₂", "\\cos\\Omega = q_1\\cdot q_2") +
                                         (s.flipped ? prose(", negative, so q₂ is replaced by −q₂ for the shorter arc") : prose("")),
                                     lines));
-        if (closed)
-            steps_->push_back(make_step(t.is_equal(numeric(1, 2)) && !about_one_axis(q1, q2, s)
+        if (route != Route::weights)
+            steps_->push_back(make_step(route == Route::halfway
                                             ? prose("Halfway, slerp is the sum normalised: ") + inline_math("(q₁ + q₂)/|q₁ + q₂|", "\\frac{q_1 + q_2}{|q_1 + q_2|}")
                                             : prose("Both turn about one axis n̂: slerp turns through the angle in between, ") +
                                                   inline_math("(1 − t)α + tβ", "(1 - t)\\alpha + t\\beta"),
