@@ -555,13 +555,15 @@ std::string render_answer_latex(const Solution& s) {
         body = "\\textbf{Answer:} \\(\\displaystyle " + answer_math(s.answers.at(0)) + "\\)";
     } else {
         body = "\\textbf{Answers:}";
+        bool fraction_above = false;
         for (std::size_t k = 0; k < s.answers.size(); ++k) {
             const PartAnswer& a = s.answers[k];
+            const std::string math = answer_math(a);
+            const bool fraction = math.find("\\frac") != std::string::npos;
             // display fractions one line under another need room between them
-            const bool fractions = answer_math(a).find("\\frac") != std::string::npos ||
-                                   answer_math(s.answers[k - (k ? 1 : 0)]).find("\\frac") != std::string::npos;
-            body += (k == 0 ? " " : std::string(fractions ? "\\\\[4pt]\n" : "\\\\\n") + "\\phantom{\\textbf{Answers:}} ");
-            body += "\\(\\displaystyle " + part_symbol_latex(a) + " = " + answer_math(a) + "\\)";
+            body += (k == 0 ? " " : std::string(fraction || fraction_above ? "\\\\[4pt]\n" : "\\\\\n") + "\\phantom{\\textbf{Answers:}} ");
+            body += "\\(\\displaystyle " + part_symbol_latex(a) + " = " + math + "\\)";
+            fraction_above = fraction;
         }
     }
     // ragged right: an answer too long to share the line with "Answer:" leaves it alone on
